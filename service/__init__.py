@@ -1,0 +1,1 @@
+"""The equipoise web service: routes, settings, storage, job queue, workers and exports."""

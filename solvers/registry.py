@@ -1,0 +1,69 @@
+"""Problem type -> (schema, solve function, version): the service's only door to the solvers.
+
+A solver family registers itself by listing :class:`Solver` entries in a module-level
+``SOLVERS`` of its package and naming the package in :data:`FAMILIES`. Nothing in the
+service changes when a problem type is added.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import cache
+from typing import Any
+
+from pydantic import BaseModel
+
+from solvers.progress import Progress
+
+FAMILIES: tuple[str, ...] = (
+    "solvers.pulley",
+)
+"""Packages whose ``SOLVERS`` lists are registered, in the order they are listed."""
+
+
+@dataclass(frozen=True)
+class Solver:
+    """One problem type: its request and result schemas and the function from one to the other.
+
+    ``solve(problem, *, progress)`` must return ``result`` for every valid ``problem``;
+    it raises only :class:`solvers.errors.SolverInputError` (an input the schema could
+    not judge) or on a bug.
+    """
+
+    type: str
+    problem: type[BaseModel]
+    result: type[BaseModel]
+    solve: Callable[..., BaseModel]
+    version: str
+    summary: str
+
+    def run(self, problem: BaseModel, *, progress: Progress | None = None) -> BaseModel:
+        """Solve ``problem``, reporting progress when a callback is given."""
+        if progress is None:
+            return self.solve(problem)
+        return self.solve(problem, progress=progress)
+
+
+@cache
+def registry() -> dict[str, Solver]:
+    """Every registered solver by problem type (imported once, on first use)."""
+    found: dict[str, Solver] = {}
+    for name in FAMILIES:
+        module = importlib.import_module(name)
+        for solver in module.SOLVERS:
+            if solver.type in found:
+                raise RuntimeError(f"problem type {solver.type!r} registered twice")
+            found[solver.type] = solver
+    return found
+
+
+def get_solver(problem_type: str) -> Solver:
+    """The solver for ``problem_type``; ``KeyError`` when none is registered."""
+    return registry()[problem_type]
+
+
+def solve(problem: Any, *, progress: Progress | None = None) -> BaseModel:
+    """Solve a validated problem model by its ``type`` (what ``equipoise solve`` and workers call)."""
+    return get_solver(problem.type).run(problem, progress=progress)
