@@ -8,6 +8,7 @@ service changes when a problem type is added.
 from __future__ import annotations
 
 import importlib
+import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -21,6 +22,9 @@ FAMILIES: tuple[str, ...] = (
     "solvers.pulley",
 )
 """Packages whose ``SOLVERS`` lists are registered, in the order they are listed."""
+
+PLUGINS_ENV = "EQUIPOISE_SOLVER_PLUGINS"
+"""Comma-separated extra modules with ``SOLVERS`` lists (set by the operator, e.g. for tests)."""
 
 
 @dataclass(frozen=True)
@@ -50,7 +54,8 @@ class Solver:
 def registry() -> dict[str, Solver]:
     """Every registered solver by problem type (imported once, on first use)."""
     found: dict[str, Solver] = {}
-    for name in FAMILIES:
+    plugins = [m.strip() for m in os.environ.get(PLUGINS_ENV, "").split(",") if m.strip()]
+    for name in (*FAMILIES, *plugins):
         module = importlib.import_module(name)
         for solver in module.SOLVERS:
             if solver.type in found:

@@ -10,3 +10,9 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.load_profile("equipoise")
+
+# The service tests use a sleeping solver to test queue behaviour; register it for the
+# whole session (and for servers the tests start, which inherit the environment).
+import os  # noqa: E402
+
+os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers")

@@ -1,0 +1,132 @@
+"""The API's design resource: what a client posts and what it reads back.
+
+``Problem`` is a union of every registered problem type discriminated on ``type``.
+It is assembled from the problem classes the solver registry lists
+(:func:`build_problem_union`), so a new solver plugs in by registering, without an
+edit here or in the routes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from datetime import datetime
+from typing import Annotated, Any, Literal, Union
+
+from pydantic import BaseModel, Field, create_model
+
+from schemas.common import Model
+
+Status = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+DesignName = Annotated[
+    str, Field(min_length=1, max_length=200, description="A label for people; not unique.")
+]
+
+
+def build_problem_union(problems: Sequence[type[BaseModel]]) -> Any:
+    """``Annotated[P1 | P2 | ..., Field(discriminator="type")]`` over ``problems``."""
+    if len(problems) == 1:
+        return problems[0]
+    return Annotated[Union[tuple(problems)], Field(discriminator="type")]  # noqa: UP007
+
+
+def build_design_create(problems: Sequence[type[BaseModel]]) -> type[Model]:
+    """The ``POST /v1/designs`` body: ``{"name": ..., "problem": {"type": ..., ...}}``."""
+    return create_model(
+        "DesignCreate",
+        __base__=Model,
+        __doc__="A mechanism to design springs for; `problem.type` picks the solver.",
+        name=(DesignName, ...),
+        problem=(build_problem_union(problems), Field(description="The problem to solve.")),
+    )
+
+
+class Progress(Model):
+    fraction: float = Field(ge=0, le=1, description="Share of the work done.")
+    stage: str | None = Field(default=None, description="What the solver is doing now.")
+
+
+class Timings(Model):
+    queued_s: float | None = Field(default=None, description="From creation to start [s].")
+    run_s: float | None = Field(default=None, description="From start to finish [s].")
+
+
+class DesignLinks(Model):
+    self: str
+    files: dict[str, str] = Field(description="File name -> URL, once the design succeeded.")
+
+
+class DesignPublic(Model):
+    """A design as ``GET /v1/designs/{id}`` returns it (and ``equipoise solve`` writes it)."""
+
+    id: str
+    name: str
+    type: str
+    status: Status
+    problem: dict[str, Any] = Field(description="The problem as sent (after defaults).")
+    result: dict[str, Any] | None = Field(
+        default=None, description="The solver's result once `succeeded`; see /v1/solvers."
+    )
+    error: str | None = Field(default=None, description="Why a design `failed`, readable.")
+    progress: Progress
+    solver_version: str
+    attempts: int = Field(description="How many times a worker started this design.")
+    created_at: datetime
+    started_at: datetime | None = None
+    finished_at: datetime | None = None
+    timings: Timings
+    links: DesignLinks
+
+
+class DesignSummary(Model):
+    """A design in a list: everything but the problem and the result."""
+
+    id: str
+    name: str
+    type: str
+    status: Status
+    feasible: bool | None = Field(default=None, description="The result's `feasible`, once known.")
+    error: str | None = None
+    progress: Progress
+    created_at: datetime
+    finished_at: datetime | None = None
+    links: DesignLinks
+
+
+class DesignsPage(Model):
+    """A page of designs, newest first; pass `next_cursor` as `cursor` for the next page."""
+
+    data: list[DesignSummary]
+    count: int = Field(description="Designs on this page.")
+    next_cursor: str | None = Field(default=None, description="Null on the last page.")
+
+
+class SolverInfo(Model):
+    type: str
+    version: str
+    summary: str
+    files: list[str] = Field(description="Files a succeeded design of this type may offer.")
+    problem_schema: dict[str, Any]
+    result_schema: dict[str, Any]
+
+
+class Limits(Model):
+    max_body_bytes: int
+    max_wait_s: float
+    time_limit_s: float
+    page_size_max: int
+
+
+class SolversPage(Model):
+    data: list[SolverInfo]
+    limits: Limits
+
+
+class ProblemDetail(BaseModel):
+    """RFC 9457 problem details; 422s add `errors`, one per failing field."""
+
+    type: str = "about:blank"
+    title: str
+    status: int
+    detail: str | None = None
+    instance: str | None = None
+    errors: list[dict[str, Any]] | None = None

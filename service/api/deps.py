@@ -1,0 +1,58 @@
+"""Dependencies as ``Annotated`` aliases: settings, a DB session, the caller's key, and
+the caller's design (404 for anyone else's)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Annotated
+
+from fastapi import Depends, Header, Request
+from sqlalchemy.orm import Session
+
+from service import designs
+from service.auth import authenticate
+from service.db.models import ANONYMOUS, Design
+from service.jobs.queue import JobQueue
+from service.settings import Settings
+
+
+def get_settings(request: Request) -> Settings:
+    settings: Settings = request.app.state.settings
+    return settings
+
+
+def get_session(request: Request) -> Iterator[Session]:
+    with request.app.state.sessionmaker() as session:
+        yield session
+
+
+def get_queue(request: Request) -> JobQueue:
+    queue: JobQueue = request.app.state.queue
+    return queue
+
+
+SettingsDep = Annotated[Settings, Depends(get_settings)]
+SessionDep = Annotated[Session, Depends(get_session)]
+QueueDep = Annotated[JobQueue, Depends(get_queue)]
+
+
+def current_key(
+    session: SessionDep,
+    settings: SettingsDep,
+    authorization: Annotated[str | None, Header(include_in_schema=False)] = None,
+) -> str:
+    """The caller's key id. With auth off, anonymous unless a key is sent (then it is checked)."""
+    if authorization is None and not settings.auth_required:
+        return ANONYMOUS
+    return authenticate(session, authorization)
+
+
+CurrentKey = Annotated[str, Depends(current_key)]
+
+
+def owned_design(design_id: str, session: SessionDep, key: CurrentKey) -> Design:
+    """The caller's design, or 404: another key's design does not exist for this caller."""
+    return designs.get(session, design_id, key)
+
+
+OwnedDesign = Annotated[Design, Depends(owned_design)]

@@ -1,0 +1,128 @@
+"""RFC 9457 ``application/problem+json`` for every error the service gives.
+
+Which exception becomes which status is decided here and nowhere else.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Sequence
+from http import HTTPStatus
+from typing import Any
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+from service import files
+from service.auth import InvalidKey
+from service.db.repo import CursorError
+from service.designs import DesignNotFound, IdempotencyConflict
+from service.jobs.queue import QueueUnavailable
+
+PROBLEM_JSON = "application/problem+json"
+log = logging.getLogger("equipoise.api")
+
+
+def problem_response(status: int, detail: str | None = None, *, title: str | None = None,
+                     instance: str | None = None, errors: list[dict[str, Any]] | None = None,
+                     headers: dict[str, str] | None = None) -> JSONResponse:
+    body: dict[str, Any] = {
+        "type": "about:blank",
+        "title": title or HTTPStatus(status).phrase,
+        "status": status,
+    }
+    if detail is not None:
+        body["detail"] = detail
+    if instance is not None:
+        body["instance"] = instance
+    if errors is not None:
+        body["errors"] = errors
+    return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
+
+
+def field_errors(raw: Sequence[Any], problem_types: set[str]) -> list[dict[str, Any]]:
+    """One entry per failing field: its dotted path, a JSON pointer, the message."""
+    out = []
+    for err in raw:
+        loc = [str(p) for p in err.get("loc", ())]
+        if loc and loc[0] == "body":
+            loc = loc[1:]
+        # pydantic puts the discriminator's value in the path of a tagged union member;
+        # it is not a field of the request, so leave it out.
+        if len(loc) >= 2 and loc[0] == "problem" and loc[1] in problem_types:
+            loc = [loc[0], *loc[2:]]
+        entry = {
+            "field": ".".join(loc) or "(body)",
+            "pointer": "/" + "/".join(loc),
+            "message": err.get("msg", "invalid"),
+            "kind": err.get("type", "invalid"),
+        }
+        out.append(entry)
+    return out
+
+
+def install(app: FastAPI, problem_types: set[str]) -> None:
+    """Register the handlers on ``app``."""
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:
+        raw = exc.errors()
+        if any(e.get("type") == "json_invalid" for e in raw):
+            return problem_response(400, "the body is not valid JSON: "
+                                    + str(raw[0].get("ctx", {}).get("error", raw[0]["msg"])),
+                                    title="Malformed JSON", instance=request.url.path)
+        errors = field_errors(raw, problem_types)
+        listed = "; ".join(f"{e['field']}: {e['message']}" for e in errors[:5])
+        more = f" (and {len(errors) - 5} more)" if len(errors) > 5 else ""
+        return problem_response(422, f"{len(errors)} invalid field(s): {listed}{more}",
+                                title="Invalid request", instance=request.url.path,
+                                errors=errors)
+
+    @app.exception_handler(StarletteHTTPException)
+    async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+        detail = exc.detail if isinstance(exc.detail, str) else None
+        if exc.status_code == 404 and detail == "Not Found":
+            detail = f"no resource at {request.url.path}"
+        if exc.status_code == 405:
+            detail = f"{request.method} is not allowed on {request.url.path}"
+        return problem_response(exc.status_code, detail, instance=request.url.path,
+                                headers=getattr(exc, "headers", None))
+
+    @app.exception_handler(DesignNotFound)
+    async def _not_found(request: Request, exc: DesignNotFound) -> JSONResponse:
+        return problem_response(404, str(exc), instance=request.url.path)
+
+    @app.exception_handler(files.FileUnavailable)
+    async def _no_file(request: Request, exc: files.FileUnavailable) -> JSONResponse:
+        return problem_response(404, str(exc), instance=request.url.path)
+
+    @app.exception_handler(IdempotencyConflict)
+    async def _idem(request: Request, exc: IdempotencyConflict) -> JSONResponse:
+        return problem_response(422, str(exc), title="Idempotency-Key reused",
+                                instance=request.url.path,
+                                errors=[{"field": "Idempotency-Key", "pointer": "",
+                                         "message": str(exc), "kind": "idempotency_conflict"}])
+
+    @app.exception_handler(CursorError)
+    async def _cursor(request: Request, exc: CursorError) -> JSONResponse:
+        return problem_response(422, str(exc), title="Invalid request", instance=request.url.path,
+                                errors=[{"field": "cursor", "pointer": "", "message": str(exc),
+                                         "kind": "cursor"}])
+
+    @app.exception_handler(InvalidKey)
+    async def _auth(request: Request, exc: InvalidKey) -> JSONResponse:
+        return problem_response(401, str(exc), instance=request.url.path,
+                                headers={"WWW-Authenticate": 'Bearer realm="equipoise"'})
+
+    @app.exception_handler(QueueUnavailable)
+    async def _queue(request: Request, exc: QueueUnavailable) -> JSONResponse:
+        return problem_response(503, str(exc), instance=request.url.path,
+                                headers={"Retry-After": "5"})
+
+    @app.exception_handler(Exception)
+    async def _crash(request: Request, exc: Exception) -> JSONResponse:
+        log.exception("unhandled error on %s %s", request.method, request.url.path)
+        return problem_response(500, "internal error; it has been logged",
+                                instance=request.url.path)

@@ -1,0 +1,112 @@
+"""POST, GET, DELETE /v1/designs: parse, call one service function, shape the answer."""
+
+# No `from __future__ import annotations` here: the body type is built at run time and
+# FastAPI must see the class itself, not its name.
+
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi.responses import JSONResponse
+from starlette.concurrency import run_in_threadpool
+
+from schemas.designs import DesignPublic, DesignsPage, ProblemDetail, Status
+from service import designs
+from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
+from service.db import repo
+
+ERRORS: dict[int | str, dict[str, Any]] = {
+    code: {"model": ProblemDetail, "content": {"application/problem+json": {}}}
+    for code in (400, 401, 404, 413, 422, 503)
+}
+
+
+def build_router(design_create: type[Any]) -> APIRouter:
+    """The designs router for a request body model built from the registered problems."""
+    router = APIRouter(prefix="/v1/designs", tags=["designs"])
+
+    @router.post("", status_code=202, response_model=DesignPublic,
+                 responses={201: {"model": DesignPublic, "description": "Finished within `wait`."},
+                            **ERRORS})
+    async def create_design(
+        body: design_create,  # type: ignore[valid-type]
+        request: Request,
+        key: CurrentKey,
+        queue: QueueDep,
+        settings: SettingsDep,
+        wait: Annotated[float | None, Query(ge=0, le=600, description=
+                        "Wait up to this many seconds for the result; 201 if it finishes.")] = None,
+        idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200, description=
+                                   "Retries with the same key return the same design.")] = None,
+    ) -> Response:
+        """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
+        factory = request.app.state.sessionmaker
+
+        def store() -> designs.Created:
+            with factory() as session:
+                return designs.create(session, owner=key, name=body.name, problem=body.problem,
+                                      idempotency_key=idempotency_key)
+
+        created = await run_in_threadpool(store)
+        if created.created:
+            queue.enqueue(created.design.id)
+        design_id = created.design.id
+
+        def finished() -> bool:
+            with factory() as session:
+                return designs.is_finished(session, design_id)
+
+        async def finished_async() -> bool:
+            return await run_in_threadpool(finished)
+
+        if wait:
+            await queue.wait(design_id, min(wait, settings.max_wait_s), finished_async)
+
+        def load() -> DesignPublic:
+            with factory() as session:
+                return designs.public(designs.get(session, design_id, key))
+
+        design = await run_in_threadpool(load)
+        done = design.status in ("succeeded", "failed", "cancelled")
+        headers = {"Location": design.links.self}
+        if not done:
+            headers["Retry-After"] = "1"
+        if not created.created:
+            headers["Idempotent-Replayed"] = "true"
+        return JSONResponse(design.model_dump(mode="json"), status_code=201 if done else 202,
+                            headers=headers)
+
+    @router.get("", response_model=DesignsPage, responses=ERRORS)
+    def list_designs(
+        session: SessionDep,
+        key: CurrentKey,
+        settings: SettingsDep,
+        type: Annotated[str | None, Query(max_length=64, description="Only this problem type.")] = None,  # noqa: A002
+        status: Annotated[Status | None, Query(description="Only designs in this status.")] = None,
+        limit: Annotated[int, Query(ge=1, le=1000, description="Page size.")] = 20,
+        cursor: Annotated[str | None, Query(max_length=500, description=
+                          "`next_cursor` of the previous page.")] = None,
+    ) -> DesignsPage:
+        """The caller's designs, newest first."""
+        rows, next_cursor = repo.list_designs(
+            session, owner=key, limit=min(limit, settings.page_size_max), cursor=cursor,
+            problem_type=type, status=status)
+        return DesignsPage(data=[designs.summary(d) for d in rows], count=len(rows),
+                           next_cursor=next_cursor)
+
+    @router.get("/{design_id}", response_model=DesignPublic, responses=ERRORS)
+    def read_design(design: OwnedDesign) -> DesignPublic:
+        """Status, the problem as sent, the result or the error, timings, solver version."""
+        return designs.public(design)
+
+    @router.delete("/{design_id}", status_code=200, response_model=DesignPublic,
+                   responses={204: {"description": "A finished design was deleted."}, **ERRORS})
+    def delete_design(design: OwnedDesign, session: SessionDep, key: CurrentKey,
+                      queue: QueueDep) -> Response:
+        """Cancel a queued or running design (200, the cancelled design), or delete a finished one (204)."""
+        outcome, cancelled = designs.remove(session, design.id, key)
+        if cancelled is None:
+            return Response(status_code=204)
+        queue.cancel(cancelled.id)
+        return JSONResponse(designs.public(cancelled).model_dump(mode="json"))
+
+    return router

@@ -1,0 +1,24 @@
+"""GET /v1/designs/{id}/files/{name}: SVG, DXF and CSV of a succeeded design."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Path, Response
+
+from service import designs
+from service.api.deps import OwnedDesign
+from service.api.routes.designs import ERRORS
+
+router = APIRouter(prefix="/v1/designs", tags=["files"])
+
+
+@router.get("/{design_id}/files/{name}", responses={
+    200: {"content": {"image/svg+xml": {}, "application/dxf": {}, "text/csv": {}},
+          "description": "The file."},
+    **ERRORS,
+}, response_class=Response)
+def read_file(design: OwnedDesign,
+              name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$")) -> Response:
+    """Render one of the design's files (names are listed in the design's `links.files`)."""
+    file = designs.render_file(design, name)
+    return Response(file.content, media_type=file.media_type,
+                    headers={"Content-Disposition": f'inline; filename="{design.id}-{name}"'})

@@ -1,0 +1,58 @@
+"""/v1/solvers, /healthz, /readyz and the small page at /."""
+
+from __future__ import annotations
+
+from importlib import resources
+
+from fastapi import APIRouter, Request
+from fastapi.responses import HTMLResponse, JSONResponse
+from sqlalchemy import text
+
+from schemas.designs import Limits, SolverInfo, SolversPage
+from service import files
+from service.api.deps import QueueDep, SessionDep, SettingsDep
+from solvers.registry import registry
+
+router = APIRouter(tags=["meta"])
+
+
+@router.get("/v1/solvers", response_model=SolversPage)
+def list_solvers(settings: SettingsDep) -> SolversPage:
+    """Every problem type: its JSON schemas, version, files, and the service's limits."""
+    data = [
+        SolverInfo(type=s.type, version=s.version, summary=s.summary,
+                   files=files.file_names(s.type),
+                   problem_schema=s.problem.model_json_schema(),
+                   result_schema=s.result.model_json_schema(mode="serialization"))
+        for s in registry().values()
+    ]
+    limits = Limits(max_body_bytes=settings.max_body_bytes, max_wait_s=settings.max_wait_s,
+                    time_limit_s=settings.time_limit_s, page_size_max=settings.page_size_max)
+    return SolversPage(data=data, limits=limits)
+
+
+@router.get("/healthz")
+def healthz() -> dict[str, str]:
+    """The process is up."""
+    return {"status": "ok"}
+
+
+@router.get("/readyz", responses={503: {"description": "Database or queue not ready."}})
+def readyz(session: SessionDep, queue: QueueDep) -> JSONResponse:
+    """The database answers and the queue can take work."""
+    checks = {"database": "ok", "queue": "ok"}
+    try:
+        session.execute(text("SELECT 1"))
+    except Exception as exc:
+        checks["database"] = f"error: {type(exc).__name__}"
+    if not queue.healthy():
+        checks["queue"] = "not ready"
+    ok = all(v == "ok" for v in checks.values())
+    return JSONResponse({"status": "ok" if ok else "unavailable", "checks": checks},
+                        status_code=200 if ok else 503)
+
+
+@router.get("/", response_class=HTMLResponse, include_in_schema=False)
+def index(request: Request) -> HTMLResponse:
+    page = resources.files("service").joinpath("static/index.html").read_text()
+    return HTMLResponse(page)

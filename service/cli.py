@@ -1,0 +1,249 @@
+"""The ``equipoise`` command: serve | solve FILE.json | worker | keys | migrate."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import threading
+import time
+import uuid
+from pathlib import Path
+from typing import Any
+
+from pydantic import ValidationError
+
+
+def _settings(**overrides: Any) -> Any:
+    from service.settings import Settings
+
+    try:
+        return Settings(**{k: v for k, v in overrides.items() if v is not None})
+    except ValidationError as exc:
+        _die(f"bad setting: {exc.errors()[0]['msg']}")
+
+
+def _die(message: str, code: int = 2) -> None:
+    print(f"equipoise: {message}", file=sys.stderr)
+    raise SystemExit(code)
+
+
+# -- serve ------------------------------------------------------------------------------
+def cmd_serve(args: argparse.Namespace) -> None:
+    import uvicorn
+    from sqlalchemy import func, select
+
+    from service.db.migrate import upgrade
+    from service.db.models import ApiKey
+    from service.db.session import make_engine, make_sessionmaker
+    from service.main import create_app
+
+    settings = _settings(host=args.host, port=args.port, workers=args.workers)
+    engine = make_engine(settings.database_url)
+    upgrade(engine)
+    if settings.auth_required:
+        with make_sessionmaker(engine)() as s:
+            keys = s.scalar(select(func.count()).select_from(ApiKey)
+                            .where(ApiKey.revoked_at.is_(None)))
+        if not keys:
+            _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
+                 "reach it could read and delete every design. Create one with "
+                 "`equipoise keys create NAME`, or listen on 127.0.0.1.")
+    engine.dispose()
+    print(f"equipoise: serving on http://{settings.host}:{settings.port} "
+          f"(database {settings.database_url.split('@')[-1]}, queue {settings.queue}, "
+          f"{settings.workers} workers, auth {'on' if settings.auth_required else 'off'})",
+          file=sys.stderr)
+    uvicorn.run(create_app(settings), host=settings.host, port=settings.port,
+                log_level=args.log_level, timeout_graceful_shutdown=5)
+
+
+# -- solve ------------------------------------------------------------------------------
+class _Bar:
+    """A one-line progress bar on stderr, redrawn when the solver reports progress."""
+
+    def __init__(self, enabled: bool) -> None:
+        self.enabled = enabled
+        self.fraction, self.stage = 0.0, "starting"
+        self._lock = threading.Lock()
+        self._drawn = False
+
+    def __call__(self, fraction: float, stage: str) -> None:
+        with self._lock:
+            self.fraction, self.stage = fraction, stage
+            self.draw()
+
+    def draw(self) -> None:
+        if not self.enabled:
+            return
+        width = 30
+        full = int(round(width * max(0.0, min(1.0, self.fraction))))
+        sys.stderr.write(f"\r[{'#' * full}{'.' * (width - full)}] {self.fraction:4.0%} "
+                         f"{self.stage[:40]:<40}")
+        sys.stderr.flush()
+        self._drawn = True
+
+    def close(self) -> None:
+        if self._drawn:
+            sys.stderr.write("\n")
+
+
+def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
+    """Validate a ``POST /v1/designs`` body, solve it here, and shape it as the API would.
+
+    Raises ``ValidationError`` for an invalid body. A solver crash is a ``failed`` design.
+    """
+    from schemas.designs import build_design_create
+    from service import designs
+    from service.db.base import utcnow
+    from service.db.models import ANONYMOUS, Design
+    from solvers.errors import SolverInputError
+    from solvers.registry import registry
+
+    solvers = registry()
+    create = build_design_create([s.problem for s in solvers.values()])
+    parsed: Any = create.model_validate(body)
+    solver = solvers[parsed.problem.type]
+    design = Design(id=str(uuid.uuid4()), owner=ANONYMOUS, name=parsed.name,
+                    type=solver.type, status="running", attempts=1, progress=0.0,
+                    problem=parsed.problem.model_dump(mode="json"),
+                    solver_version=solver.version, created_at=utcnow())
+    design.started_at = design.created_at
+    try:
+        result = solver.run(parsed.problem, progress=progress)
+        design.result = solver.result.model_validate(result).model_dump(mode="json")
+        design.status, design.progress, design.stage = "succeeded", 1.0, "done"
+    except SolverInputError as exc:
+        design.status, design.error = "failed", f"the solver could not use this input: {exc}"
+    except Exception as exc:
+        design.status, design.error = "failed", f"the solver crashed: {type(exc).__name__}: {exc}"
+    design.finished_at = utcnow()
+    return designs.public(design).model_dump(mode="json")
+
+
+def cmd_solve(args: argparse.Namespace) -> None:
+    path = Path(args.file)
+    try:
+        body = json.loads(path.read_text() if args.file != "-" else sys.stdin.read())
+    except FileNotFoundError:
+        _die(f"no such file: {path}")
+    except json.JSONDecodeError as exc:
+        _die(f"{path} is not valid JSON: {exc}")
+    bar = _Bar(enabled=not args.quiet and sys.stderr.isatty() or args.progress)
+    t0 = time.perf_counter()
+    try:
+        out = solve_body(body, progress=bar)
+    except ValidationError as exc:
+        lines = [f"  {'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors()]
+        _die(f"{path} is not a valid design request:\n" + "\n".join(lines))
+    finally:
+        bar.close()
+    text = json.dumps(out, indent=2)
+    if args.output:
+        Path(args.output).write_text(text + "\n")
+    else:
+        print(text)
+    if out["status"] != "succeeded":
+        _die(f"design failed: {out['error']}", code=1)
+    res = out["result"] or {}
+    feasible = "feasible" if res.get("feasible") else f"infeasible: {res.get('reason')}"
+    ver = res.get("verification") or {}
+    print(f"equipoise: {out['type']} solved in {time.perf_counter() - t0:.3f} s; {feasible}; "
+          f"verification {'passed' if ver.get('passed') else 'NOT passed'}"
+          + (f" (max residual {ver['max_residual']:.2e} of {ver['relative_to']})"
+             if 'max_residual' in ver else ""), file=sys.stderr)
+
+
+# -- worker, keys, migrate --------------------------------------------------------------
+def cmd_worker(args: argparse.Namespace) -> None:
+    from service.jobs.dramatiq import run_workers
+
+    run_workers(_settings(workers=args.processes), processes=args.processes)
+
+
+def cmd_keys(args: argparse.Namespace) -> None:
+    from sqlalchemy import select
+
+    from service import auth
+    from service.db.migrate import upgrade
+    from service.db.models import ApiKey
+    from service.db.session import make_engine, make_sessionmaker
+
+    settings = _settings()
+    engine = make_engine(settings.database_url)
+    upgrade(engine)
+    with make_sessionmaker(engine)() as s:
+        if args.keys_command == "create":
+            row, plain = auth.create_key(s, args.name)
+            print(plain)
+            print(f"equipoise: created key {row.id} ({row.name}); it is shown only now",
+                  file=sys.stderr)
+        elif args.keys_command == "revoke":
+            if not auth.revoke_key(s, args.id):
+                _die(f"no active key {args.id!r}")
+            print(f"equipoise: revoked {args.id}", file=sys.stderr)
+        else:
+            for row in s.scalars(select(ApiKey).order_by(ApiKey.created_at)):
+                state = "revoked" if row.revoked_at else "active"
+                print(f"{row.id}\t{state}\t{row.created_at:%Y-%m-%d %H:%M}\t{row.name}")
+
+
+def cmd_migrate(args: argparse.Namespace) -> None:
+    from service.db.migrate import upgrade
+    from service.db.session import make_engine
+
+    upgrade(make_engine(_settings().database_url))
+    print("equipoise: database at head", file=sys.stderr)
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="equipoise",
+        description="Design spring-based gravity balancers. Settings come from EQUIPOISE_* "
+        "environment variables (EQUIPOISE_DATABASE_URL, EQUIPOISE_WORKERS, ...).")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    s = sub.add_parser("serve", help="start the service (default 127.0.0.1:8000, SQLite, local workers)")
+    s.add_argument("--host", help="address to listen on (default 127.0.0.1)")
+    s.add_argument("--port", type=int, help="port (default 8000)")
+    s.add_argument("--workers", type=int, help="solver processes (default: CPUs, at most 4)")
+    s.add_argument("--log-level", default="info",
+                   choices=["critical", "error", "warning", "info", "debug"])
+    s.set_defaults(func=cmd_serve)
+
+    s = sub.add_parser("solve", help="solve one design request without a server",
+                       description="Take the body of a POST /v1/designs (as in the contract's "
+                       "examples) and print or write the finished design as GET returns it. "
+                       "Exit 0 when it succeeded (feasible or not), 1 if the solver failed, "
+                       "2 if the request is invalid.")
+    s.add_argument("file", help="request JSON file, or - for standard input")
+    s.add_argument("-o", "--output", help="write the design here instead of standard output")
+    s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    s.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
+    s.set_defaults(func=cmd_solve)
+
+    s = sub.add_parser("worker", help="start Dramatiq solver workers (EQUIPOISE_QUEUE=dramatiq)")
+    s.add_argument("-p", "--processes", type=int, default=1, help="worker processes (default 1)")
+    s.set_defaults(func=cmd_worker)
+
+    s = sub.add_parser("keys", help="manage API keys")
+    ks = s.add_subparsers(dest="keys_command", required=True, metavar="ACTION")
+    kc = ks.add_parser("create", help="create a key and print it once")
+    kc.add_argument("name", help="who or what the key is for")
+    kr = ks.add_parser("revoke", help="revoke a key by id")
+    kr.add_argument("id")
+    ks.add_parser("list", help="list keys (ids and names, never secrets)")
+    s.set_defaults(func=cmd_keys)
+
+    s = sub.add_parser("migrate", help="migrate the database to the latest schema")
+    s.set_defaults(func=cmd_migrate)
+    return p
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = parser().parse_args(argv)
+    args.func(args)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Storage: SQLAlchemy 2 models, engine and session, and the queries the service makes."""

@@ -1,0 +1,137 @@
+"""What the design routes do, one function each, and how a row becomes a response.
+
+Routes parse and shape; these functions decide. Nothing here solves: solving happens
+in workers (``service.jobs``) or in ``equipoise solve``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from typing import Any
+
+from pydantic import BaseModel
+from sqlalchemy.orm import Session
+
+from schemas.designs import DesignLinks, DesignPublic, DesignSummary, Progress, Timings
+from service import files
+from service.db import repo
+from service.db.models import FINISHED, Design
+from solvers.registry import get_solver
+
+API = "/v1/designs"
+
+
+class DesignNotFound(LookupError):
+    """No such design, or it belongs to another key (the same answer, on purpose)."""
+
+
+class IdempotencyConflict(ValueError):
+    """An Idempotency-Key reused with a different body."""
+
+
+@dataclass(frozen=True)
+class Created:
+    design: Design
+    created: bool
+
+
+def request_hash(body: dict[str, Any]) -> str:
+    """A hash of the canonical JSON of a validated body (key order does not matter)."""
+    canon = json.dumps(body, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(canon.encode()).hexdigest()
+
+
+def create(session: Session, *, owner: str, name: str, problem: BaseModel,
+           idempotency_key: str | None) -> Created:
+    """Store a queued design and commit it (the caller enqueues it afterwards)."""
+    problem_type: str = problem.type  # type: ignore[attr-defined]
+    problem_json = problem.model_dump(mode="json")
+    digest = request_hash({"name": name, "problem": problem_json})
+    design, created = repo.create_design(
+        session, owner=owner, name=name, problem_type=problem_type, problem=problem_json,
+        solver_version=get_solver(problem_type).version, idempotency_key=idempotency_key,
+        request_hash=digest,
+    )
+    if not created and design.request_hash != digest:
+        raise IdempotencyConflict(
+            "this Idempotency-Key was already used with a different body; "
+            "use a new key for a new design"
+        )
+    return Created(design, created)
+
+
+def get(session: Session, design_id: str, owner: str) -> Design:
+    design = repo.get_owned_design(session, design_id, owner)
+    if design is None:
+        raise DesignNotFound(f"no design {design_id!r}")
+    return design
+
+
+def is_finished(session: Session, design_id: str) -> bool:
+    status = repo.status_of(session, design_id)
+    return status is None or status in FINISHED
+
+
+def remove(session: Session, design_id: str, owner: str) -> tuple[str, Design | None]:
+    """Cancel a queued or running design, or delete a finished one.
+
+    Returns ``("cancelled", design)`` or ``("deleted", None)``.
+    """
+    design = get(session, design_id, owner)
+    if design.status in ("queued", "running") and repo.cancel_design(session, design_id):
+        session.refresh(design)
+        return "cancelled", design
+    if repo.delete_finished(session, design_id):
+        return "deleted", None
+    raise DesignNotFound(f"no design {design_id!r}")  # deleted by a concurrent request
+
+
+def render_file(design: Design, name: str) -> files.File:
+    """A file of a succeeded design; :class:`files.FileUnavailable` otherwise."""
+    if design.status != "succeeded" or design.result is None:
+        raise files.FileUnavailable(
+            f"design {design.id} is {design.status}; files exist once it has succeeded"
+        )
+    solver = get_solver(design.type)
+    problem = solver.problem.model_validate(design.problem)
+    result = solver.result.model_validate(design.result)
+    return files.render(design.type, name, problem, result)
+
+
+# -- shaping --------------------------------------------------------------------------
+def _links(design: Design) -> DesignLinks:
+    base = f"{API}/{design.id}"
+    names = files.file_names(design.type) if design.status == "succeeded" else []
+    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names})
+
+
+def _progress(design: Design) -> Progress:
+    return Progress(fraction=min(1.0, max(0.0, design.progress or 0.0)), stage=design.stage)
+
+
+def public(design: Design) -> DesignPublic:
+    """The full representation (GET /v1/designs/{id})."""
+    queued = run = None
+    if design.started_at is not None:
+        queued = (design.started_at - design.created_at).total_seconds()
+        if design.finished_at is not None:
+            run = (design.finished_at - design.started_at).total_seconds()
+    return DesignPublic(
+        id=design.id, name=design.name, type=design.type, status=design.status,  # type: ignore[arg-type]
+        problem=design.problem, result=design.result, error=design.error,
+        progress=_progress(design), solver_version=design.solver_version,
+        attempts=design.attempts, created_at=design.created_at, started_at=design.started_at,
+        finished_at=design.finished_at, timings=Timings(queued_s=queued, run_s=run),
+        links=_links(design),
+    )
+
+
+def summary(design: Design) -> DesignSummary:
+    feasible = design.result.get("feasible") if isinstance(design.result, dict) else None
+    return DesignSummary(
+        id=design.id, name=design.name, type=design.type, status=design.status,  # type: ignore[arg-type]
+        feasible=feasible, error=design.error, progress=_progress(design),
+        created_at=design.created_at, finished_at=design.finished_at, links=_links(design),
+    )

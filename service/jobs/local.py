@@ -1,0 +1,223 @@
+"""The ``local`` backend: solver processes on this machine, claiming rows from the database.
+
+Each worker process loops: take a hint (a design id the service just committed) or
+look for the oldest queued row, claim it with a conditional update, run it, repeat. A
+supervisor thread in the service restarts dead workers, kills a worker whose design
+ran past the time limit or was cancelled, and requeues designs whose lease expired
+(a worker killed with the service, say), so nothing a crash interrupts is lost.
+"""
+
+from __future__ import annotations
+
+import logging
+import multiprocessing as mp
+import os
+import queue as queue_mod
+import socket
+import threading
+import time
+from collections.abc import Awaitable, Callable
+from dataclasses import dataclass
+from datetime import timedelta
+from multiprocessing.process import BaseProcess
+from typing import Any
+
+from sqlalchemy import select
+
+from service.db import repo
+from service.db.base import utcnow
+from service.db.models import Design
+from service.db.session import make_engine, make_sessionmaker, session_scope
+from service.jobs.queue import Waiters
+from service.jobs.run import run_design
+from service.settings import Settings
+
+log = logging.getLogger("equipoise.jobs")
+_CTX = mp.get_context("spawn")  # no fork: the service has threads and open connections
+_ID_BYTES = 40
+
+
+def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current: Any,
+                 parent_pid: int) -> None:
+    """Body of one worker process."""
+    settings = Settings.model_validate_json(settings_json)
+    factory = make_sessionmaker(make_engine(settings.database_url))
+    from solvers.registry import registry
+
+    registry()  # import every solver once, before the first design
+    name = f"{socket.gethostname()}:{os.getpid()}:{index}"
+
+    def orphaned() -> bool:
+        return os.getppid() != parent_pid
+
+    def watch_parent() -> None:
+        # Without the service nobody can kill us on a time limit: stop with it.
+        while not orphaned():
+            time.sleep(0.5)
+        os._exit(0)
+
+    threading.Thread(target=watch_parent, daemon=True).start()
+    while not orphaned():
+        try:
+            hint = hints.get(timeout=settings.poll_interval_s)
+        except queue_mod.Empty:
+            hint = None
+        with factory() as s:
+            candidates = ([hint] if hint else []) + repo.next_queued_ids(s, limit=4)
+        for design_id in dict.fromkeys(candidates):
+            with session_scope(factory) as s:
+                claimed = repo.claim_design(s, design_id, worker=name, lease_s=settings.lease_s)
+            if not claimed:
+                continue
+            current.value = design_id.encode()
+            try:
+                run_design(factory, design_id, worker=name, lease_s=settings.lease_s)
+            finally:
+                current.value = b""
+                done.put(design_id)
+            break
+
+
+@dataclass
+class _Slot:
+    index: int
+    process: BaseProcess
+    current: Any  # shared char array: the design id this worker runs, or empty
+
+
+class LocalQueue:
+    """Worker processes on this machine; see the module docstring."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        self.factory = make_sessionmaker(make_engine(settings.database_url))
+        self.waiters = Waiters()
+        self._hints: Any = _CTX.Queue()
+        self._done: Any = _CTX.Queue()
+        self._slots: list[_Slot] = []
+        self._stop = threading.Event()
+        self._supervisor: threading.Thread | None = None
+
+    # -- JobQueue -----------------------------------------------------------------------
+    def start(self) -> None:
+        with session_scope(self.factory) as s:
+            requeued, failed = repo.requeue_expired(s, max_attempts=self.settings.max_attempts)
+        if requeued or failed:
+            log.warning("recovered %d designs, failed %d after repeated worker deaths",
+                        len(requeued), len(failed))
+        self._slots = [self._spawn(i) for i in range(self.settings.workers)]
+        self._supervisor = threading.Thread(target=self._supervise, name="supervisor",
+                                            daemon=True)
+        self._supervisor.start()
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._supervisor is not None:
+            self._supervisor.join(timeout=5)
+        for slot in self._slots:
+            slot.process.terminate()
+        for slot in self._slots:
+            slot.process.join(timeout=5)
+        # Designs the stop interrupted go back to the queue now rather than after a lease.
+        with session_scope(self.factory) as s:
+            repo.release(s, workers=[self._name(sl) for sl in self._slots])
+        self._slots = []
+
+    def enqueue(self, design_id: str) -> None:
+        self._hints.put(design_id)
+
+    def cancel(self, design_id: str) -> None:
+        for slot in self._slots:
+            if slot.current.value.decode() == design_id:
+                self._restart(slot, reason="cancelled")
+
+    def healthy(self) -> bool:
+        return bool(self._slots) and all(sl.process.is_alive() for sl in self._slots)
+
+    async def wait(self, design_id: str, timeout: float,
+                   finished: Callable[[], Awaitable[bool]]) -> None:
+        await self.waiters.wait(design_id, timeout, finished)
+
+    # -- supervision --------------------------------------------------------------------
+    def _spawn(self, index: int) -> _Slot:
+        current = _CTX.Array("c", _ID_BYTES)
+        process = _CTX.Process(
+            target=_worker_main,
+            args=(self.settings.model_dump_json(), index, self._hints, self._done, current,
+                  os.getpid()),
+            name=f"equipoise-worker-{index}",
+            daemon=True,
+        )
+        process.start()
+        return _Slot(index, process, current)
+
+    @staticmethod
+    def _name(slot: _Slot) -> str:
+        return f"{socket.gethostname()}:{slot.process.pid}:{slot.index}"
+
+    def _restart(self, slot: _Slot, *, reason: str) -> None:
+        log.warning("restarting worker %d (%s)", slot.index, reason)
+        slot.process.kill()
+        slot.process.join(timeout=5)
+        fresh = self._spawn(slot.index)
+        slot.process, slot.current = fresh.process, fresh.current
+
+    def _supervise(self) -> None:
+        last_requeue = 0.0
+        while not self._stop.is_set():
+            try:
+                self._drain_done(timeout=0.1)
+                self._enforce_limits()
+                for slot in self._slots:
+                    if not slot.process.is_alive() and not self._stop.is_set():
+                        self._restart(slot, reason=f"exit code {slot.process.exitcode}")
+                if time.monotonic() - last_requeue > min(1.0, self.settings.lease_s / 2):
+                    last_requeue = time.monotonic()
+                    with session_scope(self.factory) as s:
+                        requeued, failed = repo.requeue_expired(
+                            s, max_attempts=self.settings.max_attempts)
+                    for design_id in requeued:
+                        self.enqueue(design_id)
+                    for design_id in failed:
+                        self.waiters.notify(design_id)
+            except Exception:
+                log.exception("supervisor step failed")
+                time.sleep(0.5)
+
+    def _drain_done(self, timeout: float) -> None:
+        try:
+            design_id = self._done.get(timeout=timeout)
+        except queue_mod.Empty:
+            return
+        self.waiters.notify(design_id)
+        while True:
+            try:
+                self.waiters.notify(self._done.get_nowait())
+            except queue_mod.Empty:
+                return
+
+    def _enforce_limits(self) -> None:
+        running = {sl.current.value.decode(): sl for sl in self._slots if sl.current.value}
+        if not running:
+            return
+        with self.factory() as s:
+            rows = s.execute(
+                select(Design.id, Design.status, Design.started_at).where(
+                    Design.id.in_(list(running))
+                )
+            ).all()
+        limit = timedelta(seconds=self.settings.time_limit_s)
+        for design_id, status, started_at in rows:
+            slot = running[design_id]
+            if status != "running":  # cancelled (or deleted) while it ran
+                self._restart(slot, reason=f"design {design_id} is {status}")
+                self.waiters.notify(design_id)
+            elif started_at is not None and utcnow() - started_at > limit:
+                with session_scope(self.factory) as s:
+                    repo.fail_running(
+                        s, design_id,
+                        error=f"time limit exceeded: still running after "
+                        f"{self.settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)",
+                    )
+                self._restart(slot, reason=f"time limit on {design_id}")
+                self.waiters.notify(design_id)

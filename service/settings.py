@@ -1,0 +1,90 @@
+"""Service settings, read from the environment with the ``EQUIPOISE_`` prefix.
+
+One class refuses a bad deployment (as the FastAPI full-stack template does): a
+service that listens beyond loopback must have authentication on.
+"""
+
+from __future__ import annotations
+
+import ipaddress
+import os
+from functools import lru_cache
+from typing import Literal
+
+from pydantic import Field, model_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+def _default_workers() -> int:
+    return max(1, min(4, os.cpu_count() or 1))
+
+
+def is_loopback(host: str) -> bool:
+    """True for 127.0.0.0/8, ::1 and ``localhost``."""
+    if host == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:
+        return False
+
+
+class Settings(BaseSettings):
+    """Everything an operator can set. Defaults give a working single-machine service."""
+
+    model_config = SettingsConfigDict(env_prefix="EQUIPOISE_", env_ignore_empty=True, extra="ignore")
+
+    database_url: str = Field(
+        default="sqlite:///./equipoise.db",
+        description="SQLAlchemy URL: a SQLite file (the default, WAL mode) or postgresql+psycopg://...",
+    )
+    queue: Literal["local", "inline", "dramatiq"] = Field(
+        default="local",
+        description="local: worker processes claiming rows; inline: threads (tests only); "
+        "dramatiq: a Redis broker and `equipoise worker` processes.",
+    )
+    redis_url: str = Field(default="redis://127.0.0.1:6379/0", description="Dramatiq broker.")
+    workers: int = Field(default_factory=_default_workers, ge=1, le=64,
+                         description="Solver processes of the local queue.")
+    time_limit_s: float = Field(default=120.0, gt=0, le=86400,
+                                description="A design still running after this is failed.")
+    lease_s: float = Field(default=10.0, gt=0.5, le=3600,
+                           description="A running design whose worker stops renewing its lease "
+                           "for this long is taken up again.")
+    max_attempts: int = Field(default=3, ge=1, le=100,
+                              description="Worker deaths on one design before it is failed.")
+    poll_interval_s: float = Field(default=0.5, gt=0, le=60,
+                                   description="How often idle workers look for queued designs.")
+    max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
+    max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
+    page_size_max: int = Field(default=100, ge=1, le=1000)
+    host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
+    port: int = Field(default=8000, ge=1, le=65535)
+    auth: bool | None = Field(
+        default=None,
+        description="Require API keys. Default: on unless the service listens on loopback.",
+    )
+
+    @model_validator(mode="after")
+    def _auth_beyond_loopback(self) -> Settings:
+        if self.auth is False and not is_loopback(self.host):
+            raise ValueError(
+                f"EQUIPOISE_AUTH=false is only allowed on loopback, not on {self.host!r}: "
+                "anyone who can reach the port could read and delete every design"
+            )
+        return self
+
+    @property
+    def auth_required(self) -> bool:
+        """Whether requests must carry an API key."""
+        return (not is_loopback(self.host)) if self.auth is None else self.auth
+
+    @property
+    def is_sqlite(self) -> bool:
+        return self.database_url.startswith("sqlite")
+
+
+@lru_cache
+def get_settings() -> Settings:
+    """The process-wide settings (tests build their own and pass them to ``create_app``)."""
+    return Settings()
