@@ -1,0 +1,468 @@
+"""Requests and results of ``spring_fit``: real catalogue springs fitted by a linear program.
+
+A spring here has a free length ``L0`` and an initial tension ``F0``: its force is
+``rate * (length - L0) + F0`` and it only pulls. The mechanisms follow the contract's
+frames (see ``/work/shared/contract/README.md``):
+
+- ``link``: one link on a pivot at the origin, x right, y up, gravity -y. The arm angle
+  theta is measured from upright, positive clockwise; the link frame is fixed to the
+  link and equals the base frame at theta = 0 (as for ``pulley``).
+- ``planar_arm``: Lin 2012's arm, as in ``planar_arm``; the joint angle of link u is its
+  angle from link u - 1 (counter-clockwise), link 1 being the ground.
+- ``spherical_chain``: Wang-Kong 2019's chain, as in ``spherical_chain``; the joint angles
+  are the theta_i of the modified Denavit-Hartenberg frames.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Any, Literal
+
+from pydantic import Field, ValidationError, model_validator
+from pydantic_core import InitErrorDetails, PydanticCustomError
+
+from schemas.common import (
+    GRAVITY_DEFAULT,
+    AngleDeg,
+    Coordinate,
+    Gravity,
+    Model,
+    NonNegativeLength,
+    PositiveLength,
+    PositiveMass,
+    ResultBase,
+    Vec3,
+)
+
+MAX_LINKS = 8
+MAX_SPRINGS = 12
+MAX_CANDIDATES = 16
+MAX_SAMPLES = 20_000
+
+Vec2List = Annotated[
+    list[Coordinate], Field(min_length=2, max_length=2, description="[x, y] in metres.")
+]
+
+
+def _fail(loc: tuple[str | int, ...], code: str, message: str, value: Any) -> ValidationError:
+    """A ValidationError whose ``loc`` names the offending field (relative to the model)."""
+    return ValidationError.from_exception_data(
+        "SpringFitProblem",
+        [InitErrorDetails(type=PydanticCustomError(code, message), loc=loc, input=value)],
+    )
+
+
+# --------------------------------------------------------------------------- bounds
+
+
+class Interval(Model):
+    """A closed interval [min, max] of one spring parameter."""
+
+    min: float = Field(ge=0, le=1e9, description="Lower bound (unit of the field), >= 0.")
+    max: float = Field(ge=0, le=1e9, description="Upper bound (unit of the field), >= min.")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Interval:
+        if self.min > self.max:
+            raise _fail(("min",), "bounds_cross", "min is above max", self.min)
+        return self
+
+
+# --------------------------------------------------------------------------- mechanisms
+
+
+class FitLink(Model):
+    """The 1-DOF link: pivot at the origin, theta from upright, positive clockwise."""
+
+    kind: Literal["link"] = "link"
+    length: PositiveLength = Field(description="Link length [m], > 0 (attachments lie within it).")
+    mass: PositiveMass = Field(description="Link mass [kg], > 0.")
+    com: NonNegativeLength = Field(
+        description="Centre of mass along the link from the pivot [m], >= 0: at l (sin, cos) theta."
+    )
+
+
+class FitPlanarLink(Model):
+    """Link u of a planar arm (as in ``planar_arm``)."""
+
+    length: PositiveLength = Field(description="r_u: joint-to-joint length [m], > 0.")
+    mass: PositiveMass = Field(description="m_u [kg], > 0.")
+    com: NonNegativeLength = Field(description="s_u: centre of mass along q_u from J(u-1,u) [m].")
+
+
+class FitPlanarArm(Model):
+    """Lin 2012's planar serial arm; link 1 is the ground."""
+
+    kind: Literal["planar_arm"] = "planar_arm"
+    ground_angle_deg: AngleDeg = Field(
+        default=270.0, description="Direction of q1 from +x [deg]; 270 = straight down."
+    )
+    links: list[FitPlanarLink] = Field(
+        min_length=1, max_length=MAX_LINKS, description="Links 2..n, in order (1 to 8)."
+    )
+
+
+class FitSphericalLink(Model):
+    """Link i of a spherical chain (modified Denavit-Hartenberg, as in ``spherical_chain``)."""
+
+    twist_deg: AngleDeg = Field(description="Twist about x before joint i [deg].")
+    mass: PositiveMass = Field(description="Link mass [kg], > 0.")
+    com: Vec3 = Field(description="Centre of mass in frame i [m].")
+    reach: PositiveLength | None = Field(
+        default=None,
+        description="Largest distance of an attachment from O [m]; default 2 |com| + 0.05.",
+    )
+
+
+class FitSphericalChain(Model):
+    """A chain whose revolute axes meet at O (base z up)."""
+
+    kind: Literal["spherical_chain"] = "spherical_chain"
+    links: list[FitSphericalLink] = Field(
+        min_length=1, max_length=MAX_LINKS, description="Links 1..n (1 to 8)."
+    )
+
+
+Mechanism = Annotated[FitLink | FitPlanarArm | FitSphericalChain, Field(discriminator="kind")]
+
+
+# --------------------------------------------------------------------------- attachments
+
+
+class LinkAttachment(Model):
+    """A spring of the 1-DOF link: from a base point to a point of the link."""
+
+    base: Vec2List = Field(description="Fixed end, in the base frame [m].")
+    point: Vec2List = Field(description="Moving end, in the link frame [m].")
+
+
+class PlanarAttachment(Model):
+    """A spring between links u < v of the planar arm, in the contract's (a, alpha, b, beta)."""
+
+    between: list[int] = Field(
+        min_length=2, max_length=2, description="[u, v], 1 <= u < v <= n; 1 is the ground."
+    )
+    a: NonNegativeLength = Field(description="|a|: from J(u,u+1) (ground: J12) on link u [m].")
+    alpha_deg: AngleDeg = Field(default=0.0, description="alpha: a = a R(alpha) q_u [deg].")
+    b: NonNegativeLength = Field(description="|b|: from J(v-1,v) on link v [m].")
+    beta_deg: AngleDeg = Field(default=0.0, description="beta: b = b R(beta) q_v [deg].")
+
+
+class SphericalAttachment(Model):
+    """A spring from a base point to a point of link ``link`` of the spherical chain."""
+
+    link: int = Field(ge=1, le=MAX_LINKS, description="The link (1-based) it pulls on.")
+    base_point: Vec3 = Field(description="Fixed end, in the base frame [m].")
+    attachment: Vec3 = Field(description="Moving end, in frame `link` [m].")
+
+
+Attachment = LinkAttachment | PlanarAttachment | SphericalAttachment
+
+
+class FitSpring(Model):
+    """One real spring: where it may sit and the catalogue bounds on its parameters.
+
+    Give ``attachment`` (fixed, the outer search may move it) or ``candidates`` (the
+    linear program picks one by an L1 term, or none). With neither, the
+    zero-free-length design is used as the attachment (``link`` and
+    ``spherical_chain`` only: m g / k above the pivot, attached at the centre of mass).
+    """
+
+    attachment: Attachment | None = Field(default=None, description="Fixed attachment points.")
+    candidates: list[Attachment] | None = Field(
+        default=None,
+        min_length=1,
+        max_length=MAX_CANDIDATES,
+        description="Candidate attachments (1 to 16); at most one is chosen.",
+    )
+    link: int | None = Field(
+        default=None,
+        ge=1,
+        le=MAX_LINKS,
+        description="For the zero-free-length start without attachments: the link pulled on.",
+    )
+    rate: Interval = Field(
+        default_factory=lambda: Interval(min=1.0, max=1e5),
+        description="Stiffness k bounds [N/m], 0 <= min <= max.",
+    )
+    free_length: Interval = Field(
+        default_factory=lambda: Interval(min=0.0, max=1.0),
+        description="Free length L0 bounds [m], 0 <= min <= max.",
+    )
+    initial_tension: Interval = Field(
+        default_factory=lambda: Interval(min=0.0, max=0.0),
+        description="Initial tension F0 bounds [N], 0 <= min <= max (0 = none).",
+    )
+    max_extension: PositiveLength | None = Field(
+        default=None, description="x_max: largest extension |d| - L0 [m]; none = unlimited."
+    )
+    min_free_length_ratio: float = Field(
+        default=0.0,
+        ge=0.0,
+        lt=1.0,
+        description="L0 at least this fraction of the longest stretched length, in [0, 1).",
+    )
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> FitSpring:
+        if self.attachment is not None and self.candidates is not None:
+            raise _fail(
+                ("candidates",), "both", "give attachment or candidates, not both", None
+            )
+        return self
+
+
+# --------------------------------------------------------------------------- workspace
+
+
+class JointRange(Model):
+    """The range one joint sweeps."""
+
+    min_deg: AngleDeg = Field(description="Lowest joint angle [deg].")
+    max_deg: AngleDeg = Field(description="Highest joint angle [deg], >= min_deg.")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> JointRange:
+        if self.min_deg > self.max_deg:
+            raise _fail(("min_deg",), "bounds_cross", "min_deg is above max_deg", self.min_deg)
+        return self
+
+
+class Workspace(Model):
+    """The postures the springs must balance: a grid or quasi-random samples of joint ranges."""
+
+    joints: list[JointRange] = Field(
+        min_length=1, max_length=MAX_LINKS, description="One range per joint, in order."
+    )
+    samples: int = Field(
+        default=300, ge=1, le=MAX_SAMPLES, description="Quasi-random (Halton) postures to fit."
+    )
+    grid: list[int] | None = Field(
+        default=None,
+        description="Points per joint of a full grid, instead of `samples` (each 1..2000).",
+    )
+    check_samples: int = Field(
+        default=2000,
+        ge=1,
+        le=MAX_SAMPLES,
+        description="Independent, denser quasi-random postures the fit is checked on.",
+    )
+
+    @model_validator(mode="after")
+    def _grid(self) -> Workspace:
+        if self.grid is not None:
+            if len(self.grid) != len(self.joints):
+                raise _fail(("grid",), "grid_size", "one grid count per joint", self.grid)
+            total = 1
+            for i, g in enumerate(self.grid):
+                if not 1 <= g <= 2000:
+                    raise _fail(("grid", i), "grid_count", "grid counts are 1..2000", g)
+                total *= g
+            if total > MAX_SAMPLES:
+                raise _fail(("grid",), "grid_large", f"at most {MAX_SAMPLES} postures", total)
+        return self
+
+
+class SearchOptions(Model):
+    """The outer search over attachment points (scipy Powell) around the linear program."""
+
+    enabled: bool = Field(default=True, description="Move fixed attachments to lower the residual.")
+    radius: PositiveLength = Field(
+        default=0.05, le=1.0, description="Largest move of each attachment coordinate [m]."
+    )
+    max_evaluations: int = Field(
+        default=400, ge=1, le=5000, description="Largest number of linear programs solved."
+    )
+    samples: int = Field(
+        default=200, ge=1, le=MAX_SAMPLES, description="Postures used inside the search."
+    )
+
+
+# --------------------------------------------------------------------------- problem
+
+
+class SpringFitProblem(Model):
+    """Fit real springs (free length, initial tension, tension only, stroke) to a mechanism."""
+
+    type: Literal["spring_fit"] = "spring_fit"
+    gravity: Gravity = GRAVITY_DEFAULT
+    mechanism: Mechanism
+    springs: list[FitSpring] = Field(
+        min_length=1, max_length=MAX_SPRINGS, description="The springs (1 to 12)."
+    )
+    workspace: Workspace
+    objective: Literal["minimax", "rms", "min_stiffness"] = Field(
+        default="minimax",
+        description="Worst residual joint torque, its RMS, or total stiffness under "
+        "`residual_bound`.",
+    )
+    residual_bound: float | None = Field(
+        default=None, gt=0, le=1e9, description="Largest residual joint torque [N m] (min_stiffness)."
+    )
+    selection_weight: float = Field(
+        default=1e-3,
+        ge=0,
+        le=1e6,
+        description="Weight [N m] of the L1 term sum k/k_max over candidate attachments.",
+    )
+    search: SearchOptions = Field(default_factory=SearchOptions)
+    tolerance: float = Field(
+        default=0.05,
+        gt=0,
+        le=1,
+        description="Largest residual accepted, as a fraction of the largest gravity torque.",
+    )
+
+    @model_validator(mode="after")
+    def _consistent(self) -> SpringFitProblem:
+        mech = self.mechanism
+        n = _joint_count(mech)
+        if len(self.workspace.joints) != n:
+            raise _fail(
+                ("workspace", "joints"), "joint_count", f"the mechanism has {n} joints",
+                len(self.workspace.joints),
+            )
+        if self.objective == "min_stiffness" and self.residual_bound is None:
+            raise _fail(("residual_bound",), "missing", "min_stiffness needs a bound", None)
+        for i, spring in enumerate(self.springs):
+            if spring.attachment is not None:
+                _check_attachment(mech, spring.attachment, ("springs", i, "attachment"))
+            elif spring.candidates is not None:
+                for c, cand in enumerate(spring.candidates):
+                    _check_attachment(mech, cand, ("springs", i, "candidates", c))
+            elif isinstance(mech, FitPlanarArm):
+                raise _fail(
+                    ("springs", i, "attachment"), "missing",
+                    "a planar arm needs attachments (e.g. from a planar_arm design)", None,
+                )
+            elif spring.link is not None and spring.link > n:
+                raise _fail(("springs", i, "link"), "off_link", f"there are {n} links", spring.link)
+        return self
+
+
+def _joint_count(mech: FitLink | FitPlanarArm | FitSphericalChain) -> int:
+    return 1 if isinstance(mech, FitLink) else len(mech.links)
+
+
+def _segment_distance(p: tuple[float, float], length: float) -> float:
+    """Distance of a link-frame point from the segment from the origin to (length, 0)."""
+    x = min(max(p[0], 0.0), length)
+    return float(((p[0] - x) ** 2 + p[1] ** 2) ** 0.5)
+
+
+def _check_attachment(
+    mech: FitLink | FitPlanarArm | FitSphericalChain, att: Attachment, loc: tuple[str | int, ...]
+) -> None:
+    """An attachment must suit the mechanism and lie on (or near) its link."""
+    import math
+
+    if isinstance(mech, FitLink):
+        if not isinstance(att, LinkAttachment):
+            raise _fail(loc, "wrong_kind", "a link spring has `base` and `point`", None)
+        # Link frame: the link runs along +y; "on the link" = within one length of it.
+        if _segment_distance((att.point[1], att.point[0]), mech.length) > mech.length:
+            raise _fail((*loc, "point"), "off_link", "the point is off the link", att.point)
+    elif isinstance(mech, FitPlanarArm):
+        if not isinstance(att, PlanarAttachment):
+            raise _fail(loc, "wrong_kind", "a planar spring has between, a, alpha, b, beta", None)
+        n = len(mech.links) + 1
+        u, v = att.between
+        if not 1 <= u < v <= n:
+            raise _fail(
+                (*loc, "between"), "off_link", f"need 1 <= u < v <= {n}", att.between
+            )
+        for end, link, dist, ang, origin_distal in (
+            ("a", u, att.a, att.alpha_deg, True),
+            ("b", v, att.b, att.beta_deg, False),
+        ):
+            if link == 1:
+                continue
+            r = mech.links[link - 2].length
+            x = dist * math.cos(math.radians(ang)) + (r if origin_distal else 0.0)
+            y = dist * math.sin(math.radians(ang))
+            if _segment_distance((x, y), r) > r:
+                raise _fail((*loc, end), "off_link", f"the point is off link {link}", dist)
+    else:
+        if not isinstance(att, SphericalAttachment):
+            raise _fail(loc, "wrong_kind", "a spherical spring has link, base_point, attachment", None)
+        n = len(mech.links)
+        if att.link > n:
+            raise _fail((*loc, "link"), "off_link", f"there are {n} links", att.link)
+        link = mech.links[att.link - 1]
+        reach = link.reach if link.reach is not None else 2 * math.hypot(*link.com) + 0.05
+        if math.hypot(*att.attachment) > reach:
+            raise _fail(
+                (*loc, "attachment"), "off_link", f"farther than {reach:.3g} m from O", att.attachment
+            )
+
+
+# --------------------------------------------------------------------------- result
+
+
+class ResidualStats(Model):
+    """Residual joint torque over a set of postures."""
+
+    postures: int = Field(ge=0, description="Number of postures.")
+    max_abs: float = Field(description="Worst |residual joint torque| [N m].")
+    rms_abs: float = Field(description="RMS residual joint torque [N m].")
+    gravity_max: float = Field(description="Worst |unbalanced gravity joint torque| [N m].")
+    gravity_rms: float = Field(description="RMS unbalanced gravity joint torque [N m].")
+    max_fraction: float = Field(description="max_abs / gravity_max.")
+    rms_fraction: float = Field(description="rms_abs / gravity_rms.")
+    torque_reduction: float = Field(description="1 - max_fraction (papers' 'torque reduction').")
+    rms_torque_reduction: float = Field(description="1 - rms_fraction.")
+
+
+class FittedSpring(Model):
+    """A spring as fitted."""
+
+    index: int = Field(description="Index of the spring in the request (0-based).")
+    used: bool = Field(description="False when the L1 selection dropped it.")
+    candidate: int | None = Field(default=None, description="Chosen candidate (0-based).")
+    rate: float = Field(description="k [N/m].")
+    free_length: float = Field(description="L0 [m].")
+    initial_tension: float = Field(description="F0 [N].")
+    attachment: Attachment = Field(description="Attachment points, in the request's form.")
+    length: list[float] = Field(description="[min, max] spring length |d| over the check set [m].")
+    extension: list[float] = Field(description="[min, max] |d| - L0 over the check set [m].")
+    force: list[float] = Field(description="[min, max] force over the check set [N].")
+
+
+class SearchReport(Model):
+    """What the outer search did."""
+
+    enabled: bool
+    evaluations: int = Field(description="Linear programs solved.")
+    start_objective: float | None = Field(description="Objective at the start [N m or N/m].")
+    objective: float | None = Field(description="Objective at the end.")
+    message: str
+
+
+class TorquePath(Model):
+    """Torques along a straight path from the workspace's lowest to highest corner."""
+
+    joint_deg: list[list[float]] = Field(description="Joint angles per path point [deg].")
+    gravity: list[list[float]] = Field(description="Gravity torque per point and joint [N m].")
+    residual: list[list[float]] = Field(description="Gravity + spring torque [N m].")
+    ideal_residual: list[list[float]] | None = Field(
+        default=None, description="Residual of the zero-free-length design, if any [N m]."
+    )
+
+
+class SpringFitResult(ResultBase):
+    """The fitted springs, how far they are from balance, and the ideal for comparison."""
+
+    status: str = Field(description="cvxpy's status of the final linear program.")
+    objective: str
+    objective_value: float | None = Field(description="Optimal objective (N m, or N/m).")
+    springs: list[FittedSpring]
+    samples: ResidualStats | None = Field(description="Residual over the fitted postures.")
+    check: ResidualStats | None = Field(description="Residual over the denser check set.")
+    start: ResidualStats | None = Field(
+        description="Real springs at the start attachments, before the outer search (check set)."
+    )
+    ideal: ResidualStats | None = Field(
+        description="Zero-free-length springs at the start attachments (check set)."
+    )
+    ideal_source: str = Field(description="Where the start attachments came from.")
+    search: SearchReport
+    path: TorquePath | None = None

@@ -1,0 +1,225 @@
+r"""cvxpy builders for the spring fit: each returns a :class:`FitProgram` around a ``cp.Problem``.
+
+Variables, per spring column c (a spring, or one candidate attachment of a spring), scaled by
+the column's largest rate :math:`K_c` so that the program is well conditioned:
+:math:`k = K \hat k`, :math:`p = k L_0 = K \hat p`, :math:`F_0 = K \hat f`. With
+:math:`\mathbf G` the gravity torque and :math:`\mathbf H, \mathbf g` the maps of
+:mod:`solvers.fit.torques`, the residual joint torque at posture s is
+
+.. math:: \mathbf r_s = \mathbf G_s + \mathbf H_s \mathbf k + \mathbf g_s (\mathbf F_0 - \mathbf p)
+
+and, at every constraint posture and for every column (all linear in k, p, F0):
+
+.. math:: k s - p \ge 0 \;(\text{stroke} \ge 0), \quad k s - p + F_0 \ge 0\;(\text{tension only}),
+   \quad k s - p \le k\, x_{max}, \quad p \ge \rho\, k\, s,
+   \quad L_{0,min} k \le p \le L_{0,max} k.
+
+Objectives: ``minimax`` (min t, -t <= r <= t, an LP), ``rms`` (min |r|_2 / sqrt(N), an
+SOCP), ``min_stiffness`` (min sum k subject to |r| <= bound, an LP). Candidate columns of one
+spring share its rate bound (sum k <= k_max), carry initial tension only in proportion to
+their rate, and enter an L1 term ``w * sum k / k_max`` that picks few of them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cvxpy as cp
+import numpy as np
+from cvxpy import settings as cps
+
+from solvers.fit.kinematics import Array
+from solvers.fit.torques import TorqueMaps
+
+
+@dataclass(frozen=True)
+class Columns:
+    """Bounds per spring column (arrays of length m) and the candidate groups."""
+
+    k_min: Array
+    k_max: Array
+    L0_min: Array
+    L0_max: Array
+    F0_min: Array
+    F0_max: Array
+    x_max: Array  # inf = no stroke limit
+    ratio: Array
+    candidate: Array  # bool
+    groups: list[list[int]] = field(default_factory=list)
+
+    @property
+    def m(self) -> int:
+        return int(self.k_max.shape[0])
+
+    def zero_free_length(self) -> Columns:
+        """The same columns with L0 = F0 = 0 forced (ideal springs; no stroke limit)."""
+        z = np.zeros(self.m)
+        return Columns(self.k_min, self.k_max, z, z, z, z, np.full(self.m, np.inf), z,
+                       self.candidate, self.groups)
+
+    def subset(self, keep: list[int]) -> Columns:
+        """Only the columns ``keep``, each a fixed spring (after a selection)."""
+        idx = np.asarray(keep, dtype=int)
+        return Columns(self.k_min[idx], self.k_max[idx], self.L0_min[idx], self.L0_max[idx],
+                       self.F0_min[idx], self.F0_max[idx], self.x_max[idx], self.ratio[idx],
+                       np.zeros(idx.size, dtype=bool), [])
+
+
+@dataclass
+class FitProgram:
+    """A built program: the cvxpy problem, its scaled variables and its data parameters."""
+
+    problem: cp.Problem
+    k: cp.Variable
+    p: cp.Variable
+    f: cp.Variable
+    scale: Array
+    gravity: cp.Parameter
+    k_map: cp.Parameter
+    c_map: cp.Parameter
+    s_min: cp.Parameter
+    s_max: cp.Parameter
+    solver: str
+
+    def update(self, maps: TorqueMaps, lengths: Array | None = None) -> None:
+        """Load new torque maps (same shapes), e.g. for moved attachments.
+
+        ``lengths`` (any number of postures, m) are the spring lengths the constraints
+        must hold at; by default those of ``maps``.
+        """
+        S, n, m = maps.k_map.shape
+        self.gravity.value = maps.gravity.reshape(S * n)
+        self.k_map.value = (maps.k_map * self.scale).reshape(S * n, m)
+        self.c_map.value = (maps.c_map * self.scale).reshape(S * n, m)
+        span = maps.lengths if lengths is None else lengths
+        self.s_min.value = span.min(axis=0)
+        self.s_max.value = span.max(axis=0)
+
+
+@dataclass(frozen=True)
+class FitSolution:
+    """The program's outcome: cvxpy status, objective and the springs (None when no solution)."""
+
+    status: str
+    value: float | None
+    k: Array | None = None
+    L0: Array | None = None
+    F0: Array | None = None
+
+    @property
+    def present(self) -> bool:
+        return self.status in cps.SOLUTION_PRESENT and self.k is not None
+
+    @property
+    def preload(self) -> Array:
+        """c = F0 - k L0 [N], the term the torque maps multiply."""
+        assert self.k is not None and self.L0 is not None and self.F0 is not None
+        return self.F0 - self.k * self.L0
+
+
+def build(
+    maps: TorqueMaps,
+    columns: Columns,
+    *,
+    objective: str = "minimax",
+    residual_bound: float | None = None,
+    selection_weight: float = 0.0,
+    constraint_lengths: Array | None = None,
+) -> FitProgram:
+    """Build the program for ``maps`` (residual postures) and constraint postures' lengths.
+
+    Parameters
+    ----------
+    maps : TorqueMaps
+        Gravity and unit spring torques at the postures whose residual is minimized.
+    columns : Columns
+        Bounds of each spring column.
+    objective : {"minimax", "rms", "min_stiffness"}
+        What is minimized.
+    residual_bound : float, optional
+        Largest |residual| [N m] (required for ``min_stiffness``).
+    selection_weight : float
+        Weight [N m] of the L1 term over candidate columns.
+    constraint_lengths : array (S2, m), optional
+        Spring lengths at the postures the constraints hold on (default: those of ``maps``).
+    """
+    S, n, m = maps.k_map.shape
+    lengths = maps.lengths if constraint_lengths is None else constraint_lengths
+    K = np.where(columns.k_max > 0, columns.k_max, 1.0)
+    G = cp.Parameter(S * n, name="gravity")
+    H = cp.Parameter((S * n, m), name="k_map")
+    g = cp.Parameter((S * n, m), name="c_map")
+    s_min = cp.Parameter(m, nonneg=True, name="s_min")
+    s_max = cp.Parameter(m, nonneg=True, name="s_max")
+    k = cp.Variable(m, nonneg=True, name="k")
+    p = cp.Variable(m, name="p")
+    f = cp.Variable(m, name="f")
+
+    r = G + H @ k + g @ (f - p)
+    # With k >= 0 each per-posture constraint is tightest at the shortest or the longest
+    # length, so the postures enter the constraints only through s_min and s_max.
+    cons = [
+        cp.multiply(s_min, k) - p >= 0,  # stroke >= 0 everywhere
+        cp.multiply(s_min, k) - p + f >= 0,  # tension only everywhere
+        p >= cp.multiply(columns.L0_min, k),
+        p <= cp.multiply(columns.L0_max, k),
+    ]
+    stroke = np.isfinite(columns.x_max)
+    if stroke.any():
+        idx = np.flatnonzero(stroke)
+        cons.append(cp.multiply(s_max[idx], k[idx]) - p[idx]
+                    <= cp.multiply(columns.x_max[idx], k[idx]))
+    ratio = columns.ratio > 0
+    if ratio.any():
+        idx = np.flatnonzero(ratio)
+        cons.append(p[idx] >= cp.multiply(columns.ratio[idx], cp.multiply(s_max[idx], k[idx])))
+    fixed = np.flatnonzero(~columns.candidate)
+    cand = np.flatnonzero(columns.candidate)
+    if fixed.size:
+        cons += [k[fixed] >= columns.k_min[fixed] / K[fixed], k[fixed] <= columns.k_max[fixed] / K[fixed],
+                 f[fixed] >= columns.F0_min[fixed] / K[fixed], f[fixed] <= columns.F0_max[fixed] / K[fixed]]
+    if cand.size:
+        cons += [f[cand] >= cp.multiply(columns.F0_min[cand] / K[cand], k[cand]),
+                 f[cand] <= cp.multiply(columns.F0_max[cand] / K[cand], k[cand])]
+        for grp in columns.groups:
+            # k_hat is k / k_max of the spring, so the group's rate bound is sum <= 1.
+            cons.append(cp.sum(k[grp]) <= 1.0)
+    l1 = selection_weight * cp.sum(k[cand]) if cand.size else 0.0
+
+    solver = cp.HIGHS
+    if objective == "minimax":
+        t = cp.Variable(name="t")
+        cons += [r <= t, -r <= t]
+        obj = cp.Minimize(t + l1)
+    elif objective == "rms":
+        obj = cp.Minimize(cp.norm(r, 2) / np.sqrt(S * n) + l1)
+        solver = cp.CLARABEL
+    elif objective == "min_stiffness":
+        if residual_bound is None:
+            raise ValueError("min_stiffness needs residual_bound")
+        cons += [r <= residual_bound, -r <= residual_bound]
+        obj = cp.Minimize(cp.sum(cp.multiply(K, k)))
+    else:
+        raise ValueError(f"unknown objective {objective!r}")
+    prog = FitProgram(cp.Problem(obj, cons), k, p, f, K, G, H, g, s_min, s_max, solver)
+    prog.update(maps, lengths)
+    return prog
+
+
+def solve(prog: FitProgram) -> FitSolution:
+    """Solve and map cvxpy's status: a solution present -> springs, otherwise only the status."""
+    opts = {"log_to_console": False, "output_flag": False} if prog.solver == cp.HIGHS else {}
+    try:
+        prog.problem.solve(solver=prog.solver, **opts)
+    except cp.SolverError as exc:
+        return FitSolution(status=f"solver_error: {exc}", value=None)
+    status = str(prog.problem.status)
+    if status not in cps.SOLUTION_PRESENT or prog.k.value is None:
+        return FitSolution(status=status, value=None)
+    K = prog.scale
+    k = np.maximum(prog.k.value, 0.0) * K
+    p = prog.p.value * K
+    F0 = prog.f.value * K
+    with np.errstate(divide="ignore", invalid="ignore"):
+        L0 = np.where(k > 0, p / np.where(k > 0, k, 1.0), 0.0)
+    return FitSolution(status, float(prog.problem.value), k, L0, F0)
