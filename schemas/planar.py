@@ -1,0 +1,341 @@
+"""Requests and results for planar serial arms balanced by zero-free-length springs (Lin 2012).
+
+Model (the contract's "Planar arm"): link 1 is the ground, ``links`` lists links
+2..n in order. The ground's unit vector q1 points at ``ground_angle_deg`` from +x
+(270 = straight down, as in the paper). Joint J12 is the origin; link u runs from
+J(u-1,u) to J(u,u+1) along q_u, its centre of mass sits ``com`` along q_u from
+J(u-1,u) and ``com_offset`` across it (to the left of q_u). A spring ``between``
+[u, v] (u < v, 1-based, 1 = ground) is attached at a R(alpha) q_u on link u,
+measured from its distal joint J(u,u+1) (for the ground, from J12), and at
+b R(beta) q_v on link v, measured from its proximal joint J(v-1,v); R turns
+counter-clockwise; the spring has zero free length; gravity points along -y.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import Field, ValidationInfo, field_validator, model_validator
+
+from schemas.common import (
+    GRAVITY_DEFAULT,
+    AngleDeg,
+    Gravity,
+    Model,
+    NonNegativeLength,
+    PositiveLength,
+    PositiveMass,
+    PositiveRate,
+    ResultBase,
+)
+
+MAX_LINKS = 10
+"""Largest n (ground included) accepted by either problem type."""
+
+LinkIndex = Annotated[int, Field(ge=1, le=MAX_LINKS, description="Link number, 1 = ground.")]
+Pair = Annotated[
+    list[LinkIndex],
+    Field(min_length=2, max_length=2, description="[u, v], 1-based link numbers, u < v."),
+]
+
+
+# --------------------------------------------------------------------------- requests
+
+
+class PlanarLink(Model):
+    """One moving link (2..n) of the arm."""
+
+    length: PositiveLength = Field(
+        description="r_u: distance J(u-1,u) to J(u,u+1) along q_u [m], > 0, <= 1000."
+    )
+    mass: PositiveMass = Field(description="m_u [kg], > 0, <= 1e6.")
+    com: NonNegativeLength = Field(
+        description="s_u: centre of mass along q_u from J(u-1,u) [m], 0 <= com <= length."
+    )
+    com_offset: float = Field(
+        default=0.0,
+        ge=-1e3,
+        le=1e3,
+        description="Centre of mass across the link, to the left of q_u [m], |.| <= 1000.",
+    )
+
+    @field_validator("com")
+    @classmethod
+    def _com_on_segment(cls, v: float, info: ValidationInfo) -> float:
+        # The paper's s_u lies between the link's joints (Fig. 1); beyond them the
+        # link's length would not be the distance the mass is carried.
+        length = info.data.get("length")
+        if length is not None and v > length:
+            raise ValueError(f"com = {v} m must lie on the link, 0 <= com <= length = {length} m")
+        return v
+
+
+class PlanarSpringSpec(Model):
+    """A spring of a given rate between two links; attachments are solved unless given."""
+
+    between: Pair
+    rate: PositiveRate
+    a: NonNegativeLength | None = Field(
+        default=None, description="a_j [m]: give all four of a, alpha_deg, b, beta_deg to check."
+    )
+    alpha_deg: AngleDeg | None = Field(default=None, description="alpha_j [deg], CCW from q_u.")
+    b: NonNegativeLength | None = Field(default=None, description="b_j [m].")
+    beta_deg: AngleDeg | None = Field(default=None, description="beta_j [deg], CCW from q_v.")
+
+    @field_validator("between")
+    @classmethod
+    def _ordered(cls, v: list[int]) -> list[int]:
+        if v[0] >= v[1]:
+            raise ValueError("between must be [u, v] with u < v")
+        return v
+
+    @model_validator(mode="after")
+    def _all_or_none(self) -> PlanarSpringSpec:
+        given = [x is not None for x in (self.a, self.alpha_deg, self.b, self.beta_deg)]
+        if any(given) and not all(given):
+            raise ValueError("give all of a, alpha_deg, b, beta_deg or none of them")
+        return self
+
+    @property
+    def attached(self) -> bool:
+        """True when the request fixes the attachment points (analysis only)."""
+        return self.a is not None
+
+
+class PlanarArmProblem(Model):
+    """A planar serial arm and its springs: solve the attachments, or search the arrangements.
+
+    Three uses: ``springs`` (rates, optionally attachments to check); ``configuration``
+    (a 0/1 matrix) with one ``rate``; or only ``rate``: the verified search over
+    arrangements (the contract's ``search`` block).
+    """
+
+    type: Literal["planar_arm"]
+    gravity: Gravity = GRAVITY_DEFAULT
+    ground_angle_deg: AngleDeg = Field(
+        default=270.0, description="Direction of q1 from +x [deg]; 270 = straight down."
+    )
+    links: list[PlanarLink] = Field(
+        min_length=1, max_length=MAX_LINKS - 1, description="Links 2..n in order (1 to 9)."
+    )
+    springs: list[PlanarSpringSpec] | None = Field(
+        default=None, max_length=45, description="Springs; omit for the verified search."
+    )
+    configuration: list[list[int]] | None = Field(
+        default=None,
+        description="n x n spring configuration matrix Lambda (0/1, strictly upper "
+        "triangular); used with `rate` instead of `springs`.",
+    )
+    rate: PositiveRate | None = Field(
+        default=None,
+        validate_default=True,
+        description="One rate for all springs [N/m] (configuration or search).",
+    )
+    attachment_limit: PositiveLength | None = Field(
+        default=None, description="Largest a and b accepted [m]; none by default."
+    )
+    samples: int = Field(
+        default=2000, ge=1000, le=100_000, description="Random postures verified (1000..100000)."
+    )
+    seed: int = Field(default=0, ge=0, le=2**31 - 1, description="Seed of the sampled postures.")
+    tolerance: float = Field(
+        default=1e-6,
+        gt=0,
+        le=1.0,
+        description="Largest joint torque accepted, as a fraction of the largest gravity torque.",
+    )
+    posture_deg: list[AngleDeg] | None = Field(
+        default=None,
+        description="Absolute angles of links 2..n from +x [deg] for springs.svg.",
+    )
+    max_springs: int | None = Field(
+        default=None, ge=1, le=45, description="Search: largest spring count tried (default N*+1)."
+    )
+    max_designs: int = Field(
+        default=50, ge=1, le=1000, description="Search: most designs returned."
+    )
+
+    @property
+    def n(self) -> int:
+        """Number of links, the ground included."""
+        return len(self.links) + 1
+
+    # Field validators (not one model validator) so that every 422 names its field.
+
+    @field_validator("springs")
+    @classmethod
+    def _springs(
+        cls, springs: list[PlanarSpringSpec] | None, info: ValidationInfo
+    ) -> list[PlanarSpringSpec] | None:
+        if springs is None:
+            return springs
+        if not springs:
+            raise ValueError("springs must not be empty (omit it for the search)")
+        links = info.data.get("links")
+        n = len(links) + 1 if links is not None else MAX_LINKS
+        seen: set[tuple[int, int]] = set()
+        for s in springs:
+            if s.between[1] > n:
+                raise ValueError(f"link {s.between[1]} does not exist: n = {n}")
+            key = (s.between[0], s.between[1])
+            if key in seen:
+                raise ValueError(f"at most one spring per pair; {list(key)} is given twice")
+            seen.add(key)
+        if any(s.attached for s in springs) and not all(s.attached for s in springs):
+            raise ValueError("give attachments for all springs or for none")
+        return springs
+
+    @field_validator("configuration")
+    @classmethod
+    def _matrix(cls, m: list[list[int]] | None, info: ValidationInfo) -> list[list[int]] | None:
+        if m is None:
+            return m
+        links = info.data.get("links")
+        if links is not None and len(m) != len(links) + 1:
+            raise ValueError(f"must be {len(links) + 1} x {len(links) + 1} (links + ground)")
+        if info.data.get("springs") is not None:
+            raise ValueError("give springs or configuration, not both")
+        size = len(m)
+        for i, row in enumerate(m):
+            if len(row) != size:
+                raise ValueError("must be square")
+            for j, x in enumerate(row):
+                if x not in (0, 1):
+                    raise ValueError("entries must be 0 or 1")
+                if j <= i and x:
+                    raise ValueError("must be strictly upper triangular (no entry on or below "
+                                     "the diagonal)")
+        if not any(any(r) for r in m):
+            raise ValueError("has no spring")
+        return m
+
+    @field_validator("rate")
+    @classmethod
+    def _rate(cls, v: float | None, info: ValidationInfo) -> float | None:
+        if v is None and info.data.get("springs") is None:
+            raise ValueError("rate is required without springs")
+        return v
+
+    @field_validator("posture_deg")
+    @classmethod
+    def _posture(cls, v: list[float] | None, info: ValidationInfo) -> list[float] | None:
+        links = info.data.get("links")
+        if v is not None and links is not None and len(v) != len(links):
+            raise ValueError(f"needs {len(links)} angles, one per moving link")
+        return v
+
+
+class PlanarTopologyProblem(Model):
+    """Every configuration matrix with N* springs satisfying C1-C5 (Lin 2012, Sec. IV)."""
+
+    type: Literal["planar_topology"]
+    links: int = Field(ge=2, le=MAX_LINKS, description="n, the number of links, ground included.")
+    offset: int = Field(default=0, ge=0, description="Rank of the first configuration returned.")
+    limit: int = Field(
+        default=1000, ge=1, le=100_000, description="Most configurations returned (a page)."
+    )
+
+
+# --------------------------------------------------------------------------- results
+
+
+class PlanarSpring(Model):
+    """One solved spring: the contract's fields plus where it sits and how hard it pulls."""
+
+    between: list[int] = Field(description="[u, v], 1-based, 1 = ground.")
+    rate: float = Field(description="k_j [N/m].")
+    a: float = Field(description="a_j [m], from the distal joint of link u (ground: J12).")
+    alpha_deg: float = Field(description="alpha_j [deg] in [0, 360), CCW from q_u.")
+    b: float = Field(description="b_j [m], from the proximal joint of link v.")
+    beta_deg: float = Field(description="beta_j [deg] in [0, 360), CCW from q_v.")
+    point_on_u: list[float] = Field(
+        description="Attachment on link u in its frame [m]: origin J(u-1,u) (ground: J12), "
+        "x along q_u, y to its left."
+    )
+    point_on_v: list[float] = Field(description="Attachment on link v in its frame [m].")
+    pretensile_energy: float = Field(description="k (a^2 + b^2 + sum r^2) / 2 (eq. 31) [J].")
+    length_stretched: float = Field(description="a + b + sum r: the longest it can be [m].")
+    length_min: float = Field(description="Shortest length over the sampled postures [m].")
+    length_max: float = Field(description="Longest length over the sampled postures [m].")
+    force_max: float = Field(description="Largest force over the sampled postures [N].")
+
+
+class PlanarFailure(Model):
+    """A configuration that does not balance this arm, and why."""
+
+    springs: list[list[int]]
+    reason: str
+
+
+class PlanarCountTried(Model):
+    """How one spring count fared in the verified search."""
+
+    springs: int = Field(description="Number of springs.")
+    candidates: int = Field(description="Configurations with C1 and C2 at this count.")
+    verified: int = Field(description="Of them, how many balance this arm and verify.")
+
+
+class PlanarArmResult(ResultBase):
+    """Solved springs, the stiffness block matrix's diagonal, the constant energy."""
+
+    springs: list[PlanarSpring] = Field(default_factory=list)
+    configuration: list[list[int]] = Field(default_factory=list, description="Lambda, n x n.")
+    robustness: int | None = Field(default=None, description="R (eq. 33).")
+    energy: float | None = Field(default=None, description="U = tr(K)/4 (eq. 13) [J].")
+    energy_sampled_mean: float | None = Field(
+        default=None, description="Mean point-position energy over the samples [J]."
+    )
+    stiffness_diagonal: list[float] = Field(
+        default_factory=list,
+        description="Diagonal of the 2n x 2n block matrix K (as eq. 52) [N m].",
+    )
+    off_diagonal_max: float | None = Field(
+        default=None, description="Largest norm of an off-diagonal block K_uv [N m]."
+    )
+    pretensile_energy: float | None = Field(default=None, description="Sum of eq. (31) [J].")
+    free_parameters: int | None = Field(
+        default=None, description="Dimension of the solution set at the design returned."
+    )
+    search: PlanarSearch | None = None
+
+
+class PlanarSearch(Model):
+    """The verified search: which arrangements actually balance this arm."""
+
+    minimum_springs_found: int | None = Field(
+        description="Fewest springs of a verified design; null when none was found."
+    )
+    paper_minimum: int = Field(description="N* (eq. 19).")
+    counts: list[PlanarCountTried] = Field(default_factory=list)
+    designs: list[PlanarArmResult] = Field(
+        default_factory=list,
+        description="Verified designs with the fewest springs found, then the verified "
+        "paper-admissible ones, each ranked by R and pretensile energy.",
+    )
+    paper_admissible: int = Field(description="Matrices with N* springs satisfying C1-C5.")
+    paper_admissible_failing: list[PlanarFailure] = Field(default_factory=list)
+
+
+PlanarArmResult.model_rebuild()
+
+
+class PlanarConfiguration(Model):
+    """One admissible configuration matrix, as its springs."""
+
+    rank: int = Field(description="0-based rank, best (lowest R) first.")
+    springs: list[list[int]] = Field(description="[[u, v], ...] with lambda_uv = 1.")
+    robustness: int = Field(description="R (eq. 33): sum of v - u + 1; lower is more robust.")
+
+
+class PlanarTopologyResult(ResultBase):
+    """N* and the page of admissible configuration matrices, ranked by R."""
+
+    minimum_springs: int = Field(description="N* (eq. 19).")
+    total: int = Field(description="All admissible matrices.")
+    offset: int = 0
+    count: int = Field(description="Configurations on this page.")
+    next_offset: int | None = Field(default=None, description="Offset of the next page.")
+    robustness_counts: dict[int, int] = Field(
+        default_factory=dict, description="R -> number of admissible matrices."
+    )
+    configurations: list[PlanarConfiguration] = Field(default_factory=list)

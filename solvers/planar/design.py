@@ -1,0 +1,360 @@
+r"""Solve the balance equations (Lin 2012, eqs. 15 and 17) for the spring attachments.
+
+With the rates :math:`k_j` given, every off-diagonal block must vanish. In complex form
+(see :mod:`solvers.planar.stiffness`) block (u, v), u < v, reads
+
+.. math:: E_{uv} = {}^gK_{1v}[u = 1] + \sum_j k_j \bar t_{ju} t_{jv} = 0,
+
+which is bilinear in the unknowns :math:`A_j = a_j e^{i\alpha_j}`, :math:`B_j = b_j e^{i\beta_j}`:
+:math:`E = C + P(\bar A \circ B) + Q_A \bar A + Q_B B` with real coefficient matrices. The real
+and imaginary parts give the paper's n(n-1) equations in 4N unknowns (Sec. III).
+
+The solver runs Levenberg-Marquardt with the analytic Jacobian from several starts, keeps
+the converged points and, where the solution set has free parameters (rank of the
+Jacobian < 4N), moves along it to the least total pretensile energy (eq. 31) within the
+attachment bound, by SLSQP on an independent subset of the equations.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import minimize
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import maximum_bipartite_matching
+
+from solvers.planar.arm import Arm, Pairs
+from solvers.planar.stiffness import Complex, Real, gravity_blocks
+
+REASONS = {
+    "solved": "The balance equations (15) and (17) are satisfied.",
+    "unloaded_gap": "A block carries a load that no spring attachment can cancel.",
+    "structural": "Fewer independent unknowns reach a set of blocks than the equations "
+    "they must satisfy.",
+    "no_solution": "No attachment points satisfy the balance equations from any start.",
+    "out_of_bounds": "Every solution found puts an attachment beyond attachment_limit.",
+}
+
+
+@dataclass(frozen=True)
+class BalanceSystem:
+    r"""Coefficients of :math:`E = C + P(\bar A \circ B) + Q_A \bar A + Q_B B`, a row per block.
+
+    Attributes
+    ----------
+    blocks : list of (u, v)
+        The upper off-diagonal blocks, u < v, in row order.
+    C : complex ndarray, shape (M,)
+        Gravity (eq. 34) plus the products :math:`k_j r_u r_v` of springs spanning both links.
+    P, QA, QB : ndarray, shape (M, N)
+        :math:`-k_j` at :math:`(u^*, v^*)`; :math:`-k_j r_v` at :math:`(u^*, v)`;
+        :math:`k_j r_u` at :math:`(u, v^*)`.
+    """
+
+    blocks: list[tuple[int, int]]
+    C: Complex
+    P: Real
+    QA: Real
+    QB: Real
+
+    @classmethod
+    def build(cls, arm: Arm, pairs: Pairs, k: Real) -> BalanceSystem:
+        """Assemble eqs. (15) and (17) for springs ``pairs`` of rates ``k``."""
+        n = arm.n
+        blocks = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+        row = {b: i for i, b in enumerate(blocks)}
+        M, N = len(blocks), len(pairs)
+        G = gravity_blocks(arm)
+        C = np.zeros(M, dtype=complex)
+        for v in range(2, n + 1):
+            C[row[(1, v)]] += G[v]  # eq. (15)
+        P, QA, QB = np.zeros((M, N)), np.zeros((M, N)), np.zeros((M, N))
+        for j, (us, vs) in enumerate(pairs):
+            for u in range(us, vs):
+                for v in range(u + 1, vs + 1):
+                    i = row[(u, v)]
+                    if u == us and v == vs:
+                        P[i, j] = -k[j]
+                    elif u == us:
+                        QA[i, j] = -k[j] * arm.r[v]
+                    elif v == vs:
+                        QB[i, j] = k[j] * arm.r[u]
+                    else:
+                        C[i] += k[j] * arm.r[u] * arm.r[v]
+        return cls(blocks, C, P, QA, QB)
+
+    def residual(self, x: Real) -> Real:
+        """Re and Im of every :math:`E_{uv}` [N m], for x = [Re A, Im A, Re B, Im B]."""
+        A, B = unpack(x)
+        E = self.C + self.P @ (A.conj() * B) + self.QA @ A.conj() + self.QB @ B
+        return np.concatenate([E.real, E.imag])
+
+    def jacobian(self, x: Real) -> Real:
+        """Analytic d(residual)/dx, shape (2M, 4N)."""
+        A, B = unpack(x)
+        dA = self.P * B + self.QA  # d E / d conj(A_j)
+        dB = self.P * A.conj() + self.QB  # d E / d B_j
+        # conj(A) = ReA - i ImA, B = ReB + i ImB.
+        top = np.hstack([dA.real, dA.imag, dB.real, -dB.imag])
+        bot = np.hstack([dA.imag, -dA.real, dB.imag, dB.real])
+        return np.vstack([top, bot])
+
+    def deficiency(self) -> str | None:
+        """A structural reason no solution can exist, or None (a necessary test only).
+
+        An equation row needs an unknown; 2 real equations per loaded block are matched
+        to the 2 real unknowns of each A_j, B_j that reaches it (a bipartite matching,
+        which generalizes the paper's row and column counts C3 and C4).
+        """
+        touch = (self.P != 0) | (self.QA != 0) | (self.QB != 0)
+        live = np.abs(self.C) > 0
+        for i, (u, v) in enumerate(self.blocks):
+            if live[i] and not touch[i].any():
+                return (
+                    f"unloaded_gap: block K{u}{v} carries load but no spring attachment "
+                    "reaches it"
+                )
+        needs = touch.any(axis=1) | live
+        rows = np.flatnonzero(needs)
+        if rows.size == 0:
+            return None
+        N = self.P.shape[1]
+        # Unknown columns: A_j (2 reals) and B_j (2 reals); equations: 2 per block.
+        reachA = (self.P != 0) | (self.QA != 0)
+        reachB = (self.P != 0) | (self.QB != 0)
+        reach = np.hstack([reachA, reachA, reachB, reachB])[rows]  # (R, 4N)
+        graph = csr_matrix(np.vstack([reach, reach]).astype(np.int8))
+        match = maximum_bipartite_matching(graph, perm_type="column")
+        unmatched = np.flatnonzero(match < 0)
+        if unmatched.size == 0:
+            return None
+        blk = self.blocks[rows[unmatched[0] % rows.size]]
+        return (
+            f"structural: {2 * rows.size} equations but at most {2 * rows.size - unmatched.size} "
+            f"can be met by the {4 * N} unknowns (first unmet: block K{blk[0]}{blk[1]})"
+        )
+
+
+def unpack(x: Real) -> tuple[Complex, Complex]:
+    """(A, B) from x = [Re A, Im A, Re B, Im B]."""
+    N = x.size // 4
+    return x[:N] + 1j * x[N : 2 * N], x[2 * N : 3 * N] + 1j * x[3 * N :]
+
+
+def pack(A: Complex, B: Complex) -> Real:
+    """x = [Re A, Im A, Re B, Im B] from (A, B)."""
+    return np.concatenate([A.real, A.imag, B.real, B.imag])
+
+
+@dataclass(frozen=True)
+class Attachments:
+    """A solution of the balance equations, or why there is none."""
+
+    code: str
+    message: str
+    A: Complex
+    B: Complex
+    residual: float
+    free_parameters: int
+
+
+def levenberg_marquardt(
+    system: BalanceSystem, x0: Real, *, scale: float, tol: float, max_iter: int = 100
+) -> tuple[Real, float]:
+    """Levenberg-Marquardt (Nielsen's damping update); returns (x, max |residual| / scale)."""
+    x = x0.copy()
+    f = system.residual(x)
+    cost = float(f @ f)
+    J = system.jacobian(x)
+    H = J.T @ J
+    lam = 1e-3 * float(np.max(np.diag(H))) if H.size else 0.0
+    nu = 2.0
+    eye = np.eye(x.size)
+    for _ in range(max_iter):
+        if np.max(np.abs(f)) <= tol * scale:
+            break
+        g = J.T @ f
+        try:
+            step = np.linalg.solve(H + lam * eye, -g)
+        except np.linalg.LinAlgError:
+            lam, nu = lam * nu, nu * 2
+            continue
+        xn = x + step
+        fn = system.residual(xn)
+        cn = float(fn @ fn)
+        predicted = -float(step @ g) - 0.5 * float(step @ (H @ step))
+        rho = (cost - cn) / predicted if predicted > 0 else -1.0
+        if rho > 0:
+            x, f, cost = xn, fn, cn
+            J = system.jacobian(x)
+            H = J.T @ J
+            lam *= max(1 / 3, 1 - (2 * rho - 1) ** 3)
+            nu = 2.0
+        else:
+            lam, nu = lam * nu, nu * 2
+            if nu > 1e12:
+                break
+    return x, float(np.max(np.abs(f))) / scale
+
+
+def _rank(J: Real) -> int:
+    if J.size == 0:
+        return 0
+    sv = np.linalg.svd(J, compute_uv=False)
+    return int(np.sum(sv > sv[0] * 1e-9)) if sv[0] > 0 else 0
+
+
+def least_energy(
+    system: BalanceSystem, x0: Real, k: Real, *, limit: float | None, scale: float, tol: float
+) -> Real | None:
+    r"""Least :math:`\sum_j k_j(|A_j|^2 + |B_j|^2)/2` on the solution set through x0 (eq. 31).
+
+    Dependent equations are dropped first (pivoted QR of the Jacobian at x0), since
+    SLSQP needs independent equality constraints.
+    """
+    from scipy.linalg import qr
+
+    J = system.jacobian(x0)
+    r = _rank(J)
+    _, _, piv = qr(J.T, pivoting=True, mode="economic")
+    keep = np.sort(piv[:r])
+    w = np.tile(k, 4)
+
+    def fun(x: Real) -> float:
+        return float(0.5 * np.sum(w * x * x))
+
+    def jac(x: Real) -> Real:
+        return w * x
+
+    cons: list[dict[str, object]] = [
+        {
+            "type": "eq",
+            "fun": lambda x: system.residual(x)[keep] / scale,
+            "jac": lambda x: system.jacobian(x)[keep] / scale,
+        }
+    ]
+    if limit is not None:
+        N = k.size
+
+        def room(x: Real) -> Real:
+            A, B = unpack(x)
+            return np.concatenate([limit**2 - np.abs(A) ** 2, limit**2 - np.abs(B) ** 2])
+
+        def room_jac(x: Real) -> Real:
+            Jr = np.zeros((2 * N, 4 * N))
+            idx = np.arange(N)
+            Jr[idx, idx] = -2 * x[:N]
+            Jr[idx, N + idx] = -2 * x[N : 2 * N]
+            Jr[N + idx, 2 * N + idx] = -2 * x[2 * N : 3 * N]
+            Jr[N + idx, 3 * N + idx] = -2 * x[3 * N :]
+            return Jr
+
+        cons.append({"type": "ineq", "fun": room, "jac": room_jac})
+    res = minimize(fun, x0, jac=jac, constraints=cons, method="SLSQP",
+                   options={"maxiter": 300, "ftol": 1e-14})
+    x = res.x
+    # Polish back onto the solution set: SLSQP meets constraints only to its own tolerance.
+    x, err = levenberg_marquardt(system, x, scale=scale, tol=tol * 1e-3, max_iter=50)
+    return x if err <= tol else None
+
+
+def _within(x: Real, limit: float | None) -> bool:
+    if limit is None:
+        return True
+    A, B = unpack(x)
+    return bool(np.all(np.abs(A) <= limit * (1 + 1e-9)) and np.all(np.abs(B) <= limit * (1 + 1e-9)))
+
+
+def solve_attachments(
+    arm: Arm,
+    pairs: Pairs,
+    k: Real,
+    *,
+    limit: float | None = None,
+    starts: int = 8,
+    enough: int = 3,
+    tol: float = 1e-10,
+    seed: int = 0,
+    screen: bool = True,
+) -> Attachments:
+    r"""Attachments :math:`(A_j, B_j)` zeroing every off-diagonal block, least pretensile energy.
+
+    Parameters
+    ----------
+    arm : Arm
+    pairs : tuple of (u*, v*)
+        Spring positions (1-based, 1 = ground).
+    k : ndarray, shape (N,)
+        Spring rates [N/m].
+    limit : float, optional
+        Largest |A_j| and |B_j| accepted [m].
+    starts, enough : int
+        Levenberg-Marquardt starts tried; stop after ``enough`` of them converge.
+    tol : float
+        Largest residual of (15) and (17) accepted, relative to the largest m g l.
+    screen : bool
+        Run the structural test first and give up at once when it fails.
+
+    Returns
+    -------
+    Attachments
+        ``code`` is a key of :data:`REASONS`.
+    """
+    system = BalanceSystem.build(arm, pairs, k)
+    N = len(pairs)
+    nothing = np.zeros(N, dtype=complex)
+    scale = arm.gravity_scale()
+    if screen:
+        why = system.deficiency()
+        if why is not None:
+            code = why.split(":", 1)[0]
+            return Attachments(code, why, nothing, nothing, float("inf"), 0)
+    rng = np.random.default_rng(seed)
+    size = float(np.mean(arm.r[2:])) if arm.n > 2 else 0.1
+    found: list[Real] = []
+    best = float("inf")
+    for s in range(starts):
+        mag = size * (0.5 + rng.random(2 * N))
+        ang = rng.uniform(-np.pi, np.pi, 2 * N)
+        z = mag * np.exp(1j * ang)
+        x0 = pack(z[:N], z[N:])
+        x, err = levenberg_marquardt(system, x0, scale=scale, tol=tol)
+        best = min(best, err)
+        if err <= tol:
+            found.append(x)
+            if len(found) >= enough:
+                break
+        elif s >= 2 and not found and best > 1e-3:
+            # Three starts far from any solution: an overdetermined system does not
+            # become solvable from the next random start often enough to pay for it.
+            break
+    if not found:
+        msg = (
+            f"no_solution: best residual {best:.3g} of the largest gravity torque "
+            f"from {s + 1} starts"
+        )
+        return Attachments("no_solution", msg, nothing, nothing, best, 0)
+    free = 4 * N - _rank(system.jacobian(found[0]))
+    w = np.tile(k, 4)
+    candidates: list[Real] = []
+    for x in found:
+        if free > 0 or not _within(x, limit):
+            y = least_energy(system, x, k, limit=limit, scale=scale, tol=tol)
+            if y is not None:
+                candidates.append(y)
+        else:
+            candidates.append(x)
+        if free == 0 and limit is None:
+            continue
+    candidates = [x for x in candidates if _within(x, limit)]
+    if not candidates:
+        return Attachments(
+            "out_of_bounds",
+            f"out_of_bounds: every solution found has an attachment beyond {limit} m",
+            nothing, nothing, best, free,
+        )
+    x = min(candidates, key=lambda y: float(np.sum(w * y * y)))
+    err = float(np.max(np.abs(system.residual(x)))) / scale
+    A, B = unpack(x)
+    return Attachments("solved", REASONS["solved"], A, B, err, free)

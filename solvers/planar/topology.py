@@ -1,0 +1,246 @@
+r"""Admissible spring configuration matrices (Lin 2012, Sec. III-V).
+
+The minimum number of springs is :math:`N^* = \lceil n(n-1)/4 \rceil` (eq. 19). A matrix
+:math:`\Lambda` with :math:`N^*` springs, one at most per pair, is admissible when
+
+- C1: :math:`\lambda_{1n} = 1`; C2: :math:`\lambda_{2n} = 1` (n > 2);
+- C3 (row :math:`u^*`, eq. 20): :math:`4\,\mathrm{out}(u^*) + 2\,\mathrm{span}(u^*) \ge 2(n - u^*)`;
+- C4 (column :math:`v^*`): :math:`4\,\mathrm{in}(v^*) + 2\,\mathrm{span}(v^*) \ge 2(v^* - 1)`;
+- C5 (eq. 30): the superdiagonal holds 0 springs when :math:`n(n-1)/4` is an integer, else 1;
+
+where out(w) and in(w) count springs leaving and entering link w and span(w) the springs
+passing over it (u* < w < v*). Ranked by the robustness index R (eq. 33), lowest first.
+
+Matrices are built row by row, and every condition is applied as soon as the rows
+it depends on are complete: out(w) and span(w) are final with row w, in(w+1) and
+span(w+1) with row w too. The search is depth first over rows, vectorized over the
+partial matrices of a batch, so that n = 9 (4.3 million matrices) is listed in seconds.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+from functools import lru_cache
+from itertools import combinations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from solvers.errors import SolverLimitError
+from solvers.planar.arm import Pairs
+from solvers.progress import Progress, no_progress
+
+BATCH = 200_000
+"""Partial matrices expanded together; bounds the memory of one level of the search."""
+
+MAX_TOTAL = 20_000_000
+"""Most admissible matrices enumerated (n = 9 has 4.3 million)."""
+
+
+def minimum_springs(n: int) -> int:
+    r""":math:`N^* = \lceil n(n-1)/4 \rceil` (eq. 19)."""
+    return math.ceil(n * (n - 1) / 4)
+
+
+def superdiagonal_required(n: int) -> int:
+    """Springs on the superdiagonal (monoarticular) that C5 requires (eq. 30)."""
+    return 0 if (n * (n - 1)) % 4 == 0 else 1
+
+
+def pair_index(n: int) -> dict[tuple[int, int], int]:
+    """Bit of each pair (u, v), u < v, in a configuration mask (row-major)."""
+    pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+    return {p: i for i, p in enumerate(pairs)}
+
+
+def decode(n: int, mask: int) -> Pairs:
+    """The spring positions of a configuration mask."""
+    return tuple(p for p, i in pair_index(n).items() if mask >> i & 1)
+
+
+def encode(n: int, pairs: Pairs) -> int:
+    """The configuration mask of spring positions."""
+    idx = pair_index(n)
+    return sum(1 << idx[p] for p in pairs)
+
+
+def conditions(n: int, pairs: Pairs, count: int | None = None) -> list[str]:
+    """The conditions C1-C5 that ``pairs`` violates (direct recount, for checks and reasons).
+
+    ``count`` is the spring count required (default N*); pass ``len(pairs)`` to judge
+    only the structure.
+    """
+    s = set(pairs)
+    bad = []
+    if len(s) != (minimum_springs(n) if count is None else count):
+        bad.append("count")
+    if (1, n) not in s:
+        bad.append("C1")
+    if n > 2 and (2, n) not in s:
+        bad.append("C2")
+    for w in range(1, n):
+        out = sum(1 for u, _ in s if u == w)
+        span = sum(1 for u, v in s if u < w < v)
+        if 4 * out + 2 * span < 2 * (n - w):
+            bad.append(f"C3 row {w}")
+            break
+    for w in range(2, n + 1):
+        inn = sum(1 for _, v in s if v == w)
+        span = sum(1 for u, v in s if u < w < v)
+        if 4 * inn + 2 * span < 2 * (w - 1):
+            bad.append(f"C4 column {w}")
+            break
+    if sum((u, u + 1) in s for u in range(1, n)) != superdiagonal_required(n):
+        bad.append("C5")
+    return bad
+
+
+@dataclass(frozen=True)
+class _Row:
+    """Every choice of springs leaving link u that C1 and C2 allow, as arrays."""
+
+    count: NDArray[np.int64]
+    sup: NDArray[np.int64]
+    inn: NDArray[np.int64]  # (O, n+1): in(v) added
+    span: NDArray[np.int64]  # (O, n+1): span(w) added
+    mask: NDArray[np.int64]
+    R: NDArray[np.int64]
+
+
+def _rows(n: int) -> dict[int, _Row]:
+    idx = pair_index(n)
+    rows = {}
+    for u in range(1, n):
+        cols = list(range(u + 1, n + 1))
+        forced = [n] if (u == 1 or (u == 2 and n > 2)) else []
+        free = [c for c in cols if c not in forced]
+        opts = [tuple(forced) + c for r in range(len(free) + 1) for c in combinations(free, r)]
+        size = len(opts)
+        row = _Row(
+            count=np.array([len(o) for o in opts]),
+            sup=np.array([int(u + 1 in o) for o in opts]),
+            inn=np.zeros((size, n + 1), dtype=np.int64),
+            span=np.zeros((size, n + 1), dtype=np.int64),
+            mask=np.zeros(size, dtype=np.int64),
+            R=np.array([sum(v - u + 1 for v in o) for o in opts]),
+        )
+        for i, o in enumerate(opts):
+            for v in o:
+                row.inn[i, v] += 1
+                row.span[i, u + 1 : v] += 1
+                row.mask[i] |= 1 << idx[(u, v)]
+        rows[u] = row
+    return rows
+
+
+@dataclass
+class _Batch:
+    used: NDArray[np.int64]
+    sup: NDArray[np.int64]
+    inn: NDArray[np.int64]
+    span: NDArray[np.int64]
+    mask: NDArray[np.int64]
+    R: NDArray[np.int64]
+
+    def take(self, i: NDArray[np.intp]) -> _Batch:
+        return _Batch(self.used[i], self.sup[i], self.inn[i], self.span[i], self.mask[i], self.R[i])
+
+    def __len__(self) -> int:
+        return int(self.used.size)
+
+
+def _extend(b: _Batch, row: _Row, u: int, n: int, N: int, rest: int, need_sup: int) -> _Batch:
+    """Every admissible way to fill row u of each partial matrix in ``b``."""
+    used = b.used[:, None] + row.count[None, :]
+    ok = (used <= N) & (used + rest >= N)
+    ok &= b.sup[:, None] + row.sup[None, :] <= need_sup
+    ok &= 2 * row.count[None, :] + b.span[:, u, None] >= n - u  # C3, row u final
+    w = u + 1  # C4, column u + 1 final
+    ok &= 2 * (b.inn[:, w, None] + row.inn[None, :, w]) + b.span[:, w, None] + row.span[
+        None, :, w
+    ] >= w - 1
+    si, oi = np.nonzero(ok)
+    return _Batch(
+        used=used[si, oi],
+        sup=b.sup[si] + row.sup[oi],
+        inn=b.inn[si] + row.inn[oi],
+        span=b.span[si] + row.span[oi],
+        mask=b.mask[si] | row.mask[oi],
+        R=b.R[si] + row.R[oi],
+    )
+
+
+def enumerate_admissible(
+    n: int, *, progress: Progress = no_progress, max_total: int = MAX_TOTAL
+) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Masks and R of every admissible matrix (C1-C5, N* springs), in search order.
+
+    Raises
+    ------
+    SolverLimitError
+        When more than ``max_total`` matrices exist.
+    """
+    N = minimum_springs(n)
+    need_sup = superdiagonal_required(n)
+    if n == 2:
+        return np.array([encode(2, ((1, 2),))]), np.array([2])
+    rows = _rows(n)
+    rest = [0] * (n + 1)
+    for u in range(n - 1, 0, -1):
+        rest[u] = rest[u + 1] + (n - u)
+    masks: list[NDArray[np.int64]] = []
+    Rs: list[NDArray[np.int64]] = []
+    total = 0
+    z = np.zeros(1, dtype=np.int64)
+    root = _Batch(z, z, np.zeros((1, n + 1), dtype=np.int64),
+                  np.zeros((1, n + 1), dtype=np.int64), z, z)
+    first = _extend(root, rows[1], 1, n, N, rest[2], need_sup)
+
+    def walk(b: _Batch, u: int) -> Iterator[_Batch]:
+        if u == n:
+            keep = (b.used == N) & (b.sup == need_sup)
+            yield b.take(np.flatnonzero(keep))
+            return
+        nxt = _extend(b, rows[u], u, n, N, rest[u + 1], need_sup)
+        for i in range(0, len(nxt), BATCH):
+            yield from walk(nxt.take(np.arange(i, min(i + BATCH, len(nxt)))), u + 1)
+
+    step = max(1, len(first) // 50)
+    for i in range(0, len(first), step):
+        part = first.take(np.arange(i, min(i + step, len(first))))
+        for done in walk(part, 2):
+            masks.append(done.mask)
+            Rs.append(done.R)
+            total += len(done)
+            if total > max_total:
+                raise SolverLimitError(
+                    f"more than {max_total} admissible matrices for n = {n}", field="links"
+                )
+        progress(min(1.0, (i + step) / len(first)), "enumerating")
+    return np.concatenate(masks), np.concatenate(Rs)
+
+
+@lru_cache(maxsize=4)
+def _ranked(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    masks, R = enumerate_admissible(n)
+    order = np.lexsort((masks, R))
+    masks, R = masks[order], R[order]
+    masks.flags.writeable = False
+    R.flags.writeable = False
+    return masks, R
+
+
+def ranked(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Masks and R of every admissible matrix, best (lowest R) first, then by mask.
+
+    Cached, so that paging through a large n enumerates it once per process.
+    """
+    return _ranked(n)
+
+
+def naive_admissible(n: int) -> list[Pairs]:
+    """Every admissible matrix by filtering all N*-subsets (the baseline; slow past n = 7)."""
+    pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+    return [c for c in combinations(pairs, minimum_springs(n)) if not conditions(n, c)]
