@@ -10,7 +10,9 @@ from sqlalchemy import Engine
 
 import migrations
 
-SCRIPT_LOCATION = Path(migrations.__file__).parent
+# Works whether `migrations` is imported as a regular package or, from some install
+# layouts, as a namespace package without __file__.
+SCRIPT_LOCATION = Path(next(iter(migrations.__path__)))
 
 
 def alembic_config(url: str) -> Config:

@@ -22,7 +22,7 @@ from datetime import timedelta
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-from sqlalchemy import select
+from sqlalchemy import select, update
 
 from service.db import repo
 from service.db.base import utcnow
@@ -168,10 +168,13 @@ class LocalQueue:
             try:
                 self._drain_done(timeout=0.1)
                 self._enforce_limits()
+                died = False
                 for slot in self._slots:
                     if not slot.process.is_alive() and not self._stop.is_set():
+                        died = True
+                        self._expire_current(slot)
                         self._restart(slot, reason=f"exit code {slot.process.exitcode}")
-                if time.monotonic() - last_requeue > min(1.0, self.settings.lease_s / 2):
+                if died or time.monotonic() - last_requeue > min(1.0, self.settings.lease_s / 2):
                     last_requeue = time.monotonic()
                     with session_scope(self.factory) as s:
                         requeued, failed = repo.requeue_expired(
@@ -183,6 +186,19 @@ class LocalQueue:
             except Exception:
                 log.exception("supervisor step failed")
                 time.sleep(0.5)
+
+    def _expire_current(self, slot: _Slot) -> None:
+        """A worker died mid-design: end its lease now, so the design is retried at once."""
+        design_id = slot.current.value.decode()
+        if not design_id:
+            return
+        with session_scope(self.factory) as s:
+            s.execute(
+                update(Design)
+                .where(Design.id == design_id, Design.status == "running",
+                       Design.worker == self._name(slot))
+                .values(lease_expires_at=utcnow() - timedelta(seconds=1))
+            )
 
     def _drain_done(self, timeout: float) -> None:
         try:

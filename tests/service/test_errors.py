@@ -1,0 +1,118 @@
+"""Bad input: each gives a 4xx problem+json naming the problem, and stores nothing."""
+
+from __future__ import annotations
+
+import copy
+import json
+from collections.abc import Callable
+from typing import Any
+
+import pytest
+from fastapi.testclient import TestClient
+
+from solvers.registry import registry
+from tests.service.conftest import contract_examples
+
+PULLEY = contract_examples()["pulley-endo2010-inverted.json"]
+needs_pulley = pytest.mark.skipif("pulley" not in registry(), reason="pulley solver not registered")
+
+
+def _mutate(fn: Callable[[dict[str, Any]], None]) -> str:
+    body = copy.deepcopy(PULLEY)
+    fn(body)
+    return json.dumps(body)
+
+
+def _set(path: str, value: Any) -> Callable[[dict[str, Any]], None]:
+    def apply(body: dict[str, Any]) -> None:
+        *parents, last = path.split(".")
+        node = body
+        for p in parents:
+            node = node[p]
+        if value is _DELETE:
+            del node[last]
+        else:
+            node[last] = value
+    return apply
+
+
+_DELETE = object()
+
+BAD_BODIES = {
+    "wrong type": (_mutate(_set("problem.spring.rate", "stiff")), 422, "problem.spring.rate"),
+    "missing field": (_mutate(_set("problem.anchor", _DELETE)), 422, "problem.anchor"),
+    "missing name": (_mutate(_set("name", _DELETE)), 422, "name"),
+    "unknown field": (_mutate(_set("problem.colour", "red")), 422, "problem.colour"),
+    "unknown nested field": (_mutate(_set("problem.spring.colour", "red")), 422,
+                             "problem.spring.colour"),
+    "NaN": (_mutate(_set("problem.torque.mass", "NAN_HERE")).replace('"NAN_HERE"', "NaN"), 422,
+            "problem.torque.mass"),
+    "infinity": (_mutate(_set("problem.anchor.y", "INF")).replace('"INF"', "-Infinity"), 422,
+                 "problem.anchor.y"),
+    "negative mass": (_mutate(_set("problem.torque.mass", -0.5)), 422, "problem.torque.mass"),
+    "negative length": (_mutate(_set("problem.torque.length", -0.5)), 422,
+                        "problem.torque.length"),
+    "zero rate": (_mutate(_set("problem.spring.rate", 0)), 422, "problem.spring.rate"),
+    "array over bound": (_mutate(_set("problem.points", 10**9)), 422, "problem.points"),
+    "unknown type": (_mutate(_set("problem.type", "no_such_solver")), 422, "problem"),
+    "not an object": ("[1, 2, 3]", 422, "(body)"),
+    "malformed JSON": ('{"name": "x", "problem": {', 400, None),
+}
+
+
+@needs_pulley
+@pytest.mark.parametrize("case", sorted(BAD_BODIES))
+def test_bad_input_is_problem_json_and_stores_nothing(client: TestClient, case: str) -> None:
+    body, status, field = BAD_BODIES[case]
+    r = client.post("/v1/designs", content=body, headers={"Content-Type": "application/json"})
+    assert r.status_code == status, r.text
+    assert r.headers["content-type"] == "application/problem+json"
+    problem = r.json()
+    assert problem["status"] == status and problem["title"] and problem["detail"]
+    if field is not None:
+        fields = [e["field"] for e in problem["errors"]]
+        assert field in fields, fields
+        assert field in problem["detail"]
+    assert client.get("/v1/designs").json()["count"] == 0
+
+
+def test_body_over_the_limit_is_413(client: TestClient) -> None:
+    big = json.dumps({"name": "x" * 300_000, "problem": {"type": "test_sleep"}})
+    r = client.post("/v1/designs", content=big, headers={"Content-Type": "application/json"})
+    assert r.status_code == 413
+    assert r.headers["content-type"] == "application/problem+json"
+    assert "EQUIPOISE_MAX_BODY_BYTES" in r.json()["detail"]
+
+    def chunks() -> Any:  # no Content-Length: the limit is enforced while reading
+        for _ in range(30):
+            yield b" " * 10_000
+        yield b'{"name": "x", "problem": {"type": "test_sleep"}}'
+
+    r = client.post("/v1/designs", content=chunks(), headers={"Content-Type": "application/json"})
+    assert r.status_code == 413
+    assert client.get("/v1/designs").json()["count"] == 0
+
+
+def test_wrong_method_is_405_problem_json(client: TestClient) -> None:
+    r = client.put("/v1/designs")
+    assert r.status_code == 405 and r.headers["content-type"] == "application/problem+json"
+    assert "PUT" in r.json()["detail"]
+
+
+def test_bad_query_parameters_name_the_parameter(client: TestClient) -> None:
+    r = client.get("/v1/designs?limit=0")
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "query.limit"
+    r = client.get("/v1/designs?status=done")
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "query.status"
+    r = client.post("/v1/designs?wait=-1", json={"name": "x", "problem": {"type": "test_sleep"}})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "query.wait"
+    assert client.get("/v1/designs").json()["count"] == 0
+
+
+def test_sizes_and_bad_plugin_fields(client: TestClient) -> None:
+    r = client.post("/v1/designs", json={"name": "x", "problem": {"type": "test_sleep",
+                                                                 "seconds": -1}})
+    assert r.status_code == 422
+    assert r.json()["errors"][0] == {"field": "problem.seconds", "pointer": "/problem/seconds",
+                                     "message": "Input should be greater than or equal to 0",
+                                     "kind": "greater_than_equal"}

@@ -1,0 +1,47 @@
+"""The same Alembic migrations build the models' schema on SQLite and on PostgreSQL."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from alembic.autogenerate import compare_metadata
+from alembic.migration import MigrationContext
+from sqlalchemy import Engine, inspect, text
+
+import service.db.models  # noqa: F401
+from service.db.base import Base
+from service.db.migrate import downgrade, upgrade
+from service.db.session import make_engine
+from tests.service.pg import pg_schema_url
+
+
+def _check_round_trip(engine: Engine) -> None:
+    upgrade(engine)
+    with engine.connect() as conn:
+        diff = compare_metadata(MigrationContext.configure(conn), Base.metadata)
+    assert diff == [], f"migrations and models disagree: {diff}"
+    names = set(inspect(engine).get_table_names())
+    assert {"design", "api_key", "alembic_version"} <= names
+    downgrade(engine)
+    assert set(inspect(engine).get_table_names()) <= {"alembic_version"}
+    upgrade(engine)  # and up again, from base
+    with engine.connect() as conn:
+        assert conn.execute(text("SELECT version_num FROM alembic_version")).scalar() == "0001"
+
+
+def test_migrations_sqlite(tmp_path: Path) -> None:
+    engine = make_engine(f"sqlite:///{tmp_path / 'm.db'}")
+    _check_round_trip(engine)
+    with engine.connect() as conn:
+        assert conn.execute(text("PRAGMA journal_mode")).scalar() == "wal"
+
+
+@pytest.mark.postgres
+def test_migrations_postgresql() -> None:
+    with pg_schema_url() as url:
+        engine = make_engine(url)
+        try:
+            _check_round_trip(engine)
+        finally:
+            engine.dispose()
