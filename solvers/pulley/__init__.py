@@ -1,0 +1,37 @@
+"""Pulley synthesis (Endo 2010): a spring and a non-circular pulley producing a torque profile.
+
+``solve(problem)`` dispatches on ``problem.method`` as ``scipy.optimize.minimize`` does:
+``"envelope"`` (default, exact: :mod:`solvers.pulley.envelope`) or ``"endo2010"`` (the
+paper's polygon, :mod:`solvers.pulley.polygon`). ``solve_five_bar`` decomposes a
+linkage into one equivalent pendulum per joint (eq. 8, :mod:`solvers.pulley.five_bar`).
+"""
+
+from __future__ import annotations
+
+from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
+from solvers.progress import Progress, no_progress
+from solvers.pulley.design import REASONS, solve_endo2010, solve_envelope
+from solvers.pulley.five_bar import solve_five_bar
+from solvers.registry import Solver
+
+__all__ = ["REASONS", "SOLVERS", "solve", "solve_five_bar"]
+
+VERSION = "1.0.0"
+
+_METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
+
+
+def solve(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+    """Design the pulley with ``problem.method``; never raises for a valid request."""
+    return _METHODS[problem.method](problem, progress=progress)
+
+
+SOLVERS = [
+    Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve,
+           version=VERSION,
+           summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II)."),
+    Solver(type="five_bar", problem=FiveBarProblem, result=FiveBarResult, solve=solve_five_bar,
+           version=VERSION,
+           summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
+                   "each optionally with its pulley (Endo 2010, eq. 8)."),
+]

@@ -1,0 +1,231 @@
+r"""Pulley synthesis end to end: set up, synthesize (envelope or endo2010), verify, report.
+
+``solve_envelope`` and ``solve_endo2010`` are the two methods behind
+:func:`solvers.pulley.solve`; both return a :class:`schemas.pulley.PulleyResult`
+whose ``verification`` comes from :mod:`solvers.pulley.statics` only.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from schemas.common import Vec2, Verification
+from schemas.pulley import Boundary, Failure, PulleyProblem, PulleyResult, PulleySamples
+from solvers.progress import Progress, no_progress
+from solvers.pulley import envelope, polygon, statics
+from solvers.pulley.profile import torque_profile
+from solvers.pulley.spring import spring_law
+from solvers.verify import residual_verification
+
+Array = NDArray[np.float64]
+
+REASONS: dict[str, str] = {
+    "torque_sign": "the torque changes sign: beyond this angle the cable would have to run on "
+                   "the other side of the pulley",
+    "slack": "the spring would have to be shorter than its free length (x < 0, or below the "
+             "table's first extension)",
+    "overstretched": "the spring would have to stretch beyond its maximum extension",
+    "radius": "the moment arm tau / F reaches the anchor's distance |OP0|: no tangent line "
+              "from the anchor",
+    "anchor_inside": "the anchor no longer lies beyond the tangent point (the normal angle stops "
+                     "increasing): the cable would have to pass through the pulley",
+    "not_convex": "the pitch curve is not convex (radius of curvature <= 0, or below half the "
+                  "cable thickness, where the surface curve would cusp)",
+    "no_root": "no vertex satisfies F r = tau on the previous tangent line (Endo 2010, step 7)",
+}
+"""Short code -> sentence, for ``failure.condition`` and ``reason``."""
+
+
+def setup_of(problem: PulleyProblem) -> envelope.Setup:
+    """The numbers of a request, in SI and radians; the cable side from the boundary torque."""
+    prof = torque_profile(problem.torque, problem.gravity)
+    law = spring_law(problem.spring, problem.springs_in_parallel)
+    th_b = float(np.deg2rad(problem.boundary.theta_deg))
+    tau_b = float(prof(np.array(th_b)))
+    if tau_b == 0.0:
+        # the side is decided by where the torque is going: sample just inside the range
+        mid = float(np.deg2rad(np.mean(problem.range_deg)))
+        tau_b = float(prof(np.array(th_b + 1e-6 * np.sign(mid - th_b))))
+    sigma = 1.0 if tau_b >= 0 else -1.0
+    return envelope.Setup(prof, law, np.array([problem.anchor.x, problem.anchor.y]), th_b,
+                          problem.boundary.extension, sigma, 0.5 * problem.cable_thickness)
+
+
+def _reason(code: str, theta: float) -> str:
+    return f"{REASONS[code]} (at theta = {np.rad2deg(theta):.4g} deg)"
+
+
+def verify(setup: envelope.Setup, vertices: Array, theta: Array, tolerance: float
+           ) -> Verification:
+    """Statics simulation at the midpoints of the design angles ``theta`` [rad]."""
+    mid = 0.5 * (theta[1:] + theta[:-1])
+    spring_t, _ = statics.spring_torque(vertices, setup.anchor, mid, setup.sigma,
+                                        (setup.theta_b, setup.x_b), setup.spring.force)
+    tau = setup.profile(mid)
+    scale = float(np.max(np.abs(setup.profile(theta))))
+    return residual_verification(
+        spring_t - tau, scale=scale, relative_to="max |tau| over the designed range",
+        method="statics simulation: the polygonal pitch curve turned with the arm, the cable "
+               "wrapped from its fixed end and tangent from the anchor, extension from its "
+               "length, torque = (tangent point) x (spring force), at the midpoints between "
+               "the design angles",
+        tolerance=tolerance)
+
+
+def _curvature_radius_of_polygon(v: Array) -> float | None:
+    """Smallest circumradius of three consecutive vertices (an estimate for a polygon)."""
+    if len(v) < 3:
+        return None
+    a, b, c = v[:-2], v[1:-1], v[2:]
+    ab, bc, ca = (np.hypot(*(b - a).T), np.hypot(*(c - b).T), np.hypot(*(a - c).T))
+    cross = (b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0]
+    with np.errstate(divide="ignore"):
+        radius = ab * bc * ca / (2 * np.abs(cross))
+    return float(np.min(radius))
+
+
+def _polygon_normals(v: Array, sigma: float) -> Array:
+    """Outward unit normals of a counter-clockwise polygonal arc, from neighbouring vertices."""
+    t = np.gradient(v, axis=0)
+    n = np.stack([t[:, 1], -t[:, 0]], -1)
+    return n / np.hypot(n[:, 0], n[:, 1])[:, None]
+
+
+def _result(problem: PulleyProblem, setup: envelope.Setup, *, feasible: bool,
+            reason: str | None, valid: list[float] | None, designed: list[float] | None,
+            failure: Failure | None, theta: Array | None = None, x: Array | None = None,
+            force: Array | None = None, r: Array | None = None, tau: Array | None = None,
+            pts: Array | None = None, normals: Array | None = None,
+            rho_c: float | None = None, verification: Verification | None = None,
+            notes: list[str] | None = None) -> PulleyResult:
+    has = theta is not None and pts is not None and len(pts) > 0
+    law = setup.spring
+    left = setup.sigma > 0
+    if has:
+        assert theta is not None and x is not None and force is not None and r is not None
+        assert tau is not None and pts is not None and normals is not None
+        surface = pts - setup.half_thickness * normals
+        radius = np.hypot(pts[:, 0], pts[:, 1])
+        e = law.energy(np.array([np.min(x), np.max(x)]))
+        samples = PulleySamples(theta_deg=np.rad2deg(theta).tolist(), extension=x.tolist(),
+                                moment_arm=np.abs(r).tolist(), force=force.tolist(),
+                                torque=tau.tolist())
+    else:
+        samples = PulleySamples(theta_deg=[], extension=[], moment_arm=[], force=[], torque=[])
+    return PulleyResult(
+        feasible=feasible, reason=reason, verification=verification, method=problem.method,
+        range_deg=valid, requested_range_deg=list(problem.range_deg), designed_range_deg=designed,
+        anchor=Vec2(x=problem.anchor.x, y=problem.anchor.y),
+        boundary=Boundary(theta_deg=problem.boundary.theta_deg,
+                          extension=problem.boundary.extension),
+        side="left" if left else "right",
+        cable_torque="counter-clockwise" if left else "clockwise",
+        pitch_curve=pts.tolist() if has and pts is not None else [],
+        surface_curve=surface.tolist() if has else [],
+        samples=samples,
+        max_radius=float(radius.max()) if has else None,
+        min_radius=float(radius.min()) if has else None,
+        min_radius_of_curvature=rho_c,
+        energy_used=float(e[1] - e[0]) if has else None,
+        energy_left=float(law.energy_max - e[1]) if has else None,
+        springs_in_parallel=problem.springs_in_parallel, failure=failure, notes=notes or [])
+
+
+def _domain(setup: envelope.Setup) -> tuple[float, float]:
+    lo, hi = setup.profile.domain
+    return max(lo, setup.theta_b - np.pi), min(hi, setup.theta_b + np.pi)
+
+
+def solve_envelope(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+    """The exact method: valid interval, envelope on ``points`` angles, statics verification."""
+    setup = setup_of(problem)
+    a, b = np.deg2rad(problem.range_deg)
+    progress(0.0, "valid interval")
+    lo, hi, fail_lo, fail_hi = envelope.valid_interval(setup, _domain(setup))
+    eps = 1e-9
+    fails = []
+    if fail_lo is not None and lo > a + eps:
+        fails.append(("start", fail_lo))
+    if fail_hi is not None and hi < b - eps:
+        fails.append(("end", fail_hi))
+    if lo > hi:
+        code, th = fail_lo or ("radius", setup.theta_b)
+        return _result(problem, setup, feasible=False, reason=_reason(code, th), valid=None,
+                       designed=None, failure=Failure(condition=code, theta_deg=np.rad2deg(th),
+                                                      side="start"))
+    valid = [float(np.rad2deg(lo)), float(np.rad2deg(hi))]
+    d0, d1 = max(a, lo), min(b, hi)
+    progress(0.2, "envelope")
+    theta = np.linspace(d0, d1, problem.points)
+    p = envelope.pitch(setup, theta)
+    margins = p.margins(setup)
+    for code, m in margins.items():  # a feature narrower than the scan's grid
+        if not np.all(m > 0) and not fails:
+            k = int(np.argmin(m > 0))
+            fails.append(("end" if theta[k] > setup.theta_b else "start", (code, float(theta[k]))))
+    failure = None
+    reason = None
+    if fails:
+        side, (code, th) = min(fails, key=lambda f: abs(f[1][1] - setup.theta_b))
+        failure = Failure(condition=code, theta_deg=float(np.rad2deg(th)), side=side)
+        reason = _reason(code, th) + "; the design covers the valid part of the requested range"
+    progress(0.5, "statics verification")
+    ver = verify(setup, p.points, theta, problem.tolerance)
+    feasible = failure is None and ver.passed
+    if failure is None and not ver.passed:
+        reason = "the design does not verify within the tolerance (see verification)"
+    return _result(problem, setup, feasible=feasible, reason=reason, valid=valid,
+                   designed=[float(np.rad2deg(d0)), float(np.rad2deg(d1))], failure=failure,
+                   theta=theta, x=p.x, force=p.force, r=p.r, tau=p.tau, pts=p.points,
+                   normals=p.normal, rho_c=float(np.min(p.rho_c)), verification=ver)
+
+
+def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+    """The paper's polygon (Sec. II.B, steps 1-10), marching both ways from the boundary."""
+    setup = setup_of(problem)
+    a, b = (float(v) for v in np.deg2rad(problem.range_deg))
+    step = float(np.deg2rad(problem.step_deg))
+    th_b = setup.theta_b
+    progress(0.0, "polygon")
+    up = polygon.march(setup, b, step) if b > th_b else None
+    down = polygon.march(setup, a, step) if a < th_b else None
+    parts_theta, parts_v, parts = [], [], []
+    if down is not None:
+        parts_theta.append(down.theta[::-1])
+        parts_v.append(down.vertices[::-1])
+        parts.append((down.x[::-1], down.force[::-1], down.r[::-1]))
+    if up is not None:
+        sl = slice(1, None) if down is not None else slice(None)
+        parts_theta.append(up.theta[sl])
+        parts_v.append(up.vertices)
+        parts.append((up.x[sl], up.force[sl], up.r[sl]))
+    theta = np.concatenate(parts_theta)
+    x = np.concatenate([q[0] for q in parts])
+    force = np.concatenate([q[1] for q in parts])
+    r = np.concatenate([q[2] for q in parts])
+    verts = np.concatenate(parts_v) if parts_v else np.zeros((0, 2))
+    failure = None
+    reason = None
+    fails = [(side, m) for side, m in (("start", down), ("end", up))
+             if m is not None and m.stop is not None]
+    if fails:
+        side, m = min(fails, key=lambda f: abs((f[1].stop_theta or 0.0) - th_b))
+        assert m.stop is not None and m.stop_theta is not None
+        failure = Failure(condition=m.stop, theta_deg=float(np.rad2deg(m.stop_theta)), side=side)
+        reason = _reason(m.stop, m.stop_theta)
+    valid = [float(np.rad2deg(theta[0])), float(np.rad2deg(theta[-1]))]
+    if len(verts) < 2:
+        return _result(problem, setup, feasible=False, reason=reason or REASONS["no_root"],
+                       valid=valid, designed=None, failure=failure)
+    progress(0.6, "statics verification")
+    ver = verify(setup, verts, theta, problem.tolerance)
+    if failure is None and not ver.passed:
+        reason = "the design does not verify within the tolerance (see verification)"
+    tau = setup.profile(theta)
+    return _result(problem, setup, feasible=failure is None and ver.passed, reason=reason,
+                   valid=valid, designed=valid, failure=failure, theta=theta, x=x, force=force,
+                   r=r, tau=tau, pts=verts, normals=_polygon_normals(verts, setup.sigma),
+                   rho_c=_curvature_radius_of_polygon(verts), verification=ver,
+                   notes=["endo2010: the pitch curve is the polygon C_1..C_n (Sec. II.B); "
+                          "samples are at the design angles, one more than the vertices"])

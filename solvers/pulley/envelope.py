@@ -1,0 +1,180 @@
+r"""The exact pitch curve: the envelope of the cable lines seen in the pulley frame.
+
+Balance. The cable's generalized torque on the arm is :math:`-F\,dx/d\theta`, so
+static balance with the load tau (Endo 2010, eq. 2) is :math:`F\,dx = \tau\,d\theta`.
+Integrated, it is an energy statement that gives the extension in closed form
+(or by inverting a tabulated energy):
+
+.. math:: E(x(\theta)) = E(x_b) + T(\theta) - T(\theta_b), \qquad T = \int \tau\, d\theta
+
+and the signed moment arm is :math:`r = dx/d\theta = \tau / F(x)` (eq. 2). Its
+derivatives follow from :math:`x' = r`:
+
+.. math:: r' = \frac{\tau' - F_x r^2}{F}, \qquad
+          r'' = \frac{\tau'' - F_{xx} r^3 - 3 F_x r r'}{F}
+
+Geometry. In the pulley frame (base frame turned by +theta, i.e. the paper's
+"inversely rotating the spring supporting point P_i", step 5) the anchor is
+:math:`P(\theta) = R(\theta) P_0` at polar angle :math:`\beta_0 + \theta` and distance
+:math:`\rho = |OP_0|`. The cable line passes through P at distance
+:math:`h = |r|` from O; its outward normal makes the angle
+:math:`\arccos(h/\rho)` with OP (so the cable makes :math:`\arcsin(h/\rho)` with PO):
+
+.. math:: \phi(\theta) = \beta_0 + \theta - \sigma \arccos(h / \rho)
+
+with :math:`\sigma = \operatorname{sign}\tau` the sense of the cable torque
+(+1 counter-clockwise). The lines :math:`n(\phi)\cdot q = h(\phi)` have the support
+function h; their envelope (the pitch curve) and its radius of curvature are
+
+.. math:: q = h\,n + h_\phi\, n^\perp, \qquad \rho_c = h + h_{\phi\phi}, \qquad
+          h_\phi = \frac{h_\theta}{\phi_\theta}, \quad
+          h_{\phi\phi} = \frac{h_{\theta\theta}\phi_\theta
+                              - h_\theta \phi_{\theta\theta}}{\phi_\theta^3}
+
+with :math:`\phi_\theta = 1 + r'/S`, :math:`\phi_{\theta\theta} = r''/S + \sigma h r'^2/S^3`,
+:math:`S = \sqrt{\rho^2 - h^2}`; everything analytic, no finite differences. The
+free cable length is :math:`S^2 / (S + r')`, so :math:`\phi_\theta > 0` is exactly
+"the anchor lies beyond the tangent point".
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from solvers.pulley.profile import TorqueProfile
+from solvers.pulley.spring import SpringLaw
+
+Array = NDArray[np.float64]
+
+CONDITIONS = ("torque_sign", "slack", "overstretched", "radius", "anchor_inside", "not_convex")
+"""Validity conditions in the order they are tested; the first one that fails is reported."""
+
+
+@dataclass(frozen=True)
+class Setup:
+    """Everything fixed for one synthesis (SI units, radians)."""
+
+    profile: TorqueProfile
+    spring: SpringLaw
+    anchor: Array  # P0 in the base frame [m]
+    theta_b: float  # boundary angle [rad]
+    x_b: float  # extension at theta_b [m]
+    sigma: float  # +1: the cable's torque is counter-clockwise (tau > 0)
+    half_thickness: float = 0.0
+
+    @property
+    def rho(self) -> float:
+        """|OP0| [m]."""
+        return float(np.hypot(*self.anchor))
+
+    @property
+    def beta0(self) -> float:
+        """Polar angle of P0 in the base frame [rad]."""
+        return float(np.arctan2(self.anchor[1], self.anchor[0]))
+
+
+@dataclass(frozen=True)
+class Pitch:
+    """The envelope along theta (arrays of one shape); NaN where it is undefined."""
+
+    theta: Array
+    tau: Array
+    energy: Array  # spring energy E(x) [J], may leave [0, E_max]
+    x: Array
+    force: Array
+    r: Array  # signed moment arm dx/dtheta [m]
+    phi: Array
+    phi_t: Array
+    rho_c: Array
+    points: Array  # (..., 2) pitch points in the pulley frame
+    normal: Array  # (..., 2) outward normals
+
+    def margins(self, setup: Setup) -> dict[str, Array]:
+        """Each condition's margin (> 0 where it holds), in :data:`CONDITIONS` order."""
+        scale = np.max(np.abs(self.tau)) if self.tau.size else 1.0
+        slack = 1e-12 * setup.spring.energy_max  # the boundary may sit exactly at a stroke end
+        return {
+            "torque_sign": setup.sigma * self.tau / (scale or 1.0),
+            "slack": self.energy + slack,
+            "overstretched": setup.spring.energy_max + slack - self.energy,
+            "radius": setup.rho - np.abs(self.r),
+            "anchor_inside": self.phi_t,
+            "not_convex": self.rho_c - setup.half_thickness,
+        }
+
+
+def pitch(setup: Setup, theta: Array) -> Pitch:
+    """The envelope quantities at ``theta`` [rad] (see the module docstring for the equations)."""
+    prof, law, sig = setup.profile, setup.spring, setup.sigma
+    th = np.asarray(theta, dtype=float)
+    tau, tau1, tau2 = prof(th), prof(th, 1), prof(th, 2)
+    e = law.energy(np.array(setup.x_b)) + prof(th, -1) - prof(np.array(setup.theta_b), -1)
+    x = law.extension(e)
+    F, Fx, Fxx = law.force(x), law.force(x, 1), law.force(x, 2)
+    r = tau / F  # eq. (2)
+    r1 = (tau1 - Fx * r**2) / F
+    r2 = (tau2 - Fxx * r**3 - 3 * Fx * r * r1) / F
+    h, h_t, h_tt = sig * r, sig * r1, sig * r2
+    rho = setup.rho
+    with np.errstate(invalid="ignore", divide="ignore"):
+        S = np.sqrt(rho**2 - h**2)
+        phi = setup.beta0 + th - sig * np.arccos(h / rho)
+        phi_t = 1 + r1 / S
+        phi_tt = r2 / S + sig * h * r1**2 / S**3
+        h_p = h_t / phi_t
+        h_pp = (h_tt * phi_t - h_t * phi_tt) / phi_t**3
+    n = np.stack([np.cos(phi), np.sin(phi)], -1)
+    nperp = np.stack([-np.sin(phi), np.cos(phi)], -1)
+    pts = h[..., None] * n + h_p[..., None] * nperp
+    return Pitch(th, tau, e, x, F, r, phi, phi_t, h + h_pp, pts, n)
+
+
+def _valid(setup: Setup, theta: Array) -> tuple[NDArray[np.bool_], NDArray[np.intp]]:
+    """Validity at ``theta`` and the index of the first failing condition (-1 where valid)."""
+    m = pitch(setup, theta).margins(setup)
+    bad = np.stack([np.logical_not(v > 0) for v in m.values()])  # NaN counts as failing
+    first = np.where(bad.any(0), bad.argmax(0), -1)
+    return first < 0, first
+
+
+def valid_interval(
+    setup: Setup, domain: tuple[float, float], *, spacing: float = np.deg2rad(0.2)
+) -> tuple[float, float, tuple[str, float] | None, tuple[str, float] | None]:
+    """The largest interval around ``theta_b`` where every condition holds.
+
+    Scans ``domain`` [rad] on a grid, then refines each end twice on a 64-point grid
+    inside the last step (about 1e-5 deg). Returns ``(lo, hi, fail_lo, fail_hi)``,
+    each ``fail`` being ``(condition, theta)`` or None where the domain itself ends.
+    An empty interval (the boundary state is itself invalid) has lo > hi.
+    """
+    a, b = domain
+    n_lo = max(int(np.ceil((setup.theta_b - a) / spacing)), 1)
+    n_hi = max(int(np.ceil((b - setup.theta_b) / spacing)), 1)
+    grid = np.concatenate([np.linspace(a, setup.theta_b, n_lo + 1),
+                           np.linspace(setup.theta_b, b, n_hi + 1)[1:]])
+    ok, first = _valid(setup, grid)
+    ib = n_lo
+    if not ok[ib]:
+        name = CONDITIONS[int(first[ib])]
+        return setup.theta_b, setup.theta_b - 1.0, (name, setup.theta_b), (name, setup.theta_b)
+
+    def edge(direction: int) -> tuple[float, tuple[str, float] | None]:
+        bad = np.nonzero(np.logical_not(ok[ib::direction]))[0]
+        if bad.size == 0:
+            return float(grid[0] if direction < 0 else grid[-1]), None
+        j = ib + direction * int(bad[0])
+        good, fail = float(grid[j - direction]), float(grid[j])
+        for _ in range(2):
+            sub = np.linspace(good, fail, 65)
+            sok, sfirst = _valid(setup, sub)
+            k = int(np.argmin(sok))  # first failing sub-point (sub[-1] fails)
+            good, fail = float(sub[k - 1]), float(sub[k])
+            code = int(sfirst[k])
+        return good, (CONDITIONS[code], fail)
+
+    lo, fail_lo = edge(-1)
+    hi, fail_hi = edge(+1)
+    return lo, hi, fail_lo, fail_hi
