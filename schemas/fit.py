@@ -275,6 +275,11 @@ class SearchOptions(Model):
     samples: int = Field(
         default=200, ge=1, le=MAX_SAMPLES, description="Postures used inside the search."
     )
+    start: Literal["request", "zero_free_length"] = Field(
+        default="request",
+        description="Start from the request's attachments, or first move them (least squares) "
+        "to the exact zero-free-length balance nearest to them.",
+    )
 
 
 # --------------------------------------------------------------------------- problem
@@ -296,7 +301,10 @@ class SpringFitProblem(Model):
         "`residual_bound`.",
     )
     residual_bound: float | None = Field(
-        default=None, gt=0, le=1e9, description="Largest residual joint torque [N m] (min_stiffness)."
+        default=None,
+        gt=0,
+        le=1e9,
+        description="Largest residual joint torque [N m] (min_stiffness).",
     )
     selection_weight: float = Field(
         default=1e-3,
@@ -383,16 +391,16 @@ def _check_attachment(
                 raise _fail((*loc, end), "off_link", f"the point is off link {link}", dist)
     else:
         if not isinstance(att, SphericalAttachment):
-            raise _fail(loc, "wrong_kind", "a spherical spring has link, base_point, attachment", None)
+            raise _fail(loc, "wrong_kind", "a spherical spring has link, base_point, attachment",
+                        None)
         n = len(mech.links)
         if att.link > n:
             raise _fail((*loc, "link"), "off_link", f"there are {n} links", att.link)
-        link = mech.links[att.link - 1]
-        reach = link.reach if link.reach is not None else 2 * math.hypot(*link.com) + 0.05
+        body = mech.links[att.link - 1]
+        reach = body.reach if body.reach is not None else 2 * math.hypot(*body.com) + 0.05
         if math.hypot(*att.attachment) > reach:
-            raise _fail(
-                (*loc, "attachment"), "off_link", f"farther than {reach:.3g} m from O", att.attachment
-            )
+            raise _fail((*loc, "attachment"), "off_link", f"farther than {reach:.3g} m from O",
+                        att.attachment)
 
 
 # --------------------------------------------------------------------------- result

@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.spatial.transform import Rotation
 
 from schemas.fit import (
@@ -29,6 +30,8 @@ from schemas.fit import (
 from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import MechanismModel
 
+Complex = NDArray[np.complex128]
+
 
 @dataclass(frozen=True)
 class RealSpring:
@@ -40,16 +43,19 @@ class RealSpring:
     initial_tension: float
 
 
-def _planar_points(mech: FitPlanarArm, q: Array) -> tuple[list[complex | Array], list[Array]]:
-    """Proximal joints and link directions exp(i psi) of links 1..n (complex, per posture)."""
+def _planar_points(mech: FitPlanarArm, q: Array) -> tuple[list[Complex], list[Complex]]:
+    """Proximal joints and directions exp(i psi) of links 1..n (complex (S,), per posture).
+
+    Index w is link w + 1; the ground's "proximal joint" is J12 (the origin), as is link 2's.
+    """
+    S = q.shape[0]
     psi = np.radians(mech.ground_angle_deg) + np.cumsum(q, axis=1)
-    direction = [np.full(q.shape[0], np.exp(1j * np.radians(mech.ground_angle_deg)))]
-    joints: list[complex | Array] = [0j]
+    direction = [np.full(S, np.exp(1j * np.radians(mech.ground_angle_deg)))]
+    joints = [np.zeros(S, dtype=complex), np.zeros(S, dtype=complex)]
     for u in range(len(mech.links)):
         direction.append(np.exp(1j * psi[:, u]))
         if u > 0:
             joints.append(joints[-1] + mech.links[u - 1].length * direction[u])
-    joints.insert(1, 0j)  # link 2 starts at J12 as the ground does
     return joints, direction
 
 
@@ -80,19 +86,22 @@ def _positions(mech: MechanismModel, q: Array, springs: list[RealSpring]
             u, v = att.between
             ea = att.a * np.exp(1j * np.radians(att.alpha_deg))
             eb = att.b * np.exp(1j * np.radians(att.beta_deg))
-            base = joints[0] if u == 1 else joints[u - 1] + mech.links[u - 2].length * direction[u - 1]
+            base = joints[0]
+            if u > 1:  # a is measured from the distal joint J(u, u+1)
+                base = joints[u - 1] + mech.links[u - 2].length * direction[u - 1]
             pa = base + ea * direction[u - 1]
             pb = joints[v - 1] + eb * direction[v - 1]
-            cplx = [np.broadcast_to(np.asarray(x, dtype=complex), (S,)) for x in (pa, pb)]
-            ends.append(tuple(np.stack([c.real, c.imag], 1) for c in cplx))  # type: ignore[misc]
+            ends.append((np.stack([pa.real, pa.imag], 1), np.stack([pb.real, pb.imag], 1)))
         return heights, ends
     frames: list[Rotation] = []
     current = Rotation.identity(S)
     for i, lk in enumerate(mech.links):
-        step = Rotation.from_euler("XZ", np.stack([np.full(S, np.radians(lk.twist_deg)), q[:, i]], 1))
+        angles = np.stack([np.full(S, np.radians(lk.twist_deg)), q[:, i]], 1)
+        step = Rotation.from_euler("XZ", angles)  # intrinsic: R_x(twist) then R_z(theta)
         current = current * step
         frames.append(current)
-    heights = np.stack([fr.apply(lk.com)[:, 2] for fr, lk in zip(frames, mech.links, strict=True)], 1)
+    heights = np.stack([fr.apply(lk.com)[:, 2]
+                        for fr, lk in zip(frames, mech.links, strict=True)], 1)
     for sp in springs:
         att = sp.attachment
         assert isinstance(att, SphericalAttachment)

@@ -66,7 +66,8 @@ class Pose:
 def _rz(t: Array) -> Array:
     c, s = np.cos(t), np.sin(t)
     z, o = np.zeros_like(t), np.ones_like(t)
-    return np.stack([np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)], -2)
+    rows = [np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)]
+    return np.stack(rows, -2)
 
 
 def _rx(t: float) -> Array:

@@ -110,10 +110,16 @@ def halton(ws: Workspace, count: int, seed: int) -> Array:
     return lo + unit * (hi - lo)
 
 
+def corners(ws: Workspace) -> Array:
+    """Every corner of the workspace box (2^n, n) [rad], where gravity torques peak."""
+    lo, hi = joint_bounds(ws)
+    return np.array(np.meshgrid(*zip(lo, hi, strict=True), indexing="ij")).reshape(lo.size, -1).T
+
+
 def fit_postures(ws: Workspace) -> Array:
-    """The postures the fit minimizes over: the grid if given, else Halton samples."""
+    """The postures the fit minimizes over: the grid if given, else Halton samples + corners."""
     if ws.grid is None:
-        return halton(ws, ws.samples, seed=0)
+        return np.concatenate([halton(ws, ws.samples, seed=0), corners(ws)])
     lo, hi = joint_bounds(ws)
     axes = [np.linspace(a, b, g) for a, b, g in zip(lo, hi, ws.grid, strict=True)]
     return np.stack([x.ravel() for x in np.meshgrid(*axes, indexing="ij")], axis=1)
@@ -121,9 +127,7 @@ def fit_postures(ws: Workspace) -> Array:
 
 def check_postures(ws: Workspace) -> Array:
     """The denser, independent check set: other Halton points plus every corner of the box."""
-    lo, hi = joint_bounds(ws)
-    corners = np.array(np.meshgrid(*zip(lo, hi, strict=True), indexing="ij")).reshape(lo.size, -1).T
-    return np.concatenate([halton(ws, ws.check_samples, seed=1), corners])
+    return np.concatenate([halton(ws, ws.check_samples, seed=1), corners(ws)])
 
 
 def path_postures(ws: Workspace, count: int = 121) -> Array:

@@ -125,6 +125,7 @@ def build(
     residual_bound: float | None = None,
     selection_weight: float = 0.0,
     constraint_lengths: Array | None = None,
+    elastic: float = 0.0,
 ) -> FitProgram:
     """Build the program for ``maps`` (residual postures) and constraint postures' lengths.
 
@@ -142,6 +143,9 @@ def build(
         Weight [N m] of the L1 term over candidate columns.
     constraint_lengths : array (S2, m), optional
         Spring lengths at the postures the constraints hold on (default: those of ``maps``).
+    elastic : float
+        When > 0, the length constraints get a slack priced at ``elastic`` [N m per m of
+        scaled rate] in the objective (for the outer search; the final fit uses 0).
     """
     S, n, m = maps.k_map.shape
     lengths = maps.lengths if constraint_lengths is None else constraint_lengths
@@ -158,26 +162,36 @@ def build(
     r = G + H @ k + g @ (f - p)
     # With k >= 0 each per-posture constraint is tightest at the shortest or the longest
     # length, so the postures enter the constraints only through s_min and s_max.
+    # ``elastic`` relaxes these by a slack priced at ``elastic`` per metre-of-rate, so
+    # that an outer search sees how far from feasible an attachment is.
+    slack: cp.Variable | float = 0.0
+    if elastic > 0:
+        slack = cp.Variable(m, nonneg=True, name="slack")
     cons = [
-        cp.multiply(s_min, k) - p >= 0,  # stroke >= 0 everywhere
-        cp.multiply(s_min, k) - p + f >= 0,  # tension only everywhere
+        cp.multiply(s_min, k) - p + slack >= 0,  # stroke >= 0 everywhere
+        cp.multiply(s_min, k) - p + f + slack >= 0,  # tension only everywhere
         p >= cp.multiply(columns.L0_min, k),
         p <= cp.multiply(columns.L0_max, k),
     ]
     stroke = np.isfinite(columns.x_max)
     if stroke.any():
         idx = np.flatnonzero(stroke)
+        sl = slack[idx] if isinstance(slack, cp.Variable) else 0.0
         cons.append(cp.multiply(s_max[idx], k[idx]) - p[idx]
-                    <= cp.multiply(columns.x_max[idx], k[idx]))
+                    <= cp.multiply(columns.x_max[idx], k[idx]) + sl)
     ratio = columns.ratio > 0
     if ratio.any():
         idx = np.flatnonzero(ratio)
-        cons.append(p[idx] >= cp.multiply(columns.ratio[idx], cp.multiply(s_max[idx], k[idx])))
-    fixed = np.flatnonzero(~columns.candidate)
-    cand = np.flatnonzero(columns.candidate)
+        sl = slack[idx] if isinstance(slack, cp.Variable) else 0.0
+        longest = cp.multiply(s_max[idx], k[idx])
+        cons.append(p[idx] + sl >= cp.multiply(columns.ratio[idx], longest))
+    is_cand = np.asarray(columns.candidate, dtype=bool)
+    fixed = np.flatnonzero(~is_cand)
+    cand = np.flatnonzero(is_cand)
     if fixed.size:
-        cons += [k[fixed] >= columns.k_min[fixed] / K[fixed], k[fixed] <= columns.k_max[fixed] / K[fixed],
-                 f[fixed] >= columns.F0_min[fixed] / K[fixed], f[fixed] <= columns.F0_max[fixed] / K[fixed]]
+        Kf = K[fixed]
+        cons += [k[fixed] >= columns.k_min[fixed] / Kf, k[fixed] <= columns.k_max[fixed] / Kf,
+                 f[fixed] >= columns.F0_min[fixed] / Kf, f[fixed] <= columns.F0_max[fixed] / Kf]
     if cand.size:
         cons += [f[cand] >= cp.multiply(columns.F0_min[cand] / K[cand], k[cand]),
                  f[cand] <= cp.multiply(columns.F0_max[cand] / K[cand], k[cand])]
@@ -185,6 +199,8 @@ def build(
             # k_hat is k / k_max of the spring, so the group's rate bound is sum <= 1.
             cons.append(cp.sum(k[grp]) <= 1.0)
     l1 = selection_weight * cp.sum(k[cand]) if cand.size else 0.0
+    if isinstance(slack, cp.Variable):
+        l1 = l1 + elastic * cp.sum(slack)
 
     solver = cp.HIGHS
     if objective == "minimax":
@@ -198,7 +214,7 @@ def build(
         if residual_bound is None:
             raise ValueError("min_stiffness needs residual_bound")
         cons += [r <= residual_bound, -r <= residual_bound]
-        obj = cp.Minimize(cp.sum(cp.multiply(K, k)))
+        obj = cp.Minimize(cp.sum(cp.multiply(K, k)) + l1)
     else:
         raise ValueError(f"unknown objective {objective!r}")
     prog = FitProgram(cp.Problem(obj, cons), k, p, f, K, G, H, g, s_min, s_max, solver)
@@ -217,9 +233,9 @@ def solve(prog: FitProgram) -> FitSolution:
     if status not in cps.SOLUTION_PRESENT or prog.k.value is None:
         return FitSolution(status=status, value=None)
     K = prog.scale
-    k = np.maximum(prog.k.value, 0.0) * K
-    p = prog.p.value * K
-    F0 = prog.f.value * K
+    k = np.maximum(np.asarray(prog.k.value), 0.0) * K
+    p = np.asarray(prog.p.value) * K
+    F0 = np.asarray(prog.f.value) * K
     with np.errstate(divide="ignore", invalid="ignore"):
         L0 = np.where(k > 0, p / np.where(k > 0, k, 1.0), 0.0)
     return FitSolution(status, float(prog.problem.value), k, L0, F0)

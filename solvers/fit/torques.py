@@ -70,3 +70,13 @@ def torque_maps(chain: Chain, q: Array, springs: list[Ends]) -> TorqueMaps:
         c_map[:, :, c] = np.divide(h, s[:, None], out=np.zeros_like(h), where=s[:, None] > 1e-12)
         lengths[:, c] = s
     return TorqueMaps(gravity_gradient(chain, frames), k_map, c_map, lengths)
+
+
+def lengths_at(chain: Chain, q: Array, springs: list[Ends]) -> Array:
+    """Spring lengths |d| (S, m) at joint values ``q`` (S, n) [rad]."""
+    frames = pose(chain, q)
+    out = np.zeros((frames.count, len(springs)))
+    for c, e in enumerate(springs):
+        d = point(frames, e.link_q, e.local_q) - point(frames, e.link_p, e.local_p)
+        out[:, c] = np.linalg.norm(d, axis=1)
+    return out

@@ -1,0 +1,324 @@
+r"""``spring_fit``: real springs (free length, initial tension, tension only, stroke) by LP.
+
+The steps, each a small function below:
+
+1. the start: the request's attachments, or the zero-free-length design (closed form for
+   a link and a spherical chain; least squares for a planar arm, ``search.start``);
+2. the ideal: zero-free-length springs at the start (L0 = F0 = 0), for comparison;
+3. the inner program (:mod:`solvers.fit.program`) at the start, then the outer search
+   (:mod:`solvers.fit.search`) over attachments, then the final program with the
+   constraints imposed at every fit and check posture;
+4. with candidate attachments, the L1 term's choice is kept and the program re-solved on
+   the chosen springs only;
+5. the check (:mod:`solvers.fit.energy`): finite differences of the total potential energy
+   over a denser, independent set of postures.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from cvxpy import settings as cps
+
+from schemas.fit import (
+    Attachment,
+    FittedSpring,
+    ResidualStats,
+    SearchReport,
+    SpringFitProblem,
+    SpringFitResult,
+    TorquePath,
+)
+from solvers.fit import program
+from solvers.fit.energy import RealSpring, potential, spring_lengths, torque_by_differences
+from solvers.fit.ideal import WANG_KONG, balance_zero_free_length, closed_form
+from solvers.fit.kinematics import Array, Chain
+from solvers.fit.mechanism import (
+    MechanismModel,
+    attachment_of,
+    chain_of,
+    check_postures,
+    ends_of,
+    fit_postures,
+    halton,
+    path_postures,
+)
+from solvers.fit.search import search
+from solvers.fit.torques import Ends, TorqueMaps, torque_maps
+from solvers.progress import Progress, no_progress
+from solvers.verify import residual_verification
+
+VERSION = "1.0.0"
+
+REASONS = {
+    "infeasible": "cvxpy finds no springs within the bounds that meet the stroke, tension-only "
+    "and free-length constraints (and the residual bound, if any) at every posture",
+    "unbounded": "the program is unbounded; the bounds do not confine the springs",
+    "solver_error": "the convex solver failed on this program",
+    "no_springs": "the L1 selection dropped every spring",
+    "not_verified": "the fitted springs leave a residual joint torque above the tolerance "
+    "on the check postures",
+}
+
+SELECTED = 1e-4
+"""A candidate counts as chosen when its rate is above this fraction of the spring's k_max."""
+
+
+@dataclass
+class Layout:
+    """The program's columns: which spring and candidate each is, and its attachment."""
+
+    spring: list[int]
+    candidate: list[int | None]
+    attachment: list[Attachment]
+    columns: program.Columns
+
+
+def layout(problem: SpringFitProblem, start: dict[int, Attachment]) -> Layout:
+    """One column per fixed spring and per candidate attachment, with its bounds."""
+    spring: list[int] = []
+    cand: list[int | None] = []
+    atts: list[Attachment] = []
+    groups: list[list[int]] = []
+    rows: list[tuple[float, ...]] = []
+    for i, sp in enumerate(problem.springs):
+        options: list[tuple[int | None, Attachment]]
+        if sp.candidates is not None:
+            options = list(enumerate(sp.candidates))
+            groups.append(list(range(len(spring), len(spring) + len(options))))
+        else:
+            att = sp.attachment if sp.attachment is not None else start[i]
+            options = [(None, att)]
+        for c, att in options:
+            spring.append(i)
+            cand.append(c)
+            atts.append(att)
+            rows.append((sp.rate.min, sp.rate.max, sp.free_length.min, sp.free_length.max,
+                         sp.initial_tension.min, sp.initial_tension.max,
+                         np.inf if sp.max_extension is None else sp.max_extension,
+                         sp.min_free_length_ratio, float(c is not None)))
+    a = np.array(rows, dtype=float).T
+    cols = program.Columns(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8] > 0, groups)
+    return Layout(spring, cand, atts, cols)
+
+
+def stats(residual: Array, gravity: Array) -> ResidualStats:
+    """Worst and RMS residual, absolute and as fractions of the unbalanced gravity torque."""
+    r, g = np.abs(residual).ravel(), np.abs(gravity).ravel()
+    gmax, grms = float(g.max()), float(np.sqrt(np.mean(g**2)))
+    rmax, rrms = float(r.max()), float(np.sqrt(np.mean(r**2)))
+    fmax = rmax / gmax if gmax > 0 else (0.0 if rmax == 0 else float("inf"))
+    frms = rrms / grms if grms > 0 else (0.0 if rrms == 0 else float("inf"))
+    big = 1e300
+    return ResidualStats(postures=int(residual.shape[0]), max_abs=rmax, rms_abs=rrms,
+                         gravity_max=gmax, gravity_rms=grms, max_fraction=min(fmax, big),
+                         rms_fraction=min(frms, big), torque_reduction=max(1 - fmax, -big),
+                         rms_torque_reduction=max(1 - frms, -big))
+
+
+def _code(status: str) -> str:
+    if status in cps.INF_OR_UNB:
+        return "unbounded" if status.startswith("unbounded") else "infeasible"
+    return "solver_error"
+
+
+def _fit(chain: Chain, q: Array, q_check: Array, ends: list[Ends], columns: program.Columns,
+         problem: SpringFitProblem) -> tuple[program.FitSolution, TorqueMaps, TorqueMaps]:
+    """The program on ``q`` with its constraints imposed on ``q`` and ``q_check`` too."""
+    maps = torque_maps(chain, q, ends)
+    check = torque_maps(chain, q_check, ends)
+    prog = program.build(maps, columns, objective=problem.objective,
+                         residual_bound=problem.residual_bound,
+                         selection_weight=problem.selection_weight,
+                         constraint_lengths=np.concatenate([maps.lengths, check.lengths]))
+    return program.solve(prog), maps, check
+
+
+def _start(problem: SpringFitProblem, chain: Chain, lay: Layout, source: str
+           ) -> tuple[Layout, str]:
+    """Optionally move fixed attachments to the exact zero-free-length balance."""
+    if problem.search.start != "zero_free_length" or lay.columns.candidate.any():
+        return lay, source
+    mech = problem.mechanism
+    q = halton(problem.workspace, 64, seed=3)
+    ends = [ends_of(mech, a) for a in lay.attachment]
+    zero = lay.columns.zero_free_length()
+    sol = program.solve(program.build(torque_maps(chain, q, ends), zero))
+    if not sol.present or sol.k is None:
+        return lay, source
+    moved, worst = balance_zero_free_length(chain, ends, sol.k, q)
+    scale = float(np.abs(torque_maps(chain, q, ends).gravity).max()) or 1.0
+    if worst > 1e-7 * scale:
+        return lay, source + "; no exact zero-free-length balance found near them"
+    lay.attachment = [attachment_of(mech, a, e) for a, e in zip(lay.attachment, moved, strict=True)]
+    return lay, source + ", moved to the exact zero-free-length balance (least squares)"
+
+
+def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> SpringFitResult:
+    r"""Fit real springs to a mechanism by linear programming (cvxpy) and an outer search.
+
+    For fixed attachments the residual joint torque is linear in (k, k L0, F0)
+    (:mod:`solvers.fit.torques`), so the inner problem is an LP (an SOCP for ``rms``);
+    Powell's method moves the attachments around it.
+
+    Parameters
+    ----------
+    problem : SpringFitProblem
+        Mechanism, springs with bounds (and attachments or candidates), workspace, objective.
+    progress : Progress
+        Called with (fraction, stage) during the outer search.
+
+    Returns
+    -------
+    SpringFitResult
+        Springs (k [N/m], L0 [m], F0 [N], attachments), residuals over the fit and check
+        postures (N m and fractions of the unbalanced gravity torque), the ideal
+        zero-free-length residual, cvxpy's status, and the energy-based verification.
+    """
+    mech = problem.mechanism
+    g = problem.gravity
+    chain = chain_of(mech, g)
+    ws = problem.workspace
+    progress(0.0, "start")
+    closed = closed_form(mech, problem.springs, g)
+    source = WANG_KONG if closed else "request attachments"
+    if closed and len(closed) < len(problem.springs):
+        source += " for springs without attachments, request attachments for the others"
+    lay, source = _start(problem, chain, layout(problem, closed), source)
+    cols = lay.columns
+    q_fit, q_check = fit_postures(ws), check_postures(ws)
+    ends = [ends_of(mech, a) for a in lay.attachment]
+
+    ideal, _, ideal_check = _fit(chain, q_fit, q_check, ends, cols.zero_free_length(),
+                                 problem.model_copy(update={"objective": "minimax"}))
+    ideal_stats = None
+    if ideal.present and ideal.k is not None:
+        ideal_stats = stats(ideal_check.residual(ideal.k, ideal.preload), ideal_check.gravity)
+    sol, _, check = _fit(chain, q_fit, q_check, ends, cols, problem)
+    start_stats = None
+    if sol.present and sol.k is not None:
+        start_stats = stats(check.residual(sol.k, sol.preload), check.gravity)
+
+    movable = [c for c in range(cols.m) if not cols.candidate[c]]
+    report = SearchReport(enabled=False, evaluations=0, start_objective=sol.value,
+                          objective=sol.value, message="search disabled")
+    if problem.search.enabled and movable:
+        out = search(chain, halton(ws, problem.search.samples, seed=2), ends, movable, cols,
+                     objective=problem.objective, residual_bound=problem.residual_bound,
+                     selection_weight=problem.selection_weight, radius=problem.search.radius,
+                     max_evaluations=problem.search.max_evaluations,
+                     q_constraint=np.concatenate([q_fit, q_check]),
+                     progress=lambda f, s: progress(0.05 + 0.85 * f, s))
+        report = SearchReport(enabled=True, evaluations=out.evaluations,
+                              start_objective=out.start, objective=out.best, message=out.message)
+        trial, _, _ = _fit(chain, q_fit, q_check, out.ends, cols, problem)
+        # The search samples fewer postures; keep its move only if the full fit agrees.
+        if trial.present and (not sol.present or (trial.value or 0) <= (sol.value or 0)):
+            sol, ends = trial, out.ends
+    progress(0.9, "final fit")
+
+    keep = list(range(cols.m))
+    if cols.candidate.any() and sol.present and sol.k is not None:
+        keep = _selected(cols, sol.k)
+        if not keep:
+            return _empty(problem, "no_springs", sol.status, ideal_stats, source, report)
+        cols = cols.subset(keep)
+        ends = [ends[c] for c in keep]
+        sol, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
+    if not sol.present or sol.k is None or sol.L0 is None or sol.F0 is None:
+        return _empty(problem, _code(sol.status), sol.status, ideal_stats, source, report)
+
+    atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
+    real = [RealSpring(a, float(k), float(L0), float(F0))
+            for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)]
+    maps = torque_maps(chain, q_fit, ends)
+    residual = torque_by_differences(mech, q_check, real, g)
+    gravity = torque_by_differences(mech, q_check, real, g, with_springs=False)
+    scale = float(np.abs(gravity).max()) or 1.0
+    verification = residual_verification(
+        residual, scale=scale, tolerance=problem.tolerance,
+        relative_to="largest unbalanced gravity joint torque over the check postures",
+        method="central differences (h = 1e-5 rad) of the total potential energy (gravity of "
+        "the centres of mass + k/2 (s - L0)^2 + F0 (s - L0) per spring) at the check postures, "
+        "from the request's frames, not the fit's torque maps",
+        energy=potential(mech, q_check, real, g),
+    )
+    feasible = verification.passed
+    fitted = _springs(mech, q_check, problem, lay, keep, real)
+    path = _path(chain, ws, ends, sol, [ends_of(mech, a) for a in lay.attachment], ideal)
+    progress(1.0, "done")
+    return SpringFitResult(
+        feasible=feasible,
+        reason=None if feasible else REASONS["not_verified"],
+        verification=verification,
+        status=sol.status,
+        objective=problem.objective,
+        objective_value=sol.value,
+        springs=fitted,
+        samples=stats(maps.residual(sol.k, sol.preload), maps.gravity),
+        check=stats(residual, gravity),
+        start=start_stats,
+        ideal=ideal_stats,
+        ideal_source=source,
+        search=report,
+        path=path,
+    )
+
+
+def _selected(cols: program.Columns, k: Array) -> list[int]:
+    """Fixed columns, plus the strongest candidate of each group if it is used at all."""
+    keep = [c for c in range(cols.m) if not cols.candidate[c]]
+    for grp in cols.groups:
+        best = max(grp, key=lambda c: k[c])
+        if k[best] > SELECTED * cols.k_max[best]:
+            keep.append(best)
+    return sorted(keep)
+
+
+def _springs(mech: MechanismModel, q: Array, problem: SpringFitProblem, lay: Layout,
+             keep: list[int], real: list[RealSpring]) -> list[FittedSpring]:
+    s = spring_lengths(mech, q, real)
+    out: list[FittedSpring] = []
+    for j, (c, sp) in enumerate(zip(keep, real, strict=True)):
+        x = s[:, j] - sp.free_length
+        force = sp.rate * x + sp.initial_tension
+        out.append(FittedSpring(
+            index=lay.spring[c], used=True, candidate=lay.candidate[c], rate=sp.rate,
+            free_length=sp.free_length, initial_tension=sp.initial_tension,
+            attachment=sp.attachment, length=[float(s[:, j].min()), float(s[:, j].max())],
+            extension=[float(x.min()), float(x.max())],
+            force=[float(force.min()), float(force.max())],
+        ))
+    used = {f.index for f in out}
+    for i in range(len(problem.springs)):
+        if i not in used:
+            first = lay.spring.index(i)
+            out.append(FittedSpring(index=i, used=False, rate=0.0, free_length=0.0,
+                                    initial_tension=0.0, attachment=lay.attachment[first],
+                                    length=[0.0, 0.0], extension=[0.0, 0.0], force=[0.0, 0.0]))
+    return sorted(out, key=lambda f: f.index)
+
+
+def _path(chain: Chain, ws: object, ends: list[Ends], sol: program.FitSolution,
+          start: list[Ends], ideal: program.FitSolution) -> TorquePath:
+    from schemas.fit import Workspace
+
+    assert isinstance(ws, Workspace) and sol.k is not None
+    q = path_postures(ws)
+    maps = torque_maps(chain, q, ends)
+    ideal_res = None
+    if ideal.present and ideal.k is not None and len(start) == ideal.k.size:
+        ideal_res = torque_maps(chain, q, start).residual(ideal.k, ideal.preload).tolist()
+    return TorquePath(joint_deg=np.degrees(q).tolist(), gravity=maps.gravity.tolist(),
+                      residual=maps.residual(sol.k, sol.preload).tolist(),
+                      ideal_residual=ideal_res)
+
+
+def _empty(problem: SpringFitProblem, code: str, status: str, ideal: ResidualStats | None,
+           source: str, report: SearchReport) -> SpringFitResult:
+    """A result without springs: cvxpy found no design (or the selection dropped all)."""
+    return SpringFitResult(feasible=False, reason=f"{REASONS[code]} (cvxpy status: {status})",
+                           verification=None, status=status, objective=problem.objective,
+                           objective_value=None, springs=[], samples=None, check=None,
+                           start=None, ideal=ideal, ideal_source=source, search=report)
