@@ -468,6 +468,9 @@ class SpringFitResult(ResultBase):
     start: ResidualStats | None = Field(
         description="Real springs at the start attachments, before the outer search (check set)."
     )
+    start_status: str = Field(
+        default="", description="cvxpy's status of the fit at the start attachments."
+    )
     ideal: ResidualStats | None = Field(
         description="Zero-free-length springs at the start attachments (check set)."
     )

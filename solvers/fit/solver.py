@@ -196,7 +196,7 @@ def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> Spr
     if ideal.present and ideal.k is not None:
         ideal_stats = stats(ideal_check.residual(ideal.k, ideal.preload), ideal_check.gravity)
     sol, _, check = _fit(chain, q_fit, q_check, ends, cols, problem)
-    start_stats = None
+    start_stats, start_status = None, sol.status
     if sol.present and sol.k is not None:
         start_stats = stats(check.residual(sol.k, sol.preload), check.gravity)
 
@@ -259,6 +259,7 @@ def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> Spr
         samples=stats(maps.residual(sol.k, sol.preload), maps.gravity),
         check=stats(residual, gravity),
         start=start_stats,
+        start_status=start_status,
         ideal=ideal_stats,
         ideal_source=source,
         search=report,
