@@ -32,6 +32,9 @@ from schemas.common import (
 MAX_LINKS = 10
 """Largest n (ground included) accepted by either problem type."""
 
+SEARCH_UP_TO = 6
+"""Largest n of the verified search (n = 6 solves 4,096 arrangements; n = 7, 170,000)."""
+
 LinkIndex = Annotated[int, Field(ge=1, le=MAX_LINKS, description="Link number, 1 = ground.")]
 Pair = Annotated[
     list[LinkIndex],
@@ -214,6 +217,12 @@ class PlanarArmProblem(Model):
     def _rate(cls, v: float | None, info: ValidationInfo) -> float | None:
         if v is None and info.data.get("springs") is None:
             raise ValueError("rate is required without springs")
+        links = info.data.get("links")
+        searching = info.data.get("springs") is None and info.data.get("configuration") is None
+        if searching and links is not None and len(links) + 1 > SEARCH_UP_TO:
+            raise ValueError(
+                f"the verified search (no springs, no configuration) takes n <= {SEARCH_UP_TO}"
+            )
         return v
 
     @field_validator("posture_deg")
@@ -331,7 +340,9 @@ class PlanarTopologyResult(ResultBase):
     """N* and the page of admissible configuration matrices, ranked by R."""
 
     minimum_springs: int = Field(description="N* (eq. 19).")
-    total: int = Field(description="All admissible matrices.")
+    total: int | None = Field(
+        description="All admissible matrices; null when too many to list (n = 10)."
+    )
     offset: int = 0
     count: int = Field(description="Configurations on this page.")
     next_offset: int | None = Field(default=None, description="Offset of the next page.")

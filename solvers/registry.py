@@ -20,6 +20,7 @@ from solvers.progress import Progress
 
 FAMILIES: tuple[str, ...] = (
     "solvers.pulley",
+    "solvers.planar",
     "solvers.fit",
 )
 """Packages whose ``SOLVERS`` lists are registered, in the order they are listed."""

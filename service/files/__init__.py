@@ -33,6 +33,7 @@ class FileUnavailable(LookupError):
 
 FAMILIES: tuple[str, ...] = (
     "service.files.pulley",
+    "service.files.planar",
     "service.files.fit",
 )
 

@@ -30,6 +30,8 @@ from solvers.planar.stiffness import Complex, Real, gravity_blocks
 REASONS = {
     "solved": "The balance equations (15) and (17) are satisfied.",
     "unloaded_gap": "A block carries a load that no spring attachment can cancel.",
+    "inconsistent": "Blocks that are linear in the same attachments demand different values "
+    "of them.",
     "structural": "Fewer independent unknowns reach a set of blocks than the equations "
     "they must satisfy.",
     "no_solution": "No attachment points satisfy the balance equations from any start.",
@@ -99,6 +101,37 @@ class BalanceSystem:
         top = np.hstack([dA.real, dA.imag, dB.real, -dB.imag])
         bot = np.hstack([dA.imag, -dA.real, dB.imag, dB.real])
         return np.vstack([top, bot])
+
+    def inconsistency(self, *, scale: float, tol: float) -> str | None:
+        r"""An exact reason no solution exists, or None: the linear blocks contradict each other.
+
+        Only block :math:`(u^*_j, v^*_j)` holds the product :math:`\bar A_j B_j`; every other
+        block is linear in :math:`(\bar A, B)` with real coefficients. When that linear
+        system has no solution, neither has the whole; this is a proof for this arm, not a
+        count (e.g. K12 and K13 reached only by the same ground springs need
+        :math:`{}^gK_{12}/r_2 = {}^gK_{13}/r_3`).
+        """
+        lin = ~np.any(self.P != 0, axis=1)
+        if not lin.any():
+            return None
+        L = np.hstack([self.QA, self.QB])[lin]
+        rhs = -self.C[lin]
+        if not L.any():
+            res = np.abs(rhs)
+        else:
+            zr = np.linalg.lstsq(L, rhs.real, rcond=None)[0]
+            zi = np.linalg.lstsq(L, rhs.imag, rcond=None)[0]
+            res = np.abs(L @ (zr + 1j * zi) - rhs)
+        if np.max(res) <= tol * scale * 1e3:
+            return None
+        names = [self.blocks[i] for i in np.flatnonzero(lin)]
+        worst = [names[i] for i in np.argsort(-res)[:4] if res[i] > tol * scale * 1e3]
+        listed = ", ".join(f"K{u}{v}" for u, v in worst)
+        return (
+            f"inconsistent: the blocks {listed}, linear in the same attachments, contradict "
+            f"each other (least-squares residual {np.max(res):.4g} N m, "
+            f"{np.max(res) / scale:.3g} of the largest gravity torque)"
+        )
 
     def deficiency(self) -> str | None:
         """A structural reason no solution can exist, or None (a necessary test only).
@@ -305,6 +338,9 @@ def solve_attachments(
     N = len(pairs)
     nothing = np.zeros(N, dtype=complex)
     scale = arm.gravity_scale()
+    why = system.inconsistency(scale=scale, tol=tol)
+    if why is not None:
+        return Attachments("inconsistent", why, nothing, nothing, float("inf"), 0)
     if screen:
         why = system.deficiency()
         if why is not None:
@@ -313,14 +349,15 @@ def solve_attachments(
     rng = np.random.default_rng(seed)
     size = float(np.mean(arm.r[2:])) if arm.n > 2 else 0.1
     found: list[Real] = []
-    best = float("inf")
+    best, reach = float("inf"), 0.0
     for s in range(starts):
         mag = size * (0.5 + rng.random(2 * N))
         ang = rng.uniform(-np.pi, np.pi, 2 * N)
         z = mag * np.exp(1j * ang)
         x0 = pack(z[:N], z[N:])
         x, err = levenberg_marquardt(system, x0, scale=scale, tol=tol)
-        best = min(best, err)
+        if err < best:
+            best, reach = err, float(np.max(np.abs(x)))
         if err <= tol:
             found.append(x)
             if len(found) >= enough:
@@ -332,7 +369,7 @@ def solve_attachments(
     if not found:
         msg = (
             f"no_solution: best residual {best:.3g} of the largest gravity torque "
-            f"from {s + 1} starts"
+            f"from {s + 1} starts, with attachments up to {reach:.3g} m there"
         )
         return Attachments("no_solution", msg, nothing, nothing, best, 0)
     free = 4 * N - _rank(system.jacobian(found[0]))
