@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -169,6 +171,6 @@ def test_envelope_residual_falls_with_points() -> None:
     ns = np.array([100, 200, 400, 800])
     res = [solve(base.model_copy(update={"points": int(n)})).verification.max_residual  # type: ignore[union-attr]
            for n in ns]
-    assert all(b < a for a, b in zip(res, res[1:], strict=False))
+    assert all(b < a for a, b in itertools.pairwise(res))
     slope = np.polyfit(np.log(ns), np.log(res), 1)[0]
     assert -2.3 < slope < -1.7, (slope, res)
