@@ -22,6 +22,7 @@ FAMILIES: tuple[str, ...] = (
     "solvers.pulley",
     "solvers.planar",
     "solvers.fit",
+    "solvers.spherical",
 )
 """Packages whose ``SOLVERS`` lists are registered, in the order they are listed."""
 

@@ -1,0 +1,344 @@
+r"""Wang-Kong springs for a spherical chain: one spring per link, base point above O.
+
+Each link i is balanced on its own (section 3.1 of [1]_): a zero-free-length spring of
+rate k_i from H_i = (0, 0, m_i g / k_i) to the centre of mass P_i (eq. 12) gives
+
+.. math:: V_i = \tfrac12 k_i |\mathbf{P}_i - \mathbf{H}_i|^2 + m_i g P_{iz}
+          = \frac{a_i^2 k_i^2 + b_i^2 k_i^2 + c_i^2 k_i^2 + m_i^2 g^2}{2 k_i}
+          \quad \text{(eqs. 16-18)}
+
+because |P_i| is fixed and the cross term -k_i h P_iz cancels m_i g P_iz. More
+generally an attachment B_i = lambda P_i on the line through O needs
+h = m_i g / (k_i lambda) and gives V_i = k_i lambda^2 |P_i|^2 / 2 + m_i^2 g^2 / (2 k_i lambda^2).
+
+A link on the fixed first axis (link 1, and links after it whose twists are all 0 or
+180 deg) may also use Appendix B: attachment B anywhere on a line from a point of
+the axis through the centre of mass (in the link frame B_xy = lambda c_xy, B_z free),
+base point H = Q + h e_z above a point Q = q u_1 of the axis, h = m g r / (k b) =
+m g / (k lambda). Then |B - Q| is fixed and
+
+.. math:: V = \tfrac12 k (|\mathbf{B} - \mathbf{Q}|^2 + h^2)
+          + u_{1z}\,(m g\, s c_z - k h\, (s B_z - q)),
+
+s = +-1 the sense of z_i along u_1 (eq. A13 is the case q = -s, u_1z = 0).
+A link whose centre of mass cannot change height needs no spring (eqs. 9-10,
+generalized: see :func:`constant_height_reason`).
+
+References
+----------
+.. [1] J. Wang, X. Kong, "A geometric approach to the static balancing of mechanisms
+   constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from schemas.spherical import (
+    SphericalChainProblem,
+    SphericalChainResult,
+    SphericalLink,
+    SphericalLinkReport,
+    SphericalSpring,
+)
+from solvers.progress import Progress, no_progress
+from solvers.spherical.energy import STEP, PointModel, Sampled, sample, sample_postures
+from solvers.spherical.kinematics import frames, height_range, rot_x
+from solvers.verify import residual_verification
+
+Array = NDArray[np.float64]
+
+REASONS = {
+    "ok": "Every link is balanced: the total potential energy is the same in every posture.",
+    "attachment_off_line": (
+        "Link {links}: the requested attachment is not on an admissible line (the line "
+        "through O and the centre of mass; for a link on the fixed first axis, a line from "
+        "a point of that axis through the centre of mass), so no base point balances it."
+    ),
+    "attachment_on_axis": (
+        "Link {links}: the requested attachment lies on the joint axis (or at O), where a "
+        "spring exerts no balancing moment."
+    ),
+    "base_not_above_axis": (
+        "Link {links}: its base point must be right above O (base_offset = 0); only links "
+        "on the fixed first axis may hang their spring above another point of that axis."
+    ),
+    "not_verified": (
+        "The design failed the independent check: energy spread or joint torque over the "
+        "sampled postures exceeds the tolerance."
+    ),
+}
+"""Outcome code -> sentence (``reason`` of the result)."""
+
+TOLERANCE = 1e-6
+"""Largest residual torque accepted, as a fraction of sum m_i g |P_i|."""
+EPS = float(np.finfo(float).eps)
+_GEOM_TOL = 1e-9
+"""Relative tolerance of the geometric tests (on-axis, on-line, vertical)."""
+
+
+def _vertical(alpha: float) -> bool:
+    return abs(math.sin(alpha)) <= _GEOM_TOL
+
+
+def on_first_axis(twists: Array) -> NDArray[np.bool_]:
+    """True for links that turn about the fixed first axis (twists 2..i all 0 or 180 deg)."""
+    out = np.zeros(len(twists), dtype=bool)
+    for i in range(len(twists)):
+        out[i] = all(_vertical(a) for a in twists[1 : i + 1])
+    return out
+
+
+def constant_height_reason(com: Array, twists: Array, link: int) -> str | None:
+    """Why the centre of mass of ``link`` (0-based) keeps its height, or None if it does not.
+
+    A point p fixed in frame j keeps its height in every posture iff p = 0; or p lies
+    on joint axis j and its image R_x(alpha_j) p in frame j-1 keeps its height; or
+    every joint axis 1..j is vertical (otherwise turning joint j moves p on a circle
+    about an axis that is, in some posture, not vertical). Eqs. (9)-(10) are the case j = 1.
+    """
+    p = np.asarray(com, dtype=float)
+    scale = max(float(np.linalg.norm(p)), 1e-300)
+    path: list[str] = []
+    j = link
+    while True:
+        if float(np.linalg.norm(p)) <= _GEOM_TOL * scale:
+            end = "the centre of mass is at O" if not path else "that point is O"
+            return "; ".join([*path, end]) + ", so it never changes height"
+        if all(_vertical(a) for a in twists[: j + 1]):
+            axes = "the first joint axis is" if j == 0 else f"joint axes 1..{j + 1} are all"
+            return "; ".join([*path, f"{axes} vertical"]) + ", so its height never changes"
+        if math.hypot(p[0], p[1]) > _GEOM_TOL * scale:
+            return None
+        if j == 0:
+            path.append("the centre of mass lies on the fixed first joint axis")
+            return "; ".join(path) + ", so it does not move"
+        path.append(f"it lies on the axis of joint {j + 1}, a point of link {j}")
+        p = rot_x(twists[j]) @ p
+        j -= 1
+
+
+@dataclass
+class LinkDesign:
+    """The design of one link's spring (or why it needs none)."""
+
+    link: int  # 0-based
+    needs_spring: bool
+    why: str
+    height: tuple[float, float]
+    energy: float = 0.0
+    attachment: Array = field(default_factory=lambda: np.zeros(3))
+    base_point: Array = field(default_factory=lambda: np.zeros(3))
+    base_height: float = 0.0
+    ratio: float = 1.0
+    length: tuple[float, float] | None = None  # exact range; None when inadmissible
+    code: str = "ok"
+
+
+def _spring_lengths(
+    beta: Array, h: float, q_local: Array, z_q: float, twists: Array, link: int
+) -> tuple[float, float]:
+    """Exact range of |B - H|: |B - H|^2 = |B - Q|^2 + h^2 - 2 h (z_B - z_Q), z_B over its range."""
+    zlo, zhi = height_range(beta, twists, link)
+    base = float(np.dot(beta - q_local, beta - q_local)) + h * h + 2.0 * h * z_q
+    ends = [max(base - 2.0 * h * z, 0.0) for z in (zlo, zhi)]
+    return math.sqrt(min(ends)), math.sqrt(max(ends))
+
+
+def design_link(
+    spec: SphericalLink, k: float, twists: Array, link: int, gravity: float, fixed_axis: bool
+) -> LinkDesign:
+    """The spring of one link: H_i, B_i, h, its energy and its length range."""
+    c = np.asarray(spec.com, dtype=float)
+    m = spec.mass
+    height = height_range(c, twists, link)
+    why = constant_height_reason(c, twists, link)
+    if why is not None:
+        # Unsprung: its energy is its weight times its fixed height (the m_1 g c_1 of eq. A4).
+        return LinkDesign(link, False, why, height, energy=m * gravity * height[0])
+    why = f"its centre of mass moves between heights {height[0]:.6g} m and {height[1]:.6g} m"
+    opt = spec.spring
+    beta = c.copy() if opt is None or opt.attachment is None else np.asarray(opt.attachment)
+    q = 0.0 if opt is None else opt.base_offset
+    R0 = frames(twists[: link + 1], np.zeros(link + 1))
+    u1 = R0[0] @ np.array([0.0, 0.0, 1.0])  # first joint axis, base frame
+    s = float(u1 @ (R0[link] @ np.array([0.0, 0.0, 1.0])))  # z_i along +-u_1 when fixed_axis
+    scale = float(np.linalg.norm(c))
+    code = "ok"
+    if fixed_axis:
+        cxy, bxy = c[:2], beta[:2]
+        lam = float(bxy @ cxy / (cxy @ cxy))
+        off = float(np.linalg.norm(bxy - lam * cxy))
+        q_local = np.array([0.0, 0.0, q * s])
+    else:
+        lam = float(beta @ c / (c @ c))
+        off = float(np.linalg.norm(beta - lam * c))
+        q_local = q * (R0[link].T @ u1)
+        if q != 0.0:
+            code = "base_not_above_axis"
+    if off > _GEOM_TOL * scale:
+        code = "attachment_off_line"
+    elif abs(lam) <= _GEOM_TOL:
+        code = "attachment_on_axis"
+    h = m * gravity / (k * lam) if abs(lam) > _GEOM_TOL else m * gravity / k
+    H = q * u1 + np.array([0.0, 0.0, h])
+    d = LinkDesign(link, True, why, height, attachment=beta, base_point=H, base_height=h,
+                   ratio=lam, code=code)
+    if code != "ok":
+        return d
+    z_q = q * float(u1[2])
+    d.length = _spring_lengths(beta, h, q_local, z_q, twists, link)
+    if fixed_axis:
+        bq = beta - q_local
+        d.energy = 0.5 * k * (float(bq @ bq) + h * h) + float(u1[2]) * (
+            m * gravity * s * c[2] - k * h * (s * beta[2] - q)
+        )
+    else:
+        d.energy = 0.5 * k * lam * lam * float(c @ c) + (m * gravity) ** 2 / (2 * k * lam * lam)
+    return d
+
+
+def design_chain(
+    links: list[SphericalLink], rates: list[float], gravity: float
+) -> list[LinkDesign]:
+    """Every link's design (section 3.1 and Appendix B of [1]_)."""
+    twists = np.radians([lk.twist_deg for lk in links])
+    fixed = on_first_axis(twists)
+    return [
+        design_link(lk, rates[i], twists, i, gravity, bool(fixed[i])) for i, lk in enumerate(links)
+    ]
+
+
+def point_model(
+    links: list[SphericalLink], rates: list[float], designs: list[LinkDesign], gravity: float
+) -> PointModel:
+    """The chain as masses and springs at points, for :mod:`solvers.spherical.energy`."""
+    return PointModel(
+        twists=np.radians([lk.twist_deg for lk in links]),
+        masses=np.array([lk.mass for lk in links]),
+        coms=np.array([lk.com for lk in links], dtype=float),
+        rates=np.array([rates[i] if d.needs_spring else 0.0 for i, d in enumerate(designs)]),
+        attachments=np.array([d.attachment for d in designs]),
+        base_points=np.array([d.base_point for d in designs]),
+        gravity=gravity,
+    )
+
+
+def torque_scale(model: PointModel) -> float:
+    """sum m_i g |P_i| (+ extra points): a bound on any gravity joint torque [N m]."""
+    s = float(np.sum(model.masses * np.linalg.norm(model.coms, axis=1)))
+    if model.extra_masses is not None and model.extra_points is not None:
+        s += float(np.sum(np.abs(model.extra_masses) * np.linalg.norm(model.extra_points, axis=1)))
+    return max(model.gravity * s, 1e-12)
+
+
+def assemble(
+    links: list[SphericalLink],
+    rates: list[float],
+    designs: list[LinkDesign],
+    model: PointModel,
+    got: Sampled,
+) -> SphericalChainResult:
+    """The result from the designs and what the sampled postures show."""
+    scale = torque_scale(model)
+    total = got.link_energy.sum(-1)
+    # Round-off of V bounds how flat a computed energy, and how small a central
+    # difference of it, can be: both tolerances carry that floor.
+    v_max = float(np.max(np.abs(got.link_energy).sum(-1)))
+    e_tol = TOLERANCE * scale + 64 * EPS * v_max
+    t_tol = TOLERANCE + 64 * EPS * v_max / (STEP * scale)
+    ver = residual_verification(
+        got.torque,
+        scale=scale,
+        relative_to="sum of m_i g |P_i| (a bound on any gravity joint torque)",
+        method=(
+            f"total potential from point positions (transforms R_x(alpha) R_z(theta)) at "
+            f"{got.torque.shape[0]} random postures; joint torques by central differences"
+        ),
+        tolerance=t_tol,
+        energy=total,
+        energy_tolerance=e_tol,
+    ).model_copy(update={"samples": int(got.torque.shape[0])})  # postures, not joint-postures
+    spread = got.link_energy.max(0) - got.link_energy.min(0)
+    springs: list[SphericalSpring] = []
+    reports: list[SphericalLinkReport] = []
+    bad: dict[str, list[int]] = {}
+    energies: list[float] = []
+    for i, d in enumerate(designs):
+        energy = d.energy if d.code == "ok" else float(got.link_energy[:, i].mean())
+        energies.append(energy)
+        why = d.why if d.code == "ok" else d.why + "; " + REASONS[d.code].format(links=i + 1)
+        reports.append(SphericalLinkReport(
+            link=i + 1, needs_spring=d.needs_spring, why=why, height_min=d.height[0],
+            height_max=d.height[1], energy=energy, energy_spread=float(spread[i]),
+        ))
+        if not d.needs_spring:
+            continue
+        if d.code != "ok":
+            bad.setdefault(d.code, []).append(i + 1)
+        lo, hi = d.length if d.length is not None else (
+            float(got.spring_length[:, i].min()), float(got.spring_length[:, i].max())
+        )
+        springs.append(SphericalSpring(
+            link=i + 1, rate=rates[i], base_point=[float(x) for x in d.base_point],
+            attachment=[float(x) for x in d.attachment], base_height=d.base_height,
+            attachment_ratio=d.ratio, length_min=lo, length_max=hi, force_max=rates[i] * hi,
+            admissible=d.code == "ok",
+        ))
+    code = next(iter(bad), "ok")
+    if code == "ok" and not ver.passed:
+        code = "not_verified"
+    which = ", ".join(map(str, bad.get(code, [])))
+    reason = None if code == "ok" else REASONS[code].format(links=which)
+    return SphericalChainResult(
+        feasible=code == "ok",
+        reason=reason,
+        verification=ver,
+        status=code,
+        springs=springs,
+        unsprung_links=[d.link + 1 for d in designs if not d.needs_spring],
+        link_energies=energies,
+        energy=float(sum(energies)),
+        links=reports,
+        max_joint_torque=ver.max_residual_abs,
+    )
+
+
+def solve(
+    problem: SphericalChainProblem, *, progress: Progress = no_progress
+) -> SphericalChainResult:
+    r"""Springs that balance a spherical chain in every posture (section 3.1 of [1]_).
+
+    Parameters
+    ----------
+    problem : SphericalChainProblem
+        Links (twist [deg] as a right-handed rotation about x by +twist, mass [kg],
+        centre of mass in the link frame [m], optional Appendix B spring option),
+        ``rate`` or ``rates`` [N/m], gravity [m/s^2], ``samples`` and ``seed``.
+    progress : Progress, optional
+        Called at the start of the design and of the verification.
+
+    Returns
+    -------
+    SphericalChainResult
+        ``springs`` (H_i in the base frame, B_i in the link frame, length range and
+        largest force), ``unsprung_links``, ``link_energies`` (eqs. 16-18),
+        ``energy``, per-link reports, and the verification: energy spread and largest
+        finite-difference joint torque over ``samples`` random postures.
+
+    References
+    ----------
+    .. [1] J. Wang, X. Kong, Mech. Mach. Theory 140 (2019) 305-320.
+    """
+    progress(0.0, "design")
+    rates = problem.stiffness()
+    designs = design_chain(problem.links, rates, problem.gravity)
+    progress(0.3, "verification")
+    model = point_model(problem.links, rates, designs, problem.gravity)
+    got = sample(model, sample_postures(len(problem.links), problem.samples, problem.seed))
+    progress(1.0, "done")
+    return assemble(problem.links, rates, designs, model, got)

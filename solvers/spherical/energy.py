@@ -1,0 +1,137 @@
+r"""Independent check of a spherical chain design: its potential over sampled postures.
+
+The potential is summed from point positions only: each centre of mass P_i and
+attachment B_i is carried to the base frame by the transforms of
+:mod:`solvers.spherical.kinematics`, and
+
+.. math:: V(\boldsymbol\theta) = \sum_i m_i g P_{iz}
+          + \sum_{i\ \mathrm{sprung}} \tfrac12 k_i |\mathbf{B}_i - \mathbf{H}_i|^2 .
+
+Joint torques are central differences of V. Nothing here uses the design formulas
+(h = m g / k, the constant energies), so a wrong design shows up as spread and torque.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from solvers.spherical.kinematics import iter_frames
+
+Array = NDArray[np.float64]
+
+STEP = 1e-5
+"""Central-difference step in the joint angles [rad]."""
+
+
+@dataclass(frozen=True)
+class PointModel:
+    """Masses and springs of one chain, as points fixed in the link frames.
+
+    ``extra_*`` are point masses fixed in link frames (e.g. taken from substituted
+    bodies), kept apart from the links so a composition is checked without eqs. (22)-(23).
+    """
+
+    twists: Array  # (n,) rad
+    masses: Array  # (n,)
+    coms: Array  # (n, 3) in the link frames
+    rates: Array  # (n,), 0 where unsprung
+    attachments: Array  # (n, 3) in the link frames
+    base_points: Array  # (n, 3) in the base frame
+    gravity: float
+    extra_links: NDArray[np.int_] | None = None  # (p,) 0-based link of each point mass
+    extra_masses: Array | None = None  # (p,)
+    extra_points: Array | None = None  # (p, 3) in that link's frame
+
+
+def _extra_by_link(model: PointModel) -> dict[int, list[int]]:
+    extra: dict[int, list[int]] = {}
+    if model.extra_links is not None:
+        for p, link in enumerate(model.extra_links):
+            extra.setdefault(int(link), []).append(p)
+    return extra
+
+
+def link_energy(
+    model: PointModel, i: int, R: Array, extra: dict[int, list[int]]
+) -> tuple[Array, Array]:
+    """V_i and |B_i - H_i|^2 of link i (0-based) for frames R (3, 3, B) of that link."""
+    Pz = model.coms[i] @ R[2]  # height of the centre of mass
+    d = np.einsum("rkb,k->rb", R, model.attachments[i]) - model.base_points[i][:, None]
+    L2 = np.einsum("rb,rb->b", d, d)
+    V = model.gravity * model.masses[i] * Pz + 0.5 * model.rates[i] * L2
+    if i in extra and model.extra_masses is not None and model.extra_points is not None:
+        pts = extra[i]
+        z = model.extra_points[pts] @ R[2]  # heights of the extra points, (p, B)
+        V = V + model.gravity * (model.extra_masses[pts] @ z)
+    return V, L2
+
+
+def evaluate(model: PointModel, cos_t: Array, sin_t: Array) -> tuple[Array, Array]:
+    """V_i per link and squared spring lengths |B_i - H_i|^2, both shape (n, B).
+
+    ``cos_t``, ``sin_t`` have shape (n, B): one row per joint, B postures. V_i is the
+    weight of link i (and of the extra points it carries) times height, plus its
+    spring's energy.
+    """
+    n, B = cos_t.shape
+    V = np.empty((n, B))
+    L2 = np.empty((n, B))
+    extra = _extra_by_link(model)
+    for i, R in enumerate(iter_frames(model.twists, cos_t, sin_t)):
+        V[i], L2[i] = link_energy(model, i, R, extra)
+    return V, L2
+
+
+def link_potentials(model: PointModel, thetas: Array) -> Array:
+    """V_i per link at postures ``thetas`` (N, n): shape (N, n)."""
+    th = np.asarray(thetas, dtype=float).T
+    return evaluate(model, np.cos(th), np.sin(th))[0].T
+
+
+def sample_postures(n: int, samples: int, seed: int) -> Array:
+    """``samples`` postures with every theta_i uniform in [0, 2 pi): shape (samples, n)."""
+    return np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, size=(samples, n))
+
+
+@dataclass(frozen=True)
+class Sampled:
+    """What the sampled postures show."""
+
+    link_energy: Array  # (samples, n) V_i
+    torque: Array  # (samples, n) dV/dtheta_j by central differences
+    spring_length: Array  # (samples, n) |B_i - H_i|
+
+
+def sample(model: PointModel, thetas: Array, *, step: float = STEP) -> Sampled:
+    """Potentials, central-difference torques and spring lengths at ``thetas`` (N, n).
+
+    dV/dtheta_j = (V(theta + step e_j) - V(theta - step e_j)) / (2 step). Turning joint
+    j moves only links j..n, so both shifted batches start from the unshifted frame
+    j - 1 and sum the potentials of links j..n only (the others cancel exactly).
+    """
+    N, n = thetas.shape
+    c, s = np.cos(thetas.T), np.sin(thetas.T)  # (n, N)
+    extra = _extra_by_link(model)
+    V = np.empty((n, N))
+    L2 = np.empty((n, N))
+    Rs = []
+    for i, R in enumerate(iter_frames(model.twists, c, s)):
+        V[i], L2[i] = link_energy(model, i, R, extra)
+        Rs.append(R)
+    cd, sd = math.cos(step), math.sin(step)
+    torque = np.empty((N, n))
+    for j in range(n):
+        cj = np.concatenate([c[j] * cd - s[j] * sd, c[j] * cd + s[j] * sd])
+        sj = np.concatenate([s[j] * cd + c[j] * sd, s[j] * cd - c[j] * sd])
+        cb = np.concatenate([cj[None], np.tile(c[j + 1 :], 2)])
+        sb = np.concatenate([sj[None], np.tile(s[j + 1 :], 2)])
+        prev = None if j == 0 else np.concatenate([Rs[j - 1], Rs[j - 1]], axis=-1)
+        dV = np.zeros(2 * N)
+        for row, R in enumerate(iter_frames(model.twists, cb, sb, start=j, prev=prev)):
+            dV += link_energy(model, j + row, R, extra)[0]
+        torque[:, j] = (dV[:N] - dV[N:]) / (2.0 * step)
+    return Sampled(V.T, torque, np.sqrt(L2.T))

@@ -1,0 +1,322 @@
+"""Wang and Kong 2019, section 3 and Appendices A-B: spherical chains, one spring per link."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+from pydantic import ValidationError
+
+from schemas.spherical import MAX_LINKS, SphericalChainProblem, SphericalChainResult
+from solvers.spherical import chain
+from solvers.spherical.energy import link_potentials, sample_postures
+from solvers.spherical.kinematics import frames, height_range, rot_x, rot_z
+
+EXAMPLES = Path("/work/shared/contract/examples")
+G = 9.81
+
+
+def problem(links: list[dict[str, Any]], **kw: Any) -> SphericalChainProblem:
+    kw.setdefault("rate", 250.0)
+    return SphericalChainProblem.model_validate({"type": "spherical_chain", "links": links, **kw})
+
+
+def paper_energy(m: float, com: list[float], k: float, g: float = G) -> float:
+    """Eqs. (16)-(18): (a^2 k^2 + b^2 k^2 + c^2 k^2 + m^2 g^2) / 2k."""
+    a, b, c = com
+    return (a * a * k * k + b * b * k * k + c * c * k * k + m * m * g * g) / (2 * k)
+
+
+def _assert_balanced(res: SphericalChainResult) -> None:
+    assert res.feasible, (res.status, res.reason)
+    assert res.verification is not None and res.verification.passed, res.verification
+
+
+def test_contract_example_spherical_chain_3() -> None:
+    body = json.loads((EXAMPLES / "spherical-chain-3.json").read_text())
+    prob = SphericalChainProblem.model_validate(body["problem"])
+    res = chain.solve(prob)
+    _assert_balanced(res)
+    assert res.unsprung_links == []
+    for spring, link in zip(res.springs, prob.links, strict=True):
+        # Eq. (12): H_i = (0, 0, m_i g / k) and the spring on the centre of mass.
+        assert spring.base_point == pytest.approx([0, 0, link.mass * G / 250.0], abs=1e-15)
+        assert spring.attachment == link.com
+        assert spring.force_max == pytest.approx(250.0 * spring.length_max)
+    expected = [paper_energy(lk.mass, lk.com, 250.0) for lk in prob.links]
+    assert res.link_energies == pytest.approx(expected, rel=1e-12)
+    assert res.energy == pytest.approx(sum(expected), rel=1e-12)
+    assert res.verification.samples == 1000
+    assert res.verification.energy_spread is not None and res.verification.energy_spread < 1e-9
+    # The result survives a JSON round trip.
+    assert SphericalChainResult.model_validate_json(res.model_dump_json()) == res
+
+
+def test_transforms_match_convention() -> None:
+    """Frame i = frame i-1 . R_x(+twist_i) . R_z(theta_i), right-handed (eqs. 3 and 6)."""
+    tw, th = math.radians(30.0), math.radians(40.0)
+    a, b, c = 0.1, 0.2, 0.3
+    P = frames([tw], [[th]])[0, 0] @ [a, b, c]
+    # Eq. (6), printed with this sign convention.
+    C, S = math.cos, math.sin
+    eq6 = [a * C(th) - b * S(th), b * C(th) * C(tw) - c * S(tw) + a * C(tw) * S(th),
+           c * C(tw) + b * C(th) * S(tw) + a * S(th) * S(tw)]
+    assert pytest.approx(eq6, abs=1e-15) == P
+    # The first axis for twist -90 deg is +y, as in eq. (13).
+    assert (rot_x(-math.pi / 2) @ [0, 0, 1]) == pytest.approx([0, 1, 0], abs=1e-15)
+    assert rot_z(0.3) @ rot_z(-0.3) == pytest.approx(np.eye(3))
+
+
+def test_wangkong2019_eq13_first_link_horizontal() -> None:
+    """Eq. (13) is this convention with first twist -90 deg: P_1 = (aC - bS, c, -aS - bC)."""
+    a, b, c = 0.12, 0.04, 0.18
+    for th in np.linspace(0, 2 * np.pi, 7):
+        P = frames([-np.pi / 2], [[th]])[0, 0] @ [a, b, c]
+        C, S = math.cos(th), math.sin(th)
+        assert pytest.approx([a * C - b * S, c, -a * S - b * C], abs=1e-15) == P
+
+
+link_st = st.fixed_dictionaries({
+    "twist_deg": st.floats(-180, 180),
+    "mass": st.floats(0.05, 20),
+    "com": st.lists(st.floats(-0.5, 0.5), min_size=3, max_size=3),
+})
+
+
+@pytest.mark.parametrize(
+    "first_twist", [0.0, -90.0, 35.0], ids=["vertical", "horizontal", "tilted"]
+)
+@given(links=st.lists(link_st, min_size=1, max_size=6), k=st.floats(10, 5000))
+def test_wangkong2019_eqs16_18_random_chains(
+    first_twist: float, links: list[dict[str, Any]], k: float
+) -> None:
+    links[0] = {**links[0], "twist_deg": first_twist}
+    prob = problem(links, rate=k, samples=200)
+    res = chain.solve(prob)
+    _assert_balanced(res)
+    for i, lk in enumerate(prob.links):
+        if i + 1 in res.unsprung_links:
+            continue
+        assert res.link_energies[i] == pytest.approx(paper_energy(lk.mass, lk.com, k), rel=1e-9)
+    if first_twist == 0.0:
+        # Eq. (10): a vertical first axis needs no spring; its energy is m g c (eq. A4).
+        assert 1 in res.unsprung_links
+        assert res.link_energies[0] == pytest.approx(prob.links[0].mass * G * prob.links[0].com[2])
+    else:
+        # Eq. (9): otherwise only a centre of mass on the axis needs none.
+        a, b, c = prob.links[0].com
+        assert (1 in res.unsprung_links) == (math.hypot(a, b) <= 1e-9 * math.hypot(a, b, c))
+    # Independent: the sampled mean energy equals the design's constant.
+    assert res.verification is not None and res.verification.energy_spread is not None
+    assert res.verification.energy_spread <= 1e-9 * max(1.0, res.energy)
+
+
+def test_wangkong2019_eq7_tilted_link_without_spring_swings() -> None:
+    """Without a spring, a tilted first link's energy swings by 2 m g sin(alpha) sqrt(a^2 + b^2)."""
+    m, com, alpha = 1.3, [0.11, -0.07, 0.2], math.radians(35.0)
+    prob = problem([{"twist_deg": 35.0, "mass": m, "com": com}])
+    designs = chain.design_chain(prob.links, [250.0], G)
+    model = replace(chain.point_model(prob.links, [250.0], designs, G), rates=np.zeros(1))
+    th = np.linspace(0, 2 * np.pi, 20001)[:, None]
+    V = link_potentials(model, th)[:, 0]
+    swing = 2 * m * G * math.sin(alpha) * math.hypot(com[0], com[1])
+    assert V.max() - V.min() == pytest.approx(swing, rel=1e-7)
+    # The exact height range agrees: m g (z_max - z_min) is the same swing.
+    lo, hi = height_range(com, [alpha], 0)
+    assert m * G * (hi - lo) == pytest.approx(swing, rel=1e-12)
+    # With the spring, the swing is gone.
+    res = chain.solve(prob)
+    _assert_balanced(res)
+    assert res.links[0].energy_spread < 1e-12
+
+
+def test_wangkong2019_eq9_com_on_axis_needs_no_spring() -> None:
+    res = chain.solve(problem([{"twist_deg": 50.0, "mass": 1.0, "com": [0, 0, 0.3]},
+                               {"twist_deg": 0.0, "mass": 1.0, "com": [0.0, 0.0, -0.2]},
+                               {"twist_deg": 70.0, "mass": 1.0, "com": [0.1, 0.0, 0.0]}]))
+    _assert_balanced(res)
+    assert res.unsprung_links == [1, 2]
+    assert "fixed first joint axis" in res.links[0].why
+    assert res.links[2].needs_spring
+
+
+def test_wangkong2019_appendix_a1_yaw_roll() -> None:
+    """A1-A4: vertical first axis, horizontal second: one spring, V = eq. (A4)."""
+    l1 = {"twist_deg": 0.0, "mass": 0.8, "com": [0.05, 0.02, 0.1]}
+    l2 = {"twist_deg": -90.0, "mass": 0.6, "com": [0.1, 0.2, 0.3]}
+    res = chain.solve(problem([l1, l2], rate=400.0))
+    _assert_balanced(res)
+    assert res.unsprung_links == [1] and [s.link for s in res.springs] == [2]
+    a4 = paper_energy(0.6, l2["com"], 400.0) + 0.8 * G * 0.1
+    assert res.energy == pytest.approx(a4, rel=1e-12)
+
+
+def test_vertical_axes_chain_needs_no_springs() -> None:
+    links = [{"twist_deg": t, "mass": 1.0, "com": [0.1, 0.2, 0.3]} for t in (0.0, 180.0, 0.0)]
+    res = chain.solve(problem(links))
+    _assert_balanced(res)
+    assert res.unsprung_links == [1, 2, 3] and res.springs == []
+
+
+def test_wangkong2019_appendix_a13_pitch_roll_offset_base() -> None:
+    """(A11)-(A13): horizontal first axis, H_1 = (0, -s, m g / k): V has 2 c s k^2 + s^2 k^2."""
+    a, b, c, m, k, s_ = 0.1, 0.05, 0.2, 1.1, 300.0, 0.07
+    links = [{"twist_deg": -90.0, "mass": m, "com": [a, b, c], "spring": {"base_offset": -s_}},
+             {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.1, 0.1]}]
+    res = chain.solve(problem(links, rate=k))
+    _assert_balanced(res)
+    assert res.springs[0].base_point == pytest.approx([0, -s_, m * G / k], abs=1e-15)
+    a13 = (a * a * k * k + b * b * k * k + c * c * k * k + G * G * m * m + 2 * c * s_ * k * k
+           + s_ * s_ * k * k) / (2 * k)
+    assert res.link_energies[0] == pytest.approx(a13, rel=1e-12)
+
+
+@given(lam=st.floats(0.2, 3.0), t=st.floats(-0.5, 0.5), q=st.floats(-0.5, 0.5),
+       first=st.floats(10, 170), twist2=st.sampled_from([0.0, 180.0]))
+def test_wangkong2019_appendix_b_fixed_axis_line(
+    lam: float, t: float, q: float, first: float, twist2: float
+) -> None:
+    """B1-B5: on the fixed axis, attach anywhere on T -> P; base point m g r / (k b) above Q."""
+    com = [0.12, -0.05, 0.2]
+    T = np.array([0.0, 0.0, t])
+    B = T + lam * (np.array(com) - T)
+    links = [
+        {"twist_deg": first, "mass": 1.0, "com": [0.0, 0.1, 0.1]},
+        # Link 2 turns about the same fixed axis (twist 0 or 180), so B also applies to it.
+        {"twist_deg": twist2, "mass": 0.9, "com": com,
+         "spring": {"attachment": list(B), "base_offset": q}},
+        {"twist_deg": 60.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]},
+    ]
+    res = chain.solve(problem(links, rate=200.0, samples=200))
+    _assert_balanced(res)
+    spring = next(s for s in res.springs if s.link == 2)
+    r, b = math.hypot(com[0], com[1]), math.hypot(B[0], B[1])
+    assert spring.base_height == pytest.approx(0.9 * G * r / (200.0 * b), rel=1e-12)
+    assert spring.attachment_ratio == pytest.approx(lam, rel=1e-9)
+    # The base point sits right above Q = q u_1 on the first axis.
+    u1 = rot_x(math.radians(first)) @ [0, 0, 1]
+    assert np.array(spring.base_point) - spring.base_height * np.array([0, 0, 1]) == pytest.approx(
+        q * u1, abs=1e-12)
+
+
+def test_wangkong2019_appendix_b_line_through_O_scaled() -> None:
+    """Links off the fixed axis: B = lambda P on the line through O, h = m g / (k lambda)."""
+    com = [0.1, -0.06, 0.14]
+    links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
+             {"twist_deg": 60.0, "mass": 0.7, "com": com,
+              "spring": {"attachment": [0.5 * x for x in com]}}]
+    res = chain.solve(problem(links))
+    _assert_balanced(res)
+    assert res.springs[1].base_point == pytest.approx([0, 0, 0.7 * G / (250.0 * 0.5)])
+    lam = 0.5
+    expect = 250.0 * lam**2 * sum(x * x for x in com) / 2 + (0.7 * G) ** 2 / (2 * 250.0 * lam**2)
+    assert res.link_energies[1] == pytest.approx(expect, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("spring", "code"),
+    [({"attachment": [0.1, 0.0, 0.14]}, "attachment_off_line"),
+     ({"base_offset": 0.05}, "base_not_above_axis"),
+     ({"attachment": [0.0, 0.0, 0.0]}, "attachment_on_axis")],
+)
+def test_wangkong2019_appendix_b_other_links_refused(spring: dict[str, Any], code: str) -> None:
+    """Only the line through O balances a link that is not on the fixed axis."""
+    links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
+             {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14], "spring": spring}]
+    res = chain.solve(problem(links))
+    assert not res.feasible and res.status == code
+    assert res.reason is not None and "Link 2" in res.reason
+    assert res.verification is not None and not res.verification.passed
+    # The verification shows why: link 2's own energy is not constant.
+    assert res.links[1].energy_spread > 1e-3 and res.links[0].energy_spread < 1e-12
+    assert not res.springs[1].admissible
+
+
+@given(links=st.lists(link_st, min_size=1, max_size=5))
+def test_height_and_length_ranges_are_exact(links: list[dict[str, Any]]) -> None:
+    """Sampled heights and spring lengths stay in the exact ranges and come close to their ends."""
+    prob = problem(links, samples=4000, seed=3)
+    res = chain.solve(prob)
+    _assert_balanced(res)
+    twists = np.radians([lk.twist_deg for lk in prob.links])
+    th = sample_postures(len(links), 4000, 3)
+    P = np.einsum("nijk,ik->nij", frames(twists, th), np.array([lk.com for lk in prob.links]))
+    for i, rep in enumerate(res.links):
+        z = P[:, i, 2]
+        assert rep.height_min - 1e-12 <= z.min() and z.max() <= rep.height_max + 1e-12
+        # Uniform sampling reaches near both ends of the exact range.
+        span = rep.height_max - rep.height_min
+        assert z.min() - rep.height_min <= 0.1 * span + 1e-12
+        assert rep.height_max - z.max() <= 0.1 * span + 1e-12
+
+
+def test_spring_lengths_within_range_over_samples() -> None:
+    body = json.loads((EXAMPLES / "spherical-chain-3.json").read_text())["problem"]
+    prob = SphericalChainProblem.model_validate({**body, "samples": 5000})
+    res = chain.solve(prob)
+    designs = chain.design_chain(prob.links, prob.stiffness(), G)
+    model = chain.point_model(prob.links, prob.stiffness(), designs, G)
+    th = sample_postures(3, 5000, 0)
+    R = frames(model.twists, th)
+    d = np.einsum("nijk,ik->nij", R, model.attachments) - model.base_points
+    L = np.linalg.norm(d, axis=-1)
+    for i, s in enumerate(res.springs):
+        assert s.length_min - 1e-12 <= L[:, i].min() and L[:, i].max() <= s.length_max + 1e-12
+        assert L[:, i].max() >= s.length_max - 0.05 * (s.length_max - s.length_min)
+
+
+def test_rates_one_per_link() -> None:
+    links = [{"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]},
+             {"twist_deg": 45.0, "mass": 2.0, "com": [0.0, 0.1, 0.2]}]
+    res = chain.solve(problem(links, rate=None, rates=[100.0, 800.0]))
+    _assert_balanced(res)
+    assert [s.rate for s in res.springs] == [100.0, 800.0]
+    assert res.springs[1].base_point[2] == pytest.approx(2.0 * G / 800.0)
+
+
+def test_posture_length_must_match() -> None:
+    with pytest.raises(ValidationError) as e:
+        problem([{"twist_deg": 0, "mass": 1, "com": [0, 0, 0]}], posture_deg=[0.0, 1.0])
+    assert e.value.errors()[0]["loc"] == ("posture_deg",)
+
+
+_one = {"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]}
+
+
+@pytest.mark.parametrize(
+    ("body", "loc"),
+    [
+        ({"links": [_one], "rate": 0.0}, ("rate",)),
+        ({"links": [_one], "rate": -5.0}, ("rate",)),
+        ({"links": [{**_one, "mass": 0.0}], "rate": 1.0}, ("links", 0, "mass")),
+        ({"links": [{**_one, "mass": -1.0}], "rate": 1.0}, ("links", 0, "mass")),
+        ({"links": [{**_one, "com": [0.1, math.nan, 0.0]}], "rate": 1.0}, ("links", 0, "com", 1)),
+        ({"links": [{**_one, "com": [0.1, math.inf, 0.0]}], "rate": 1.0}, ("links", 0, "com", 1)),
+        ({"links": [], "rate": 1.0}, ("links",)),
+        ({"links": [_one] * (MAX_LINKS + 1), "rate": 1.0}, ("links",)),
+        ({"links": [_one]}, ("rate",)),
+        ({"links": [_one], "rate": 1.0, "rates": [1.0]}, ("rate",)),
+        ({"links": [_one, _one], "rates": [1.0]}, ("rates",)),
+        ({"links": [_one], "rates": [0.0]}, ("rates", 0)),
+        ({"links": [_one], "rate": 1.0, "samples": 10**7}, ("samples",)),
+    ],
+)
+def test_bad_input_names_the_field(body: dict[str, Any], loc: tuple[Any, ...]) -> None:
+    with pytest.raises(ValidationError) as e:
+        SphericalChainProblem.model_validate({"type": "spherical_chain", **body})
+    assert e.value.errors()[0]["loc"] == loc
+
+
+def test_bound_is_at_least_twelve_links() -> None:
+    links = [{"twist_deg": 30.0 * i - 90.0, "mass": 1.0, "com": [0.1, 0.05 * i, 0.1]}
+             for i in range(12)]
+    res = chain.solve(problem(links))
+    _assert_balanced(res)
+    assert len(res.springs) == 12
