@@ -102,18 +102,7 @@ def _result(problem: PulleyProblem, setup: envelope.Setup, *, feasible: bool,
     has = theta is not None and pts is not None and len(pts) > 0
     law = setup.spring
     left = setup.sigma > 0
-    if has:
-        assert theta is not None and x is not None and force is not None and r is not None
-        assert tau is not None and pts is not None and normals is not None
-        surface = pts - setup.half_thickness * normals
-        radius = np.hypot(pts[:, 0], pts[:, 1])
-        e = law.energy(np.array([np.min(x), np.max(x)]))
-        samples = PulleySamples(theta_deg=np.rad2deg(theta).tolist(), extension=x.tolist(),
-                                moment_arm=np.abs(r).tolist(), force=force.tolist(),
-                                torque=tau.tolist())
-    else:
-        samples = PulleySamples(theta_deg=[], extension=[], moment_arm=[], force=[], torque=[])
-    return PulleyResult(
+    result = PulleyResult(
         feasible=feasible, reason=reason, verification=verification, method=problem.method,
         range_deg=valid, requested_range_deg=list(problem.range_deg), designed_range_deg=designed,
         anchor=Vec2(x=problem.anchor.x, y=problem.anchor.y),
@@ -121,15 +110,25 @@ def _result(problem: PulleyProblem, setup: envelope.Setup, *, feasible: bool,
                           extension=problem.boundary.extension),
         side="left" if left else "right",
         cable_torque="counter-clockwise" if left else "clockwise",
-        pitch_curve=pts.tolist() if has and pts is not None else [],
-        surface_curve=surface.tolist() if has else [],
-        samples=samples,
-        max_radius=float(radius.max()) if has else None,
-        min_radius=float(radius.min()) if has else None,
+        pitch_curve=[], surface_curve=[],
+        samples=PulleySamples(theta_deg=[], extension=[], moment_arm=[], force=[], torque=[]),
         min_radius_of_curvature=rho_c,
-        energy_used=float(e[1] - e[0]) if has else None,
-        energy_left=float(law.energy_max - e[1]) if has else None,
         springs_in_parallel=problem.springs_in_parallel, failure=failure, notes=notes or [])
+    if not has:
+        return result
+    assert theta is not None and x is not None and force is not None and r is not None
+    assert tau is not None and pts is not None and normals is not None
+    surface = pts - setup.half_thickness * normals
+    radius = np.hypot(pts[:, 0], pts[:, 1])
+    e = law.energy(np.array([np.min(x), np.max(x)]))
+    # The arrays are float64 made here: attach them without re-validating 10^4 numbers.
+    samples = PulleySamples.model_construct(
+        theta_deg=np.rad2deg(theta).tolist(), extension=x.tolist(),
+        moment_arm=np.abs(r).tolist(), force=force.tolist(), torque=tau.tolist())
+    return result.model_copy(update={
+        "pitch_curve": pts.tolist(), "surface_curve": surface.tolist(), "samples": samples,
+        "max_radius": float(radius.max()), "min_radius": float(radius.min()),
+        "energy_used": float(e[1] - e[0]), "energy_left": float(law.energy_max - e[1])})
 
 
 def _domain(setup: envelope.Setup) -> tuple[float, float]:

@@ -141,12 +141,12 @@ def _valid(setup: Setup, theta: Array) -> tuple[NDArray[np.bool_], NDArray[np.in
 
 
 def valid_interval(
-    setup: Setup, domain: tuple[float, float], *, spacing: float = np.deg2rad(0.2)
+    setup: Setup, domain: tuple[float, float], *, spacing: float = np.deg2rad(0.5)
 ) -> tuple[float, float, tuple[str, float] | None, tuple[str, float] | None]:
     """The largest interval around ``theta_b`` where every condition holds.
 
-    Scans ``domain`` [rad] on a grid, then refines each end twice on a 64-point grid
-    inside the last step (about 1e-5 deg). Returns ``(lo, hi, fail_lo, fail_hi)``,
+    Scans ``domain`` [rad] on a 0.5 deg grid, then refines each end three times on a
+    32-step grid inside the last step (to about 1.5e-5 deg). Returns ``(lo, hi, fail_lo, fail_hi)``,
     each ``fail`` being ``(condition, theta)`` or None where the domain itself ends.
     An empty interval (the boundary state is itself invalid) has lo > hi.
     """
@@ -161,20 +161,31 @@ def valid_interval(
         name = CONDITIONS[int(first[ib])]
         return setup.theta_b, setup.theta_b - 1.0, (name, setup.theta_b), (name, setup.theta_b)
 
-    def edge(direction: int) -> tuple[float, tuple[str, float] | None]:
+    brackets: list[tuple[float, float]] = []  # (last valid, first invalid) per side
+    ends: list[float] = []
+    for direction in (-1, 1):
         bad = np.nonzero(np.logical_not(ok[ib::direction]))[0]
-        if bad.size == 0:
-            return float(grid[0] if direction < 0 else grid[-1]), None
-        j = ib + direction * int(bad[0])
-        good, fail = float(grid[j - direction]), float(grid[j])
-        for _ in range(2):
-            sub = np.linspace(good, fail, 65)
-            sok, sfirst = _valid(setup, sub)
-            k = int(np.argmin(sok))  # first failing sub-point (sub[-1] fails)
-            good, fail = float(sub[k - 1]), float(sub[k])
-            code = int(sfirst[k])
-        return good, (CONDITIONS[code], fail)
-
-    lo, fail_lo = edge(-1)
-    hi, fail_hi = edge(+1)
+        j = ib + direction * int(bad[0]) if bad.size else -1
+        ends.append(float(grid[0] if direction < 0 else grid[-1]))
+        brackets.append((float(grid[j - direction]), float(grid[j])) if bad.size else (0.0, 0.0))
+    has = [bool(np.any(np.logical_not(ok[: ib + 1]))), bool(np.any(np.logical_not(ok[ib:])))]
+    codes = [-1, -1]
+    t = np.linspace(0.0, 1.0, 33)
+    for _ in range(3):  # both ends at once: one evaluation per round
+        sub = np.concatenate([g + (f - g) * t for g, f in brackets])
+        sok, sfirst = _valid(setup, sub)
+        new = []
+        for side, (g, f) in enumerate(brackets):
+            part, first_part = sok[33 * side: 33 * side + 33], sfirst[33 * side: 33 * side + 33]
+            k = int(np.argmin(part)) if has[side] else 1
+            new.append((g + (f - g) * t[k - 1], g + (f - g) * t[k]))
+            codes[side] = int(first_part[k])
+        brackets = new
+    out: list[tuple[float, tuple[str, float] | None]] = []
+    for side in (0, 1):
+        if has[side]:
+            out.append((brackets[side][0], (CONDITIONS[codes[side]], brackets[side][1])))
+        else:
+            out.append((ends[side], None))
+    (lo, fail_lo), (hi, fail_hi) = out
     return lo, hi, fail_lo, fail_hi

@@ -36,11 +36,11 @@ def tangent_vertex(polygon: Array, p: Array, sense: float) -> Array:
     ``sense`` = +1 picks the most counter-clockwise direction (the cable then turns
     the pulley counter-clockwise), -1 the most clockwise. Vectorized over the points:
     argmax over every k-th vertex first, then bisection over the 2k + 1 vertices around the
-    winner (the angle seen from p is unimodal along a convex arc), with k = N / 32:
-    about 32 + log2(N) work per point instead of N.
+    winner (the angle seen from p is unimodal along a convex arc), with k = N / 16:
+    about 16 + 2 log2(N) work per point instead of N.
     """
     n = len(polygon)
-    k = max(n // 32, 1)
+    k = max(n // 16, 1)
     ref = polygon.mean(0)[None, :] - p  # look from p toward the pulley
     coarse_idx = np.arange(0, n, k)
     if coarse_idx[-1] != n - 1:
@@ -92,12 +92,12 @@ def spring_torque(
     boundary: tuple[float, float],
     force: Callable[[Array], Array],
 ) -> tuple[Array, Array]:
-    """Torque the spring puts on the arm [N m] (clockwise positive, like tau) and x [m].
+    """The cable's torque about O [N m] (counter-clockwise positive) and the extension x [m].
 
     The extension is the cable path length minus its value at the boundary angle
     plus the boundary extension (an inextensible cable); the torque is
-    :math:`(T - O) \\times F u` about O, counter-clockwise positive in the plane, which
-    opposes the load when it equals tau.
+    :math:`(T - O) \\times F u`. It balances the load when it equals tau (tau turns the
+    arm clockwise, the cable's counter-clockwise torque holds it).
     """
     th_b, x_b = boundary
     _, _, length_b = cable(polygon, anchor, np.array([th_b]), sense)
