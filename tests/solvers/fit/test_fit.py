@@ -116,7 +116,8 @@ def test_tension_only_and_stroke_at_every_check_posture(
             for s in res.springs]
     s = spring_lengths(problem.mechanism, check_postures(problem.workspace), real)
     L0 = np.array([r.free_length for r in real])
-    force = np.array([r.rate for r in real]) * (s - L0) + np.array([r.initial_tension for r in real])
+    k = np.array([r.rate for r in real])
+    force = k * (s - L0) + np.array([r.initial_tension for r in real])
     assert (s - L0).min() >= -1e-9
     assert force.min() >= -1e-6
 

@@ -1,0 +1,40 @@
+"""torque.svg of a spring_fit design."""
+
+from __future__ import annotations
+
+import pytest
+
+from schemas.fit import SpringFitProblem
+from service.files import FileUnavailable, file_names, render
+from solvers.fit import solve
+
+
+def _problem(**spring: object) -> SpringFitProblem:
+    return SpringFitProblem.model_validate({
+        "type": "spring_fit",
+        "mechanism": {"kind": "link", "length": 0.5, "mass": 2.0, "com": 0.3},
+        "springs": [{"attachment": {"base": [0.0, 0.5], "point": [0.0, 0.3]},
+                     "free_length": {"min": 0.05, "max": 0.5}} | spring],
+        "workspace": {"joints": [{"min_deg": -90, "max_deg": 90}], "samples": 40,
+                      "check_samples": 100},
+        "search": {"enabled": False},
+    })
+
+
+def test_torque_svg() -> None:
+    problem = _problem()
+    result = solve(problem)
+    assert "torque.svg" in file_names("spring_fit")
+    out = render("spring_fit", "torque.svg", problem, result)
+    assert out.media_type == "image/svg+xml"
+    text = out.content.decode()
+    assert text.lstrip().startswith("<?xml") and "<svg" in text
+    assert "torque reduction" in text and "zero-free-length ideal" in text
+
+
+def test_no_svg_without_springs() -> None:
+    problem = _problem(max_extension=0.001)
+    result = solve(problem)
+    assert not result.feasible
+    with pytest.raises(FileUnavailable):
+        render("spring_fit", "torque.svg", problem, result)
