@@ -320,6 +320,32 @@ class SphericalCompositionProblem(Model):
     )
     seed: int = Field(default=0, ge=0, le=2**32 - 1, description="Seed of the sampled postures.")
 
+    @field_validator("substitutions")
+    @classmethod
+    def _receivers_exist(
+        cls, v: list[RRSubstitution | PointsSubstitution], info: ValidationInfo
+    ) -> list[RRSubstitution | PointsSubstitution]:
+        units = info.data.get("units")
+        if units is None:
+            return v
+        for k, sub in enumerate(v):
+            receivers: list[AxisReceiver | PointReceiver] = (
+                [sub.first, sub.second] if isinstance(sub, RRSubstitution)
+                else [p.to for p in sub.points]
+            )
+            for r in receivers:
+                if isinstance(r, AxisReceiver) and not any(r.axis_direction):
+                    raise ValueError(f"substitution {k + 1}: axis_direction must not be zero")
+                if r.unit is None:
+                    continue
+                if r.unit > len(units):
+                    raise ValueError(f"substitution {k + 1}: there is no unit {r.unit}")
+                if r.link > len(units[r.unit - 1].links):
+                    raise ValueError(
+                        f"substitution {k + 1}: unit {r.unit} has no link {r.link}"
+                    )
+        return v
+
 
 # --------------------------------------------------------------------------- results
 

@@ -1,8 +1,20 @@
-"""Spherical chains balanced by one spring per link, and mass substitution (Wang, Kong 2019)."""
+"""Spherical chains balanced by one spring per link, and mass substitution (Wang, Kong 2019).
 
-from schemas.spherical import SphericalChainProblem, SphericalChainResult
+Problem types: ``spherical_chain`` (:mod:`.chain`), ``mass_substitution``
+(:mod:`.substitution`), ``spherical_composition`` (:mod:`.composition`: units plus
+substituted links, as in the paper's sections 4.2 and 4.3).
+"""
+
+from schemas.spherical import (
+    MassSubstitutionProblem,
+    MassSubstitutionResult,
+    SphericalChainProblem,
+    SphericalChainResult,
+    SphericalCompositionProblem,
+    SphericalCompositionResult,
+)
 from solvers.registry import Solver
-from solvers.spherical import chain
+from solvers.spherical import chain, composition, substitution
 
 SOLVERS = [
     Solver(
@@ -13,5 +25,23 @@ SOLVERS = [
         version="1.0.0",
         summary="Wang-Kong springs for a spherical chain: one spring per link from above O "
         "(or Appendix B lines), constant energies, verified over sampled postures.",
+    ),
+    Solver(
+        type="mass_substitution",
+        problem=MassSubstitutionProblem,
+        result=MassSubstitutionResult,
+        solve=substitution.solve,
+        version="1.0.0",
+        summary="Two point masses on the joint axes of an RR link with parallel, intersecting "
+        "or skew axes (Wang-Kong eqs. 19-27), checked for mass and first moment.",
+    ),
+    Solver(
+        type="spherical_composition",
+        problem=SphericalCompositionProblem,
+        result=SphericalCompositionResult,
+        solve=composition.solve,
+        version="1.0.0",
+        summary="A mechanism reduced to spherical chain units by mass substitution "
+        "(Bennett plano-spherical linkage, 3-RRS): augmented links and springs per unit.",
     ),
 ]

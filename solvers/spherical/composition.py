@@ -1,0 +1,170 @@
+r"""Mechanisms reduced to spherical chain units by mass substitution (section 4 of [1]_).
+
+Each substituted body (an RR link, eqs. 19-27, or a platform, eqs. 28-30) becomes point
+masses fixed to the links it is jointed to; each receiving link is augmented (eqs. 22-23)
+
+.. math:: {}^{i-1}\mathbf{P}'_{i-1} = \frac{m_{i-1}\,{}^{i-1}\mathbf{P}_{i-1}
+          + m_{i1}\,{}^{i-1}\mathbf{P}_{i1}}{m_{i-1} + m_{i1}}
+
+(the printed "/ (m_{i-1} + m_{i1}) g" divides by the whole product) and every unit is
+balanced as a spherical chain. The potential of the mechanism is the sum of the units'
+potentials in any posture the loop allows, because the point masses reproduce each
+body's mass and first moment and are fixed in the receiving links. The verification
+samples each unit's postures freely (a superset of those the loops allow) and sums the
+potential from the original links plus the point masses at their own positions, so it
+does not use eqs. (22)-(23). Loop closure itself is the caller's geometry.
+
+References
+----------
+.. [1] J. Wang, X. Kong, Mech. Mach. Theory 140 (2019) 305-320.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from schemas.spherical import (
+    AugmentedLink,
+    MassSubstitutionResult,
+    PointsSubstitution,
+    RRSubstitution,
+    SphericalChainResult,
+    SphericalCompositionProblem,
+    SphericalCompositionResult,
+)
+from solvers.progress import Progress, no_progress
+from solvers.spherical import chain
+from solvers.spherical.energy import PointModel, sample, sample_postures
+from solvers.spherical.substitution import solve_points, solve_rr
+from solvers.verify import residual_verification
+
+REASONS = {
+    "ok": "Every substitution holds and every unit is balanced.",
+    "substitution_failed": "Substitution {which}: {why}",
+    "unit_failed": "Unit {which}: {why}",
+    "not_verified": "The composed design failed the independent check.",
+}
+"""Outcome code -> sentence."""
+
+Placed = tuple[int, int, float, list[float]]
+"""(unit 0-based, link 0-based, mass, position in that link's frame)."""
+
+
+def place(
+    sub: RRSubstitution | PointsSubstitution, res: MassSubstitutionResult
+) -> tuple[list[Placed], float]:
+    """Where each point mass of a substitution goes; returns (placed, mass to the ground)."""
+    placed: list[Placed] = []
+    ground = 0.0
+    if isinstance(sub, RRSubstitution):
+        ts = [res.t1 or 0.0, res.t2 or 0.0]
+        for recv, t, pm in zip((sub.first, sub.second), ts, res.points, strict=True):
+            d = np.asarray(recv.axis_direction, dtype=float)
+            pos = np.asarray(recv.axis_point, dtype=float) + t * d / np.linalg.norm(d)
+            if recv.unit is None:
+                ground += pm.mass
+            else:
+                placed.append((recv.unit - 1, recv.link - 1, pm.mass, [float(x) for x in pos]))
+    else:
+        for point, pm in zip(sub.points, res.points, strict=True):
+            if point.to.unit is None:
+                ground += pm.mass
+            else:
+                placed.append((point.to.unit - 1, point.to.link - 1, pm.mass, point.to.position))
+    return placed, ground
+
+
+def solve(
+    problem: SphericalCompositionProblem, *, progress: Progress = no_progress
+) -> SphericalCompositionResult:
+    r"""Substitute, augment (eqs. 22-23), and balance every spherical chain unit.
+
+    Parameters
+    ----------
+    problem : SphericalCompositionProblem
+        ``units`` (spherical chains with their own links' masses), ``substitutions``
+        (RR links or bodies at points, each point given to a link of a unit or the
+        ground, with its position there), ``gravity``, ``samples``, ``seed``.
+    progress : Progress, optional
+        Called once per unit.
+
+    Returns
+    -------
+    SphericalCompositionResult
+        The substitutions' point masses, the augmented links' masses and centres of
+        mass, each unit's springs (as a ``spherical_chain`` result), the total energy
+        and a verification over sampled postures of every unit.
+    """
+    subs = [solve_rr(s) if isinstance(s, RRSubstitution) else solve_points(s)
+            for s in problem.substitutions]
+    for k, (s, r) in enumerate(zip(problem.substitutions, subs, strict=True)):
+        if not r.feasible:
+            which = f"{k + 1}" + (f" ({s.name})" if s.name else "")
+            return SphericalCompositionResult(
+                feasible=False, status="substitution_failed", substitutions=subs,
+                reason=REASONS["substitution_failed"].format(which=which, why=r.reason),
+            )
+    placed: list[Placed] = []
+    ground = 0.0
+    for s, r in zip(problem.substitutions, subs, strict=True):
+        p, gm = place(s, r)
+        placed += p
+        ground += gm
+    g = problem.gravity
+    augmented: list[AugmentedLink] = []
+    units: list[SphericalChainResult] = []
+    torques, energies = [], []
+    for u, unit in enumerate(problem.units):
+        progress(u / len(problem.units), f"unit {u + 1}")
+        mine = [(li, m, pos) for (uu, li, m, pos) in placed if uu == u]
+        aug_links = []
+        for i, lk in enumerate(unit.links):
+            extra = [(m, np.asarray(pos)) for (li, m, pos) in mine if li == i]
+            added = sum(m for m, _ in extra)
+            mass = lk.mass + added
+            moment = lk.mass * np.asarray(lk.com) + sum((m * p for m, p in extra), np.zeros(3))
+            com = moment / mass  # eqs. (22)-(23)
+            augmented.append(AugmentedLink(unit=u + 1, link=i + 1, mass=mass,
+                                           com=[float(x) for x in com], added_mass=added))
+            aug_links.append(lk.model_copy(update={"mass": mass, "com": [float(x) for x in com]}))
+        rates = unit.stiffness()
+        designs = chain.design_chain(aug_links, rates, g)
+        # The check uses the links as given plus the point masses where they sit.
+        base = chain.point_model(unit.links, rates, designs, g)
+        model = PointModel(
+            twists=base.twists, masses=base.masses, coms=base.coms, rates=base.rates,
+            attachments=base.attachments, base_points=base.base_points, gravity=g,
+            extra_links=np.array([li for li, _, _ in mine], dtype=int),
+            extra_masses=np.array([m for _, m, _ in mine], dtype=float),
+            extra_points=np.array([pos for _, _, pos in mine], dtype=float).reshape(-1, 3),
+        )
+        got = sample(model, sample_postures(len(unit.links), problem.samples, problem.seed + u))
+        units.append(chain.assemble(aug_links, rates, designs, model, got))
+        torques.append(got.torque.ravel())
+        energies.append(got.link_energy.sum(-1))
+    total = np.sum(energies, axis=0)
+    scale = sum(u.verification.scale for u in units if u.verification is not None)
+    tol = max(u.verification.tolerance for u in units if u.verification is not None)
+    ver = residual_verification(
+        np.concatenate(torques), scale=scale,
+        relative_to="sum over units of sum m g |P| (links and point masses)",
+        method=("potential of the original links plus the substituted point masses, from "
+                "point positions over random postures of every unit; joint torques by "
+                "central differences"),
+        tolerance=tol, energy=total, energy_tolerance=tol * scale,
+    ).model_copy(update={"samples": problem.samples})
+    code, reason = "ok", None
+    for u, ur in enumerate(units):
+        if not ur.feasible:
+            name = problem.units[u].name
+            which = f"{u + 1}" + (f" ({name})" if name else "")
+            code, reason = "unit_failed", REASONS["unit_failed"].format(which=which, why=ur.reason)
+            break
+    if code == "ok" and not ver.passed:
+        code, reason = "not_verified", REASONS["not_verified"]
+    progress(1.0, "done")
+    return SphericalCompositionResult(
+        feasible=code == "ok", reason=reason, verification=ver, status=code,
+        substitutions=subs, augmented=augmented, units=units, ground_mass=ground,
+        energy=float(sum(ur.energy for ur in units)),
+    )
