@@ -16,7 +16,7 @@ from ezdxf import units
 from pydantic import BaseModel
 
 from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
-from service.files import File, FileUnavailable, Renderer
+from service.files import Available, File, FileUnavailable, Renderer
 from service.files.plot import figure, svg
 from solvers.pulley import statics
 from solvers.pulley.design import setup_of
@@ -164,3 +164,20 @@ FILES: dict[str, dict[str, Renderer]] = {
     "five_bar": {f"joint{j + 1}-{name}": _joint_renderer(j, name)
                  for j in range(2) for name in PULLEY_FILES},
 }
+
+
+def _pulley_available(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
+    return list(PULLEY_FILES) if result.get("pitch_curve") else []
+
+
+def _five_bar_available(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
+    names = []
+    for j, joint in enumerate(result.get("joints") or []):
+        pulley = joint.get("pulley") or {}
+        if pulley.get("pitch_curve") and j < 2:
+            names += [f"joint{j + 1}-{name}" for name in PULLEY_FILES]
+    return names
+
+
+AVAILABLE: dict[str, Available] = {"pulley": _pulley_available, "five_bar": _five_bar_available}
+"""Which files a stored design offers, judged from its JSON (no profile, no files)."""

@@ -66,6 +66,8 @@ def test_infeasible_at_boundary_has_no_profile() -> None:
     assert not result.feasible and not result.pitch_curve
     with pytest.raises(FileUnavailable):
         render("pulley", "profile.dxf", problem, result)
+    assert file_names("pulley", problem.model_dump(mode="json"),
+                      result.model_dump(mode="json")) == []
 
 
 def test_five_bar_joint_files() -> None:
@@ -80,3 +82,5 @@ def test_five_bar_joint_files() -> None:
     assert b"<svg" in f.content
     with pytest.raises(FileUnavailable):
         render("five_bar", "joint2-profile.dxf", problem, result)
+    offered = file_names("five_bar", problem.model_dump(mode="json"), result.model_dump(mode="json"))
+    assert "joint1-profile.dxf" in offered and "joint2-profile.dxf" not in offered
