@@ -82,5 +82,6 @@ def test_five_bar_joint_files() -> None:
     assert b"<svg" in f.content
     with pytest.raises(FileUnavailable):
         render("five_bar", "joint2-profile.dxf", problem, result)
-    offered = file_names("five_bar", problem.model_dump(mode="json"), result.model_dump(mode="json"))
+    offered = file_names("five_bar", problem.model_dump(mode="json"),
+                         result.model_dump(mode="json"))
     assert "joint1-profile.dxf" in offered and "joint2-profile.dxf" not in offered
