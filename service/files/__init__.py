@@ -35,6 +35,7 @@ FAMILIES: tuple[str, ...] = (
     "service.files.pulley",
     "service.files.planar",
     "service.files.fit",
+    "service.files.spherical",
 )
 
 

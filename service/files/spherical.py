@@ -1,0 +1,127 @@
+"""springs.svg for spherical chains: the chain in a posture with its springs and base points.
+
+Two orthographic views of the base frame (front: x-z, side: y-z; z up, O the common
+intersection of the joint axes), as Wang and Kong 2019, Fig. 6: each joint axis as a
+dashed line through O, each link as a segment from O to its centre of mass, each
+spring as a zigzag from its base point H_i to its attachment B_i.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from matplotlib.axes import Axes
+from pydantic import BaseModel
+
+from schemas.spherical import (
+    SphericalChainProblem,
+    SphericalChainResult,
+    SphericalCompositionProblem,
+    SphericalCompositionResult,
+    SphericalLink,
+)
+from service.files import File, FileUnavailable
+from service.files.plot import figure, svg
+from solvers.spherical.kinematics import frames
+
+VIEWS = (("front (x-z)", 0), ("side (y-z)", 1))
+"""Title and horizontal base axis of each view (the vertical one is z)."""
+
+
+def _zigzag(p: np.ndarray, q: np.ndarray, turns: int = 7, width: float = 0.01) -> np.ndarray:
+    d = q - p
+    length = float(np.hypot(*d))
+    if length < 1e-9:
+        return np.array([p, q])
+    t = np.linspace(0.15, 0.85, 2 * turns + 1)
+    side = np.array([-d[1], d[0]]) / length
+    wiggle = np.where(np.arange(t.size) % 2 == 0, 1.0, -1.0)
+    wiggle[[0, -1]] = 0.0
+    mid = p[None, :] + t[:, None] * d[None, :] + (width * wiggle)[:, None] * side[None, :]
+    return np.vstack([p, mid, q])
+
+
+def _draw_chain(
+    axes: list[Axes],
+    links: list[SphericalLink],
+    result: SphericalChainResult,
+    posture_deg: list[float],
+    title: str,
+) -> None:
+    twists = np.radians([lk.twist_deg for lk in links])
+    R = frames(twists, np.radians(posture_deg))  # (n, 3, 3)
+    coms = np.array([R[i] @ lk.com for i, lk in enumerate(links)])
+    size = max(float(np.abs(coms).max()), max((s.base_height for s in result.springs), default=0))
+    size = max(size, 1e-3)
+    width = 0.02 * size
+    unsprung = set(result.unsprung_links)
+    for ax, (view, h) in zip(axes, VIEWS, strict=True):
+        ax.axhline(0.0, color="0.85", lw=0.8)
+        ax.axvline(0.0, color="0.85", lw=0.8)
+        for i in range(len(links)):
+            axis = R[i] @ np.array([0.0, 0.0, 1.0]) * 1.2 * size
+            ax.plot([-axis[h], axis[h]], [-axis[2], axis[2]], ls="--", lw=0.7, color=f"C{i % 10}")
+            c = coms[i]
+            ax.plot([0.0, c[h]], [0.0, c[2]], lw=3, color=f"C{i % 10}", solid_capstyle="round",
+                    label=f"link {i + 1}" + (" (no spring)" if i + 1 in unsprung else ""))
+            ax.plot(c[h], c[2], "o", color=f"C{i % 10}", ms=6, mec="k", mew=0.6)
+        for s in result.springs:
+            i = s.link - 1
+            H = np.array(s.base_point)
+            B = R[i] @ np.array(s.attachment)
+            zz = _zigzag(np.array([H[h], H[2]]), np.array([B[h], B[2]]), width=width)
+            ax.plot(zz[:, 0], zz[:, 1], lw=1.0, color="k" if s.admissible else "red")
+            ax.plot(H[h], H[2], "^", color="k", ms=7)
+            ax.annotate(f"H{s.link}", (H[h], H[2]), textcoords="offset points", xytext=(5, 3),
+                        fontsize=7)
+        ax.plot(0.0, 0.0, "ks", ms=5)
+        ax.annotate("O", (0.0, 0.0), textcoords="offset points", xytext=(-10, -10), fontsize=8)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_title(f"{title}: {view}", fontsize=9)
+        ax.set_xlabel("x [m]" if h == 0 else "y [m]")
+        ax.set_ylabel("z [m] (up)")
+    axes[0].legend(fontsize=7, loc="best")
+
+
+def chain_svg(problem: BaseModel, result: BaseModel) -> File:
+    """Front and side views of the chain in ``posture_deg`` (default all zero)."""
+    assert isinstance(problem, SphericalChainProblem)
+    assert isinstance(result, SphericalChainResult)
+    if not result.links:
+        raise FileUnavailable("this design has no chain to draw")
+    posture = problem.posture_deg or [0.0] * len(problem.links)
+    fig = figure(10.0, 5.0)
+    axes = list(fig.subplots(1, 2))
+    _draw_chain(axes, problem.links, result, posture, "spherical chain")
+    fig.suptitle("Springs and base points (black: balances, red: refused)", fontsize=10)
+    return svg(fig)
+
+
+def composition_svg(problem: BaseModel, result: BaseModel) -> File:
+    """Front and side views of every unit (augmented links) at the zero posture."""
+    assert isinstance(problem, SphericalCompositionProblem)
+    assert isinstance(result, SphericalCompositionResult)
+    if not result.units:
+        raise FileUnavailable("no unit was balanced (a substitution failed), nothing to draw")
+    n = len(result.units)
+    fig = figure(10.0, 4.0 * n)
+    grid = fig.subplots(n, 2, squeeze=False)
+    for u, (unit, res) in enumerate(zip(problem.units, result.units, strict=True)):
+        aug = [a for a in result.augmented if a.unit == u + 1]
+        links = [lk.model_copy(update={"mass": a.mass, "com": a.com})
+                 for lk, a in zip(unit.links, aug, strict=True)]
+        _draw_chain(list(grid[u]), links, res, [0.0] * len(links), unit.name or f"unit {u + 1}")
+    return svg(fig)
+
+
+def _composition_files(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
+    return ["springs.svg"] if result.get("units") else []
+
+
+FILES = {
+    "spherical_chain": {"springs.svg": chain_svg},
+    "spherical_composition": {"springs.svg": composition_svg},
+}
+AVAILABLE = {"spherical_composition": _composition_files}
+"""Which files a stored design offers (a failed substitution leaves no unit to draw)."""
