@@ -93,7 +93,10 @@ def potential(arm: Arm, springs: Springs, phi: Real) -> Real:
 
 
 def joint_torques(arm: Arm, springs: Springs, phi: Real) -> Real:
-    """Torque each joint must supply to hold the posture, -dV/dphi_u [N m], shape (S, n-1)."""
+    """Net torque of gravity and springs on each joint, -dV/dphi_u [N m], shape (S, n-1).
+
+    Positive turns link u counter-clockwise relative to link u-1; zero when balanced.
+    """
     S, J = phi.shape
     shifted = np.repeat(phi[None], 2 * J, axis=0)
     for i in range(J):

@@ -201,15 +201,15 @@ def levenberg_marquardt(
     cost = float(f @ f)
     J = system.jacobian(x)
     H = J.T @ J
-    lam = 1e-3 * float(np.max(np.diag(H))) if H.size else 0.0
+    lam = 1e-3
     nu = 2.0
-    eye = np.eye(x.size)
     for _ in range(max_iter):
         if np.max(np.abs(f)) <= tol * scale:
             break
         g = J.T @ f
         try:
-            step = np.linalg.solve(H + lam * eye, -g)
+            D = np.maximum(np.diag(H), 1e-12 * (float(np.max(np.diag(H))) + 1e-300))
+            step = np.linalg.solve(H + lam * np.diag(D), -g)
         except np.linalg.LinAlgError:
             lam, nu = lam * nu, nu * 2
             continue
@@ -347,32 +347,36 @@ def solve_attachments(
             code = why.split(":", 1)[0]
             return Attachments(code, why, nothing, nothing, float("inf"), 0)
     rng = np.random.default_rng(seed)
+    # Two length scales for the starts: the links', and the one that balances the largest
+    # gravity block with the mean rate (|G| ~ k a b), which matters for soft springs.
     size = float(np.mean(arm.r[2:])) if arm.n > 2 else 0.1
+    reach_g = float(np.sqrt(np.max(np.abs(system.C)) / np.mean(k)))
+    bases = (size, max(reach_g, 1e-3))
     found: list[Real] = []
     best, reach = float("inf"), 0.0
+    free: int | None = None
+    s = 0
     for s in range(starts):
-        mag = size * (0.5 + rng.random(2 * N))
-        ang = rng.uniform(-np.pi, np.pi, 2 * N)
-        z = mag * np.exp(1j * ang)
-        x0 = pack(z[:N], z[N:])
-        x, err = levenberg_marquardt(system, x0, scale=scale, tol=tol)
+        mag = bases[s % 2] * np.exp(rng.uniform(np.log(0.3), np.log(3.0), 2 * N))
+        z = mag * np.exp(1j * rng.uniform(-np.pi, np.pi, 2 * N))
+        x, err = levenberg_marquardt(system, pack(z[:N], z[N:]), scale=scale, tol=tol)
         if err < best:
             best, reach = err, float(np.max(np.abs(x)))
         if err <= tol:
             found.append(x)
-            if len(found) >= enough:
+            if free is None:
+                free = 4 * N - _rank(system.jacobian(x))
+            # Isolated solutions: a few agreeing starts suffice. A family of solutions may
+            # have several local minima of the energy on it: try every start.
+            if free == 0 and len(found) >= enough:
                 break
-        elif s >= 2 and not found and best > 1e-3:
-            # Three starts far from any solution: an overdetermined system does not
-            # become solvable from the next random start often enough to pay for it.
-            break
     if not found:
         msg = (
             f"no_solution: best residual {best:.3g} of the largest gravity torque "
             f"from {s + 1} starts, with attachments up to {reach:.3g} m there"
         )
         return Attachments("no_solution", msg, nothing, nothing, best, 0)
-    free = 4 * N - _rank(system.jacobian(found[0]))
+    free = free or 0
     w = np.tile(k, 4)
     candidates: list[Real] = []
     for x in found:
@@ -382,8 +386,6 @@ def solve_attachments(
                 candidates.append(y)
         else:
             candidates.append(x)
-        if free == 0 and limit is None:
-            continue
     candidates = [x for x in candidates if _within(x, limit)]
     if not candidates:
         return Attachments(

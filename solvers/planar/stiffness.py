@@ -23,14 +23,21 @@ Real = NDArray[np.float64]
 
 
 def gravity_blocks(arm: Arm) -> Complex:
-    r"""Gravity blocks :math:`{}^g\mathbf{K}_{1v}` as complex numbers, indexed by v (eq. 34).
+    r"""Gravity blocks :math:`{}^g\mathbf{K}_{1v}` as complex numbers, indexed by v (eqs. 9, 34).
 
-    .. math:: {}^g\mathbf{K}_{1v} = -g\Big[m_v (s_v + i e_v) + r_v \sum_{i>v} m_i\Big]
+    Gravity points along -y, so :math:`{}^gU = \sum m_i g\, y_i` with
+    :math:`g\hat{\mathbf{y}} = \mathbf{T}_g\mathbf{q}_1`,
+    :math:`\mathbf{T}_g = g\mathbf{R}(\pi/2 - \theta_1)`:
 
-    (gravity along -y, so :math:`{}^gU = \sum m_i g\, y_i`); entries 0 and 1 are 0.
+    .. math:: {}^g\mathbf{K}_{1v} = g\, e^{i(\theta_1 - \pi/2)}
+        \Big[m_v (s_v + i e_v) + r_v \sum_{i>v} m_i\Big],
+
+    which is eq. (34), :math:`-g[\dots]\mathbf{I}`, for the paper's ground pointing down
+    (:math:`\theta_1 = 270°`). Entries 0 and 1 are 0.
     """
     outboard = np.cumsum(arm.m[::-1])[::-1] - arm.m  # sum_{i > v} m_i
-    G = -arm.g * (arm.m * (arm.s + 1j * arm.e) + arm.r * outboard)
+    tg = arm.g * np.exp(1j * (arm.theta1 - np.pi / 2))
+    G = tg * (arm.m * (arm.s + 1j * arm.e) + arm.r * outboard)
     G[:2] = 0
     return G.astype(complex)
 

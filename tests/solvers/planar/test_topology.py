@@ -1,0 +1,117 @@
+"""N* (eq. 19), Table I, R (eq. 33) and the row-by-row enumeration against a naive filter."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from schemas.planar import PlanarTopologyProblem
+from solvers.planar import solve_planar_topology
+from solvers.planar.arm import robustness
+from solvers.planar.topology import (
+    conditions,
+    decode,
+    encode,
+    minimum_springs,
+    naive_admissible,
+    ranked,
+)
+
+TABLE1 = {
+    2: [[(1, 2)]],
+    3: [[(1, 3), (2, 3)]],
+    4: [[(1, 3), (1, 4), (2, 4)]],
+    5: [
+        [(1, 3), (1, 4), (1, 5), (2, 4), (2, 5)],
+        [(1, 3), (1, 4), (1, 5), (2, 5), (3, 5)],
+        [(1, 4), (1, 5), (2, 4), (2, 5), (3, 5)],
+        [(1, 3), (1, 5), (2, 4), (2, 5), (3, 5)],
+    ],
+}
+"""Table I, read off the paper's matrices (lambda_uv = 1 entries), in the paper's order."""
+
+
+def test_lin2012_eq19_minimum_springs() -> None:
+    # ceil(n(n-1)/4), and N* = n - 1 for n <= 4 as Sec. III says.
+    assert [minimum_springs(n) for n in range(2, 11)] == [1, 2, 3, 5, 8, 11, 14, 18, 23]
+    assert all(minimum_springs(n) == n - 1 for n in (2, 3, 4))
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5])
+def test_lin2012_table1(n: int) -> None:
+    masks, _ = ranked(n)
+    found = {decode(n, int(m)) for m in masks}
+    assert found == {tuple(sorted(c)) for c in TABLE1[n]}
+    assert len(masks) == len(TABLE1[n])
+
+
+def test_lin2012_table1_robustness_19_19_19_18() -> None:
+    # Sec. V: "the robustness indexes ... respectively, are 19, 19, 19, and 18".
+    assert [robustness(tuple(c)) for c in TABLE1[5]] == [19, 19, 19, 18]
+    masks, R = ranked(5)
+    assert R.tolist() == [18, 19, 19, 19]
+    assert decode(5, int(masks[0])) == tuple(sorted(TABLE1[5][3]))  # Fig. 3(g) first
+
+
+@pytest.mark.parametrize("n", [6, 7])
+def test_enumeration_matches_naive_filter(n: int) -> None:
+    masks, R = ranked(n)
+    naive = {encode(n, c) for c in naive_admissible(n)}
+    assert set(masks.tolist()) == naive
+    assert len(set(masks.tolist())) == masks.size
+    assert all(R[i] <= R[i + 1] for i in range(R.size - 1))
+
+
+def test_counts_n6_to_n8() -> None:
+    # Regression of the enumeration (checked against the naive filter up to n = 7).
+    assert [ranked(n)[0].size for n in (6, 7, 8)] == [191, 6708, 32936]
+
+
+@given(st.integers(6, 8), st.integers(0, 10**6))
+def test_every_enumerated_matrix_satisfies_c1_c5(n: int, pick: int) -> None:
+    masks, R = ranked(n)
+    i = pick % masks.size
+    pairs = decode(n, int(masks[i]))
+    assert conditions(n, pairs) == []
+    assert robustness(pairs) == R[i]
+
+
+@given(st.integers(5, 7), st.integers(0, 2**31))
+def test_a_random_matrix_is_listed_iff_it_satisfies_c1_c5(n: int, seed: int) -> None:
+    import random
+
+    rnd = random.Random(seed)
+    pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+    forced = [(1, n), (2, n)]
+    rest = [p for p in pairs if p not in forced]
+    pick = tuple(sorted(forced + rnd.sample(rest, minimum_springs(n) - 2)))
+    listed = set(ranked(n)[0].tolist())
+    assert (encode(n, pick) in listed) == (conditions(n, pick) == [])
+
+
+def test_topology_contract_example_pages_and_verifies() -> None:
+    p = PlanarTopologyProblem(type="planar_topology", links=6, limit=50)
+    r = solve_planar_topology(p)
+    assert r.minimum_springs == 8 and r.total == 191 and r.count == 50 and r.next_offset == 50
+    assert r.verification is not None and r.verification.passed
+    rest = solve_planar_topology(p.model_copy(update={"offset": 50, "limit": 1000}))
+    assert rest.count == 141 and rest.next_offset is None
+    seen = [tuple(map(tuple, c.springs)) for c in r.configurations + rest.configurations]
+    assert len(set(seen)) == 191
+    Rs = [c.robustness for c in r.configurations + rest.configurations]
+    assert Rs == sorted(Rs)
+    assert sum(r.robustness_counts.values()) == 191
+
+
+def test_topology_n10_is_refused_with_n_star() -> None:
+    r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=10))
+    assert not r.feasible and r.minimum_springs == 23 and r.total is None
+    assert "too_many" in (r.reason or "")
+
+
+def test_conditions_name_what_fails() -> None:
+    assert "C1" in conditions(4, ((1, 3), (2, 4), (2, 3)))
+    assert "C5" in conditions(4, ((1, 4), (2, 4), (3, 4)))
+    assert "C5" in conditions(3, ((1, 3), (2, 3), (1, 2)), count=3)
+    assert any(c.startswith("C3") for c in conditions(5, ((1, 5), (2, 5), (3, 5), (2, 4), (3, 4))))
