@@ -163,8 +163,9 @@ class FitSpring(Model):
 
     Give ``attachment`` (fixed, the outer search may move it) or ``candidates`` (the
     linear program picks one by an L1 term, or none). With neither, the
-    zero-free-length design is used as the attachment (``link`` and
-    ``spherical_chain`` only: m g / k above the pivot, attached at the centre of mass).
+    zero-free-length design is used: for a link or a spherical chain, m g / k above the
+    pivot and attached at the centre of mass (Wang-Kong 2019); for a planar arm, the
+    ``planar_arm`` solver's (Lin 2012) for the springs' ``between`` pairs.
     """
 
     attachment: Attachment | None = Field(default=None, description="Fixed attachment points.")
@@ -178,7 +179,14 @@ class FitSpring(Model):
         default=None,
         ge=1,
         le=MAX_LINKS,
-        description="For the zero-free-length start without attachments: the link pulled on.",
+        description="Spherical chain without attachments: the link pulled on (default: i + 1).",
+    )
+    between: list[int] | None = Field(
+        default=None,
+        min_length=2,
+        max_length=2,
+        description="Planar arm without attachments: [u, v], the links the planar_arm solver "
+        "joins by this zero-free-length spring (at the geometric mean of the rate bounds).",
     )
     rate: Interval = Field(
         default_factory=lambda: Interval(min=1.0, max=1e5),
@@ -338,10 +346,19 @@ class SpringFitProblem(Model):
                 for c, cand in enumerate(spring.candidates):
                     _check_attachment(mech, cand, ("springs", i, "candidates", c))
             elif isinstance(mech, FitPlanarArm):
-                raise _fail(
-                    ("springs", i, "attachment"), "missing",
-                    "a planar arm needs attachments (e.g. from a planar_arm design)", None,
-                )
+                if spring.between is None:
+                    raise _fail(
+                        ("springs", i, "between"), "missing",
+                        "a planar spring needs an attachment, candidates or `between`", None,
+                    )
+                u, v = spring.between
+                if not 1 <= u < v <= n + 1:
+                    raise _fail(("springs", i, "between"), "off_link",
+                                f"need 1 <= u < v <= {n + 1}", spring.between)
+                if any(s.attachment is not None or s.candidates is not None
+                       for s in self.springs):
+                    raise _fail(("springs", i, "between"), "mixed",
+                                "the planar_arm start needs every spring by `between`", None)
             elif spring.link is not None and spring.link > n:
                 raise _fail(("springs", i, "link"), "off_link", f"there are {n} links", spring.link)
         return self

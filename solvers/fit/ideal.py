@@ -3,7 +3,11 @@ r"""Zero-free-length starting designs: closed forms, and a least-squares balance
 - 1-DOF link and spherical chain (Wang-Kong 2019, sec. 3): a zero-free-length spring from
   a base point at height :math:`h = m g / k` above the pivot O to the centre of mass
   balances the link exactly, since :math:`\tfrac12 k |\mathbf B - \mathbf P|^2 = \text{const}
-  - k h\, z_P` and :math:`U_g = m g\, z_P`. Springs sharing a link share its mass.
+  - k h\, z_P` and :math:`U_g = m g\, z_P`. Springs sharing a link share its mass. For a
+  chain, the ``spherical_chain`` solver is asked first (same design); this closed form is
+  the fallback when that family is absent.
+- planar arm without attachments: the ``planar_arm`` solver (Lin 2012) for the springs'
+  ``between`` pairs, at the geometric mean of each spring's rate bounds.
 - planar arm (Lin 2012): :func:`balance_zero_free_length` moves given attachments (e.g. the
   rounded Table III) to an exact balance, solving eqs. (15), (17) in their torque form: the
   zero-free-length residual joint torque vanishes at every sampled posture.
@@ -11,15 +15,20 @@ r"""Zero-free-length starting designs: closed forms, and a least-squares balance
 
 from __future__ import annotations
 
+import importlib
+from typing import Any
+
 import numpy as np
 from scipy.optimize import least_squares
 
 from schemas.fit import (
     Attachment,
     FitLink,
+    FitPlanarArm,
     FitSphericalChain,
     FitSpring,
     LinkAttachment,
+    PlanarAttachment,
     SphericalAttachment,
 )
 from solvers.errors import SolverInputError
@@ -28,44 +37,110 @@ from solvers.fit.mechanism import MechanismModel
 from solvers.fit.torques import Ends, torque_maps
 
 WANG_KONG = "zero-free-length closed form (Wang-Kong 2019: base point m g / k above O, at the com)"
+SPHERICAL_SOLVER = "the spherical_chain solver's zero-free-length design (Wang-Kong 2019)"
+PLANAR_SOLVER = "the planar_arm solver's zero-free-length design (Lin 2012, eqs. 15 and 17)"
 
 
-def _rate(bounds_min: float, bounds_max: float, want: float) -> float:
-    return float(min(max(want, bounds_min), bounds_max)) if bounds_max > 0 else 0.0
+class NoIdealError(Exception):
+    """The zero-free-length solver found no design to start from (its reason attached)."""
+
+
+def nominal_rate(low: float, high: float) -> float:
+    """The rate a zero-free-length start is designed for: the geometric mean of the bounds."""
+    return float(np.sqrt(low * high)) if low > 0 else float(high)
+
+
+def _foreign(module: str, problem_type: str) -> Any:
+    """Another family's solver, or None when that family is not installed."""
+    try:
+        mod = importlib.import_module(module)
+    except ImportError:
+        return None
+    for solver in getattr(mod, "SOLVERS", []):
+        if solver.type == problem_type:
+            return solver
+    return None
 
 
 def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
-                ) -> dict[int, Attachment]:
-    """Attachments for the springs that have none (link and spherical chain only)."""
+                ) -> tuple[dict[int, Attachment], str]:
+    """Attachments for the springs that have none, and where they come from.
+
+    Raises :class:`NoIdealError` when the planar or spherical solver finds none.
+    """
     missing = [i for i, s in enumerate(springs) if s.attachment is None and s.candidates is None]
     out: dict[int, Attachment] = {}
     if not missing:
-        return out
+        return out, "request attachments"
     if isinstance(mech, FitLink):
         share = mech.mass / len(missing)
-        c = mech.com
         for i in missing:
-            # h = c makes a symmetric triangle; the rate bound may move h.
-            k = _rate(springs[i].rate.min, springs[i].rate.max, share * gravity / max(c, 1e-9))
-            h = share * gravity / k if k > 0 else c
-            out[i] = LinkAttachment(base=[0.0, h], point=[0.0, c])
-        return out
-    if not isinstance(mech, FitSphericalChain):
-        raise SolverInputError("a planar arm needs attachments", field="springs")
+            k = nominal_rate(springs[i].rate.min, springs[i].rate.max)
+            out[i] = LinkAttachment(base=[0.0, share * gravity / k], point=[0.0, mech.com])
+        return out, WANG_KONG
+    if isinstance(mech, FitPlanarArm):
+        return _planar(mech, springs, gravity), PLANAR_SOLVER
     n = len(mech.links)
     links = {i: springs[i].link or i + 1 for i in missing}
     for i, link in links.items():
         if link > n:
             raise SolverInputError(f"spring {i} has no link to pull on", field=f"springs.{i}.link")
+    foreign = _spherical(mech, springs, links, gravity)
+    if foreign is not None:
+        return foreign, SPHERICAL_SOLVER
     for i, link in links.items():
         lk = mech.links[link - 1]
         share = lk.mass / sum(1 for v in links.values() if v == link)
-        r = float(np.linalg.norm(lk.com))
-        k = _rate(springs[i].rate.min, springs[i].rate.max, share * gravity / max(r, 1e-9))
-        h = share * gravity / k if k > 0 else r
-        out[i] = SphericalAttachment(link=link, base_point=[0.0, 0.0, h],
+        k = nominal_rate(springs[i].rate.min, springs[i].rate.max)
+        out[i] = SphericalAttachment(link=link, base_point=[0.0, 0.0, share * gravity / k],
                                      attachment=[float(x) for x in lk.com])
+    return out, WANG_KONG
+
+
+def _planar(mech: FitPlanarArm, springs: list[FitSpring], gravity: float) -> dict[int, Attachment]:
+    """Ask the planar_arm solver for the zero-free-length attachments of ``between`` pairs."""
+    solver = _foreign("solvers.planar", "planar_arm")
+    if solver is None:
+        raise SolverInputError("planar springs need attachments (no planar_arm solver here)",
+                               field="springs")
+    request = solver.problem.model_validate({
+        "type": "planar_arm", "gravity": gravity, "ground_angle_deg": mech.ground_angle_deg,
+        "links": [{"length": lk.length, "mass": lk.mass, "com": lk.com} for lk in mech.links],
+        "springs": [{"between": s.between, "rate": nominal_rate(s.rate.min, s.rate.max)}
+                    for s in springs],
+    })
+    result = solver.solve(request)
+    if not result.feasible or len(result.springs) != len(springs):
+        raise NoIdealError(result.reason or "the planar_arm solver found no design")
+    out: dict[int, Attachment] = {}
+    for i, (want, got) in enumerate(zip(springs, result.springs, strict=True)):
+        assert list(got.between) == list(want.between or [])
+        out[i] = PlanarAttachment(between=list(got.between), a=got.a, alpha_deg=got.alpha_deg,
+                                  b=got.b, beta_deg=got.beta_deg)
     return out
+
+
+def _spherical(mech: FitSphericalChain, springs: list[FitSpring], links: dict[int, int],
+               gravity: float) -> dict[int, Attachment] | None:
+    """The spherical_chain solver's springs, when there and one spring per link is asked."""
+    solver = _foreign("solvers.spherical", "spherical_chain")
+    if solver is None or len(set(links.values())) != len(links):
+        return None
+    rates = [1.0] * len(mech.links)
+    for i, link in links.items():
+        rates[link - 1] = nominal_rate(springs[i].rate.min, springs[i].rate.max)
+    request = solver.problem.model_validate({
+        "type": "spherical_chain", "gravity": gravity, "rates": rates,
+        "links": [{"twist_deg": lk.twist_deg, "mass": lk.mass, "com": lk.com}
+                  for lk in mech.links],
+    })
+    result = solver.solve(request)
+    by_link = {sp.link: sp for sp in result.springs}
+    if not result.feasible or any(link not in by_link for link in links.values()):
+        return None
+    return {i: SphericalAttachment(link=link, base_point=list(by_link[link].base_point),
+                                   attachment=list(by_link[link].attachment))
+            for i, link in links.items()}
 
 
 def pack(ends: list[Ends]) -> Array:

@@ -32,7 +32,7 @@ from schemas.fit import (
 )
 from solvers.fit import program
 from solvers.fit.energy import RealSpring, potential, spring_lengths, torque_by_differences
-from solvers.fit.ideal import WANG_KONG, balance_zero_free_length, closed_form
+from solvers.fit.ideal import NoIdealError, balance_zero_free_length, closed_form
 from solvers.fit.kinematics import Array, Chain
 from solvers.fit.mechanism import (
     MechanismModel,
@@ -57,6 +57,7 @@ REASONS = {
     "unbounded": "the program is unbounded; the bounds do not confine the springs",
     "solver_error": "the convex solver failed on this program",
     "no_springs": "the L1 selection dropped every spring",
+    "no_ideal": "the zero-free-length solver found no design to start from",
     "not_verified": "the fitted springs leave a residual joint torque above the tolerance "
     "on the check postures",
 }
@@ -181,8 +182,12 @@ def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> Spr
     chain = chain_of(mech, g)
     ws = problem.workspace
     progress(0.0, "start")
-    closed = closed_form(mech, problem.springs, g)
-    source = WANG_KONG if closed else "request attachments"
+    idle = SearchReport(enabled=False, evaluations=0, start_objective=None, objective=None,
+                        message="no start")
+    try:
+        closed, source = closed_form(mech, problem.springs, g)
+    except NoIdealError as exc:
+        return _empty(problem, "no_ideal", "not_solved", None, "none", idle, detail=str(exc))
     if closed and len(closed) < len(problem.springs):
         source += " for springs without attachments, request attachments for the others"
     lay, source = _start(problem, chain, layout(problem, closed), source)
@@ -222,12 +227,14 @@ def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> Spr
     if cols.candidate.any() and sol.present and sol.k is not None:
         keep = _selected(cols, sol.k)
         if not keep:
-            return _empty(problem, "no_springs", sol.status, ideal_stats, source, report)
+            return _empty(problem, "no_springs", sol.status, ideal_stats, source, report,
+                          start_status=start_status)
         cols = cols.subset(keep)
         ends = [ends[c] for c in keep]
         sol, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
     if not sol.present or sol.k is None or sol.L0 is None or sol.F0 is None:
-        return _empty(problem, _code(sol.status), sol.status, ideal_stats, source, report)
+        return _empty(problem, _code(sol.status), sol.status, ideal_stats, source, report,
+                      start_status=start_status)
 
     atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
     real = [RealSpring(a, float(k), float(L0), float(F0))
@@ -317,9 +324,12 @@ def _path(chain: Chain, ws: object, ends: list[Ends], sol: program.FitSolution,
 
 
 def _empty(problem: SpringFitProblem, code: str, status: str, ideal: ResidualStats | None,
-           source: str, report: SearchReport) -> SpringFitResult:
+           source: str, report: SearchReport, *, detail: str | None = None,
+           start_status: str = "") -> SpringFitResult:
     """A result without springs: cvxpy found no design (or the selection dropped all)."""
-    return SpringFitResult(feasible=False, reason=f"{REASONS[code]} (cvxpy status: {status})",
+    why = f"{REASONS[code]}: {detail}" if detail else f"{REASONS[code]} (cvxpy status: {status})"
+    return SpringFitResult(feasible=False, reason=why,
                            verification=None, status=status, objective=problem.objective,
                            objective_value=None, springs=[], samples=None, check=None,
-                           start=None, ideal=ideal, ideal_source=source, search=report)
+                           start=None, start_status=start_status, ideal=ideal,
+                           ideal_source=source, search=report)

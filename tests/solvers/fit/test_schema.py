@@ -76,7 +76,13 @@ def test_attachment_of_the_wrong_mechanism(lin: Factory) -> None:
 def test_planar_needs_attachments(lin: Factory) -> None:
     req = lin()
     del req["springs"][0]["attachment"]
-    assert ("springs", 0, "attachment") in _locs(req)
+    assert ("springs", 0, "between") in _locs(req)  # nor `between` for the planar_arm start
+    req["springs"][0]["between"] = [1, 4]
+    assert ("springs", 0, "between") in _locs(req)  # `between` for some, attachments for others
+    for spring in req["springs"]:
+        spring.pop("attachment", None)
+        spring["between"] = [2, 5]
+    assert ("springs", 0, "between") in _locs(req)
 
 
 def test_min_stiffness_needs_a_bound(one_link: Factory) -> None:
