@@ -150,9 +150,20 @@ def _spring_lengths(
 
 
 def design_link(
-    spec: SphericalLink, k: float, twists: Array, link: int, gravity: float, fixed_axis: bool
+    spec: SphericalLink,
+    k: float,
+    twists: Array,
+    link: int,
+    gravity: float,
+    fixed_axis: bool,
+    R0: Array,
 ) -> LinkDesign:
-    """The spring of one link: H_i, B_i, h, its energy and its length range."""
+    """The spring of one link: H_i, B_i, h, its energy and its length range.
+
+    ``R0`` (n, 3, 3) are the frames at the zero posture (only the directions of the
+    first axis and of z_i along it are read from them, which no posture changes for
+    a link on the fixed axis).
+    """
     c = np.asarray(spec.com, dtype=float)
     m = spec.mass
     height = height_range(c, twists, link)
@@ -164,7 +175,6 @@ def design_link(
     opt = spec.spring
     beta = c.copy() if opt is None or opt.attachment is None else np.asarray(opt.attachment)
     q = 0.0 if opt is None else opt.base_offset
-    R0 = frames(twists[: link + 1], np.zeros(link + 1))
     u1 = R0[0] @ np.array([0.0, 0.0, 1.0])  # first joint axis, base frame
     s = float(u1 @ (R0[link] @ np.array([0.0, 0.0, 1.0])))  # z_i along +-u_1 when fixed_axis
     scale = float(np.linalg.norm(c))
@@ -208,8 +218,10 @@ def design_chain(
     """Every link's design (section 3.1 and Appendix B of [1]_)."""
     twists = np.radians([lk.twist_deg for lk in links])
     fixed = on_first_axis(twists)
+    R0 = frames(twists, np.zeros(len(links)))
     return [
-        design_link(lk, rates[i], twists, i, gravity, bool(fixed[i])) for i, lk in enumerate(links)
+        design_link(lk, rates[i], twists, i, gravity, bool(fixed[i]), R0)
+        for i, lk in enumerate(links)
     ]
 
 
