@@ -320,3 +320,88 @@ def test_bound_is_at_least_twelve_links() -> None:
     res = chain.solve(problem(links))
     _assert_balanced(res)
     assert len(res.springs) == 12
+
+
+def _paper_eq14(a: float, b: float, c: float, al1: float, t1: float, t2: float) -> np.ndarray:
+    """Eq. (14) as printed, without its spurious '/2'."""
+    C, S = math.cos, math.sin
+    x = -S(t1) * (c * S(al1) + b * C(al1) * C(t2) + a * C(al1) * S(t2)) + C(t1) * (
+        a * C(t2) - b * S(t2))
+    y = c * C(al1) - b * S(al1) * C(t2) - a * S(al1) * S(t2)
+    z = C(t1) * (-c * S(al1) + b * C(al1) * C(t2) + a * C(al1) * S(t2)) + S(t1) * (
+        -a * C(t2) + b * S(t2))
+    return np.array([x, y, z])
+
+
+def _paper_c1_c3(p: list[float], al1: float, al2: float, th: np.ndarray) -> np.ndarray:
+    """Eqs. (C1)-(C3) as printed."""
+    a, b, c = p
+    C, S = math.cos, math.sin
+    t1, t2, t3 = th
+    Ca1, Sa1, Ca2, Sa2 = C(al1), S(al1), C(al2), S(al2)
+    u = b * C(t3) + a * S(t3)
+    w = c * C(t2) * Sa2 + a * C(t3) * S(t2) - b * S(t2) * S(t3) + Ca2 * C(t2) * u
+    x = -C(t1) * (C(t2) * (-a * C(t3) + b * S(t3)) + S(t2) * (b * Ca2 * C(t3) + c * Sa2
+                                                               + a * Ca2 * S(t3))) \
+        - S(t1) * (Ca1 * w + Sa1 * (c * Ca2 - Sa2 * u))
+    y = -Sa1 * w + Ca1 * (c * Ca2 - Sa2 * u)
+    z = (c * Sa2 * S(t1) * S(t2) + C(t1) * Sa1 * Sa2 * u + C(t2) * S(t1) * (-a * C(t3) + b * S(t3))
+         - Ca1 * C(t1) * w + Ca2 * (-c * C(t1) * Sa1 + S(t1) * S(t2) * u))
+    return np.array([x, y, z])
+
+
+def test_wangkong2019_eq14_c1_c3_use_the_opposite_twist_sign() -> None:
+    """Eqs. (14) and (C1)-(C3) are R_x(-90) R_z R_x(-alpha_1) R_z [R_x(-alpha_2) R_z]:
+    the twists after the first enter with the sign opposite to eqs. (3) and (6).
+    Eq. (14) also carries a spurious '/2' and a sign error in P_2z (its b and a terms)."""
+    rng = np.random.default_rng(5)
+    for _ in range(20):
+        p2, p3 = list(rng.uniform(-1, 1, 3)), list(rng.uniform(-1, 1, 3))
+        al1, al2 = rng.uniform(-3, 3, 2)
+        th = rng.uniform(0, 2 * np.pi, 3)
+        neg = frames([-np.pi / 2, -al1, -al2], th[None, :])[0]
+        pos = frames([-np.pi / 2, al1, al2], th[None, :])[0]
+        # (C1)-(C3) equal the transforms with negated twists, not the printed-sign ones.
+        assert _paper_c1_c3(p3, al1, al2, th) == pytest.approx(neg[2] @ p3, abs=1e-12)
+        assert not np.allclose(_paper_c1_c3(p3, al1, al2, th), pos[2] @ p3)
+        eq14 = _paper_eq14(*p2, al1, th[0], th[1])
+        right = neg[1] @ p2
+        assert eq14[:2] == pytest.approx(right[:2], abs=1e-12)  # x, y hold without the /2
+        assert not np.isclose(eq14[2], right[2])  # z does not
+        # The corrected P_2z: C1 (-c S - b C C2 - a C S2) + S1 (-a C2 + b S2).
+        a, b, c = p2
+        C, S = math.cos, math.sin
+        z = C(th[0]) * (-c * S(al1) - b * C(al1) * C(th[1]) - a * C(al1) * S(th[1])) + S(
+            th[0]) * (-a * C(th[1]) + b * S(th[1]))
+        assert z == pytest.approx(right[2], abs=1e-12)
+        # With the /2 the vector would not even keep its length |P_2| = |p_2|.
+        assert np.linalg.norm(eq14 / 2) != pytest.approx(np.linalg.norm(p2))
+
+
+def test_wangkong2019_eq_a6_is_not_a_rotation() -> None:
+    """(A6) as printed changes |P_2|; flipping the sign of its S2(...) term in P_2y fixes it."""
+    rng = np.random.default_rng(2)
+    C, S = np.cos, np.sin
+    a, b, c = rng.uniform(-1, 1, 3)
+    t1, t2, t3 = rng.uniform(0, 2 * np.pi, 3)
+    x = S(t1) * (b * C(t3) + a * S(t3)) + C(t1) * (-c * C(t2) + S(t2) * (a * C(t3) - b * S(t3)))
+    y = -C(t1) * (b * C(t3) + a * S(t3)) + S(t1) * (-c * C(t2) + S(t2) * (-a * C(t3) + b * S(t3)))
+    z = b * C(t2) * S(t3) - a * C(t2) * C(t3) - c * S(t2)
+    assert math.hypot(x, y, z) != pytest.approx(math.hypot(a, b, c), rel=1e-3)
+    y_fixed = -C(t1) * (b * C(t3) + a * S(t3)) + S(t1) * (
+        -c * C(t2) + S(t2) * (a * C(t3) - b * S(t3)))
+    assert math.hypot(x, y_fixed, z) == pytest.approx(math.hypot(a, b, c), rel=1e-12)
+
+
+def test_wangkong2019_eq7_energy_of_one_tilted_link() -> None:
+    """Eq. (7) from eqs. (4)-(6): spring H = (0, -t S, t C + h) to P, potential from points."""
+    a, b, c, m, k, t, h = 0.1, -0.2, 0.15, 1.4, 200.0, 0.3, 0.05
+    al = math.radians(40.0)
+    H = np.array([0.0, -t * math.sin(al), t * math.cos(al) + h])
+    for th in np.linspace(0, 2 * np.pi, 9):
+        P = frames([al], [[th]])[0, 0] @ [a, b, c]
+        V = 0.5 * k * float((P - H) @ (P - H)) + m * G * P[2]
+        eq7 = (0.5 * k * (a * a + b * b + h * h + (c - t) ** 2)
+               + (-c * h * k + m * G * c + h * k * t) * math.cos(al)
+               - (h * k - m * G) * math.sin(al) * (b * math.cos(th) + a * math.sin(th)))
+        assert pytest.approx(eq7, rel=1e-12) == V
