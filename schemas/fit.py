@@ -457,8 +457,11 @@ class SearchReport(Model):
 
     enabled: bool
     evaluations: int = Field(description="Linear programs solved.")
-    start_objective: float | None = Field(description="Objective at the start [N m or N/m].")
-    objective: float | None = Field(description="Objective at the end.")
+    start_objective: float | None = Field(
+        description="Search objective at the start [N m, or N/m for min_stiffness]; where the "
+        "length constraints fail it includes their price (10^6 x the gravity torque per metre)."
+    )
+    objective: float | None = Field(description="Search objective at the best point found.")
     message: str
 
 

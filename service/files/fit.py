@@ -28,7 +28,9 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
     for j, ax in enumerate(axes):
         ax.plot(s, gravity[:, j], color="0.5", lw=1.5, label="gravity (unbalanced)")
-        ax.plot(s, residual[:, j], color="tab:red", lw=1.8, label="residual, fitted springs")
+        worst = float(np.abs(residual[:, j]).max())
+        ax.plot(s, residual[:, j], color="tab:red", lw=1.8,
+                label=f"residual, fitted springs (max {worst:.3g} N m)")
         if ideal is not None:
             ax.plot(s, ideal[:, j], color="tab:blue", lw=1.0, ls="--",
                     label="residual, zero-free-length ideal")
@@ -41,7 +43,8 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
         + ", ".join(f"q{j + 1} {a:.0f} to {b:.0f} deg" for j, (a, b) in
                     enumerate(zip(first, last, strict=True)))
     )
-    axes[0].legend(loc="best", fontsize="small")
+    for ax in axes:
+        ax.legend(loc="best", fontsize="small")
     reduction = result.check.torque_reduction if result.check is not None else float("nan")
     axes[0].set_title(f"spring fit: torque reduction {100 * reduction:.1f} % (check set)")
     return svg(fig)
