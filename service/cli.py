@@ -77,7 +77,7 @@ class _Bar:
         if not self.enabled:
             return
         width = 30
-        full = int(round(width * max(0.0, min(1.0, self.fraction))))
+        full = round(width * max(0.0, min(1.0, self.fraction)))
         sys.stderr.write(f"\r[{'#' * full}{'.' * (width - full)}] {self.fraction:4.0%} "
                          f"{self.stage[:40]:<40}")
         sys.stderr.flush()
@@ -129,12 +129,15 @@ def cmd_solve(args: argparse.Namespace) -> None:
         _die(f"no such file: {path}")
     except json.JSONDecodeError as exc:
         _die(f"{path} is not valid JSON: {exc}")
-    bar = _Bar(enabled=not args.quiet and sys.stderr.isatty() or args.progress)
+    bar = _Bar(enabled=(not args.quiet and sys.stderr.isatty()) or args.progress)
     t0 = time.perf_counter()
     try:
         out = solve_body(body, progress=bar)
     except ValidationError as exc:
-        lines = [f"  {'.'.join(str(p) for p in e['loc'])}: {e['msg']}" for e in exc.errors()]
+        from service.api.errors import field_errors
+
+        errors = field_errors(exc.errors(), body)
+        lines = [f"  {e['field']}: {e['message']}" for e in errors]
         _die(f"{path} is not a valid design request:\n" + "\n".join(lines))
     finally:
         bar.close()
@@ -203,7 +206,8 @@ def parser() -> argparse.ArgumentParser:
         "environment variables (EQUIPOISE_DATABASE_URL, EQUIPOISE_WORKERS, ...).")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    s = sub.add_parser("serve", help="start the service (default 127.0.0.1:8000, SQLite, local workers)")
+    s = sub.add_parser("serve", help="start the service (default 127.0.0.1:8000, SQLite, "
+                       "local workers)")
     s.add_argument("--host", help="address to listen on (default 127.0.0.1)")
     s.add_argument("--port", type=int, help="port (default 8000)")
     s.add_argument("--workers", type=int, help="solver processes (default: CPUs, at most 4)")

@@ -103,7 +103,8 @@ def render_file(design: Design, name: str) -> files.File:
 # -- shaping --------------------------------------------------------------------------
 def _links(design: Design) -> DesignLinks:
     base = f"{API}/{design.id}"
-    names = files.file_names(design.type) if design.status == "succeeded" else []
+    names = (files.file_names(design.type, design.problem, design.result)
+             if design.status == "succeeded" and design.result is not None else [])
     return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names})
 
 
@@ -119,7 +120,7 @@ def public(design: Design) -> DesignPublic:
         if design.finished_at is not None:
             run = (design.finished_at - design.started_at).total_seconds()
     return DesignPublic(
-        id=design.id, name=design.name, type=design.type, status=design.status,  # type: ignore[arg-type]
+        id=design.id, name=design.name, type=design.type, status=design.status,
         problem=design.problem, result=design.result, error=design.error,
         progress=_progress(design), solver_version=design.solver_version,
         attempts=design.attempts, created_at=design.created_at, started_at=design.started_at,
@@ -131,7 +132,7 @@ def public(design: Design) -> DesignPublic:
 def summary(design: Design) -> DesignSummary:
     feasible = design.result.get("feasible") if isinstance(design.result, dict) else None
     return DesignSummary(
-        id=design.id, name=design.name, type=design.type, status=design.status,  # type: ignore[arg-type]
+        id=design.id, name=design.name, type=design.type, status=design.status,
         feasible=feasible, error=design.error, progress=_progress(design),
         created_at=design.created_at, finished_at=design.finished_at, links=_links(design),
     )

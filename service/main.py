@@ -70,6 +70,6 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(designs_routes.build_router(design_create))
     app.include_router(files_routes.router)
     app.include_router(meta_routes.router)
-    errors.install(app, set(solvers))
+    errors.install(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     return app

@@ -32,7 +32,8 @@ def is_loopback(host: str) -> bool:
 class Settings(BaseSettings):
     """Everything an operator can set. Defaults give a working single-machine service."""
 
-    model_config = SettingsConfigDict(env_prefix="EQUIPOISE_", env_ignore_empty=True, extra="ignore")
+    model_config = SettingsConfigDict(env_prefix="EQUIPOISE_", env_ignore_empty=True,
+                                      extra="ignore")
 
     database_url: str = Field(
         default="sqlite:///./equipoise.db",
@@ -44,6 +45,8 @@ class Settings(BaseSettings):
         "dramatiq: a Redis broker and `equipoise worker` processes.",
     )
     redis_url: str = Field(default="redis://127.0.0.1:6379/0", description="Dramatiq broker.")
+    redis_namespace: str = Field(default="equipoise", min_length=1, max_length=100,
+                                 description="Key prefix in Redis, so deployments can share one.")
     workers: int = Field(default_factory=_default_workers, ge=1, le=64,
                          description="Solver processes of the local queue.")
     time_limit_s: float = Field(default=120.0, gt=0, le=86400,
@@ -55,6 +58,9 @@ class Settings(BaseSettings):
                               description="Worker deaths on one design before it is failed.")
     poll_interval_s: float = Field(default=0.5, gt=0, le=60,
                                    description="How often idle workers look for queued designs.")
+    resend_after_s: float = Field(default=30.0, gt=0, le=86400,
+                                  description="dramatiq: re-send a design still queued this "
+                                  "long after its message (Redis may have lost it).")
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
     page_size_max: int = Field(default=100, ge=1, le=1000)

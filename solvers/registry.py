@@ -30,6 +30,9 @@ PLUGINS_ENV = "EQUIPOISE_SOLVER_PLUGINS"
 """Comma-separated extra modules with ``SOLVERS`` lists (set by the operator, e.g. for tests)."""
 
 
+ModelClass = type[BaseModel]  # named here: inside Solver, `type` is a field
+
+
 @dataclass(frozen=True)
 class Solver:
     """One problem type: its request and result schemas and the function from one to the other.
@@ -40,8 +43,8 @@ class Solver:
     """
 
     type: str
-    problem: type[BaseModel]
-    result: type[BaseModel]
+    problem: ModelClass
+    result: ModelClass
     solve: Callable[..., BaseModel]
     version: str
     summary: str
@@ -73,5 +76,5 @@ def get_solver(problem_type: str) -> Solver:
 
 
 def solve(problem: Any, *, progress: Progress | None = None) -> BaseModel:
-    """Solve a validated problem model by its ``type`` (what ``equipoise solve`` and workers call)."""
+    """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do)."""
     return get_solver(problem.type).run(problem, progress=progress)

@@ -42,28 +42,50 @@ def problem_response(status: int, detail: str | None = None, *, title: str | Non
     return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
 
 
-def field_errors(raw: Sequence[Any], problem_types: set[str]) -> list[dict[str, Any]]:
-    """One entry per failing field: its dotted path, a JSON pointer, the message."""
-    out = []
-    for err in raw:
-        loc = [str(p) for p in err.get("loc", ())]
-        if loc and loc[0] == "body":
-            loc = loc[1:]
-        # pydantic puts the discriminator's value in the path of a tagged union member;
-        # it is not a field of the request, so leave it out.
-        if len(loc) >= 2 and loc[0] == "problem" and loc[1] in problem_types:
-            loc = [loc[0], *loc[2:]]
-        entry = {
-            "field": ".".join(loc) or "(body)",
-            "pointer": "/" + "/".join(loc),
-            "message": err.get("msg", "invalid"),
-            "kind": err.get("type", "invalid"),
-        }
-        out.append(entry)
+def _clean_loc(loc: Sequence[Any], body: Any) -> list[str]:
+    """The path of a failing field in the request, without pydantic's union tags.
+
+    pydantic puts the discriminator value of a tagged union member into the path
+    (``problem.pulley.spring.linear.rate``); it is not a field of the request, so a
+    path element that is not a key of the body but is that object's ``type`` is dropped.
+    """
+    node, out = body, []
+    for part in loc:
+        if isinstance(node, dict):
+            if part in node:
+                node = node[part]
+            elif node.get("type") == part:
+                continue
+            else:
+                node = None
+        elif isinstance(node, list) and isinstance(part, int) and 0 <= part < len(node):
+            node = node[part]
+        else:
+            node = None
+        out.append(str(part))
     return out
 
 
-def install(app: FastAPI, problem_types: set[str]) -> None:
+def field_errors(raw: Sequence[Any], body: Any) -> list[dict[str, Any]]:
+    """One entry per failing field: its dotted path, a JSON pointer, the message."""
+    out = []
+    for err in raw:
+        loc = list(err.get("loc", ()))
+        prefix: list[str] = []
+        if loc and loc[0] in ("body", "query", "path", "header"):
+            prefix = [] if loc[0] == "body" else [str(loc[0])]
+            loc = loc[1:]
+        path = prefix + _clean_loc(loc, body if not prefix else None)
+        out.append({
+            "field": ".".join(path) or "(body)",
+            "pointer": "/" + "/".join(path),
+            "message": err.get("msg", "invalid"),
+            "kind": err.get("type", "invalid"),
+        })
+    return out
+
+
+def install(app: FastAPI) -> None:
     """Register the handlers on ``app``."""
 
     @app.exception_handler(RequestValidationError)
@@ -73,7 +95,7 @@ def install(app: FastAPI, problem_types: set[str]) -> None:
             return problem_response(400, "the body is not valid JSON: "
                                     + str(raw[0].get("ctx", {}).get("error", raw[0]["msg"])),
                                     title="Malformed JSON", instance=request.url.path)
-        errors = field_errors(raw, problem_types)
+        errors = field_errors(raw, exc.body)
         listed = "; ".join(f"{e['field']}: {e['message']}" for e in errors[:5])
         more = f" (and {len(errors) - 5} more)" if len(errors) > 5 else ""
         return problem_response(422, f"{len(errors)} invalid field(s): {listed}{more}",

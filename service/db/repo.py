@@ -145,6 +145,26 @@ def next_queued_ids(session: Session, limit: int = 8) -> list[str]:
     return list(session.scalars(query))
 
 
+def mark_sent(session: Session, design_ids: list[str]) -> None:
+    """Record that a broker message was sent for these designs."""
+    if design_ids:
+        session.execute(update(Design).where(Design.id.in_(design_ids)).values(sent_at=utcnow()))
+        session.commit()
+
+
+def due_for_sending(session: Session, *, resend_after_s: float, limit: int = 500) -> list[str]:
+    """Queued designs with no message sent, or none for ``resend_after_s`` (it may be lost)."""
+    stale = utcnow() - timedelta(seconds=resend_after_s)
+    query = (
+        select(Design.id)
+        .where(Design.status == "queued",
+               or_(Design.sent_at.is_(None), Design.sent_at < stale))
+        .order_by(Design.created_at, Design.id)
+        .limit(limit)
+    )
+    return list(session.scalars(query))
+
+
 def claim_design(session: Session, design_id: str, *, worker: str, lease_s: float) -> bool:
     """Move a design from ``queued`` to ``running`` for ``worker``; False if someone else did."""
     now = utcnow()
@@ -242,7 +262,8 @@ def requeue_expired(session: Session, *, max_attempts: int) -> tuple[list[str], 
             )
         )
     )
-    requeued, failed = [], []
+    requeued: list[str] = []
+    failed: list[str] = []
     for design_id, attempts in stale:
         if attempts >= max_attempts:
             done = session.execute(
@@ -260,7 +281,7 @@ def requeue_expired(session: Session, *, max_attempts: int) -> tuple[list[str], 
                 .where(Design.id == design_id, Design.status == "running",
                        Design.lease_expires_at < now)
                 .values(status="queued", worker=None, lease_expires_at=None, stage="requeued",
-                        progress=0.0)
+                        progress=0.0, sent_at=None)
             )
             (requeued if done.rowcount else []).append(design_id)  # type: ignore[attr-defined]
     session.commit()
@@ -273,7 +294,7 @@ def release(session: Session, *, workers: list[str]) -> int:
         update(Design)
         .where(Design.status == "running", Design.worker.in_(workers))
         .values(status="queued", worker=None, lease_expires_at=None, stage="requeued",
-                progress=0.0, attempts=Design.attempts - 1)
+                progress=0.0, attempts=Design.attempts - 1, sent_at=None)
     )
     session.commit()
     return int(done.rowcount)  # type: ignore[attr-defined]

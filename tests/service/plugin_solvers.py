@@ -1,4 +1,6 @@
-"""A solver plugin for the service tests (``EQUIPOISE_SOLVER_PLUGINS=tests.service.plugin_solvers``).
+"""A solver plugin for the service tests.
+
+Registered with ``EQUIPOISE_SOLVER_PLUGINS=tests.service.plugin_solvers``.
 
 ``test_sleep`` sleeps for a given time while reporting progress, then returns, crashes
 or reports infeasibility as asked, so that queue behaviour (time limits, cancel,

@@ -174,7 +174,7 @@ def test_health_and_readiness(client: TestClient) -> None:
 
 def test_openapi_and_docs_and_page(client: TestClient) -> None:
     spec = client.get("/openapi.json").json()
-    assert "/v1/designs" in spec["paths"] and "/v1/designs/{design_id}/files/{name}" in spec["paths"]
+    assert {"/v1/designs", "/v1/designs/{design_id}/files/{name}"} <= set(spec["paths"])
     assert client.get("/docs").status_code == 200
     page = client.get("/")
     assert page.status_code == 200 and "/v1/designs?wait=" in page.text

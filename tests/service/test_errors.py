@@ -10,11 +10,9 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from solvers.registry import registry
 from tests.service.conftest import contract_examples
 
 PULLEY = contract_examples()["pulley-endo2010-inverted.json"]
-needs_pulley = pytest.mark.skipif("pulley" not in registry(), reason="pulley solver not registered")
 
 
 def _mutate(fn: Callable[[dict[str, Any]], None]) -> str:
@@ -60,7 +58,6 @@ BAD_BODIES = {
 }
 
 
-@needs_pulley
 @pytest.mark.parametrize("case", sorted(BAD_BODIES))
 def test_bad_input_is_problem_json_and_stores_nothing(client: TestClient, case: str) -> None:
     body, status, field = BAD_BODIES[case]

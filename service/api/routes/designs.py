@@ -42,8 +42,10 @@ def build_router(design_create: type[Any]) -> APIRouter:
         factory = request.app.state.sessionmaker
 
         def store() -> designs.Created:
+            request_body: Any = body
             with factory() as session:
-                return designs.create(session, owner=key, name=body.name, problem=body.problem,
+                return designs.create(session, owner=key, name=request_body.name,
+                                      problem=request_body.problem,
                                       idempotency_key=idempotency_key)
 
         created = await run_in_threadpool(store)
@@ -80,7 +82,8 @@ def build_router(design_create: type[Any]) -> APIRouter:
         session: SessionDep,
         key: CurrentKey,
         settings: SettingsDep,
-        type: Annotated[str | None, Query(max_length=64, description="Only this problem type.")] = None,  # noqa: A002
+        type: Annotated[str | None,
+                        Query(max_length=64, description="Only this problem type.")] = None,
         status: Annotated[Status | None, Query(description="Only designs in this status.")] = None,
         limit: Annotated[int, Query(ge=1, le=1000, description="Page size.")] = 20,
         cursor: Annotated[str | None, Query(max_length=500, description=
@@ -102,8 +105,8 @@ def build_router(design_create: type[Any]) -> APIRouter:
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
     def delete_design(design: OwnedDesign, session: SessionDep, key: CurrentKey,
                       queue: QueueDep) -> Response:
-        """Cancel a queued or running design (200, the cancelled design), or delete a finished one (204)."""
-        outcome, cancelled = designs.remove(session, design.id, key)
+        """Cancel a queued or running design (200, with it), or delete a finished one (204)."""
+        _outcome, cancelled = designs.remove(session, design.id, key)
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)

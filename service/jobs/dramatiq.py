@@ -1,0 +1,191 @@
+"""The ``dramatiq`` backend: a Redis broker, and ``equipoise worker`` processes anywhere
+that reach the same database.
+
+The route commits the design row, then sends only its id. A worker claims the row
+with a conditional ``queued -> running`` update, so a redelivered or duplicate
+message is a no-op; the message is acknowledged only after the work is stored.
+Solver errors are stored as ``failed`` and never retried; only infrastructure errors
+(the database unreachable) are retried, with backoff.
+
+The service runs a reaper beside the broker: it requeues designs whose worker died
+(lease expired) and (re)sends queued designs whose message was never sent (Redis
+down when they were posted) or may have been lost (a Redis restart keeps nothing).
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+import sys
+import threading
+from collections.abc import Awaitable, Callable
+from functools import cache
+
+import dramatiq
+from dramatiq.brokers.redis import RedisBroker
+from dramatiq.middleware.time_limit import TimeLimitExceeded
+from sqlalchemy.exc import DBAPIError
+from sqlalchemy.orm import Session, sessionmaker
+
+from service.db import repo
+from service.db.session import make_engine, make_sessionmaker, session_scope
+from service.jobs.queue import Waiters
+from service.jobs.run import run_design
+from service.settings import Settings, get_settings
+
+log = logging.getLogger("equipoise.jobs")
+QUEUE_NAME = "equipoise"
+DONE_CHANNEL = f"{get_settings().redis_namespace}:done"
+"""Workers publish a design's id here when they finish it, to wake `?wait` requests."""
+
+
+def make_broker(settings: Settings) -> RedisBroker:
+    # Frequent maintenance so that a dead worker's unacknowledged messages come back
+    # within seconds rather than after thousands of commands.
+    return RedisBroker(url=settings.redis_url, namespace=settings.redis_namespace,
+                       heartbeat_timeout=int(settings.lease_s * 3000),
+                       maintenance_chance=100_000, socket_timeout=5, socket_connect_timeout=5)
+
+
+broker = make_broker(get_settings())
+dramatiq.set_broker(broker)
+
+
+class _Preload(dramatiq.Middleware):
+    """Import every solver when a worker process boots, not on its first design."""
+
+    def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
+        from solvers.registry import registry
+
+        registry()
+
+
+broker.add_middleware(_Preload())
+
+
+@cache
+def _factory(url: str) -> sessionmaker[Session]:
+    return make_sessionmaker(make_engine(url))
+
+
+def _retry_infrastructure(retries: int, exc: BaseException) -> bool:
+    return isinstance(exc, DBAPIError) and retries < 10
+
+
+@dramatiq.actor(queue_name=QUEUE_NAME, max_retries=10, min_backoff=500, max_backoff=30_000,
+                retry_when=_retry_infrastructure,
+                time_limit=int(get_settings().time_limit_s * 1000))
+def solve_design(design_id: str) -> None:
+    """Claim, solve and store one design (a no-op if it is not queued any more)."""
+    settings = get_settings()
+    factory = _factory(settings.database_url)
+    name = f"{socket.gethostname()}:{os.getpid()}:{threading.get_ident()}"
+    with session_scope(factory) as s:
+        if not repo.claim_design(s, design_id, worker=name, lease_s=settings.lease_s):
+            return
+    try:
+        run_design(factory, design_id, worker=name, lease_s=settings.lease_s)
+    except TimeLimitExceeded:
+        with session_scope(factory) as s:
+            repo.fail_running(s, design_id, error=f"time limit exceeded: still running after "
+                              f"{settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)")
+    try:
+        broker.client.publish(DONE_CHANNEL, design_id)
+    except Exception:  # waiters also poll the database; a lost wake-up only delays them
+        log.debug("could not publish the end of %s", design_id)
+
+
+class DramatiqQueue:
+    """The service's side: send ids, reap expired leases, resend what Redis lost."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        self.factory = make_sessionmaker(make_engine(settings.database_url))
+        self.waiters = Waiters(poll_s=0.5)
+        self._stop = threading.Event()
+        self._reaper: threading.Thread | None = None
+        self._redis_ok = True
+
+    def start(self) -> None:
+        self._reaper = threading.Thread(target=self._reap, name="reaper", daemon=True)
+        self._reaper.start()
+        threading.Thread(target=self._listen, name="done-listener", daemon=True).start()
+
+    def _listen(self) -> None:
+        """Wake waiters when a worker publishes that it finished a design."""
+        while not self._stop.is_set():
+            try:
+                pubsub = broker.client.pubsub(ignore_subscribe_messages=True)
+                pubsub.subscribe(DONE_CHANNEL)
+                while not self._stop.is_set():
+                    message = pubsub.get_message(timeout=1.0)
+                    if message is not None:
+                        self.waiters.notify(message["data"].decode())
+            except Exception:
+                self._stop.wait(1.0)  # Redis away: retry; waiters fall back to polling
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._reaper is not None:
+            self._reaper.join(timeout=5)
+
+    def enqueue(self, design_id: str) -> None:
+        if self._send([design_id]):
+            return
+        log.warning("broker unreachable; design %s stays queued and is sent when it is back",
+                    design_id)
+
+    def _send(self, design_ids: list[str]) -> bool:
+        try:
+            for design_id in design_ids:
+                solve_design.send(design_id)
+        except Exception as exc:  # redis.ConnectionError, TimeoutError, ...
+            self._redis_ok = False
+            log.debug("send failed: %s", exc)
+            return False
+        self._redis_ok = True
+        with session_scope(self.factory) as s:
+            repo.mark_sent(s, design_ids)
+        return True
+
+    def cancel(self, design_id: str) -> None:
+        # The worker's heartbeat sees the row cancelled and its result is discarded; a
+        # thread in another machine's process cannot be killed from here.
+        self.waiters.notify(design_id)
+
+    def healthy(self) -> bool:
+        try:
+            broker.client.ping()
+            self._redis_ok = True
+        except Exception:
+            self._redis_ok = False
+        return self._redis_ok
+
+    async def wait(self, design_id: str, timeout: float,
+                   finished: Callable[[], Awaitable[bool]]) -> None:
+        await self.waiters.wait(design_id, timeout, finished)
+
+    def _reap(self) -> None:
+        period = max(0.2, min(2.0, self.settings.lease_s / 2))
+        while not self._stop.wait(period):
+            try:
+                with session_scope(self.factory) as s:
+                    repo.requeue_expired(s, max_attempts=self.settings.max_attempts)
+                    due = repo.due_for_sending(s, resend_after_s=self.settings.resend_after_s)
+                if due:
+                    self._send(due)
+            except Exception:
+                log.exception("reaper step failed")
+
+
+def run_workers(settings: Settings, *, processes: int) -> None:
+    """``equipoise worker``: Dramatiq worker processes, one design at a time each."""
+    cmd = [sys.executable, "-m", "dramatiq", "service.jobs.dramatiq", "--processes",
+           str(processes), "--threads", "1", "--queues", QUEUE_NAME]
+    print(f"equipoise: {processes} worker process(es) on {settings.redis_url}, database "
+          f"{settings.database_url.split('@')[-1]}", file=sys.stderr)
+    os.environ.setdefault("EQUIPOISE_QUEUE", "dramatiq")
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os.execv(sys.executable, cmd)  # the worker is this process: signals reach dramatiq itself

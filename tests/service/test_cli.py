@@ -1,0 +1,87 @@
+"""``equipoise solve | serve | worker | keys --help``, run as a person would."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from fastapi.testclient import TestClient
+
+from solvers.registry import registry
+from tests.service.conftest import CONTRACT, contract_examples
+
+
+def equipoise(*args: str, stdin: str | None = None, timeout: float = 120
+              ) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "service.cli", *args], input=stdin,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+@pytest.mark.parametrize("command", [[], ["serve"], ["solve"], ["worker"], ["keys"],
+                                     ["migrate"]])
+def test_help(command: list[str]) -> None:
+    r = equipoise(*command, "--help")
+    assert r.returncode == 0 and "usage: equipoise" in r.stdout
+
+
+SOLVABLE = sorted(n for n, ex in contract_examples().items() if ex["problem"]["type"] in registry())
+
+
+@pytest.mark.parametrize("name", SOLVABLE)
+def test_solve_contract_example_writes_the_design_as_get_returns_it(
+        name: str, tmp_path: Path, client: TestClient) -> None:
+    out = tmp_path / "out.json"
+    r = equipoise("solve", str(CONTRACT / name), "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    design = json.loads(out.read_text())
+    assert design["status"] == "succeeded" and design["result"]["feasible"] is True
+    assert "verification passed" in r.stderr
+    via_api = client.post("/v1/designs?wait=60", json=contract_examples()[name]).json()
+    assert set(design) == set(via_api)
+    assert design["problem"] == via_api["problem"]
+    assert set(design["result"]) == set(via_api["result"])
+
+
+def test_solve_invalid_request_names_the_field(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({"name": "x", "problem": {"type": "test_sleep", "seconds": -1}}))
+    r = equipoise("solve", str(bad))
+    assert r.returncode == 2
+    assert "problem.seconds: " in r.stderr
+    assert "greater than or equal to 0" in r.stderr
+    r = equipoise("solve", str(tmp_path / "missing.json"))
+    assert r.returncode == 2 and "no such file" in r.stderr
+    bad.write_text("{not json")
+    r = equipoise("solve", str(bad))
+    assert r.returncode == 2 and "not valid JSON" in r.stderr
+
+
+def test_solve_failure_exits_1_and_progress_bar_draws() -> None:
+    crash = json.dumps({"name": "x", "problem": {"type": "test_sleep", "outcome": "crash"}})
+    r = equipoise("solve", "-", stdin=crash)
+    assert r.returncode == 1 and "asked to crash" in r.stderr
+    assert json.loads(r.stdout)["status"] == "failed"
+    slow = json.dumps({"name": "x", "problem": {"type": "test_sleep", "seconds": 0.3}})
+    r = equipoise("solve", "-", "--progress", stdin=slow)
+    assert r.returncode == 0
+    assert "100%" in r.stderr and "#" * 30 in r.stderr and "sleeping" in r.stderr
+
+
+def test_keys_create_list_revoke(tmp_path: Path) -> None:
+    env_db = f"sqlite:///{tmp_path / 'k.db'}"
+    run = lambda *a: subprocess.run(  # noqa: E731
+        [sys.executable, "-m", "service.cli", "keys", *a], capture_output=True, text=True,
+        env={"EQUIPOISE_DATABASE_URL": env_db, "PATH": "/usr/bin:/bin"}, timeout=60)
+    created = run("create", "ci robot")
+    assert created.returncode == 0
+    key = created.stdout.strip()
+    assert key.startswith("eqp_") and "shown only now" in created.stderr
+    key_id = key.split("_")[1]
+    listed = run("list")
+    assert key_id in listed.stdout and "active" in listed.stdout and key not in listed.stdout
+    assert run("revoke", key_id).returncode == 0
+    assert "revoked" in run("list").stdout
+    assert run("revoke", key_id).returncode == 2

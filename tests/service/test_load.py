@@ -1,0 +1,89 @@
+"""A bounded load run on loopback: 50 clients for 30 s mixing posts, polls and lists,
+against SQLite and against PostgreSQL. No errors, no lost design.
+
+Throughput and p99 are printed (``-s``) and written to ``benchmark-results/``; the
+assertions are about correctness only, never about speed.
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import httpx
+import pytest
+
+from tests.benchmarks.load import run_load
+from tests.benchmarks.report import report
+from tests.service.pg import pg_schema_url
+from tests.service.servers import running_server
+
+pytestmark = pytest.mark.slow
+
+CLIENTS = int(os.environ.get("EQUIPOISE_LOAD_CLIENTS", "50"))
+SECONDS = float(os.environ.get("EQUIPOISE_LOAD_SECONDS", "30"))
+
+
+@contextmanager
+def _database(kind: str, tmp: Path) -> Iterator[str]:
+    if kind == "sqlite":
+        yield f"sqlite:///{tmp / 'load.db'}"
+    else:
+        with pg_schema_url() as url:
+            yield url
+
+
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+def test_fifty_clients_for_thirty_seconds(kind: str, tmp_path: Path) -> None:
+    posted: list[str] = []
+    lock = threading.Lock()
+
+    def step(c: httpx.Client, i: int) -> httpx.Response:
+        k = i % 10
+        if k < 3 or not posted:
+            r = c.post("/v1/designs", json={"name": f"load {i}", "problem": {
+                "type": "test_sleep", "tag": str(i)}})
+            if r.status_code == 202:
+                with lock:
+                    posted.append(r.json()["id"])
+            return r
+        if k < 8:
+            with lock:
+                design_id = posted[(i * 7919) % len(posted)]
+            return c.get(f"/v1/designs/{design_id}")
+        return c.get("/v1/designs", params={"limit": 20})
+
+    with _database(kind, tmp_path) as db, running_server(db, log=tmp_path / "s.log",
+                                                         workers=2) as server:
+        res = run_load(server.url, step, clients=CLIENTS, seconds=SECONDS)
+        assert res.errors == 0, res.statuses
+        # Every posted design is stored once and finishes.
+        deadline = time.monotonic() + 120
+        with httpx.Client(base_url=server.url, timeout=30) as c:
+            pending = set(posted)
+            while pending and time.monotonic() < deadline:
+                page = c.get("/v1/designs", params={"status": "succeeded", "limit": 1000})
+                seen: set[str] = set()
+                cursor = None
+                while True:
+                    params: dict[str, str | int] = {"status": "succeeded", "limit": 1000}
+                    if cursor:
+                        params["cursor"] = cursor
+                    page = c.get("/v1/designs", params=params)
+                    body = page.json()
+                    seen |= {d["id"] for d in body["data"]}
+                    cursor = body["next_cursor"]
+                    if not cursor:
+                        break
+                pending -= seen
+                if pending:
+                    time.sleep(0.5)
+            assert not pending, f"{len(pending)} of {len(posted)} designs never finished"
+            total = c.get("/v1/designs", params={"limit": 1}).json()
+            assert total["count"] == 1 or not posted
+    report(f"load_{kind}", [{**res.row("mixed post/poll/list", CLIENTS), "database": kind,
+                             "designs_posted": len(posted), "seconds": SECONDS}])

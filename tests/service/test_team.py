@@ -1,0 +1,152 @@
+"""The team deployment: PostgreSQL, Redis, ``equipoise serve`` and ``equipoise worker``s.
+
+Against the machine's PostgreSQL (a private schema per test) and a private
+``redis-server`` per test, so that stopping Redis never touches the shared one.
+Under ``CI=true`` these run, never skip.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Iterator
+from contextlib import ExitStack, contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+
+from tests.service.pg import pg_schema_url
+from tests.service.servers import Server
+from tests.service.team import PrivateRedis, Worker
+
+pytestmark = [pytest.mark.slow, pytest.mark.postgres, pytest.mark.redis]
+
+
+@dataclass
+class Team:
+    server: Server
+    workers: list[Worker]
+    redis: PrivateRedis
+    env: dict[str, str]
+    client: httpx.Client
+
+
+@contextmanager
+def team(tmp: Path, *, workers: int = 2, **settings: Any) -> Iterator[Team]:
+    with ExitStack() as stack:
+        db = stack.enter_context(pg_schema_url())
+        redis = PrivateRedis(tmp).start()
+        stack.callback(redis.stop)
+        common = {"queue": "dramatiq", "redis_url": redis.url, "lease_s": 2,
+                  "resend_after_s": 2, **settings}
+        server = Server(db, log=tmp / "server.log", **common).start()
+        stack.callback(server.stop)
+        env = dict(server.env)
+        crew = [Worker(env, log=tmp / f"worker{i}.log").start() for i in range(workers)]
+        for w in crew:
+            stack.callback(w.stop)
+        client = stack.enter_context(httpx.Client(base_url=server.url, timeout=60))
+        yield Team(server, crew, redis, env, client)
+
+
+def _wait(c: httpx.Client, ids: list[str], timeout: float = 60) -> list[dict[str, Any]]:
+    deadline = time.monotonic() + timeout
+    while True:
+        got = [c.get(f"/v1/designs/{i}").json() for i in ids]
+        if all(d["status"] in ("succeeded", "failed", "cancelled") for d in got):
+            return got
+        if time.monotonic() > deadline:
+            pytest.fail(f"unfinished: {[(d['id'], d['status']) for d in got]}")
+        time.sleep(0.1)
+
+
+def test_lifecycle_on_postgresql_with_two_workers(tmp_path: Path) -> None:
+    with team(tmp_path) as t:
+        ids = [t.client.post("/v1/designs", json={"name": f"d{i}", "problem": {
+            "type": "test_sleep", "seconds": 0.3, "tag": str(i)}}).json()["id"]
+            for i in range(8)]
+        done = _wait(t.client, ids)
+        assert [d["status"] for d in done] == ["succeeded"] * 8
+        assert len({d["result"]["pid"] for d in done}) == 2, "both workers took designs"
+        assert all(d["attempts"] == 1 for d in done)
+        real = t.client.post("/v1/designs?wait=30", json={"name": "pulley", "problem": {
+            "type": "pulley", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+            "range_deg": [18, 90], "anchor": {"x": 0, "y": -0.2},
+            "spring": {"type": "linear", "rate": 1150, "initial_tension": 14.71,
+                       "max_extension": 0.07521},
+            "boundary": {"theta_deg": 18, "extension": 0}}}).json()
+        assert real["status"] == "succeeded" and real["result"]["feasible"]
+        assert t.client.get(real["links"]["files"]["profile.svg"]).status_code == 200
+        crash = t.client.post("/v1/designs?wait=30", json={"name": "c", "problem": {
+            "type": "test_sleep", "outcome": "crash"}}).json()
+        assert crash["status"] == "failed" and crash["attempts"] == 1  # not retried
+        infeasible = t.client.post("/v1/designs?wait=30", json={"name": "i", "problem": {
+            "type": "test_sleep", "outcome": "infeasible"}}).json()
+        assert infeasible["status"] == "succeeded" and infeasible["attempts"] == 1
+        assert t.client.get("/readyz").status_code == 200
+
+
+def test_kill_9_a_worker_mid_design_the_other_finishes_it_once(tmp_path: Path) -> None:
+    with team(tmp_path) as t:
+        d = t.client.post("/v1/designs", json={"name": "long", "problem": {
+            "type": "test_sleep", "seconds": 3, "tag": "once"}}).json()
+        deadline = time.monotonic() + 30
+        while (cur := t.client.get(f"/v1/designs/{d['id']}").json())["status"] != "running":
+            assert time.monotonic() < deadline, cur
+            time.sleep(0.05)
+        victim_pid = _worker_pid(t, d["id"])
+        victim = next(w for w in t.workers if _owns(w, victim_pid))
+        victim.kill9()
+        [final] = _wait(t.client, [d["id"]], timeout=60)
+        assert final["status"] == "succeeded" and final["result"]["tag"] == "once"
+        assert final["attempts"] == 2
+        assert final["result"]["pid"] != victim_pid
+        time.sleep(3)  # a redelivered message must not run it a third time
+        again = t.client.get(f"/v1/designs/{d['id']}").json()
+        assert again["attempts"] == 2 and again["finished_at"] == final["finished_at"]
+        assert t.client.get("/v1/designs").json()["count"] == 1
+
+
+def _worker_pid(t: Team, design_id: str) -> int:
+    from sqlalchemy import create_engine, text
+
+    engine = create_engine(t.env["EQUIPOISE_DATABASE_URL"])
+    with engine.connect() as c:
+        worker = c.execute(text("SELECT worker FROM design WHERE id = :i"),
+                           {"i": design_id}).scalar_one()
+    engine.dispose()
+    return int(worker.split(":")[1])
+
+
+def _owns(worker: Worker, pid: int) -> bool:
+    assert worker.proc is not None
+    return os.getpgid(pid) == worker.proc.pid
+
+
+def test_redis_restart_loses_no_committed_design(tmp_path: Path) -> None:
+    with team(tmp_path, workers=1) as t:
+        first = t.client.post("/v1/designs?wait=30", json={"name": "before", "problem": {
+            "type": "test_sleep"}}).json()
+        assert first["status"] == "succeeded"
+        # One long design occupies the worker; a second waits as a message in Redis.
+        busy = t.client.post("/v1/designs", json={"name": "busy", "problem": {
+            "type": "test_sleep", "seconds": 2}}).json()
+        waiting = t.client.post("/v1/designs", json={"name": "in redis", "problem": {
+            "type": "test_sleep"}}).json()
+        t.redis.stop()  # Redis keeps nothing: the waiting message is gone
+        r = t.client.post("/v1/designs", json={"name": "during", "problem": {
+            "type": "test_sleep"}})
+        assert r.status_code == 202, r.text  # committed; sent once Redis is back
+        during = r.json()
+        ready = t.client.get("/readyz")
+        assert ready.status_code == 503 and ready.json()["checks"]["queue"] != "ok"
+        assert t.client.get(f"/v1/designs/{during['id']}").json()["status"] == "queued"
+        time.sleep(1)
+        t.redis.start()
+        done = _wait(t.client, [busy["id"], waiting["id"], during["id"]], timeout=90)
+        assert [d["status"] for d in done] == ["succeeded"] * 3, done
+        assert t.client.get("/readyz").status_code == 200
+        assert t.client.get("/v1/designs").json()["count"] == 4
