@@ -257,10 +257,10 @@ def assemble(
 ) -> SphericalChainResult:
     """The result from the designs and what the sampled postures show."""
     scale = torque_scale(model)
-    total = got.link_energy.sum(-1)
-    # Round-off of V bounds how flat a computed energy, and how small a central
-    # difference of it, can be: both tolerances carry that floor.
-    v_max = float(np.max(np.abs(got.link_energy).sum(-1)))
+    varying = got.link_varying.sum(-1)  # same spread as the total, without its constant
+    # Round-off of the posture-dependent part bounds how flat it, and how small a
+    # central difference of it, can come out: both tolerances carry that floor.
+    v_max = float(np.max(np.abs(got.link_varying).sum(-1)))
     e_tol = TOLERANCE * scale + 64 * EPS * v_max
     t_tol = TOLERANCE + 64 * EPS * v_max / (STEP * scale)
     ver = residual_verification(
@@ -272,10 +272,10 @@ def assemble(
             f"{got.torque.shape[0]} random postures; joint torques by central differences"
         ),
         tolerance=t_tol,
-        energy=total,
+        energy=varying,
         energy_tolerance=e_tol,
     ).model_copy(update={"samples": int(got.torque.shape[0])})  # postures, not joint-postures
-    spread = got.link_energy.max(0) - got.link_energy.min(0)
+    spread = got.link_varying.max(0) - got.link_varying.min(0)
     springs: list[SphericalSpring] = []
     reports: list[SphericalLinkReport] = []
     bad: dict[str, list[int]] = {}

@@ -141,7 +141,7 @@ def solve(
         got = sample(model, sample_postures(len(unit.links), problem.samples, problem.seed + u))
         units.append(chain.assemble(aug_links, rates, designs, model, got))
         torques.append(got.torque.ravel())
-        energies.append(got.link_energy.sum(-1))
+        energies.append(got.link_varying.sum(-1))
     total = np.sum(energies, axis=0)
     scale = sum(u.verification.scale for u in units if u.verification is not None)
     tol = max(u.verification.tolerance for u in units if u.verification is not None)

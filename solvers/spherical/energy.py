@@ -9,6 +9,11 @@ attachment B_i is carried to the base frame by the transforms of
 
 Joint torques are central differences of V. Nothing here uses the design formulas
 (h = m g / k, the constant energies), so a wrong design shows up as spread and torque.
+
+For round-off, each spring term is split as |B - H|^2 = |B|^2 + |H|^2 - 2 H . B: the
+first two are lengths that no rotation changes, so they are added once per link and
+the differences (spread, torques) are taken of m g P_z - k H . B alone, whose size
+is that of the gravity terms rather than of the (possibly huge) spring energies.
 """
 
 from __future__ import annotations
@@ -56,18 +61,29 @@ def _extra_by_link(model: PointModel) -> dict[int, list[int]]:
 
 
 def link_energy(
-    model: PointModel, i: int, R: Array, extra: dict[int, list[int]]
-) -> tuple[Array, Array]:
-    """V_i and |B_i - H_i|^2 of link i (0-based) for frames R (3, 3, B) of that link."""
+    model: PointModel, i: int, R: Array, extra: dict[int, list[int]], *, lengths: bool = False
+) -> tuple[Array, Array | None]:
+    """Posture-dependent part of V_i, m_i g P_iz - k_i H_i . B_i (+ extra points), for frames
+    R (3, 3, B) of link i (0-based); and |B_i - H_i|^2 when ``lengths``."""
     Pz = model.coms[i] @ R[2]  # height of the centre of mass
-    d = np.einsum("rkb,k->rb", R, model.attachments[i]) - model.base_points[i][:, None]
-    L2 = np.einsum("rb,rb->b", d, d)
-    V = model.gravity * model.masses[i] * Pz + 0.5 * model.rates[i] * L2
+    B = np.einsum("rkb,k->rb", R, model.attachments[i])  # attachment, base frame
+    H = model.base_points[i]
+    V = model.gravity * model.masses[i] * Pz - model.rates[i] * (H @ B)
     if i in extra and model.extra_masses is not None and model.extra_points is not None:
         pts = extra[i]
         z = model.extra_points[pts] @ R[2]  # heights of the extra points, (p, B)
         V = V + model.gravity * (model.extra_masses[pts] @ z)
-    return V, L2
+    if not lengths:
+        return V, None
+    d = B - H[:, None]
+    return V, np.einsum("rb,rb->b", d, d)
+
+
+def spring_constants(model: PointModel) -> Array:
+    """k_i (|B_i|^2 + |H_i|^2) / 2 per link: the part of V_i no posture changes."""
+    b2 = np.einsum("ij,ij->i", model.attachments, model.attachments)
+    h2 = np.einsum("ij,ij->i", model.base_points, model.base_points)
+    return 0.5 * model.rates * (b2 + h2)
 
 
 def evaluate(model: PointModel, cos_t: Array, sin_t: Array) -> tuple[Array, Array]:
@@ -81,8 +97,11 @@ def evaluate(model: PointModel, cos_t: Array, sin_t: Array) -> tuple[Array, Arra
     V = np.empty((n, B))
     L2 = np.empty((n, B))
     extra = _extra_by_link(model)
+    const = spring_constants(model)
     for i, R in enumerate(iter_frames(model.twists, cos_t, sin_t)):
-        V[i], L2[i] = link_energy(model, i, R, extra)
+        v, l2 = link_energy(model, i, R, extra, lengths=True)
+        assert l2 is not None
+        V[i], L2[i] = v + const[i], l2
     return V, L2
 
 
@@ -101,9 +120,15 @@ def sample_postures(n: int, samples: int, seed: int) -> Array:
 class Sampled:
     """What the sampled postures show."""
 
-    link_energy: Array  # (samples, n) V_i
+    link_varying: Array  # (samples, n) posture-dependent part of V_i
+    link_constant: Array  # (n,) the part no posture changes
     torque: Array  # (samples, n) dV/dtheta_j by central differences
     spring_length: Array  # (samples, n) |B_i - H_i|
+
+    @property
+    def link_energy(self) -> Array:
+        """V_i at each sampled posture, (samples, n) [J]."""
+        return self.link_varying + self.link_constant
 
 
 def sample(model: PointModel, thetas: Array, *, step: float = STEP) -> Sampled:
@@ -120,7 +145,9 @@ def sample(model: PointModel, thetas: Array, *, step: float = STEP) -> Sampled:
     L2 = np.empty((n, N))
     Rs = []
     for i, R in enumerate(iter_frames(model.twists, c, s)):
-        V[i], L2[i] = link_energy(model, i, R, extra)
+        v, l2 = link_energy(model, i, R, extra, lengths=True)
+        assert l2 is not None
+        V[i], L2[i] = v, l2
         Rs.append(R)
     cd, sd = math.cos(step), math.sin(step)
     torque = np.empty((N, n))
@@ -134,4 +161,4 @@ def sample(model: PointModel, thetas: Array, *, step: float = STEP) -> Sampled:
         for row, R in enumerate(iter_frames(model.twists, cb, sb, start=j, prev=prev)):
             dV += link_energy(model, j + row, R, extra)[0]
         torque[:, j] = (dV[:N] - dV[N:]) / (2.0 * step)
-    return Sampled(V.T, torque, np.sqrt(L2.T))
+    return Sampled(V.T, spring_constants(model), torque, np.sqrt(L2.T))
