@@ -381,6 +381,11 @@ class SphericalLinkReport(Model):
     energy_spread: float = Field(
         description="max - min of the link's potential energy over the sampled postures [J]."
     )
+    energy_sampled: float = Field(
+        default=0.0,
+        description="Mean of the link's potential energy over the sampled postures, from point "
+        "positions [J]; equals `energy` when the design holds.",
+    )
 
 
 class SphericalChainResult(ResultBase):

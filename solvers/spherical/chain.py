@@ -276,6 +276,7 @@ def assemble(
         energy_tolerance=e_tol,
     ).model_copy(update={"samples": int(got.torque.shape[0])})  # postures, not joint-postures
     spread = got.link_varying.max(0) - got.link_varying.min(0)
+    sampled = got.link_energy.mean(0)
     springs: list[SphericalSpring] = []
     reports: list[SphericalLinkReport] = []
     bad: dict[str, list[int]] = {}
@@ -287,6 +288,7 @@ def assemble(
         reports.append(SphericalLinkReport(
             link=i + 1, needs_spring=d.needs_spring, why=why, height_min=d.height[0],
             height_max=d.height[1], energy=energy, energy_spread=float(spread[i]),
+            energy_sampled=float(sampled[i]),
         ))
         if not d.needs_spring:
             continue
@@ -302,7 +304,9 @@ def assemble(
             admissible=d.code == "ok",
         ))
     code = next(iter(bad), "ok")
-    if code == "ok" and not ver.passed:
+    # The design's constant must be the energy the points actually have.
+    off = abs(float(sampled.sum()) - float(sum(energies)))
+    if code == "ok" and (not ver.passed or off > e_tol + 64 * EPS * float(np.abs(sampled).sum())):
         code = "not_verified"
     which = ", ".join(map(str, bad.get(code, [])))
     reason = None if code == "ok" else REASONS[code].format(links=which)

@@ -54,6 +54,8 @@ def test_contract_example_spherical_chain_3() -> None:
     assert res.link_energies == pytest.approx(expected, rel=1e-12)
     assert res.energy == pytest.approx(sum(expected), rel=1e-12)
     assert res.verification.samples == 1000
+    # Independently: the mean potential from point positions is the paper's constant.
+    assert [r.energy_sampled for r in res.links] == pytest.approx(expected, rel=1e-12)
     assert res.verification.energy_spread is not None and res.verification.energy_spread < 1e-9
     # The result survives a JSON round trip.
     assert SphericalChainResult.model_validate_json(res.model_dump_json()) == res
@@ -114,6 +116,7 @@ def test_wangkong2019_eqs16_18_random_chains(
         a, b, c = prob.links[0].com
         assert (1 in res.unsprung_links) == (math.hypot(a, b) <= 1e-9 * math.hypot(a, b, c))
     # Independent: the sampled mean energy equals the design's constant.
+    assert [r.energy_sampled for r in res.links] == pytest.approx(res.link_energies, rel=1e-9)
     assert res.verification is not None and res.verification.energy_spread is not None
     assert res.verification.energy_spread <= 1e-9 * max(1.0, res.energy)
 
