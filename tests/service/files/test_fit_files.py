@@ -38,3 +38,31 @@ def test_no_svg_without_springs() -> None:
     assert not result.feasible
     with pytest.raises(FileUnavailable):
         render("spring_fit", "torque.svg", problem, result)
+
+
+def _body(**spring: object) -> dict[str, object]:
+    return {"name": "fit", "problem": _problem(**spring).model_dump(mode="json")}
+
+
+def test_service_fit_and_torque_svg(client) -> None:  # type: ignore[no-untyped-def]
+    r = client.post("/v1/designs?wait=30", json=_body())
+    assert r.status_code == 201, r.text
+    design = r.json()
+    assert design["status"] == "succeeded" and design["result"]["feasible"] is True
+    svg = client.get(design["links"]["files"]["torque.svg"])
+    assert svg.status_code == 200 and svg.headers["content-type"].startswith("image/svg+xml")
+
+
+def test_service_infeasible_fit_is_succeeded_with_status(client) -> None:  # type: ignore[no-untyped-def]
+    r = client.post("/v1/designs?wait=30", json=_body(max_extension=0.001))
+    design = r.json()
+    assert design["status"] == "succeeded", r.text
+    assert design["result"]["feasible"] is False and design["result"]["status"] == "infeasible"
+
+
+def test_service_crossing_bounds_is_422_naming_the_field(client) -> None:  # type: ignore[no-untyped-def]
+    body = _body()
+    body["problem"]["springs"][0]["rate"] = {"min": 10.0, "max": 1.0}  # type: ignore[index]
+    r = client.post("/v1/designs", json=body)
+    assert r.status_code == 422
+    assert [e["field"] for e in r.json()["errors"]] == ["problem.springs.0.rate.min"]
