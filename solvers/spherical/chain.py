@@ -169,6 +169,8 @@ def design_link(
     height = height_range(c, twists, link)
     why = constant_height_reason(c, twists, link)
     if why is not None:
+        if spec.spring is not None:
+            why += "; its spring option is ignored"
         # Unsprung: its energy is its weight times its fixed height (the m_1 g c_1 of eq. A4).
         return LinkDesign(link, False, why, height, energy=m * gravity * height[0])
     why = f"its centre of mass moves between heights {height[0]:.6g} m and {height[1]:.6g} m"

@@ -408,3 +408,11 @@ def test_wangkong2019_eq7_energy_of_one_tilted_link() -> None:
                + (-c * h * k + m * G * c + h * k * t) * math.cos(al)
                - (h * k - m * G) * math.sin(al) * (b * math.cos(th) + a * math.sin(th)))
         assert pytest.approx(eq7, rel=1e-12) == V
+
+
+@given(links=st.lists(link_st, min_size=1, max_size=4), k=st.floats(1, 1e4))
+def test_problem_survives_json_round_trip(links: list[dict[str, Any]], k: float) -> None:
+    prob = problem(links, rate=k, posture_deg=[10.0] * len(links))
+    assert SphericalChainProblem.model_validate_json(prob.model_dump_json()) == prob
+    schema = SphericalChainProblem.model_json_schema()
+    assert "right-handed rotation" in json.dumps(schema)  # the twist's sign is documented

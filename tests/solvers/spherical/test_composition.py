@@ -8,6 +8,8 @@ from typing import Any
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 from pydantic import ValidationError
 
 from schemas.spherical import SphericalCompositionProblem, SphericalCompositionResult
@@ -146,3 +148,50 @@ def test_receivers_must_exist() -> None:
     with pytest.raises(ValidationError) as e:
         SphericalCompositionProblem.model_validate({"type": "spherical_composition", **body})
     assert "has no link 2" in str(e.value)
+
+
+rr_st = st.one_of(
+    st.builds(lambda t0, f, c, t2: {"axes": "parallel", "com": [0.0, f * t0, c], "t0": t0,
+                                    "t2": t2},
+              st.floats(0.05, 1), st.floats(0.05, 0.95), st.floats(-0.5, 0.5),
+              st.floats(-0.5, 0.5)),
+    st.builds(lambda al, t2, f, c: {"axes": "intersecting", "angle_deg": al,
+                                    "com": [0.0, f * t2 * math.sin(math.radians(al)), c],
+                                    "t2": t2},
+              st.floats(10, 170), st.floats(0.05, 1), st.floats(0.05, 0.95),
+              st.floats(-0.5, 0.5)),
+    st.builds(lambda al, t0, f, b, c: {"axes": "skew", "angle_deg": al, "t0": t0,
+                                       "com": [f * t0, b, c]},
+              st.floats(10, 170), st.floats(0.05, 1), st.floats(0.05, 0.95),
+              st.floats(-0.5, 0.5), st.floats(-0.5, 0.5)),
+)
+vec_st = st.lists(st.floats(-0.4, 0.4), min_size=3, max_size=3)
+unit_st = st.lists(
+    st.fixed_dictionaries({"twist_deg": st.floats(-180, 180), "mass": st.floats(0.1, 5),
+                           "com": vec_st}), min_size=1, max_size=4)
+
+
+@given(rr=rr_st, m=st.floats(0.1, 5), u1=unit_st, u2=unit_st, data=st.data())
+def test_random_rr_substitutions_balance_and_keep_mass(
+    rr: dict[str, Any], m: float, u1: list[Any], u2: list[Any], data: st.DataObject
+) -> None:
+    """Any valid RR link shared between two units: balanced, and no mass lost."""
+    l1 = data.draw(st.integers(1, len(u1)))
+    l2 = data.draw(st.integers(1, len(u2)))
+    d1 = data.draw(vec_st.filter(lambda v: any(abs(x) > 1e-3 for x in v)))
+    d2 = data.draw(vec_st.filter(lambda v: any(abs(x) > 1e-3 for x in v)))
+    body = {
+        "units": [{"rate": 300.0, "links": u1}, {"rate": 500.0, "links": u2}],
+        "substitutions": [{**rr, "kind": "rr", "mass": m,
+                           "first": {"unit": 1, "link": l1, "axis_point": data.draw(vec_st),
+                                     "axis_direction": d1},
+                           "second": {"unit": 2, "link": l2, "axis_point": data.draw(vec_st),
+                                      "axis_direction": d2}}],
+        "samples": 100,
+    }
+    res = compose(**body)
+    assert res.feasible, res.reason
+    assert res.verification is not None and res.verification.passed
+    total = sum(lk["mass"] for lk in u1 + u2) + m
+    assert sum(a.mass for a in res.augmented) + res.ground_mass == pytest.approx(total)
+    assert SphericalCompositionResult.model_validate_json(res.model_dump_json()) == res
