@@ -66,10 +66,11 @@ def search(
                          constraint_lengths=lengths(ends, maps))
     x0 = pack([ends[i] for i in movable])
     count = 0
+    reported = -1
     best: tuple[float, Array] = (np.inf, x0)
 
     def value(x: Array) -> float:
-        nonlocal count, best
+        nonlocal count, best, reported
         count += 1
         trial = list(ends)
         for i, e in zip(movable, unpack([ends[i] for i in movable], x), strict=True):
@@ -80,7 +81,10 @@ def search(
         f = sol.value if sol.present and sol.value is not None else PENALTY
         if f < best[0]:
             best = (f, x.copy())
-        progress(min(count / max_evaluations, 1.0), "searching attachments")
+        fraction = min(count / max_evaluations, 1.0)
+        if int(100 * fraction) > reported:  # at most a hundred reports, not one per program
+            reported = int(100 * fraction)
+            progress(fraction, "searching attachments")
         return f
 
     start = value(x0)
