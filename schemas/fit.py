@@ -340,6 +340,9 @@ class SpringFitProblem(Model):
         if self.objective == "min_stiffness" and self.residual_bound is None:
             raise _fail(("residual_bound",), "missing", "min_stiffness needs a bound", None)
         for i, spring in enumerate(self.springs):
+            if spring.between is not None and not isinstance(mech, FitPlanarArm):
+                raise _fail(("springs", i, "between"), "not_planar",
+                            "`between` is for planar arms", spring.between)
             if spring.attachment is not None:
                 _check_attachment(mech, spring.attachment, ("springs", i, "attachment"))
             elif spring.candidates is not None:

@@ -197,3 +197,16 @@ def test_round_trip(lin_real: tuple[SpringFitProblem, SpringFitResult]) -> None:
     problem, res = lin_real
     assert SpringFitProblem.model_validate_json(problem.model_dump_json()) == problem
     assert SpringFitResult.model_validate_json(res.model_dump_json()) == res
+
+
+def test_grid_workspace_fits_on_the_grid(one_link: Factory) -> None:
+    from tests.solvers.fit.conftest import zero_free_length
+
+    req = one_link(**zero_free_length())
+    req["workspace"]["grid"] = [37]
+    _, res = fit(req)
+    _assert_fit(res)
+    assert res.samples is not None and res.samples.postures == 37
+    assert res.check is not None and res.check.postures == 400 + 2  # Halton + both corners
+    assert res.path is not None
+    assert res.path.joint_deg[0] == [-120.0] and res.path.joint_deg[-1] == [120.0]

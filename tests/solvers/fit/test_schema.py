@@ -94,3 +94,20 @@ def test_non_finite_and_unknown_fields(one_link: Factory) -> None:
     req["mechanism"]["mass"] = float("nan")
     assert ("mechanism", "link", "mass") in _locs(req)
     assert ("colour",) in _locs(one_link() | {"colour": "red"})
+
+
+def test_grid_workspace(one_link: Factory, lin: Factory) -> None:
+    req = one_link()
+    req["workspace"]["grid"] = [7]
+    assert SpringFitProblem.model_validate(req).workspace.grid == [7]
+    req["workspace"]["grid"] = [7, 7]
+    assert ("workspace", "grid") in _locs(req)
+    req["workspace"]["grid"] = [0]
+    assert ("workspace", "grid", 0) in _locs(req)
+    req = lin()
+    req["workspace"]["grid"] = [100, 100, 100]  # 10^6 postures
+    assert ("workspace", "grid") in _locs(req)
+
+
+def test_between_is_for_planar_arms(one_link: Factory) -> None:
+    assert ("springs", 0, "between") in _locs(one_link(between=[1, 2]))
