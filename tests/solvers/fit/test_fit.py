@@ -209,4 +209,5 @@ def test_grid_workspace_fits_on_the_grid(one_link: Factory) -> None:
     assert res.samples is not None and res.samples.postures == 37
     assert res.check is not None and res.check.postures == 400 + 2  # Halton + both corners
     assert res.path is not None
-    assert res.path.joint_deg[0] == [-120.0] and res.path.joint_deg[-1] == [120.0]
+    assert res.path.joint_deg[0] == [pytest.approx(-120.0)]
+    assert res.path.joint_deg[-1] == [pytest.approx(120.0)]
