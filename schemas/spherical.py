@@ -167,9 +167,11 @@ class SphericalChainProblem(_ChainBody):
 class _RRLink(Model):
     """An RR link to be replaced by two point masses on its joint axes (eqs. 19-27).
 
-    Link frame i: origin O on the axis of R_i, z_i along R_i, x_i along the common
-    normal of R_i and R_{i+1}. Point 1 sits at (0, 0, t1) on R_i; point 2 on R_{i+1}
-    at (0, t0, t2) for parallel axes (eq. 19), (0, t2 sin a, t2 cos a) for
+    Link frame i: origin O on the axis of R_i, z_i along R_i; x_i normal to the plane of
+    the two axes (parallel: R_{i+1} through (0, t0, 0); intersecting: R_{i+1} through O,
+    turned by +alpha about x_i) or along their common normal (skew: R_{i+1} through
+    (t0, 0, 0), turned by +alpha about x_i). Point 1 sits at (0, 0, t1) on R_i; point 2 on
+    R_{i+1} at (0, t0, t2) for parallel axes (eq. 19), (0, t2 sin a, t2 cos a) for
     intersecting axes (eq. 24), (t0, t2 sin a, t2 cos a) for skew axes (eq. 26).
     """
 

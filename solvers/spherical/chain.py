@@ -251,7 +251,6 @@ def torque_scale(model: PointModel) -> float:
 
 
 def assemble(
-    links: list[SphericalLink],
     rates: list[float],
     designs: list[LinkDesign],
     model: PointModel,
@@ -359,4 +358,4 @@ def solve(
     model = point_model(problem.links, rates, designs, problem.gravity)
     got = sample(model, sample_postures(len(problem.links), problem.samples, problem.seed))
     progress(1.0, "done")
-    return assemble(problem.links, rates, designs, model, got)
+    return assemble(rates, designs, model, got)

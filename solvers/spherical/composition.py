@@ -139,7 +139,7 @@ def solve(
             extra_points=np.array([pos for _, _, pos in mine], dtype=float).reshape(-1, 3),
         )
         got = sample(model, sample_postures(len(unit.links), problem.samples, problem.seed + u))
-        units.append(chain.assemble(aug_links, rates, designs, model, got))
+        units.append(chain.assemble(rates, designs, model, got))
         torques.append(got.torque.ravel())
         energies.append(got.link_varying.sum(-1))
     total = np.sum(energies, axis=0)

@@ -58,6 +58,10 @@ REASONS = {
     "axes_coincide": (
         "sin(alpha) = 0: the joint axes are {what}; use the parallel case or another link."
     ),
+    "point_at_O": (
+        "t2 = 0 puts point 2 at O, on both axes: it carries no moment about R_i, so "
+        "m_i2 = m_i b_i / (t2 sin alpha) has no value; choose t2 != 0."
+    ),
     "mass_not_positive": (
         "A point mass comes out zero or negative (m_i1 = {m1:.6g} kg, m_i2 = {m2:.6g} kg): "
         "the centre of mass does not lie between the two axes as the substitution needs."
@@ -111,7 +115,9 @@ def split_rr(
         den = t0 - b
         p2 = np.array([0.0, t0, t2])
     elif axes == "intersecting":
-        m2 = m * b / (t2 * Sa) if t2 * Sa != 0 else math.inf  # eq. (25)
+        if abs(t2) <= _ZERO * L:
+            return Split("point_at_O")
+        m2 = m * b / (t2 * Sa)  # eq. (25)
         den = t2 * Sa - b
         p2 = np.array([0.0, t2 * Sa, t2 * Ca])
     else:
@@ -120,8 +126,8 @@ def split_rr(
         den = t0 - a
         p2 = np.array([t0, t2 * Sa, t2 * Ca])
     m1 = m - m2
-    if not (m1 > 0 and m2 > 0 and math.isfinite(m2)) or abs(den) <= _ZERO * L:
-        return Split("mass_not_positive", info={"m1": m1, "m2": m2 if math.isfinite(m2) else 0.0})
+    if not (m1 > 0 and m2 > 0) or abs(den) <= _ZERO * L:
+        return Split("mass_not_positive", info={"m1": m1, "m2": m2})
     if axes == "parallel":
         t1 = (c * t0 - b * t2) / den  # eq. (21)
     elif axes == "intersecting":

@@ -140,6 +140,9 @@ def test_skew_at_right_angle() -> None:
          "mass_not_positive"),
         ({"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 180.0, "t2": 0.5},
          "axes_coincide"),
+        ({"axes": "skew", "com": [0.1, 0.1, 0.2], "angle_deg": 0.0, "t0": 0.3}, "axes_coincide"),
+        ({"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 60.0, "t2": 0.0},
+         "point_at_O"),
     ],
 )
 def test_infeasible_substitutions_say_why(kw: dict[str, Any], code: str) -> None:
