@@ -47,7 +47,7 @@ class GravityTorque(Model):
     example of a torque profile other than pure compensation (Sec. II.A).
     """
 
-    type: Literal["gravity"] = "gravity"
+    type: Literal["gravity"]
     mass: PositiveMass
     length: PositiveLength
     phase_deg: float = Field(
@@ -67,7 +67,7 @@ def _strictly_increasing(values: list[float], name: str) -> list[float]:
 class TableTorque(Model):
     """tau(theta) from a table, interpolated by a C2 cubic spline (not-a-knot ends)."""
 
-    type: Literal["table"] = "table"
+    type: Literal["table"]
     theta_deg: list[Annotated[float, Field(ge=-3600, le=3600)]] = Field(
         min_length=4, max_length=MAX_TABLE,
         description="Arm angles [deg], strictly increasing, 4 to 2000 rows.",
@@ -97,7 +97,7 @@ TorqueTerm = Annotated[GravityTorque | TableTorque, Field(discriminator="type")]
 class SumTorque(Model):
     """The sum of several torque profiles (e.g. two masses, or gravity plus a correction)."""
 
-    type: Literal["sum"] = "sum"
+    type: Literal["sum"]
     terms: list[TorqueTerm] = Field(min_length=1, max_length=16, description="1 to 16 profiles.")
 
 
@@ -109,7 +109,7 @@ Torque = Annotated[GravityTorque | TableTorque | SumTorque, Field(discriminator=
 class LinearSpring(Model):
     """A catalogue extension spring: F = rate * x + initial_tension for 0 <= x <= max_extension."""
 
-    type: Literal["linear"] = "linear"
+    type: Literal["linear"]
     rate: PositiveRate
     initial_tension: float = Field(
         default=0.0, ge=0, le=1e7, description="Initial tension F0 [N], >= 0."
@@ -120,7 +120,7 @@ class LinearSpring(Model):
 class TableSpring(Model):
     """A spring given by a force-extension table (cubic spline; force must stay positive)."""
 
-    type: Literal["table"] = "table"
+    type: Literal["table"]
     extension: list[Annotated[float, Field(ge=0, le=1e3)]] = Field(
         min_length=4, max_length=MAX_TABLE,
         description="Extensions [m], >= 0, strictly increasing; the last is the largest allowed.",

@@ -102,7 +102,7 @@ def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
 
     solvers = registry()
     create = build_design_create([s.problem for s in solvers.values()])
-    parsed: Any = create.model_validate(body)
+    parsed: Any = create.model_validate_json(json.dumps(body), strict=True)  # as the API does
     solver = solvers[parsed.problem.type]
     design = Design(id=str(uuid.uuid4()), owner=ANONYMOUS, name=parsed.name,
                     type=solver.type, status="running", attempts=1, progress=0.0,

@@ -110,7 +110,7 @@ def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress)
             progress(j / len(coeff), f"pulley for joint {j + 1}")
             sub = PulleyProblem(
                 type="pulley",
-                torque=GravityTorque(mass=abs(cj) / length, length=length,
+                torque=GravityTorque(type="gravity", mass=abs(cj) / length, length=length,
                                      phase_deg=0.0 if cj > 0 else 180.0),
                 range_deg=spec.range_deg, spring=spec.spring, anchor=spec.anchor,
                 boundary=spec.boundary, gravity=g,

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 import schemathesis
+from schemathesis import checks
 from hypothesis import HealthCheck, settings
 
 from tests.service.servers import Server
@@ -53,11 +54,15 @@ def openapi_schema(live_url: str) -> schemathesis.BaseSchema:
 def test_api_conforms_to_its_schema(case: schemathesis.Case) -> None:
     with _lock:
         _count["requests"] += 1
-    case.call_and_validate(timeout=30)
+    # Schema-valid is not always valid: cross-field rules (a range's start below its end,
+    # an anchor away from the pivot) are checked by validators a JSON schema cannot
+    # express, and rightly answer 422. Every other check runs, 5xx and schema included.
+    case.call_and_validate(timeout=30, excluded_checks=[checks.positive_data_acceptance])
 
 
 def test_enough_requests_were_generated() -> None:
     """Runs after the fuzz test (file order): the run must have made >= 1,000 requests."""
     if _count["requests"] == 0:
         pytest.skip("the fuzz test did not run in this session (selected out)")
+    print(f"schemathesis made {_count['requests']} requests")
     assert _count["requests"] >= 1000, _count

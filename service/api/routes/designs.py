@@ -3,10 +3,13 @@
 # No `from __future__ import annotations` here: the body type is built at run time and
 # FastAPI must see the class itself, not its name.
 
+import json
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from pydantic import BaseModel, ValidationError
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignPublic, DesignsPage, ProblemDetail, Status
@@ -20,6 +23,19 @@ ERRORS: dict[int | str, dict[str, Any]] = {
 }
 
 
+async def strict_body(request: Request, model: type[BaseModel]) -> Any:
+    """The body validated again, strictly: JSON ``false`` is not the number 0, nor ``"2"`` 2.
+
+    FastAPI validates the body in pydantic's lax mode (which also serves the docs); a
+    request that passes only by coercion is refused here with the same 422 shape.
+    """
+    raw = await request.body()
+    try:
+        return model.model_validate_json(raw, strict=True)
+    except ValidationError as exc:
+        raise RequestValidationError(exc.errors(), body=json.loads(raw)) from None
+
+
 def build_router(design_create: type[Any]) -> APIRouter:
     """The designs router for a request body model built from the registered problems."""
     router = APIRouter(prefix="/v1/designs", tags=["designs"])
@@ -28,7 +44,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
                  responses={201: {"model": DesignPublic, "description": "Finished within `wait`."},
                             **ERRORS})
     async def create_design(
-        body: design_create,  # type: ignore[valid-type]
+        body: design_create,  # type: ignore[valid-type]  # documents it; see strict_body
         request: Request,
         key: CurrentKey,
         queue: QueueDep,
@@ -40,9 +56,9 @@ def build_router(design_create: type[Any]) -> APIRouter:
     ) -> Response:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
         factory = request.app.state.sessionmaker
+        request_body = await strict_body(request, design_create)
 
         def store() -> designs.Created:
-            request_body: Any = body
             with factory() as session:
                 return designs.create(session, owner=key, name=request_body.name,
                                       problem=request_body.problem,
