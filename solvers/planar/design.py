@@ -20,6 +20,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 from scipy.optimize import minimize
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
@@ -34,7 +35,8 @@ REASONS = {
     "of them.",
     "structural": "Fewer independent unknowns reach a set of blocks than the equations "
     "they must satisfy.",
-    "no_solution": "No attachment points satisfy the balance equations from any start.",
+    "no_solution": "No start reached attachments satisfying the balance equations (a search "
+    "result, not a proof that none exist; `inconsistent` is a proof).",
     "out_of_bounds": "Every solution found puts an attachment beyond attachment_limit.",
 }
 
@@ -169,6 +171,78 @@ class BalanceSystem:
         )
 
 
+@dataclass(frozen=True)
+class Reduction:
+    r"""The linear blocks solved once: :math:`z = (\bar A, B) = z_p + Z y`.
+
+    Every block but the springs' own :math:`(u^*_j, v^*_j)` is linear in z with real
+    coefficients, so its solutions form an affine subspace; what is left are the N
+    bilinear blocks, holomorphic polynomials in the complex coordinates y, which
+    Newton's method in complex arithmetic solves from most starts.
+    """
+
+    zp: Complex
+    Z: Real
+    rows: NDArray[np.intp]
+
+    @classmethod
+    def of(cls, system: BalanceSystem) -> Reduction:
+        lin = ~np.any(system.P != 0, axis=1)
+        L = np.hstack([system.QA, system.QB])[lin]
+        n2 = L.shape[1]
+        if L.shape[0] == 0 or not L.any():
+            return cls(np.zeros(n2, dtype=complex), np.eye(n2), np.flatnonzero(~lin))
+        _, sv, Vt = np.linalg.svd(L)
+        rank = int(np.sum(sv > sv[0] * 1e-10))
+        rhs = -system.C[lin]
+        zp = np.linalg.lstsq(L, rhs.real, rcond=None)[0] + 1j * np.linalg.lstsq(
+            L, rhs.imag, rcond=None
+        )[0]
+        return cls(zp, Vt[rank:].T, np.flatnonzero(~lin))
+
+    def bilinear(self, system: BalanceSystem, y: Complex) -> tuple[Complex, Complex]:
+        """The bilinear blocks F(y) and their complex Jacobian dF/dy."""
+        N = system.P.shape[1]
+        z = self.zp + self.Z @ y
+        cA, B = z[:N], z[N:]
+        P, QA, QB = system.P[self.rows], system.QA[self.rows], system.QB[self.rows]
+        F = system.C[self.rows] + P @ (cA * B) + QA @ cA + QB @ B
+        dz = np.hstack([P * B + QA, P * cA + QB])
+        return F, dz @ self.Z
+
+    def point(self, y: Complex) -> Real:
+        """x = [Re A, Im A, Re B, Im B] of the coordinates y."""
+        z = self.zp + self.Z @ y
+        N = z.size // 2
+        return pack(z[:N].conj(), z[N:])
+
+
+def reduced_newton(
+    system: BalanceSystem, red: Reduction, y0: Complex, *, scale: float, tol: float,
+    max_iter: int = 60,
+) -> tuple[Real, float]:
+    """Damped complex Newton on the bilinear blocks; returns (x, max |residual| / scale)."""
+    y = y0.copy()
+    F, Jy = red.bilinear(system, y)
+    norm = float(np.linalg.norm(F))
+    for _ in range(max_iter):
+        if F.size == 0 or np.max(np.abs(F)) <= tol * scale * 1e-2:
+            break
+        step = np.linalg.lstsq(Jy, -F, rcond=None)[0]
+        t = 1.0
+        for _ in range(12):
+            Fn, Jn = red.bilinear(system, y + t * step)
+            nn = float(np.linalg.norm(Fn))
+            if nn < norm:
+                break
+            t *= 0.5
+        else:
+            break
+        y, F, Jy, norm = y + t * step, Fn, Jn, nn
+    x = red.point(y)
+    return x, float(np.max(np.abs(system.residual(x)))) / scale
+
+
 def unpack(x: Real) -> tuple[Complex, Complex]:
     """(A, B) from x = [Re A, Im A, Re B, Im B]."""
     N = x.size // 4
@@ -292,6 +366,64 @@ def least_energy(
     return x if err <= tol else None
 
 
+def _lagrangian_hessian(system: BalanceSystem, lam: Real) -> Real:
+    r"""Hessian of :math:`\lambda^T r(x)`: constant per spring, since E is bilinear.
+
+    :math:`\bar A B = (a_r b_r + a_i b_i) + i(a_r b_i - a_i b_r)`, weighted by
+    :math:`c_r = \lambda_{re}^T P` and :math:`c_i = \lambda_{im}^T P`.
+    """
+    M, N = system.P.shape
+    cr = lam[:M] @ system.P
+    ci = lam[M:] @ system.P
+    H = np.zeros((4 * N, 4 * N))
+    j = np.arange(N)
+    ar, ai, br, bi = j, N + j, 2 * N + j, 3 * N + j
+    for (p, q), c in (((ar, br), cr), ((ar, bi), ci), ((ai, bi), cr), ((ai, br), -ci)):
+        H[p, q] = c
+        H[q, p] = c
+    return H
+
+
+def least_energy_newton(
+    system: BalanceSystem, x0: Real, k: Real, *, scale: float, tol: float, max_iter: int = 40
+) -> Real | None:
+    r"""Newton's method on the KKT conditions of least pretensile energy on E(x) = 0.
+
+    .. math:: W x + J^T\lambda = 0, \qquad r(x) = 0, \qquad W = \operatorname{diag}(k)
+
+    The Hessian of the Lagrangian is exact (E is bilinear); dependent equations make the
+    KKT matrix singular, so each step is a least-squares solve. Returns None when it
+    does not converge to a point of no higher energy than x0.
+    """
+    w = np.tile(k, 4)
+    x = x0.copy()
+    J = system.jacobian(x)
+    lam: Real = np.asarray(np.linalg.lstsq(J.T, -w * x, rcond=None)[0], dtype=float)
+    n, m = x.size, lam.size
+    for _ in range(max_iter):
+        r = system.residual(x)
+        J = system.jacobian(x)
+        grad = w * x + J.T @ lam
+        if np.max(np.abs(r)) <= tol * scale and np.max(np.abs(grad)) <= 1e-9 * (
+            np.max(np.abs(w * x)) + 1e-300
+        ):
+            break
+        KKT = np.zeros((n + m, n + m))
+        KKT[:n, :n] = _lagrangian_hessian(system, lam)
+        KKT[:n, :n] += np.diag(w)
+        KKT[:n, n:] = J.T
+        KKT[n:, :n] = J
+        step = np.linalg.lstsq(KKT, -np.concatenate([grad, r]), rcond=None)[0]
+        x = x + step[:n]
+        lam = lam + step[n:]
+        if not np.all(np.isfinite(x)):
+            return None
+    x, err = levenberg_marquardt(system, x, scale=scale, tol=tol * 1e-3, max_iter=30)
+    if err > tol or float(w @ (x * x)) > float(w @ (x0 * x0)) * (1 + 1e-9):
+        return None
+    return x
+
+
 def _within(x: Real, limit: float | None) -> bool:
     if limit is None:
         return True
@@ -355,11 +487,31 @@ def solve_attachments(
     found: list[Real] = []
     best, reach = float("inf"), 0.0
     free: int | None = None
+    red = Reduction.of(system)
+    d = red.Z.shape[1]
     s = 0
-    for s in range(starts):
-        mag = bases[s % 2] * np.exp(rng.uniform(np.log(0.3), np.log(3.0), 2 * N))
-        z = mag * np.exp(1j * rng.uniform(-np.pi, np.pi, 2 * N))
-        x, err = levenberg_marquardt(system, pack(z[:N], z[N:]), scale=scale, tol=tol)
+    # Reduced complex Newton first: `starts` tries, up to 4 times as many while the best
+    # residual is small (a solution family with small basins); then, only when it found
+    # nothing, Levenberg-Marquardt on the full real system.
+    newton = starts
+    for s in range(6 * starts):
+        if s == newton and not found and best < 1e-2 and newton < 4 * starts:
+            newton += starts
+        if s >= newton and (found or s >= newton + starts):
+            break
+        base = bases[s % 2]
+        if s < newton:
+            # From the least-norm point of the linear blocks' solutions, then from random
+            # points at scales from a tenth to ten times the arm's.
+            spread = 0.0 if s == 0 else base * np.exp(rng.uniform(np.log(0.1), np.log(10.0)))
+            y0 = spread * (rng.standard_normal(d) + 1j * rng.standard_normal(d)) / np.sqrt(2)
+            x, err = reduced_newton(system, red, y0, scale=scale, tol=tol)
+        else:
+            mag = base * np.exp(rng.uniform(np.log(0.3), np.log(3.0), 2 * N))
+            z = mag * np.exp(1j * rng.uniform(-np.pi, np.pi, 2 * N))
+            x, err = levenberg_marquardt(system, pack(z[:N], z[N:]), scale=scale, tol=tol)
+        if err > tol and err < 1e-3:
+            x, err = levenberg_marquardt(system, x, scale=scale, tol=tol, max_iter=20)
         if err < best:
             best, reach = err, float(np.max(np.abs(x)))
         if err <= tol:
@@ -372,20 +524,23 @@ def solve_attachments(
                 break
     if not found:
         msg = (
-            f"no_solution: best residual {best:.3g} of the largest gravity torque "
-            f"from {s + 1} starts, with attachments up to {reach:.3g} m there"
+            f"no_solution: none of {s + 1} starts reached a solution; the best leaves "
+            f"{best:.3g} of the largest gravity torque, with attachments up to {reach:.3g} m"
         )
         return Attachments("no_solution", msg, nothing, nothing, best, 0)
     free = free or 0
     w = np.tile(k, 4)
     candidates: list[Real] = []
     for x in found:
-        if free > 0 or not _within(x, limit):
+        if free > 0:
+            y = least_energy_newton(system, x, k, scale=scale, tol=tol)
+            x = x if y is None else y
+        if not _within(x, limit):
             y = least_energy(system, x, k, limit=limit, scale=scale, tol=tol)
-            if y is not None:
-                candidates.append(y)
-        else:
-            candidates.append(x)
+            if y is None:
+                continue
+            x = y
+        candidates.append(x)
     candidates = [x for x in candidates if _within(x, limit)]
     if not candidates:
         return Attachments(
