@@ -131,13 +131,28 @@ class Sampled:
         return self.link_varying + self.link_constant
 
 
+CHUNK = 4096
+"""Postures evaluated at once (bounds memory: n frames of 9 x CHUNK floats are kept)."""
+
+
 def sample(model: PointModel, thetas: Array, *, step: float = STEP) -> Sampled:
     """Potentials, central-difference torques and spring lengths at ``thetas`` (N, n).
 
     dV/dtheta_j = (V(theta + step e_j) - V(theta - step e_j)) / (2 step). Turning joint
     j moves only links j..n, so both shifted batches start from the unshifted frame
     j - 1 and sum the potentials of links j..n only (the others cancel exactly).
+    Postures go in chunks of :data:`CHUNK`.
     """
+    parts = [_sample(model, thetas[k : k + CHUNK], step) for k in range(0, len(thetas), CHUNK)]
+    return Sampled(
+        np.concatenate([p.link_varying for p in parts]),
+        parts[0].link_constant,
+        np.concatenate([p.torque for p in parts]),
+        np.concatenate([p.spring_length for p in parts]),
+    )
+
+
+def _sample(model: PointModel, thetas: Array, step: float) -> Sampled:
     N, n = thetas.shape
     c, s = np.cos(thetas.T), np.sin(thetas.T)  # (n, N)
     extra = _extra_by_link(model)
