@@ -4,10 +4,13 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 import threading
 import time
 import uuid
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -121,6 +124,25 @@ def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
     return designs.public(design).model_dump(mode="json")
 
 
+@contextmanager
+def _stdout_to_stderr() -> Iterator[None]:
+    """Send what libraries print to file descriptor 1 (HiGHS prints a banner) to stderr,
+    so that standard output carries only the design's JSON."""
+    sys.stdout.flush()
+    try:
+        saved = os.dup(1)
+    except OSError:  # no standard output at all: nothing to protect
+        yield
+        return
+    try:
+        os.dup2(2, 1)
+        yield
+    finally:
+        sys.stdout.flush()
+        os.dup2(saved, 1)
+        os.close(saved)
+
+
 def cmd_solve(args: argparse.Namespace) -> None:
     path = Path(args.file)
     try:
@@ -132,7 +154,8 @@ def cmd_solve(args: argparse.Namespace) -> None:
     bar = _Bar(enabled=(not args.quiet and sys.stderr.isatty()) or args.progress)
     t0 = time.perf_counter()
     try:
-        out = solve_body(body, progress=bar)
+        with _stdout_to_stderr():
+            out = solve_body(body, progress=bar)
     except ValidationError as exc:
         from service.api.errors import field_errors
 

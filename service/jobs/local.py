@@ -38,13 +38,14 @@ _ID_BYTES = 40
 
 
 def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current: Any,
-                 parent_pid: int) -> None:
+                 ready: Any, parent_pid: int) -> None:
     """Body of one worker process."""
     settings = Settings.model_validate_json(settings_json)
     factory = make_sessionmaker(make_engine(settings.database_url))
     from solvers.registry import registry
 
     registry()  # import every solver once, before the first design
+    ready.set()
     name = f"{socket.gethostname()}:{os.getpid()}:{index}"
 
     def orphaned() -> bool:
@@ -83,6 +84,7 @@ class _Slot:
     index: int
     process: BaseProcess
     current: Any  # shared char array: the design id this worker runs, or empty
+    ready: Any  # event set once the worker has imported the solvers
 
 
 class LocalQueue:
@@ -132,7 +134,9 @@ class LocalQueue:
                 self._restart(slot, reason="cancelled")
 
     def healthy(self) -> bool:
-        return bool(self._slots) and all(sl.process.is_alive() for sl in self._slots)
+        """Every worker alive, and at least one ready to take a design."""
+        return (bool(self._slots) and all(sl.process.is_alive() for sl in self._slots)
+                and any(sl.ready.is_set() for sl in self._slots))
 
     async def wait(self, design_id: str, timeout: float,
                    finished: Callable[[], Awaitable[bool]]) -> None:
@@ -141,15 +145,16 @@ class LocalQueue:
     # -- supervision --------------------------------------------------------------------
     def _spawn(self, index: int) -> _Slot:
         current = _CTX.Array("c", _ID_BYTES)
+        ready = _CTX.Event()
         process = _CTX.Process(
             target=_worker_main,
             args=(self.settings.model_dump_json(), index, self._hints, self._done, current,
-                  os.getpid()),
+                  ready, os.getpid()),
             name=f"equipoise-worker-{index}",
             daemon=True,
         )
         process.start()
-        return _Slot(index, process, current)
+        return _Slot(index, process, current, ready)
 
     @staticmethod
     def _name(slot: _Slot) -> str:
@@ -160,7 +165,7 @@ class LocalQueue:
         slot.process.kill()
         slot.process.join(timeout=5)
         fresh = self._spawn(slot.index)
-        slot.process, slot.current = fresh.process, fresh.current
+        slot.process, slot.current, slot.ready = fresh.process, fresh.current, fresh.ready
 
     def _supervise(self) -> None:
         last_requeue = 0.0

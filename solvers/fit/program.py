@@ -22,10 +22,7 @@ their rate, and enter an L1 term ``w * sum k / k_max`` that picks few of them.
 
 from __future__ import annotations
 
-import os
-import sys
 from dataclasses import dataclass, field
-from functools import cache
 
 import cvxpy as cp
 import numpy as np
@@ -225,36 +222,8 @@ def build(
     return prog
 
 
-@cache
-def _quiet_highs() -> None:
-    """Let HiGHS print its banner once, into /dev/null.
-
-    cvxpy builds a default ``highspy.Highs()`` (to read ``inf``) before it applies our
-    options, and the first one a process builds prints a banner on file descriptor 1,
-    which would corrupt JSON written to stdout (``equipoise solve`` without ``-o``).
-    """
-    try:
-        import highspy
-    except ImportError:  # pragma: no cover - HiGHS ships with cvxpy
-        return
-    sys.stdout.flush()
-    try:
-        saved = os.dup(1)
-    except OSError:  # no stdout at all: nothing to protect
-        return
-    try:
-        with open(os.devnull, "w") as null:
-            os.dup2(null.fileno(), 1)
-            highspy.Highs()
-    finally:
-        os.dup2(saved, 1)
-        os.close(saved)
-
-
 def solve(prog: FitProgram) -> FitSolution:
     """Solve and map cvxpy's status: a solution present -> springs, otherwise only the status."""
-    if prog.solver == cp.HIGHS:
-        _quiet_highs()
     opts = {"log_to_console": False, "output_flag": False} if prog.solver == cp.HIGHS else {}
     try:
         prog.problem.solve(solver=prog.solver, **opts)
