@@ -1,4 +1,4 @@
-"""The verified search, and where the paper's count (eq. 19) and Table I disagree with what solves."""
+"""The verified search; where the paper's count (eq. 19) and Table I disagree with what solves."""
 
 from __future__ import annotations
 
@@ -75,7 +75,8 @@ def test_search_n5_finds_fewer_springs_than_eq19() -> None:
 def test_table1_matrix_fails_for_any_arm_unless_gk12_r2_equals_gk13_r3(seed: int) -> None:
     rng = np.random.default_rng(seed)
     links = _random_arm(rng, 5)
-    p = PlanarArmProblem(type="planar_arm", links=links, ground_angle_deg=float(rng.uniform(0, 360)),
+    p = PlanarArmProblem(type="planar_arm", links=links,
+                         ground_angle_deg=float(rng.uniform(0, 360)),
                          springs=[{"between": b, "rate": float(rng.uniform(200, 5000))}
                                   for b in TABLE1_FAILING])
     arm = Arm.from_problem(p)
