@@ -58,7 +58,11 @@ class SpringOption(Model):
     attachment may be anywhere on a line from a point T of that axis through the
     centre of mass, with the base point at height m g r / (k b) right above a point Q
     of the axis (Appendix B, r and b the distances of the centre of mass and of the
-    attachment from the axis). For every other link only the line through O and the
+    attachment from the axis). An attachment off those lines on such a link is balanced
+    too: the base point then sits at h from Q along the vertical turned about the axis
+    by the angle from the centre of mass to the attachment (``base_turn_deg`` in the
+    result), which Appendix B does not cover. For every other link only the line
+    through O and the
     centre of mass is valid; any other attachment, or a base point not above O, is
     refused (``feasible`` false) and the verification shows the energy it leaves.
     """
@@ -368,6 +372,12 @@ class SphericalSpring(Model):
     length_min: float = Field(description="Shortest spring length over the workspace [m].")
     length_max: float = Field(description="Longest spring length over the workspace [m].")
     force_max: float = Field(description="Largest spring force, k * length_max [N].")
+    base_turn_deg: float = Field(
+        default=0.0,
+        description="Angle [deg] about the fixed first axis by which the base point's offset "
+        "h is turned from the vertical; 0 for the paper's designs (Appendix B lines), nonzero "
+        "for an attachment off those lines on a link of the fixed axis.",
+    )
     admissible: bool = Field(description="False when the requested geometry cannot balance.")
 
 

@@ -20,7 +20,9 @@ m g / (k lambda). Then |B - Q| is fixed and
 .. math:: V = \tfrac12 k (|\mathbf{B} - \mathbf{Q}|^2 + h^2)
           + u_{1z}\,(m g\, s c_z - k h\, (s B_z - q)),
 
-s = +-1 the sense of z_i along u_1 (eq. A13 is the case q = -s, u_1z = 0).
+s = +-1 the sense of z_i along u_1 (eq. A13 is the case q = -s, u_1z = 0). An
+attachment off those lines (B_xy not parallel to c_xy) still balances, with the base
+point turned about the axis (see :func:`_on_fixed_axis`); Appendix B misses this.
 A link whose centre of mass cannot change height needs no spring (eqs. 9-10,
 generalized: see :func:`constant_height_reason`).
 
@@ -135,18 +137,86 @@ class LinkDesign:
     base_point: Array = field(default_factory=lambda: np.zeros(3))
     base_height: float = 0.0
     ratio: float = 1.0
+    turn: float = 0.0  # rad, base point turned about the fixed axis (0: Appendix B)
     length: tuple[float, float] | None = None  # exact range; None when inadmissible
     code: str = "ok"
 
 
-def _spring_lengths(
-    beta: Array, h: float, q_local: Array, z_q: float, twists: Array, link: int
-) -> tuple[float, float]:
-    """Exact range of |B - H|: |B - H|^2 = |B - Q|^2 + h^2 - 2 h (z_B - z_Q), z_B over its range."""
-    zlo, zhi = height_range(beta, twists, link)
-    base = float(np.dot(beta - q_local, beta - q_local)) + h * h + 2.0 * h * z_q
-    ends = [max(base - 2.0 * h * z, 0.0) for z in (zlo, zhi)]
-    return math.sqrt(min(ends)), math.sqrt(max(ends))
+def _through_o(
+    d: LinkDesign, c: Array, beta: Array, m: float, k: float, g: float, q: float, u1: Array,
+    twists: Array,
+) -> LinkDesign:
+    """Section 3.1: B = lambda P on the line through O, H = (0, 0, m g / (k lambda))."""
+    scale = float(np.linalg.norm(c))
+    lam = float(beta @ c / (c @ c))
+    off = float(np.linalg.norm(beta - lam * c))
+    code = "ok"
+    if q != 0.0:
+        code = "base_not_above_axis"
+    if off > _GEOM_TOL * scale:
+        code = "attachment_off_line"
+    elif abs(lam) <= _GEOM_TOL:
+        code = "attachment_on_axis"
+    h = m * g / (k * lam) if abs(lam) > _GEOM_TOL else m * g / k
+    d.attachment, d.ratio, d.base_height, d.code = beta, lam, h, code
+    d.base_point = q * u1 + np.array([0.0, 0.0, h])
+    if code != "ok":
+        return d
+    # |B - H|^2 = |B|^2 + h^2 - 2 h z_B, z_B over its exact range.
+    zlo, zhi = height_range(beta, twists, d.link)
+    ends = [max(float(beta @ beta) + h * h - 2.0 * h * z, 0.0) for z in (zlo, zhi)]
+    d.length = (math.sqrt(min(ends)), math.sqrt(max(ends)))
+    d.energy = 0.5 * k * lam * lam * float(c @ c) + (m * g) ** 2 / (2 * k * lam * lam)
+    return d
+
+
+def _on_fixed_axis(
+    d: LinkDesign, c: Array, beta: Array, m: float, k: float, g: float, q: float, G: Array,
+    u1: Array,
+) -> LinkDesign:
+    r"""Appendix B, and beyond it, for a link turning about the fixed first axis.
+
+    R_i(theta) = G R_z(psi) with G = R_i(0), so with e' = G^T e_z and h' = G^T H the
+    varying energy is Re(e^{i psi} (m g conj(e'_xy) c_xy - k conj(h'_xy) B_xy)) in
+    complex notation: it vanishes iff h'_xy = (m g / k) e'_xy conj(c_xy / B_xy), i.e.
+
+    .. math:: \mathbf{H} = q\,\mathbf{u}_1 + h\,\mathrm{Rot}_{z_i}(arphi)\,\mathbf{e}_z,
+              \qquad h = rac{m g r}{k b}, \quad arphi = rg B_{xy} - rg c_{xy}
+
+    (h measured along the vertical turned about the axis by phi). On the Appendix B
+    lines B_xy = lambda c_xy, phi = 0 and H is right above a point of the axis at
+    h = m g / (k lambda); off them the base point turns by phi, which the paper misses.
+    """
+    cxy, bxy = c[:2], beta[:2]
+    r, b = float(np.hypot(*cxy)), float(np.hypot(*bxy))
+    if b <= _GEOM_TOL * float(np.linalg.norm(c)):
+        d.attachment, d.code = beta, "attachment_on_axis"
+        d.base_point = q * u1 + np.array([0.0, 0.0, m * g / k])
+        d.base_height = m * g / k
+        return d
+    cross = float(cxy[0] * bxy[1] - cxy[1] * bxy[0])
+    dot = float(cxy @ bxy)
+    if abs(cross) <= _GEOM_TOL * r * b:
+        phi, lam = 0.0, dot / (r * r)  # Appendix B: on a line T -> P, lambda may be < 0
+    else:
+        phi, lam = math.atan2(cross, dot), b / r
+    h = m * g / (k * lam)
+    e = G.T @ np.array([0.0, 0.0, 1.0])  # up, in frame i at the zero posture
+    cp, sp = math.cos(phi), math.sin(phi)
+    e_turned = np.array([cp * e[0] - sp * e[1], sp * e[0] + cp * e[1], e[2]])
+    h_local = q * (G.T @ u1) + h * e_turned  # G^T u_1 = +-z_i: Q lies on the axis
+    H = G @ h_local
+    d.attachment, d.base_point, d.base_height, d.ratio, d.turn = beta, H, h, lam, phi
+    if phi != 0.0:
+        d.why += (f"; its attachment is off the Appendix B lines, so its base point is "
+                  f"turned by {math.degrees(phi):.6g} deg about the axis")
+    hxy = float(np.hypot(h_local[0], h_local[1]))
+    base = float(beta @ beta) + float(H @ H) - 2.0 * float(h_local[2] * beta[2])
+    ends = [max(base - 2.0 * hxy * b, 0.0), max(base + 2.0 * hxy * b, 0.0)]
+    d.length = (math.sqrt(ends[0]), math.sqrt(ends[1]))
+    d.energy = 0.5 * k * (float(beta @ beta) + float(H @ H)) - k * float(h_local[2] * beta[2]) \
+        + m * g * float(e[2] * c[2])
+    return d
 
 
 def design_link(
@@ -160,9 +230,8 @@ def design_link(
 ) -> LinkDesign:
     """The spring of one link: H_i, B_i, h, its energy and its length range.
 
-    ``R0`` (n, 3, 3) are the frames at the zero posture (only the directions of the
-    first axis and of z_i along it are read from them, which no posture changes for
-    a link on the fixed axis).
+    ``R0`` (n, 3, 3) are the frames at the zero posture: the first axis u_1 for the
+    base offset, and for a link on the fixed axis its frame G = R_i(0).
     """
     c = np.asarray(spec.com, dtype=float)
     m = spec.mass
@@ -177,41 +246,11 @@ def design_link(
     opt = spec.spring
     beta = c.copy() if opt is None or opt.attachment is None else np.asarray(opt.attachment)
     q = 0.0 if opt is None else opt.base_offset
+    d = LinkDesign(link, True, why, height)
     u1 = R0[0] @ np.array([0.0, 0.0, 1.0])  # first joint axis, base frame
-    s = float(u1 @ (R0[link] @ np.array([0.0, 0.0, 1.0])))  # z_i along +-u_1 when fixed_axis
-    scale = float(np.linalg.norm(c))
-    code = "ok"
     if fixed_axis:
-        cxy, bxy = c[:2], beta[:2]
-        lam = float(bxy @ cxy / (cxy @ cxy))
-        off = float(np.linalg.norm(bxy - lam * cxy))
-        q_local = np.array([0.0, 0.0, q * s])
-    else:
-        lam = float(beta @ c / (c @ c))
-        off = float(np.linalg.norm(beta - lam * c))
-        q_local = q * (R0[link].T @ u1)
-        if q != 0.0:
-            code = "base_not_above_axis"
-    if off > _GEOM_TOL * scale:
-        code = "attachment_off_line"
-    elif abs(lam) <= _GEOM_TOL:
-        code = "attachment_on_axis"
-    h = m * gravity / (k * lam) if abs(lam) > _GEOM_TOL else m * gravity / k
-    H = q * u1 + np.array([0.0, 0.0, h])
-    d = LinkDesign(link, True, why, height, attachment=beta, base_point=H, base_height=h,
-                   ratio=lam, code=code)
-    if code != "ok":
-        return d
-    z_q = q * float(u1[2])
-    d.length = _spring_lengths(beta, h, q_local, z_q, twists, link)
-    if fixed_axis:
-        bq = beta - q_local
-        d.energy = 0.5 * k * (float(bq @ bq) + h * h) + float(u1[2]) * (
-            m * gravity * s * c[2] - k * h * (s * beta[2] - q)
-        )
-    else:
-        d.energy = 0.5 * k * lam * lam * float(c @ c) + (m * gravity) ** 2 / (2 * k * lam * lam)
-    return d
+        return _on_fixed_axis(d, c, beta, m, k, gravity, q, R0[link], u1)
+    return _through_o(d, c, beta, m, k, gravity, q, u1, twists)
 
 
 def design_chain(
@@ -301,7 +340,8 @@ def assemble(
         springs.append(SphericalSpring(
             link=i + 1, rate=rates[i], base_point=[float(x) for x in d.base_point],
             attachment=[float(x) for x in d.attachment], base_height=d.base_height,
-            attachment_ratio=d.ratio, length_min=lo, length_max=hi, force_max=rates[i] * hi,
+            attachment_ratio=d.ratio, base_turn_deg=math.degrees(d.turn), length_min=lo,
+            length_max=hi, force_max=rates[i] * hi,
             admissible=d.code == "ok",
         ))
     code = next(iter(bad), "ok")

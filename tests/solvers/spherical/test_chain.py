@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
@@ -416,3 +416,41 @@ def test_problem_survives_json_round_trip(links: list[dict[str, Any]], k: float)
     assert SphericalChainProblem.model_validate_json(prob.model_dump_json()) == prob
     schema = SphericalChainProblem.model_json_schema()
     assert "right-handed rotation" in json.dumps(schema)  # the twist's sign is documented
+
+
+@given(bxy=st.lists(st.floats(-0.4, 0.4), min_size=2, max_size=2), bz=st.floats(-0.4, 0.4),
+       q=st.floats(-0.3, 0.3), first=st.floats(10, 170))
+def test_fixed_axis_attachment_off_the_appendix_b_lines(
+    bxy: list[float], bz: float, q: float, first: float
+) -> None:
+    """Beyond Appendix B: any attachment off the fixed axis balances with a turned base point.
+
+    The varying energy of a link on a fixed axis only sees the components across the
+    axis, so B need not lie on a line T -> P: the base point, at h = m g r / (k b) from
+    Q along the vertical turned about the axis by the angle from c_xy to B_xy, balances it.
+    """
+    assume(math.hypot(*bxy) > 0.02)
+    com = [0.12, -0.05, 0.2]
+    links = [{"twist_deg": first, "mass": 1.3, "com": com,
+              "spring": {"attachment": [*bxy, bz], "base_offset": q}},
+             {"twist_deg": 70.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]}]
+    res = chain.solve(problem(links, rate=150.0, samples=300))
+    _assert_balanced(res)
+    spring = res.springs[0]
+    r, b = math.hypot(*com[:2]), math.hypot(*bxy)
+    turn = math.degrees(math.atan2(com[0] * bxy[1] - com[1] * bxy[0],
+                                   com[0] * bxy[0] + com[1] * bxy[1]))
+    if abs(turn) > 1e-6 and abs(abs(turn) - 180) > 1e-6:
+        assert spring.base_turn_deg == pytest.approx(turn, abs=1e-9)
+        assert spring.base_height == pytest.approx(1.3 * G * r / (150.0 * b), rel=1e-12)
+    # The base point lies at distance |h| from the point Q = q u_1 of the axis.
+    u1 = rot_x(math.radians(first)) @ [0, 0, 1]
+    assert np.linalg.norm(np.array(spring.base_point) - q * u1) == pytest.approx(
+        abs(spring.base_height), rel=1e-9)
+    assert res.links[0].energy_sampled == pytest.approx(res.link_energies[0], rel=1e-9)
+    # Exact length range versus sampled postures.
+    th = np.linspace(0, 2 * np.pi, 721)[:, None]
+    B = frames([math.radians(first)], th)[:, 0] @ np.array([*bxy, bz])
+    L = np.linalg.norm(B - np.array(spring.base_point), axis=1)
+    assert spring.length_min - 1e-9 <= L.min() <= spring.length_min + 1e-4
+    assert spring.length_max - 1e-4 <= L.max() <= spring.length_max + 1e-9
