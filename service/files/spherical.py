@@ -1,4 +1,5 @@
-"""springs.svg for spherical chains: the chain in a posture with its springs and base points.
+"""springs.svg for spherical chains (the chain in a posture with its springs and base
+points) and points.svg for a mass substitution (the link and its two point masses).
 
 Two orthographic views of the base frame (front: x-z, side: y-z; z up, O the common
 intersection of the joint axes), as Wang and Kong 2019, Fig. 6: each joint axis as a
@@ -15,6 +16,8 @@ from matplotlib.axes import Axes
 from pydantic import BaseModel
 
 from schemas.spherical import (
+    MassSubstitutionProblem,
+    MassSubstitutionResult,
     SphericalChainProblem,
     SphericalChainResult,
     SphericalCompositionProblem,
@@ -115,13 +118,55 @@ def composition_svg(problem: BaseModel, result: BaseModel) -> File:
     return svg(fig)
 
 
+def points_svg(problem: BaseModel, result: BaseModel) -> File:
+    """The RR link in its frame (y-z and x-z views): both axes, the centre of mass and the
+    two point masses that replace it (eqs. 19-27), marker area proportional to mass."""
+    assert isinstance(problem, MassSubstitutionProblem)
+    assert isinstance(result, MassSubstitutionResult)
+    if not result.points:
+        raise FileUnavailable("this link has no substitution to draw (see the result's reason)")
+    alpha = np.radians(problem.angle_deg or 0.0)
+    foot = {"parallel": [0.0, problem.t0 or 0.0, 0.0], "intersecting": [0.0, 0.0, 0.0],
+            "skew": [problem.t0 or 0.0, 0.0, 0.0]}[problem.axes]
+    direction = np.array([0.0, 0.0, 1.0]) if problem.axes == "parallel" else np.array(
+        [0.0, np.sin(alpha), np.cos(alpha)])
+    pts = np.array([p.position for p in result.points])
+    com = np.array(problem.com)
+    size = max(float(np.abs(np.vstack([pts, com[None]])).max()), 1e-3) * 1.3
+    fig = figure(10.0, 5.0)
+    for ax, (h, name) in zip(fig.subplots(1, 2), ((1, "y"), (0, "x")), strict=True):
+        ax.plot([0, 0], [-size, size], "--", color="C0", lw=0.8, label="R_i (z_i)")
+        f = np.array(foot)
+        a, b = f - size * direction, f + size * direction
+        ax.plot([a[h], b[h]], [a[2], b[2]], "--", color="C1", lw=0.8, label="R_i+1")
+        ax.plot(com[h], com[2], "kx", ms=9, label=f"centre of mass ({problem.mass:.4g} kg)")
+        for k, (p, pm) in enumerate(zip(pts, result.points, strict=True)):
+            ax.scatter([p[h]], [p[2]], s=60 + 240 * pm.mass / problem.mass, color=f"C{k}",
+                       edgecolor="k", zorder=3, label=f"m_i{k + 1} = {pm.mass:.4g} kg")
+        ax.plot(pts[:, h], pts[:, 2], ":", color="0.5", lw=0.8)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.set_xlabel(f"{name}_i [m]")
+        ax.set_ylabel("z_i [m]")
+        ax.set_title(f"{problem.axes} axes: {name}-z view of the link frame", fontsize=9)
+    fig.axes[0].legend(fontsize=7, loc="best")
+    return svg(fig)
+
+
+def _substitution_files(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
+    return ["points.svg"] if result.get("points") else []
+
+
 def _composition_files(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
     return ["springs.svg"] if result.get("units") else []
 
 
 FILES = {
     "spherical_chain": {"springs.svg": chain_svg},
+    "mass_substitution": {"points.svg": points_svg},
     "spherical_composition": {"springs.svg": composition_svg},
 }
-AVAILABLE = {"spherical_composition": _composition_files}
+AVAILABLE = {
+    "spherical_composition": _composition_files,
+    "mass_substitution": _substitution_files,
+}
 """Which files a stored design offers (a failed substitution leaves no unit to draw)."""

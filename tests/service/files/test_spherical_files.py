@@ -5,9 +5,15 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from schemas.spherical import SphericalChainProblem, SphericalCompositionProblem
-from service.files import file_names, render
-from solvers.spherical import chain, composition
+import pytest
+
+from schemas.spherical import (
+    MassSubstitutionProblem,
+    SphericalChainProblem,
+    SphericalCompositionProblem,
+)
+from service.files import FileUnavailable, file_names, render
+from solvers.spherical import chain, composition, substitution
 
 EXAMPLE = Path("/work/shared/contract/examples/spherical-chain-3.json")
 
@@ -49,3 +55,22 @@ def test_composition_springs_svg() -> None:
     assert result.feasible, result.reason
     text = render("spherical_composition", "springs.svg", problem, result).content.decode()
     assert "leg: front (x-z)" in text
+
+
+def test_substitution_points_svg() -> None:
+    body = json.loads(Path("/work/shared/contract/examples/mass-substitution-intersecting.json")
+                      .read_text())["problem"]
+    problem = MassSubstitutionProblem.model_validate(body)
+    result = substitution.solve(problem)
+    text = render("mass_substitution", "points.svg", problem, result).content.decode()
+    assert "intersecting axes" in text and "m_i1" in text and "m_i2" in text
+
+
+def test_infeasible_substitution_has_no_points_svg() -> None:
+    problem = MassSubstitutionProblem.model_validate(
+        {"type": "mass_substitution", "axes": "parallel", "mass": 1.0, "com": [0.1, 0.1, 0.0],
+         "t0": 0.3, "t2": 0.0})
+    result = substitution.solve(problem)
+    assert not result.feasible
+    with pytest.raises(FileUnavailable):
+        render("mass_substitution", "points.svg", problem, result)
