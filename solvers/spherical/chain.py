@@ -57,9 +57,9 @@ Array = NDArray[np.float64]
 REASONS = {
     "ok": "Every link is balanced: the total potential energy is the same in every posture.",
     "attachment_off_line": (
-        "Link {links}: the requested attachment is not on an admissible line (the line "
-        "through O and the centre of mass; for a link on the fixed first axis, a line from "
-        "a point of that axis through the centre of mass), so no base point balances it."
+        "Link {links}: the requested attachment is not on the line through O and the "
+        "centre of mass, the only line that balances a link not on the fixed first axis "
+        "(section 3.1), so no base point balances it."
     ),
     "attachment_on_axis": (
         "Link {links}: the requested attachment lies on the joint axis (or at O), where a "
@@ -117,7 +117,8 @@ def constant_height_reason(com: Array, twists: Array, link: int) -> str | None:
         if math.hypot(p[0], p[1]) > _GEOM_TOL * scale:
             return None
         if j == 0:
-            path.append("the centre of mass lies on the fixed first joint axis")
+            who = "that point" if path else "the centre of mass"
+            path.append(f"{who} lies on the fixed first joint axis")
             return "; ".join(path) + ", so it does not move"
         path.append(f"it lies on the axis of joint {j + 1}, a point of link {j}")
         p = rot_x(twists[j]) @ p
@@ -180,8 +181,8 @@ def _on_fixed_axis(
     varying energy is Re(e^{i psi} (m g conj(e'_xy) c_xy - k conj(h'_xy) B_xy)) in
     complex notation: it vanishes iff h'_xy = (m g / k) e'_xy conj(c_xy / B_xy), i.e.
 
-    .. math:: \mathbf{H} = q\,\mathbf{u}_1 + h\,\mathrm{Rot}_{z_i}(arphi)\,\mathbf{e}_z,
-              \qquad h = rac{m g r}{k b}, \quad arphi = rg B_{xy} - rg c_{xy}
+    .. math:: \mathbf{H} = q\,\mathbf{u}_1 + h\,\mathrm{Rot}_{z_i}(\varphi)\,\mathbf{e}_z,
+              \qquad h = \frac{m g r}{k b}, \quad \varphi = \arg B_{xy} - \arg c_{xy}
 
     (h measured along the vertical turned about the axis by phi). On the Appendix B
     lines B_xy = lambda c_xy, phi = 0 and H is right above a point of the axis at

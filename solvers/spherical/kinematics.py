@@ -59,7 +59,7 @@ def iter_frames(
     R_0, R_1, R_2 of ^0R_{i-1}, with w = cos(alpha) R_1 + sin(alpha) R_2:
 
     .. math:: R'_0 = c\,R_0 + s\,w, \quad R'_1 = c\,w - s\,R_0, \quad
-              R'_2 = \coslpha\,R_2 - \sinlpha\,R_1
+              R'_2 = \cos\alpha\,R_2 - \sin\alpha\,R_1
 
     (c, s = cos, sin theta_i): twelve elementwise operations per link, no 3x3 loops.
     This is what makes 1000 postures of a 12-link chain cost milliseconds.
