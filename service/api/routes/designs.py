@@ -8,7 +8,6 @@ from typing import Annotated, Any
 
 from fastapi import APIRouter, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import JSONResponse
 from pydantic import BaseModel, ValidationError
 from starlette.concurrency import run_in_threadpool
 
@@ -90,8 +89,8 @@ def build_router(design_create: type[Any]) -> APIRouter:
             headers["Retry-After"] = "1"
         if not created.created:
             headers["Idempotent-Replayed"] = "true"
-        return JSONResponse(design.model_dump(mode="json"), status_code=201 if done else 202,
-                            headers=headers)
+        return Response(design.model_dump_json(), status_code=201 if done else 202,
+                        headers=headers, media_type="application/json")
 
     @router.get("", response_model=DesignsPage, responses=ERRORS)
     def list_designs(
@@ -113,9 +112,11 @@ def build_router(design_create: type[Any]) -> APIRouter:
                            next_cursor=next_cursor)
 
     @router.get("/{design_id}", response_model=DesignPublic, responses=ERRORS)
-    def read_design(design: OwnedDesign) -> DesignPublic:
+    def read_design(design: OwnedDesign) -> Response:
         """Status, the problem as sent, the result or the error, timings, solver version."""
-        return designs.public(design)
+        # Serialized by pydantic at once: results hold thousands of numbers, and a second
+        # validation against the response model would cost more than the database read.
+        return Response(designs.public(design).model_dump_json(), media_type="application/json")
 
     @router.delete("/{design_id}", status_code=200, response_model=DesignPublic,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
@@ -126,6 +127,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)
-        return JSONResponse(designs.public(cancelled).model_dump(mode="json"))
+        return Response(designs.public(cancelled).model_dump_json(),
+                        media_type="application/json")
 
     return router
