@@ -315,52 +315,66 @@ def _rank(J: Real) -> int:
 def least_energy(
     system: BalanceSystem, x0: Real, k: Real, *, limit: float | None, scale: float, tol: float
 ) -> Real | None:
-    r"""Least :math:`\sum_j k_j(|A_j|^2 + |B_j|^2)/2` on the solution set through x0 (eq. 31).
+    r"""Least :math:`\sum_j k_j(|A_j|^2 + |B_j|^2)/2` on the solution set, within ``limit``.
 
-    Dependent equations are dropped first (pivoted QR of the Jacobian at x0), since
-    SLSQP needs independent equality constraints.
+    SLSQP in the coordinates y of the linear blocks' solutions (:class:`Reduction`), so
+    that only the N bilinear blocks remain as equality constraints; of those, dependent
+    ones are dropped first (pivoted QR of their Jacobian at x0), since SLSQP needs
+    independent constraints. Returns None when it ends off the solution set.
     """
     from scipy.linalg import qr
 
-    J = system.jacobian(x0)
-    r = _rank(J)
-    _, _, piv = qr(J.T, pivoting=True, mode="economic")
+    red = Reduction.of(system)
+    d = red.Z.shape[1]
+    z0 = np.concatenate([unpack(x0)[0].conj(), unpack(x0)[1]])
+    y0c = red.Z.T @ (z0 - red.zp)
+    y0 = np.concatenate([y0c.real, y0c.imag])
+    wz = np.concatenate([k, k])
+    e0 = max(float(np.sum(wz * np.abs(z0) ** 2)), 1e-300)
+
+    def zof(y: Real) -> Complex:
+        return red.zp + red.Z @ (y[:d] + 1j * y[d:])
+
+    def fun(y: Real) -> float:
+        return float(np.sum(wz * np.abs(zof(y)) ** 2)) / e0
+
+    def jac(y: Real) -> Real:
+        g = 2 * (red.Z.T @ (wz * zof(y)))  # d/dRe y and d/dIm y of sum w |z|^2
+        return np.concatenate([g.real, g.imag]) / e0
+
+    def eq(y: Real) -> Real:
+        F, _ = red.bilinear(system, y[:d] + 1j * y[d:])
+        return np.concatenate([F.real, F.imag]) / scale
+
+    def eq_jac(y: Real) -> Real:
+        _, Jy = red.bilinear(system, y[:d] + 1j * y[d:])
+        # F holomorphic: dF/dRe y = Jy, dF/dIm y = i Jy.
+        return np.block([[Jy.real, -Jy.imag], [Jy.imag, Jy.real]]) / scale
+
+    J0 = eq_jac(y0)
+    r = _rank(J0)
+    _, _, piv = qr(J0.T, pivoting=True, mode="economic")
     keep = np.sort(piv[:r])
-    w = np.tile(k, 4)
-
-    def fun(x: Real) -> float:
-        return float(0.5 * np.sum(w * x * x))
-
-    def jac(x: Real) -> Real:
-        return w * x
-
-    cons: list[dict[str, object]] = [
-        {
-            "type": "eq",
-            "fun": lambda x: system.residual(x)[keep] / scale,
-            "jac": lambda x: system.jacobian(x)[keep] / scale,
-        }
-    ]
+    cons: list[dict[str, object]] = []
+    if r:
+        cons.append({"type": "eq", "fun": lambda y: eq(y)[keep],
+                     "jac": lambda y: eq_jac(y)[keep]})
     if limit is not None:
-        N = k.size
+        Zc = red.Z.astype(complex)
 
-        def room(x: Real) -> Real:
-            A, B = unpack(x)
-            return np.concatenate([limit**2 - np.abs(A) ** 2, limit**2 - np.abs(B) ** 2])
+        def room(y: Real) -> Real:
+            return 1 - np.abs(zof(y)) ** 2 / limit**2
 
-        def room_jac(x: Real) -> Real:
-            Jr = np.zeros((2 * N, 4 * N))
-            idx = np.arange(N)
-            Jr[idx, idx] = -2 * x[:N]
-            Jr[idx, N + idx] = -2 * x[N : 2 * N]
-            Jr[N + idx, 2 * N + idx] = -2 * x[2 * N : 3 * N]
-            Jr[N + idx, 3 * N + idx] = -2 * x[3 * N :]
-            return Jr
+        def room_jac(y: Real) -> Real:
+            z = zof(y)
+            # d|z_i|^2/dRe y = 2 Re(conj z_i Z_i), d/dIm y = 2 Re(conj z_i i Z_i).
+            g = z.conj()[:, None] * Zc
+            return -2 * np.hstack([g.real, -g.imag]) / limit**2
 
         cons.append({"type": "ineq", "fun": room, "jac": room_jac})
-    res = minimize(fun, x0, jac=jac, constraints=cons, method="SLSQP",
-                   options={"maxiter": 300, "ftol": 1e-14})
-    x = res.x
+    res = minimize(fun, y0, jac=jac, constraints=cons, method="SLSQP",
+                   options={"maxiter": 500, "ftol": 1e-12})
+    x = red.point(res.x[:d] + 1j * res.x[d:])
     # Polish back onto the solution set: SLSQP meets constraints only to its own tolerance.
     x, err = levenberg_marquardt(system, x, scale=scale, tol=tol * 1e-3, max_iter=50)
     return x if err <= tol else None
@@ -531,10 +545,13 @@ def solve_attachments(
     free = free or 0
     w = np.tile(k, 4)
     candidates: list[Real] = []
+    need = float("inf")  # the smallest largest-attachment among the solutions found
     for x in found:
         if free > 0:
             y = least_energy_newton(system, x, k, scale=scale, tol=tol)
             x = x if y is None else y
+        A_, B_ = unpack(x)
+        need = min(need, float(max(np.max(np.abs(A_)), np.max(np.abs(B_)))))
         if not _within(x, limit):
             y = least_energy(system, x, k, limit=limit, scale=scale, tol=tol)
             if y is None:
@@ -545,7 +562,8 @@ def solve_attachments(
     if not candidates:
         return Attachments(
             "out_of_bounds",
-            f"out_of_bounds: every solution found has an attachment beyond {limit} m",
+            f"out_of_bounds: every solution found has an attachment beyond {limit} m "
+            f"(the least needs {need:.4g} m)",
             nothing, nothing, best, free,
         )
     x = min(candidates, key=lambda y: float(np.sum(w * y * y)))
