@@ -350,3 +350,6 @@ class PlanarTopologyResult(ResultBase):
         default_factory=dict, description="R -> number of admissible matrices."
     )
     configurations: list[PlanarConfiguration] = Field(default_factory=list)
+    remark: str | None = Field(
+        default=None, description="What the paper's count does not say, where it matters."
+    )

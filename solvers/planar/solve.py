@@ -206,6 +206,20 @@ def solve_topology(
         next_offset=hi if hi < masks.size else None,
         robustness_counts={int(v): int(c) for v, c in zip(values, counts, strict=True)},
         configurations=page,
+        remark=_remark(n, N),
+    )
+
+
+def _remark(n: int, N: int) -> str | None:
+    """Where eq. (19) overcounts: n - 1 springs balanced every arm the verified search tried."""
+    if n - 1 >= N:
+        return None
+    fewest = ", ".join([f"1S1{v}" for v in range(3, n + 1)] + [f"2S2{n}"])
+    return (
+        f"N* = {N} counts {n * (n - 1)} equations as independent; many are not (blocks K_uv "
+        f"of links u that no spring starts from repeat, scaled by r_u). The verified search "
+        f"(planar_arm with one rate and no springs) finds {n - 1} springs ({fewest}) balancing "
+        f"every arm tried, and some matrices listed here fail for every arm."
     )
 
 

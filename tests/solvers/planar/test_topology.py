@@ -115,3 +115,10 @@ def test_conditions_name_what_fails() -> None:
     assert "C5" in conditions(4, ((1, 4), (2, 4), (3, 4)))
     assert "C5" in conditions(3, ((1, 3), (2, 3), (1, 2)), count=3)
     assert any(c.startswith("C3") for c in conditions(5, ((1, 5), (2, 5), (3, 5), (2, 4), (3, 4))))
+
+
+def test_topology_remarks_where_eq19_overcounts() -> None:
+    four = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=4))
+    assert four.remark is None
+    r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=5))
+    assert r.remark is not None and "4 springs (1S13, 1S14, 1S15, 2S25)" in r.remark
