@@ -41,6 +41,7 @@ class FileUnavailable(LookupError):
 
 FAMILIES: tuple[str, ...] = (
     "service.files.pulley",
+    "service.files.pulley_design",
     "service.files.planar",
     "service.files.fit",
     "service.files.spherical",

@@ -9,12 +9,14 @@ linkage into one equivalent pendulum per joint (eq. 8, :mod:`solvers.pulley.five
 from __future__ import annotations
 
 from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
+from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
 from solvers.progress import Progress, no_progress
 from solvers.pulley.design import REASONS, solve_endo2010, solve_envelope
 from solvers.pulley.five_bar import solve_five_bar
+from solvers.pulley.optimize import solve_pulley_design
 from solvers.registry import Solver
 
-__all__ = ["REASONS", "SOLVERS", "solve", "solve_five_bar"]
+__all__ = ["REASONS", "SOLVERS", "solve", "solve_five_bar", "solve_pulley_design"]
 
 VERSION = "1.0.0"
 
@@ -34,4 +36,9 @@ SOLVERS = [
            version=VERSION,
            summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
                    "each optionally with its pulley (Endo 2010, eq. 8)."),
+    Solver(type="pulley_design", problem=PulleyDesignProblem, result=PulleyDesignResult,
+           solve=solve_pulley_design, version=VERSION,
+           summary="Best spring, count, boundary state and anchor for a torque profile "
+                   "(widest, smallest, least energy, most robust); convex best "
+                   "approximation where no exact pulley exists."),
 ]

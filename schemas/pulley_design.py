@@ -1,0 +1,411 @@
+"""Requests and results of the pulley design optimization (``pulley_design``).
+
+The designer states a torque profile, a required range or "as wide as possible",
+a spring or a catalogue of springs (and how many identical springs may act in
+parallel), and the limits of their hardware; the solver finds the boundary state
+of the spring, the anchor distance, the spring and the parallel count, and
+returns the best design as a full, verified ``pulley`` result. Conventions are
+those of :mod:`schemas.pulley` (pivot at the origin, theta from upright,
+clockwise positive; anchor direction as a polar angle from +x, counter-clockwise).
+
+A catalogue is sent inline as rows (SI units), as CSV text whose header names the
+unit of each column (``rate [N/mm]``), or by the name of a shipped catalogue.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from typing import Literal, Self
+
+from pydantic import Field, ValidationInfo, field_validator, model_validator
+
+from schemas.common import (
+    GRAVITY_DEFAULT,
+    Gravity,
+    Model,
+    NonNegativeLength,
+    PositiveLength,
+    ResultBase,
+    Verification,
+)
+from schemas.pulley import (
+    GravityTorque,
+    LinearSpring,
+    PulleyProblem,
+    PulleyResult,
+    RangeDeg,
+    SumTorque,
+    TableTorque,
+    Torque,
+    half_turn_check,
+)
+
+MAX_CATALOGUE = 20_000
+"""Largest number of springs a catalogue may hold."""
+
+Objective = Literal["widest_range", "smallest_radius", "least_energy", "most_robust"]
+OBJECTIVE_NEEDS_RANGE = ("smallest_radius", "least_energy", "most_robust")
+
+# --------------------------------------------------------------------------- catalogue
+
+COLUMNS: dict[str, dict[str, float]] = {
+    "part_number": {},
+    "rate": {"N/m": 1.0, "N/mm": 1e3},
+    "initial_tension": {"N": 1.0},
+    "max_extension": {"m": 1.0, "mm": 1e-3},
+    "free_length": {"m": 1.0, "mm": 1e-3},
+    "outer_diameter": {"m": 1.0, "mm": 1e-3},
+    "mass": {"kg": 1.0, "g": 1e-3},
+}
+"""CSV column -> accepted units -> factor to SI; all required (``example``, ``note`` optional)."""
+
+
+class CatalogueSpring(Model):
+    """One extension spring of a catalogue (SI units): F = rate * x + initial_tension."""
+
+    part_number: str = Field(min_length=1, max_length=100, description="Part number.")
+    rate: float = Field(gt=0, le=1e9, description="Spring rate k [N/m], > 0.")
+    initial_tension: float = Field(ge=0, le=1e7, description="Initial tension F0 [N], >= 0.")
+    max_extension: float = Field(gt=0, le=1e3, description="Largest extension x_max [m], > 0.")
+    free_length: float = Field(gt=0, le=1e3, description="Free (body) length L0 [m], > 0.")
+    outer_diameter: float = Field(gt=0, le=1e3, description="Outer diameter [m], > 0.")
+    mass: float = Field(ge=0, le=1e6, description="Mass of one spring [kg], >= 0.")
+    example: bool = Field(
+        default=False, description="True for an invented spring shipped only as an example."
+    )
+
+
+def _number(text: str, row: int, column: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise ValueError(f"row {row}: column {column!r} is not a number: {text!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"row {row}: column {column!r} must be finite")
+    return v
+
+
+def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
+    """Rows of a CSV catalogue whose header gives each column's unit, e.g. ``rate [N/mm]``.
+
+    Raises ``ValueError`` naming the missing column, the unknown unit, or the row and
+    column of a bad value (a non-positive rate among them).
+    """
+    reader = csv.reader(io.StringIO(text.strip()))
+    try:
+        header = next(reader)
+    except StopIteration:
+        raise ValueError("the catalogue is empty") from None
+    cols: dict[str, tuple[int, float]] = {}
+    example_col = None
+    for i, raw in enumerate(header):
+        name, _, unit = raw.strip().partition("[")
+        name, unit = name.strip().lower(), unit.rstrip("]").strip()
+        if name == "example":
+            example_col = i
+            continue
+        if name not in COLUMNS:
+            continue
+        units = COLUMNS[name]
+        if units and unit not in units:
+            raise ValueError(f"column {name!r} needs its unit in the header, one of "
+                             f"{sorted(units)} (e.g. '{name} [{next(iter(units))}]')")
+        cols[name] = (i, units.get(unit, 1.0))
+    missing = [c for c in COLUMNS if c not in cols]
+    if missing:
+        raise ValueError(f"the catalogue lacks the column(s) {missing}")
+    springs = []
+    for r, row in enumerate(reader, start=2):
+        if not any(c.strip() for c in row):
+            continue
+        values: dict[str, object] = {}
+        for name, (i, factor) in cols.items():
+            cell = row[i].strip() if i < len(row) else ""
+            if not cell:
+                raise ValueError(f"row {r}: column {name!r} is empty")
+            values[name] = cell if name == "part_number" else _number(cell, r, name) * factor
+        if float(values["rate"]) <= 0:  # type: ignore[arg-type]
+            raise ValueError(f"row {r} ({values['part_number']}): rate must be > 0")
+        if example_col is not None and example_col < len(row):
+            values["example"] = row[example_col].strip().lower() in ("1", "true", "yes", "y")
+        try:
+            springs.append(CatalogueSpring.model_validate(values))
+        except ValueError as exc:
+            raise ValueError(f"row {r} ({values['part_number']}): {exc}") from None
+    if not springs:
+        raise ValueError("the catalogue has no rows")
+    if len(springs) > MAX_CATALOGUE:
+        raise ValueError(f"the catalogue may hold at most {MAX_CATALOGUE} springs")
+    return springs
+
+
+class Catalogue(Model):
+    """A spring catalogue: exactly one of ``name`` (shipped), ``csv`` (text) or ``springs``."""
+
+    name: Literal["example"] | None = Field(
+        default=None, description="A shipped catalogue: 'example' (the paper's springs and "
+                                  "invented ones marked as examples).")
+    csv: str | None = Field(
+        default=None, max_length=5_000_000,
+        description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension [N], "
+                    "max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
+                    "mass [kg|g], optional example.")
+    springs: list[CatalogueSpring] | None = Field(
+        default=None, min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units.")
+
+    @field_validator("csv")
+    @classmethod
+    def _parse(cls, v: str | None) -> str | None:
+        if v is not None:
+            parse_catalogue_csv(v)  # the error names the column; the rows are kept as text
+        return v
+
+    @model_validator(mode="after")
+    def _one_source(self) -> Self:
+        given = [k for k in ("name", "csv", "springs") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError("give exactly one of catalogue.name, catalogue.csv, catalogue.springs")
+        if self.csv is not None:
+            self.springs = parse_catalogue_csv(self.csv)
+        return self
+
+
+# --------------------------------------------------------------------------- problem
+
+
+class AnchorLimits(Model):
+    """Where the spring's fixed point may go: a distance band and a band of directions."""
+
+    distance: list[PositiveLength] = Field(
+        default=[0.05, 0.4], min_length=2, max_length=2,
+        description="[min, max] anchor distance |OP0| [m], 0 < min <= max.")
+    direction_deg: list[float] = Field(
+        default=[-90.0, -90.0], min_length=2, max_length=2,
+        description="[from, to] allowed polar angles of the anchor from +x, counter-clockwise "
+                    "[deg], in [-360, 360]; from <= to. Only moves the profile (used for "
+                    "clearance from the arm).")
+
+    @field_validator("distance")
+    @classmethod
+    def _distance(cls, v: list[float]) -> list[float]:
+        if v[0] > v[1]:
+            raise ValueError("anchor.distance must be [min, max] with min <= max")
+        return v
+
+    @field_validator("direction_deg")
+    @classmethod
+    def _direction(cls, v: list[float]) -> list[float]:
+        if not (-360 <= v[0] <= v[1] <= 360):
+            raise ValueError("anchor.direction_deg must be [from, to], -360 <= from <= to <= 360")
+        if v[1] - v[0] > 360:
+            raise ValueError("anchor.direction_deg may span at most 360 deg")
+        return v
+
+
+class PulleyDesignProblem(Model):
+    """Find the pulley, spring and anchor that best meet the designer's needs (Endo 2010 + opt.).
+
+    ``range_deg`` is the required range; without it the widest range within
+    ``within_deg`` is sought. Either ``spring`` or ``catalogue``.
+    """
+
+    type: Literal["pulley_design"]
+    torque: Torque
+    gravity: Gravity = GRAVITY_DEFAULT
+    objective: Objective = Field(
+        default="widest_range",
+        description="'widest_range', 'smallest_radius' (for range_deg), 'least_energy' (least "
+                    "peak stored energy, for range_deg), 'most_robust' (least worst residual "
+                    "under rate_tolerance and tension_tolerance, for range_deg).")
+    range_deg: RangeDeg | None = Field(
+        default=None, description="Required range [deg]; null: as wide as possible.")
+    within_deg: list[float] | None = Field(
+        default=None, min_length=2, max_length=2,
+        description="[from, to] the design range must lie in [deg]; default the torque's "
+                    "half-turn (gravity) or its table's domain.")
+    spring: LinearSpring | None = None
+    spring_free_length: PositiveLength | None = Field(
+        default=None, description="Free length of ``spring`` [m]; needed for spring_on_cable.")
+    catalogue: Catalogue | None = None
+    spring_state: Literal["search", "free_length", "full_stroke"] = Field(
+        default="search",
+        description="The boundary state: 'search' (found by the optimizer), 'free_length' "
+                    "(x = 0 at the range's low-energy end, as the paper's inverted pendulum) "
+                    "or 'full_stroke' (x = x_max at its high-energy end).")
+    max_springs_in_parallel: int = Field(
+        default=1, ge=1, le=8, description="Identical springs that may act together [-], 1-8.")
+    hub_radius: NonNegativeLength = Field(
+        default=0.0, description="Smallest usable moment arm (hub, shaft, cable clearance) [m].")
+    max_radius: PositiveLength | None = Field(
+        default=None, description="Largest pulley (pitch) radius allowed [m]; null: no limit.")
+    anchor: AnchorLimits = Field(default_factory=AnchorLimits)
+    spring_on_cable: bool = Field(
+        default=False, description="The spring body (free length plus extension) must fit on "
+                                   "the free cable line between anchor and tangent point.")
+    cable_thickness: NonNegativeLength = Field(
+        default=0.0, description="Cable or belt thickness [m]; the surface is offset by half.")
+    rate_tolerance: float | None = Field(
+        default=None, ge=0, le=0.9,
+        description="Relative tolerance of the spring rate, e.g. 0.1 for +-10 % [-].")
+    tension_tolerance: float | None = Field(
+        default=None, ge=0, le=0.9,
+        description="Relative tolerance of the initial tension [-]; default 0 when "
+                    "rate_tolerance is given.")
+    approximate: bool = Field(
+        default=True, description="Where no exact profile meets range_deg, find the convex "
+                                  "profile with the least worst residual torque.")
+    approximation_points: int = Field(
+        default=200, ge=16, le=2000, description="Support-function grid of the approximation.")
+    points: int = Field(default=2000, ge=8, le=100_000, description="Pitch points of the design.")
+    tradeoff_rows: int = Field(default=12, ge=2, le=50, description="Rows of the trade-off table.")
+    tolerance: float = Field(
+        default=1e-3, gt=0, le=1,
+        description="Largest verified residual accepted, as a fraction of max |tau| [-].")
+
+    @field_validator("within_deg")
+    @classmethod
+    def _within(cls, v: list[float] | None, info: ValidationInfo) -> list[float] | None:
+        if v is None:
+            return v
+        if not (-3600 <= v[0] < v[1] <= 3600) or v[1] - v[0] > 360:
+            raise ValueError("within_deg must be [from, to], from < to, spanning at most 360 deg")
+        return v
+
+    @model_validator(mode="after")
+    def _consistent(self) -> Self:
+        if (self.spring is None) == (self.catalogue is None):
+            raise ValueError("give exactly one of spring and catalogue")
+        if self.objective in OBJECTIVE_NEEDS_RANGE and self.range_deg is None:
+            raise ValueError(f"objective {self.objective!r} needs range_deg (the required range)")
+        if self.objective == "most_robust" and self.rate_tolerance is None:
+            raise ValueError("objective 'most_robust' needs rate_tolerance (and optionally "
+                             "tension_tolerance)")
+        if self.spring_on_cable and self.spring is not None and self.spring_free_length is None:
+            raise ValueError("spring_on_cable needs spring_free_length for spring")
+        window = self.window_deg()
+        if self.range_deg is not None and not (
+                window[0] <= self.range_deg[0] and self.range_deg[1] <= window[1]):
+            raise ValueError(f"range_deg must lie within within_deg {window}")
+        if isinstance(self.torque, GravityTorque):
+            half_turn_check(window if self.within_deg is None else
+                            [window[0] + 1e-9, window[1] - 1e-9], self.torque.phase_deg)
+        return self
+
+    def window_deg(self) -> list[float]:
+        """The angles a design range may cover [deg]."""
+        if self.within_deg is not None:
+            return list(self.within_deg)
+        terms = self.torque.terms if isinstance(self.torque, SumTorque) else [self.torque]
+        tables = [t for t in terms if isinstance(t, TableTorque)]
+        if tables:
+            return [max(t.theta_deg[0] for t in tables), min(t.theta_deg[-1] for t in tables)]
+        phase = terms[0].phase_deg if isinstance(terms[0], GravityTorque) else 0.0
+        k = 0 if self.range_deg is None else math.floor((self.range_deg[0] + phase) / 180.0)
+        # strictly inside the half-turn: the torque vanishes at its ends
+        return [180.0 * k - phase + 0.01, 180.0 * (k + 1) - phase - 0.01]
+
+
+# --------------------------------------------------------------------------- results
+
+
+class DesignVariable(Model):
+    """A quantity of the design and whether it changes the compensated range."""
+
+    name: str
+    role: Literal["matters", "free", "given"]
+    value: float | str | None = None
+    unit: str | None = None
+    why: str
+
+
+class TradeoffRow(Model):
+    """The widest range reachable with the pulley no larger than ``max_radius``."""
+
+    max_radius: float = Field(description="Cap on the largest pitch radius [m].")
+    range_deg: list[float] | None = Field(description="Widest range found under the cap [deg].")
+    width_deg: float = Field(description="Its width [deg]; 0 when none.")
+    anchor_distance: float | None = Field(default=None, description="[m]")
+    largest_radius: float | None = Field(default=None, description="Largest radius used [m].")
+
+
+class Candidate(Model):
+    """One spring and parallel count, how it fares, and why it fails when it does."""
+
+    part_number: str
+    springs_in_parallel: int
+    example: bool = False
+    feasible: bool
+    reason: str | None = None
+    condition: str | None = Field(default=None, description="Short code of the failure.")
+    objective_value: float | None = Field(
+        default=None, description="Its value of the objective (see objective_unit).")
+    range_deg: list[float] | None = None
+    anchor_distance: float | None = Field(default=None, description="[m]")
+    largest_radius: float | None = Field(default=None, description="[m]")
+    peak_energy: float | None = Field(default=None, description="Peak stored energy [J].")
+    worst_residual: float | None = Field(
+        default=None, description="Worst residual under the tolerances [N m] (first-order).")
+
+
+class Robustness(Model):
+    """Worst residual torque when rate and initial tension are off by their tolerances."""
+
+    rate_tolerance: float
+    tension_tolerance: float
+    worst_residual_abs: float = Field(description="Worst over the four corners [N m].")
+    worst_residual: float = Field(description="The same, as a fraction of max |tau|.")
+    method: str
+
+
+class Approximation(Model):
+    """The convex profile with the least worst residual torque over the requested range."""
+
+    range_deg: list[float]
+    anchor: dict[str, float]
+    springs_in_parallel: int
+    part_number: str | None = None
+    support_function: list[float] = Field(description="h(phi) on the grid [m].")
+    phi_deg: list[float] = Field(description="Normal angles of the grid, pulley frame [deg].")
+    theta_deg: list[float] = Field(description="Arm angle at each grid point [deg].")
+    pitch_curve: list[list[float]] = Field(description="[[x, y], ...] pulley frame [m].")
+    surface_curve: list[list[float]] = Field(description="Offset by half the cable [m].")
+    extension: list[float] = Field(description="Spring extension at each grid point [m].")
+    min_moment_arm: float = Field(description="[m]")
+    max_radius: float = Field(description="[m]")
+    min_radius_of_curvature: float = Field(description="min(h + h'') [m].")
+    model_residual_abs: float = Field(description="Worst residual of the SCP model [N m].")
+    residual_abs: float = Field(description="Worst residual by the statics simulation [N m].")
+    residual: float = Field(description="The same as a fraction of the peak torque.")
+    iterations: int
+    history: list[float] = Field(description="Model worst residual after each accepted step.")
+    exact_feasible: bool = Field(description="Whether an exact profile exists for this setup.")
+    verification: Verification
+
+
+class PulleyDesignResult(ResultBase):
+    """The best design for the objective, the design variables, trade-off and candidates.
+
+    ``verification`` is the chosen design's (or the approximation's) statics simulation.
+    """
+
+    objective: Objective
+    objective_value: float | None = None
+    objective_unit: str | None = None
+    design: PulleyResult | None = Field(default=None, description="The best design, verified.")
+    design_problem: PulleyProblem | None = Field(
+        default=None, description="The `pulley` request that reproduces the design.")
+    part_number: str | None = None
+    springs_in_parallel: int | None = None
+    anchor_direction_deg: float | None = None
+    anchor_clearance_deg: float | None = Field(
+        default=None, description="Smallest angle between the anchor direction and the arm.")
+    min_moment_arm: float | None = Field(default=None, description="[m]")
+    peak_energy: float | None = Field(default=None, description="Peak stored energy [J].")
+    variables: list[DesignVariable] = Field(default_factory=list)
+    tradeoff: list[TradeoffRow] = Field(default_factory=list)
+    candidates: list[Candidate] = Field(default_factory=list)
+    robustness: Robustness | None = None
+    approximation: Approximation | None = None
+    notes: list[str] = Field(default_factory=list)

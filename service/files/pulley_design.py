@@ -1,0 +1,79 @@
+"""Files of a pulley design optimization: tradeoff.svg, and the chosen design's pulley files.
+
+``profile.svg``, ``profile.dxf``, ``profile.csv`` and ``torque.svg`` are the ``pulley``
+renderers of :mod:`service.files.pulley`, called with the chosen design's own
+``pulley`` request (``design_problem``) and result (``design``).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from pydantic import BaseModel
+
+from schemas.pulley_design import PulleyDesignResult
+from service.files import Available, File, FileUnavailable, Renderer
+from service.files.plot import figure, svg
+from service.files.pulley import PULLEY_FILES
+
+
+def _result(result: BaseModel) -> PulleyDesignResult:
+    if not isinstance(result, PulleyDesignResult):
+        raise FileUnavailable("not a pulley_design result")
+    return result
+
+
+def tradeoff_svg(problem: BaseModel, result: BaseModel) -> File:
+    """Widest range against the cap on the largest pulley radius (the result's table)."""
+    res = _result(result)
+    rows = [r for r in res.tradeoff if r.width_deg > 0]
+    if not rows:
+        raise FileUnavailable("this design has no trade-off table (no feasible design)")
+    fig = figure(6.5, 4.5)
+    ax = fig.add_subplot()
+    cap = np.array([r.max_radius for r in rows]) * 1e3
+    width = np.array([r.width_deg for r in rows])
+    ax.step(cap, width, where="post", color="C0", label="widest range under the cap")
+    ax.plot(cap, width, "o", color="C0", ms=4)
+    if res.design is not None and res.design.designed_range_deg and res.design.max_radius:
+        d = res.design.designed_range_deg
+        ax.plot([res.design.max_radius * 1e3], [d[1] - d[0]], "r*", ms=12,
+                label=f"chosen design ({res.objective})")
+    ax.set_xlabel("largest pulley radius allowed [mm]")
+    ax.set_ylabel("compensated range [deg]")
+    ax.set_title("range against largest radius")
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    return svg(fig)
+
+
+def _design_renderer(name: str) -> Renderer:
+    def render(problem: BaseModel, result: BaseModel) -> File:
+        res = _result(result)
+        if res.design is None or res.design_problem is None:
+            raise FileUnavailable("this design has no exact pulley profile")
+        return PULLEY_FILES[name](res.design_problem, res.design)
+    render.__doc__ = f"The chosen design's {name} (see :mod:`service.files.pulley`)."
+    return render
+
+
+FILES: dict[str, dict[str, Renderer]] = {
+    "pulley_design": {"tradeoff.svg": tradeoff_svg,
+                      **{name: _design_renderer(name) for name in PULLEY_FILES}},
+}
+
+
+def _available(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
+    names = []
+    if any((row or {}).get("width_deg", 0) > 0 for row in result.get("tradeoff") or []):
+        names.append("tradeoff.svg")
+    design = result.get("design") or {}
+    if design.get("pitch_curve") and result.get("design_problem"):
+        names += list(PULLEY_FILES)
+    return names
+
+
+AVAILABLE: dict[str, Available] = {"pulley_design": _available}
+"""Which files a stored design offers: the trade-off when it has rows, the profile files
+when an exact design was found."""

@@ -1,0 +1,329 @@
+r"""The convex profile with the least worst residual torque, by sequential convex programming.
+
+Where no exact pitch curve exists over the requested range (the envelope stops being
+convex, or needs a moment arm under the hub), the pulley is sought as a support
+function :math:`h(\phi)` on a grid of normal angles, in the pulley frame. For the
+cable through the anchor (distance :math:`\rho`, direction :math:`\beta_0`) tangent
+to the curve with normal :math:`\phi`, with :math:`S = \sqrt{\rho^2 - h^2}`:
+
+.. math:: \theta(\phi) = \phi - \beta_0 + \sigma \arccos(h / \rho), \qquad
+          x(\phi) = C + \sigma \int_{\phi_0}^{\phi} h\, d\phi' + S(\phi)
+
+(the wrapped arc :math:`\int (h + h'')` plus the free length, whose :math:`h'` terms
+cancel; :math:`dx/d\theta = \sigma h` as the balance needs), and the residual torque is
+
+.. math:: R(\phi) = F(x)\, h - \sigma \tau(\theta).
+
+Convexity :math:`h + h'' \ge t/2` and the hub :math:`h \ge r_{hub}` are linear in h,
+the largest radius :math:`\sqrt{h^2 + h'^2} \le R_{max}` is a second-order cone, and
+R is nonlinear (bilinear through F(x) h). Each step linearizes R, the stroke
+:math:`0 \le x \le x_{max}` and the range ends :math:`\theta(\phi_0) = a`,
+:math:`\theta(\phi_N) = b` about the current profile and solves
+
+.. math:: \min_{\delta h, \delta C} \max_j |R_j + J_j \delta| \quad
+          \text{s.t. convexity, hub, radius, stroke, ends}, \ \|\delta h\|_\infty \le \Delta
+
+in cvxpy (one DPP problem compiled once, re-solved with new parameters); a step
+is kept when the true worst residual falls, the trust radius grows, else shrinks,
+until the residual stops falling. The result is checked by the statics simulation
+of :mod:`solvers.pulley.statics`, which shares none of these formulas.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cvxpy as cp
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import NDArray
+
+from schemas.common import Verification
+from schemas.pulley_design import Approximation
+from solvers.pulley import envelope, statics
+from solvers.pulley.profile import TorqueProfile
+from solvers.pulley.spring import SpringLaw
+from solvers.verify import residual_verification
+
+Array = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class Model:
+    """The discrete model on a fixed grid of normal angles ``phi`` [rad]."""
+
+    profile: TorqueProfile
+    law: SpringLaw
+    rho: float
+    beta0: float
+    sigma: float
+    phi: Array
+
+    @property
+    def dphi(self) -> float:
+        return float(self.phi[1] - self.phi[0])
+
+    def state(self, h: Array, C: float) -> dict[str, Array]:
+        """theta, x, F, R and the pieces of the Jacobian at (h, C)."""
+        S = np.sqrt(np.maximum(self.rho**2 - h**2, 1e-30))
+        theta = self.phi - self.beta0 + self.sigma * np.arccos(np.clip(h / self.rho, -1, 1))
+        Q = np.concatenate([[0.0], np.cumsum(0.5 * self.dphi * (h[1:] + h[:-1]))])
+        x = C + self.sigma * Q + S
+        xc = np.clip(x, self.law.x_min, self.law.x_max)
+        F, Fx = self.law.force(xc), self.law.force(xc, 1)
+        tau, tau1 = self.profile(theta), self.profile(theta, 1)
+        R = F * h - self.sigma * tau
+        G = Fx * h
+        return {"theta": theta, "x": x, "F": F, "R": R, "S": S,
+                "P1": G, "P2": F + tau1 / S - G * h / S, "hS": h / S}
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """The approximation and its checks."""
+
+    phi: Array
+    h: Array
+    C: float
+    theta: Array
+    x: Array
+    points: Array
+    normals: Array
+    model_residual: float
+    residual: float  # statics, worst [N m]
+    peak: float  # max |tau| over the range [N m]
+    iterations: int
+    history: list[float]
+    rho: float
+    beta0: float
+    rng: tuple[float, float]
+    n: int
+    verification: Verification
+    half_thickness: float
+    exact_feasible: bool
+
+
+def _initial(profile: TorqueProfile, law: SpringLaw, rho: float, beta0: float, sigma: float,
+             rng: tuple[float, float], hub: float, N: int) -> tuple[Array, Array, float]:
+    """The exact (perhaps non-convex or hub-violating) profile, clipped, on a phi grid."""
+    a, b = rng
+    th = np.linspace(a, b, 4 * N)
+    T = profile(th, -1)
+    c_lo, c_hi = -T.min(), law.energy_max - T.max()
+    if c_hi >= c_lo:  # the boundary state whose exact profile is nearest to valid
+        cs = np.linspace(c_lo, c_hi, 33)
+        score = [_exact_margin(profile, law, rho, beta0, sigma, th, T, c, hub) for c in cs]
+        c = float(cs[int(np.argmax(score))])
+    else:
+        c = 0.5 * (law.energy_max - T.max() - T.min())
+    e = np.clip(T + c, 0.0, law.energy_max)
+    x = law.extension(e)
+    r = np.abs(profile(th)) / law.force(x)
+    h = np.clip(r, max(hub, 1e-6 * rho), 0.95 * rho)
+    phi = beta0 + th - sigma * np.arccos(h / rho)
+    phi = np.maximum.accumulate(phi + 1e-12 * np.arange(len(phi)))
+    grid = np.linspace(phi[0], phi[-1], N)
+    hg = np.interp(grid, phi, h)
+    Cg = float(np.interp(0.5 * (a + b), th, x))  # x at mid-range, corrected below
+    return grid, hg, Cg
+
+
+def _exact_margin(profile: TorqueProfile, law: SpringLaw, rho: float, beta0: float,
+                  sigma: float, th: Array, T: Array, c: float, hub: float) -> float:
+    """Smallest of the exact envelope's curvature and hub margins for energy constant c."""
+    j = len(th) // 2
+    xb = float(law.extension(np.array(np.clip(T[j] + c, 0, law.energy_max))))
+    setup = envelope.Setup(profile, law, rho * np.array([np.cos(beta0), np.sin(beta0)]),
+                           float(th[j]), xb, sigma)
+    p = envelope.pitch(setup, th[::4])
+    worst = np.nanmin(np.stack([p.rho_c / rho, (np.abs(p.r) - hub) / rho, p.phi_t]))
+    return float(worst) if np.isfinite(worst) else -np.inf
+
+
+def _projection(h0: Array, dphi: float, hub: float, rho: float, half: float,
+                max_radius: float | None) -> Array:
+    """The nearest (least squares) convex profile meeting hub, anchor and radius limits."""
+    N = len(h0)
+    h = cp.Variable(N)
+    d2 = _second_difference(N) / dphi**2
+    cons = [d2 @ h + h[1:-1] >= half, h >= hub, h <= rho * (1 - 1e-3)]
+    if max_radius is not None:
+        cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
+                    <= max_radius)
+    cp.Problem(cp.Minimize(cp.sum_squares(h - h0) / max(float(np.max(h0)) ** 2, 1e-30)),
+               cons).solve(solver=cp.CLARABEL)
+    if h.value is None:
+        raise ValueError("no convex profile meets the hub, anchor and radius limits")
+    return np.asarray(h.value, dtype=float)
+
+
+def _second_difference(N: int) -> sp.csr_matrix:
+    return sp.diags([np.ones(N - 2), -2 * np.ones(N - 2), np.ones(N - 2)], [0, 1, 2],
+                    shape=(N - 2, N)).tocsr()
+
+
+def subproblem(N: int, dphi: float, sigma: float, rho: float, hub: float, half: float,
+               x_max: float, rng: tuple[float, float], max_radius: float | None
+               ) -> tuple[cp.Problem, dict[str, cp.Parameter], cp.Variable, cp.Variable]:
+    """The convex subproblem as one DPP problem; returns (problem, parameters, dh, dC)."""
+    P = {k: cp.Parameter(N) for k in ("R0", "P1", "P2", "x0", "hS", "h0", "S0")}
+    P["delta"] = cp.Parameter(nonneg=True)
+    P["deltaC"] = cp.Parameter(nonneg=True)
+    P["weight"] = cp.Parameter(nonneg=True)  # residual [N m] per radian of range not covered
+    for k in ("th_a", "m_a", "th_b", "m_b"):
+        P[k] = cp.Parameter()
+    dh, dC, dQ, t = cp.Variable(N), cp.Variable(), cp.Variable(N), cp.Variable()
+    short = cp.Variable(2, nonneg=True)  # how far the ends fall short of the range [rad]
+    h = P["h0"] + dh
+    d2 = _second_difference(N) / dphi**2
+    dR = cp.multiply(P["P1"], sigma * dQ + dC) + cp.multiply(P["P2"], dh)
+    dx = sigma * dQ - cp.multiply(P["hS"], dh) + dC
+    x = P["x0"] + dx
+    a, b = rng
+    cons = [
+        dQ[0] == 0, dQ[1:] == dQ[:-1] + 0.5 * dphi * (dh[1:] + dh[:-1]),
+        cp.abs(P["R0"] + dR) <= t,
+        d2 @ h + h[1:-1] >= half,  # convexity: h + h'' >= t_c / 2
+        h >= hub, h <= rho * (1 - 1e-3),
+        sigma * (h[1:] - h[:-1]) / dphi <= 0.98 * P["S0"][:-1],  # theta increases with phi
+        x >= 0, x <= x_max,
+        P["th_a"] + P["m_a"] * dh[0] <= a + short[0],
+        P["th_b"] + P["m_b"] * dh[N - 1] >= b - short[1],
+        cp.abs(dh) <= P["delta"], cp.abs(dC) <= P["deltaC"],
+    ]
+    if max_radius is not None:
+        cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
+                    <= max_radius)
+    return cp.Problem(cp.Minimize(t + P["weight"] * cp.sum(short)), cons), P, dh, dC
+
+
+def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: float, sigma: float,
+                rng: tuple[float, float], hub: float = 0.0, max_radius: float | None = None,
+                half_thickness: float = 0.0, points: int = 200, tolerance: float = 1e-3,
+                max_iterations: int = 60, exact_feasible: bool = False) -> Outcome:
+    """Sequential convex programming for the convex profile of least worst residual.
+
+    Parameters
+    ----------
+    profile, law : TorqueProfile, SpringLaw
+        tau(theta) and the springs (all in parallel, F = n f).
+    rho, beta0 : float
+        Anchor distance [m] and direction [rad] in the base frame.
+    sigma : float
+        +1 when the cable's torque is counter-clockwise (tau > 0).
+    rng : (float, float)
+        The requested range [rad].
+    hub, max_radius, half_thickness : float
+        Smallest moment arm, largest pitch radius (None: none) [m], half the cable.
+    points : int
+        Grid size of h.
+    """
+    a, b = rng
+    phi, h, C0 = _initial(profile, law, rho, beta0, sigma, rng, hub, points)
+    N = len(phi)
+    for _ in range(3):  # re-grid so that the projected profile's ends sit on the range's
+        m = Model(profile, law, rho, beta0, sigma, phi)
+        h = _projection(h, m.dphi, hub, rho, half_thickness, max_radius)
+        ends = m.state(h, 0.0)["theta"][[0, -1]]
+        if np.max(np.abs(ends - np.array(rng))) < 1e-9:
+            break
+        new = np.linspace(phi[0] + a - ends[0], phi[-1] + b - ends[1], N)
+        h, phi = np.interp(new, phi, h), new
+    s0 = m.state(h, 0.0)
+    C = C0 - float(s0["x"][N // 2])  # x at mid-range from the initial boundary state
+    prob, P, dh, dC = subproblem(N, m.dphi, sigma, rho, hub, half_thickness, law.x_max, rng,
+                                 max_radius)
+    delta = 0.05 * float(np.max(h))
+    delta_c = 0.05 * law.x_max
+    s = m.state(h, C)
+    weight = 100.0 * float(np.max(np.abs(profile(np.linspace(a, b, 181)))))
+
+    def merit(st: dict[str, Array]) -> float:
+        short = max(float(st["theta"][0]) - a, 0.0) + max(b - float(st["theta"][-1]), 0.0)
+        return float(np.max(np.abs(st["R"]))) + weight * short
+
+    best = merit(s)
+    history = [float(np.max(np.abs(s["R"])))]
+    it = 0
+    stall = 0
+    while it < max_iterations and delta > 1e-9 * rho:
+        it += 1
+        for k in ("R0", "P1", "P2", "hS"):
+            P[k].value = s[k if k != "R0" else "R"]
+        P["x0"].value, P["h0"].value, P["S0"].value = s["x"], h, s["S"]
+        P["th_a"].value, P["m_a"].value = float(s["theta"][0]), float(-sigma / s["S"][0])
+        P["th_b"].value, P["m_b"].value = float(s["theta"][-1]), float(-sigma / s["S"][-1])
+        P["delta"].value, P["deltaC"].value, P["weight"].value = delta, delta_c, weight
+        try:
+            prob.solve(solver=cp.CLARABEL)
+        except cp.SolverError:
+            delta *= 0.25
+            delta_c *= 0.25
+            continue
+        if dh.value is None or prob.status not in ("optimal", "optimal_inaccurate"):
+            delta *= 0.25
+            delta_c *= 0.25
+            continue
+        h_new = h + np.asarray(dh.value)
+        C_new = C + float(np.asarray(dC.value))
+        s_new = m.state(h_new, C_new)
+        worst = merit(s_new)
+        if worst < best:
+            gain = (best - worst) / max(best, 1e-300)
+            h, C, s, best = h_new, C_new, s_new, worst
+            history.append(float(np.max(np.abs(s["R"]))))
+            delta, delta_c = min(2 * delta, 0.5 * rho), min(2 * delta_c, law.x_max)
+            stall = stall + 1 if gain < 1e-4 else 0
+            if stall >= 2 or best <= 1e-12:
+                break
+        else:
+            delta *= 0.25
+            delta_c *= 0.25
+    return _finish(m, h, C, s, history[-1], history, it, rng, tolerance, half_thickness,
+                   exact_feasible)
+
+
+def _finish(m: Model, h: Array, C: float, s: dict[str, Array], best: float, history: list[float],
+            it: int, rng: tuple[float, float], tolerance: float, half: float,
+            exact_feasible: bool) -> Outcome:
+    """Pitch points, and the statics check over the requested range."""
+    hp = np.gradient(h, m.dphi)
+    n = np.stack([np.cos(m.phi), np.sin(m.phi)], -1)
+    nperp = np.stack([-np.sin(m.phi), np.cos(m.phi)], -1)
+    pts = h[:, None] * n + hp[:, None] * nperp
+    anchor = m.rho * np.array([np.cos(m.beta0), np.sin(m.beta0)])
+    a, b = rng
+    th = np.clip(s["theta"], a, b)
+    t = np.linspace(max(a, s["theta"][0]), min(b, s["theta"][-1]), 4 * len(h) + 1)
+    mid_t = 0.5 * (t[1:] + t[:-1])
+    j = len(h) // 2
+    torque, _ = statics.spring_torque(pts, anchor, mid_t, m.sigma,
+                                      (float(s["theta"][j]), float(s["x"][j])), m.law.force)
+    tau = m.profile(mid_t)
+    peak = float(np.max(np.abs(m.profile(np.linspace(a, b, 721)))))
+    ver = residual_verification(
+        torque - tau, scale=peak, relative_to="max |tau| over the requested range",
+        method="statics simulation of the approximating polygon (tangent from the anchor, "
+               "wrapped plus free cable length, torque = tangent point x force)",
+        tolerance=tolerance)
+    return Outcome(m.phi, h, C, th, s["x"], pts, n, best, ver.max_residual_abs, peak, it,
+                   history, m.rho, m.beta0, rng, m.law.n, ver, half, exact_feasible)
+
+
+def to_schema(o: Outcome, *, part_number: str | None = None) -> Approximation:
+    """The outcome as the result's ``approximation`` block."""
+    rc = o.h[1:-1] + np.diff(o.h, 2) / float(o.phi[1] - o.phi[0]) ** 2
+    radius = np.hypot(o.points[:, 0], o.points[:, 1])
+    surface = o.points - o.half_thickness * o.normals
+    return Approximation(
+        range_deg=[float(v) for v in np.rad2deg(o.rng)],
+        anchor={"x": o.rho * float(np.cos(o.beta0)), "y": o.rho * float(np.sin(o.beta0))},
+        springs_in_parallel=o.n, part_number=part_number,
+        support_function=o.h.tolist(), phi_deg=np.rad2deg(o.phi).tolist(),
+        theta_deg=np.rad2deg(o.theta).tolist(), pitch_curve=o.points.tolist(),
+        surface_curve=surface.tolist(), extension=o.x.tolist(),
+        min_moment_arm=float(o.h.min()), max_radius=float(radius.max()),
+        min_radius_of_curvature=float(rc.min()), model_residual_abs=o.model_residual,
+        residual_abs=o.residual, residual=o.residual / o.peak, iterations=o.iterations,
+        history=o.history, exact_feasible=o.exact_feasible,
+        verification=o.verification)

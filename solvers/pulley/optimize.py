@@ -1,0 +1,707 @@
+r"""``pulley_design``: the best spring, count, boundary state and anchor for the designer's needs.
+
+The paper tuned its structural parameters by hand (Endo 2010, Sec. II.C: "maximized
+by manually adjusting structural parameters by trial and error"). Here they are
+searched (:mod:`solvers.pulley.search` says which matter and why):
+
+1. screen every (spring, count) in closed form (stroke energy, hub and radius bounds
+   of a linear spring at the extreme boundary states);
+2. evaluate the survivors on a grid of boundary states and anchor distances, all
+   rows in one vectorized envelope evaluation per chunk;
+3. refine the best by zooming the grid and bisecting the range ends;
+4. design the winner with the exact envelope (:func:`solvers.pulley.design.solve_envelope`)
+   and verify it with the statics simulation, as every pulley design is.
+
+Where no exact profile meets a required range, :mod:`solvers.pulley.approx` finds the
+convex profile with the least worst residual torque.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from schemas.common import Vec2
+from schemas.pulley import Boundary, LinearSpring, PulleyProblem, PulleyResult
+from schemas.pulley_design import (
+    Candidate,
+    CatalogueSpring,
+    DesignVariable,
+    PulleyDesignProblem,
+    PulleyDesignResult,
+    Robustness,
+    TradeoffRow,
+)
+from solvers.progress import Progress, no_progress
+from solvers.pulley import approx, statics
+from solvers.pulley.catalogue import Candidates, candidates, single, springs_of
+from solvers.pulley.design import REASONS as PULLEY_REASONS
+from solvers.pulley.design import setup_of, solve_envelope
+from solvers.pulley.profile import torque_profile
+from solvers.pulley.search import (
+    CODES,
+    REASONS,
+    BatchLaw,
+    Hardware,
+    Rows,
+    Space,
+    clearance,
+    evaluate,
+    place_boundary,
+    refine_ends,
+    runs,
+    worst_tolerance_residual,
+)
+from solvers.pulley.spring import spring_law
+
+Array = NDArray[np.float64]
+IntArray = NDArray[np.intp]
+
+ALL_REASONS = {**PULLEY_REASONS, **REASONS}
+UNITS = {"widest_range": "deg", "smallest_radius": "m", "least_energy": "J",
+         "most_robust": "N m"}
+CHUNK_ROWS = 6000
+"""Rows evaluated per vectorized call (bounds the memory of one call to a few 10 MB)."""
+
+
+@dataclass(frozen=True)
+class Settings:
+    """Grid sizes of the search."""
+
+    c_points: int = 24
+    rho_points: int = 6
+    spacing_deg: float = 0.5
+    zoom_rounds: int = 8
+
+
+@dataclass
+class Scored:
+    """Rows with their objective (smaller is better; inf when infeasible) and what they reach."""
+
+    rows: Rows
+    score: Array
+    lo: Array  # range start [rad] (NaN when none)
+    hi: Array
+    code_lo: IntArray
+    code_hi: IntArray
+    fail: IntArray  # most frequent failing code of the row (-1 when feasible)
+    fail_theta: Array
+    valid_share: Array
+    largest_radius: Array
+    peak_energy: Array
+    worst_residual: Array
+    param: Array  # what was gridded: c [J], or the end angle [rad] for a fixed spring state
+
+
+def _sigma(prof_sign: float) -> float:
+    return 1.0 if prof_sign >= 0 else -1.0
+
+
+def _low_end_is_start(space: Space) -> bool:
+    """The spring's energy T + c grows with theta when tau > 0: its low end is the start."""
+    return space.sigma > 0
+
+
+def make_rows(space: Space, cands: Candidates, cand: IntArray, param: Array, rho: Array,
+              state: str, n_theta: int) -> tuple[Rows, Array, tuple[object, object] | None]:
+    """Rows for (candidate, parameter, rho), their angle grid(s), and the columns they need.
+
+    ``state`` 'search': ``param`` is c. 'free_length' / 'full_stroke': ``param`` is the
+    angle where x = 0 (low-energy end) or x = x_max (high-energy end); with no required
+    range each row gets its own grid from that angle, and the run must start there.
+    """
+    law = BatchLaw(cands.n[cand, None], cands.rate[cand, None], cands.tension[cand, None],
+                   cands.x_max[cand, None])
+    w0, w1 = space.required if space.required is not None else space.window
+    if state == "search":
+        c = param
+    elif state == "free_length":
+        c = -space.work(param)
+    else:
+        c = law.energy_max[:, 0] - space.work(param)
+    rows = place_boundary(space, cands, Rows(cand, rho, c))
+    u = np.linspace(0.0, 1.0, n_theta)
+    need: tuple[object, object] | None = None
+    if space.required is not None or state == "search":
+        theta = np.linspace(w0, w1, n_theta)
+        if space.required is not None:
+            need = (0, n_theta - 1)
+        elif space.contain is not None:
+            i, j = np.searchsorted(theta, space.contain)
+            need = (min(int(i), n_theta - 1), min(int(j), n_theta - 1))
+        return rows, theta, need
+    # the end angle is at the low-energy end (free_length) or the high-energy end (full_stroke)
+    toward_end = (state == "free_length") == _low_end_is_start(space)
+    if toward_end:
+        theta = param[:, None] + (space.window[1] - param[:, None]) * u
+        need = (0, 0)
+    else:
+        theta = space.window[0] + (param[:, None] - space.window[0]) * u
+        need = (n_theta - 1, n_theta - 1)
+    return rows, theta, need
+
+
+def score_rows(space: Space, cands: Candidates, rows: Rows, theta: Array,
+               need: tuple[object, object] | None, objective: str, tols: tuple[float, float],
+               *, refine: bool) -> Scored:
+    """Evaluate rows on ``theta`` and score them for ``objective``."""
+    ev = evaluate(space, cands, rows, theta)
+    K = len(rows)
+    k = np.arange(K)
+    th = np.broadcast_to(theta, ev.ok.shape)
+    if space.required is not None:
+        start = np.zeros(K, dtype=np.intp)
+        end = np.full(K, th.shape[1] - 1)
+        good = ev.ok.all(1)
+        in_range = np.ones_like(ev.ok)
+    else:
+        start, end, length = runs(ev.ok, need)  # type: ignore[arg-type]
+        good = length > 1
+        in_range = (np.arange(th.shape[1])[None, :] >= start[:, None]) & (
+            np.arange(th.shape[1])[None, :] <= end[:, None]) & good[:, None]
+    lo, hi = th[k, start], th[k, end]
+    code_lo = np.full(K, -1)
+    code_hi = np.full(K, -1)
+    if refine and space.required is None and np.any(good):
+        sel = np.nonzero(good)[0]
+        sub = Rows(rows.cand[sel], rows.rho[sel], rows.c[sel], rows.theta_b[sel], rows.x_b[sel])
+        tsub = theta if theta.ndim == 1 else theta[sel]
+        a, b, ca, cb = refine_ends(space, cands, sub, tsub, start[sel], end[sel])
+        lo, hi = lo.astype(float).copy(), hi.astype(float).copy()
+        lo[sel], hi[sel], code_lo[sel], code_hi[sel] = a, b, ca, cb
+    if space.contain is not None:
+        good &= (lo <= space.contain[0] + 1e-9) & (hi >= space.contain[1] - 1e-9)
+    lo = np.where(good, lo, np.nan)
+    hi = np.where(good, hi, np.nan)
+    largest = np.where(good, np.max(np.where(in_range, ev.radius, 0.0), 1), np.nan)
+    work = space.work(th)
+    peak = np.where(good, np.max(np.where(in_range, work, -np.inf), 1) + rows.c, np.nan)
+    worst = np.where(good, worst_tolerance_residual(ev, cands, rows, in_range, *tols), np.nan)
+    if objective == "widest_range":
+        score = -(hi - lo)
+    elif objective == "smallest_radius":
+        score = largest
+    elif objective == "least_energy":
+        score = peak
+    else:
+        score = worst
+    score = np.where(good, score, np.inf)
+    bad = ~ev.ok
+    counts = np.stack([(bad & (ev.code == i)).sum(1) for i in range(len(CODES))], 1)
+    fail = np.where(good, -1, np.argmax(counts, 1))
+    first = np.argmax(bad & (ev.code == fail[:, None]), 1)
+    return Scored(rows, score, lo, hi, code_lo, code_hi, fail, th[k, first],
+                  ev.ok.mean(1), largest, peak, worst, np.zeros(K))
+
+
+def screen(space: Space, cands: Candidates, state: str) -> IntArray:
+    """Closed-form rejections of a linear spring for a required range (-1: passes).
+
+    Along the range :math:`F^2 = (nF_0)^2 + 2 n k (T + c)` grows with c, so the largest
+    moment arm :math:`|\\tau| / F` of any boundary state is at the least c, the smallest at
+    the largest c: the hub, the anchor distance and the largest radius (:math:`|q| \\ge
+    |r|`) bound them.
+    """
+    code = np.full(len(cands), -1)
+    need = space.required or space.contain
+    if need is None:
+        return code
+    a, b = need
+    th = np.linspace(a, b, 181)
+    t = space.work(th)
+    tau = np.abs(space.profile(th))
+    emax = cands.energy_max
+    code[(t.max() - t.min()) > emax * (1 + 1e-12)] = CODES.index("stroke_energy")
+    c_lo, c_hi = -t.min() + 0 * emax, emax - t.max()
+    if space.required is not None and state == "free_length":
+        c_hi = c_lo
+    elif space.required is not None and state == "full_stroke":
+        c_lo = c_hi
+    n, k, f0 = cands.n[:, None], cands.rate[:, None], cands.tension[:, None]
+    with np.errstate(invalid="ignore"):
+        f_min = np.sqrt((n * f0) ** 2 + 2 * n * k * np.maximum(t + c_lo[:, None], 0))
+        f_max = np.sqrt((n * f0) ** 2 + 2 * n * k * np.maximum(t + c_hi[:, None], 0))
+        r_big = tau / f_min
+        r_small = tau / f_max
+    hw = space.hardware
+    free = code < 0
+    code[free & np.any(r_big < hw.hub, 1)] = CODES.index("hub")
+    free = code < 0
+    code[free & np.any(r_small > hw.max_radius, 1)] = CODES.index("max_radius")
+    return code
+
+
+def grid_search(space: Space, cands: Candidates, sel: IntArray, state: str, objective: str,
+                tols: tuple[float, float], rho_range: tuple[float, float], st: Settings,
+                progress: Progress, frac: tuple[float, float]) -> Scored:
+    """The best grid row of every selected candidate (one row per candidate)."""
+    C = _grid_size(space, state, len(sel), st)
+    R = st.rho_points if rho_range[1] > rho_range[0] else 1
+    rhos = np.geomspace(*rho_range, R)
+    w0, w1 = space.required if space.required is not None else space.window
+    n_theta = int(np.clip(np.ceil(np.rad2deg(w1 - w0) / st.spacing_deg) + 1, 16, 2000))
+    per = C * R
+    chunk = max(CHUNK_ROWS // per, 1)
+    best: list[Scored] = []
+    for i0 in range(0, len(sel), chunk):
+        part = sel[i0:i0 + chunk]
+        cand = np.repeat(part, per)
+        param = _params(space, cands, part, state, C).ravel()
+        rho = np.broadcast_to(rhos, (len(part), C, R)).ravel()
+        param = np.repeat(param, R)
+        rows, theta, need = make_rows(space, cands, cand, param, rho, state, n_theta)
+        s = score_rows(space, cands, rows, theta, need, objective, tols, refine=False)
+        s.param = param
+        # keep per candidate the best row; if none is feasible, the one nearest to it
+        key = np.where(np.isfinite(s.score), s.score, np.inf).reshape(len(part), per)
+        share = s.valid_share.reshape(len(part), per)
+        pick = np.where(np.isfinite(key).any(1), np.argmin(key, 1), np.argmax(share, 1))
+        best.append(_take(s, np.arange(len(part)) * per + pick))
+        progress(frac[0] + (frac[1] - frac[0]) * min(i0 + chunk, len(sel)) / len(sel),
+                 "grid search")
+    return _concat(best)
+
+
+def _grid_size(space: Space, state: str, n_candidates: int, st: Settings) -> int:
+    """Points of the searched parameter: c, or the end angle of a fixed spring state.
+
+    The angles where a slack (or full) spring can start a convex profile form a narrow
+    band (15.8-21 deg for the paper's pendulum), so a few candidates get a 1 deg grid.
+    """
+    if state != "search" and space.required is not None:
+        return 1
+    if state != "search" and n_candidates <= 16:
+        span = np.rad2deg(space.window[1] - space.window[0])
+        return int(max(st.c_points, np.ceil(span / (2 * st.spacing_deg))))
+    return st.c_points
+
+
+def _params(space: Space, cands: Candidates, part: IntArray, state: str, C: int) -> Array:
+    """Grid of the searched parameter per candidate (len(part), C)."""
+    emax = cands.energy_max[part]
+    if state == "search":
+        c_lo, c_hi = space.c_bounds(emax)
+        return c_lo[:, None] + (c_hi - c_lo)[:, None] * np.linspace(0, 1, C)[None, :]
+    if space.required is not None:
+        a, b = space.required
+        low_end = a if _low_end_is_start(space) else b
+        high_end = b if _low_end_is_start(space) else a
+        ang = low_end if state == "free_length" else high_end
+        return np.full((len(part), 1), ang)
+    w0, w1 = space.window
+    return np.broadcast_to(np.linspace(w0, w1, C + 2)[1:-1], (len(part), C)).copy()
+
+
+def _take(s: Scored, i: IntArray) -> Scored:
+    r = s.rows
+    rows = Rows(r.cand[i], r.rho[i], r.c[i], r.theta_b[i], r.x_b[i])
+    return Scored(rows, *(getattr(s, f)[i] for f in (
+        "score", "lo", "hi", "code_lo", "code_hi", "fail", "fail_theta", "valid_share",
+        "largest_radius", "peak_energy", "worst_residual", "param")))
+
+
+def _concat(parts: list[Scored]) -> Scored:
+    rows = Rows(*(np.concatenate([getattr(p.rows, f) for p in parts])
+                  for f in ("cand", "rho", "c", "theta_b", "x_b")))
+    return Scored(rows, *(np.concatenate([getattr(p, f) for p in parts]) for f in (
+        "score", "lo", "hi", "code_lo", "code_hi", "fail", "fail_theta", "valid_share",
+        "largest_radius", "peak_energy", "worst_residual", "param")))
+
+
+def zoom(space: Space, cands: Candidates, best: Scored, state: str, objective: str,
+         tols: tuple[float, float], rho_range: tuple[float, float], st: Settings) -> Scored:
+    """Refine one candidate's best row: a local 7 x 5 grid, halved each round, ends bisected."""
+    cur = best
+    emax = float(cands.energy_max[best.rows.cand[0]])
+    if state == "search":
+        c_lo, c_hi = (float(v[0]) for v in space.c_bounds(np.array([emax])))
+        p_lo, p_hi = c_lo, c_hi
+    else:
+        p_lo, p_hi = space.window
+    C = _grid_size(space, state, 1, st)
+    step_p = 0.0 if C == 1 else (p_hi - p_lo) / (C + 1 if state != "search" else C - 1)
+    lr = np.log(rho_range)
+    step_r = (lr[1] - lr[0]) / max(st.rho_points - 1, 1)
+    w0, w1 = space.required if space.required is not None else space.window
+    n_theta = int(np.clip(np.ceil(np.rad2deg(w1 - w0) / (0.5 * st.spacing_deg)) + 1, 16, 4000))
+    cur = _rescore(space, cands, cur, state, objective, tols, n_theta)
+    for _ in range(st.zoom_rounds):
+        p = np.clip(cur.param[0] + step_p * np.linspace(-1, 1, 7), p_lo, p_hi)
+        r = np.exp(np.clip(np.log(cur.rows.rho[0]) + step_r * np.linspace(-1, 1, 5), *lr))
+        pp, rr = (v.ravel() for v in np.meshgrid(np.unique(p), np.unique(r), indexing="ij"))
+        cand = np.full(len(pp), cur.rows.cand[0])
+        rows, theta, need = make_rows(space, cands, cand, pp, rr, state, n_theta)
+        s = score_rows(space, cands, rows, theta, need, objective, tols, refine=True)
+        s.param = pp
+        i = int(np.argmin(s.score))
+        if s.score[i] < cur.score[0]:
+            cur = _take(s, np.array([i]))
+        step_p *= 0.5
+        step_r *= 0.5
+    return cur
+
+
+def _rescore(space: Space, cands: Candidates, s: Scored, state: str, objective: str,
+             tols: tuple[float, float], n_theta: int) -> Scored:
+    rows, theta, need = make_rows(space, cands, s.rows.cand, s.param, s.rows.rho, state, n_theta)
+    out = score_rows(space, cands, rows, theta, need, objective, tols, refine=True)
+    out.param = s.param
+    return out
+
+
+def _reason(code: int, theta: float) -> str:
+    name = CODES[code] if code >= 0 else "none"
+    return f"{ALL_REASONS[name]} (at theta = {np.rad2deg(theta):.4g} deg)"
+
+
+# --------------------------------------------------------------------------- final design
+
+
+def design_problem(problem: PulleyDesignProblem, spring: CatalogueSpring, n: int, rho: float,
+                   c: float, rng: tuple[float, float], beta_deg: float) -> PulleyProblem:
+    """The `pulley` request of a found design: boundary at mid-range, x from the energy T + c."""
+    prof = torque_profile(problem.torque, problem.gravity)
+    mid = 0.5 * (rng[0] + rng[1])
+    law = spring_law(LinearSpring(type="linear", rate=spring.rate,
+                                  initial_tension=spring.initial_tension,
+                                  max_extension=spring.max_extension), n)
+    e = c + float(prof(np.array(mid), -1))
+    x = float(np.clip(law.extension(np.array(np.clip(e, 0, law.energy_max))), 0,
+                      spring.max_extension))
+    beta = np.deg2rad(beta_deg)
+    return PulleyProblem(
+        type="pulley", torque=problem.torque, gravity=problem.gravity,
+        range_deg=[float(np.rad2deg(rng[0])), float(np.rad2deg(rng[1]))],
+        spring=LinearSpring(type="linear", rate=spring.rate,
+                            initial_tension=spring.initial_tension,
+                            max_extension=spring.max_extension),
+        springs_in_parallel=n,
+        anchor=Vec2(x=rho * float(np.cos(beta)), y=rho * float(np.sin(beta))),
+        boundary=Boundary(theta_deg=float(np.rad2deg(mid)), extension=x),
+        points=problem.points, cable_thickness=problem.cable_thickness,
+        tolerance=problem.tolerance)
+
+
+def tolerance_residual(pp: PulleyProblem, res: PulleyResult, rate_tol: float,
+                       tension_tol: float, *, samples: int = 800) -> tuple[float, float]:
+    """Worst residual [N m] and its fraction of max |tau| by the statics simulation, with the
+    rate and initial tension moved to each corner of their tolerance box."""
+    setup = setup_of(pp)
+    th = np.deg2rad(np.array(res.samples.theta_deg))
+    t = np.linspace(th[0], th[-1], samples + 1)
+    mid = 0.5 * (t[1:] + t[:-1])
+    tau = setup.profile(mid)
+    n = pp.springs_in_parallel
+    assert isinstance(pp.spring, LinearSpring)
+    worst = 0.0
+    for dk in (-rate_tol, rate_tol):
+        for df in (-tension_tol, tension_tol):
+            k = pp.spring.rate * (1 + dk)
+            f0 = pp.spring.initial_tension * (1 + df)
+            law = spring_law(LinearSpring(type="linear", rate=k, initial_tension=f0,
+                                          max_extension=pp.spring.max_extension), n)
+            torque, _ = statics.spring_torque(
+                np.array(res.pitch_curve), setup.anchor, mid, setup.sigma,
+                (setup.theta_b, setup.x_b), law.force)
+            worst = max(worst, float(np.max(np.abs(torque - tau))))
+    return worst, worst / float(np.max(np.abs(tau)))
+
+
+def _variables(problem: PulleyDesignProblem, pp: PulleyProblem | None,
+               state: str, clearance_deg: float | None) -> list[DesignVariable]:
+    b = pp.boundary if pp is not None else None
+    rho = float(np.hypot(pp.anchor.x, pp.anchor.y)) if pp is not None else None
+    beta = float(np.rad2deg(np.arctan2(pp.anchor.y, pp.anchor.x))) if pp is not None else None
+    return [
+        DesignVariable(
+            name="boundary state", role="given" if state != "search" else "matters",
+            value=None if b is None else b.extension, unit="m",
+            why="E(x(theta)) = T(theta) + c: the one constant c sets where the spring goes "
+                "slack or overstretches and the force level F = sqrt((n F0)^2 + 2 n k E), hence "
+                "r = tau / F and the convexity" + ("" if b is None else
+                f"; reported as the extension at theta = {b.theta_deg:.4g} deg")),
+        DesignVariable(
+            name="anchor distance", role="matters", value=rho, unit="m",
+            why="|r| < rho (a tangent exists), phi' = 1 + r'/sqrt(rho^2 - r^2) > 0 (the anchor "
+                "lies beyond the tangent point), and the curvature and size of the pitch curve"),
+        DesignVariable(
+            name="spring", role="matters" if problem.catalogue is not None else "given",
+            value=None, why="k, F0 and x_max set the stroke energy and the force along the range"),
+        DesignVariable(
+            name="springs in parallel",
+            role="matters" if problem.max_springs_in_parallel > 1 else "given",
+            value=None if pp is None else pp.springs_in_parallel,
+            why="n multiplies k and F0: more force, a smaller moment arm, more stroke energy"),
+        DesignVariable(
+            name="anchor direction", role="free", value=beta, unit="deg",
+            why="phi = beta0 + theta - sigma arccos(h / rho): it turns the pitch curve rigidly "
+                "and changes no margin; chosen within anchor.direction_deg farthest from the "
+                "arm" + ("" if clearance_deg is None else
+                         f" (clearance {clearance_deg:.4g} deg)")),
+    ]
+
+
+def _tradeoff(space: Space, cands: Candidates, cand: int, rho_range: tuple[float, float],
+              rows_n: int, st: Settings, top: float) -> list[TradeoffRow]:
+    """Widest range within the window per cap on the largest radius, up to ``top`` [m].
+
+    One grid of boundary states (c, slack start, full-stroke end) and anchor distances
+    for the chosen spring and count; each cap keeps the longest valid run under it.
+    """
+    wide = Space(space.profile, space.sigma, space.window, Hardware(
+        space.hardware.hub, np.inf, space.hardware.spring_fit, space.hardware.half_thickness))
+    R = st.rho_points if rho_range[1] > rho_range[0] else 1
+    rhos = np.geomspace(*rho_range, R)
+    n_theta = int(np.clip(np.ceil(np.rad2deg(space.window[1] - space.window[0])
+                                  / st.spacing_deg) + 1, 16, 2000))
+    evs = []
+    for state in ("search", "free_length", "full_stroke"):
+        C = _grid_size(wide, state, 1, st)
+        param = _params(wide, cands, np.array([cand]), state, C)[0]
+        pp, rr = (v.ravel() for v in np.meshgrid(param, rhos, indexing="ij"))
+        rows, theta, need = make_rows(wide, cands, np.full(len(pp), cand), pp, rr, state, n_theta)
+        evs.append((rows, np.broadcast_to(theta, (len(rows), n_theta)), need,
+                    evaluate(wide, cands, rows, theta)))
+    radii = np.concatenate([np.where(ev.ok, ev.radius, np.inf).min(1) for *_, ev in evs])
+    bottom = float(np.min(radii))
+    if not np.isfinite(bottom) or top <= bottom:
+        return []
+    out: list[TradeoffRow] = []
+    for cap in np.geomspace(bottom, top, rows_n + 1)[1:]:
+        best: tuple[float, float, float, float, float] | None = None
+        for rows, th, need, ev in evs:
+            ok = ev.ok & (ev.radius <= cap)
+            s0, e0, length = runs(ok, need)  # type: ignore[arg-type]
+            k = np.arange(len(rows))
+            width = np.where(length > 1, th[k, e0] - th[k, s0], 0.0)
+            i = int(np.argmax(width))
+            if width[i] > 0 and (best is None or width[i] > best[0]):
+                best = (float(width[i]), float(th[i, s0[i]]), float(th[i, e0[i]]),
+                        float(rows.rho[i]), float(np.max(ev.radius[i, s0[i]:e0[i] + 1])))
+        if out and out[-1].width_deg > (best[0] if best is not None else 0.0) * 180 / np.pi:
+            out.append(out[-1].model_copy(update={"max_radius": float(cap)}))  # still fits
+        elif best is None:
+            out.append(TradeoffRow(max_radius=float(cap), range_deg=None, width_deg=0.0))
+        else:
+            out.append(TradeoffRow(max_radius=float(cap),
+                                   range_deg=[float(np.rad2deg(best[1])),
+                                              float(np.rad2deg(best[2]))],
+                                   width_deg=float(np.rad2deg(best[0])),
+                                   anchor_distance=best[3], largest_radius=best[4]))
+    return out
+
+
+def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no_progress,
+                        settings: Settings | None = None) -> PulleyDesignResult:
+    """Search spring, count, boundary state and anchor distance; design and verify the best.
+
+    Parameters
+    ----------
+    problem : PulleyDesignProblem
+        Torque, required range (or none: the widest), spring or catalogue, hardware limits.
+    settings : Settings, optional
+        Grid sizes of the search.
+
+    Returns
+    -------
+    PulleyDesignResult
+        The best design as a full ``pulley`` result (statics-verified), the variables that
+        matter and the free ones, the range-radius trade-off, every candidate ranked with
+        the reason each rejected one fails, the robustness under the tolerances, and, where
+        no exact profile meets the required range, the convex best approximation.
+    """
+    st = settings or Settings()
+    prof = torque_profile(problem.torque, problem.gravity)
+    w_deg = problem.window_deg()
+    window = (float(np.deg2rad(w_deg[0])), float(np.deg2rad(w_deg[1])))
+    required = None if problem.range_deg is None else (
+        float(np.deg2rad(problem.range_deg[0])), float(np.deg2rad(problem.range_deg[1])))
+    ref = required or window
+    sigma = _sigma(float(prof(np.array(0.5 * (ref[0] + ref[1])))))
+    springs = (springs_of(problem.catalogue) if problem.catalogue is not None
+               else [single(problem.spring, problem.spring_free_length)])  # type: ignore[arg-type]
+    cands = candidates(springs, problem.max_springs_in_parallel)
+    hw = Hardware(problem.hub_radius, problem.max_radius or np.inf, problem.spring_on_cable,
+                  0.5 * problem.cable_thickness)
+    widest = problem.objective == "widest_range"
+    space = Space(prof, sigma, (window[0], window[1]), hw,
+                  None if widest else required, required if widest else None)
+    state = problem.spring_state
+    tols = (problem.rate_tolerance or 0.0,
+            problem.tension_tolerance if problem.tension_tolerance is not None else 0.0)
+    rho_range = (problem.anchor.distance[0], problem.anchor.distance[1])
+    objective = problem.objective
+
+    progress(0.0, "screening")
+    code = screen(space, cands, state)
+    alive = np.nonzero(code < 0)[0]
+    # the widest range often ends where the spring is slack or at full stroke: try those too
+    states = (("search", "free_length", "full_stroke")
+              if state == "search" and widest and len(alive) else (state,))
+    scored: Scored | None = None
+    row_state = np.zeros(len(alive), dtype=np.intp)
+    for q, st_name in enumerate(states):
+        f0, f1 = 0.05 + 0.65 * q / len(states), 0.05 + 0.65 * (q + 1) / len(states)
+        s_q = grid_search(space, cands, alive, st_name, objective, tols, rho_range, st,
+                          progress, (f0, f1)) if len(alive) else None
+        if s_q is None:
+            continue
+        if scored is None:
+            scored = s_q
+            continue
+        better = s_q.score < scored.score
+        pick = np.where(better, np.arange(len(alive)) + len(alive), np.arange(len(alive)))
+        scored = _take(_concat([scored, s_q]), pick)
+        row_state = np.where(better, q, row_state)
+
+    # rank every candidate; rejected ones keep their reason
+    entries: list[tuple[float, Candidate]] = []
+    for i in np.nonzero(code >= 0)[0]:
+        s = springs[cands.index[i]]
+        entries.append((np.inf, Candidate(
+            part_number=s.part_number, springs_in_parallel=int(cands.n[i]), example=s.example,
+            feasible=False, condition=CODES[code[i]],
+            reason=ALL_REASONS[CODES[code[i]]] + " (for every boundary state; closed form)")))
+    order: list[int] = []
+    if scored is not None:
+        order = [int(j) for j in np.argsort(scored.score, kind="stable")
+                 if np.isfinite(scored.score[j])]
+        for j in range(len(alive)):
+            i = alive[j]
+            s = springs[cands.index[i]]
+            ok = bool(np.isfinite(scored.score[j]))
+            entries.append((float(scored.score[j]), Candidate(
+                part_number=s.part_number, springs_in_parallel=int(cands.n[i]),
+                example=s.example, feasible=ok,
+                condition=None if ok else CODES[scored.fail[j]],
+                reason=None if ok else _reason(int(scored.fail[j]), float(scored.fail_theta[j])),
+                objective_value=_objective_value(objective, float(scored.score[j])) if ok else None,
+                range_deg=None if not ok else [float(np.rad2deg(scored.lo[j])),
+                                                float(np.rad2deg(scored.hi[j]))],
+                anchor_distance=float(scored.rows.rho[j]) if ok else None,
+                largest_radius=float(scored.largest_radius[j]) if ok else None,
+                peak_energy=float(scored.peak_energy[j]) if ok else None,
+                worst_residual=float(scored.worst_residual[j]) if ok and tols[0] + tols[1] > 0
+                else None)))
+    entries.sort(key=lambda e: (e[0], e[1].part_number, e[1].springs_in_parallel))
+    ranked = [e[1] for e in entries]
+    notes = [
+        "the energy used over a range is the work of the torque, whatever the design; "
+        "'least_energy' minimizes the peak energy stored in the springs",
+        "candidates are ranked on the search grid; the winner is refined and designed exactly",
+    ]
+    result = PulleyDesignResult(feasible=False, objective=objective,
+                                objective_unit=UNITS[objective], candidates=ranked, notes=notes)
+
+    progress(0.7, "refining")
+    for j in order[:3]:  # the best that designs and verifies
+        assert scored is not None
+        j_state = states[int(row_state[j])]
+        best = zoom(space, cands, _take(scored, np.array([j])), j_state, objective, tols,
+                    rho_range, st)
+        if not np.isfinite(best.score[0]):
+            continue
+        i_best = int(best.rows.cand[0])
+        spring = springs[int(cands.index[i_best])]
+        n = int(cands.n[i_best])
+        lo, hi = float(best.lo[0]), float(best.hi[0])
+        rng: tuple[float, float]
+        if widest or required is None:
+            shrink = min(1e-6, 0.01 * (hi - lo))
+            rng = (lo + shrink, hi - shrink)
+        else:
+            rng = required
+        beta, gap = clearance(rng, (problem.anchor.direction_deg[0],
+                                    problem.anchor.direction_deg[1]))
+        pp = design_problem(problem, spring, n, float(best.rows.rho[0]), float(best.rows.c[0]),
+                            rng, beta)
+        progress(0.8, "exact design and statics verification")
+        res = solve_envelope(pp)
+        if not res.feasible:
+            continue
+        failed = _hardware_check(problem, res)
+        value = _objective_value(objective, float(best.score[0]))
+        result = result.model_copy(update={
+            "feasible": failed is None, "reason": failed, "verification": res.verification,
+            "objective_value": value, "design": res, "design_problem": pp,
+            "part_number": spring.part_number if problem.catalogue is not None else None,
+            "springs_in_parallel": n, "anchor_direction_deg": beta, "anchor_clearance_deg": gap,
+            "min_moment_arm": float(min(res.samples.moment_arm)),
+            "peak_energy": float(best.peak_energy[0]),
+            "variables": _variables(problem, pp, state, gap)})
+        if problem.rate_tolerance is not None:
+            worst, frac = tolerance_residual(pp, res, *tols)
+            result.robustness = Robustness(
+                rate_tolerance=tols[0], tension_tolerance=tols[1], worst_residual_abs=worst,
+                worst_residual=frac,
+                method="statics simulation of the designed pulley with the spring rate and "
+                       "initial tension at each corner of their tolerance box")
+        progress(0.9, "trade-off")
+        top = max(float(res.max_radius or 0.0), 1e-9)
+        table = _tradeoff(space, cands, i_best, rho_range, problem.tradeoff_rows, st,
+                          top if problem.max_radius is None else problem.max_radius)
+        designed = res.designed_range_deg or [0.0, 0.0]
+        width = designed[1] - designed[0]
+        result.tradeoff = [
+            row if row.width_deg >= width or row.max_radius < top else TradeoffRow(
+                max_radius=row.max_radius, range_deg=designed, width_deg=width,
+                anchor_distance=float(np.hypot(pp.anchor.x, pp.anchor.y)), largest_radius=top)
+            for row in table]
+        progress(1.0, "done")
+        return result
+
+    # no exact design: say why, and approximate where a range is required
+    why = ("no spring and count meets the requirement exactly (see candidates)"
+           if problem.catalogue is not None else
+           (ranked[0].reason if ranked and ranked[0].reason else
+            "no exact design verified on the search grid"))
+    result = result.model_copy(update={"reason": why,
+                                       "variables": _variables(problem, None, state, None)})
+    if required is not None and problem.approximate:
+        progress(0.8, "convex best approximation")
+        near = _nearest(scored) if scored is not None else None
+        i_near = (int(scored.rows.cand[near]) if scored is not None and near is not None
+                  else int(np.argmax(cands.energy_max)))
+        rho = (float(scored.rows.rho[near]) if scored is not None and near is not None
+               else rho_range[1])
+        spring = springs[int(cands.index[i_near])]
+        beta, _ = clearance(required, (problem.anchor.direction_deg[0],
+                                       problem.anchor.direction_deg[1]))
+        law = spring_law(LinearSpring(type="linear", rate=spring.rate,
+                                      initial_tension=spring.initial_tension,
+                                      max_extension=spring.max_extension), int(cands.n[i_near]))
+        ap = approx.best_convex(
+            prof, law, rho=rho, beta0=float(np.deg2rad(beta)), sigma=sigma, rng=required,
+            hub=problem.hub_radius, max_radius=problem.max_radius,
+            half_thickness=0.5 * problem.cable_thickness, points=problem.approximation_points,
+            tolerance=problem.tolerance)
+        app = approx.to_schema(ap, part_number=spring.part_number if problem.catalogue else None)
+        result = result.model_copy(update={
+            "approximation": app, "verification": app.verification,
+            "springs_in_parallel": int(cands.n[i_near]),
+            "notes": [*notes, "no exact profile meets range_deg; the approximation is the "
+                              "convex profile with the least worst residual torque"]})
+    progress(1.0, "done")
+    return result
+
+
+def _nearest(scored: Scored) -> int | None:
+    """The screened candidate that came closest (largest share of valid grid angles)."""
+    if len(scored.score) == 0:
+        return None
+    return int(np.argmax(scored.valid_share))
+
+
+def _objective_value(objective: str, score: float) -> float:
+    return float(np.rad2deg(-score)) if objective == "widest_range" else score
+
+
+def _hardware_check(problem: PulleyDesignProblem, res: PulleyResult) -> str | None:
+    """Re-check the hardware limits on the exact design (the search saw them on its grid)."""
+    if min(res.samples.moment_arm) < problem.hub_radius * (1 - 1e-9):
+        return REASONS["hub"] + " (exact design)"
+    if problem.max_radius is not None and (res.max_radius or 0) > problem.max_radius * (1 + 1e-6):
+        return REASONS["max_radius"] + " (exact design)"
+    return None
