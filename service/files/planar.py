@@ -74,7 +74,7 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
         zz = _zigzag(pu, pv, width=0.01 * scale)
         col = colors[j % len(colors)]
         ax.plot(zz[:, 0], zz[:, 1], color=col, lw=1.2,
-                label=f"{j + 1}S{u}{v}: k = {s.rate:g} N/m")
+                label=f"spring {j + 1}: S{u}{v}, k = {s.rate:g} N/m")
         ax.plot([pu[0], pv[0]], [pu[1], pv[1]], "s", color=col, ms=4)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
