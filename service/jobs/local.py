@@ -123,6 +123,9 @@ class LocalQueue:
         # Designs the stop interrupted go back to the queue now rather than after a lease.
         with session_scope(self.factory) as s:
             repo.release(s, workers=[self._name(sl) for sl in self._slots])
+        for q in (self._hints, self._done):
+            q.close()
+            q.join_thread()
         self._slots = []
 
     def enqueue(self, design_id: str) -> None:
@@ -230,9 +233,11 @@ class LocalQueue:
         limit = timedelta(seconds=self.settings.time_limit_s)
         for design_id, status, started_at in rows:
             slot = running[design_id]
-            if status != "running":  # cancelled (or deleted) while it ran
-                self._restart(slot, reason=f"design {design_id} is {status}")
+            if status == "cancelled":  # while it ran: stop the work
+                self._restart(slot, reason=f"design {design_id} was cancelled")
                 self.waiters.notify(design_id)
+            elif status != "running":
+                continue  # the worker stored the outcome and is about to clear `current`
             elif started_at is not None and utcnow() - started_at > limit:
                 with session_scope(self.factory) as s:
                     repo.fail_running(

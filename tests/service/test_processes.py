@@ -85,6 +85,14 @@ def test_twenty_clients_posting_at_once(tmp_path: Path) -> None:
         assert all(d["status"] == "succeeded" for d in designs)
         assert sorted(d["result"]["tag"] for d in designs) == sorted(str(i) for i in range(20))
         assert len(_all_designs(server.url)) == 20
+        # A worker that just stored its design must not be mistaken for one whose design
+        # was cancelled (a race once restarted workers under load): the same two
+        # processes run everything.
+        with httpx.Client(base_url=server.url, timeout=60) as c:
+            more = [c.post("/v1/designs", json={"name": "q", "problem": {"type": "test_sleep"}}
+                           ).json()["id"] for _ in range(60)]
+        pids = {d["result"]["pid"] for d in designs + _wait_all(server.url, more, timeout=60)}
+        assert len(pids) == 2, pids
 
 
 def test_time_limit_fails_the_design_and_the_worker_recovers(tmp_path: Path) -> None:
