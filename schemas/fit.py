@@ -73,7 +73,7 @@ class Interval(Model):
 class FitLink(Model):
     """The 1-DOF link: pivot at the origin, theta from upright, positive clockwise."""
 
-    kind: Literal["link"] = "link"
+    kind: Literal["link"]
     length: PositiveLength = Field(description="Link length [m], > 0 (attachments lie within it).")
     mass: PositiveMass = Field(description="Link mass [kg], > 0.")
     com: NonNegativeLength = Field(
@@ -92,7 +92,7 @@ class FitPlanarLink(Model):
 class FitPlanarArm(Model):
     """Lin 2012's planar serial arm; link 1 is the ground."""
 
-    kind: Literal["planar_arm"] = "planar_arm"
+    kind: Literal["planar_arm"]
     ground_angle_deg: AngleDeg = Field(
         default=270.0, description="Direction of q1 from +x [deg]; 270 = straight down."
     )
@@ -116,7 +116,7 @@ class FitSphericalLink(Model):
 class FitSphericalChain(Model):
     """A chain whose revolute axes meet at O (base z up)."""
 
-    kind: Literal["spherical_chain"] = "spherical_chain"
+    kind: Literal["spherical_chain"]
     links: list[FitSphericalLink] = Field(
         min_length=1, max_length=MAX_LINKS, description="Links 1..n (1 to 8)."
     )
@@ -296,7 +296,7 @@ class SearchOptions(Model):
 class SpringFitProblem(Model):
     """Fit real springs (free length, initial tension, tension only, stroke) to a mechanism."""
 
-    type: Literal["spring_fit"] = "spring_fit"
+    type: Literal["spring_fit"]
     gravity: Gravity = GRAVITY_DEFAULT
     mechanism: Mechanism
     springs: list[FitSpring] = Field(

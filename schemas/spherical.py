@@ -262,7 +262,7 @@ class AxisReceiver(Model):
 class RRSubstitution(_RRLink):
     """An RR link of the mechanism replaced by two point masses given to its neighbours."""
 
-    kind: Literal["rr"] = "rr"
+    kind: Literal["rr"]
     name: str | None = Field(default=None, max_length=100, description="A label.")
     first: AxisReceiver = Field(description="Who takes point 1 (on R_i).")
     second: AxisReceiver = Field(description="Who takes point 2 (on R_{i+1}).")
@@ -292,7 +292,7 @@ class PointsSubstitution(Model):
     the centre of mass must lie in their plane, with four (not coplanar) anywhere.
     """
 
-    kind: Literal["points"] = "points"
+    kind: Literal["points"]
     name: str | None = Field(default=None, max_length=100, description="A label.")
     mass: PositiveMass = Field(description="m_u [kg], > 0, <= 1e6.")
     com: Vec3 = Field(description="Centre of mass in the body's frame [m].")

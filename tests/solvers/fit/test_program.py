@@ -38,7 +38,7 @@ def _columns(m: int, *, k_max: float = 2000.0, L0_max: float = 0.3, F0_max: floa
 
 
 def _link_maps(points: list[float]) -> TorqueMaps:
-    mech = FitLink(length=0.5, mass=2.0, com=0.3)
+    mech = FitLink(kind="link", length=0.5, mass=2.0, com=0.3)
     att = LinkAttachment(base=points[:2], point=points[2:])
     q = np.radians(np.linspace(-100, 100, 41))[:, None]
     return torque_maps(chain_of(mech, 9.81), q, [ends_of(mech, att)])
@@ -62,13 +62,13 @@ def test_unknown_objective() -> None:
 
 def _mech(kind: str) -> MechanismModel:
     if kind == "link":
-        return FitLink(length=0.5, mass=2.0, com=0.3)
+        return FitLink(kind="link", length=0.5, mass=2.0, com=0.3)
     if kind == "planar":
-        return FitPlanarArm(ground_angle_deg=250.0, links=[
+        return FitPlanarArm(kind="planar_arm", ground_angle_deg=250.0, links=[
             FitPlanarLink(length=0.3, mass=2.0, com=0.1),
             FitPlanarLink(length=0.4, mass=3.0, com=0.25),
             FitPlanarLink(length=0.2, mass=1.0, com=0.1)])
-    return FitSphericalChain(links=[
+    return FitSphericalChain(kind="spherical_chain", links=[
         FitSphericalLink(twist_deg=-90.0, mass=1.2, com=[0.12, 0.04, 0.18]),
         FitSphericalLink(twist_deg=60.0, mass=0.7, com=[0.1, -0.06, 0.14]),
         FitSphericalLink(twist_deg=45.0, mass=0.4, com=[0.05, 0.12, 0.25])])
