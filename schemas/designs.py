@@ -110,10 +110,16 @@ class SolverInfo(Model):
 
 
 class Limits(Model):
-    max_body_bytes: int
-    max_wait_s: float
-    time_limit_s: float
-    page_size_max: int
+    """What this deployment accepts (settings ``EQUIPOISE_MAX_*``); larger requests get 422."""
+
+    max_body_bytes: int = Field(description="Largest request body [bytes]; larger is a 413.")
+    max_wait_s: float = Field(description="Longest `?wait` honoured [s].")
+    time_limit_s: float = Field(description="A design still running after this is failed [s].")
+    page_size_max: int = Field(description="Largest page of `GET /v1/designs`.")
+    max_links: int = Field(description="Largest chain or arm [links].")
+    max_points: int = Field(description="Largest profile [points or angle steps].")
+    max_samples: int = Field(description="Most sampled postures per verification or fit.")
+    max_enumeration: int = Field(description="Most configurations in one result page.")
 
 
 class SolversPage(Model):

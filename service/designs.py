@@ -18,6 +18,7 @@ from schemas.designs import DesignLinks, DesignPublic, DesignSummary, Progress, 
 from service import files
 from service.db import repo
 from service.db.models import FINISHED, Design
+from service.settings import Settings
 from solvers.registry import get_solver
 
 API = "/v1/designs"
@@ -29,6 +30,29 @@ class DesignNotFound(LookupError):
 
 class IdempotencyConflict(ValueError):
     """An Idempotency-Key reused with a different body."""
+
+
+class LimitExceeded(ValueError):
+    """A valid request bigger than this deployment's limits; ``errors`` name the fields."""
+
+    def __init__(self, errors: list[dict[str, Any]]) -> None:
+        super().__init__("; ".join(e["message"] for e in errors))
+        self.errors = errors
+
+
+def check_limits(problem: BaseModel, settings: Settings) -> None:
+    """Refuse a problem that exceeds a size limit of the settings (before anything is stored)."""
+    errors = []
+    for limit, (field, value) in get_solver(problem.type).measure(problem).items():  # type: ignore[attr-defined]
+        bound = settings.limit(limit)
+        if value > bound:
+            errors.append({
+                "field": f"problem.{field}", "pointer": "/problem/" + field.replace(".", "/"),
+                "message": f"{value} {limit} exceed this service's limit of {bound} "
+                f"(EQUIPOISE_MAX_{limit.upper()})", "kind": "limit_exceeded",
+            })
+    if errors:
+        raise LimitExceeded(errors)
 
 
 @dataclass(frozen=True)

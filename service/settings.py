@@ -61,6 +61,13 @@ class Settings(BaseSettings):
     resend_after_s: float = Field(default=30.0, gt=0, le=86400,
                                   description="dramatiq: re-send a design still queued this "
                                   "long after its message (Redis may have lost it).")
+    max_links: int = Field(default=32, ge=1, description="Largest chain or arm (links).")
+    max_points: int = Field(default=100_000, ge=1,
+                            description="Largest profile (pitch-curve points or angle steps).")
+    max_samples: int = Field(default=20_000, ge=1,
+                             description="Most postures a verification or fit may sample.")
+    max_enumeration: int = Field(default=10_000, ge=1,
+                                 description="Most configurations listed in one result page.")
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
     page_size_max: int = Field(default=100, ge=1, le=1000)
@@ -79,6 +86,10 @@ class Settings(BaseSettings):
                 "anyone who can reach the port could read and delete every design"
             )
         return self
+
+    def limit(self, name: str) -> int:
+        """The bound on size measure ``name`` (see ``solvers.registry.LIMITS``)."""
+        return int(getattr(self, f"max_{name}"))
 
     @property
     def auth_required(self) -> bool:

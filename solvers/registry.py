@@ -32,6 +32,13 @@ PLUGINS_ENV = "EQUIPOISE_SOLVER_PLUGINS"
 
 ModelClass = type[BaseModel]  # named here: inside Solver, `type` is a field
 
+LIMITS = ("links", "points", "samples", "enumeration")
+"""The size measures a deployment can bound (``EQUIPOISE_MAX_LINKS`` and so on)."""
+
+Sizes = Callable[[Any], dict[str, tuple[str, int]]]
+"""``sizes(problem) -> {limit: (field path, value)}`` for the limits of :data:`LIMITS`
+that apply to a problem type: how big this request is, and which field makes it so."""
+
 
 @dataclass(frozen=True)
 class Solver:
@@ -48,6 +55,11 @@ class Solver:
     solve: Callable[..., BaseModel]
     version: str
     summary: str
+    sizes: Sizes | None = None
+
+    def measure(self, problem: BaseModel) -> dict[str, tuple[str, int]]:
+        """The request's sizes by limit name (empty when the type declares none)."""
+        return {} if self.sizes is None else self.sizes(problem)
 
     def run(self, problem: BaseModel, *, progress: Progress | None = None) -> BaseModel:
         """Solve ``problem``, reporting progress when a callback is given."""

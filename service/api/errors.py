@@ -19,7 +19,7 @@ from starlette.routing import Match
 from service import files
 from service.auth import InvalidKey
 from service.db.repo import CursorError
-from service.designs import DesignNotFound, IdempotencyConflict
+from service.designs import DesignNotFound, IdempotencyConflict, LimitExceeded
 from service.jobs.queue import QueueUnavailable
 
 PROBLEM_JSON = "application/problem+json"
@@ -141,6 +141,11 @@ def install(app: FastAPI) -> None:
                                 instance=request.url.path,
                                 errors=[{"field": "Idempotency-Key", "pointer": "",
                                          "message": str(exc), "kind": "idempotency_conflict"}])
+
+    @app.exception_handler(LimitExceeded)
+    async def _limits(request: Request, exc: LimitExceeded) -> JSONResponse:
+        return problem_response(422, str(exc), title="Request too large for this service",
+                                instance=request.url.path, errors=exc.errors)
 
     @app.exception_handler(CursorError)
     async def _cursor(request: Request, exc: CursorError) -> JSONResponse:

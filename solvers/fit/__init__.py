@@ -4,9 +4,23 @@ The spring torques are linear in (k, k L0, F0) for fixed attachments, so the fit
 linear program in cvxpy, wrapped in a scipy search over attachment points.
 """
 
-from schemas.fit import SpringFitProblem, SpringFitResult
+import numpy as np
+
+from schemas.fit import FitLink, SpringFitProblem, SpringFitResult
 from solvers.fit.solver import REASONS, VERSION, solve
 from solvers.registry import Solver
+
+
+def _sizes(problem: SpringFitProblem) -> dict[str, tuple[str, int]]:
+    mech = problem.mechanism
+    links = 1 if isinstance(mech, FitLink) else len(mech.links)
+    ws = problem.workspace
+    fitted = ("workspace.grid", int(np.prod(ws.grid))) if ws.grid else (
+        "workspace.samples", ws.samples)
+    largest = max([fitted, ("workspace.check_samples", ws.check_samples),
+                   ("search.samples", problem.search.samples)], key=lambda fv: fv[1])
+    return {"links": ("mechanism.links", links), "samples": largest}
+
 
 SOLVERS = [
     Solver(
@@ -17,6 +31,7 @@ SOLVERS = [
         version=VERSION,
         summary="Fit real springs (free length, initial tension, tension only, stroke) "
         "by a cvxpy linear program over sampled postures, with an outer attachment search.",
+        sizes=_sizes,
     )
 ]
 

@@ -87,6 +87,14 @@ def solve_planar_topology(
     return solve_topology(problem, progress=progress)
 
 
+def _arm_sizes(problem: PlanarArmProblem) -> dict[str, tuple[str, int]]:
+    return {"links": ("links", len(problem.links) + 1), "samples": ("samples", problem.samples)}
+
+
+def _topology_sizes(problem: PlanarTopologyProblem) -> dict[str, tuple[str, int]]:
+    return {"links": ("links", problem.links), "enumeration": ("limit", problem.limit)}
+
+
 SOLVERS = [
     Solver(
         type="planar_topology",
@@ -95,6 +103,7 @@ SOLVERS = [
         solve=solve_planar_topology,
         version=VERSION,
         summary="Lin 2012: minimum spring count N* and admissible configurations ranked by R.",
+        sizes=_topology_sizes,
     ),
     Solver(
         type="planar_arm",
@@ -104,6 +113,7 @@ SOLVERS = [
         version=VERSION,
         summary="Lin 2012: spring attachments balancing a planar arm, or the verified search "
         "for the fewest springs that do.",
+        sizes=_arm_sizes,
     ),
 ]
 

@@ -16,6 +16,17 @@ from schemas.spherical import (
 from solvers.registry import Solver
 from solvers.spherical import chain, composition, substitution
 
+
+def _chain_sizes(problem: SphericalChainProblem) -> dict[str, tuple[str, int]]:
+    return {"links": ("links", len(problem.links)), "samples": ("samples", problem.samples)}
+
+
+def _composition_sizes(problem: SphericalCompositionProblem) -> dict[str, tuple[str, int]]:
+    longest = max(range(len(problem.units)), key=lambda i: len(problem.units[i].links))
+    return {"links": (f"units.{longest}.links", len(problem.units[longest].links)),
+            "samples": ("samples", problem.samples)}
+
+
 SOLVERS = [
     Solver(
         type="spherical_chain",
@@ -25,6 +36,7 @@ SOLVERS = [
         version="1.0.0",
         summary="Wang-Kong springs for a spherical chain: one spring per link from above O "
         "(or Appendix B lines), constant energies, verified over sampled postures.",
+        sizes=_chain_sizes,
     ),
     Solver(
         type="mass_substitution",
@@ -43,5 +55,6 @@ SOLVERS = [
         version="1.0.0",
         summary="A mechanism reduced to spherical chain units by mass substitution "
         "(Bennett plano-spherical linkage, 3-RRS): augmented links and springs per unit.",
+        sizes=_composition_sizes,
     ),
 ]

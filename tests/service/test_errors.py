@@ -113,3 +113,27 @@ def test_sizes_and_bad_plugin_fields(client: TestClient) -> None:
     assert r.json()["errors"][0] == {"field": "problem.seconds", "pointer": "/problem/seconds",
                                      "message": "Input should be greater than or equal to 0",
                                      "kind": "greater_than_equal"}
+
+
+def test_size_limits_come_from_settings_and_name_the_field(tmp_path: Any) -> None:
+    from service.main import create_app
+    from service.settings import Settings
+
+    settings = Settings(database_url=f"sqlite:///{tmp_path / 'l.db'}", queue="inline",
+                        workers=1, max_samples=500, max_links=3, max_enumeration=10)
+    examples = contract_examples()
+    with TestClient(create_app(settings)) as client:
+        limits = client.get("/v1/solvers").json()["limits"]
+        assert (limits["max_samples"], limits["max_links"], limits["max_enumeration"]) == (
+            500, 3, 10)
+        r = client.post("/v1/designs", json=examples["planar-arm-lin2012.json"])
+        assert r.status_code == 422 and r.headers["content-type"] == "application/problem+json"
+        fields = {e["field"]: e["message"] for e in r.json()["errors"]}
+        assert set(fields) == {"problem.links", "problem.samples"}
+        assert "EQUIPOISE_MAX_SAMPLES" in fields["problem.samples"]
+        r = client.post("/v1/designs", json=examples["planar-topology-n5.json"])
+        assert {e["field"] for e in r.json()["errors"]} == {"problem.links", "problem.limit"}
+        ok = client.post("/v1/designs?wait=30", json={
+            "name": "small", "problem": {"type": "planar_topology", "links": 3, "limit": 10}})
+        assert ok.status_code == 201, ok.text
+        assert client.get("/v1/designs").json()["count"] == 1

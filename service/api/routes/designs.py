@@ -56,6 +56,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
         factory = request.app.state.sessionmaker
         request_body = await strict_body(request, design_create)
+        designs.check_limits(request_body.problem, settings)
 
         def store() -> designs.Created:
             with factory() as session:

@@ -11,7 +11,7 @@ from sqlalchemy import text
 from schemas.designs import Limits, SolverInfo, SolversPage
 from service import files
 from service.api.deps import QueueDep, SessionDep, SettingsDep
-from solvers.registry import registry
+from solvers.registry import LIMITS, registry
 
 router = APIRouter(tags=["meta"])
 
@@ -27,7 +27,8 @@ def list_solvers(settings: SettingsDep) -> SolversPage:
         for s in registry().values()
     ]
     limits = Limits(max_body_bytes=settings.max_body_bytes, max_wait_s=settings.max_wait_s,
-                    time_limit_s=settings.time_limit_s, page_size_max=settings.page_size_max)
+                    time_limit_s=settings.time_limit_s, page_size_max=settings.page_size_max,
+                    **{f"max_{name}": settings.limit(name) for name in LIMITS})
     return SolversPage(data=data, limits=limits)
 
 
