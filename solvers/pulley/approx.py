@@ -31,6 +31,7 @@ of :mod:`solvers.pulley.statics`, which shares none of these formulas.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import cvxpy as cp
@@ -150,8 +151,10 @@ def _projection(h0: Array, dphi: float, hub: float, rho: float, half: float,
     if max_radius is not None:
         cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
                     <= max_radius)
-    cp.Problem(cp.Minimize(cp.sum_squares(h - h0) / max(float(np.max(h0)) ** 2, 1e-30)),
-               cons).solve(solver=cp.CLARABEL)
+    with warnings.catch_warnings():  # an inaccurate projection is only a starting point
+        warnings.simplefilter("ignore", UserWarning)
+        cp.Problem(cp.Minimize(cp.sum_squares(h - h0) / max(float(np.max(h0)) ** 2, 1e-30)),
+                   cons).solve(solver=cp.CLARABEL)
     if h.value is None:
         raise ValueError("no convex profile meets the hub, anchor and radius limits")
     return np.asarray(h.value, dtype=float)
@@ -174,6 +177,7 @@ def subproblem(N: int, dphi: float, sigma: float, rho: float, hub: float, half: 
         P[k] = cp.Parameter()
     dh, dC, dQ, t = cp.Variable(N), cp.Variable(), cp.Variable(N), cp.Variable()
     short = cp.Variable(2, nonneg=True)  # how far the ends fall short of the range [rad]
+    over = cp.Variable(nonneg=True)  # how far x leaves the stroke [m]
     h = P["h0"] + dh
     d2 = _second_difference(N) / dphi**2
     dR = cp.multiply(P["P1"], sigma * dQ + dC) + cp.multiply(P["P2"], dh)
@@ -186,7 +190,7 @@ def subproblem(N: int, dphi: float, sigma: float, rho: float, hub: float, half: 
         d2 @ h + h[1:-1] >= half,  # convexity: h + h'' >= t_c / 2
         h >= hub, h <= rho * (1 - 1e-3),
         sigma * (h[1:] - h[:-1]) / dphi <= 0.98 * P["S0"][:-1],  # theta increases with phi
-        x >= 0, x <= x_max,
+        x >= -over, x <= x_max + over,
         P["th_a"] + P["m_a"] * dh[0] <= a + short[0],
         P["th_b"] + P["m_b"] * dh[N - 1] >= b - short[1],
         cp.abs(dh) <= P["delta"], cp.abs(dC) <= P["deltaC"],
@@ -194,7 +198,8 @@ def subproblem(N: int, dphi: float, sigma: float, rho: float, hub: float, half: 
     if max_radius is not None:
         cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
                     <= max_radius)
-    return cp.Problem(cp.Minimize(t + P["weight"] * cp.sum(short)), cons), P, dh, dC
+    objective = t + P["weight"] * (cp.sum(short) + over / rho)
+    return cp.Problem(cp.Minimize(objective), cons), P, dh, dC
 
 
 def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: float, sigma: float,
@@ -231,6 +236,9 @@ def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: fl
         h, phi = np.interp(new, phi, h), new
     s0 = m.state(h, 0.0)
     C = C0 - float(s0["x"][N // 2])  # x at mid-range from the initial boundary state
+    x0 = s0["x"] + C
+    C += float(np.clip(0.0, -x0.min(), law.x_max - x0.max())) if np.ptp(x0) <= law.x_max \
+        else -float(x0.min())  # into the stroke where it fits
     prob, P, dh, dC = subproblem(N, m.dphi, sigma, rho, hub, half_thickness, law.x_max, rng,
                                  max_radius)
     delta = 0.05 * float(np.max(h))
@@ -240,7 +248,8 @@ def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: fl
 
     def merit(st: dict[str, Array]) -> float:
         short = max(float(st["theta"][0]) - a, 0.0) + max(b - float(st["theta"][-1]), 0.0)
-        return float(np.max(np.abs(st["R"]))) + weight * short
+        over = max(-float(st["x"].min()), float(st["x"].max()) - law.x_max, 0.0)
+        return float(np.max(np.abs(st["R"]))) + weight * (short + over / rho)
 
     best = merit(s)
     history = [float(np.max(np.abs(s["R"])))]
@@ -255,7 +264,9 @@ def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: fl
         P["th_b"].value, P["m_b"].value = float(s["theta"][-1]), float(-sigma / s["S"][-1])
         P["delta"].value, P["deltaC"].value, P["weight"].value = delta, delta_c, weight
         try:
-            prob.solve(solver=cp.CLARABEL)
+            with warnings.catch_warnings():  # "inaccurate" steps are judged by the true merit
+                warnings.simplefilter("ignore", UserWarning)
+                prob.solve(solver=cp.CLARABEL)
         except cp.SolverError:
             delta *= 0.25
             delta_c *= 0.25
@@ -287,7 +298,7 @@ def _finish(m: Model, h: Array, C: float, s: dict[str, Array], best: float, hist
             it: int, rng: tuple[float, float], tolerance: float, half: float,
             exact_feasible: bool) -> Outcome:
     """Pitch points, and the statics check over the requested range."""
-    hp = np.gradient(h, m.dphi)
+    hp = np.gradient(h, m.dphi, edge_order=2)
     n = np.stack([np.cos(m.phi), np.sin(m.phi)], -1)
     nperp = np.stack([-np.sin(m.phi), np.cos(m.phi)], -1)
     pts = h[:, None] * n + hp[:, None] * nperp

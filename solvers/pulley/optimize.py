@@ -62,6 +62,8 @@ IntArray = NDArray[np.intp]
 ALL_REASONS = {**PULLEY_REASONS, **REASONS}
 UNITS = {"widest_range": "deg", "smallest_radius": "m", "least_energy": "J",
          "most_robust": "N m"}
+REFINE = 5
+"""How many of the best grid rows are refined before the winner is chosen."""
 CHUNK_ROWS = 6000
 """Rows evaluated per vectorized call (bounds the memory of one call to a few 10 MB)."""
 
@@ -73,7 +75,7 @@ class Settings:
     c_points: int = 24
     rho_points: int = 6
     spacing_deg: float = 0.5
-    zoom_rounds: int = 8
+    zoom_rounds: int = 12
 
 
 @dataclass
@@ -272,9 +274,10 @@ def _grid_size(space: Space, state: str, n_candidates: int, st: Settings) -> int
     """
     if state != "search" and space.required is not None:
         return 1
-    if state != "search" and n_candidates <= 16:
+    if state != "search" and n_candidates <= 64:
         span = np.rad2deg(space.window[1] - space.window[0])
-        return int(max(st.c_points, np.ceil(span / (2 * st.spacing_deg))))
+        step = 2 * st.spacing_deg if n_candidates <= 16 else 4 * st.spacing_deg
+        return int(max(st.c_points, np.ceil(span / step)))
     return st.c_points
 
 
@@ -541,20 +544,20 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     states = (("search", "free_length", "full_stroke")
               if state == "search" and widest and len(alive) else (state,))
     scored: Scored | None = None
-    row_state = np.zeros(len(alive), dtype=np.intp)
+    per_state: list[Scored] = []
     for q, st_name in enumerate(states):
         f0, f1 = 0.05 + 0.65 * q / len(states), 0.05 + 0.65 * (q + 1) / len(states)
         s_q = grid_search(space, cands, alive, st_name, objective, tols, rho_range, st,
                           progress, (f0, f1)) if len(alive) else None
         if s_q is None:
             continue
+        per_state.append(s_q)
         if scored is None:
             scored = s_q
             continue
         better = s_q.score < scored.score
         pick = np.where(better, np.arange(len(alive)) + len(alive), np.arange(len(alive)))
         scored = _take(_concat([scored, s_q]), pick)
-        row_state = np.where(better, q, row_state)
 
     # rank every candidate; rejected ones keep their reason
     entries: list[tuple[float, Candidate]] = []
@@ -564,10 +567,7 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
             part_number=s.part_number, springs_in_parallel=int(cands.n[i]), example=s.example,
             feasible=False, condition=CODES[code[i]],
             reason=ALL_REASONS[CODES[code[i]]] + " (for every boundary state; closed form)")))
-    order: list[int] = []
     if scored is not None:
-        order = [int(j) for j in np.argsort(scored.score, kind="stable")
-                 if np.isfinite(scored.score[j])]
         for j in range(len(alive)):
             i = alive[j]
             s = springs[cands.index[i]]
@@ -596,11 +596,13 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
                                 objective_unit=UNITS[objective], candidates=ranked, notes=notes)
 
     progress(0.7, "refining")
-    for j in order[:3]:  # the best that designs and verifies
-        assert scored is not None
-        j_state = states[int(row_state[j])]
-        best = zoom(space, cands, _take(scored, np.array([j])), j_state, objective, tols,
-                    rho_range, st)
+    # zoom the few best (candidate, state) pairs of the grid; the grid may misorder them
+    pairs = sorted(((float(s_q.score[j]), q, j) for q, s_q in enumerate(per_state)
+                    for j in range(len(alive)) if np.isfinite(s_q.score[j])))[:REFINE]
+    zoomed = [zoom(space, cands, _take(per_state[q], np.array([j])), states[q], objective,
+                   tols, rho_range, st) for _, q, j in pairs]
+    zoomed.sort(key=lambda z: float(z.score[0]))
+    for best in zoomed:  # the best that designs and verifies
         if not np.isfinite(best.score[0]):
             continue
         i_best = int(best.rows.cand[0])

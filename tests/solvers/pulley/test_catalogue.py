@@ -1,0 +1,157 @@
+"""Spring catalogues: parsing with units, bad input, selection with reasons, the example."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+from pydantic import ValidationError
+
+from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
+from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
+from solvers.pulley.optimize import solve_pulley_design
+from tests.solvers.pulley.test_search import _residual_with
+
+HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+          "outer_diameter [mm],mass [g]")
+
+
+def catalogue_request(catalogue: dict[str, Any], **over: Any) -> dict[str, Any]:
+    req: dict[str, Any] = {
+        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "catalogue": catalogue, "range_deg": [18.0, 90.0], "objective": "smallest_radius",
+        "anchor": {"distance": [0.1, 0.4]}, "points": 400,
+    }
+    req.update(over)
+    return req
+
+
+def test_endo2010_springs_in_the_example() -> None:
+    """Sec. II.C ACM12-100 and Sec. IV.B AUFM12-100 / AUFM12-80, with the paper's values."""
+    rows = {s.part_number: s for s in parse_catalogue_csv(EXAMPLE_CSV)}
+    acm = rows["ACM12-100"]
+    assert (acm.rate, acm.initial_tension, acm.max_extension) == pytest.approx(
+        (1150.0, 14.71, 0.07521))
+    assert (rows["AUFM12-100"].rate, rows["AUFM12-100"].free_length) == pytest.approx(
+        (1150.0, 0.100))
+    assert (rows["AUFM12-80"].rate, rows["AUFM12-80"].initial_tension,
+            rows["AUFM12-80"].free_length) == pytest.approx((1570.0, 14.71, 0.080))
+    assert not any(rows[p].example for p in ("ACM12-100", "AUFM12-100", "AUFM12-80"))
+    invented = [s for s in rows.values() if s.part_number.startswith("EX-")]
+    assert invented and all(s.example for s in invented)
+
+
+def test_units_in_the_header() -> None:
+    si = parse_catalogue_csv("part_number,rate [N/m],initial_tension [N],max_extension [m],"
+                             "free_length [m],outer_diameter [m],mass [kg]\n"
+                             "A,1150,14.71,0.07521,0.1,0.012,0.038\n")
+    mm = parse_catalogue_csv(HEADER + "\nA,1.15,14.71,75.21,100,12,38\n")
+    for f in ("rate", "initial_tension", "max_extension", "free_length", "outer_diameter",
+              "mass"):
+        assert getattr(si[0], f) == pytest.approx(getattr(mm[0], f))
+
+
+def test_missing_column_is_422_naming_it() -> None:
+    text = HEADER.replace(",initial_tension [N]", "") + "\nA,1.15,75.21,100,12,38\n"
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({"csv": text}))
+    e = err.value.errors()[0]
+    assert e["loc"] == ("catalogue", "csv")
+    assert "initial_tension" in e["msg"]
+
+
+def test_unit_missing_is_422() -> None:
+    text = HEADER.replace("rate [N/mm]", "rate") + "\nA,1.15,14.71,75.21,100,12,38\n"
+    with pytest.raises(ValidationError, match="rate"):
+        PulleyDesignProblem.model_validate(catalogue_request({"csv": text}))
+
+
+@pytest.mark.parametrize("rate", ["0", "-1.2"])
+def test_non_positive_rate_is_422(rate: str) -> None:
+    text = HEADER + f"\nA,1.15,14.71,75.21,100,12,38\nB,{rate},14.71,75.21,100,12,38\n"
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({"csv": text}))
+    e = err.value.errors()[0]
+    assert e["loc"] == ("catalogue", "csv")
+    assert "row 3" in e["msg"] and "rate" in e["msg"]
+
+
+def test_inline_rows_name_the_field() -> None:
+    row = {"part_number": "A", "rate": 0.0, "initial_tension": 14.71, "max_extension": 0.075,
+           "free_length": 0.1, "outer_diameter": 0.012, "mass": 0.04}
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({"springs": [row]}))
+    assert err.value.errors()[0]["loc"] == ("catalogue", "springs", 0, "rate")
+
+
+def test_one_catalogue_source() -> None:
+    with pytest.raises(ValidationError, match="exactly one of catalogue"):
+        PulleyDesignProblem.model_validate(catalogue_request({"name": "example",
+                                                              "csv": EXAMPLE_CSV}))
+
+
+def test_candidates_count_every_parallel_count() -> None:
+    rows = parse_catalogue_csv(EXAMPLE_CSV)
+    c = candidates(rows, 3)
+    assert len(c) == 3 * len(rows)
+    assert sorted(set(c.n.tolist())) == [1.0, 2.0, 3.0]
+    k = rows[0].rate
+    x = rows[0].max_extension
+    f0 = rows[0].initial_tension
+    assert c.energy_max[len(rows)] == pytest.approx(2 * (0.5 * k * x**2 + f0 * x))
+
+
+def test_synthetic_catalogue_is_seeded() -> None:
+    a, b = synthetic_catalogue(50, seed=3), synthetic_catalogue(50, seed=3)
+    assert a == b and synthetic_catalogue(50, seed=4) != a
+    assert all(s.rate > 0 and s.max_extension < s.free_length for s in a)
+
+
+def test_selection_ranks_by_the_objective_with_reasons() -> None:
+    res = solve_pulley_design(PulleyDesignProblem.model_validate(
+        catalogue_request({"name": "example"}, max_springs_in_parallel=2)))
+    assert res.feasible and res.verification is not None and res.verification.passed
+    ok = [c for c in res.candidates if c.feasible]
+    bad = [c for c in res.candidates if not c.feasible]
+    assert len(res.candidates) == 2 * 11
+    assert ok and bad
+    values = [c.objective_value for c in ok]
+    assert values == sorted(values)  # type: ignore[type-var]
+    assert res.candidates[: len(ok)] == ok  # feasible first
+    assert all(c.reason and c.condition for c in bad)
+    # the small example springs cannot store the work of gravity over 18-90 deg
+    work = 0.5 * 9.81 * 0.5 * np.cos(np.deg2rad(18.0))
+    rows = {s.part_number: s for s in parse_catalogue_csv(EXAMPLE_CSV)}
+    for c in bad:
+        s = rows[c.part_number]
+        e_max = c.springs_in_parallel * (0.5 * s.rate * s.max_extension**2
+                                         + s.initial_tension * s.max_extension)
+        assert (c.condition == "stroke_energy") == (e_max < work)
+    # the winner is designed and refined: no worse than the best grid value
+    assert res.objective_value is not None and values[0] is not None
+    assert res.objective_value <= values[0] * (1 + 1e-3)
+    assert res.design is not None and res.design.max_radius == pytest.approx(
+        res.objective_value, rel=1e-3)
+
+
+def test_no_spring_meets_the_range() -> None:
+    """A range the catalogue cannot meet: a result, feasible false, every spring with why."""
+    res = solve_pulley_design(PulleyDesignProblem.model_validate(catalogue_request(
+        {"name": "example"}, range_deg=[3.0, 177.0], max_springs_in_parallel=2,
+        approximate=False)))
+    assert not res.feasible and res.reason
+    assert res.design is None
+    assert len(res.candidates) == 22
+    assert all(not c.feasible and c.reason and c.condition for c in res.candidates)
+
+
+def test_most_robust_spring_beats_the_widest_choice() -> None:
+    """From the catalogue, the robust choice under +-10 % rate has the smaller residual."""
+    robust = solve_pulley_design(PulleyDesignProblem.model_validate(catalogue_request(
+        {"name": "example"}, objective="most_robust", rate_tolerance=0.1)))
+    widest = solve_pulley_design(PulleyDesignProblem.model_validate(catalogue_request(
+        {"name": "example"}, objective="widest_range")))
+    assert robust.feasible and widest.feasible
+    for f in (0.9, 1.1):
+        assert _residual_with(robust, f, (18, 90)) < 0.99 * _residual_with(widest, f, (18, 90))
