@@ -12,17 +12,14 @@ Run: ``python -m tests.benchmarks.bench_planar``.
 
 from __future__ import annotations
 
-import json
 import time
-from pathlib import Path
 from typing import Any
 
 from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
 from solvers.planar.topology import enumerate_admissible, minimum_springs, naive_admissible
+from tests import contract
 from tests.benchmarks.report import best_of, report
-
-EXAMPLES = Path(__file__).resolve().parents[3] / "shared" / "contract" / "examples"
 
 LINKS = [
     {"length": 0.127, "mass": 4.55, "com": 0.127},
@@ -66,7 +63,7 @@ def enumeration() -> None:
 
 def arm_solves() -> None:
     paper = PlanarArmProblem.model_validate(
-        json.loads((EXAMPLES / "planar-arm-lin2012.json").read_text())["problem"])
+        contract.example("planar-arm-lin2012.json")["problem"])
     six_paper = [[1, 3], [1, 4], [1, 6], [2, 4], [2, 5], [2, 6], [3, 5], [5, 6]]
     six_fewest = [[1, 3], [1, 4], [1, 5], [1, 6], [2, 6]]
     cases = [

@@ -8,20 +8,17 @@ building the result. Run: ``python -m tests.benchmarks.bench_pulley``.
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
 from typing import Any
 
 from schemas.pulley import PulleyProblem
 from solvers.pulley import solve
+from tests import contract
 from tests.benchmarks.report import best_of, report
-
-EXAMPLE = (Path(__file__).resolve().parents[3] / "shared" / "contract" / "examples"
-           / "pulley-endo2010-inverted.json")
 
 
 def main() -> None:
-    base = PulleyProblem.model_validate(json.loads(EXAMPLE.read_text())["problem"])
+    body = contract.example("pulley-endo2010-inverted.json")
+    base = PulleyProblem.model_validate(body["problem"])
     cases: list[tuple[str, dict[str, Any]]] = [
         ("envelope 200 points", {"method": "envelope", "points": 200}),
         ("envelope 800 points", {"method": "envelope", "points": 800}),

@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
@@ -13,13 +12,10 @@ from fastapi.testclient import TestClient
 
 from service.main import create_app
 from service.settings import Settings
+from tests import contract
 
-CONTRACT = Path(__file__).resolve().parents[3] / "shared" / "contract" / "examples"
-
-
-def contract_examples() -> dict[str, dict[str, Any]]:
-    """Every example request of the contract, by file name."""
-    return {p.name: json.loads(p.read_text()) for p in sorted(CONTRACT.glob("*.json"))}
+CONTRACT = contract.EXAMPLES
+contract_examples = contract.examples
 
 
 @pytest.fixture

@@ -2,9 +2,6 @@
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
-
 import pytest
 
 from schemas.spherical import (
@@ -14,12 +11,11 @@ from schemas.spherical import (
 )
 from service.files import FileUnavailable, file_names, render
 from solvers.spherical import chain, composition, substitution
-
-EXAMPLE = Path("/work/shared/contract/examples/spherical-chain-3.json")
+from tests import contract
 
 
 def test_chain_springs_svg() -> None:
-    body = json.loads(EXAMPLE.read_text())["problem"]
+    body = contract.example("spherical-chain-3.json")["problem"]
     problem = SphericalChainProblem.model_validate({**body, "posture_deg": [30.0, -45.0, 60.0]})
     result = chain.solve(problem)
     assert "springs.svg" in file_names("spherical_chain")
@@ -32,7 +28,7 @@ def test_chain_springs_svg() -> None:
 
 
 def test_refused_spring_is_drawn() -> None:
-    body = json.loads(EXAMPLE.read_text())["problem"]
+    body = contract.example("spherical-chain-3.json")["problem"]
     body["links"][1]["spring"] = {"attachment": [0.1, 0.0, 0.14]}
     problem = SphericalChainProblem.model_validate(body)
     result = chain.solve(problem)
@@ -58,8 +54,7 @@ def test_composition_springs_svg() -> None:
 
 
 def test_substitution_points_svg() -> None:
-    body = json.loads(Path("/work/shared/contract/examples/mass-substitution-intersecting.json")
-                      .read_text())["problem"]
+    body = contract.example("mass-substitution-intersecting.json")["problem"]
     problem = MassSubstitutionProblem.model_validate(body)
     result = substitution.solve(problem)
     text = render("mass_substitution", "points.svg", problem, result).content.decode()

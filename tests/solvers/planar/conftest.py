@@ -2,15 +2,12 @@
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
 from typing import Any
 
 import pytest
 
 from schemas.planar import PlanarArmProblem
-
-EXAMPLES = Path(__file__).resolve().parents[4] / "shared" / "contract" / "examples"
+from tests import contract
 
 TABLE2_LINKS = [
     {"length": 0.127, "mass": 4.55, "com": 0.127},
@@ -29,7 +26,7 @@ TABLE3_SPRINGS = [
 
 def example(name: str) -> dict[str, Any]:
     """The ``problem`` of a contract example, exactly as it is."""
-    return json.loads((EXAMPLES / f"{name}.json").read_text())["problem"]
+    return contract.example(f"{name}.json")["problem"]
 
 
 def arm_request(**over: Any) -> dict[str, Any]:

@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import json
-from pathlib import Path
 from typing import Any
 
 import pytest
 
-EXAMPLES = Path(__file__).resolve().parents[4] / "shared" / "contract" / "examples"
+from tests import contract
+
 SPRING = {"type": "linear", "rate": 1150.0, "initial_tension": 14.71, "max_extension": 0.07521}
 """MISUMI ACM12-100: k = 1.15 N/mm, F0 = 14.71 N, x_max = 75.21 mm (Sec. II.C)."""
 
@@ -29,7 +28,7 @@ def pulley_request(**over: Any) -> dict[str, Any]:
 
 def example(name: str) -> dict[str, Any]:
     """The ``problem`` of a contract example, exactly as stored."""
-    return json.loads((EXAMPLES / f"{name}.json").read_text())["problem"]
+    return contract.example(f"{name}.json")["problem"]
 
 
 @pytest.fixture

@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -18,8 +17,8 @@ from schemas.spherical import MAX_LINKS, SphericalChainProblem, SphericalChainRe
 from solvers.spherical import chain
 from solvers.spherical.energy import link_potentials, sample_postures
 from solvers.spherical.kinematics import frames, height_range, rot_x, rot_z
+from tests import contract
 
-EXAMPLES = Path("/work/shared/contract/examples")
 G = 9.81
 
 
@@ -40,7 +39,7 @@ def _assert_balanced(res: SphericalChainResult) -> None:
 
 
 def test_contract_example_spherical_chain_3() -> None:
-    body = json.loads((EXAMPLES / "spherical-chain-3.json").read_text())
+    body = contract.example("spherical-chain-3.json")
     prob = SphericalChainProblem.model_validate(body["problem"])
     res = chain.solve(prob)
     _assert_balanced(res)
@@ -261,7 +260,7 @@ def test_height_and_length_ranges_are_exact(links: list[dict[str, Any]]) -> None
 
 
 def test_spring_lengths_within_range_over_samples() -> None:
-    body = json.loads((EXAMPLES / "spherical-chain-3.json").read_text())["problem"]
+    body = contract.example("spherical-chain-3.json")["problem"]
     prob = SphericalChainProblem.model_validate({**body, "samples": 5000})
     res = chain.solve(prob)
     designs = chain.design_chain(prob.links, prob.stiffness(), G)

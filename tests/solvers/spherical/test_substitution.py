@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import json
 import math
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -16,8 +14,7 @@ from pydantic import ValidationError
 from schemas.spherical import MassSubstitutionProblem, MassSubstitutionResult
 from solvers.spherical import substitution
 from solvers.spherical.substitution import split_points
-
-EXAMPLES = Path("/work/shared/contract/examples")
+from tests import contract
 
 
 def solve(**kw: Any) -> MassSubstitutionResult:
@@ -39,7 +36,7 @@ def _reproduces(res: MassSubstitutionResult, m: float, com: list[float]) -> None
 
 
 def test_contract_example_mass_substitution_intersecting() -> None:
-    body = json.loads((EXAMPLES / "mass-substitution-intersecting.json").read_text())
+    body = contract.example("mass-substitution-intersecting.json")
     prob = MassSubstitutionProblem.model_validate(body["problem"])
     res = substitution.solve(prob)
     _reproduces(res, 1.5, [0.0, 0.12, 0.25])
