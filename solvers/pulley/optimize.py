@@ -64,6 +64,12 @@ UNITS = {"widest_range": "deg", "smallest_radius": "m", "least_energy": "J",
          "most_robust": "N m"}
 REFINE = 5
 """How many of the best grid rows are refined before the winner is chosen."""
+COARSE_ABOVE = 64
+"""Above this many screened candidates the ranking grid is coarser (10 c x 4 rho, 1 deg)."""
+NEAR_MISS = 0.8
+"""A candidate valid on this share of a coarse row's angles is searched again finely."""
+REFINE_ROWS = 4
+"""Rows of a zoom grid whose range ends are bisected."""
 CHUNK_ROWS = 6000
 """Rows evaluated per vectorized call (bounds the memory of one call to a few 10 MB)."""
 
@@ -156,7 +162,7 @@ def score_rows(space: Space, cands: Candidates, rows: Rows, theta: Array,
     if space.required is not None:
         start = np.zeros(K, dtype=np.intp)
         end = np.full(K, th.shape[1] - 1)
-        good = ev.ok.all(1)
+        good: NDArray[np.bool_] = np.asarray(ev.ok.all(1))
         in_range = np.ones_like(ev.ok)
     else:
         start, end, length = runs(ev.ok, need)  # type: ignore[arg-type]
@@ -167,7 +173,11 @@ def score_rows(space: Space, cands: Candidates, rows: Rows, theta: Array,
     code_lo = np.full(K, -1)
     code_hi = np.full(K, -1)
     if refine and space.required is None and np.any(good):
-        sel = np.nonzero(good)[0]
+        # bisect the ends of the widest few only: the others cannot overtake them by more
+        # than the grid step
+        width = np.where(good, hi - lo, -np.inf)
+        sel = np.argsort(-width)[:REFINE_ROWS]
+        sel = sel[good[sel]]
         sub = Rows(rows.cand[sel], rows.rho[sel], rows.c[sel], rows.theta_b[sel], rows.x_b[sel])
         tsub = theta if theta.ndim == 1 else theta[sel]
         a, b, ca, cb = refine_ends(space, cands, sub, tsub, start[sel], end[sel])
@@ -314,7 +324,8 @@ def _concat(parts: list[Scored]) -> Scored:
 
 
 def zoom(space: Space, cands: Candidates, best: Scored, state: str, objective: str,
-         tols: tuple[float, float], rho_range: tuple[float, float], st: Settings) -> Scored:
+         tols: tuple[float, float], rho_range: tuple[float, float], st: Settings,
+         grid: Settings | None = None, n_candidates: int = 1) -> Scored:
     """Refine one candidate's best row: a local 7 x 5 grid, halved each round, ends bisected."""
     cur = best
     emax = float(cands.energy_max[best.rows.cand[0]])
@@ -323,10 +334,11 @@ def zoom(space: Space, cands: Candidates, best: Scored, state: str, objective: s
         p_lo, p_hi = c_lo, c_hi
     else:
         p_lo, p_hi = space.window
-    C = _grid_size(space, state, 1, st)
+    g = grid or st  # start at the resolution of the grid the row came from
+    C = _grid_size(space, state, n_candidates, g)
     step_p = 0.0 if C == 1 else (p_hi - p_lo) / (C + 1 if state != "search" else C - 1)
     lr = np.log(rho_range)
-    step_r = (lr[1] - lr[0]) / max(st.rho_points - 1, 1)
+    step_r = (lr[1] - lr[0]) / max(g.rho_points - 1, 1)
     w0, w1 = space.required if space.required is not None else space.window
     n_theta = int(np.clip(np.ceil(np.rad2deg(w1 - w0) / (0.5 * st.spacing_deg)) + 1, 16, 4000))
     cur = _rescore(space, cands, cur, state, objective, tols, n_theta)
@@ -540,6 +552,9 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     progress(0.0, "screening")
     code = screen(space, cands, state)
     alive = np.nonzero(code < 0)[0]
+    # a large catalogue is ranked on a coarser grid; the best rows are refined finely
+    grid_st = st if len(alive) <= COARSE_ABOVE else Settings(
+        c_points=10, rho_points=4, spacing_deg=2 * st.spacing_deg, zoom_rounds=st.zoom_rounds)
     # the widest range often ends where the spring is slack or at full stroke: try those too
     states = (("search", "free_length", "full_stroke")
               if state == "search" and widest and len(alive) else (state,))
@@ -547,10 +562,19 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     per_state: list[Scored] = []
     for q, st_name in enumerate(states):
         f0, f1 = 0.05 + 0.65 * q / len(states), 0.05 + 0.65 * (q + 1) / len(states)
-        s_q = grid_search(space, cands, alive, st_name, objective, tols, rho_range, st,
+        s_q = grid_search(space, cands, alive, st_name, objective, tols, rho_range, grid_st,
                           progress, (f0, f1)) if len(alive) else None
         if s_q is None:
             continue
+        if grid_st is not st:  # near misses of the coarse grid get the fine one
+            near = np.nonzero(~np.isfinite(s_q.score) & (s_q.valid_share >= NEAR_MISS))[0]
+            if len(near):
+                fine = grid_search(space, cands, alive[near], st_name, objective, tols,
+                                   rho_range, st, no_progress, (f1, f1))
+                better_fine = fine.score < s_q.score[near]
+                idx = np.arange(len(alive))
+                idx[near[better_fine]] = len(alive) + np.nonzero(better_fine)[0]
+                s_q = _take(_concat([s_q, fine]), idx)
         per_state.append(s_q)
         if scored is None:
             scored = s_q
@@ -600,7 +624,7 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     pairs = sorted(((float(s_q.score[j]), q, j) for q, s_q in enumerate(per_state)
                     for j in range(len(alive)) if np.isfinite(s_q.score[j])))[:REFINE]
     zoomed = [zoom(space, cands, _take(per_state[q], np.array([j])), states[q], objective,
-                   tols, rho_range, st) for _, q, j in pairs]
+                   tols, rho_range, st, grid_st, len(alive)) for _, q, j in pairs]
     zoomed.sort(key=lambda z: float(z.score[0]))
     for best in zoomed:  # the best that designs and verifies
         if not np.isfinite(best.score[0]):
@@ -663,10 +687,10 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
                                        "variables": _variables(problem, None, state, None)})
     if required is not None and problem.approximate:
         progress(0.8, "convex best approximation")
-        near = _nearest(scored) if scored is not None else None
-        i_near = (int(scored.rows.cand[near]) if scored is not None and near is not None
+        closest = _nearest(scored) if scored is not None else None
+        i_near = (int(scored.rows.cand[closest]) if scored is not None and closest is not None
                   else int(np.argmax(cands.energy_max)))
-        rho = (float(scored.rows.rho[near]) if scored is not None and near is not None
+        rho = (float(scored.rows.rho[closest]) if scored is not None and closest is not None
                else rho_range[1])
         spring = springs[int(cands.index[i_near])]
         beta, _ = clearance(required, (problem.anchor.direction_deg[0],

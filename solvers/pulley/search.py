@@ -254,28 +254,40 @@ def runs(ok: BoolArray, need: tuple[NDArray[np.intp] | int, NDArray[np.intp] | i
 
 
 def refine_ends(space: Space, cands: Candidates, rows: Rows, theta: Array,
-                start: NDArray[np.intp], end: NDArray[np.intp], iterations: int = 22
-                ) -> tuple[Array, Array, NDArray[np.intp], NDArray[np.intp]]:
-    """Bisect each row's run ends between the last valid and first invalid grid angles.
+                start: NDArray[np.intp], end: NDArray[np.intp], rounds: int = 4,
+                split: int = 16) -> tuple[Array, Array, NDArray[np.intp], NDArray[np.intp]]:
+    """Narrow each row's run ends between the last valid and first invalid grid angles.
 
-    ``theta`` is one grid (N,) or one per row (K, N). Returns (lo, hi) [rad], the last
-    valid angles, and the codes failing just beyond them (-1 where the grid ends the run).
+    Each round evaluates ``split`` angles inside every bracket (both ends of all rows in
+    one call) and keeps the sub-bracket where validity is lost: the bracket shrinks by
+    ``split ** rounds``. ``theta`` is one grid (N,) or one per row (K, N). Returns
+    (lo, hi) [rad], the last valid angles, and the codes failing just beyond them (-1
+    where the grid itself ends the run).
     """
     K = len(rows)
     th = np.broadcast_to(theta, (K, theta.shape[-1]))
     N = th.shape[1]
     k = np.arange(K)
-    good = np.stack([th[k, start], th[k, end]], 1)
+    good = np.stack([th[k, start], th[k, end]], 1)  # (K, 2)
     has = np.stack([start > 0, end < N - 1], 1)
     bad = np.stack([th[k, np.maximum(start - 1, 0)], th[k, np.minimum(end + 1, N - 1)]], 1)
     codes = np.full((K, 2), -1)
-    for _ in range(iterations):
-        mid = 0.5 * (good + bad)
-        ev = evaluate(space, cands, rows, np.where(has, mid, good))
-        okm = ev.ok | ~has
-        good = np.where(okm, mid, good)
-        bad = np.where(okm, bad, mid)
-        codes = np.where(has & ~ev.ok, ev.code, codes)
+    t = np.linspace(0.0, 1.0, split + 2)[1:-1]
+    for _ in range(rounds):
+        pts = good[..., None] + (bad - good)[..., None] * t  # (K, 2, split), good -> bad
+        ev = evaluate(space, cands, rows, pts.reshape(K, 2 * split))
+        ok = ev.ok.reshape(K, 2, split)
+        code = ev.code.reshape(K, 2, split)
+        # first failing sub-point going from good toward bad
+        first = np.where(ok.all(2), split, np.argmin(ok, axis=2))
+        new_good = np.where(first > 0, np.take_along_axis(
+            pts, np.maximum(first - 1, 0)[..., None], 2)[..., 0], good)
+        new_bad = np.where(first < split, np.take_along_axis(
+            pts, np.minimum(first, split - 1)[..., None], 2)[..., 0], bad)
+        fail_code = np.take_along_axis(code, np.minimum(first, split - 1)[..., None], 2)[..., 0]
+        codes = np.where(has & (first < split), fail_code, codes)
+        good = np.where(has, new_good, good)
+        bad = np.where(has, new_bad, bad)
     return good[:, 0], good[:, 1], codes[:, 0], codes[:, 1]
 
 

@@ -1,0 +1,95 @@
+"""Pulley design optimization: widest range for one spring, a 1,300-spring catalogue, SCP.
+
+1. Widest inverted range for the paper's pendulum and spring (Endo 2010, Sec. II.C:
+   0.5 kg at 0.5 m, ACM12-100), anchor distance free in 0.1-0.4 m. Goal < 0.5 s.
+2. A synthetic 1,300-spring catalogue (seeded), up to 2 springs in parallel, for the
+   smallest pulley that compensates 20-90 deg. Goal < 10 s.
+3. The convex best approximation at 500 profile points over 10-90 deg (below the
+   15.77 deg convexity limit, so no exact profile exists). Goal < 2 s.
+
+Times include the exact design of the winner, its statics verification and the
+trade-off table. Run: ``python -m tests.benchmarks.bench_pulley_design``.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any
+
+import numpy as np
+
+from schemas.pulley import LinearSpring
+from schemas.pulley_design import PulleyDesignProblem
+from solvers.pulley.approx import best_convex
+from solvers.pulley.catalogue import synthetic_catalogue
+from solvers.pulley.optimize import solve_pulley_design
+from solvers.pulley.profile import gravity_profile
+from solvers.pulley.spring import spring_law
+from tests.benchmarks.report import best_of, report
+
+ACM12_100 = {"type": "linear", "rate": 1150.0, "initial_tension": 14.71, "max_extension": 0.07521}
+PENDULUM = {"type": "gravity", "mass": 0.5, "length": 0.5}
+
+
+def _timed(fn: Any) -> tuple[Any, float]:
+    t0 = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0
+
+
+def main() -> None:
+    rows = []
+    widest = PulleyDesignProblem.model_validate({
+        "type": "pulley_design", "torque": PENDULUM, "spring": ACM12_100,
+        "within_deg": [0.0, 90.0], "anchor": {"distance": [0.1, 0.4]}})
+    res = solve_pulley_design(widest)
+    t = best_of(lambda: solve_pulley_design(widest), repeat=3)
+    assert res.design is not None and res.design.designed_range_deg is not None
+    rows.append({"case": "widest range, 1 spring", "goal_s": 0.5, "s": t,
+                 "result": "{:.3f}-{:.3f} deg".format(*res.design.designed_range_deg),
+                 "verified": bool(res.verification and res.verification.passed)})
+
+    springs = [s.model_dump() for s in synthetic_catalogue(1300, seed=2010)]
+    catalogue = PulleyDesignProblem.model_validate({
+        "type": "pulley_design", "torque": PENDULUM, "catalogue": {"springs": springs},
+        "max_springs_in_parallel": 2, "range_deg": [20.0, 90.0],
+        "objective": "smallest_radius", "anchor": {"distance": [0.05, 0.4]}})
+    stages: list[str] = []
+    res, t = _timed(lambda: solve_pulley_design(
+        catalogue, progress=lambda f, s: stages.append(s)))
+    feasible = sum(c.feasible for c in res.candidates)
+    screened = sum(1 for c in res.candidates if c.reason and "closed form" in c.reason)
+    rows.append({"case": "1,300 springs x 2 parallel, smallest radius 20-90 deg",
+                 "goal_s": 10.0, "s": t,
+                 "result": f"{res.part_number} x{res.springs_in_parallel}, "
+                           f"r_max {1e3 * (res.objective_value or 0):.1f} mm; {feasible} of "
+                           f"{len(res.candidates)} feasible, {screened} rejected in closed form",
+                 "verified": bool(res.verification and res.verification.passed)})
+
+    wide_cat = catalogue.model_copy(update={"objective": "widest_range", "range_deg": None,
+                                            "within_deg": [0.0, 90.0]})
+    res, t = _timed(lambda: solve_pulley_design(wide_cat))
+    rng = res.design.designed_range_deg if res.design else None
+    rows.append({"case": "1,300 springs x 2 parallel, widest range", "goal_s": 10.0, "s": t,
+                 "result": f"{res.part_number} x{res.springs_in_parallel}, "
+                           + ("none" if rng is None else "{:.2f}-{:.2f} deg".format(*rng)),
+                 "verified": bool(res.verification and res.verification.passed)})
+
+    law = spring_law(LinearSpring.model_validate(ACM12_100))
+    prof = gravity_profile(0.25, 9.81)
+
+    def scp() -> Any:
+        return best_convex(prof, law, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
+                           rng=(float(np.deg2rad(10.0)), float(np.deg2rad(90.0))), points=500)
+
+    out = scp()
+    t = best_of(scp, repeat=3)
+    rows.append({"case": "convex approximation, 500 points, 10-90 deg", "goal_s": 2.0, "s": t,
+                 "result": f"residual {out.residual:.4f} N m ({out.residual / out.peak:.2%} of "
+                           f"peak), {out.iterations} SCP steps",
+                 "verified": "statics"})
+    report("bench_pulley_design", rows)
+
+
+if __name__ == "__main__":
+    main()
