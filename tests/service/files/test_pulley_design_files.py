@@ -1,0 +1,77 @@
+"""tradeoff.svg and the chosen design's pulley files of a pulley_design result."""
+
+from __future__ import annotations
+
+import io
+from typing import Any
+
+import ezdxf
+import numpy as np
+import pytest
+
+from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
+from service.files import FileUnavailable, file_names, render
+from solvers.pulley.optimize import solve_pulley_design
+from tests.solvers.pulley.conftest import SPRING
+
+
+def _problem(**over: Any) -> PulleyDesignProblem:
+    req: dict[str, Any] = {"type": "pulley_design",
+                           "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+                           "spring": dict(SPRING), "within_deg": [0.0, 90.0], "points": 300}
+    req.update(over)
+    return PulleyDesignProblem.model_validate(req)
+
+
+@pytest.fixture(scope="module")
+def design() -> tuple[PulleyDesignProblem, PulleyDesignResult]:
+    problem = _problem()
+    return problem, solve_pulley_design(problem)
+
+
+def test_file_names(design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> None:
+    problem, result = design
+    names = file_names("pulley_design", problem.model_dump(mode="json"),
+                       result.model_dump(mode="json"))
+    assert names == sorted(["tradeoff.svg", "profile.svg", "profile.dxf", "profile.csv",
+                            "torque.svg"])
+
+
+def test_tradeoff_svg(design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> None:
+    problem, result = design
+    f = render("pulley_design", "tradeoff.svg", problem, result)
+    assert f.media_type == "image/svg+xml" and f.content.lstrip().startswith(b"<?xml")
+    assert b"range against largest radius" in f.content
+
+
+def test_profile_files_are_the_pulley_renderers(
+        design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> None:
+    problem, result = design
+    assert result.design is not None and result.design_problem is not None
+    for name in ("profile.svg", "profile.csv", "torque.svg", "profile.dxf"):
+        ours = render("pulley_design", name, problem, result)
+        theirs = render("pulley", name, result.design_problem, result.design)
+        assert ours.media_type == theirs.media_type
+        if name == "profile.csv":
+            assert ours.content == theirs.content
+    csv = render("pulley_design", "profile.csv", problem, result).content.decode().splitlines()
+    assert len(csv) == 1 + len(result.design.pitch_curve)
+    doc = ezdxf.read(io.StringIO(render("pulley_design", "profile.dxf", problem,
+                                        result).content.decode()))
+    pitch = next(e for e in doc.modelspace() if e.dxf.layer == "PITCH")
+    pts = np.array([p[:2] for p in pitch.get_points()])
+    assert np.max(np.hypot(*pts.T)) == pytest.approx(result.design.max_radius * 1e3)  # type: ignore[operator]
+
+
+def test_no_design_no_profile_files() -> None:
+    problem = _problem(within_deg=None, range_deg=[10.0, 90.0], objective="smallest_radius",
+                       approximate=False, anchor={"distance": [0.2, 0.2]})
+    result = solve_pulley_design(problem)
+    assert result.design is None
+    names = file_names("pulley_design", problem.model_dump(mode="json"),
+                       result.model_dump(mode="json"))
+    assert names == []
+    with pytest.raises(FileUnavailable):
+        render("pulley_design", "profile.svg", problem, result)
+    with pytest.raises(FileUnavailable):
+        render("pulley_design", "tradeoff.svg", problem, result)
