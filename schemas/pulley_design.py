@@ -313,11 +313,13 @@ class PulleyDesignProblem(Model):
 class DesignVariable(Model):
     """A quantity of the design and whether it changes the compensated range."""
 
-    name: str
-    role: Literal["matters", "free", "given"]
-    value: float | str | None = None
-    unit: str | None = None
-    why: str
+    name: str = Field(description="The quantity.")
+    role: Literal["matters", "free", "given"] = Field(
+        description="'matters': changes the compensated range and was searched; 'free': only "
+                    "moves the profile (used for clearance); 'given': fixed by the request.")
+    value: float | str | None = Field(default=None, description="Its value in the design.")
+    unit: str | None = Field(default=None, description="Unit of value.")
+    why: str = Field(description="Why, from the synthesis' equations.")
 
 
 class TradeoffRow(Model):
@@ -333,15 +335,15 @@ class TradeoffRow(Model):
 class Candidate(Model):
     """One spring and parallel count, how it fares, and why it fails when it does."""
 
-    part_number: str
-    springs_in_parallel: int
-    example: bool = False
-    feasible: bool
-    reason: str | None = None
+    part_number: str = Field(description="The catalogue's part number.")
+    springs_in_parallel: int = Field(description="Identical springs acting together [-].")
+    example: bool = Field(default=False, description="An invented example spring.")
+    feasible: bool = Field(description="Whether it meets the requirement (on the search grid).")
+    reason: str | None = Field(default=None, description="Why not, with the angle.")
     condition: str | None = Field(default=None, description="Short code of the failure.")
     objective_value: float | None = Field(
         default=None, description="Its value of the objective (see objective_unit).")
-    range_deg: list[float] | None = None
+    range_deg: list[float] | None = Field(default=None, description="Range reached [deg].")
     anchor_distance: float | None = Field(default=None, description="[m]")
     largest_radius: float | None = Field(default=None, description="[m]")
     peak_energy: float | None = Field(default=None, description="Peak stored energy [J].")
@@ -352,20 +354,20 @@ class Candidate(Model):
 class Robustness(Model):
     """Worst residual torque when rate and initial tension are off by their tolerances."""
 
-    rate_tolerance: float
-    tension_tolerance: float
+    rate_tolerance: float = Field(description="Relative rate tolerance [-].")
+    tension_tolerance: float = Field(description="Relative initial-tension tolerance [-].")
     worst_residual_abs: float = Field(description="Worst over the four corners [N m].")
     worst_residual: float = Field(description="The same, as a fraction of max |tau|.")
-    method: str
+    method: str = Field(description="How it was computed.")
 
 
 class Approximation(Model):
     """The convex profile with the least worst residual torque over the requested range."""
 
-    range_deg: list[float]
-    anchor: dict[str, float]
-    springs_in_parallel: int
-    part_number: str | None = None
+    range_deg: list[float] = Field(description="The requested range [deg].")
+    anchor: dict[str, float] = Field(description="Anchor {x, y} in the base frame [m].")
+    springs_in_parallel: int = Field(description="Springs acting together [-].")
+    part_number: str | None = Field(default=None, description="Catalogue spring used.")
     support_function: list[float] = Field(description="h(phi) on the grid [m].")
     phi_deg: list[float] = Field(description="Normal angles of the grid, pulley frame [deg].")
     theta_deg: list[float] = Field(description="Arm angle at each grid point [deg].")
@@ -378,7 +380,7 @@ class Approximation(Model):
     model_residual_abs: float = Field(description="Worst residual of the SCP model [N m].")
     residual_abs: float = Field(description="Worst residual by the statics simulation [N m].")
     residual: float = Field(description="The same as a fraction of the peak torque.")
-    iterations: int
+    iterations: int = Field(description="SCP subproblems solved.")
     history: list[float] = Field(description="Model worst residual after each accepted step.")
     exact_feasible: bool = Field(description="Whether an exact profile exists for this setup.")
     verification: Verification
@@ -391,21 +393,29 @@ class PulleyDesignResult(ResultBase):
     """
 
     objective: Objective
-    objective_value: float | None = None
-    objective_unit: str | None = None
+    objective_value: float | None = Field(
+        default=None, description="The design's objective: range [deg], largest radius [m], "
+                                  "peak energy [J] or worst residual [N m].")
+    objective_unit: str | None = Field(default=None, description="Unit of objective_value.")
     design: PulleyResult | None = Field(default=None, description="The best design, verified.")
     design_problem: PulleyProblem | None = Field(
         default=None, description="The `pulley` request that reproduces the design.")
-    part_number: str | None = None
-    springs_in_parallel: int | None = None
-    anchor_direction_deg: float | None = None
+    part_number: str | None = Field(default=None, description="Catalogue spring chosen.")
+    springs_in_parallel: int | None = Field(default=None, description="Springs chosen [-].")
+    anchor_direction_deg: float | None = Field(
+        default=None, description="Polar angle of the anchor chosen for clearance [deg].")
     anchor_clearance_deg: float | None = Field(
         default=None, description="Smallest angle between the anchor direction and the arm.")
     min_moment_arm: float | None = Field(default=None, description="[m]")
     peak_energy: float | None = Field(default=None, description="Peak stored energy [J].")
-    variables: list[DesignVariable] = Field(default_factory=list)
-    tradeoff: list[TradeoffRow] = Field(default_factory=list)
-    candidates: list[Candidate] = Field(default_factory=list)
-    robustness: Robustness | None = None
-    approximation: Approximation | None = None
-    notes: list[str] = Field(default_factory=list)
+    variables: list[DesignVariable] = Field(
+        default_factory=list, description="Which quantities matter and which are free.")
+    tradeoff: list[TradeoffRow] = Field(
+        default_factory=list, description="Widest range per cap on the largest radius.")
+    candidates: list[Candidate] = Field(
+        default_factory=list, description="Every spring and count, ranked; rejected ones say why.")
+    robustness: Robustness | None = Field(
+        default=None, description="The design under the tolerances (when given).")
+    approximation: Approximation | None = Field(
+        default=None, description="Convex best approximation where no exact design exists.")
+    notes: list[str] = Field(default_factory=list, description="Assumptions and warnings.")

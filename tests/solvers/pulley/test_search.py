@@ -63,6 +63,19 @@ def test_endo2010_inverted_widest_at_least_18_90() -> None:
     assert res.objective_value == pytest.approx(hi - lo, abs=1e-3)
 
 
+@pytest.mark.parametrize("state", ["search", "full_stroke"])
+def test_endo2010_ordinary_widest_at_least_90_169(state: str) -> None:
+    """Sec. II.C tuned 90-169 deg (full stroke at 169); the optimizer covers at least that."""
+    res = solve(within_deg=[90.0, 180.0], spring_state=state)
+    _verified(res)
+    lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
+    assert lo <= 90.0 + 1e-3 and hi >= 169.0
+    assert res.design is not None and res.design.side == "left"
+    if state == "full_stroke":
+        assert max(res.design.samples.extension) == pytest.approx(SPRING["max_extension"],
+                                                                  rel=1e-6)
+
+
 def test_endo2010_inverted_slack_start_finds_15_77() -> None:
     """With x = 0 at the range's start (the paper's boundary state) the range starts at the
     convexity limit, 15.77 deg, below the paper's 18 deg."""
