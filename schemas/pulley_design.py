@@ -380,6 +380,10 @@ class Approximation(Model):
     model_residual_abs: float = Field(description="Worst residual of the SCP model [N m].")
     residual_abs: float = Field(description="Worst residual by the statics simulation [N m].")
     residual: float = Field(description="The same as a fraction of the peak torque.")
+    stroke_excess: float = Field(
+        description="How far the extension leaves [0, x_max] (soft constraint; 0 when met) [m].")
+    range_shortfall_deg: float = Field(
+        description="How much of the requested range the profile fails to cover [deg].")
     iterations: int = Field(description="SCP subproblems solved.")
     history: list[float] = Field(description="Model worst residual after each accepted step.")
     exact_feasible: bool = Field(description="Whether an exact profile exists for this setup.")

@@ -102,6 +102,8 @@ class Outcome:
     verification: Verification
     half_thickness: float
     exact_feasible: bool
+    theta_raw: Array  # theta of every grid point, unclipped [rad]
+    x_max: float
 
 
 def _initial(profile: TorqueProfile, law: SpringLaw, rho: float, beta0: float, sigma: float,
@@ -318,12 +320,16 @@ def _finish(m: Model, h: Array, C: float, s: dict[str, Array], best: float, hist
                "wrapped plus free cable length, torque = tangent point x force)",
         tolerance=tolerance)
     return Outcome(m.phi, h, C, th, s["x"], pts, n, best, ver.max_residual_abs, peak, it,
-                   history, m.rho, m.beta0, rng, m.law.n, ver, half, exact_feasible)
+                   history, m.rho, m.beta0, rng, m.law.n, ver, half, exact_feasible,
+                   s["theta"], m.law.x_max)
 
 
 def to_schema(o: Outcome, *, part_number: str | None = None) -> Approximation:
     """The outcome as the result's ``approximation`` block."""
     rc = o.h[1:-1] + np.diff(o.h, 2) / float(o.phi[1] - o.phi[0]) ** 2
+    excess = max(-float(o.x.min()), float(o.x.max()) - o.x_max, 0.0)
+    short = max(float(o.theta_raw[0]) - o.rng[0], 0.0) + max(o.rng[1] - float(o.theta_raw[-1]),
+                                                             0.0)
     radius = np.hypot(o.points[:, 0], o.points[:, 1])
     surface = o.points - o.half_thickness * o.normals
     return Approximation(
@@ -335,6 +341,7 @@ def to_schema(o: Outcome, *, part_number: str | None = None) -> Approximation:
         surface_curve=surface.tolist(), extension=o.x.tolist(),
         min_moment_arm=float(o.h.min()), max_radius=float(radius.max()),
         min_radius_of_curvature=float(rc.min()), model_residual_abs=o.model_residual,
+        stroke_excess=excess, range_shortfall_deg=float(np.rad2deg(short)),
         residual_abs=o.residual, residual=o.residual / o.peak, iterations=o.iterations,
         history=o.history, exact_feasible=o.exact_feasible,
         verification=o.verification)

@@ -102,6 +102,7 @@ def test_below_the_convexity_limit() -> None:
     assert app.verification.max_residual_abs == pytest.approx(app.residual_abs)
     assert not app.verification.passed
     assert app.min_radius_of_curvature >= -1e-8
+    assert app.stroke_excess < 1e-9 and app.range_shortfall_deg < 1e-6
 
 
 def test_hub_larger_than_the_exact_smallest_radius() -> None:
