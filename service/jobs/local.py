@@ -99,6 +99,7 @@ class LocalQueue:
         self._slots: list[_Slot] = []
         self._stop = threading.Event()
         self._supervisor: threading.Thread | None = None
+        self._ever_ready = False
 
     # -- JobQueue -----------------------------------------------------------------------
     def start(self) -> None:
@@ -137,9 +138,15 @@ class LocalQueue:
                 self._restart(slot, reason="cancelled")
 
     def healthy(self) -> bool:
-        """Every worker alive, and at least one ready to take a design."""
-        return (bool(self._slots) and all(sl.process.is_alive() for sl in self._slots)
-                and any(sl.ready.is_set() for sl in self._slots))
+        """The supervisor runs and a worker has been ready: designs posted now will run.
+
+        A worker being restarted (after a time limit, say) does not make the service
+        unready; its designs wait in the queue, which is what queues are for.
+        """
+        if not self._ever_ready:
+            self._ever_ready = any(sl.ready.is_set() for sl in self._slots)
+        return (self._ever_ready and self._supervisor is not None
+                and self._supervisor.is_alive())
 
     async def wait(self, design_id: str, timeout: float,
                    finished: Callable[[], Awaitable[bool]]) -> None:
