@@ -188,7 +188,7 @@ def score_rows(space: Space, cands: Candidates, rows: Rows, theta: Array,
     lo = np.where(good, lo, np.nan)
     hi = np.where(good, hi, np.nan)
     largest = np.where(good, np.max(np.where(in_range, ev.radius, 0.0), 1), np.nan)
-    work = space.work(th)
+    work = np.broadcast_to(space.work(theta), th.shape)  # once per grid, not per row
     peak = np.where(good, np.max(np.where(in_range, work, -np.inf), 1) + rows.c, np.nan)
     worst = np.where(good, worst_tolerance_residual(ev, cands, rows, in_range, *tols), np.nan)
     if objective == "widest_range":

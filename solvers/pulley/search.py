@@ -188,7 +188,7 @@ def place_boundary(space: Space, cands: Candidates, rows: Rows) -> Rows:
     Rows whose energy T + c is nowhere in [0, E_max] get NaN (every margin fails).
     """
     lo_ang, hi_ang = space.required if space.required is not None else space.window
-    grid = np.linspace(lo_ang, hi_ang, 513)
+    grid = np.linspace(lo_ang, hi_ang, 129)
     law = law_of(cands, rows)
     e = rows.c[:, None] + space.work(grid)[None, :]
     j = np.argmin(np.abs(e - 0.5 * law.energy_max), axis=1)
@@ -300,6 +300,8 @@ def worst_tolerance_residual(ev: Evaluation, cands: Candidates, rows: Rows, in_r
     :math:`n ((1 \pm t_k) k x + (1 \pm t_F) F_0) r`; the worst error is
     :math:`|\tau| (t_k k x + t_F F_0) / (k x + F_0)` (n cancels).
     """
+    if rate_tol == 0 and tension_tol == 0:
+        return np.zeros(len(rows))
     k = cands.rate[rows.cand, None]
     f0 = cands.tension[rows.cand, None]
     w = np.abs(ev.tau) * (rate_tol * k * ev.x + tension_tol * f0) / (k * ev.x + f0)
