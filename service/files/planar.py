@@ -8,7 +8,7 @@ from pydantic import BaseModel
 
 from schemas.planar import PlanarArmProblem, PlanarArmResult
 from service.files import File, FileUnavailable
-from service.files.plot import figure, svg
+from service.files.plot import figure, svg, zigzag
 
 PAPER_POSTURE_DEG = (282.0, 8.0, 81.0)
 """Lin 2012, Sec. VI.B: the 3-DOF arm at t = 0 (link 3 horizontal)."""
@@ -20,19 +20,6 @@ def _posture(problem: PlanarArmProblem) -> list[float]:
     if problem.n == 4:
         return list(PAPER_POSTURE_DEG)
     return [75.0 - 40.0 * i for i in range(problem.n - 1)]
-
-
-def _zigzag(p: np.ndarray, q: np.ndarray, turns: int = 8, width: float = 0.012) -> np.ndarray:
-    d = q - p
-    length = float(np.hypot(*d))
-    if length < 1e-9:
-        return np.array([p, q])
-    t = np.linspace(0.15, 0.85, 2 * turns + 1)
-    side = np.array([-d[1], d[0]]) / length
-    wiggle = np.where(np.arange(t.size) % 2 == 0, 1.0, -1.0)
-    wiggle[[0, -1]] = 0.0
-    mid = p[None, :] + t[:, None] * d[None, :] + (width * wiggle)[:, None] * side[None, :]
-    return np.vstack([p, mid, q])
 
 
 def springs_svg(problem: BaseModel, result: BaseModel) -> File:
@@ -71,7 +58,7 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
         base_u = joints[u - 1] if u > 1 else joints[0]
         pu = base_u + s.a * turn(q[u - 1], np.deg2rad(s.alpha_deg))
         pv = joints[v - 2] + s.b * turn(q[v - 1], np.deg2rad(s.beta_deg))
-        zz = _zigzag(pu, pv, width=0.01 * scale)
+        zz = zigzag(pu, pv, width=0.01 * scale)
         col = colors[j % len(colors)]
         ax.plot(zz[:, 0], zz[:, 1], color=col, lw=1.2,
                 label=f"spring {j + 1}: S{u}{v}, k = {s.rate:g} N/m")

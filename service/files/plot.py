@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 
+import numpy as np
 from matplotlib.figure import Figure
 
 from service.files import File
@@ -21,3 +22,18 @@ def svg(fig: Figure) -> File:
     buf = io.BytesIO()
     fig.savefig(buf, format="svg", metadata={"Date": None})
     return File(buf.getvalue(), SVG)
+
+
+def zigzag(p: np.ndarray, q: np.ndarray, *, turns: int = 8, width: float = 0.012
+           ) -> np.ndarray:
+    """A spring drawn from ``p`` to ``q`` (2-D): straight ends, ``turns`` zigzags between."""
+    d = q - p
+    length = float(np.hypot(*d))
+    if length < 1e-9:
+        return np.array([p, q])
+    t = np.linspace(0.15, 0.85, 2 * turns + 1)
+    side = np.array([-d[1], d[0]]) / length
+    wiggle = np.where(np.arange(t.size) % 2 == 0, 1.0, -1.0)
+    wiggle[[0, -1]] = 0.0
+    mid = p[None, :] + t[:, None] * d[None, :] + (width * wiggle)[:, None] * side[None, :]
+    return np.vstack([p, mid, q])

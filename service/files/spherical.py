@@ -25,24 +25,11 @@ from schemas.spherical import (
     SphericalLink,
 )
 from service.files import File, FileUnavailable
-from service.files.plot import figure, svg
+from service.files.plot import figure, svg, zigzag
 from solvers.spherical.kinematics import frames
 
 VIEWS = (("front (x-z)", 0), ("side (y-z)", 1))
 """Title and horizontal base axis of each view (the vertical one is z)."""
-
-
-def _zigzag(p: np.ndarray, q: np.ndarray, turns: int = 7, width: float = 0.01) -> np.ndarray:
-    d = q - p
-    length = float(np.hypot(*d))
-    if length < 1e-9:
-        return np.array([p, q])
-    t = np.linspace(0.15, 0.85, 2 * turns + 1)
-    side = np.array([-d[1], d[0]]) / length
-    wiggle = np.where(np.arange(t.size) % 2 == 0, 1.0, -1.0)
-    wiggle[[0, -1]] = 0.0
-    mid = p[None, :] + t[:, None] * d[None, :] + (width * wiggle)[:, None] * side[None, :]
-    return np.vstack([p, mid, q])
 
 
 def _draw_chain(
@@ -73,7 +60,7 @@ def _draw_chain(
             i = s.link - 1
             H = np.array(s.base_point)
             B = R[i] @ np.array(s.attachment)
-            zz = _zigzag(np.array([H[h], H[2]]), np.array([B[h], B[2]]), width=width)
+            zz = zigzag(np.array([H[h], H[2]]), np.array([B[h], B[2]]), turns=7, width=width)
             ax.plot(zz[:, 0], zz[:, 1], lw=1.0, color="k" if s.admissible else "red")
             ax.plot(H[h], H[2], "^", color="k", ms=7)
             ax.annotate(f"H{s.link}", (H[h], H[2]), textcoords="offset points", xytext=(5, 3),

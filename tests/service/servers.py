@@ -12,8 +12,10 @@ import time
 from collections.abc import Iterator
 from contextlib import contextmanager, suppress
 from pathlib import Path
+from typing import Any
 
 import httpx
+import pytest
 
 
 def free_port() -> int:
@@ -87,3 +89,16 @@ def running_server(database_url: str, **kwargs: object) -> Iterator[Server]:
         yield server
     finally:
         server.stop()
+
+
+def wait_finished(url: str, ids: list[str], timeout: float = 60) -> list[dict[str, Any]]:
+    """Poll until every design in ``ids`` has finished; fail the test after ``timeout``."""
+    deadline = time.monotonic() + timeout
+    with httpx.Client(base_url=url, timeout=10) as c:
+        while True:
+            designs = [c.get(f"/v1/designs/{i}").json() for i in ids]
+            if all(d["status"] in ("succeeded", "failed", "cancelled") for d in designs):
+                return designs
+            if time.monotonic() > deadline:
+                pytest.fail(f"not finished: {[(d['id'], d['status']) for d in designs]}")
+            time.sleep(0.1)

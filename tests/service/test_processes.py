@@ -12,21 +12,9 @@ from typing import Any
 import httpx
 import pytest
 
-from tests.service.servers import Server, running_server
+from tests.service.servers import Server, running_server, wait_finished
 
 pytestmark = pytest.mark.slow
-
-
-def _wait_all(url: str, ids: list[str], timeout: float) -> list[dict[str, Any]]:
-    deadline = time.monotonic() + timeout
-    with httpx.Client(base_url=url, timeout=10) as c:
-        while True:
-            designs = [c.get(f"/v1/designs/{i}").json() for i in ids]
-            if all(d["status"] in ("succeeded", "failed", "cancelled") for d in designs):
-                return designs
-            if time.monotonic() > deadline:
-                pytest.fail(f"not finished: {[(d['id'], d['status']) for d in designs]}")
-            time.sleep(0.2)
 
 
 def _all_designs(url: str) -> list[dict[str, Any]]:
@@ -60,7 +48,7 @@ def test_kill_9_while_running_then_restart_finishes_all_ten(tmp_path: Path) -> N
     finally:
         server.stop()
     with running_server(db, log=log, workers=2, lease_s=2) as again:
-        designs = _wait_all(again.url, ids, timeout=60)
+        designs = wait_finished(again.url, ids, timeout=60)
         assert [d["status"] for d in designs] == ["succeeded"] * 10
         assert sorted(d["result"]["tag"] for d in designs) == sorted(str(i) for i in range(10))
         assert max(d["attempts"] for d in designs) == 2  # the interrupted ones ran again
@@ -81,7 +69,7 @@ def test_twenty_clients_posting_at_once(tmp_path: Path) -> None:
         assert all(r.status_code in (201, 202) for r in responses), [r.text for r in responses]
         ids = [r.json()["id"] for r in responses]
         assert len(set(ids)) == 20
-        designs = _wait_all(server.url, ids, timeout=60)
+        designs = wait_finished(server.url, ids, timeout=60)
         assert all(d["status"] == "succeeded" for d in designs)
         assert sorted(d["result"]["tag"] for d in designs) == sorted(str(i) for i in range(20))
         assert len(_all_designs(server.url)) == 20
@@ -91,7 +79,7 @@ def test_twenty_clients_posting_at_once(tmp_path: Path) -> None:
         with httpx.Client(base_url=server.url, timeout=60) as c:
             more = [c.post("/v1/designs", json={"name": "q", "problem": {"type": "test_sleep"}}
                            ).json()["id"] for _ in range(60)]
-        pids = {d["result"]["pid"] for d in designs + _wait_all(server.url, more, timeout=60)}
+        pids = {d["result"]["pid"] for d in designs + wait_finished(server.url, more, timeout=60)}
         assert len(pids) == 2, pids
 
 

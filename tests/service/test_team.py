@@ -19,7 +19,7 @@ import httpx
 import pytest
 
 from tests.service.pg import pg_schema_url
-from tests.service.servers import Server
+from tests.service.servers import Server, wait_finished
 from tests.service.team import PrivateRedis, Worker
 
 pytestmark = [pytest.mark.slow, pytest.mark.postgres, pytest.mark.redis]
@@ -52,23 +52,12 @@ def team(tmp: Path, *, workers: int = 2, **settings: Any) -> Iterator[Team]:
         yield Team(server, crew, redis, env, client)
 
 
-def _wait(c: httpx.Client, ids: list[str], timeout: float = 60) -> list[dict[str, Any]]:
-    deadline = time.monotonic() + timeout
-    while True:
-        got = [c.get(f"/v1/designs/{i}").json() for i in ids]
-        if all(d["status"] in ("succeeded", "failed", "cancelled") for d in got):
-            return got
-        if time.monotonic() > deadline:
-            pytest.fail(f"unfinished: {[(d['id'], d['status']) for d in got]}")
-        time.sleep(0.1)
-
-
 def test_lifecycle_on_postgresql_with_two_workers(tmp_path: Path) -> None:
     with team(tmp_path) as t:
         ids = [t.client.post("/v1/designs", json={"name": f"d{i}", "problem": {
             "type": "test_sleep", "seconds": 0.3, "tag": str(i)}}).json()["id"]
             for i in range(8)]
-        done = _wait(t.client, ids)
+        done = wait_finished(t.server.url, ids)
         assert [d["status"] for d in done] == ["succeeded"] * 8
         assert len({d["result"]["pid"] for d in done}) == 2, "both workers took designs"
         assert all(d["attempts"] == 1 for d in done)
@@ -100,7 +89,7 @@ def test_kill_9_a_worker_mid_design_the_other_finishes_it_once(tmp_path: Path) -
         victim_pid = _worker_pid(t, d["id"])
         victim = next(w for w in t.workers if _owns(w, victim_pid))
         victim.kill9()
-        [final] = _wait(t.client, [d["id"]], timeout=60)
+        [final] = wait_finished(t.server.url, [d["id"]], timeout=60)
         assert final["status"] == "succeeded" and final["result"]["tag"] == "once"
         assert final["attempts"] == 2
         assert final["result"]["pid"] != victim_pid
@@ -146,7 +135,7 @@ def test_redis_restart_loses_no_committed_design(tmp_path: Path) -> None:
         assert t.client.get(f"/v1/designs/{during['id']}").json()["status"] == "queued"
         time.sleep(1)
         t.redis.start()
-        done = _wait(t.client, [busy["id"], waiting["id"], during["id"]], timeout=90)
+        done = wait_finished(t.server.url, [busy["id"], waiting["id"], during["id"]], timeout=90)
         assert [d["status"] for d in done] == ["succeeded"] * 3, done
         assert t.client.get("/readyz").status_code == 200
         assert t.client.get("/v1/designs").json()["count"] == 4
