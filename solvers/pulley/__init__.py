@@ -8,7 +8,15 @@ linkage into one equivalent pendulum per joint (eq. 8, :mod:`solvers.pulley.five
 
 from __future__ import annotations
 
-from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
+import math
+
+from schemas.pulley import (
+    FiveBarProblem,
+    FiveBarResult,
+    JointPulley,
+    PulleyProblem,
+    PulleyResult,
+)
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
 from solvers.progress import Progress, no_progress
 from solvers.pulley.design import REASONS, solve_endo2010, solve_envelope
@@ -28,17 +36,42 @@ def solve(problem: PulleyProblem, *, progress: Progress = no_progress) -> Pulley
     return _METHODS[problem.method](problem, progress=progress)
 
 
+def _profile_points(p: PulleyProblem | JointPulley, prefix: str = "") -> tuple[str, int]:
+    """Points of the profile a request asks for: ``points``, or the paper's angle steps."""
+    if p.method == "endo2010":
+        span = abs(p.range_deg[1] - p.range_deg[0])
+        return f"{prefix}step_deg", math.ceil(span / p.step_deg) + 1
+    return f"{prefix}points", p.points
+
+
+def _pulley_sizes(problem: PulleyProblem) -> dict[str, tuple[str, int]]:
+    return {"points": _profile_points(problem)}
+
+
+def _five_bar_sizes(problem: FiveBarProblem) -> dict[str, tuple[str, int]]:
+    joints = [_profile_points(p, f"pulleys.{i}.") for i, p in enumerate(problem.pulleys or [])
+              if p is not None]
+    return {"points": max(joints, key=lambda fv: fv[1])} if joints else {}
+
+
+def _design_sizes(problem: PulleyDesignProblem) -> dict[str, tuple[str, int]]:
+    return {"points": ("points", problem.points)}
+
+
 SOLVERS = [
     Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve,
            version=VERSION,
-           summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II)."),
+           summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II).",
+           sizes=_pulley_sizes),
     Solver(type="five_bar", problem=FiveBarProblem, result=FiveBarResult, solve=solve_five_bar,
            version=VERSION,
            summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
-                   "each optionally with its pulley (Endo 2010, eq. 8)."),
+                   "each optionally with its pulley (Endo 2010, eq. 8).",
+           sizes=_five_bar_sizes),
     Solver(type="pulley_design", problem=PulleyDesignProblem, result=PulleyDesignResult,
            solve=solve_pulley_design, version=VERSION,
            summary="Best spring, count, boundary state and anchor for a torque profile "
                    "(widest, smallest, least energy, most robust); convex best "
-                   "approximation where no exact pulley exists."),
+                   "approximation where no exact pulley exists.",
+           sizes=_design_sizes),
 ]

@@ -120,7 +120,8 @@ def test_size_limits_come_from_settings_and_name_the_field(tmp_path: Any) -> Non
     from service.settings import Settings
 
     settings = Settings(database_url=f"sqlite:///{tmp_path / 'l.db'}", queue="inline",
-                        workers=1, max_samples=500, max_links=3, max_enumeration=10)
+                        workers=1, max_samples=500, max_links=3, max_enumeration=10,
+                        max_points=100)
     examples = contract_examples()
     with TestClient(create_app(settings)) as client:
         limits = client.get("/v1/solvers").json()["limits"]
@@ -133,7 +134,14 @@ def test_size_limits_come_from_settings_and_name_the_field(tmp_path: Any) -> Non
         assert "EQUIPOISE_MAX_SAMPLES" in fields["problem.samples"]
         r = client.post("/v1/designs", json=examples["planar-topology-n5.json"])
         assert {e["field"] for e in r.json()["errors"]} == {"problem.links", "problem.limit"}
+        r = client.post("/v1/designs", json=examples["pulley-endo2010-inverted.json"])
+        assert [e["field"] for e in r.json()["errors"]] == ["problem.points"]
+        ordinary = examples["pulley-endo2010-ordinary.json"]  # endo2010: 80 angle steps
+        assert client.post("/v1/designs", json=ordinary).status_code == 202
+        finer = {**ordinary, "problem": {**ordinary["problem"], "step_deg": 0.5}}  # 159 steps
+        r = client.post("/v1/designs", json=finer)
+        assert [e["field"] for e in r.json()["errors"]] == ["problem.step_deg"]
         ok = client.post("/v1/designs?wait=30", json={
             "name": "small", "problem": {"type": "planar_topology", "links": 3, "limit": 10}})
         assert ok.status_code == 201, ok.text
-        assert client.get("/v1/designs").json()["count"] == 1
+        assert client.get("/v1/designs").json()["count"] == 2
