@@ -12,12 +12,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from pydantic import BaseModel
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, sessionmaker
+from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignLinks, DesignPublic, DesignSummary, Progress, Timings
 from service import files
 from service.db import repo
 from service.db.models import FINISHED, Design
+from service.jobs.queue import JobQueue
 from service.settings import Settings
 from solvers.registry import get_solver
 
@@ -84,6 +86,42 @@ def create(session: Session, *, owner: str, name: str, problem: BaseModel,
             "use a new key for a new design"
         )
     return Created(design, created)
+
+
+async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
+                 problem: BaseModel, idempotency_key: str | None, wait: float
+                 ) -> tuple[DesignPublic, bool]:
+    """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
+
+    Returns the design as it stands and whether it was created (False: an
+    Idempotency-Key replay). Database work runs in threads, off the event loop.
+    """
+
+    def store() -> Created:
+        with factory() as session:
+            return create(session, owner=owner, name=name, problem=problem,
+                          idempotency_key=idempotency_key)
+
+    created = await run_in_threadpool(store)
+    design_id = created.design.id
+    if created.created:
+        queue.enqueue(design_id)
+
+    def finished() -> bool:
+        with factory() as session:
+            return is_finished(session, design_id)
+
+    async def finished_async() -> bool:
+        return await run_in_threadpool(finished)
+
+    if wait > 0:
+        await queue.wait(design_id, wait, finished_async)
+
+    def load() -> DesignPublic:
+        with factory() as session:
+            return public(get(session, design_id, owner))
+
+    return await run_in_threadpool(load), created.created
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:

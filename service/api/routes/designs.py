@@ -9,7 +9,6 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
-from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignPublic, DesignsPage, ProblemDetail, Status
 from service import designs
@@ -54,41 +53,17 @@ def build_router(design_create: type[Any]) -> APIRouter:
                                    "Retries with the same key return the same design.")] = None,
     ) -> Response:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
-        factory = request.app.state.sessionmaker
         request_body = await strict_body(request, design_create)
         designs.check_limits(request_body.problem, settings)
-
-        def store() -> designs.Created:
-            with factory() as session:
-                return designs.create(session, owner=key, name=request_body.name,
-                                      problem=request_body.problem,
-                                      idempotency_key=idempotency_key)
-
-        created = await run_in_threadpool(store)
-        if created.created:
-            queue.enqueue(created.design.id)
-        design_id = created.design.id
-
-        def finished() -> bool:
-            with factory() as session:
-                return designs.is_finished(session, design_id)
-
-        async def finished_async() -> bool:
-            return await run_in_threadpool(finished)
-
-        if wait:
-            await queue.wait(design_id, min(wait, settings.max_wait_s), finished_async)
-
-        def load() -> DesignPublic:
-            with factory() as session:
-                return designs.public(designs.get(session, design_id, key))
-
-        design = await run_in_threadpool(load)
+        design, created = await designs.submit(
+            request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
+            problem=request_body.problem, idempotency_key=idempotency_key,
+            wait=min(wait or 0.0, settings.max_wait_s))
         done = design.status in ("succeeded", "failed", "cancelled")
         headers = {"Location": design.links.self}
         if not done:
             headers["Retry-After"] = "1"
-        if not created.created:
+        if not created:
             headers["Idempotent-Replayed"] = "true"
         return Response(design.model_dump_json(), status_code=201 if done else 202,
                         headers=headers, media_type="application/json")
