@@ -144,9 +144,11 @@ def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
 class Catalogue(Model):
     """A spring catalogue: exactly one of ``name`` (shipped), ``csv`` (text) or ``springs``."""
 
-    name: Literal["example"] | None = Field(
-        default=None, description="A shipped catalogue: 'example' (the paper's springs and "
-                                  "invented ones marked as examples).")
+    name: str | None = Field(
+        default=None, min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
+        description="'example' (shipped: the paper's springs and invented ones marked as "
+                    "examples), or a catalogue stored with PUT /v1/catalogues/{name}; the "
+                    "service then fills in `springs` with its rows when it stores the design.")
     csv: str | None = Field(
         default=None, max_length=5_000_000,
         description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension [N], "
@@ -165,7 +167,9 @@ class Catalogue(Model):
     @model_validator(mode="after")
     def _one_source(self) -> Self:
         given = [k for k in ("name", "csv", "springs") if getattr(self, k) is not None]
-        if len(given) != 1:
+        # name + springs is a stored catalogue as the service resolved it: the name labels
+        # the rows it stood for when the design was made.
+        if len(given) != 1 and given != ["name", "springs"]:
             raise ValueError("give exactly one of catalogue.name, catalogue.csv, catalogue.springs")
         if self.csv is not None:
             self.springs = parse_catalogue_csv(self.csv)

@@ -16,7 +16,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignLinks, DesignPublic, DesignSummary, Progress, Timings
-from service import files
+from service import catalogues, files
 from service.db import repo
 from service.db.models import FINISHED, Design
 from service.jobs.queue import JobQueue
@@ -73,8 +73,10 @@ def create(session: Session, *, owner: str, name: str, problem: BaseModel,
            idempotency_key: str | None) -> Created:
     """Store a queued design and commit it (the caller enqueues it afterwards)."""
     problem_type: str = problem.type  # type: ignore[attr-defined]
-    problem_json = problem.model_dump(mode="json")
-    digest = request_hash({"name": name, "problem": problem_json})
+    # The hash is of the problem as sent, so a replay still matches after a catalogue it
+    # names has changed; the stored problem has the catalogue's rows as they are now.
+    digest = request_hash({"name": name, "problem": problem.model_dump(mode="json")})
+    problem_json = catalogues.resolve(session, owner, problem).model_dump(mode="json")
     design, created = repo.create_design(
         session, owner=owner, name=name, problem_type=problem_type, problem=problem_json,
         solver_version=get_solver(problem_type).version, idempotency_key=idempotency_key,

@@ -12,6 +12,7 @@ from fastapi import FastAPI
 from schemas.designs import build_design_create
 from service.api import errors
 from service.api.limits import BodySizeLimit
+from service.api.routes import catalogues as catalogues_routes
 from service.api.routes import designs as designs_routes
 from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
@@ -69,6 +70,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     design_create = build_design_create([s.problem for s in solvers.values()])
     app.include_router(designs_routes.build_router(design_create))
     app.include_router(files_routes.router)
+    app.include_router(catalogues_routes.router)
     app.include_router(meta_routes.router)
     errors.install(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)

@@ -16,7 +16,7 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 
-from service import files
+from service import catalogues, files
 from service.auth import InvalidKey
 from service.db.repo import CursorError
 from service.designs import DesignNotFound, IdempotencyConflict, LimitExceeded
@@ -146,6 +146,22 @@ def install(app: FastAPI) -> None:
     async def _limits(request: Request, exc: LimitExceeded) -> JSONResponse:
         return problem_response(422, str(exc), title="Request too large for this service",
                                 instance=request.url.path, errors=exc.errors)
+
+    @app.exception_handler(catalogues.CatalogueNotFound)
+    async def _no_catalogue(request: Request, exc: catalogues.CatalogueNotFound) -> JSONResponse:
+        return problem_response(404, str(exc), instance=request.url.path)
+
+    @app.exception_handler(catalogues.UnknownCatalogue)
+    async def _unknown_catalogue(request: Request, exc: catalogues.UnknownCatalogue
+                                 ) -> JSONResponse:
+        return problem_response(422, str(exc), title="Invalid request",
+                                instance=request.url.path, errors=exc.errors)
+
+    @app.exception_handler(catalogues.ReservedName)
+    async def _reserved(request: Request, exc: catalogues.ReservedName) -> JSONResponse:
+        return problem_response(422, str(exc), title="Invalid request", instance=request.url.path,
+                                errors=[{"field": "path.name", "pointer": "", "message": str(exc),
+                                         "kind": "reserved_name"}])
 
     @app.exception_handler(CursorError)
     async def _cursor(request: Request, exc: CursorError) -> JSONResponse:

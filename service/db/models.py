@@ -73,3 +73,17 @@ class Design(Base):
     created_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=utcnow)
     started_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)
     finished_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)
+
+
+class SpringCatalogue(Base):
+    """A spring catalogue a key stored once, to refer to by name in pulley_design problems."""
+
+    __tablename__ = "spring_catalogue"
+    __table_args__ = (UniqueConstraint("owner", "name", name="spring_catalogue_owner_name_key"),)
+
+    id: Mapped[str] = mapped_column(String(36), primary_key=True)
+    owner: Mapped[str] = mapped_column(String(32), default=ANONYMOUS)
+    name: Mapped[str] = mapped_column(String(100))
+    springs: Mapped[list[dict[str, Any]]] = mapped_column(JSONType)
+    created_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=utcnow)
+    updated_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=utcnow)

@@ -17,6 +17,7 @@ from numpy.typing import NDArray
 
 from schemas.pulley import LinearSpring
 from schemas.pulley_design import Catalogue, CatalogueSpring, parse_catalogue_csv
+from solvers.errors import SolverInputError
 
 Array = NDArray[np.float64]
 
@@ -49,6 +50,10 @@ def springs_of(catalogue: Catalogue) -> list[CatalogueSpring]:
     if catalogue.springs is not None:
         return list(catalogue.springs)
     if catalogue.name is not None:
+        if catalogue.name not in NAMED:
+            raise SolverInputError(
+                f"no shipped catalogue {catalogue.name!r} (shipped: {sorted(NAMED)}); stored "
+                "catalogues are resolved by the service", field="catalogue.name")
         return parse_catalogue_csv(NAMED[catalogue.name])
     assert catalogue.csv is not None
     return parse_catalogue_csv(catalogue.csv)

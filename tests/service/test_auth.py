@@ -51,6 +51,13 @@ def test_other_key_gets_404(secured: tuple[TestClient, dict[str, str], dict[str,
         assert r.headers["content-type"] == "application/problem+json"
     assert client.get("/v1/designs", headers=bob).json()["count"] == 0
     assert [x["id"] for x in client.get("/v1/designs", headers=alice).json()["data"]] == [d["id"]]
+    # Catalogues too belong to the key that stored them.
+    csv = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+           "outer_diameter [mm],mass [g]\nA,1.15,14.71,75.21,100,12,38\n")
+    assert client.put("/v1/catalogues/mine", json={"csv": csv}, headers=alice).status_code == 201
+    assert client.get("/v1/catalogues/mine", headers=bob).status_code == 404
+    assert client.delete("/v1/catalogues/mine", headers=bob).status_code == 404
+    assert client.get("/v1/catalogues", headers=bob).json()["count"] == 0
     # Idempotency keys are per API key too: Bob's "k" is not Alice's "k".
     a = client.post("/v1/designs", json=body, headers={**alice, "Idempotency-Key": "k"}).json()
     b = client.post("/v1/designs", json=body, headers={**bob, "Idempotency-Key": "k"}).json()

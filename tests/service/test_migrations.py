@@ -22,12 +22,12 @@ def _check_round_trip(engine: Engine) -> None:
         diff = compare_metadata(MigrationContext.configure(conn), Base.metadata)
     assert diff == [], f"migrations and models disagree: {diff}"
     names = set(inspect(engine).get_table_names())
-    assert {"design", "api_key", "alembic_version"} <= names
+    assert {"design", "api_key", "spring_catalogue", "alembic_version"} <= names
     downgrade(engine)
     assert set(inspect(engine).get_table_names()) <= {"alembic_version"}
     upgrade(engine)  # and up again, from base
     with engine.connect() as conn:
-        assert conn.execute(text("SELECT version_num FROM alembic_version")).scalar() == "0002"
+        assert conn.execute(text("SELECT version_num FROM alembic_version")).scalar() == "0003"
 
 
 def test_migrations_sqlite(tmp_path: Path) -> None:

@@ -1,0 +1,48 @@
+"""The API's stored spring catalogues: what a client puts and reads back."""
+
+from __future__ import annotations
+
+from datetime import datetime
+from typing import Self
+
+from pydantic import Field, model_validator
+
+from schemas.common import Model
+from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, parse_catalogue_csv
+
+
+class CatalogueCreate(Model):
+    """``PUT /v1/catalogues/{name}``: the rows as CSV (units in the header) or as JSON."""
+
+    csv: str | None = Field(
+        default=None, max_length=5_000_000,
+        description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension "
+                    "[N], max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
+                    "mass [kg|g], optional example.")
+    springs: list[CatalogueSpring] | None = Field(
+        default=None, min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units.")
+
+    @model_validator(mode="after")
+    def _one_source(self) -> Self:
+        if (self.csv is None) == (self.springs is None):
+            raise ValueError("give exactly one of csv and springs")
+        if self.csv is not None:
+            self.springs = parse_catalogue_csv(self.csv)
+        return self
+
+
+class CatalogueSummary(Model):
+    name: str
+    count: int = Field(description="Springs in the catalogue.")
+    created_at: datetime
+    updated_at: datetime
+    self_url: str = Field(description="Where to read it.")
+
+
+class CataloguePublic(CatalogueSummary):
+    springs: list[CatalogueSpring]
+
+
+class CataloguesPage(Model):
+    data: list[CatalogueSummary]
+    count: int

@@ -1,0 +1,47 @@
+"""PUT, GET, DELETE /v1/catalogues/{name}: spring catalogues stored once, used by name."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+from fastapi import APIRouter, Path, Response
+
+from schemas.catalogues import CatalogueCreate, CataloguePublic, CataloguesPage
+from service import catalogues
+from service.api.deps import CurrentKey, SessionDep
+from service.api.routes.designs import ERRORS
+
+router = APIRouter(prefix="/v1/catalogues", tags=["catalogues"])
+Name = Annotated[str, Path(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
+                           description="The name problems refer to (`catalogue.name`).")]
+
+
+@router.put("/{name}", response_model=CataloguePublic, status_code=200,
+            responses={201: {"model": CataloguePublic, "description": "Created."}, **ERRORS})
+def put_catalogue(name: Name, body: CatalogueCreate, session: SessionDep, key: CurrentKey
+                  ) -> Response:
+    """Store (201) or replace (200) a catalogue of this key; rows are checked like a request's."""
+    row, created = catalogues.put(session, owner=key, name=name, body=body)
+    return Response(catalogues.public(row).model_dump_json(), status_code=201 if created else 200,
+                    media_type="application/json",
+                    headers={"Location": f"{catalogues.API}/{name}"})
+
+
+@router.get("", response_model=CataloguesPage, responses=ERRORS)
+def list_catalogues(session: SessionDep, key: CurrentKey) -> CataloguesPage:
+    """This key's catalogues, by name."""
+    rows = catalogues.listing(session, owner=key)
+    return CataloguesPage(data=[catalogues.summary(r) for r in rows], count=len(rows))
+
+
+@router.get("/{name}", response_model=CataloguePublic, responses=ERRORS)
+def read_catalogue(name: Name, session: SessionDep, key: CurrentKey) -> CataloguePublic:
+    """One catalogue with its rows (SI units)."""
+    return catalogues.public(catalogues.get(session, owner=key, name=name))
+
+
+@router.delete("/{name}", status_code=204, responses=ERRORS)
+def delete_catalogue(name: Name, session: SessionDep, key: CurrentKey) -> Response:
+    """Delete a catalogue; designs made with it keep the rows they used."""
+    catalogues.delete(session, owner=key, name=name)
+    return Response(status_code=204)

@@ -1,0 +1,108 @@
+"""Stored spring catalogues: put, read, list, delete, and resolving a name in a problem.
+
+A ``pulley_design`` problem may name a catalogue its key stored earlier. The name is
+resolved when the design is created: the rows are written into the stored problem,
+so the design stays reproducible when the catalogue later changes or goes.
+"""
+
+from __future__ import annotations
+
+import uuid
+from typing import Any
+
+from pydantic import BaseModel
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
+from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
+from service.db.base import utcnow
+from service.db.models import SpringCatalogue
+from solvers.pulley.catalogue import NAMED
+
+API = "/v1/catalogues"
+
+
+class CatalogueNotFound(LookupError):
+    """No catalogue of that name for this key."""
+
+
+class UnknownCatalogue(ValueError):
+    """A problem names a catalogue that is neither shipped nor stored; ``errors`` name it."""
+
+    def __init__(self, name: str) -> None:
+        message = (f"no catalogue named {name!r}: store one with PUT {API}/{name}, or use a "
+                   f"shipped one ({', '.join(sorted(NAMED))})")
+        super().__init__(message)
+        self.errors = [{"field": "problem.catalogue.name", "pointer": "/problem/catalogue/name",
+                        "message": message, "kind": "unknown_catalogue"}]
+
+
+class ReservedName(ValueError):
+    """The name of a shipped catalogue cannot be stored over."""
+
+
+def put(session: Session, *, owner: str, name: str, body: CatalogueCreate
+        ) -> tuple[SpringCatalogue, bool]:
+    """Store or replace the key's catalogue ``name``; returns it and whether it is new."""
+    if name in NAMED:
+        raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
+    rows = [s.model_dump(mode="json") for s in body.springs or []]
+    row = _find(session, owner, name)
+    created = row is None
+    now = utcnow()
+    if row is None:
+        row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=rows,
+                              created_at=now, updated_at=now)
+        session.add(row)
+    else:
+        row.springs, row.updated_at = rows, now
+    session.commit()
+    return row, created
+
+
+def get(session: Session, *, owner: str, name: str) -> SpringCatalogue:
+    row = _find(session, owner, name)
+    if row is None:
+        raise CatalogueNotFound(f"no catalogue {name!r}")
+    return row
+
+
+def listing(session: Session, *, owner: str) -> list[SpringCatalogue]:
+    query = select(SpringCatalogue).where(SpringCatalogue.owner == owner)
+    return list(session.scalars(query.order_by(SpringCatalogue.name)))
+
+
+def delete(session: Session, *, owner: str, name: str) -> None:
+    session.delete(get(session, owner=owner, name=name))
+    session.commit()
+
+
+def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
+    """The problem with a stored catalogue's rows filled in (unchanged if nothing to do)."""
+    if not isinstance(problem, PulleyDesignProblem) or problem.catalogue is None:
+        return problem
+    cat = problem.catalogue
+    if cat.name is None or cat.springs is not None or cat.name in NAMED:
+        return problem
+    row = _find(session, owner, cat.name)
+    if row is None:
+        raise UnknownCatalogue(cat.name)
+    springs = [CatalogueSpring.model_validate(s) for s in row.springs]
+    return problem.model_copy(update={"catalogue": cat.model_copy(update={"springs": springs})})
+
+
+def summary(row: SpringCatalogue) -> CatalogueSummary:
+    return CatalogueSummary(name=row.name, count=len(row.springs), created_at=row.created_at,
+                            updated_at=row.updated_at, self_url=f"{API}/{row.name}")
+
+
+def public(row: SpringCatalogue) -> CataloguePublic:
+    fields: dict[str, Any] = summary(row).model_dump()
+    return CataloguePublic(**fields, springs=[CatalogueSpring.model_validate(s)
+                                              for s in row.springs])
+
+
+def _find(session: Session, owner: str, name: str) -> SpringCatalogue | None:
+    return session.scalar(select(SpringCatalogue).where(SpringCatalogue.owner == owner,
+                                                        SpringCatalogue.name == name))

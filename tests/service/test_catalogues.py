@@ -1,0 +1,72 @@
+"""Spring catalogues stored once and referred to by name in pulley_design problems."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from fastapi.testclient import TestClient
+
+from tests.service.test_pulley_design_api import PROBLEM
+
+CSV = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+       "outer_diameter [mm],mass [g]\n"
+       "ACM12-100,1.15,14.71,75.21,100,12,38\n"
+       "STIFF-1,3.0,20,40,60,12,40\n")
+
+
+def _design(client: TestClient, catalogue: dict[str, Any]) -> Any:
+    problem = {**PROBLEM, "spring": None, "catalogue": catalogue, "max_springs_in_parallel": 2}
+    problem.pop("spring")
+    return client.post("/v1/designs?wait=60", json={"name": "cat", "problem": problem})
+
+
+def test_store_then_design_by_name(client: TestClient) -> None:
+    r = client.put("/v1/catalogues/shop", json={"csv": CSV})
+    assert r.status_code == 201 and r.headers["Location"] == "/v1/catalogues/shop"
+    stored = r.json()
+    assert stored["count"] == 2 and stored["springs"][0]["rate"] == 1150.0  # SI units
+    assert client.get("/v1/catalogues").json()["data"][0]["name"] == "shop"
+
+    d = _design(client, {"name": "shop"})
+    assert d.status_code == 201, d.text
+    design = d.json()
+    assert design["status"] == "succeeded" and design["result"]["feasible"], design
+    # The rows it was made with are part of the stored problem: reproducible later.
+    assert design["problem"]["catalogue"]["name"] == "shop"
+    assert [s["part_number"] for s in design["problem"]["catalogue"]["springs"]] == [
+        "ACM12-100", "STIFF-1"]
+
+    # Replace the catalogue (200), then delete it (204): the design keeps its rows.
+    assert client.put("/v1/catalogues/shop", json={"csv": CSV.splitlines()[0] + "\n"
+                                                   + CSV.splitlines()[2]}).status_code == 200
+    assert client.get("/v1/catalogues/shop").json()["count"] == 1
+    assert client.delete("/v1/catalogues/shop").status_code == 204
+    assert client.get("/v1/catalogues/shop").status_code == 404
+    again = client.get(design["links"]["self"]).json()
+    assert len(again["problem"]["catalogue"]["springs"]) == 2
+
+
+def test_unknown_name_is_422_naming_the_field(client: TestClient) -> None:
+    r = _design(client, {"name": "nowhere"})
+    assert r.status_code == 422 and r.headers["content-type"] == "application/problem+json"
+    assert r.json()["errors"][0]["field"] == "problem.catalogue.name"
+    assert "PUT /v1/catalogues/nowhere" in r.json()["detail"]
+    assert client.get("/v1/designs").json()["count"] == 0
+
+
+def test_shipped_example_still_works_by_name(client: TestClient) -> None:
+    d = _design(client, {"name": "example"})
+    assert d.status_code == 201 and d.json()["result"]["feasible"]
+    r = client.put("/v1/catalogues/example", json={"csv": CSV})
+    assert r.status_code == 422 and "shipped" in r.json()["detail"]
+
+
+def test_bad_catalogue_is_422_naming_the_column(client: TestClient) -> None:
+    no_tension = CSV.replace(",initial_tension [N]", "").replace(",14.71", "").replace(",20,", ",")
+    r = client.put("/v1/catalogues/bad", json={"csv": no_tension})
+    assert r.status_code == 422 and "initial_tension" in r.json()["detail"]
+    negative = CSV.replace("3.0,20", "-3.0,20")
+    r = client.put("/v1/catalogues/bad", json={"csv": negative})
+    assert r.status_code == 422 and "rate must be > 0" in r.json()["detail"]
+    assert client.put("/v1/catalogues/bad name", json={"csv": CSV}).status_code == 422
+    assert client.get("/v1/catalogues").json()["count"] == 0
