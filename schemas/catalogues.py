@@ -8,19 +8,19 @@ from typing import Self
 from pydantic import Field, model_validator
 
 from schemas.common import Model
-from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, parse_catalogue_csv
+from schemas.pulley_design import (
+    CatalogueCsv,
+    CatalogueRows,
+    CatalogueSpring,
+    parse_catalogue_csv,
+)
 
 
 class CatalogueCreate(Model):
     """``PUT /v1/catalogues/{name}``: the rows as CSV (units in the header) or as JSON."""
 
-    csv: str | None = Field(
-        default=None, max_length=5_000_000,
-        description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension "
-                    "[N], max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
-                    "mass [kg|g], optional example.")
-    springs: list[CatalogueSpring] | None = Field(
-        default=None, min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units.")
+    csv: CatalogueCsv | None = None
+    springs: CatalogueRows | None = None
 
     @model_validator(mode="after")
     def _one_source(self) -> Self:

@@ -17,7 +17,7 @@ from __future__ import annotations
 import csv
 import io
 import math
-from typing import Literal, Self
+from typing import Annotated, Literal, Self
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
@@ -141,6 +141,15 @@ def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
     return springs
 
 
+CatalogueCsv = Annotated[str, Field(
+    max_length=5_000_000,
+    description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension [N], "
+                "max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
+                "mass [kg|g], optional example.")]
+CatalogueRows = Annotated[list[CatalogueSpring], Field(
+    min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units.")]
+
+
 class Catalogue(Model):
     """A spring catalogue: exactly one of ``name`` (shipped), ``csv`` (text) or ``springs``."""
 
@@ -149,13 +158,8 @@ class Catalogue(Model):
         description="'example' (shipped: the paper's springs and invented ones marked as "
                     "examples), or a catalogue stored with PUT /v1/catalogues/{name}; the "
                     "service then fills in `springs` with its rows when it stores the design.")
-    csv: str | None = Field(
-        default=None, max_length=5_000_000,
-        description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension [N], "
-                    "max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
-                    "mass [kg|g], optional example.")
-    springs: list[CatalogueSpring] | None = Field(
-        default=None, min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units.")
+    csv: CatalogueCsv | None = None
+    springs: CatalogueRows | None = None
 
     @field_validator("csv")
     @classmethod
