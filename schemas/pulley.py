@@ -64,6 +64,14 @@ def _strictly_increasing(values: list[float], name: str) -> list[float]:
     return values
 
 
+def _one_per(values: list[float], info: ValidationInfo, key: str, name: str) -> list[float]:
+    """A table column must have one value per row of the column ``key`` before it."""
+    rows = info.data.get(key)
+    if rows is not None and len(rows) != len(values):
+        raise ValueError(f"{name} must have one value per {key}")
+    return values
+
+
 class TableTorque(Model):
     """tau(theta) from a table, interpolated by a C2 cubic spline (not-a-knot ends)."""
 
@@ -85,10 +93,7 @@ class TableTorque(Model):
     @field_validator("torque")
     @classmethod
     def _same_length(cls, v: list[float], info: ValidationInfo) -> list[float]:
-        theta = info.data.get("theta_deg")
-        if theta is not None and len(theta) != len(v):
-            raise ValueError("torque must have one value per theta_deg")
-        return v
+        return _one_per(v, info, "theta_deg", "torque")
 
 
 TorqueTerm = Annotated[GravityTorque | TableTorque, Field(discriminator="type")]
@@ -137,10 +142,7 @@ class TableSpring(Model):
     @field_validator("force")
     @classmethod
     def _same_length(cls, v: list[float], info: ValidationInfo) -> list[float]:
-        ext = info.data.get("extension")
-        if ext is not None and len(ext) != len(v):
-            raise ValueError("force must have one value per extension")
-        return v
+        return _one_per(v, info, "extension", "force")
 
 
 Spring = Annotated[LinearSpring | TableSpring, Field(discriminator="type")]
