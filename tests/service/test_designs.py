@@ -226,3 +226,10 @@ def test_design_row_keeps_the_problem_as_sent(client: TestClient) -> None:
     with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]
         row = s.get(Design, d["id"])
         assert row is not None and row.problem["tag"] == "kept" and row.status == "succeeded"
+
+
+def test_without_wait_the_answer_is_202_even_if_already_finished(client: TestClient) -> None:
+    # Quick designs often finish before the response is written; 201 is for `?wait` only.
+    codes = {client.post("/v1/designs", json={"name": "q", "problem": {"type": "test_sleep"}}
+                         ).status_code for _ in range(30)}
+    assert codes == {202}

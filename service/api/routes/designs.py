@@ -65,7 +65,9 @@ def build_router(design_create: type[Any]) -> APIRouter:
             headers["Retry-After"] = "1"
         if not created:
             headers["Idempotent-Replayed"] = "true"
-        return Response(design.model_dump_json(), status_code=201 if done else 202,
+        # 201 answers `?wait` only: without it a design is accepted (202) even when it
+        # happened to finish before this response was written.
+        return Response(design.model_dump_json(), status_code=201 if done and wait else 202,
                         headers=headers, media_type="application/json")
 
     @router.get("", response_model=DesignsPage, responses=ERRORS)
