@@ -24,7 +24,7 @@ import httpx
 from tests.benchmarks.bench_service import SMALL_PULLEY
 from tests.benchmarks.report import report
 from tests.service.pg import pg_schema_url
-from tests.service.servers import Server
+from tests.service.servers import Server, all_designs
 from tests.service.team import PrivateRedis, Worker
 
 
@@ -41,16 +41,9 @@ def _throughput(url: str, designs: int) -> tuple[float, float]:
         while any(c.get("/v1/designs", params={"status": s, "limit": 1}).json()["count"]
                   for s in ("queued", "running")):
             time.sleep(0.2)
-        finished: list[datetime] = []
-        cursor = None
-        while True:
-            params: dict[str, Any] = {"limit": 100, **({"cursor": cursor} if cursor else {})}
-            page = c.get("/v1/designs", params=params).json()
-            assert all(d["status"] == "succeeded" for d in page["data"]), "a design failed"
-            finished += [datetime.fromisoformat(d["finished_at"]) for d in page["data"]]
-            cursor = page["next_cursor"]
-            if not cursor:
-                break
+    done = all_designs(url)
+    assert all(d["status"] == "succeeded" for d in done), "a design failed"
+    finished = [datetime.fromisoformat(d["finished_at"]) for d in done]
     assert len(finished) == designs
     elapsed = (max(finished) - t0).total_seconds()
     return designs / elapsed, elapsed

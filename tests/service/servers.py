@@ -102,3 +102,16 @@ def wait_finished(url: str, ids: list[str], timeout: float = 60) -> list[dict[st
             if time.monotonic() > deadline:
                 pytest.fail(f"not finished: {[(d['id'], d['status']) for d in designs]}")
             time.sleep(0.1)
+
+
+def all_designs(url: str, **filters: str) -> list[dict[str, Any]]:
+    """Every design the list endpoint gives (following cursors), with optional filters."""
+    out: list[dict[str, Any]] = []
+    params: dict[str, str | int] = {"limit": 100, **filters}
+    with httpx.Client(base_url=url, timeout=30) as c:
+        while True:
+            page = c.get("/v1/designs", params=params).json()
+            out += page["data"]
+            if not page["next_cursor"]:
+                return out
+            params["cursor"] = page["next_cursor"]

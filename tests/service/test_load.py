@@ -20,7 +20,7 @@ import pytest
 from tests.benchmarks.load import run_load
 from tests.benchmarks.report import report
 from tests.service.pg import pg_schema_url
-from tests.service.servers import running_server
+from tests.service.servers import all_designs, running_server
 
 pytestmark = pytest.mark.slow
 
@@ -63,27 +63,13 @@ def test_fifty_clients_for_thirty_seconds(kind: str, tmp_path: Path) -> None:
         assert res.errors == 0, res.statuses
         # Every posted design is stored once and finishes.
         deadline = time.monotonic() + 120
-        with httpx.Client(base_url=server.url, timeout=30) as c:
-            pending = set(posted)
-            while pending and time.monotonic() < deadline:
-                page = c.get("/v1/designs", params={"status": "succeeded", "limit": 1000})
-                seen: set[str] = set()
-                cursor = None
-                while True:
-                    params: dict[str, str | int] = {"status": "succeeded", "limit": 1000}
-                    if cursor:
-                        params["cursor"] = cursor
-                    page = c.get("/v1/designs", params=params)
-                    body = page.json()
-                    seen |= {d["id"] for d in body["data"]}
-                    cursor = body["next_cursor"]
-                    if not cursor:
-                        break
-                pending -= seen
-                if pending:
-                    time.sleep(0.5)
-            assert not pending, f"{len(pending)} of {len(posted)} designs never finished"
-            total = c.get("/v1/designs", params={"limit": 1}).json()
-            assert total["count"] == 1 or not posted
+        pending = set(posted)
+        while pending and time.monotonic() < deadline:
+            pending -= {d["id"] for d in all_designs(server.url, status="succeeded")}
+            if pending:
+                time.sleep(0.5)
+        assert not pending, f"{len(pending)} of {len(posted)} designs never finished"
+        stored = [d["id"] for d in all_designs(server.url)]
+        assert sorted(stored) == sorted(posted), "a design was lost or stored twice"
     report(f"load_{kind}", [{**res.row("mixed post/poll/list", CLIENTS), "database": kind,
                              "designs_posted": len(posted), "seconds": SECONDS}])

@@ -7,27 +7,13 @@ import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Any
 
 import httpx
 import pytest
 
-from tests.service.servers import Server, running_server, wait_finished
+from tests.service.servers import Server, all_designs, running_server, wait_finished
 
 pytestmark = pytest.mark.slow
-
-
-def _all_designs(url: str) -> list[dict[str, Any]]:
-    out: list[dict[str, Any]] = []
-    cursor = None
-    with httpx.Client(base_url=url, timeout=10) as c:
-        while True:
-            page = c.get("/v1/designs", params={"limit": 100, **({"cursor": cursor} if cursor
-                                                                  else {})}).json()
-            out += page["data"]
-            cursor = page["next_cursor"]
-            if not cursor:
-                return out
 
 
 def test_kill_9_while_running_then_restart_finishes_all_ten(tmp_path: Path) -> None:
@@ -52,7 +38,7 @@ def test_kill_9_while_running_then_restart_finishes_all_ten(tmp_path: Path) -> N
         assert [d["status"] for d in designs] == ["succeeded"] * 10
         assert sorted(d["result"]["tag"] for d in designs) == sorted(str(i) for i in range(10))
         assert max(d["attempts"] for d in designs) == 2  # the interrupted ones ran again
-        assert len(_all_designs(again.url)) == 10  # none lost, none stored twice
+        assert len(all_designs(again.url)) == 10  # none lost, none stored twice
 
 
 def test_twenty_clients_posting_at_once(tmp_path: Path) -> None:
@@ -72,7 +58,7 @@ def test_twenty_clients_posting_at_once(tmp_path: Path) -> None:
         designs = wait_finished(server.url, ids, timeout=60)
         assert all(d["status"] == "succeeded" for d in designs)
         assert sorted(d["result"]["tag"] for d in designs) == sorted(str(i) for i in range(20))
-        assert len(_all_designs(server.url)) == 20
+        assert len(all_designs(server.url)) == 20
         # A worker that just stored its design must not be mistaken for one whose design
         # was cancelled (a race once restarted workers under load): the same two
         # processes run everything.
