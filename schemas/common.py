@@ -7,9 +7,10 @@ in fields whose names end in ``_deg``; solvers convert them to radians once.
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic_core import InitErrorDetails, PydanticCustomError
 
 GRAVITY_DEFAULT = 9.81
 """Standard gravity [m/s^2] used when a request does not give one."""
@@ -19,6 +20,20 @@ class Model(BaseModel):
     """Base for all schemas: unknown fields and non-finite numbers are rejected."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True)
+
+
+def field_error(
+    loc: tuple[str | int, ...], code: str, message: str, value: Any, *, title: str = "Model"
+) -> ValidationError:
+    """A ValidationError whose ``loc`` names the offending field, relative to the model.
+
+    The one way a cross-field check (a ``model_validator``) reports its failure: a plain
+    ``ValueError`` raised there is located at the whole model, so the API's 422 could
+    only point at ``/problem``; this one points at the field (``/problem/spring/rate``).
+    """
+    return ValidationError.from_exception_data(
+        title, [InitErrorDetails(type=PydanticCustomError(code, message), loc=loc, input=value)]
+    )
 
 
 # Reusable constrained numbers. Each says its unit in the description so that the

@@ -15,10 +15,9 @@ frames (see the API contract, ``shared/contract/README.md``):
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
-from pydantic import Field, ValidationError, model_validator
-from pydantic_core import InitErrorDetails, PydanticCustomError
+from pydantic import Field, model_validator
 
 from schemas.common import (
     GRAVITY_DEFAULT,
@@ -31,6 +30,7 @@ from schemas.common import (
     PositiveMass,
     ResultBase,
     Vec3,
+    field_error,
 )
 
 MAX_LINKS = 8
@@ -41,14 +41,6 @@ MAX_SAMPLES = 20_000
 Vec2List = Annotated[
     list[Coordinate], Field(min_length=2, max_length=2, description="[x, y] in metres.")
 ]
-
-
-def _fail(loc: tuple[str | int, ...], code: str, message: str, value: Any) -> ValidationError:
-    """A ValidationError whose ``loc`` names the offending field (relative to the model)."""
-    return ValidationError.from_exception_data(
-        "SpringFitProblem",
-        [InitErrorDetails(type=PydanticCustomError(code, message), loc=loc, input=value)],
-    )
 
 
 # --------------------------------------------------------------------------- bounds
@@ -63,7 +55,7 @@ class Interval(Model):
     @model_validator(mode="after")
     def _ordered(self) -> Interval:
         if self.min > self.max:
-            raise _fail(("min",), "bounds_cross", "min is above max", self.min)
+            raise field_error(("min",), "bounds_cross", "min is above max", self.min)
         return self
 
 
@@ -213,7 +205,7 @@ class FitSpring(Model):
     @model_validator(mode="after")
     def _one_kind(self) -> FitSpring:
         if self.attachment is not None and self.candidates is not None:
-            raise _fail(
+            raise field_error(
                 ("candidates",), "both", "give attachment or candidates, not both", None
             )
         return self
@@ -231,7 +223,8 @@ class JointRange(Model):
     @model_validator(mode="after")
     def _ordered(self) -> JointRange:
         if self.min_deg > self.max_deg:
-            raise _fail(("min_deg",), "bounds_cross", "min_deg is above max_deg", self.min_deg)
+            raise field_error(("min_deg",), "bounds_cross", "min_deg is above max_deg",
+                              self.min_deg)
         return self
 
 
@@ -259,14 +252,14 @@ class Workspace(Model):
     def _grid(self) -> Workspace:
         if self.grid is not None:
             if len(self.grid) != len(self.joints):
-                raise _fail(("grid",), "grid_size", "one grid count per joint", self.grid)
+                raise field_error(("grid",), "grid_size", "one grid count per joint", self.grid)
             total = 1
             for i, g in enumerate(self.grid):
                 if not 1 <= g <= 2000:
-                    raise _fail(("grid", i), "grid_count", "grid counts are 1..2000", g)
+                    raise field_error(("grid", i), "grid_count", "grid counts are 1..2000", g)
                 total *= g
             if total > MAX_SAMPLES:
-                raise _fail(("grid",), "grid_large", f"at most {MAX_SAMPLES} postures", total)
+                raise field_error(("grid",), "grid_large", f"at most {MAX_SAMPLES} postures", total)
         return self
 
 
@@ -333,15 +326,15 @@ class SpringFitProblem(Model):
         mech = self.mechanism
         n = _joint_count(mech)
         if len(self.workspace.joints) != n:
-            raise _fail(
+            raise field_error(
                 ("workspace", "joints"), "joint_count", f"the mechanism has {n} joints",
                 len(self.workspace.joints),
             )
         if self.objective == "min_stiffness" and self.residual_bound is None:
-            raise _fail(("residual_bound",), "missing", "min_stiffness needs a bound", None)
+            raise field_error(("residual_bound",), "missing", "min_stiffness needs a bound", None)
         for i, spring in enumerate(self.springs):
             if spring.between is not None and not isinstance(mech, FitPlanarArm):
-                raise _fail(("springs", i, "between"), "not_planar",
+                raise field_error(("springs", i, "between"), "not_planar",
                             "`between` is for planar arms", spring.between)
             if spring.attachment is not None:
                 _check_attachment(mech, spring.attachment, ("springs", i, "attachment"))
@@ -350,20 +343,21 @@ class SpringFitProblem(Model):
                     _check_attachment(mech, cand, ("springs", i, "candidates", c))
             elif isinstance(mech, FitPlanarArm):
                 if spring.between is None:
-                    raise _fail(
+                    raise field_error(
                         ("springs", i, "between"), "missing",
                         "a planar spring needs an attachment, candidates or `between`", None,
                     )
                 u, v = spring.between
                 if not 1 <= u < v <= n + 1:
-                    raise _fail(("springs", i, "between"), "off_link",
+                    raise field_error(("springs", i, "between"), "off_link",
                                 f"need 1 <= u < v <= {n + 1}", spring.between)
                 if any(s.attachment is not None or s.candidates is not None
                        for s in self.springs):
-                    raise _fail(("springs", i, "between"), "mixed",
+                    raise field_error(("springs", i, "between"), "mixed",
                                 "the planar_arm start needs every spring by `between`", None)
             elif spring.link is not None and spring.link > n:
-                raise _fail(("springs", i, "link"), "off_link", f"there are {n} links", spring.link)
+                raise field_error(("springs", i, "link"), "off_link", f"there are {n} links",
+                                  spring.link)
         return self
 
 
@@ -385,17 +379,18 @@ def _check_attachment(
 
     if isinstance(mech, FitLink):
         if not isinstance(att, LinkAttachment):
-            raise _fail(loc, "wrong_kind", "a link spring has `base` and `point`", None)
+            raise field_error(loc, "wrong_kind", "a link spring has `base` and `point`", None)
         # Link frame: the link runs along +y; "on the link" = within one length of it.
         if _segment_distance((att.point[1], att.point[0]), mech.length) > mech.length:
-            raise _fail((*loc, "point"), "off_link", "the point is off the link", att.point)
+            raise field_error((*loc, "point"), "off_link", "the point is off the link", att.point)
     elif isinstance(mech, FitPlanarArm):
         if not isinstance(att, PlanarAttachment):
-            raise _fail(loc, "wrong_kind", "a planar spring has between, a, alpha, b, beta", None)
+            raise field_error(loc, "wrong_kind",
+                              "a planar spring has between, a, alpha, b, beta", None)
         n = len(mech.links) + 1
         u, v = att.between
         if not 1 <= u < v <= n:
-            raise _fail(
+            raise field_error(
                 (*loc, "between"), "off_link", f"need 1 <= u < v <= {n}", att.between
             )
         for end, link, dist, ang, origin_distal in (
@@ -408,19 +403,19 @@ def _check_attachment(
             x = dist * math.cos(math.radians(ang)) + (r if origin_distal else 0.0)
             y = dist * math.sin(math.radians(ang))
             if _segment_distance((x, y), r) > r:
-                raise _fail((*loc, end), "off_link", f"the point is off link {link}", dist)
+                raise field_error((*loc, end), "off_link", f"the point is off link {link}", dist)
     else:
         if not isinstance(att, SphericalAttachment):
-            raise _fail(loc, "wrong_kind", "a spherical spring has link, base_point, attachment",
-                        None)
+            raise field_error(loc, "wrong_kind",
+                              "a spherical spring has link, base_point, attachment", None)
         n = len(mech.links)
         if att.link > n:
-            raise _fail((*loc, "link"), "off_link", f"there are {n} links", att.link)
+            raise field_error((*loc, "link"), "off_link", f"there are {n} links", att.link)
         body = mech.links[att.link - 1]
         reach = body.reach if body.reach is not None else 2 * math.hypot(*body.com) + 0.05
         if math.hypot(*att.attachment) > reach:
-            raise _fail((*loc, "attachment"), "off_link", f"farther than {reach:.3g} m from O",
-                        att.attachment)
+            raise field_error((*loc, "attachment"), "off_link",
+                              f"farther than {reach:.3g} m from O", att.attachment)
 
 
 # --------------------------------------------------------------------------- result
