@@ -1,28 +1,26 @@
-"""The API contract's example requests (``../shared/contract/examples`` beside the repo).
+"""The example requests the repo carries (``examples/`` at its root, one per problem type).
 
-Every test and benchmark that reads them goes through here, so the location is
-written once. A missing folder is an error, never an empty (skipped) parametrization.
+Every test and benchmark that reads them goes through here, so the location is written
+once. Nothing reads outside the repo: ``../shared/contract/`` is only compared with, in
+``tests/test_examples.py``, when it is there.
 """
 
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 from typing import Any
 
-EXAMPLES = Path(os.environ.get(
-    "EQUIPOISE_CONTRACT_EXAMPLES",
-    Path(__file__).resolve().parents[2] / "shared" / "contract" / "examples",
-))
+ROOT = Path(__file__).resolve().parents[1]
+EXAMPLES = ROOT / "examples"
 
 
 def examples() -> dict[str, dict[str, Any]]:
     """Every example request (a POST /v1/designs body), by file name."""
-    if not EXAMPLES.is_dir():
-        raise FileNotFoundError(f"contract examples not found at {EXAMPLES} "
-                                "(set EQUIPOISE_CONTRACT_EXAMPLES)")
-    return {p.name: json.loads(p.read_text()) for p in sorted(EXAMPLES.glob("*.json"))}
+    found = {p.name: json.loads(p.read_text()) for p in sorted(EXAMPLES.glob("*.json"))}
+    if not found:
+        raise FileNotFoundError(f"no example requests in {EXAMPLES}")
+    return found
 
 
 def example(name: str) -> dict[str, Any]:
