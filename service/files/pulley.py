@@ -19,7 +19,7 @@ from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyR
 from service.files import Available, File, FileUnavailable, Renderer
 from service.files.plot import figure, svg
 from solvers.pulley import statics
-from solvers.pulley.design import setup_of
+from solvers.pulley.synthesis import setup_of
 
 
 def _pulley(result: BaseModel) -> PulleyResult:

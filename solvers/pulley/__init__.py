@@ -1,9 +1,16 @@
 """Pulley synthesis (Endo 2010): a spring and a non-circular pulley producing a torque profile.
 
-``solve(problem)`` dispatches on ``problem.method`` as ``scipy.optimize.minimize`` does:
-``"envelope"`` (default, exact: :mod:`solvers.pulley.envelope`) or ``"endo2010"`` (the
-paper's polygon, :mod:`solvers.pulley.polygon`). ``solve_five_bar`` decomposes a
-linkage into one equivalent pendulum per joint (eq. 8, :mod:`solvers.pulley.five_bar`).
+Three problem types, each solved in its own module and re-exported here:
+
+* ``pulley``: :func:`solve_pulley` (:mod:`solvers.pulley.synthesis`) dispatches on
+  ``problem.method`` as ``scipy.optimize.minimize`` does: ``"envelope"`` (default, exact:
+  :mod:`solvers.pulley.envelope`) or ``"endo2010"`` (the paper's polygon,
+  :mod:`solvers.pulley.polygon`);
+* ``five_bar``: :func:`solve_five_bar` (:mod:`solvers.pulley.five_bar`) decomposes a
+  linkage into one equivalent pendulum per joint (eq. 8);
+* ``pulley_design``: :func:`solve_pulley_design` (:mod:`solvers.pulley.design_search`)
+  searches spring, count, boundary state and anchor, evaluating many designs at once
+  (:mod:`solvers.pulley.evaluate`).
 """
 
 from __future__ import annotations
@@ -18,23 +25,14 @@ from schemas.pulley import (
     PulleyResult,
 )
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
-from solvers.progress import Progress, no_progress
-from solvers.pulley.design import REASONS, solve_endo2010, solve_envelope
+from solvers.pulley.design_search import solve_pulley_design
 from solvers.pulley.five_bar import solve_five_bar
-from solvers.pulley.optimize import solve_pulley_design
+from solvers.pulley.synthesis import REASONS, solve_pulley
 from solvers.registry import Solver
 
-__all__ = ["REASONS", "SOLVERS", "solve", "solve_five_bar", "solve_pulley_design"]
+__all__ = ["REASONS", "SOLVERS", "solve_five_bar", "solve_pulley", "solve_pulley_design"]
 
 VERSION = "1.0.0"
-
-_METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
-
-
-def solve(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
-    """Design the pulley with ``problem.method``; never raises for a valid request."""
-    return _METHODS[problem.method](problem, progress=progress)
-
 
 def _profile_points(p: PulleyProblem | JointPulley, prefix: str = "") -> tuple[str, int]:
     """Points of the profile a request asks for: ``points``, or the paper's angle steps."""
@@ -59,7 +57,7 @@ def _design_sizes(problem: PulleyDesignProblem) -> dict[str, tuple[str, int]]:
 
 
 SOLVERS = [
-    Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve,
+    Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve_pulley,
            version=VERSION,
            summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II).",
            sizes=_pulley_sizes),

@@ -32,6 +32,7 @@ from schemas.pulley import (
     PulleyProblem,
 )
 from solvers.progress import Progress, no_progress
+from solvers.pulley.synthesis import solve_pulley
 from solvers.verify import residual_verification
 
 Array = NDArray[np.float64]
@@ -81,8 +82,6 @@ def gradient_check(masses: Array, c: Array, coeff: Array, g: float, samples: int
 
 def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress) -> FiveBarResult:
     """Equivalent pendulum per joint (eq. 8), checked by the potential, each with its pulley."""
-    from solvers.pulley import solve  # the pulley solver, for joints that ask for a pulley
-
     if problem.point_masses is None:
         assert problem.masses is not None and problem.lengths is not None
         masses = np.asarray(problem.masses, dtype=float)
@@ -116,7 +115,7 @@ def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress)
                 boundary=spec.boundary, gravity=g,
                 **spec.model_dump(include={"method", "points", "step_deg", "springs_in_parallel",
                                            "cable_thickness", "tolerance"}))
-            pulley = solve(sub)
+            pulley = solve_pulley(sub)
             if not pulley.feasible:
                 reasons.append(f"joint {j + 1}: {pulley.reason}")
         joints.append(FiveBarJoint(coefficient=float(cj),

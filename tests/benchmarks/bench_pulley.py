@@ -11,7 +11,7 @@ from __future__ import annotations
 from typing import Any
 
 from schemas.pulley import PulleyProblem
-from solvers.pulley import solve
+from solvers.pulley import solve_pulley
 from tests import contract
 from tests.benchmarks.report import best_of, report
 
@@ -30,9 +30,9 @@ def main() -> None:
     rows = []
     for name, update in cases:
         problem = base.model_copy(update=update)
-        result = solve(problem)
+        result = solve_pulley(problem)
         assert result.verification is not None
-        t = best_of(lambda problem=problem: solve(problem), repeat=15)
+        t = best_of(lambda problem=problem: solve_pulley(problem), repeat=15)
         rows.append({"case": name, "ms_per_design": t * 1e3,
                      "max_residual": result.verification.max_residual,
                      "rms_residual": result.verification.rms_residual,

@@ -20,9 +20,9 @@ import numpy as np
 
 from schemas.pulley import LinearSpring
 from schemas.pulley_design import PulleyDesignProblem
+from solvers.pulley import solve_pulley_design
 from solvers.pulley.approx import best_convex
 from solvers.pulley.catalogue import synthetic_catalogue
-from solvers.pulley.optimize import solve_pulley_design
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
 from tests.benchmarks.report import best_of, report

@@ -11,7 +11,7 @@ import pytest
 
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
 from service.files import FileUnavailable, file_names, render
-from solvers.pulley.optimize import solve_pulley_design
+from solvers.pulley import solve_pulley_design
 from tests.solvers.pulley.conftest import SPRING
 
 

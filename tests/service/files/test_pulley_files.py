@@ -11,14 +11,14 @@ from ezdxf import units
 
 from schemas.pulley import FiveBarProblem, PulleyProblem
 from service.files import FileUnavailable, file_names, render
-from solvers.pulley import solve, solve_five_bar
+from solvers.pulley import solve_five_bar, solve_pulley
 from tests.solvers.pulley.conftest import SPRING, example, pulley_request
 
 
 @pytest.fixture(scope="module", params=["pulley-endo2010-inverted", "pulley-endo2010-ordinary"])
 def design(request: pytest.FixtureRequest) -> tuple[PulleyProblem, object]:
     problem = PulleyProblem.model_validate(example(request.param))
-    return problem, solve(problem)
+    return problem, solve_pulley(problem)
 
 
 def test_pulley_file_names() -> None:
@@ -62,7 +62,7 @@ def test_svgs(design: tuple[PulleyProblem, object], name: str) -> None:
 def test_infeasible_at_boundary_has_no_profile() -> None:
     problem = PulleyProblem.model_validate(pulley_request(
         range_deg=[25.0, 90.0], boundary={"theta_deg": 25.0, "extension": 0.0}))
-    result = solve(problem)
+    result = solve_pulley(problem)
     assert not result.feasible and not result.pitch_curve
     with pytest.raises(FileUnavailable):
         render("pulley", "profile.dxf", problem, result)

@@ -8,9 +8,8 @@ import pytest
 
 from schemas.pulley import LinearSpring, PulleyProblem
 from schemas.pulley_design import PulleyDesignProblem
-from solvers.pulley import envelope, solve
+from solvers.pulley import envelope, solve_pulley, solve_pulley_design
 from solvers.pulley.approx import Model, Outcome, best_convex, subproblem, to_schema
-from solvers.pulley.optimize import solve_pulley_design
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
 from tests.solvers.pulley.conftest import SPRING, pulley_request
@@ -88,7 +87,7 @@ def test_below_the_convexity_limit() -> None:
     """10-90 deg starts below the 15.77 deg limit: the exact design fails there, the
     approximation is convex, and its residual is reported in N m and as a fraction."""
     req = pulley_request(range_deg=[10.0, 90.0], boundary={"theta_deg": 10.0, "extension": 0.0})
-    exact = solve(PulleyProblem.model_validate(req))
+    exact = solve_pulley(PulleyProblem.model_validate(req))
     assert not exact.feasible and exact.failure is not None
     assert exact.failure.condition == "not_convex"
     o = approximate((10.0, 90.0))
@@ -108,7 +107,7 @@ def test_below_the_convexity_limit() -> None:
 def test_hub_larger_than_the_exact_smallest_radius() -> None:
     """A 40 mm hub: the exact profiles' smallest moment arm on 18-90 deg is smaller."""
     req = pulley_request()
-    exact = solve(PulleyProblem.model_validate(req))
+    exact = solve_pulley(PulleyProblem.model_validate(req))
     assert min(exact.samples.moment_arm) < 0.04
     o = approximate((18.0, 90.0), hub=0.04)
     assert o.h.min() >= 0.04 - 1e-9

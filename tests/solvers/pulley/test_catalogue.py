@@ -9,9 +9,9 @@ import pytest
 from pydantic import ValidationError
 
 from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
+from solvers.pulley import solve_pulley_design
 from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
-from solvers.pulley.optimize import solve_pulley_design
-from tests.solvers.pulley.test_search import _residual_with
+from tests.solvers.pulley.test_design_search import _residual_with
 
 HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
           "outer_diameter [mm],mass [g]")

@@ -10,8 +10,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from schemas.pulley import FiveBarProblem, PulleyProblem
-from solvers.pulley import envelope, solve, solve_five_bar
-from solvers.pulley.design import setup_of
+from solvers.pulley import envelope, solve_five_bar, solve_pulley
+from solvers.pulley.synthesis import setup_of
 from tests.solvers.pulley.conftest import example, pulley_request
 
 
@@ -23,7 +23,7 @@ def _assert_feasible(res: object) -> None:
 @pytest.mark.parametrize("method", ["envelope", "endo2010"])
 def test_endo2010_inverted_18_90(method: str) -> None:
     """Sec. II.C: 0.5 kg at 0.5 m, ACM12-100, the inverted range 18-90 deg is feasible."""
-    res = solve(PulleyProblem.model_validate(pulley_request(method=method)))
+    res = solve_pulley(PulleyProblem.model_validate(pulley_request(method=method)))
     _assert_feasible(res)
     assert res.range_deg[0] <= 18.0 + 1e-9 and res.range_deg[1] >= 90.0 - 1e-9
     # the stroke used follows from the energy: k x^2/2 + F0 x = m g l (cos 18 - cos 90)
@@ -40,7 +40,7 @@ def test_endo2010_ordinary_90_169(method: str) -> None:
     """Sec. II.C: the ordinary range 90-169 deg, starting at full stroke at 169 deg."""
     req = pulley_request(range_deg=[90.0, 169.0],
                          boundary={"theta_deg": 169.0, "extension": 0.07521}, method=method)
-    res = solve(PulleyProblem.model_validate(req))
+    res = solve_pulley(PulleyProblem.model_validate(req))
     _assert_feasible(res)
     assert res.energy_left == pytest.approx(0.0, abs=1e-9)  # full stroke at 169 deg
     # beyond 169 deg the spring would overstretch: the valid interval ends there
@@ -50,7 +50,7 @@ def test_endo2010_ordinary_90_169(method: str) -> None:
 def test_endo2010_ordinary_beyond_169_is_overstretched() -> None:
     req = pulley_request(range_deg=[90.0, 175.0],
                          boundary={"theta_deg": 169.0, "extension": 0.07521})
-    res = solve(PulleyProblem.model_validate(req))
+    res = solve_pulley(PulleyProblem.model_validate(req))
     assert not res.feasible
     assert res.failure is not None and res.failure.condition == "overstretched"
     assert res.failure.theta_deg == pytest.approx(169.0, abs=1e-3)
@@ -76,8 +76,8 @@ def test_endo2010_j1_lower_limit_14_5() -> None:
     c = 2 * 1150 * 1.18 * 9.81 * 0.5 / (2 * 14.71) ** 2
     closed = np.rad2deg(np.arccos((-1 + np.sqrt(1 + 4 * c**2)) / (2 * c)))
     assert closed == pytest.approx(14.5, abs=0.05)
-    assert solve(_j1(14.6)).feasible
-    low = solve(_j1(14.45))
+    assert solve_pulley(_j1(14.6)).feasible
+    low = solve_pulley(_j1(14.45))
     assert not low.feasible and low.failure is not None
     assert low.failure.condition == "not_convex"
     # the limit itself, from the solver's own convexity margin (bisection on theta_b)
@@ -90,8 +90,8 @@ def test_endo2010_j1_lower_limit_14_5() -> None:
     assert hi == pytest.approx(closed, abs=1e-6)
     # the limit does not depend on the anchor distance (rho_c = r + r'' = 0 where r' = 0)
     for y in (-0.15, -0.3):
-        assert solve(_j1(closed + 0.01, y)).feasible
-        assert solve(_j1(closed - 0.01, y)).failure.condition == "not_convex"  # type: ignore[union-attr]
+        assert solve_pulley(_j1(closed + 0.01, y)).feasible
+        assert solve_pulley(_j1(closed - 0.01, y)).failure.condition == "not_convex"  # type: ignore[union-attr]
 
 
 def test_endo2010_single_inverted_lower_limit() -> None:
@@ -100,10 +100,10 @@ def test_endo2010_single_inverted_lower_limit() -> None:
     closed = np.rad2deg(np.arccos((-1 + np.sqrt(1 + 4 * c**2)) / (2 * c)))
     req = pulley_request(range_deg=[closed + 0.02, 90.0],
                          boundary={"theta_deg": closed + 0.02, "extension": 0.0})
-    assert solve(PulleyProblem.model_validate(req)).feasible
+    assert solve_pulley(PulleyProblem.model_validate(req)).feasible
     req = pulley_request(range_deg=[closed - 0.02, 90.0],
                          boundary={"theta_deg": closed - 0.02, "extension": 0.0})
-    assert solve(PulleyProblem.model_validate(req)).failure.condition == "not_convex"  # type: ignore[union-attr]
+    assert solve_pulley(PulleyProblem.model_validate(req)).failure.condition == "not_convex"  # type: ignore[union-attr]
 
 
 def _fig7_potential(m: np.ndarray, L: dict[str, float], t1: float, t2: float) -> float:
@@ -154,7 +154,7 @@ def test_endo2010_polygon_second_order() -> None:
     steps = np.array([4.0, 2.0, 1.0, 0.5])
     errs_x, errs_r = [], []
     for s in steps:
-        poly = solve(exact.model_copy(update={"method": "endo2010", "step_deg": float(s)}))
+        poly = solve_pulley(exact.model_copy(update={"method": "endo2010", "step_deg": float(s)}))
         th = np.deg2rad(np.array(poly.samples.theta_deg))
         ref = envelope.pitch(setup, th)
         # the extension and the cable line's distance from O at the design angles
@@ -169,7 +169,7 @@ def test_envelope_residual_falls_with_points() -> None:
     """The independent statics residual of the envelope falls as 1/N^2."""
     base = PulleyProblem.model_validate(pulley_request())
     ns = np.array([100, 200, 400, 800])
-    res = [solve(base.model_copy(update={"points": int(n)})).verification.max_residual  # type: ignore[union-attr]
+    res = [solve_pulley(base.model_copy(update={"points": int(n)})).verification.max_residual  # type: ignore[union-attr]
            for n in ns]
     assert all(b < a for a, b in itertools.pairwise(res))
     slope = np.polyfit(np.log(ns), np.log(res), 1)[0]

@@ -8,15 +8,15 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from schemas.pulley import PulleyProblem, PulleyResult
-from solvers.pulley import REASONS, envelope, solve
-from solvers.pulley.design import setup_of
+from solvers.pulley import REASONS, envelope, solve_pulley
+from solvers.pulley.synthesis import setup_of
 from tests.solvers.pulley.conftest import SPRING, example, pulley_request
 
 
 @pytest.mark.parametrize("name", ["pulley-endo2010-inverted", "pulley-endo2010-ordinary"])
 def test_contract_examples_verify(name: str) -> None:
     problem = PulleyProblem.model_validate(example(name))
-    res = solve(problem)
+    res = solve_pulley(problem)
     assert res.feasible and res.verification is not None and res.verification.passed
     assert res.verification.max_residual <= problem.tolerance
     dumped = res.model_dump(mode="json")
@@ -65,10 +65,10 @@ def test_pitch_points_lie_on_their_cable_lines() -> None:
 
 def test_negative_torque_runs_on_the_right() -> None:
     """The mirror image (arm at -90..-18 deg, tau < 0): cable on the other side, verified."""
-    left = solve(PulleyProblem.model_validate(pulley_request()))
+    left = solve_pulley(PulleyProblem.model_validate(pulley_request()))
     req = pulley_request(range_deg=[-90.0, -18.0],
                          boundary={"theta_deg": -18.0, "extension": 0.0})
-    right = solve(PulleyProblem.model_validate(req))
+    right = solve_pulley(PulleyProblem.model_validate(req))
     assert right.feasible and right.side == "right" and right.cable_torque == "clockwise"
     assert right.verification is not None and right.verification.passed
     # the mirror image x -> -x of the left design, traversed the other way
@@ -79,7 +79,7 @@ def test_negative_torque_runs_on_the_right() -> None:
 
 def test_table_torque_and_spring_match_closed_forms() -> None:
     """A fine table of m g l sin(theta) and of k x + F0 reproduce the closed-form design."""
-    ref = solve(PulleyProblem.model_validate(pulley_request(points=300)))
+    ref = solve_pulley(PulleyProblem.model_validate(pulley_request(points=300)))
     th = np.linspace(10, 100, 400)
     ext = np.linspace(0, 0.07521, 200)
     req = pulley_request(
@@ -87,7 +87,7 @@ def test_table_torque_and_spring_match_closed_forms() -> None:
         torque={"type": "table", "theta_deg": th.tolist(),
                 "torque": (0.5 * 9.81 * 0.5 * np.sin(np.deg2rad(th))).tolist()},
         spring={"type": "table", "extension": ext.tolist(), "force": (1150 * ext + 14.71).tolist()})
-    tab = solve(PulleyProblem.model_validate(req))
+    tab = solve_pulley(PulleyProblem.model_validate(req))
     assert tab.feasible, tab.reason
     assert np.array(tab.pitch_curve) == pytest.approx(np.array(ref.pitch_curve), abs=1e-7)
     assert tab.samples.extension == pytest.approx(ref.samples.extension, abs=1e-8)
@@ -97,14 +97,14 @@ def test_sum_of_profiles_is_one_profile() -> None:
     two = pulley_request(torque={"type": "sum", "terms": [
         {"type": "gravity", "mass": 0.25, "length": 0.5},
         {"type": "gravity", "mass": 0.125, "length": 1.0}]})
-    a = solve(PulleyProblem.model_validate(two))
-    b = solve(PulleyProblem.model_validate(pulley_request()))
+    a = solve_pulley(PulleyProblem.model_validate(two))
+    b = solve_pulley(PulleyProblem.model_validate(pulley_request()))
     assert np.array(a.pitch_curve) == pytest.approx(np.array(b.pitch_curve), abs=1e-12)
 
 
 def test_compensation_ratio_scales_the_torque() -> None:
     """ratio 1.25: a net lifting force of m g / 4 at the end (Sec. II.A's example)."""
-    res = solve(PulleyProblem.model_validate(pulley_request(
+    res = solve_pulley(PulleyProblem.model_validate(pulley_request(
         torque={"type": "gravity", "mass": 0.5, "length": 0.5, "ratio": 1.25},
         range_deg=[17.0, 60.0], boundary={"theta_deg": 17.0, "extension": 0.0})))
     th = np.deg2rad(np.array(res.samples.theta_deg))
@@ -114,7 +114,7 @@ def test_compensation_ratio_scales_the_torque() -> None:
 
 def test_overstretched_is_infeasible_with_angle() -> None:
     """18-150 deg: the stroke runs out where k x^2/2 + F0 x = E(x_max)."""
-    res = solve(PulleyProblem.model_validate(pulley_request(range_deg=[18.0, 150.0])))
+    res = solve_pulley(PulleyProblem.model_validate(pulley_request(range_deg=[18.0, 150.0])))
     assert not res.feasible and res.failure is not None
     assert res.failure.condition == "overstretched" and res.failure.side == "end"
     e_max = 0.5 * 1150 * 0.07521**2 + 14.71 * 0.07521
@@ -131,7 +131,7 @@ def test_torque_sign_change_needs_the_other_side() -> None:
                                  "torque": (2.0 * np.sin(np.deg2rad(th - 60.0))).tolist()},
                          range_deg=[50.0, 100.0], boundary={"theta_deg": 100.0, "extension": 0.05})
     problem = PulleyProblem.model_validate(req)
-    res = solve(problem)
+    res = solve_pulley(problem)
     # r = tau / F shrinks to zero at the sign change, so the profile stops being a valid
     # (convex, tangent) curve before 60 deg is reached; beyond it the torque margin is negative
     assert not res.feasible and res.failure is not None
@@ -151,7 +151,7 @@ def test_feasible_designs_verify(mass: float, y: float, points: int) -> None:
     req = pulley_request(torque={"type": "gravity", "mass": mass, "length": 0.5},
                          anchor={"x": 0.0, "y": y}, range_deg=[lower + 0.5, 80.0],
                          boundary={"theta_deg": lower + 0.5, "extension": 0.0}, points=points)
-    res = solve(PulleyProblem.model_validate(req))
+    res = solve_pulley(PulleyProblem.model_validate(req))
     if res.pitch_curve:
         assert res.verification is not None
         assert res.verification.max_residual < 50.0 / points**2
@@ -160,7 +160,8 @@ def test_feasible_designs_verify(mass: float, y: float, points: int) -> None:
 
 
 def test_cable_thickness_offsets_inward() -> None:
-    res = solve(PulleyProblem.model_validate(pulley_request(cable_thickness=0.002, points=200)))
+    res = solve_pulley(PulleyProblem.model_validate(pulley_request(cable_thickness=0.002,
+                                                                   points=200)))
     p, s = np.array(res.pitch_curve), np.array(res.surface_curve)
     assert np.hypot(*(p - s).T) == pytest.approx(0.001)
     assert np.all(np.hypot(*s.T) < np.hypot(*p.T))

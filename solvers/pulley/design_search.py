@@ -2,14 +2,14 @@ r"""``pulley_design``: the best spring, count, boundary state and anchor for the
 
 The paper tuned its structural parameters by hand (Endo 2010, Sec. II.C: "maximized
 by manually adjusting structural parameters by trial and error"). Here they are
-searched (:mod:`solvers.pulley.search` says which matter and why):
+searched (:mod:`solvers.pulley.evaluate` says which matter and why):
 
 1. screen every (spring, count) in closed form (stroke energy, hub and radius bounds
    of a linear spring at the extreme boundary states);
 2. evaluate the survivors on a grid of boundary states and anchor distances, all
    rows in one vectorized envelope evaluation per chunk;
 3. refine the best by zooming the grid and bisecting the range ends;
-4. design the winner with the exact envelope (:func:`solvers.pulley.design.solve_envelope`)
+4. design the winner with the exact envelope (:func:`solvers.pulley.synthesis.solve_envelope`)
    and verify it with the statics simulation, as every pulley design is.
 
 Where no exact profile meets a required range, :mod:`solvers.pulley.approx` finds the
@@ -37,10 +37,7 @@ from schemas.pulley_design import (
 from solvers.progress import Progress, no_progress
 from solvers.pulley import approx, statics
 from solvers.pulley.catalogue import Candidates, candidates, single, springs_of
-from solvers.pulley.design import REASONS as PULLEY_REASONS
-from solvers.pulley.design import setup_of, solve_envelope
-from solvers.pulley.profile import torque_profile
-from solvers.pulley.search import (
+from solvers.pulley.evaluate import (
     CODES,
     REASONS,
     BatchLaw,
@@ -54,7 +51,10 @@ from solvers.pulley.search import (
     runs,
     worst_tolerance_residual,
 )
+from solvers.pulley.profile import torque_profile
 from solvers.pulley.spring import spring_law
+from solvers.pulley.synthesis import REASONS as PULLEY_REASONS
+from solvers.pulley.synthesis import setup_of, solve_envelope
 
 Array = NDArray[np.float64]
 IntArray = NDArray[np.intp]

@@ -1,8 +1,9 @@
-r"""Pulley synthesis end to end: set up, synthesize (envelope or endo2010), verify, report.
+r"""Pulley synthesis end to end (type ``pulley``): set up, synthesize, verify, report.
 
-``solve_envelope`` and ``solve_endo2010`` are the two methods behind
-:func:`solvers.pulley.solve`; both return a :class:`schemas.pulley.PulleyResult`
-whose ``verification`` comes from :mod:`solvers.pulley.statics` only.
+:func:`solve_pulley` dispatches on ``problem.method`` to one of two methods,
+:func:`solve_envelope` (exact) and :func:`solve_endo2010` (the paper's polygon);
+both return a :class:`schemas.pulley.PulleyResult` whose ``verification`` comes from
+:mod:`solvers.pulley.statics` only.
 """
 
 from __future__ import annotations
@@ -228,3 +229,11 @@ def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) 
                    rho_c=_curvature_radius_of_polygon(verts), verification=ver,
                    notes=["endo2010: the pitch curve is the polygon C_1..C_n (Sec. II.B); "
                           "samples are at the design angles, one more than the vertices"])
+
+
+_METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
+
+
+def solve_pulley(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+    """Design the pulley with ``problem.method``; never raises for a valid request."""
+    return _METHODS[problem.method](problem, progress=progress)
