@@ -6,8 +6,8 @@ from typing import Any
 
 from fastapi.testclient import TestClient
 
+from tests.helpers.pulley import SPRING
 from tests.service.conftest import make_design
-from tests.solvers.pulley.conftest import SPRING
 
 PROBLEM: dict[str, Any] = {"type": "pulley_design",
                            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},

@@ -12,7 +12,7 @@ import pytest
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
 from service.files import FileUnavailable, file_names, render
 from solvers.pulley import solve_pulley_design
-from tests.solvers.pulley.conftest import SPRING
+from tests.helpers.pulley import SPRING
 
 
 def _problem(**over: Any) -> PulleyDesignProblem:
@@ -59,7 +59,7 @@ def test_profile_files_are_the_pulley_renderers(
     doc = ezdxf.read(io.StringIO(render("pulley_design", "profile.dxf", problem,
                                         result).content.decode()))
     pitch = next(e for e in doc.modelspace() if e.dxf.layer == "PITCH")
-    pts = np.array([p[:2] for p in pitch.get_points()])
+    pts = np.array([p[:2] for p in pitch.get_points()])  # type: ignore[attr-defined]  # LWPOLYLINE
     assert np.max(np.hypot(*pts.T)) == pytest.approx(result.design.max_radius * 1e3)  # type: ignore[operator]
 
 

@@ -12,7 +12,7 @@ from ezdxf import units
 from schemas.pulley import FiveBarProblem, PulleyProblem
 from service.files import FileUnavailable, file_names, render
 from solvers.pulley import solve_five_bar, solve_pulley
-from tests.solvers.pulley.conftest import SPRING, example, pulley_request
+from tests.helpers.pulley import SPRING, example, pulley_request
 
 
 @pytest.fixture(scope="module", params=["pulley-endo2010-inverted", "pulley-endo2010-ordinary"])
@@ -35,7 +35,7 @@ def test_profile_dxf_mm_layers_audit(design: tuple[PulleyProblem, object]) -> No
     layers = {e.dxf.layer for e in doc.modelspace()}
     assert {"PITCH", "SURFACE", "PIVOT"} <= layers
     pitch = next(e for e in doc.modelspace() if e.dxf.layer == "PITCH")
-    pts = np.array([p[:2] for p in pitch.get_points()])
+    pts = np.array([p[:2] for p in pitch.get_points()])  # type: ignore[attr-defined]  # LWPOLYLINE
     # millimetres: the pitch curve's largest radius, from the result in metres
     assert np.max(np.hypot(*pts.T)) == pytest.approx(result.max_radius * 1e3, rel=1e-9)  # type: ignore[attr-defined]
 

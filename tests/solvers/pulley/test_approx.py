@@ -12,7 +12,7 @@ from solvers.pulley import envelope, solve_pulley, solve_pulley_design
 from solvers.pulley.approx import Model, Outcome, best_convex, subproblem, to_schema
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
-from tests.solvers.pulley.conftest import SPRING, pulley_request
+from tests.helpers.pulley import SPRING, pulley_request
 
 PROFILE = gravity_profile(0.5 * 0.5, 9.81)  # the paper's 0.5 kg at 0.5 m
 LAW = spring_law(LinearSpring.model_validate(SPRING))
@@ -61,7 +61,7 @@ def test_jacobian_matches_finite_differences() -> None:
 
 def test_subproblem_is_dpp() -> None:
     prob, *_ = subproblem(40, 0.01, 1.0, 0.2, 0.0, 0.0, 0.07, (0.3, 1.5), 0.1)
-    assert prob.is_dcp(dpp=True)
+    assert prob.is_dcp(dpp=True)  # type: ignore[call-arg]  # the stub lacks dpp
     assert isinstance(prob.objective, cp.Minimize)
 
 

@@ -11,7 +11,7 @@ from pydantic import ValidationError
 from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
 from solvers.pulley import solve_pulley_design
 from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
-from tests.solvers.pulley.test_design_search import _residual_with
+from tests.helpers.pulley import residual_with
 
 HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
           "outer_diameter [mm],mass [g]")
@@ -154,4 +154,4 @@ def test_most_robust_spring_beats_the_widest_choice() -> None:
         {"name": "example"}, objective="widest_range")))
     assert robust.feasible and widest.feasible
     for f in (0.9, 1.1):
-        assert _residual_with(robust, f, (18, 90)) < 0.99 * _residual_with(widest, f, (18, 90))
+        assert residual_with(robust, f, (18, 90)) < 0.99 * residual_with(widest, f, (18, 90))

@@ -12,10 +12,10 @@ from pydantic import ValidationError
 
 from schemas.pulley import LinearSpring
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
-from solvers.pulley import solve_pulley_design, statics
+from solvers.pulley import solve_pulley_design
 from solvers.pulley.spring import spring_law
-from solvers.pulley.synthesis import setup_of
-from tests.solvers.pulley.conftest import SPRING
+from tests.helpers import assert_verified
+from tests.helpers.pulley import SPRING, residual_with
 
 
 def design_request(**over: Any) -> dict[str, Any]:
@@ -41,17 +41,11 @@ def closed_limit(n: int, mass: float) -> float:
     return float(np.rad2deg(np.arccos((-1 + np.sqrt(1 + 4 * c**2)) / (2 * c))))
 
 
-def _verified(res: PulleyDesignResult) -> None:
-    assert res.feasible, res.reason
-    assert res.design is not None and res.design.feasible, res.design and res.design.reason
-    assert res.verification is not None and res.verification.passed
-    assert res.design.verification is not None and res.design.verification.passed
-
-
 def test_endo2010_inverted_widest_at_least_18_90() -> None:
     """Sec. II.C tuned 18-90 deg by hand; the optimizer finds at least as wide an inverted range."""
     res = solve(within_deg=[0.0, 90.0])
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
     assert lo >= 0.0 and hi <= 90.0
     assert hi - lo >= 72.0
@@ -62,7 +56,8 @@ def test_endo2010_inverted_widest_at_least_18_90() -> None:
 def test_endo2010_ordinary_widest_at_least_90_169(state: str) -> None:
     """Sec. II.C tuned 90-169 deg (full stroke at 169); the optimizer covers at least that."""
     res = solve(within_deg=[90.0, 180.0], spring_state=state)
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
     assert lo <= 90.0 + 1e-3 and hi >= 169.0
     assert res.design is not None and res.design.side == "left"
@@ -75,7 +70,8 @@ def test_endo2010_inverted_slack_start_finds_15_77() -> None:
     """With x = 0 at the range's start (the paper's boundary state) the range starts at the
     convexity limit, 15.77 deg, below the paper's 18 deg."""
     res = solve(within_deg=[0.0, 90.0], spring_state="free_length")
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
     assert lo == pytest.approx(closed_limit(1, 0.5), abs=0.01)
     assert hi == pytest.approx(90.0, abs=1e-3)
@@ -96,7 +92,8 @@ def test_endo2010_j1_lower_limit_14_5(distance: float) -> None:
     res = solve(torque={"type": "gravity", "mass": 1.18, "length": 0.5},
                 max_springs_in_parallel=2, within_deg=[0.0, 90.0], spring_state="free_length",
                 anchor={"distance": [distance, distance]})
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     assert res.springs_in_parallel == 2
     lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
     assert lo == pytest.approx(closed_limit(2, 1.18), abs=0.01)
@@ -126,7 +123,8 @@ def test_anchor_direction_chosen_for_clearance() -> None:
     """Among the allowed directions the one farthest from every arm direction is taken."""
     res = solve(within_deg=[0.0, 90.0], anchor={"distance": [0.2, 0.2],
                                                 "direction_deg": [-180.0, 0.0]})
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
     # the arm points at 90 - theta: from 90 - lo down to 0; the far side of the circle is
     # the direction opposite the middle of that arc
@@ -135,33 +133,20 @@ def test_anchor_direction_chosen_for_clearance() -> None:
     assert res.anchor_clearance_deg == pytest.approx(180.0 - 0.5 * (hi - lo), abs=0.3)
 
 
-def _residual_with(res: PulleyDesignResult, rate_factor: float, rng: tuple[float, float]
-                   ) -> float:
-    """Worst |spring torque - tau| [N m] over ``rng`` [deg], statics with the rate scaled."""
-    pp, d = res.design_problem, res.design
-    assert pp is not None and d is not None
-    setup = setup_of(pp)
-    th = np.deg2rad(np.linspace(rng[0], rng[1], 721))
-    assert isinstance(pp.spring, LinearSpring)
-    law = spring_law(pp.spring.model_copy(update={"rate": pp.spring.rate * rate_factor}),
-                     pp.springs_in_parallel)
-    torque, _ = statics.spring_torque(np.array(d.pitch_curve), setup.anchor, th, setup.sigma,
-                                      (setup.theta_b, setup.x_b), law.force)
-    return float(np.max(np.abs(torque - setup.profile(th))))
-
-
 def test_most_robust_beats_widest_under_rate_error() -> None:
     """Re-verified with k off by +-10 %, the robust design's worst residual over 18-90 deg is
     smaller than that of the widest design that covers 18-90 deg."""
     robust = solve(objective="most_robust", range_deg=[18.0, 90.0], rate_tolerance=0.1,
                    anchor={"distance": [0.1, 0.4]})
     widest = solve(range_deg=[18.0, 90.0], anchor={"distance": [0.1, 0.4]})
-    _verified(robust)
-    _verified(widest)
+    assert_verified(robust)
+    assert_verified(robust.design)
+    assert_verified(widest)
+    assert_verified(widest.design)
     assert robust.robustness is not None
     for f in (0.9, 1.1):
-        assert _residual_with(robust, f, (18, 90)) < _residual_with(widest, f, (18, 90))
-    worst = max(_residual_with(robust, f, (18, 90)) for f in (0.9, 1.1))
+        assert residual_with(robust, f, (18, 90)) < residual_with(widest, f, (18, 90))
+    worst = max(residual_with(robust, f, (18, 90)) for f in (0.9, 1.1))
     # the reported worst case is the statics simulation at the corners
     assert robust.robustness.worst_residual_abs == pytest.approx(worst, rel=2e-2)
     # first-order estimate of the search agrees with the simulation
@@ -200,7 +185,8 @@ def test_smallest_radius_is_the_smallest() -> None:
     and a cap just under it cannot be met exactly."""
     small = solve(objective="smallest_radius", range_deg=[18.0, 90.0],
                   anchor={"distance": [0.05, 0.4]})
-    _verified(small)
+    assert_verified(small)
+    assert_verified(small.design)
     assert small.design is not None and small.design.max_radius is not None
     assert small.objective_value == pytest.approx(small.design.max_radius, rel=1e-3)
     widest = solve(range_deg=[18.0, 90.0], anchor={"distance": [0.05, 0.4]})
@@ -214,7 +200,8 @@ def test_smallest_radius_is_the_smallest() -> None:
 def test_least_energy_stores_only_the_work() -> None:
     """The least peak energy over 18-90 deg is the work of gravity: the spring is slack at 18."""
     res = solve(objective="least_energy", range_deg=[18.0, 90.0])
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     work = 0.5 * 9.81 * 0.5 * np.cos(np.deg2rad(18.0))
     assert res.peak_energy == pytest.approx(work, rel=1e-3)
     assert res.design is not None
@@ -223,7 +210,8 @@ def test_least_energy_stores_only_the_work() -> None:
 
 def test_tradeoff_table_is_monotone() -> None:
     res = solve(within_deg=[0.0, 90.0], anchor={"distance": [0.1, 0.3]}, tradeoff_rows=8)
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     assert len(res.tradeoff) == 8
     caps = [r.max_radius for r in res.tradeoff]
     widths = [r.width_deg for r in res.tradeoff]
@@ -240,7 +228,8 @@ def test_tradeoff_table_is_monotone() -> None:
 def test_hub_and_max_radius_hold_on_the_design() -> None:
     res = solve(within_deg=[0.0, 90.0], hub_radius=0.03, max_radius=0.05,
                 anchor={"distance": [0.1, 0.3]})
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     assert res.design is not None
     assert min(res.design.samples.moment_arm) >= 0.03 * (1 - 1e-9)
     assert res.design.max_radius is not None and res.design.max_radius <= 0.05 * (1 + 1e-6)
@@ -250,7 +239,8 @@ def test_spring_body_on_cable_line() -> None:
     """With the spring body required on the free cable line, the line is long enough."""
     res = solve(within_deg=[0.0, 90.0], spring_on_cable=True, spring_free_length=0.1,
                 anchor={"distance": [0.1, 0.4]})
-    _verified(res)
+    assert_verified(res)
+    assert_verified(res.design)
     d, pp = res.design, res.design_problem
     assert d is not None and pp is not None
     pts = np.array(d.pitch_curve)
@@ -271,7 +261,8 @@ def test_every_design_returned_verifies(mass: float, length: float, distance: fl
                 max_springs_in_parallel=3, anchor={"distance": [distance, distance]},
                 within_deg=[0.0, 90.0], points=300)
     if res.feasible:
-        _verified(res)
+        assert_verified(res)
+        assert_verified(res.design)
         lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
         assert 0.0 <= lo < hi <= 90.0
     else:

@@ -12,19 +12,16 @@ from hypothesis import strategies as st
 from schemas.pulley import FiveBarProblem, PulleyProblem
 from solvers.pulley import envelope, solve_five_bar, solve_pulley
 from solvers.pulley.synthesis import setup_of
-from tests.solvers.pulley.conftest import example, pulley_request
-
-
-def _assert_feasible(res: object) -> None:
-    assert res.feasible, res.reason  # type: ignore[attr-defined]
-    assert res.verification is not None and res.verification.passed  # type: ignore[attr-defined]
+from tests.helpers import assert_verified
+from tests.helpers.pulley import example, pulley_request
 
 
 @pytest.mark.parametrize("method", ["envelope", "endo2010"])
 def test_endo2010_inverted_18_90(method: str) -> None:
     """Sec. II.C: 0.5 kg at 0.5 m, ACM12-100, the inverted range 18-90 deg is feasible."""
     res = solve_pulley(PulleyProblem.model_validate(pulley_request(method=method)))
-    _assert_feasible(res)
+    assert_verified(res)
+    assert res.range_deg is not None
     assert res.range_deg[0] <= 18.0 + 1e-9 and res.range_deg[1] >= 90.0 - 1e-9
     # the stroke used follows from the energy: k x^2/2 + F0 x = m g l (cos 18 - cos 90)
     work = 0.5 * 9.81 * 0.5 * np.cos(np.deg2rad(18))
@@ -41,10 +38,10 @@ def test_endo2010_ordinary_90_169(method: str) -> None:
     req = pulley_request(range_deg=[90.0, 169.0],
                          boundary={"theta_deg": 169.0, "extension": 0.07521}, method=method)
     res = solve_pulley(PulleyProblem.model_validate(req))
-    _assert_feasible(res)
+    assert_verified(res)
     assert res.energy_left == pytest.approx(0.0, abs=1e-9)  # full stroke at 169 deg
     # beyond 169 deg the spring would overstretch: the valid interval ends there
-    assert res.range_deg[1] == pytest.approx(169.0, abs=1e-6)
+    assert res.range_deg is not None and res.range_deg[1] == pytest.approx(169.0, abs=1e-6)
 
 
 def test_endo2010_ordinary_beyond_169_is_overstretched() -> None:

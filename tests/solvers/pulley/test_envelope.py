@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from schemas.pulley import PulleyProblem, PulleyResult
 from solvers.pulley import REASONS, envelope, solve_pulley
 from solvers.pulley.synthesis import setup_of
-from tests.solvers.pulley.conftest import SPRING, example, pulley_request
+from tests.helpers.pulley import SPRING, example, pulley_request
 
 
 @pytest.mark.parametrize("name", ["pulley-endo2010-inverted", "pulley-endo2010-ordinary"])
@@ -120,7 +120,7 @@ def test_overstretched_is_infeasible_with_angle() -> None:
     e_max = 0.5 * 1150 * 0.07521**2 + 14.71 * 0.07521
     th = np.rad2deg(np.arccos(np.cos(np.deg2rad(18)) - e_max / (0.5 * 9.81 * 0.5)))
     assert res.failure.theta_deg == pytest.approx(th, abs=1e-3)
-    assert res.range_deg[1] == pytest.approx(th, abs=1e-3)
+    assert res.range_deg is not None and res.range_deg[1] == pytest.approx(th, abs=1e-3)
     assert "maximum extension" in (res.reason or "")
     assert res.verification is not None and res.verification.passed  # the valid part verifies
 

@@ -13,7 +13,7 @@ from solvers.pulley.catalogue import candidates, single
 from solvers.pulley.evaluate import Hardware, Rows, Space, evaluate, place_boundary, runs
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
-from tests.solvers.pulley.conftest import SPRING
+from tests.helpers.pulley import SPRING
 
 
 def _setups(rows: Rows, space: Space, law_n: int) -> list[envelope.Setup]:

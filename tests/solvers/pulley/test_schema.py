@@ -5,13 +5,13 @@ from __future__ import annotations
 from typing import Any
 
 import pytest
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from schemas.pulley import FiveBarProblem, PulleyProblem
-from tests.solvers.pulley.conftest import SPRING, example, pulley_request
+from tests.helpers.pulley import SPRING, example, pulley_request
 
 
-def _locs(req: dict[str, Any], model: type = PulleyProblem) -> list[tuple[Any, ...]]:
+def _locs(req: dict[str, Any], model: type[BaseModel] = PulleyProblem) -> list[tuple[Any, ...]]:
     with pytest.raises(ValidationError) as err:
         model.model_validate(req)
     return [e["loc"] for e in err.value.errors()]

@@ -1,0 +1,52 @@
+"""Pulley-family helpers: the paper's spring and pendulum (Endo 2010, Sec. II.C), the
+contract's examples, and the residual of a design with its spring rate off."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from schemas.pulley import LinearSpring
+from schemas.pulley_design import PulleyDesignResult
+from solvers.pulley import statics
+from solvers.pulley.spring import spring_law
+from solvers.pulley.synthesis import setup_of
+from tests import contract
+
+SPRING = {"type": "linear", "rate": 1150.0, "initial_tension": 14.71, "max_extension": 0.07521}
+"""MISUMI ACM12-100: k = 1.15 N/mm, F0 = 14.71 N, x_max = 75.21 mm (Sec. II.C)."""
+
+
+def pulley_request(**over: Any) -> dict[str, Any]:
+    """The paper's inverted pendulum (0.5 kg at 0.5 m) with fields replaced by ``over``."""
+    req: dict[str, Any] = {
+        "type": "pulley",
+        "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "range_deg": [18.0, 90.0],
+        "spring": dict(SPRING),
+        "anchor": {"x": 0.0, "y": -0.2},
+        "boundary": {"theta_deg": 18.0, "extension": 0.0},
+    }
+    req.update(over)
+    return req
+
+
+def example(name: str) -> dict[str, Any]:
+    """The ``problem`` of a contract example, exactly as stored."""
+    return contract.example(f"{name}.json")["problem"]
+
+
+def residual_with(res: PulleyDesignResult, rate_factor: float, rng: tuple[float, float]
+                  ) -> float:
+    """Worst |spring torque - tau| [N m] over ``rng`` [deg], statics with the rate scaled."""
+    pp, d = res.design_problem, res.design
+    assert pp is not None and d is not None
+    setup = setup_of(pp)
+    th = np.deg2rad(np.linspace(rng[0], rng[1], 721))
+    assert isinstance(pp.spring, LinearSpring)
+    law = spring_law(pp.spring.model_copy(update={"rate": pp.spring.rate * rate_factor}),
+                     pp.springs_in_parallel)
+    torque, _ = statics.spring_torque(np.array(d.pitch_curve), setup.anchor, th, setup.sigma,
+                                      (setup.theta_b, setup.x_b), law.force)
+    return float(np.max(np.abs(torque - setup.profile(th))))
