@@ -29,6 +29,7 @@ from schemas.common import (
     PositiveLength,
     ResultBase,
     Verification,
+    field_error,
 )
 from schemas.pulley import (
     GravityTorque,
@@ -87,17 +88,8 @@ def _number(text: str, row: int, column: str) -> float:
     return v
 
 
-def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
-    """Rows of a CSV catalogue whose header gives each column's unit, e.g. ``rate [N/mm]``.
-
-    Raises ``ValueError`` naming the missing column, the unknown unit, or the row and
-    column of a bad value (a non-positive rate among them).
-    """
-    reader = csv.reader(io.StringIO(text.strip()))
-    try:
-        header = next(reader)
-    except StopIteration:
-        raise ValueError("the catalogue is empty") from None
+def _columns(header: list[str]) -> tuple[dict[str, tuple[int, float]], int | None]:
+    """Each required column's index and factor to SI, and the ``example`` column's index."""
     cols: dict[str, tuple[int, float]] = {}
     example_col = None
     for i, raw in enumerate(header):
@@ -116,24 +108,42 @@ def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
     missing = [c for c in COLUMNS if c not in cols]
     if missing:
         raise ValueError(f"the catalogue lacks the column(s) {missing}")
-    springs = []
-    for r, row in enumerate(reader, start=2):
-        if not any(c.strip() for c in row):
-            continue
-        values: dict[str, object] = {}
-        for name, (i, factor) in cols.items():
-            cell = row[i].strip() if i < len(row) else ""
-            if not cell:
-                raise ValueError(f"row {r}: column {name!r} is empty")
-            values[name] = cell if name == "part_number" else _number(cell, r, name) * factor
-        if float(values["rate"]) <= 0:  # type: ignore[arg-type]
-            raise ValueError(f"row {r} ({values['part_number']}): rate must be > 0")
-        if example_col is not None and example_col < len(row):
-            values["example"] = row[example_col].strip().lower() in ("1", "true", "yes", "y")
-        try:
-            springs.append(CatalogueSpring.model_validate(values))
-        except ValueError as exc:
-            raise ValueError(f"row {r} ({values['part_number']}): {exc}") from None
+    return cols, example_col
+
+
+def _spring(row: list[str], r: int, cols: dict[str, tuple[int, float]],
+            example_col: int | None) -> CatalogueSpring:
+    """Row ``r`` (1-based, the header is row 1) as a spring in SI units."""
+    values: dict[str, object] = {}
+    for name, (i, factor) in cols.items():
+        cell = row[i].strip() if i < len(row) else ""
+        if not cell:
+            raise ValueError(f"row {r}: column {name!r} is empty")
+        values[name] = cell if name == "part_number" else _number(cell, r, name) * factor
+    if float(values["rate"]) <= 0:  # type: ignore[arg-type]
+        raise ValueError(f"row {r} ({values['part_number']}): rate must be > 0")
+    if example_col is not None and example_col < len(row):
+        values["example"] = row[example_col].strip().lower() in ("1", "true", "yes", "y")
+    try:
+        return CatalogueSpring.model_validate(values)
+    except ValueError as exc:
+        raise ValueError(f"row {r} ({values['part_number']}): {exc}") from None
+
+
+def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
+    """Rows of a CSV catalogue whose header gives each column's unit, e.g. ``rate [N/mm]``.
+
+    Raises ``ValueError`` naming the missing column, the unknown unit, or the row and
+    column of a bad value (a non-positive rate among them).
+    """
+    reader = csv.reader(io.StringIO(text.strip()))
+    try:
+        header = next(reader)
+    except StopIteration:
+        raise ValueError("the catalogue is empty") from None
+    cols, example_col = _columns(header)
+    springs = [_spring(row, r, cols, example_col) for r, row in enumerate(reader, start=2)
+               if any(c.strip() for c in row)]
     if not springs:
         raise ValueError("the catalogue has no rows")
     if len(springs) > MAX_CATALOGUE:
@@ -174,7 +184,11 @@ class Catalogue(Model):
         # name + springs is a stored catalogue as the service resolved it: the name labels
         # the rows it stood for when the design was made.
         if len(given) != 1 and given != ["name", "springs"]:
-            raise ValueError("give exactly one of catalogue.name, catalogue.csv, catalogue.springs")
+            # located at the second source given (or at name when none is)
+            raise field_error((given[1],) if given else ("name",),
+                              "both" if given else "missing",
+                              "give exactly one of catalogue.name, catalogue.csv, "
+                              "catalogue.springs", None)
         if self.csv is not None:
             self.springs = parse_catalogue_csv(self.csv)
         return self
@@ -283,22 +297,36 @@ class PulleyDesignProblem(Model):
 
     @model_validator(mode="after")
     def _consistent(self) -> Self:
-        if (self.spring is None) == (self.catalogue is None):
-            raise ValueError("give exactly one of spring and catalogue")
+        if self.spring is None and self.catalogue is None:
+            raise field_error(("spring",), "missing", "give exactly one of spring and catalogue",
+                              None)
+        if self.spring is not None and self.catalogue is not None:
+            raise field_error(("catalogue",), "both", "give exactly one of spring and catalogue",
+                              None)
         if self.objective in OBJECTIVE_NEEDS_RANGE and self.range_deg is None:
-            raise ValueError(f"objective {self.objective!r} needs range_deg (the required range)")
+            raise field_error(("range_deg",), "missing",
+                              f"objective {self.objective!r} needs range_deg (the required range)",
+                              None)
         if self.objective == "most_robust" and self.rate_tolerance is None:
-            raise ValueError("objective 'most_robust' needs rate_tolerance (and optionally "
-                             "tension_tolerance)")
+            raise field_error(("rate_tolerance",), "missing",
+                              "objective 'most_robust' needs rate_tolerance (and optionally "
+                              "tension_tolerance)", None)
         if self.spring_on_cable and self.spring is not None and self.spring_free_length is None:
-            raise ValueError("spring_on_cable needs spring_free_length for spring")
+            raise field_error(("spring_free_length",), "missing",
+                              "spring_on_cable needs spring_free_length for spring", None)
         window = self.window_deg()
         if self.range_deg is not None and not (
                 window[0] <= self.range_deg[0] and self.range_deg[1] <= window[1]):
-            raise ValueError(f"range_deg must lie within within_deg {window}")
+            raise field_error(("range_deg",), "outside",
+                              f"range_deg must lie within within_deg {window}", self.range_deg)
         if isinstance(self.torque, GravityTorque):
-            half_turn_check(window if self.within_deg is None else
-                            [window[0] + 1e-9, window[1] - 1e-9], self.torque.phase_deg)
+            try:
+                half_turn_check(window if self.within_deg is None else
+                                [window[0] + 1e-9, window[1] - 1e-9], self.torque.phase_deg)
+            except ValueError as exc:  # the default window always lies in one half-turn
+                raise field_error(("within_deg",), "half_turn",
+                                  str(exc).replace("range_deg", "within_deg", 1),
+                                  self.within_deg) from None
         return self
 
     def window_deg(self) -> list[float]:

@@ -91,6 +91,16 @@ def test_one_catalogue_source() -> None:
                                                               "csv": EXAMPLE_CSV}))
 
 
+def test_second_catalogue_source_is_the_field() -> None:
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({"name": "example",
+                                                              "csv": EXAMPLE_CSV}))
+    assert err.value.errors()[0]["loc"] == ("catalogue", "csv")
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({}))
+    assert err.value.errors()[0]["loc"] == ("catalogue", "name")
+
+
 def test_candidates_count_every_parallel_count() -> None:
     rows = parse_catalogue_csv(EXAMPLE_CSV)
     c = candidates(rows, 3)

@@ -171,6 +171,22 @@ def test_spring_or_catalogue_not_both() -> None:
         PulleyDesignProblem.model_validate(design_request(catalogue={"name": "example"}))
 
 
+@pytest.mark.parametrize(("over", "field"), [
+    ({"objective": "least_energy"}, ("range_deg",)),
+    ({"objective": "most_robust", "range_deg": [18.0, 90.0]}, ("rate_tolerance",)),
+    ({"catalogue": {"name": "example"}}, ("catalogue",)),
+    ({"spring": None}, ("spring",)),
+    ({"spring_on_cable": True}, ("spring_free_length",)),
+    ({"within_deg": [0.0, 90.0], "range_deg": [10.0, 100.0]}, ("range_deg",)),
+    ({"within_deg": [-10.0, 90.0]}, ("within_deg",)),
+])
+def test_cross_field_errors_name_the_field(over: dict[str, Any], field: tuple[str, ...]) -> None:
+    """The model-level checks locate their error at the field, not at the whole problem."""
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(design_request(**over))
+    assert err.value.errors()[0]["loc"] == field
+
+
 def test_bad_hardware_names_the_field() -> None:
     with pytest.raises(ValidationError) as err:
         PulleyDesignProblem.model_validate(design_request(hub_radius=-0.01))
