@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from schemas.common import Vec2
 from schemas.pulley import Boundary, LinearSpring, PulleyProblem, PulleyResult
 from schemas.pulley_design import (
+    Approximation,
     Candidate,
     CatalogueSpring,
     DesignVariable,
@@ -103,6 +104,52 @@ class Scored:
     param: Array  # what was gridded: c [J], or the end angle [rad] for a fixed spring state
 
 
+@dataclass(frozen=True)
+class Search:
+    """What every step of one request's search reads, built once by :func:`_search_of`.
+
+    The space (torque, sense, window, hardware), the candidates (spring x count), the
+    tolerances, the anchor-distance band and the fine grid; the objective and the spring
+    state are the request's.
+    """
+
+    problem: PulleyDesignProblem
+    space: Space
+    springs: list[CatalogueSpring]
+    cands: Candidates
+    required: tuple[float, float] | None  # the request's range_deg [rad]
+    tols: tuple[float, float]  # relative rate and initial-tension tolerances
+    rho_range: tuple[float, float]  # anchor distance [m]
+    settings: Settings  # the fine grid (the ranking grid may be coarser)
+
+    @property
+    def objective(self) -> str:
+        """The request's objective."""
+        return self.problem.objective
+
+    @property
+    def state(self) -> str:
+        """The request's spring state: 'search', 'free_length' or 'full_stroke'."""
+        return self.problem.spring_state
+
+    @property
+    def widest(self) -> bool:
+        """Whether the widest range is sought (the required range must then be contained)."""
+        return self.problem.objective == "widest_range"
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The screening and the grid search: who passes, and each survivor's best grid row."""
+
+    code: IntArray  # closed-form rejection per candidate (index into CODES; -1: passes)
+    alive: IntArray  # the candidates that pass
+    settings: Settings  # the grid the rows came from (coarser for a large catalogue)
+    states: tuple[str, ...]  # the spring states searched
+    per_state: list[Scored]  # one row per survivor, per state
+    scored: Scored | None  # the best of them per survivor; None when none survives
+
+
 def _sigma(prof_sign: float) -> float:
     return 1.0 if prof_sign >= 0 else -1.0
 
@@ -151,10 +198,10 @@ def make_rows(space: Space, cands: Candidates, cand: IntArray, param: Array, rho
     return rows, theta, need
 
 
-def score_rows(space: Space, cands: Candidates, rows: Rows, theta: Array,
-               need: tuple[object, object] | None, objective: str, tols: tuple[float, float],
+def score_rows(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
                *, refine: bool) -> Scored:
-    """Evaluate rows on ``theta`` and score them for ``objective``."""
+    """Evaluate rows on ``theta`` and score them for the search's objective."""
+    space, cands, objective, tols = search.space, search.cands, search.objective, search.tols
     ev = evaluate(space, cands, rows, theta)
     K = len(rows)
     k = np.arange(K)
@@ -245,10 +292,10 @@ def screen(space: Space, cands: Candidates, state: str) -> IntArray:
     return code
 
 
-def grid_search(space: Space, cands: Candidates, sel: IntArray, state: str, objective: str,
-                tols: tuple[float, float], rho_range: tuple[float, float], st: Settings,
-                progress: Progress, frac: tuple[float, float]) -> Scored:
-    """The best grid row of every selected candidate (one row per candidate)."""
+def grid_search(search: Search, sel: IntArray, state: str, st: Settings, progress: Progress,
+                frac: tuple[float, float]) -> Scored:
+    """The best row on grid ``st`` of every selected candidate (one row per candidate)."""
+    space, cands, rho_range = search.space, search.cands, search.rho_range
     C = _grid_size(space, state, len(sel), st)
     R = st.rho_points if rho_range[1] > rho_range[0] else 1
     rhos = np.geomspace(*rho_range, R)
@@ -264,7 +311,7 @@ def grid_search(space: Space, cands: Candidates, sel: IntArray, state: str, obje
         rho = np.broadcast_to(rhos, (len(part), C, R)).ravel()
         param = np.repeat(param, R)
         rows, theta, need = make_rows(space, cands, cand, param, rho, state, n_theta)
-        s = score_rows(space, cands, rows, theta, need, objective, tols, refine=False)
+        s = score_rows(search, rows, theta, need, refine=False)
         s.param = param
         # keep per candidate the best row; if none is feasible, the one nearest to it
         key = np.where(np.isfinite(s.score), s.score, np.inf).reshape(len(part), per)
@@ -323,10 +370,13 @@ def _concat(parts: list[Scored]) -> Scored:
         "largest_radius", "peak_energy", "worst_residual", "param")))
 
 
-def zoom(space: Space, cands: Candidates, best: Scored, state: str, objective: str,
-         tols: tuple[float, float], rho_range: tuple[float, float], st: Settings,
-         grid: Settings | None = None, n_candidates: int = 1) -> Scored:
-    """Refine one candidate's best row: a local 7 x 5 grid, halved each round, ends bisected."""
+def zoom(search: Search, best: Scored, state: str, grid: Settings, n_candidates: int) -> Scored:
+    """Refine one candidate's best row: a local 7 x 5 grid, halved each round, ends bisected.
+
+    The first step is that of ``grid``, where the row came from (``n_candidates`` rows
+    were ranked on it); the angles are twice as fine as the search's own grid.
+    """
+    space, cands, st = search.space, search.cands, search.settings
     cur = best
     emax = float(cands.energy_max[best.rows.cand[0]])
     if state == "search":
@@ -334,21 +384,21 @@ def zoom(space: Space, cands: Candidates, best: Scored, state: str, objective: s
         p_lo, p_hi = c_lo, c_hi
     else:
         p_lo, p_hi = space.window
-    g = grid or st  # start at the resolution of the grid the row came from
+    g = grid  # start at the resolution of the grid the row came from
     C = _grid_size(space, state, n_candidates, g)
     step_p = 0.0 if C == 1 else (p_hi - p_lo) / (C + 1 if state != "search" else C - 1)
-    lr = np.log(rho_range)
+    lr = np.log(search.rho_range)
     step_r = (lr[1] - lr[0]) / max(g.rho_points - 1, 1)
     w0, w1 = space.required if space.required is not None else space.window
     n_theta = int(np.clip(np.ceil(np.rad2deg(w1 - w0) / (0.5 * st.spacing_deg)) + 1, 16, 4000))
-    cur = _rescore(space, cands, cur, state, objective, tols, n_theta)
+    cur = _rescore(search, cur, state, n_theta)
     for _ in range(st.zoom_rounds):
         p = np.clip(cur.param[0] + step_p * np.linspace(-1, 1, 7), p_lo, p_hi)
         r = np.exp(np.clip(np.log(cur.rows.rho[0]) + step_r * np.linspace(-1, 1, 5), *lr))
         pp, rr = (v.ravel() for v in np.meshgrid(np.unique(p), np.unique(r), indexing="ij"))
         cand = np.full(len(pp), cur.rows.cand[0])
         rows, theta, need = make_rows(space, cands, cand, pp, rr, state, n_theta)
-        s = score_rows(space, cands, rows, theta, need, objective, tols, refine=True)
+        s = score_rows(search, rows, theta, need, refine=True)
         s.param = pp
         i = int(np.argmin(s.score))
         if s.score[i] < cur.score[0]:
@@ -358,10 +408,10 @@ def zoom(space: Space, cands: Candidates, best: Scored, state: str, objective: s
     return cur
 
 
-def _rescore(space: Space, cands: Candidates, s: Scored, state: str, objective: str,
-             tols: tuple[float, float], n_theta: int) -> Scored:
-    rows, theta, need = make_rows(space, cands, s.rows.cand, s.param, s.rows.rho, state, n_theta)
-    out = score_rows(space, cands, rows, theta, need, objective, tols, refine=True)
+def _rescore(search: Search, s: Scored, state: str, n_theta: int) -> Scored:
+    rows, theta, need = make_rows(search.space, search.cands, s.rows.cand, s.param, s.rows.rho,
+                                  state, n_theta)
+    out = score_rows(search, rows, theta, need, refine=True)
     out.param = s.param
     return out
 
@@ -458,13 +508,14 @@ def _variables(problem: PulleyDesignProblem, pp: PulleyProblem | None,
     ]
 
 
-def _tradeoff(space: Space, cands: Candidates, cand: int, rho_range: tuple[float, float],
-              rows_n: int, st: Settings, top: float) -> list[TradeoffRow]:
+def _tradeoff(search: Search, cand: int, top: float) -> list[TradeoffRow]:
     """Widest range within the window per cap on the largest radius, up to ``top`` [m].
 
     One grid of boundary states (c, slack start, full-stroke end) and anchor distances
     for the chosen spring and count; each cap keeps the longest valid run under it.
     """
+    space, cands, rho_range = search.space, search.cands, search.rho_range
+    rows_n, st = search.problem.tradeoff_rows, search.settings
     wide = Space(space.profile, space.sigma, space.window, Hardware(
         space.hardware.hub, np.inf, space.hardware.spring_fit, space.hardware.half_thickness))
     R = st.rho_points if rho_range[1] > rho_range[0] else 1
@@ -510,14 +561,26 @@ def _tradeoff(space: Space, cands: Candidates, cand: int, rho_range: tuple[float
 
 def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no_progress,
                         settings: Settings | None = None) -> PulleyDesignResult:
-    """Search spring, count, boundary state and anchor distance; design and verify the best.
+    r"""Search spring, count, boundary state and anchor distance; design and verify the best.
+
+    The paper tuned these parameters by hand (Sec. II.C of [1]_). Here every (spring,
+    count) is screened in closed form, the survivors are evaluated on a grid of boundary
+    states c and anchor distances :math:`\rho`, the best few are zoomed, and the winner is
+    designed by the exact envelope and verified by the statics simulation. The boundary
+    state is the one constant of the integrated balance, eq. (2) of [1]_ with
+    :math:`r = dx/d\theta`:
+
+    .. math:: F(x)\, r = \tau(\theta) \iff E(x(\theta)) = T(\theta) + c, \qquad
+              T(\theta) = \int \tau\, d\theta
 
     Parameters
     ----------
     problem : PulleyDesignProblem
         Torque, required range (or none: the widest), spring or catalogue, hardware limits.
+    progress : Progress, optional
+        Called with the fraction done and the stage (screening, grid search, refining, ...).
     settings : Settings, optional
-        Grid sizes of the search.
+        Grid sizes of the search; default :class:`Settings`.
 
     Returns
     -------
@@ -526,8 +589,32 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
         matter and the free ones, the range-radius trade-off, every candidate ranked with
         the reason each rejected one fails, the robustness under the tolerances, and, where
         no exact profile meets the required range, the convex best approximation.
+
+    References
+    ----------
+    .. [1] G. Endo, H. Yamada, A. Yajima, M. Ogata, S. Hirose, "A Passive Weight
+       Compensation Mechanism with a Non-Circular Pulley and a Spring", IEEE ICRA, 2010.
     """
-    st = settings or Settings()
+    search = _search_of(problem, settings or Settings())
+    progress(0.0, "screening")
+    grid = _screen_and_grid(search, progress)
+    result = _ranked(search, grid)
+    progress(0.7, "refining")
+    for best in _zoomed(search, grid):  # the best that designs and verifies
+        designed = _exact_design(search, best, result, progress)
+        if designed is not None:
+            progress(1.0, "done")
+            return designed
+    result = _no_exact_design(search, grid, result, progress)
+    progress(1.0, "done")
+    return result
+
+
+# --------------------------------------------------------------------------- the steps
+
+
+def _search_of(problem: PulleyDesignProblem, st: Settings) -> Search:
+    """Setup: the request in SI and radians, its candidates, and the space they are searched in."""
     prof = torque_profile(problem.torque, problem.gravity)
     w_deg = problem.window_deg()
     window = (float(np.deg2rad(w_deg[0])), float(np.deg2rad(w_deg[1])))
@@ -543,174 +630,236 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     widest = problem.objective == "widest_range"
     space = Space(prof, sigma, (window[0], window[1]), hw,
                   None if widest else required, required if widest else None)
-    state = problem.spring_state
     tols = (problem.rate_tolerance or 0.0,
             problem.tension_tolerance if problem.tension_tolerance is not None else 0.0)
     rho_range = (problem.anchor.distance[0], problem.anchor.distance[1])
-    objective = problem.objective
+    return Search(problem, space, springs, cands, required, tols, rho_range, st)
 
-    progress(0.0, "screening")
-    code = screen(space, cands, state)
+
+def _screen_and_grid(search: Search, progress: Progress) -> Grid:
+    """Screening in closed form, then the grid search of the survivors in each spring state."""
+    st = search.settings
+    code = screen(search.space, search.cands, search.state)
     alive = np.nonzero(code < 0)[0]
     # a large catalogue is ranked on a coarser grid; the best rows are refined finely
     grid_st = st if len(alive) <= COARSE_ABOVE else Settings(
         c_points=10, rho_points=4, spacing_deg=2 * st.spacing_deg, zoom_rounds=st.zoom_rounds)
     # the widest range often ends where the spring is slack or at full stroke: try those too
     states = (("search", "free_length", "full_stroke")
-              if state == "search" and widest and len(alive) else (state,))
+              if search.state == "search" and search.widest and len(alive) else (search.state,))
     scored: Scored | None = None
     per_state: list[Scored] = []
     for q, st_name in enumerate(states):
         f0, f1 = 0.05 + 0.65 * q / len(states), 0.05 + 0.65 * (q + 1) / len(states)
-        s_q = grid_search(space, cands, alive, st_name, objective, tols, rho_range, grid_st,
-                          progress, (f0, f1)) if len(alive) else None
+        s_q = grid_search(search, alive, st_name, grid_st, progress,
+                          (f0, f1)) if len(alive) else None
         if s_q is None:
             continue
         if grid_st is not st:  # near misses of the coarse grid get the fine one
-            near = np.nonzero(~np.isfinite(s_q.score) & (s_q.valid_share >= NEAR_MISS))[0]
-            if len(near):
-                fine = grid_search(space, cands, alive[near], st_name, objective, tols,
-                                   rho_range, st, no_progress, (f1, f1))
-                better_fine = fine.score < s_q.score[near]
-                idx = np.arange(len(alive))
-                idx[near[better_fine]] = len(alive) + np.nonzero(better_fine)[0]
-                s_q = _take(_concat([s_q, fine]), idx)
+            s_q = _near_misses_refined(search, alive, st_name, s_q, f1)
         per_state.append(s_q)
-        if scored is None:
-            scored = s_q
-            continue
-        better = s_q.score < scored.score
-        pick = np.where(better, np.arange(len(alive)) + len(alive), np.arange(len(alive)))
-        scored = _take(_concat([scored, s_q]), pick)
+        scored = s_q if scored is None else _better_of(scored, s_q)
+    return Grid(code, alive, grid_st, states, per_state, scored)
 
-    # rank every candidate; rejected ones keep their reason
-    entries: list[tuple[float, Candidate]] = []
-    for i in np.nonzero(code >= 0)[0]:
-        s = springs[cands.index[i]]
-        entries.append((np.inf, Candidate(
-            part_number=s.part_number, springs_in_parallel=int(cands.n[i]), example=s.example,
-            feasible=False, condition=CODES[code[i]],
-            reason=ALL_REASONS[CODES[code[i]]] + " (for every boundary state; closed form)")))
-    if scored is not None:
-        for j in range(len(alive)):
-            i = alive[j]
-            s = springs[cands.index[i]]
-            ok = bool(np.isfinite(scored.score[j]))
-            entries.append((float(scored.score[j]), Candidate(
-                part_number=s.part_number, springs_in_parallel=int(cands.n[i]),
-                example=s.example, feasible=ok,
-                condition=None if ok else CODES[scored.fail[j]],
-                reason=None if ok else _reason(int(scored.fail[j]), float(scored.fail_theta[j])),
-                objective_value=_objective_value(objective, float(scored.score[j])) if ok else None,
-                range_deg=None if not ok else [float(np.rad2deg(scored.lo[j])),
-                                                float(np.rad2deg(scored.hi[j]))],
-                anchor_distance=float(scored.rows.rho[j]) if ok else None,
-                largest_radius=float(scored.largest_radius[j]) if ok else None,
-                peak_energy=float(scored.peak_energy[j]) if ok else None,
-                worst_residual=float(scored.worst_residual[j]) if ok and tols[0] + tols[1] > 0
-                else None)))
+
+def _near_misses_refined(search: Search, alive: IntArray, state: str, s_q: Scored,
+                         frac: float) -> Scored:
+    """Survivors valid on most of a coarse row, searched again on the fine grid if better."""
+    near = np.nonzero(~np.isfinite(s_q.score) & (s_q.valid_share >= NEAR_MISS))[0]
+    if not len(near):
+        return s_q
+    fine = grid_search(search, alive[near], state, search.settings, no_progress, (frac, frac))
+    better_fine = fine.score < s_q.score[near]
+    idx = np.arange(len(alive))
+    idx[near[better_fine]] = len(alive) + np.nonzero(better_fine)[0]
+    return _take(_concat([s_q, fine]), idx)
+
+
+def _better_of(a: Scored, b: Scored) -> Scored:
+    """Per candidate, the row of ``b`` where it scores better than ``a``'s, else ``a``'s."""
+    n = len(a.score)
+    pick = np.where(b.score < a.score, np.arange(n) + n, np.arange(n))
+    return _take(_concat([a, b]), pick)
+
+
+NOTES = (
+    "the energy used over a range is the work of the torque, whatever the design; "
+    "'least_energy' minimizes the peak energy stored in the springs",
+    "candidates are ranked on the search grid; the winner is refined and designed exactly",
+)
+
+
+def _ranked(search: Search, grid: Grid) -> PulleyDesignResult:
+    """Ranking: every candidate by its grid score; rejected ones keep their reason.
+
+    The result is not yet feasible: the exact design (or the approximation) completes it.
+    """
+    entries = [(np.inf, _screened_out(search, grid, i)) for i in np.nonzero(grid.code >= 0)[0]]
+    if grid.scored is not None:
+        entries += [_graded(search, grid.scored, j, grid.alive[j]) for j in range(len(grid.alive))]
     entries.sort(key=lambda e: (e[0], e[1].part_number, e[1].springs_in_parallel))
-    ranked = [e[1] for e in entries]
-    notes = [
-        "the energy used over a range is the work of the torque, whatever the design; "
-        "'least_energy' minimizes the peak energy stored in the springs",
-        "candidates are ranked on the search grid; the winner is refined and designed exactly",
-    ]
-    result = PulleyDesignResult(feasible=False, objective=objective,
-                                objective_unit=UNITS[objective], candidates=ranked, notes=notes)
+    objective = search.objective
+    return PulleyDesignResult(feasible=False, objective=objective,
+                              objective_unit=UNITS[objective], candidates=[e[1] for e in entries],
+                              notes=list(NOTES))
 
-    progress(0.7, "refining")
-    # zoom the few best (candidate, state) pairs of the grid; the grid may misorder them
-    pairs = sorted(((float(s_q.score[j]), q, j) for q, s_q in enumerate(per_state)
-                    for j in range(len(alive)) if np.isfinite(s_q.score[j])))[:REFINE]
-    zoomed = [zoom(space, cands, _take(per_state[q], np.array([j])), states[q], objective,
-                   tols, rho_range, st, grid_st, len(alive)) for _, q, j in pairs]
+
+def _screened_out(search: Search, grid: Grid, i: np.intp) -> Candidate:
+    """Candidate ``i``, rejected in closed form."""
+    s = search.springs[search.cands.index[i]]
+    code = CODES[grid.code[i]]
+    return Candidate(
+        part_number=s.part_number, springs_in_parallel=int(search.cands.n[i]), example=s.example,
+        feasible=False, condition=code,
+        reason=ALL_REASONS[code] + " (for every boundary state; closed form)")
+
+
+def _graded(search: Search, scored: Scored, j: int, i: np.intp) -> tuple[float, Candidate]:
+    """Survivor ``i`` (row ``j`` of ``scored``) with its score and what its best row reaches."""
+    s = search.springs[search.cands.index[i]]
+    ok = bool(np.isfinite(scored.score[j]))
+    tols = search.tols
+    return (float(scored.score[j]), Candidate(
+        part_number=s.part_number, springs_in_parallel=int(search.cands.n[i]),
+        example=s.example, feasible=ok,
+        condition=None if ok else CODES[scored.fail[j]],
+        reason=None if ok else _reason(int(scored.fail[j]), float(scored.fail_theta[j])),
+        objective_value=_objective_value(search.objective, float(scored.score[j])) if ok
+        else None,
+        range_deg=None if not ok else [float(np.rad2deg(scored.lo[j])),
+                                        float(np.rad2deg(scored.hi[j]))],
+        anchor_distance=float(scored.rows.rho[j]) if ok else None,
+        largest_radius=float(scored.largest_radius[j]) if ok else None,
+        peak_energy=float(scored.peak_energy[j]) if ok else None,
+        worst_residual=float(scored.worst_residual[j]) if ok and tols[0] + tols[1] > 0
+        else None))
+
+
+def _zoomed(search: Search, grid: Grid) -> list[Scored]:
+    """Zoom: the few best (candidate, state) pairs of the grid refined, best first.
+
+    The grid may misorder them, so several are refined before one is chosen.
+    """
+    n = len(grid.alive)
+    pairs = sorted(((float(s_q.score[j]), q, j) for q, s_q in enumerate(grid.per_state)
+                    for j in range(n) if np.isfinite(s_q.score[j])))[:REFINE]
+    zoomed = [zoom(search, _take(grid.per_state[q], np.array([j])), grid.states[q],
+                   grid.settings, n) for _, q, j in pairs]
     zoomed.sort(key=lambda z: float(z.score[0]))
-    for best in zoomed:  # the best that designs and verifies
-        if not np.isfinite(best.score[0]):
-            continue
-        i_best = int(best.rows.cand[0])
-        spring = springs[int(cands.index[i_best])]
-        n = int(cands.n[i_best])
-        lo, hi = float(best.lo[0]), float(best.hi[0])
-        rng: tuple[float, float]
-        if widest or required is None:
-            shrink = min(1e-6, 0.01 * (hi - lo))
-            rng = (lo + shrink, hi - shrink)
-        else:
-            rng = required
-        beta, gap = clearance(rng, (problem.anchor.direction_deg[0],
-                                    problem.anchor.direction_deg[1]))
-        pp = design_problem(problem, spring, n, float(best.rows.rho[0]), float(best.rows.c[0]),
-                            rng, beta)
-        progress(0.8, "exact design and statics verification")
-        res = solve_envelope(pp)
-        if not res.feasible:
-            continue
-        failed = _hardware_check(problem, res)
-        value = _objective_value(objective, float(best.score[0]))
-        result = result.model_copy(update={
-            "feasible": failed is None, "reason": failed, "verification": res.verification,
-            "objective_value": value, "design": res, "design_problem": pp,
-            "part_number": spring.part_number if problem.catalogue is not None else None,
-            "springs_in_parallel": n, "anchor_direction_deg": beta, "anchor_clearance_deg": gap,
-            "min_moment_arm": float(min(res.samples.moment_arm)),
-            "peak_energy": float(best.peak_energy[0]),
-            "variables": _variables(problem, pp, state, gap)})
-        if problem.rate_tolerance is not None:
-            worst, frac = tolerance_residual(pp, res, *tols)
-            result.robustness = Robustness(
-                rate_tolerance=tols[0], tension_tolerance=tols[1], worst_residual_abs=worst,
-                worst_residual=frac,
-                method="statics simulation of the designed pulley with the spring rate and "
-                       "initial tension at each corner of their tolerance box")
-        progress(0.9, "trade-off")
-        top = max(float(res.max_radius or 0.0), 1e-9)
-        table = _tradeoff(space, cands, i_best, rho_range, problem.tradeoff_rows, st,
-                          top if problem.max_radius is None else problem.max_radius)
-        designed = res.designed_range_deg or [0.0, 0.0]
-        width = designed[1] - designed[0]
-        result.tradeoff = [
-            row if row.width_deg >= width or row.max_radius < top else TradeoffRow(
-                max_radius=row.max_radius, range_deg=designed, width_deg=width,
-                anchor_distance=float(np.hypot(pp.anchor.x, pp.anchor.y)), largest_radius=top)
-            for row in table]
-        progress(1.0, "done")
-        return result
+    return zoomed
 
-    # no exact design: say why, and approximate where a range is required
+
+def _exact_design(search: Search, best: Scored, result: PulleyDesignResult,
+                  progress: Progress) -> PulleyDesignResult | None:
+    """Exact design: the zoomed row designed by the envelope and verified by statics, with
+    its robustness and trade-off; None when it fails to design."""
+    if not np.isfinite(best.score[0]):
+        return None
+    problem, cands = search.problem, search.cands
+    i_best = int(best.rows.cand[0])
+    spring = search.springs[int(cands.index[i_best])]
+    n = int(cands.n[i_best])
+    lo, hi = float(best.lo[0]), float(best.hi[0])
+    rng: tuple[float, float]
+    if search.widest or search.required is None:
+        shrink = min(1e-6, 0.01 * (hi - lo))
+        rng = (lo + shrink, hi - shrink)
+    else:
+        rng = search.required
+    beta, gap = clearance(rng, (problem.anchor.direction_deg[0],
+                                problem.anchor.direction_deg[1]))
+    pp = design_problem(problem, spring, n, float(best.rows.rho[0]), float(best.rows.c[0]),
+                        rng, beta)
+    progress(0.8, "exact design and statics verification")
+    res = solve_envelope(pp)
+    if not res.feasible:
+        return None
+    failed = _hardware_check(problem, res)
+    value = _objective_value(search.objective, float(best.score[0]))
+    result = result.model_copy(update={
+        "feasible": failed is None, "reason": failed, "verification": res.verification,
+        "objective_value": value, "design": res, "design_problem": pp,
+        "part_number": spring.part_number if problem.catalogue is not None else None,
+        "springs_in_parallel": n, "anchor_direction_deg": beta, "anchor_clearance_deg": gap,
+        "min_moment_arm": float(min(res.samples.moment_arm)),
+        "peak_energy": float(best.peak_energy[0]),
+        "variables": _variables(problem, pp, search.state, gap)})
+    if problem.rate_tolerance is not None:
+        result.robustness = _robustness(search, pp, res)
+    progress(0.9, "trade-off")
+    result.tradeoff = _tradeoff_of_design(search, i_best, pp, res)
+    return result
+
+
+def _robustness(search: Search, pp: PulleyProblem, res: PulleyResult) -> Robustness:
+    """Robustness: the designed pulley's statics at the corners of the tolerance box."""
+    worst, frac = tolerance_residual(pp, res, *search.tols)
+    return Robustness(
+        rate_tolerance=search.tols[0], tension_tolerance=search.tols[1],
+        worst_residual_abs=worst, worst_residual=frac,
+        method="statics simulation of the designed pulley with the spring rate and "
+               "initial tension at each corner of their tolerance box")
+
+
+def _tradeoff_of_design(search: Search, cand: int, pp: PulleyProblem, res: PulleyResult
+                        ) -> list[TradeoffRow]:
+    """Trade-off: the search's table for the chosen spring, with the exact design as the row
+    of its own size (the grid only approaches it)."""
+    top = max(float(res.max_radius or 0.0), 1e-9)
+    cap = search.problem.max_radius
+    table = _tradeoff(search, cand, top if cap is None else cap)
+    designed = res.designed_range_deg or [0.0, 0.0]
+    width = designed[1] - designed[0]
+    return [
+        row if row.width_deg >= width or row.max_radius < top else TradeoffRow(
+            max_radius=row.max_radius, range_deg=designed, width_deg=width,
+            anchor_distance=float(np.hypot(pp.anchor.x, pp.anchor.y)), largest_radius=top)
+        for row in table]
+
+
+def _no_exact_design(search: Search, grid: Grid, result: PulleyDesignResult,
+                     progress: Progress) -> PulleyDesignResult:
+    """No exact design: say why, and approximate where a range is required."""
+    problem, ranked = search.problem, result.candidates
     why = ("no spring and count meets the requirement exactly (see candidates)"
            if problem.catalogue is not None else
            (ranked[0].reason if ranked and ranked[0].reason else
             "no exact design verified on the search grid"))
     result = result.model_copy(update={"reason": why,
-                                       "variables": _variables(problem, None, state, None)})
-    if required is not None and problem.approximate:
-        progress(0.8, "convex best approximation")
-        closest = _nearest(scored) if scored is not None else None
-        i_near = (int(scored.rows.cand[closest]) if scored is not None and closest is not None
-                  else int(np.argmax(cands.energy_max)))
-        rho = (float(scored.rows.rho[closest]) if scored is not None and closest is not None
-               else rho_range[1])
-        spring = springs[int(cands.index[i_near])]
-        beta, _ = clearance(required, (problem.anchor.direction_deg[0],
-                                       problem.anchor.direction_deg[1]))
-        law = spring_law(LinearSpring(type="linear", rate=spring.rate,
-                                      initial_tension=spring.initial_tension,
-                                      max_extension=spring.max_extension), int(cands.n[i_near]))
-        ap = approx.best_convex(
-            prof, law, rho=rho, beta0=float(np.deg2rad(beta)), sigma=sigma, rng=required,
-            hub=problem.hub_radius, max_radius=problem.max_radius,
-            half_thickness=0.5 * problem.cable_thickness, points=problem.approximation_points,
-            tolerance=problem.tolerance)
-        app = approx.to_schema(ap, part_number=spring.part_number if problem.catalogue else None)
-        result = result.model_copy(update={
-            "approximation": app, "verification": app.verification,
-            "springs_in_parallel": int(cands.n[i_near]),
-            "notes": [*notes, "no exact profile meets range_deg; the approximation is the "
-                              "convex profile with the least worst residual torque"]})
-    progress(1.0, "done")
-    return result
+                                       "variables": _variables(problem, None, search.state,
+                                                               None)})
+    if search.required is None or not problem.approximate:
+        return result
+    progress(0.8, "convex best approximation")
+    app = _approximation(search, search.required, grid.scored)
+    return result.model_copy(update={
+        "approximation": app, "verification": app.verification,
+        "springs_in_parallel": app.springs_in_parallel,
+        "notes": [*result.notes, "no exact profile meets range_deg; the approximation is the "
+                                 "convex profile with the least worst residual torque"]})
+
+
+def _approximation(search: Search, required: tuple[float, float], scored: Scored | None
+                   ) -> Approximation:
+    """Approximation: the convex best profile for the candidate that came closest."""
+    problem, cands = search.problem, search.cands
+    closest = _nearest(scored) if scored is not None else None
+    if scored is not None and closest is not None:
+        i_near, rho = int(scored.rows.cand[closest]), float(scored.rows.rho[closest])
+    else:
+        i_near, rho = int(np.argmax(cands.energy_max)), search.rho_range[1]
+    spring = search.springs[int(cands.index[i_near])]
+    beta, _ = clearance(required, (problem.anchor.direction_deg[0],
+                                   problem.anchor.direction_deg[1]))
+    law = spring_law(LinearSpring(type="linear", rate=spring.rate,
+                                  initial_tension=spring.initial_tension,
+                                  max_extension=spring.max_extension), int(cands.n[i_near]))
+    ap = approx.best_convex(
+        search.space.profile, law, rho=rho, beta0=float(np.deg2rad(beta)),
+        sigma=search.space.sigma, rng=required, hub=problem.hub_radius,
+        max_radius=problem.max_radius, half_thickness=0.5 * problem.cable_thickness,
+        points=problem.approximation_points, tolerance=problem.tolerance)
+    return approx.to_schema(ap, part_number=spring.part_number if problem.catalogue else None)
 
 
 def _nearest(scored: Scored) -> int | None:
