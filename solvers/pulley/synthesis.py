@@ -8,6 +8,8 @@ both return a :class:`schemas.pulley.PulleyResult` whose ``verification`` comes 
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -93,19 +95,41 @@ def _polygon_normals(v: Array, sigma: float) -> Array:
     return n / np.hypot(n[:, 0], n[:, 1])[:, None]
 
 
-def _result(problem: PulleyProblem, setup: envelope.Setup, *, feasible: bool,
-            reason: str | None, valid: list[float] | None, designed: list[float] | None,
-            failure: Failure | None, theta: Array | None = None, x: Array | None = None,
-            force: Array | None = None, r: Array | None = None, tau: Array | None = None,
-            pts: Array | None = None, normals: Array | None = None,
-            rho_c: float | None = None, verification: Verification | None = None,
-            notes: list[str] | None = None) -> PulleyResult:
-    has = theta is not None and pts is not None and len(pts) > 0
+@dataclass(frozen=True)
+class Curve:
+    """A designed pitch curve and its samples at the design angles, from either method."""
+
+    theta: Array  # design angles [rad]
+    x: Array  # extension [m]
+    force: Array  # spring force [N]
+    r: Array  # signed moment arm [m]
+    tau: Array  # torque [N m]
+    points: Array  # (n, 2) pitch curve, pulley frame [m]
+    normals: Array  # (n, 2) outward unit normals
+    min_rho_c: float | None  # smallest radius of curvature [m]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a method concluded: feasibility, why not, the ranges, the failure, the check."""
+
+    feasible: bool
+    reason: str | None
+    valid: list[float] | None  # valid interval around the boundary [deg]
+    designed: list[float] | None  # the range the curve covers [deg]
+    failure: Failure | None
+    verification: Verification | None = None
+    notes: tuple[str, ...] = ()
+
+
+def _result(problem: PulleyProblem, setup: envelope.Setup, outcome: Outcome,
+            curve: Curve | None = None) -> PulleyResult:
     law = setup.spring
     left = setup.sigma > 0
     result = PulleyResult(
-        feasible=feasible, reason=reason, verification=verification, method=problem.method,
-        range_deg=valid, requested_range_deg=list(problem.range_deg), designed_range_deg=designed,
+        feasible=outcome.feasible, reason=outcome.reason, verification=outcome.verification,
+        method=problem.method, range_deg=outcome.valid,
+        requested_range_deg=list(problem.range_deg), designed_range_deg=outcome.designed,
         anchor=Vec2(x=problem.anchor.x, y=problem.anchor.y),
         boundary=Boundary(theta_deg=problem.boundary.theta_deg,
                           extension=problem.boundary.extension),
@@ -113,19 +137,20 @@ def _result(problem: PulleyProblem, setup: envelope.Setup, *, feasible: bool,
         cable_torque="counter-clockwise" if left else "clockwise",
         pitch_curve=[], surface_curve=[],
         samples=PulleySamples(theta_deg=[], extension=[], moment_arm=[], force=[], torque=[]),
-        min_radius_of_curvature=rho_c,
-        springs_in_parallel=problem.springs_in_parallel, failure=failure, notes=notes or [])
-    if not has:
+        min_radius_of_curvature=None if curve is None else curve.min_rho_c,
+        springs_in_parallel=problem.springs_in_parallel, failure=outcome.failure,
+        notes=list(outcome.notes))
+    if curve is None or len(curve.points) == 0:
         return result
-    assert theta is not None and x is not None and force is not None and r is not None
-    assert tau is not None and pts is not None and normals is not None
-    surface = pts - setup.half_thickness * normals
+    pts, x = curve.points, curve.x
+    surface = pts - setup.half_thickness * curve.normals
     radius = np.hypot(pts[:, 0], pts[:, 1])
     e = law.energy(np.array([np.min(x), np.max(x)]))
     # The arrays are float64 made here: attach them without re-validating 10^4 numbers.
     samples = PulleySamples.model_construct(
-        theta_deg=np.rad2deg(theta).tolist(), extension=x.tolist(),
-        moment_arm=np.abs(r).tolist(), force=force.tolist(), torque=tau.tolist())
+        theta_deg=np.rad2deg(curve.theta).tolist(), extension=x.tolist(),
+        moment_arm=np.abs(curve.r).tolist(), force=curve.force.tolist(),
+        torque=curve.tau.tolist())
     return result.model_copy(update={
         "pitch_curve": pts.tolist(), "surface_curve": surface.tolist(), "samples": samples,
         "max_radius": float(radius.max()), "min_radius": float(radius.min()),
@@ -151,9 +176,9 @@ def solve_envelope(problem: PulleyProblem, *, progress: Progress = no_progress) 
         fails.append(("end", fail_hi))
     if lo > hi:
         code, th = fail_lo or ("radius", setup.theta_b)
-        return _result(problem, setup, feasible=False, reason=_reason(code, th), valid=None,
-                       designed=None, failure=Failure(condition=code, theta_deg=np.rad2deg(th),
-                                                      side="start"))
+        return _result(problem, setup, Outcome(
+            feasible=False, reason=_reason(code, th), valid=None, designed=None,
+            failure=Failure(condition=code, theta_deg=np.rad2deg(th), side="start")))
     valid = [float(np.rad2deg(lo)), float(np.rad2deg(hi))]
     d0, d1 = max(a, lo), min(b, hi)
     progress(0.2, "envelope")
@@ -175,10 +200,11 @@ def solve_envelope(problem: PulleyProblem, *, progress: Progress = no_progress) 
     feasible = failure is None and ver.passed
     if failure is None and not ver.passed:
         reason = "the design does not verify within the tolerance (see verification)"
-    return _result(problem, setup, feasible=feasible, reason=reason, valid=valid,
-                   designed=[float(np.rad2deg(d0)), float(np.rad2deg(d1))], failure=failure,
-                   theta=theta, x=p.x, force=p.force, r=p.r, tau=p.tau, pts=p.points,
-                   normals=p.normal, rho_c=float(np.min(p.rho_c)), verification=ver)
+    return _result(problem, setup,
+                   Outcome(feasible, reason, valid, [float(np.rad2deg(d0)), float(np.rad2deg(d1))],
+                           failure, ver),
+                   Curve(theta, p.x, p.force, p.r, p.tau, p.points, p.normal,
+                         float(np.min(p.rho_c))))
 
 
 def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
@@ -216,19 +242,20 @@ def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) 
         reason = _reason(m.stop, m.stop_theta)
     valid = [float(np.rad2deg(theta[0])), float(np.rad2deg(theta[-1]))]
     if len(verts) < 2:
-        return _result(problem, setup, feasible=False, reason=reason or REASONS["no_root"],
-                       valid=valid, designed=None, failure=failure)
+        return _result(problem, setup, Outcome(False, reason or REASONS["no_root"], valid, None,
+                                               failure))
     progress(0.6, "statics verification")
     ver = verify(setup, verts, theta, problem.tolerance)
     if failure is None and not ver.passed:
         reason = "the design does not verify within the tolerance (see verification)"
     tau = setup.profile(theta)
-    return _result(problem, setup, feasible=failure is None and ver.passed, reason=reason,
-                   valid=valid, designed=valid, failure=failure, theta=theta, x=x, force=force,
-                   r=r, tau=tau, pts=verts, normals=_polygon_normals(verts, setup.sigma),
-                   rho_c=_curvature_radius_of_polygon(verts), verification=ver,
-                   notes=["endo2010: the pitch curve is the polygon C_1..C_n (Sec. II.B); "
-                          "samples are at the design angles, one more than the vertices"])
+    return _result(
+        problem, setup,
+        Outcome(failure is None and ver.passed, reason, valid, valid, failure, ver,
+                notes=("endo2010: the pitch curve is the polygon C_1..C_n (Sec. II.B); "
+                       "samples are at the design angles, one more than the vertices",)),
+        Curve(theta, x, force, r, tau, verts, _polygon_normals(verts, setup.sigma),
+              _curvature_radius_of_polygon(verts)))
 
 
 _METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
