@@ -106,24 +106,54 @@ class Outcome:
     x_max: float
 
 
-def _initial(profile: TorqueProfile, law: SpringLaw, rho: float, beta0: float, sigma: float,
-             rng: tuple[float, float], hub: float, N: int) -> tuple[Array, Array, float]:
+@dataclass(frozen=True)
+class Spec:
+    """What an approximation must meet: the torque, the springs, the anchor, range and limits."""
+
+    profile: TorqueProfile  # tau(theta)
+    law: SpringLaw  # the springs, all in parallel (F = n f)
+    rho: float  # anchor distance [m]
+    beta0: float  # anchor direction in the base frame [rad]
+    sigma: float  # +1 when the cable's torque is counter-clockwise (tau > 0)
+    rng: tuple[float, float]  # the requested range [rad]
+    hub: float = 0.0  # smallest moment arm [m]
+    max_radius: float | None = None  # largest pitch radius [m]; None: no limit
+    half_thickness: float = 0.0  # half the cable [m]
+
+    def model(self, phi: Array) -> Model:
+        """The discrete model on the normal angles ``phi`` [rad]."""
+        return Model(self.profile, self.law, self.rho, self.beta0, self.sigma, phi)
+
+
+@dataclass(frozen=True)
+class _Iterate:
+    """Where the SCP stopped: the profile, its constant, its state, and how it got there."""
+
+    h: Array
+    C: float
+    s: dict[str, Array]
+    history: list[float]  # model worst residual after each accepted step [N m]
+    iterations: int
+
+
+def _initial(spec: Spec, N: int) -> tuple[Array, Array, float]:
     """The exact (perhaps non-convex or hub-violating) profile, clipped, on a phi grid."""
-    a, b = rng
+    profile, law, rho, hub = spec.profile, spec.law, spec.rho, spec.hub
+    a, b = spec.rng
     th = np.linspace(a, b, 4 * N)
     T = profile(th, -1)
     c_lo, c_hi = -T.min(), law.energy_max - T.max()
     if c_hi >= c_lo:  # the boundary state whose exact profile is nearest to valid
         cs = np.linspace(c_lo, c_hi, 33)
-        score = [_exact_margin(profile, law, rho, beta0, sigma, th, T, c, hub) for c in cs]
+        score = [_exact_margin(spec, th, T, c) for c in cs]
         c = float(cs[int(np.argmax(score))])
     else:
         c = 0.5 * (law.energy_max - T.max() - T.min())
     e = np.clip(T + c, 0.0, law.energy_max)
     x = law.extension(e)
-    r = np.abs(profile(th)) / law.force(x)
+    r = np.abs(profile(th)) / law.force(x)  # eq. (2)
     h = np.clip(r, max(hub, 1e-6 * rho), 0.95 * rho)
-    phi = beta0 + th - sigma * np.arccos(h / rho)
+    phi = spec.beta0 + th - spec.sigma * np.arccos(h / rho)
     phi = np.maximum.accumulate(phi + 1e-12 * np.arange(len(phi)))
     grid = np.linspace(phi[0], phi[-1], N)
     hg = np.interp(grid, phi, h)
@@ -131,28 +161,28 @@ def _initial(profile: TorqueProfile, law: SpringLaw, rho: float, beta0: float, s
     return grid, hg, Cg
 
 
-def _exact_margin(profile: TorqueProfile, law: SpringLaw, rho: float, beta0: float,
-                  sigma: float, th: Array, T: Array, c: float, hub: float) -> float:
+def _exact_margin(spec: Spec, th: Array, T: Array, c: float) -> float:
     """Smallest of the exact envelope's curvature and hub margins for energy constant c."""
+    law, rho, beta0 = spec.law, spec.rho, spec.beta0
     j = len(th) // 2
     xb = float(law.extension(np.array(np.clip(T[j] + c, 0, law.energy_max))))
-    setup = envelope.Setup(profile, law, rho * np.array([np.cos(beta0), np.sin(beta0)]),
-                           float(th[j]), xb, sigma)
+    setup = envelope.Setup(spec.profile, law, rho * np.array([np.cos(beta0), np.sin(beta0)]),
+                           float(th[j]), xb, spec.sigma)
     p = envelope.pitch(setup, th[::4])
-    worst = np.nanmin(np.stack([p.rho_c / rho, (np.abs(p.r) - hub) / rho, p.phi_t]))
+    worst = np.nanmin(np.stack([p.rho_c / rho, (np.abs(p.r) - spec.hub) / rho, p.phi_t]))
     return float(worst) if np.isfinite(worst) else -np.inf
 
 
-def _projection(h0: Array, dphi: float, hub: float, rho: float, half: float,
-                max_radius: float | None) -> Array:
+def _projection(h0: Array, dphi: float, spec: Spec) -> Array:
     """The nearest (least squares) convex profile meeting hub, anchor and radius limits."""
     N = len(h0)
     h = cp.Variable(N)
     d2 = _second_difference(N) / dphi**2
-    cons = [d2 @ h + h[1:-1] >= half, h >= hub, h <= rho * (1 - 1e-3)]
-    if max_radius is not None:
+    cons = [d2 @ h + h[1:-1] >= spec.half_thickness, h >= spec.hub,
+            h <= spec.rho * (1 - 1e-3)]
+    if spec.max_radius is not None:
         cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
-                    <= max_radius)
+                    <= spec.max_radius)
     with warnings.catch_warnings():  # an inaccurate projection is only a starting point
         warnings.simplefilter("ignore", UserWarning)
         cp.Problem(cp.Minimize(cp.sum_squares(h - h0) / max(float(np.max(h0)) ** 2, 1e-30)),
@@ -167,10 +197,10 @@ def _second_difference(N: int) -> sp.csr_matrix:
                     shape=(N - 2, N)).tocsr()
 
 
-def subproblem(N: int, dphi: float, sigma: float, rho: float, hub: float, half: float,
-               x_max: float, rng: tuple[float, float], max_radius: float | None
+def subproblem(N: int, dphi: float, spec: Spec
                ) -> tuple[cp.Problem, dict[str, cp.Parameter], cp.Variable, cp.Variable]:
     """The convex subproblem as one DPP problem; returns (problem, parameters, dh, dC)."""
+    sigma, rho, x_max = spec.sigma, spec.rho, spec.law.x_max
     P = {k: cp.Parameter(N) for k in ("R0", "P1", "P2", "x0", "hS", "h0", "S0")}
     P["delta"] = cp.Parameter(nonneg=True)
     P["deltaC"] = cp.Parameter(nonneg=True)
@@ -185,54 +215,63 @@ def subproblem(N: int, dphi: float, sigma: float, rho: float, hub: float, half: 
     dR = cp.multiply(P["P1"], sigma * dQ + dC) + cp.multiply(P["P2"], dh)
     dx = sigma * dQ - cp.multiply(P["hS"], dh) + dC
     x = P["x0"] + dx
-    a, b = rng
+    a, b = spec.rng
     cons = [
         dQ[0] == 0, dQ[1:] == dQ[:-1] + 0.5 * dphi * (dh[1:] + dh[:-1]),
         cp.abs(P["R0"] + dR) <= t,
-        d2 @ h + h[1:-1] >= half,  # convexity: h + h'' >= t_c / 2
-        h >= hub, h <= rho * (1 - 1e-3),
+        d2 @ h + h[1:-1] >= spec.half_thickness,  # convexity: h + h'' >= t_c / 2
+        h >= spec.hub, h <= rho * (1 - 1e-3),
         sigma * (h[1:] - h[:-1]) / dphi <= 0.98 * P["S0"][:-1],  # theta increases with phi
         x >= -over, x <= x_max + over,
         P["th_a"] + P["m_a"] * dh[0] <= a + short[0],
         P["th_b"] + P["m_b"] * dh[N - 1] >= b - short[1],
         cp.abs(dh) <= P["delta"], cp.abs(dC) <= P["deltaC"],
     ]
-    if max_radius is not None:
+    if spec.max_radius is not None:
         cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
-                    <= max_radius)
+                    <= spec.max_radius)
     objective = t + P["weight"] * (cp.sum(short) + over / rho)
     return cp.Problem(cp.Minimize(objective), cons), P, dh, dC
 
 
-def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: float, sigma: float,
-                rng: tuple[float, float], hub: float = 0.0, max_radius: float | None = None,
-                half_thickness: float = 0.0, points: int = 200, tolerance: float = 1e-3,
+def best_convex(spec: Spec, *, points: int = 200, tolerance: float = 1e-3,
                 max_iterations: int = 60, exact_feasible: bool = False) -> Outcome:
     """Sequential convex programming for the convex profile of least worst residual.
 
     Parameters
     ----------
-    profile, law : TorqueProfile, SpringLaw
-        tau(theta) and the springs (all in parallel, F = n f).
-    rho, beta0 : float
-        Anchor distance [m] and direction [rad] in the base frame.
-    sigma : float
-        +1 when the cable's torque is counter-clockwise (tau > 0).
-    rng : (float, float)
-        The requested range [rad].
-    hub, max_radius, half_thickness : float
-        Smallest moment arm, largest pitch radius (None: none) [m], half the cable.
+    spec : Spec
+        The torque, the springs, the anchor, the requested range and the hardware limits.
     points : int
         Grid size of h.
+    tolerance : float
+        Largest statics residual accepted, as a fraction of max |tau| over the range.
+    max_iterations : int
+        Most SCP subproblems solved.
+    exact_feasible : bool
+        Whether an exact profile exists for this setup (reported, not used).
+
+    Returns
+    -------
+    Outcome
+        The profile, its pitch points and the statics verification over the range.
     """
-    a, b = rng
-    phi, h, C0 = _initial(profile, law, rho, beta0, sigma, rng, hub, points)
+    m, h, C = _start(spec, points)
+    it = _scp(spec, m, h, C, max_iterations)
+    return _finish(spec, m, it, tolerance, exact_feasible)
+
+
+def _start(spec: Spec, points: int) -> tuple[Model, Array, float]:
+    """The initial profile projected onto the convex ones, its grid, and C inside the stroke."""
+    a, b = spec.rng
+    law = spec.law
+    phi, h, C0 = _initial(spec, points)
     N = len(phi)
     for _ in range(3):  # re-grid so that the projected profile's ends sit on the range's
-        m = Model(profile, law, rho, beta0, sigma, phi)
-        h = _projection(h, m.dphi, hub, rho, half_thickness, max_radius)
+        m = spec.model(phi)
+        h = _projection(h, m.dphi, spec)
         ends = m.state(h, 0.0)["theta"][[0, -1]]
-        if np.max(np.abs(ends - np.array(rng))) < 1e-9:
+        if np.max(np.abs(ends - np.array(spec.rng))) < 1e-9:
             break
         new = np.linspace(phi[0] + a - ends[0], phi[-1] + b - ends[1], N)
         h, phi = np.interp(new, phi, h), new
@@ -241,12 +280,19 @@ def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: fl
     x0 = s0["x"] + C
     C += float(np.clip(0.0, -x0.min(), law.x_max - x0.max())) if np.ptp(x0) <= law.x_max \
         else -float(x0.min())  # into the stroke where it fits
-    prob, P, dh, dC = subproblem(N, m.dphi, sigma, rho, hub, half_thickness, law.x_max, rng,
-                                 max_radius)
+    return m, h, C
+
+
+def _scp(spec: Spec, m: Model, h: Array, C: float, max_iterations: int) -> _Iterate:
+    """The trust-region loop: linearize, solve the subproblem, keep a step that lowers the merit."""
+    a, b = spec.rng
+    law, rho, sigma = spec.law, spec.rho, spec.sigma
+    N = len(h)
+    prob, P, dh, dC = subproblem(N, m.dphi, spec)
     delta = 0.05 * float(np.max(h))
     delta_c = 0.05 * law.x_max
     s = m.state(h, C)
-    weight = 100.0 * float(np.max(np.abs(profile(np.linspace(a, b, 181)))))
+    weight = 100.0 * float(np.max(np.abs(spec.profile(np.linspace(a, b, 181)))))
 
     def merit(st: dict[str, Array]) -> float:
         short = max(float(st["theta"][0]) - a, 0.0) + max(b - float(st["theta"][-1]), 0.0)
@@ -292,20 +338,19 @@ def best_convex(profile: TorqueProfile, law: SpringLaw, *, rho: float, beta0: fl
         else:
             delta *= 0.25
             delta_c *= 0.25
-    return _finish(m, h, C, s, history[-1], history, it, rng, tolerance, half_thickness,
-                   exact_feasible)
+    return _Iterate(h, C, s, history, it)
 
 
-def _finish(m: Model, h: Array, C: float, s: dict[str, Array], best: float, history: list[float],
-            it: int, rng: tuple[float, float], tolerance: float, half: float,
-            exact_feasible: bool) -> Outcome:
+def _finish(spec: Spec, m: Model, it: _Iterate, tolerance: float, exact_feasible: bool
+            ) -> Outcome:
     """Pitch points, and the statics check over the requested range."""
+    h, s = it.h, it.s
     hp = np.gradient(h, m.dphi, edge_order=2)
     n = np.stack([np.cos(m.phi), np.sin(m.phi)], -1)
     nperp = np.stack([-np.sin(m.phi), np.cos(m.phi)], -1)
     pts = h[:, None] * n + hp[:, None] * nperp
     anchor = m.rho * np.array([np.cos(m.beta0), np.sin(m.beta0)])
-    a, b = rng
+    a, b = spec.rng
     th = np.clip(s["theta"], a, b)
     t = np.linspace(max(a, s["theta"][0]), min(b, s["theta"][-1]), 4 * len(h) + 1)
     mid_t = 0.5 * (t[1:] + t[:-1])
@@ -319,9 +364,9 @@ def _finish(m: Model, h: Array, C: float, s: dict[str, Array], best: float, hist
         method="statics simulation of the approximating polygon (tangent from the anchor, "
                "wrapped plus free cable length, torque = tangent point x force)",
         tolerance=tolerance)
-    return Outcome(m.phi, h, C, th, s["x"], pts, n, best, ver.max_residual_abs, peak, it,
-                   history, m.rho, m.beta0, rng, m.law.n, ver, half, exact_feasible,
-                   s["theta"], m.law.x_max)
+    return Outcome(m.phi, h, it.C, th, s["x"], pts, n, it.history[-1], ver.max_residual_abs,
+                   peak, it.iterations, it.history, m.rho, m.beta0, spec.rng, m.law.n, ver,
+                   spec.half_thickness, exact_feasible, s["theta"], m.law.x_max)
 
 
 def to_schema(o: Outcome, *, part_number: str | None = None) -> Approximation:

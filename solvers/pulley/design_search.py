@@ -855,9 +855,9 @@ def _approximation(search: Search, required: tuple[float, float], scored: Scored
                                   initial_tension=spring.initial_tension,
                                   max_extension=spring.max_extension), int(cands.n[i_near]))
     ap = approx.best_convex(
-        search.space.profile, law, rho=rho, beta0=float(np.deg2rad(beta)),
-        sigma=search.space.sigma, rng=required, hub=problem.hub_radius,
-        max_radius=problem.max_radius, half_thickness=0.5 * problem.cable_thickness,
+        approx.Spec(search.space.profile, law, rho=rho, beta0=float(np.deg2rad(beta)),
+                    sigma=search.space.sigma, rng=required, hub=problem.hub_radius,
+                    max_radius=problem.max_radius, half_thickness=0.5 * problem.cable_thickness),
         points=problem.approximation_points, tolerance=problem.tolerance)
     return approx.to_schema(ap, part_number=spring.part_number if problem.catalogue else None)
 

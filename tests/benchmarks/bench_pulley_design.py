@@ -21,7 +21,7 @@ import numpy as np
 from schemas.pulley import LinearSpring
 from schemas.pulley_design import PulleyDesignProblem
 from solvers.pulley import solve_pulley_design
-from solvers.pulley.approx import best_convex
+from solvers.pulley.approx import Spec, best_convex
 from solvers.pulley.catalogue import synthetic_catalogue
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
@@ -79,8 +79,9 @@ def main() -> None:
     prof = gravity_profile(0.25, 9.81)
 
     def scp() -> Any:
-        return best_convex(prof, law, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
-                           rng=(float(np.deg2rad(10.0)), float(np.deg2rad(90.0))), points=500)
+        return best_convex(Spec(prof, law, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
+                                rng=(float(np.deg2rad(10.0)), float(np.deg2rad(90.0)))),
+                           points=500)
 
     out = scp()
     t = best_of(scp, repeat=3)

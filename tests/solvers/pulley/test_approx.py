@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import cvxpy as cp
 import numpy as np
 import pytest
@@ -9,7 +11,7 @@ import pytest
 from schemas.pulley import LinearSpring, PulleyProblem
 from schemas.pulley_design import PulleyDesignProblem
 from solvers.pulley import envelope, solve_pulley, solve_pulley_design
-from solvers.pulley.approx import Model, Outcome, best_convex, subproblem, to_schema
+from solvers.pulley.approx import Model, Outcome, Spec, best_convex, subproblem, to_schema
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
 from tests.helpers.pulley import SPRING, pulley_request
@@ -21,9 +23,9 @@ PEAK = 0.5 * 9.81 * 0.5
 
 def approximate(rng_deg: tuple[float, float], hub: float = 0.0, points: int = 160,
                 max_radius: float | None = None) -> Outcome:
-    return best_convex(PROFILE, LAW, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
-                       rng=(float(np.deg2rad(rng_deg[0])), float(np.deg2rad(rng_deg[1]))),
-                       hub=hub, points=points, max_radius=max_radius)
+    return best_convex(Spec(PROFILE, LAW, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
+                            rng=(float(np.deg2rad(rng_deg[0])), float(np.deg2rad(rng_deg[1]))),
+                            hub=hub, max_radius=max_radius), points=points)
 
 
 def _curvature(o: Outcome) -> np.ndarray:
@@ -60,7 +62,9 @@ def test_jacobian_matches_finite_differences() -> None:
 
 
 def test_subproblem_is_dpp() -> None:
-    prob, *_ = subproblem(40, 0.01, 1.0, 0.2, 0.0, 0.0, 0.07, (0.3, 1.5), 0.1)
+    spec = Spec(PROFILE, replace(LAW, x_max=0.07), rho=0.2, beta0=-np.pi / 2, sigma=1.0,
+                rng=(0.3, 1.5), hub=0.0, max_radius=0.1, half_thickness=0.0)
+    prob, *_ = subproblem(40, 0.01, spec)
     assert prob.is_dcp(dpp=True)  # type: ignore[call-arg]  # the stub lacks dpp
     assert isinstance(prob.objective, cp.Minimize)
 
