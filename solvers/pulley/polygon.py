@@ -30,6 +30,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import brentq
 
+from solvers.geometry import rotate
 from solvers.pulley.envelope import Setup
 
 Array = NDArray[np.float64]
@@ -48,10 +49,25 @@ class March:
     stop_theta: float | None
 
 
-def _anchor(setup: Setup, theta: float) -> tuple[float, float]:
-    c, s = math.cos(theta), math.sin(theta)
-    ax, ay = float(setup.anchor[0]), float(setup.anchor[1])
-    return c * ax - s * ay, s * ax + c * ay
+def _torque_gap(force: Callable[[float], float], p: tuple[float, float],
+                u: tuple[float, float], q: tuple[float, float], tau_i: float, x_prev: float
+                ) -> Callable[[float], float]:
+    """Steps 6-7 as a function of alpha = p + s u on the previous line: F(x_alpha) r_alpha - tau.
+
+    ``q`` is the anchor P_i, ``x_prev`` the extension at the previous vertex.
+    """
+    px, py = p
+    ux, uy = u
+    qx, qy = q
+
+    def g(s: float) -> float:
+        ax, ay = px + s * ux, py + s * uy
+        dx, dy = qx - ax, qy - ay
+        d = math.hypot(dx, dy)
+        x_a = x_prev + d - s  # step 6
+        return force(x_a) * (ax * dy - ay * dx) / d - tau_i  # step 7
+
+    return g
 
 
 def march(setup: Setup, theta_end: float, step: float) -> March:
@@ -75,29 +91,22 @@ def march(setup: Setup, theta_end: float, step: float) -> March:
     if abs(r0) >= rho:
         return March(thetas[:1], np.array(xs), np.array(fs), np.array(rs), np.zeros((0, 2)),
                      "radius", float(thetas[0]))
+    # step 5: the anchor P_i in the pulley frame, turned by +theta_i; every step at once
+    anchors = rotate(setup.anchor, thetas).tolist()
     # step 4: l_0 through P(theta_0), tangent to the circle of radius |r_0|
-    px, py = _anchor(setup, float(thetas[0]))
+    px, py = anchors[0]
     phi0 = math.atan2(py, px) - sig * math.acos(abs(r0) / rho)
     tx, ty = abs(r0) * math.cos(phi0), abs(r0) * math.sin(phi0)
     s_prev = math.hypot(tx - px, ty - py)
     ux, uy = (tx - px) / s_prev, (ty - py) / s_prev
     stop: str | None = None
     for i in range(1, n + 1):
-        qx, qy = _anchor(setup, float(thetas[i]))
+        qx, qy = anchors[i]
         tau_i = float(taus[i])
         if sig * tau_i <= 0:
             stop = "torque_sign"
             break
-
-        def g(s: float, px: float = px, py: float = py, ux: float = ux, uy: float = uy,
-              qx: float = qx, qy: float = qy, tau_i: float = tau_i, x_prev: float = x_prev
-              ) -> float:
-            ax, ay = px + s * ux, py + s * uy
-            dx, dy = qx - ax, qy - ay
-            d = math.hypot(dx, dy)
-            x_a = x_prev + d - s  # step 6
-            return force(x_a) * (ax * dy - ay * dx) / d - tau_i  # step 7
-
+        g = _torque_gap(force, (px, py), (ux, uy), (qx, qy), tau_i, x_prev)
         root = _bracket_root(g, s_prev, forward, both=(i == 1), scale=max(rho, s_prev))
         if root is None:
             stop = "no_root"
