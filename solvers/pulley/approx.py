@@ -41,6 +41,7 @@ from numpy.typing import NDArray
 
 from schemas.common import Verification
 from schemas.pulley_design import Approximation
+from solvers.geometry import unit
 from solvers.pulley import envelope, statics
 from solvers.pulley.profile import TorqueProfile
 from solvers.pulley.spring import SpringLaw
@@ -166,8 +167,7 @@ def _exact_margin(spec: Spec, th: Array, T: Array, c: float) -> float:
     law, rho, beta0 = spec.law, spec.rho, spec.beta0
     j = len(th) // 2
     xb = float(law.extension(np.array(np.clip(T[j] + c, 0, law.energy_max))))
-    setup = envelope.Setup(spec.profile, law, rho * np.array([np.cos(beta0), np.sin(beta0)]),
-                           float(th[j]), xb, spec.sigma)
+    setup = envelope.Setup(spec.profile, law, rho * unit(beta0), float(th[j]), xb, spec.sigma)
     p = envelope.pitch(setup, th[::4])
     worst = np.nanmin(np.stack([p.rho_c / rho, (np.abs(p.r) - spec.hub) / rho, p.phi_t]))
     return float(worst) if np.isfinite(worst) else -np.inf
@@ -346,10 +346,10 @@ def _finish(spec: Spec, m: Model, it: _Iterate, tolerance: float, exact_feasible
     """Pitch points, and the statics check over the requested range."""
     h, s = it.h, it.s
     hp = np.gradient(h, m.dphi, edge_order=2)
-    n = np.stack([np.cos(m.phi), np.sin(m.phi)], -1)
-    nperp = np.stack([-np.sin(m.phi), np.cos(m.phi)], -1)
+    n = unit(m.phi)
+    nperp = np.stack([-n[:, 1], n[:, 0]], -1)
     pts = h[:, None] * n + hp[:, None] * nperp
-    anchor = m.rho * np.array([np.cos(m.beta0), np.sin(m.beta0)])
+    anchor = m.rho * unit(m.beta0)
     a, b = spec.rng
     th = np.clip(s["theta"], a, b)
     t = np.linspace(max(a, s["theta"][0]), min(b, s["theta"][-1]), 4 * len(h) + 1)
@@ -377,9 +377,10 @@ def to_schema(o: Outcome, *, part_number: str | None = None) -> Approximation:
                                                              0.0)
     radius = np.hypot(o.points[:, 0], o.points[:, 1])
     surface = o.points - o.half_thickness * o.normals
+    ax, ay = (o.rho * unit(o.beta0)).tolist()
     return Approximation(
         range_deg=[float(v) for v in np.rad2deg(o.rng)],
-        anchor={"x": o.rho * float(np.cos(o.beta0)), "y": o.rho * float(np.sin(o.beta0))},
+        anchor={"x": ax, "y": ay},
         springs_in_parallel=o.n, part_number=part_number,
         support_function=o.h.tolist(), phi_deg=np.rad2deg(o.phi).tolist(),
         theta_deg=np.rad2deg(o.theta).tolist(), pitch_curve=o.points.tolist(),

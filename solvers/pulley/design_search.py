@@ -35,6 +35,7 @@ from schemas.pulley_design import (
     Robustness,
     TradeoffRow,
 )
+from solvers.geometry import unit
 from solvers.progress import Progress, no_progress
 from solvers.pulley import approx, statics
 from solvers.pulley.catalogue import Candidates, candidates, single, springs_of
@@ -435,7 +436,7 @@ def design_problem(problem: PulleyDesignProblem, spring: CatalogueSpring, n: int
     e = c + float(prof(np.array(mid), -1))
     x = float(np.clip(law.extension(np.array(np.clip(e, 0, law.energy_max))), 0,
                       spring.max_extension))
-    beta = np.deg2rad(beta_deg)
+    anchor = rho * unit(np.deg2rad(beta_deg))
     return PulleyProblem(
         type="pulley", torque=problem.torque, gravity=problem.gravity,
         range_deg=[float(np.rad2deg(rng[0])), float(np.rad2deg(rng[1]))],
@@ -443,7 +444,7 @@ def design_problem(problem: PulleyDesignProblem, spring: CatalogueSpring, n: int
                             initial_tension=spring.initial_tension,
                             max_extension=spring.max_extension),
         springs_in_parallel=n,
-        anchor=Vec2(x=rho * float(np.cos(beta)), y=rho * float(np.sin(beta))),
+        anchor=Vec2(x=float(anchor[0]), y=float(anchor[1])),
         boundary=Boundary(theta_deg=float(np.rad2deg(mid)), extension=x),
         points=problem.points, cable_thickness=problem.cable_thickness,
         tolerance=problem.tolerance)

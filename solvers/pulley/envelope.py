@@ -44,6 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import unit
 from solvers.pulley.profile import TorqueProfile
 from solvers.pulley.spring import SpringLaw
 
@@ -126,8 +127,8 @@ def pitch(setup: Setup, theta: Array) -> Pitch:
         phi_tt = r2 / S + sig * h * r1**2 / S**3
         h_p = h_t / phi_t
         h_pp = (h_tt * phi_t - h_t * phi_tt) / phi_t**3
-    n = np.stack([np.cos(phi), np.sin(phi)], -1)
-    nperp = np.stack([-np.sin(phi), np.cos(phi)], -1)
+    n = unit(phi)
+    nperp = np.stack([-n[..., 1], n[..., 0]], -1)
     pts = h[..., None] * n + h_p[..., None] * nperp
     return Pitch(th, tau, e, x, F, r, phi, phi_t, h + h_pp, pts, n)
 

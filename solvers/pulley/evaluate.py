@@ -28,6 +28,7 @@ from typing import cast
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import unit
 from solvers.pulley import envelope
 from solvers.pulley.catalogue import Candidates
 from solvers.pulley.profile import TorqueProfile
@@ -214,9 +215,8 @@ def evaluate(space: Space, cands: Candidates, rows: Rows, theta: Array) -> Evalu
     margins.append(hw.max_radius * (1 + 1e-12) - radius)
     margins.append(rows.rho[:, None] - radius - hw.half_thickness)
     if hw.spring_fit:
-        c, s = np.cos(th), np.sin(th)
-        rho = rows.rho[:, None]
-        d = np.hypot(rho * c - p.points[..., 0], rho * s - p.points[..., 1])
+        anchor = rows.rho[:, None, None] * unit(th)  # direction 0, in the pulley frame
+        d = np.hypot(anchor[..., 0] - p.points[..., 0], anchor[..., 1] - p.points[..., 1])
         margins.append(d - (cands.free_length[rows.cand, None] + p.x))
     else:
         margins.append(np.ones_like(r))

@@ -16,6 +16,8 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import rotate
+
 Array = NDArray[np.float64]
 
 
@@ -72,8 +74,7 @@ def cable(polygon: Array, anchor: Array, theta: Array, sense: float) -> tuple[Ar
     frame. The fixed end is vertex 0 for ``sense`` = +1 (the cable wraps
     counter-clockwise from it) and the last vertex for -1.
     """
-    c, s = np.cos(theta), np.sin(theta)
-    p = np.stack([c * anchor[0] - s * anchor[1], s * anchor[0] + c * anchor[1]], -1)
+    p = rotate(anchor, theta)  # the anchor in the pulley frame
     seg = np.hypot(*np.diff(polygon, axis=0).T)
     arc = np.concatenate([[0.0], np.cumsum(seg)])
     i = tangent_vertex(polygon, p, sense)

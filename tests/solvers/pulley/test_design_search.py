@@ -12,6 +12,7 @@ from pydantic import ValidationError
 
 from schemas.pulley import LinearSpring
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
+from solvers.geometry import rotate, rotation
 from solvers.pulley import solve_pulley_design
 from solvers.pulley.spring import spring_law
 from tests.helpers import assert_verified
@@ -111,7 +112,7 @@ def test_anchor_direction_only_turns_the_profile() -> None:
     assert a.design and b.design and a.design.designed_range_deg and b.design.designed_range_deg
     assert a.design.designed_range_deg == pytest.approx(b.design.designed_range_deg, abs=1e-9)
     turn = np.deg2rad(30.0)
-    rot = np.array([[np.cos(turn), -np.sin(turn)], [np.sin(turn), np.cos(turn)]])
+    rot = rotation(turn)
     pa, pb = np.array(a.design.pitch_curve), np.array(b.design.pitch_curve)
     assert pa @ rot.T == pytest.approx(pb, abs=1e-9)
     roles = {v.name: v.role for v in a.variables}
@@ -262,8 +263,7 @@ def test_spring_body_on_cable_line() -> None:
     pts = np.array(d.pitch_curve)
     th = np.deg2rad(np.array(d.samples.theta_deg))
     a = np.array([pp.anchor.x, pp.anchor.y])
-    anchor = np.stack([np.cos(th) * a[0] - np.sin(th) * a[1],
-                       np.sin(th) * a[0] + np.cos(th) * a[1]], -1)
+    anchor = rotate(a, th)
     free = np.hypot(*(anchor - pts).T)
     assert np.all(free >= 0.1 + np.array(d.samples.extension) - 1e-6)
 

@@ -8,6 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from schemas.pulley import PulleyProblem, PulleyResult
+from solvers.geometry import rotate
 from solvers.pulley import REASONS, envelope, solve_pulley
 from solvers.pulley.synthesis import setup_of
 from tests.helpers.pulley import SPRING, example, pulley_request
@@ -52,9 +53,7 @@ def test_pitch_points_lie_on_their_cable_lines() -> None:
     setup = setup_of(PulleyProblem.model_validate(pulley_request()))
     th = np.deg2rad(np.linspace(18, 90, 50))
     p = envelope.pitch(setup, th)
-    c, s = np.cos(th), np.sin(th)
-    a = setup.anchor
-    anchor = np.stack([c * a[0] - s * a[1], s * a[0] + c * a[1]], -1)
+    anchor = rotate(setup.anchor, th)
     d = anchor - p.points
     d /= np.hypot(d[:, 0], d[:, 1])[:, None]
     dist = p.points[:, 0] * d[:, 1] - p.points[:, 1] * d[:, 0]  # signed distance of the line
