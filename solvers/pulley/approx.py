@@ -74,7 +74,7 @@ class Model:
         xc = np.clip(x, self.law.x_min, self.law.x_max)
         F, Fx = self.law.force(xc), self.law.force(xc, 1)
         tau, tau1 = self.profile(theta), self.profile(theta, 1)
-        R = F * h - self.sigma * tau
+        R = F * h - self.sigma * tau  # eq. (2)'s residual
         G = Fx * h
         return {"theta": theta, "x": x, "F": F, "R": R, "S": S,
                 "P1": G, "P2": F + tau1 / S - G * h / S, "hS": h / S}

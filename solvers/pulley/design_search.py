@@ -281,9 +281,10 @@ def screen(space: Space, cands: Candidates, state: str) -> IntArray:
         c_lo = c_hi
     n, k, f0 = cands.n[:, None], cands.rate[:, None], cands.tension[:, None]
     with np.errstate(invalid="ignore"):
+        # eq. (2) integrated for a linear spring (step 2): F^2 = (n F0)^2 + 2 n k (T + c)
         f_min = np.sqrt((n * f0) ** 2 + 2 * n * k * np.maximum(t + c_lo[:, None], 0))
         f_max = np.sqrt((n * f0) ** 2 + 2 * n * k * np.maximum(t + c_hi[:, None], 0))
-        r_big = tau / f_min
+        r_big = tau / f_min  # eq. (2)
         r_small = tau / f_max
     hw = space.hardware
     free = code < 0
@@ -433,7 +434,7 @@ def design_problem(problem: PulleyDesignProblem, spring: CatalogueSpring, n: int
     law = spring_law(LinearSpring(type="linear", rate=spring.rate,
                                   initial_tension=spring.initial_tension,
                                   max_extension=spring.max_extension), n)
-    e = c + float(prof(np.array(mid), -1))
+    e = c + float(prof(np.array(mid), -1))  # eq. (2) integrated: E = T + c
     x = float(np.clip(law.extension(np.array(np.clip(e, 0, law.energy_max))), 0,
                       spring.max_extension))
     anchor = rho * unit(np.deg2rad(beta_deg))

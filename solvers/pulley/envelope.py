@@ -112,11 +112,12 @@ def pitch(setup: Setup, theta: Array) -> Pitch:
     prof, law, sig = setup.profile, setup.spring, setup.sigma
     th = np.asarray(theta, dtype=float)
     tau, tau1, tau2 = prof(th), prof(th, 1), prof(th, 2)
+    # eq. (2) as F dx = tau dtheta, integrated from the boundary state
     e = law.energy(np.array(setup.x_b)) + prof(th, -1) - prof(np.array(setup.theta_b), -1)
     x = law.extension(e)
     F, Fx, Fxx = law.force(x), law.force(x, 1), law.force(x, 2)
     r = tau / F  # eq. (2)
-    r1 = (tau1 - Fx * r**2) / F
+    r1 = (tau1 - Fx * r**2) / F  # eq. (2) differentiated, x' = r
     r2 = (tau2 - Fxx * r**3 - 3 * Fx * r * r1) / F
     h, h_t, h_tt = sig * r, sig * r1, sig * r2
     rho = setup.rho

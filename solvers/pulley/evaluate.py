@@ -71,7 +71,7 @@ class BatchLaw:
         """The ``nu``-th derivative of the total force [N, N/m, N/m^2]."""
         x = np.asarray(x, dtype=float)
         if nu == 0:
-            return self.n * (self.rate * x + self.tension)
+            return self.n * (self.rate * x + self.tension)  # step 2: F_s = k x + F_0
         if nu == 1:
             return np.broadcast_to(self.n * self.rate, np.broadcast_shapes(x.shape, self.n.shape))
         return np.zeros(np.broadcast_shapes(x.shape, self.n.shape))
@@ -304,6 +304,7 @@ def worst_tolerance_residual(ev: Evaluation, cands: Candidates, rows: Rows, in_r
         return np.zeros(len(rows))
     k = cands.rate[rows.cand, None]
     f0 = cands.tension[rows.cand, None]
+    # eq. (2) with k and F0 off: the error of F_s r, r = tau / F_s
     w = np.abs(ev.tau) * (rate_tol * k * ev.x + tension_tol * f0) / (k * ev.x + f0)
     return np.max(np.where(in_range, w, 0.0), axis=1)
 

@@ -47,12 +47,13 @@ def paper_combinations(L: FiveBarLengths) -> Array:
 def eq8(masses: Array, L: FiveBarLengths) -> Array:
     """Eq. (8): the coefficients of g sin(theta_1) and g sin(theta_2) [kg m]."""
     m1, m2, m3, m4, m5, m6 = masses
-    return np.array([m1 * L.l1 + m3 * L.l3 + (m4 + m5 + m6) * L.la,
+    return np.array([m1 * L.l1 + m3 * L.l3 + (m4 + m5 + m6) * L.la,  # eq. (8)
                      m2 * L.l2 + m3 * L.lb + m4 * L.l4 - m5 * L.l5 - m6 * L.la])
 
 
 def positions(c: Array, theta: Array) -> Array:
     """Point-mass positions (..., n_masses, 2) at joint angles ``theta`` (..., n_joints) [rad]."""
+    # p_i = sum_j c_ij e_j, as eq. (4) writes p_6
     e = np.stack([np.sin(theta), np.cos(theta)], -1)  # (..., J, 2)
     return np.einsum("ij,...jk->...ik", c, e)
 
@@ -75,23 +76,53 @@ def gradient_check(masses: Array, c: Array, coeff: Array, g: float, samples: int
         d[j] = step
         grad[:, j] = -(potential(masses, c, theta + d, g)
                        - potential(masses, c, theta - d, g)) / (2 * step)
-    tau = coeff[None, :] * g * np.sin(theta)
+    tau = coeff[None, :] * g * np.sin(theta)  # eq. (8)
     scale = float(np.max(np.abs(grad))) or 1.0
     return tau - grad, scale
 
 
 def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress) -> FiveBarResult:
-    """Equivalent pendulum per joint (eq. 8), checked by the potential, each with its pulley."""
+    r"""One equivalent pendulum per joint of a point-mass linkage, each with its pulley.
+
+    Summing eq. (3) of [1]_ over the point masses :math:`p_i = \sum_j c_{ij} e_j` gives
+    each joint's gravity torque as a function of its own angle only (eq. (8) for the
+    five-bar of Fig. 7):
+
+    .. math:: \tau_j = g \sin\theta_j \sum_i m_i c_{ij}
+
+    The coefficients are checked against central differences of the potential, and a
+    joint given a pulley gets one from :func:`solvers.pulley.solve_pulley`.
+
+    Parameters
+    ----------
+    problem : FiveBarProblem
+        The paper's six masses and lengths (Fig. 7) or general point masses, and an
+        optional pulley per joint.
+    progress : Progress, optional
+        Called with the fraction done and the stage (one per joint pulley).
+
+    Returns
+    -------
+    FiveBarResult
+        Per joint the coefficient [kg m], the kind (inverted or ordinary pendulum), the
+        equivalent mass and length and the pulley result; ``feasible`` and ``reason``;
+        ``verification`` of the coefficients by the potential.
+
+    References
+    ----------
+    .. [1] G. Endo, H. Yamada, A. Yajima, M. Ogata, S. Hirose, "A Passive Weight
+       Compensation Mechanism with a Non-Circular Pulley and a Spring", IEEE ICRA, 2010.
+    """
     if problem.point_masses is None:
         assert problem.masses is not None and problem.lengths is not None
         masses = np.asarray(problem.masses, dtype=float)
         c = paper_combinations(problem.lengths)
-        coeff = eq8(masses, problem.lengths)
+        coeff = eq8(masses, problem.lengths)  # eq. (8)
         default_length = problem.lengths.la
     else:
         masses = np.array([p.mass for p in problem.point_masses])
         c = np.array([p.combination for p in problem.point_masses])
-        coeff = masses @ c
+        coeff = masses @ c  # eq. (3) summed over the masses: eq. (8) in general
         default_length = None
     g = problem.gravity
     residual, scale = gradient_check(masses, c, coeff, g)

@@ -65,7 +65,7 @@ def _torque_gap(force: Callable[[float], float], p: tuple[float, float],
         dx, dy = qx - ax, qy - ay
         d = math.hypot(dx, dy)
         x_a = x_prev + d - s  # step 6
-        return force(x_a) * (ax * dy - ay * dx) / d - tau_i  # step 7
+        return force(x_a) * (ax * dy - ay * dx) / d - tau_i  # step 7: eq. (2) at theta_i
 
     return g
 
@@ -86,7 +86,7 @@ def march(setup: Setup, theta_end: float, step: float) -> March:
 
     x_prev = setup.x_b
     f0 = force(x_prev)
-    r0 = float(taus[0]) / f0  # step 3
+    r0 = float(taus[0]) / f0  # step 3, eq. (2)
     xs, fs, rs, verts = [x_prev], [f0], [r0], []
     if abs(r0) >= rho:
         return March(thetas[:1], np.array(xs), np.array(fs), np.array(rs), np.zeros((0, 2)),
@@ -115,7 +115,7 @@ def march(setup: Setup, theta_end: float, step: float) -> March:
         ax, ay = px + s * ux, py + s * uy
         d = math.hypot(qx - ax, qy - ay)
         x_a = x_prev + d - s
-        if x_a < law.x_min - 1e-12:
+        if x_a < law.x_min - 1e-12:  # step 10: the stroke ends
             stop = "slack"
             break
         if x_a > law.x_max + 1e-12:

@@ -64,7 +64,7 @@ def torque_profile(spec: GravityTorque | TableTorque | SumTorque, gravity: float
     lo, hi = -np.inf, np.inf
     for t in terms:
         if isinstance(t, GravityTorque):
-            amps.append(t.ratio * t.mass * gravity * t.length)
+            amps.append(t.ratio * t.mass * gravity * t.length)  # eq. (1): M g l sin(theta)
             phases.append(np.deg2rad(t.phase_deg))
         else:
             th = np.deg2rad(np.asarray(t.theta_deg))

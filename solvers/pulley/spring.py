@@ -44,7 +44,7 @@ class SpringLaw:
         if self.spline is not None:
             return self.n * self.spline(x, nu)
         if nu == 0:
-            return self.n * (self.rate * x + self.tension)
+            return self.n * (self.rate * x + self.tension)  # step 2: F_s = k x + F_0
         if nu == 1:
             return np.full_like(x, self.n * self.rate)
         return np.zeros_like(x)

@@ -105,5 +105,5 @@ def spring_torque(
     t, u, length = cable(polygon, anchor, theta, sense)
     x = x_b + length - length_b[0]
     f = force(x)
-    torque = f * (t[:, 0] * u[:, 1] - t[:, 1] * u[:, 0])
+    torque = f * (t[:, 0] * u[:, 1] - t[:, 1] * u[:, 0])  # F_s r, the left side of eq. (2)
     return torque, x

@@ -63,6 +63,7 @@ def verify(setup: envelope.Setup, vertices: Array, theta: Array, tolerance: floa
            ) -> Verification:
     """Statics simulation at the midpoints of the design angles ``theta`` [rad]."""
     mid = 0.5 * (theta[1:] + theta[:-1])
+    # eq. (2): the simulated cable torque F_s r against tau
     spring_t, _ = statics.spring_torque(vertices, setup.anchor, mid, setup.sigma,
                                         (setup.theta_b, setup.x_b), setup.spring.force)
     tau = setup.profile(mid)
@@ -262,5 +263,36 @@ _METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
 
 
 def solve_pulley(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
-    """Design the pulley with ``problem.method``; never raises for a valid request."""
+    r"""The non-circular pulley that balances a torque profile with a spring.
+
+    Dispatches on ``problem.method`` as ``scipy.optimize.minimize`` does: ``"envelope"``
+    (:func:`solve_envelope`: the pitch curve is the exact envelope of the cable lines,
+    on the valid part of the range) or ``"endo2010"`` (:func:`solve_endo2010`: the
+    polygon of Sec. II.B of [1]_, one vertex per angle step). Both meet eq. (2) of [1]_
+    along the range,
+
+    .. math:: F_s(x(\theta))\, r(\theta) = \tau(\theta)
+
+    and both are checked by a statics simulation that shares none of their formulas.
+    Never raises for a valid request: an infeasible one says why.
+
+    Parameters
+    ----------
+    problem : PulleyProblem
+        Torque profile, range [deg], spring, anchor P0 [m], boundary state and method.
+    progress : Progress, optional
+        Called with the fraction done and the stage.
+
+    Returns
+    -------
+    PulleyResult
+        Pitch and surface curves (pulley frame), samples along the range, the valid and
+        designed ranges, ``feasible``, ``reason`` and ``failure`` (the first condition
+        that fails, and where), and ``verification`` from :mod:`solvers.pulley.statics`.
+
+    References
+    ----------
+    .. [1] G. Endo, H. Yamada, A. Yajima, M. Ogata, S. Hirose, "A Passive Weight
+       Compensation Mechanism with a Non-Circular Pulley and a Spring", IEEE ICRA, 2010.
+    """
     return _METHODS[problem.method](problem, progress=progress)
