@@ -1,4 +1,4 @@
-r"""Search the design variables that change the compensated range, for many designs at once.
+r"""Evaluate many candidate designs at once, in the design variables that change the range.
 
 What matters and what does not (read off :mod:`solvers.pulley.envelope`):
 
