@@ -44,6 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import unit
 from solvers.pulley.profile import TorqueProfile
 from solvers.pulley.spring import SpringLaw
 
@@ -111,11 +112,12 @@ def pitch(setup: Setup, theta: Array) -> Pitch:
     prof, law, sig = setup.profile, setup.spring, setup.sigma
     th = np.asarray(theta, dtype=float)
     tau, tau1, tau2 = prof(th), prof(th, 1), prof(th, 2)
+    # eq. (2) as F dx = tau dtheta, integrated from the boundary state
     e = law.energy(np.array(setup.x_b)) + prof(th, -1) - prof(np.array(setup.theta_b), -1)
     x = law.extension(e)
     F, Fx, Fxx = law.force(x), law.force(x, 1), law.force(x, 2)
     r = tau / F  # eq. (2)
-    r1 = (tau1 - Fx * r**2) / F
+    r1 = (tau1 - Fx * r**2) / F  # eq. (2) differentiated, x' = r
     r2 = (tau2 - Fxx * r**3 - 3 * Fx * r * r1) / F
     h, h_t, h_tt = sig * r, sig * r1, sig * r2
     rho = setup.rho
@@ -126,8 +128,8 @@ def pitch(setup: Setup, theta: Array) -> Pitch:
         phi_tt = r2 / S + sig * h * r1**2 / S**3
         h_p = h_t / phi_t
         h_pp = (h_tt * phi_t - h_t * phi_tt) / phi_t**3
-    n = np.stack([np.cos(phi), np.sin(phi)], -1)
-    nperp = np.stack([-np.sin(phi), np.cos(phi)], -1)
+    n = unit(phi)
+    nperp = np.stack([-n[..., 1], n[..., 0]], -1)
     pts = h[..., None] * n + h_p[..., None] * nperp
     return Pitch(th, tau, e, x, F, r, phi, phi_t, h + h_pp, pts, n)
 

@@ -2,18 +2,19 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import cvxpy as cp
 import numpy as np
 import pytest
 
 from schemas.pulley import LinearSpring, PulleyProblem
 from schemas.pulley_design import PulleyDesignProblem
-from solvers.pulley import envelope, solve
-from solvers.pulley.approx import Model, Outcome, best_convex, subproblem, to_schema
-from solvers.pulley.optimize import solve_pulley_design
+from solvers.pulley import envelope, solve_pulley, solve_pulley_design
+from solvers.pulley.approx import Model, Outcome, Spec, best_convex, subproblem, to_schema
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
-from tests.solvers.pulley.conftest import SPRING, pulley_request
+from tests.helpers.pulley import SPRING, pulley_request
 
 PROFILE = gravity_profile(0.5 * 0.5, 9.81)  # the paper's 0.5 kg at 0.5 m
 LAW = spring_law(LinearSpring.model_validate(SPRING))
@@ -22,9 +23,9 @@ PEAK = 0.5 * 9.81 * 0.5
 
 def approximate(rng_deg: tuple[float, float], hub: float = 0.0, points: int = 160,
                 max_radius: float | None = None) -> Outcome:
-    return best_convex(PROFILE, LAW, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
-                       rng=(float(np.deg2rad(rng_deg[0])), float(np.deg2rad(rng_deg[1]))),
-                       hub=hub, points=points, max_radius=max_radius)
+    return best_convex(Spec(PROFILE, LAW, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
+                            rng=(float(np.deg2rad(rng_deg[0])), float(np.deg2rad(rng_deg[1]))),
+                            hub=hub, max_radius=max_radius), points=points)
 
 
 def _curvature(o: Outcome) -> np.ndarray:
@@ -61,8 +62,10 @@ def test_jacobian_matches_finite_differences() -> None:
 
 
 def test_subproblem_is_dpp() -> None:
-    prob, *_ = subproblem(40, 0.01, 1.0, 0.2, 0.0, 0.0, 0.07, (0.3, 1.5), 0.1)
-    assert prob.is_dcp(dpp=True)
+    spec = Spec(PROFILE, replace(LAW, x_max=0.07), rho=0.2, beta0=-np.pi / 2, sigma=1.0,
+                rng=(0.3, 1.5), hub=0.0, max_radius=0.1, half_thickness=0.0)
+    prob, *_ = subproblem(40, 0.01, spec)
+    assert prob.is_dcp(dpp=True)  # type: ignore[call-arg]  # the stub lacks dpp
     assert isinstance(prob.objective, cp.Minimize)
 
 
@@ -88,7 +91,7 @@ def test_below_the_convexity_limit() -> None:
     """10-90 deg starts below the 15.77 deg limit: the exact design fails there, the
     approximation is convex, and its residual is reported in N m and as a fraction."""
     req = pulley_request(range_deg=[10.0, 90.0], boundary={"theta_deg": 10.0, "extension": 0.0})
-    exact = solve(PulleyProblem.model_validate(req))
+    exact = solve_pulley(PulleyProblem.model_validate(req))
     assert not exact.feasible and exact.failure is not None
     assert exact.failure.condition == "not_convex"
     o = approximate((10.0, 90.0))
@@ -108,7 +111,7 @@ def test_below_the_convexity_limit() -> None:
 def test_hub_larger_than_the_exact_smallest_radius() -> None:
     """A 40 mm hub: the exact profiles' smallest moment arm on 18-90 deg is smaller."""
     req = pulley_request()
-    exact = solve(PulleyProblem.model_validate(req))
+    exact = solve_pulley(PulleyProblem.model_validate(req))
     assert min(exact.samples.moment_arm) < 0.04
     o = approximate((18.0, 90.0), hub=0.04)
     assert o.h.min() >= 0.04 - 1e-9

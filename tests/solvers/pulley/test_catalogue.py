@@ -9,9 +9,9 @@ import pytest
 from pydantic import ValidationError
 
 from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
+from solvers.pulley import solve_pulley_design
 from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
-from solvers.pulley.optimize import solve_pulley_design
-from tests.solvers.pulley.test_search import _residual_with
+from tests.helpers.pulley import residual_with
 
 HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
           "outer_diameter [mm],mass [g]")
@@ -91,6 +91,16 @@ def test_one_catalogue_source() -> None:
                                                               "csv": EXAMPLE_CSV}))
 
 
+def test_second_catalogue_source_is_the_field() -> None:
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({"name": "example",
+                                                              "csv": EXAMPLE_CSV}))
+    assert err.value.errors()[0]["loc"] == ("catalogue", "csv")
+    with pytest.raises(ValidationError) as err:
+        PulleyDesignProblem.model_validate(catalogue_request({}))
+    assert err.value.errors()[0]["loc"] == ("catalogue", "name")
+
+
 def test_candidates_count_every_parallel_count() -> None:
     rows = parse_catalogue_csv(EXAMPLE_CSV)
     c = candidates(rows, 3)
@@ -154,4 +164,4 @@ def test_most_robust_spring_beats_the_widest_choice() -> None:
         {"name": "example"}, objective="widest_range")))
     assert robust.feasible and widest.feasible
     for f in (0.9, 1.1):
-        assert _residual_with(robust, f, (18, 90)) < 0.99 * _residual_with(widest, f, (18, 90))
+        assert residual_with(robust, f, (18, 90)) < 0.99 * residual_with(widest, f, (18, 90))

@@ -1,4 +1,4 @@
-r"""Search the design variables that change the compensated range, for many designs at once.
+r"""Evaluate many candidate designs at once, in the design variables that change the range.
 
 What matters and what does not (read off :mod:`solvers.pulley.envelope`):
 
@@ -28,6 +28,7 @@ from typing import cast
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import unit
 from solvers.pulley import envelope
 from solvers.pulley.catalogue import Candidates
 from solvers.pulley.profile import TorqueProfile
@@ -70,7 +71,7 @@ class BatchLaw:
         """The ``nu``-th derivative of the total force [N, N/m, N/m^2]."""
         x = np.asarray(x, dtype=float)
         if nu == 0:
-            return self.n * (self.rate * x + self.tension)
+            return self.n * (self.rate * x + self.tension)  # step 2: F_s = k x + F_0
         if nu == 1:
             return np.broadcast_to(self.n * self.rate, np.broadcast_shapes(x.shape, self.n.shape))
         return np.zeros(np.broadcast_shapes(x.shape, self.n.shape))
@@ -214,9 +215,8 @@ def evaluate(space: Space, cands: Candidates, rows: Rows, theta: Array) -> Evalu
     margins.append(hw.max_radius * (1 + 1e-12) - radius)
     margins.append(rows.rho[:, None] - radius - hw.half_thickness)
     if hw.spring_fit:
-        c, s = np.cos(th), np.sin(th)
-        rho = rows.rho[:, None]
-        d = np.hypot(rho * c - p.points[..., 0], rho * s - p.points[..., 1])
+        anchor = rows.rho[:, None, None] * unit(th)  # direction 0, in the pulley frame
+        d = np.hypot(anchor[..., 0] - p.points[..., 0], anchor[..., 1] - p.points[..., 1])
         margins.append(d - (cands.free_length[rows.cand, None] + p.x))
     else:
         margins.append(np.ones_like(r))
@@ -304,6 +304,7 @@ def worst_tolerance_residual(ev: Evaluation, cands: Candidates, rows: Rows, in_r
         return np.zeros(len(rows))
     k = cands.rate[rows.cand, None]
     f0 = cands.tension[rows.cand, None]
+    # eq. (2) with k and F0 off: the error of F_s r, r = tau / F_s
     w = np.abs(ev.tau) * (rate_tol * k * ev.x + tension_tol * f0) / (k * ev.x + f0)
     return np.max(np.where(in_range, w, 0.0), axis=1)
 
