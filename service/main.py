@@ -16,6 +16,7 @@ from service.api.routes import catalogues as catalogues_routes
 from service.api.routes import designs as designs_routes
 from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
+from service.api.routes import page as page_routes
 from service.db.migrate import upgrade
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
@@ -72,6 +73,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(files_routes.router)
     app.include_router(catalogues_routes.router)
     app.include_router(meta_routes.router)
+    app.include_router(page_routes.router)
     errors.install(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     return app
