@@ -177,7 +177,11 @@ def test_openapi_and_docs_and_page(client: TestClient) -> None:
     assert {"/v1/designs", "/v1/designs/{design_id}/files/{name}"} <= set(spec["paths"])
     assert client.get("/docs").status_code == 200
     page = client.get("/")
-    assert page.status_code == 200 and "/v1/designs?wait=" in page.text
+    # The page is ES modules served by the service (tests/service/page/ drives it in a browser).
+    assert page.status_code == 200 and '<script type="module" src="/static/app.js">' in page.text
+    app = client.get("/static/app.js")
+    assert app.status_code == 200 and app.headers["content-type"].startswith("text/javascript")
+    assert 'post("/v1/designs"' in app.text
 
 
 # -- every registered problem type, from the contract's examples ------------------------

@@ -1,0 +1,426 @@
+// A finished design, as an engineer reads it: the outcome, warnings that cannot be missed,
+// the key numbers with units, the verification in one sentence, the springs (one column
+// per scalar field, whatever fields the result has), other tables, and every file.
+
+import { apiKey, fileBlob } from "./api.js";
+import { humanize, inlineRefs, unitOf } from "./schema.js";
+
+const h = (tag, attrs = {}, ...children) => {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (v === undefined || v === null || v === false) continue;
+    if (k === "class") el.className = v;
+    else if (k === "text") el.textContent = v;
+    else if (k.startsWith("on")) el.addEventListener(k.slice(2), v);
+    else el.setAttribute(k, v === true ? "" : v);
+  }
+  for (const c of children.flat()) if (c !== null && c !== undefined) el.append(c);
+  return el;
+};
+
+// -- numbers and units -----------------------------------------------------------------
+const SUPERSCRIPT = Object.fromEntries([..."0123456789-"].map((c, i) => [c, "⁰¹²³⁴⁵⁶⁷⁸⁹⁻"[i]]));
+
+export function fmt(v) {
+  if (typeof v !== "number") return v === null || v === undefined ? "—" : String(v);
+  if (!Number.isFinite(v)) return String(v);
+  if (v === 0) return "0";
+  const a = Math.abs(v);
+  if (a >= 1e6 || a < 1e-3) {
+    const [m, e] = v.toExponential(2).split("e");
+    return `${m} × 10${[...String(Number(e))].map((c) => SUPERSCRIPT[c]).join("")}`;
+  }
+  if (Number.isInteger(v)) return String(v);
+  return String(Number(v.toPrecision(4)));
+}
+
+// Units by name where the schema does not say (results of other issues may add fields).
+const UNIT_BY_NAME = [
+  [/_deg$/, "deg"], [/energy/, "J"], [/(^|_)rate$/, "N/m"], [/force/, "N"], [/tension/, "N"],
+  [/torque/, "N m"], [/(radius|length|extension|height|^t\d$|^[ab]$|_m$)/, "m"], [/mass$/, "kg"],
+];
+
+function unitByName(key) {
+  for (const [re, unit] of UNIT_BY_NAME) if (re.test(key)) return unit;
+  return "";
+}
+
+/** A quantity for display: metres below 1 m are shown in mm, as a builder measures. */
+export function quantity(value, unit, { range = false, mm } = {}) {
+  if (value && typeof value === "object" && !Array.isArray(value)) {
+    const entries = Object.entries(value);
+    if (!entries.every(([, v]) => typeof v === "number")) return entries.map(([k, v]) => `${k}: ${fmt(v)}`).join(" · ");
+    // Named numbers with a unit are a point or a vector: shown as a tuple, the label names the parts.
+    if (unit) return quantity(entries.map(([, v]) => v), unit, { mm });
+    return entries.map(([k, v]) => `${k}: ${fmt(v)}`).join(" · ");
+  }
+  if (Array.isArray(value) && value.length === 0) return "none";
+  const numbers = Array.isArray(value) ? value.filter((x) => typeof x === "number") : [value];
+  const small = numbers.length > 0 && numbers.every((x) => typeof x === "number" && Math.abs(x) < 1);
+  // A table column is in mm throughout (mm: true); a single value only when below 1 m.
+  const scale = unit === "m" && (mm ?? small) ? 1000 : 1;
+  const shown = scale === 1000 ? "mm" : unit;
+  // Round-off beside a real value (3e-18 next to -0.05) is a zero to a reader.
+  const big = Math.max(0, ...numbers.map((x) => Math.abs(x)));
+  // and so is a nanometre or a nano-degree, whatever is beside it.
+  const floor = Math.max(1e-6 * big, unit === "m" || unit === "deg" ? 1e-9 : 0);
+  const one = (x) => (typeof x !== "number" ? fmt(x) : fmt(Math.abs(x) < floor ? 0 : x * scale));
+  if (Array.isArray(value)) {
+    if (range && value.length === 2 && value.every((x) => typeof x === "number")) {
+      return `${one(value[0])} to ${one(value[1])}${shown ? " " + shown : ""}`;
+    }
+    return `(${value.map(one).join(", ")})${shown ? " " + shown : ""}`;
+  }
+  return `${one(value)}${shown && typeof value === "number" ? " " + shown : ""}`;
+}
+
+/** The result schema of a type, refs inlined, to read field descriptions (units) from. */
+export class ResultSchema {
+  constructor(schema) { this.root = schema ? inlineRefs(schema) : {}; }
+
+  node(path) {
+    let node = this.root;
+    for (const k of path) {
+      if (!node) return null;
+      node = pick(node);
+      if (typeof k === "number" || /^\d+$/.test(k)) node = node.items;
+      else node = node.properties?.[k];
+    }
+    return node ? pick(node) : null;
+  }
+
+  unit(path) {
+    const node = this.node(path);
+    const fromSchema = unitOf(node?.description) || unitOf(node?.items?.description);
+    return fromSchema || unitByName(String(path[path.length - 1]));
+  }
+
+  describe(path) { return this.node(path)?.description || ""; }
+}
+
+function pick(node) {
+  // The non-null member of an optional field (anyOf [X, null]).
+  const alts = node.anyOf || node.oneOf;
+  if (!alts) return node;
+  const real = alts.filter((a) => a.type !== "null");
+  return real.length === 1 ? { ...real[0], description: node.description || real[0].description } : node;
+}
+
+const at = (obj, path) => path.reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), obj);
+
+// -- what matters, per problem type ------------------------------------------------------
+// Each entry: [path, label]; a path absent from the result is left out.
+const KEYS = {
+  pulley: [[["range_deg"], "Range reached"], [["requested_range_deg"], "Range asked"],
+    [["max_radius"], "Largest radius"], [["min_radius"], "Smallest radius"],
+    [["min_radius_of_curvature"], "Smallest radius of curvature"], [["energy_used"], "Spring energy used"],
+    [["energy_left"], "Energy left before full stroke"], [["springs_in_parallel"], "Springs in parallel"],
+    [["side"], "Cable side"], [["method"], "Method"]],
+  pulley_design: [[["part_number"], "Spring chosen (part number)"], [["springs_in_parallel"], "Springs in parallel"],
+    [["design", "range_deg"], "Range reached"], [["design", "max_radius"], "Largest radius"],
+    [["design", "min_radius_of_curvature"], "Smallest radius of curvature"],
+    [["design", "anchor"], "Spring anchor (x, y)"], [["design", "boundary", "extension"], "Boundary extension"],
+    [["design", "boundary", "theta_deg"], "at angle"], [["anchor_clearance_deg"], "Anchor clearance"],
+    [["peak_energy"], "Peak spring energy"], [["objective"], "Objective"]],
+  planar_topology: [[["minimum_springs"], "Minimum springs N*"], [["total"], "Admissible configurations"],
+    [["count"], "Listed here"], [["robustness_counts"], "Configurations by robustness R"]],
+  planar_arm: [[["energy"], "Constant potential energy"], [["pretensile_energy"], "Pretensile energy"],
+    [["robustness"], "Robustness R"], [["free_parameters"], "Free parameters"],
+    [["search", "minimum_springs_found"], "Fewest springs that verify"], [["search", "paper_minimum"], "Paper's N*"]],
+  spherical_chain: [[["energy"], "Constant potential energy"], [["max_joint_torque"], "Largest joint torque left"],
+    [["unsprung_links"], "Links needing no spring"], [["status"], "Status"]],
+  spherical_composition: [[["energy"], "Constant potential energy"], [["ground_mass"], "Mass given to the ground"],
+    [["status"], "Status"]],
+  mass_substitution: [[["t1"], "t1"], [["t2"], "t2"], [["mass_error"], "Mass error"],
+    [["moment_error"], "First-moment error"], [["status"], "Status"]],
+  spring_fit: [[["status"], "Linear program"], [["objective"], "Objective"],
+    [["check", "max_fraction"], "Worst residual (check postures)"],
+    [["check", "torque_reduction"], "Gravity torque removed"], [["check", "max_abs"], "Worst residual torque"]],
+  five_bar: [],
+};
+const PERCENT = new Set(["check.max_fraction", "check.torque_reduction"]);
+const SKIP_SCALARS = new Set(["feasible", "reason", "code"]);
+
+function keyNumbers(type, result, rs) {
+  const out = [];
+  const add = (path, label) => {
+    const v = at(result, path);
+    if (v === undefined) return;
+    const dotted = path.join(".");
+    let shown;
+    if (PERCENT.has(dotted) && typeof v === "number") shown = `${fmt(100 * v)} %`;
+    else if (dotted === "part_number" && v === null) shown = "the spring given";
+    else if (v === null) return;
+    else shown = quantity(v, rs.unit(path), { range: /range/.test(String(path[path.length - 1])) });
+    out.push({ label, shown, title: rs.describe(path), key: dotted });
+  };
+  if (KEYS[type]) {
+    for (const [path, label] of KEYS[type]) add(path, label);
+  } else {
+    // A type this page does not know: every top-level scalar, as the schema names it.
+    for (const [k, v] of Object.entries(result)) {
+      if (!SKIP_SCALARS.has(k) && (typeof v !== "object" || v === null)) add([k], humanize(k));
+    }
+  }
+  if (type === "pulley_design" && typeof result.objective_value === "number") {
+    out.push({ label: "Objective value", shown: `${fmt(result.objective_value)} ${result.objective_unit || ""}`.trim(), key: "objective_value" });
+  }
+  if (type === "spring_fit" && typeof result.objective_value === "number") {
+    out.push({ label: "Objective value", shown: fmt(result.objective_value), key: "objective_value" });
+  }
+  if (type === "five_bar") {
+    (result.joints || []).forEach((j, i) => {
+      out.push({ label: `Joint ${i + 1}`, key: `joints.${i}`,
+        shown: `${j.kind} pendulum, ${quantity(j.equivalent_mass, "kg")} at ${quantity(j.equivalent_length, "m")}` });
+      if (j.pulley && j.pulley.range_deg) {
+        out.push({ label: `Joint ${i + 1} pulley range`, shown: quantity(j.pulley.range_deg, "deg", { range: true }), key: `joints.${i}.range` });
+        out.push({ label: `Joint ${i + 1} pulley largest radius`, shown: quantity(j.pulley.max_radius, "m"), key: `joints.${i}.radius` });
+      }
+    });
+  }
+  if (type === "planar_topology" && Array.isArray(result.configurations) && result.configurations.length) {
+    const best = Math.max(...result.configurations.map((c) => c.robustness));
+    out.push({ label: "Best robustness R", shown: String(best), key: "best_robustness" });
+  }
+  const springs = springRows(type, result);
+  if (springs.length) out.unshift({ label: "Springs", shown: String(springs.length), key: "springs" });
+  return out;
+}
+
+// -- tables ------------------------------------------------------------------------------
+/** The springs of a result, whatever its type: rows of plain objects. */
+function springRows(type, result) {
+  if (type === "spherical_composition") {
+    return (result.units || []).flatMap((u, i) => (u.springs || []).map((s) => ({ unit: i + 1, ...s })));
+  }
+  return Array.isArray(result.springs) ? result.springs : [];
+}
+
+/** A cell's text: scalars as they are, short vectors in brackets, long series as a range. */
+function cell(value, unit) {
+  if (Array.isArray(value)) {
+    if (value.length && value.every((x) => typeof x === "number")) {
+      if (value.length <= 3) return quantity(value, unit, { mm: true }).replace(/^\((.*)\)/, "$1");
+      const lo = Math.min(...value), hi = Math.max(...value);
+      return `${quantity([lo, hi], unit, { range: true, mm: true })}`;
+    }
+    if (value.every((x) => Array.isArray(x) && x.length === 2)) return value.map((x) => x.join("–")).join(", ");
+    return `${value.length} items`;
+  }
+  if (typeof value === "boolean") return value ? "yes" : "no";
+  return quantity(value, unit, { mm: true });
+}
+
+/** Columns: every key whose values are scalars or number lists; nested objects one level down. */
+function columnsOf(rows) {
+  const cols = [];
+  const seen = new Set();
+  const consider = (path, v) => {
+    const key = path.join(".");
+    if (seen.has(key)) return;
+    if (v && typeof v === "object" && !Array.isArray(v)) {
+      if (path.length === 1 && Object.keys(v).length <= 8 && !("verification" in v)) {
+        for (const [k, x] of Object.entries(v)) consider([...path, k], x);
+      }
+      return;
+    }
+    if (Array.isArray(v) && v.some((x) => x && typeof x === "object" && !Array.isArray(x))) return;
+    seen.add(key);
+    cols.push(path);
+  };
+  for (const row of rows) for (const [k, v] of Object.entries(row)) consider([k], v);
+  // A column that is empty in every row says nothing.
+  return cols.filter((p) => rows.some((r) => at(r, p) !== null && at(r, p) !== undefined));
+}
+
+function table(title, rows, rs, basePath, { limit = 30, id } = {}) {
+  const cols = columnsOf(rows);
+  const head = cols.map((p) => {
+    const unit = rs.unit([...basePath, 0, ...p]);
+    const label = p.map((k) => humanize(k)).join(" ");
+    const isSeries = rows.some((r) => Array.isArray(at(r, p)) && at(r, p).length > 3);
+    const shownUnit = unit === "m" ? "mm" : unit;
+    return h("th", { scope: "col", title: rs.describe([...basePath, 0, ...p]) || undefined },
+      isSeries ? `${label} range` : label, shownUnit ? h("span", { class: "unit", text: ` [${shownUnit}]` }) : null);
+  });
+  const body = rows.slice(0, limit).map((r) => h("tr", {}, cols.map((p) => {
+    const unit = rs.unit([...basePath, 0, ...p]);
+    // Units are in the header; cells carry numbers only.
+    const text = cell(at(r, p), unit).replace(/ (mm|m|deg|N\/m|N m|N|J|kg|kg m)$/, "");
+    return h("td", { text, class: text.length > 40 ? "long" : undefined });
+  })));
+  const more = rows.length > limit ? h("p", { class: "muted", text: `First ${limit} of ${rows.length}; the full JSON has all.` }) : null;
+  return h("section", { class: "table", id },
+    h("h3", { text: title }),
+    h("div", { class: "scroll", tabindex: "0", role: "region", "aria-label": title },
+      h("table", {}, h("thead", {}, h("tr", {}, head)), h("tbody", {}, body))),
+    more);
+}
+
+function tables(type, result, rs) {
+  const out = [];
+  const springs = springRows(type, result);
+  if (springs.length) {
+    const base = type === "spherical_composition" ? ["units", 0, "springs"] : ["springs"];
+    out.push(table("Springs", springs, rs, base, { id: "springs-table" }));
+  }
+  if (type === "planar_topology" && Array.isArray(result.configurations)) {
+    const rows = result.configurations.map((c) => ({ rank: c.rank + 1, robustness: c.robustness,
+      springs: (c.springs || []).map((s) => s.join("–")).join(", ") }));
+    out.push(table("Configurations, ranked", rows, rs, ["configurations"], { id: "configurations-table" }));
+  }
+  for (const [k, v] of Object.entries(result)) {
+    if (k === "springs" || k === "warnings" || k === "configurations" || k === "units") continue;
+    if (Array.isArray(v) && v.length && v.every((x) => x && typeof x === "object" && !Array.isArray(x))) {
+      out.push(table(humanize(k), v, rs, [k]));
+    }
+  }
+  if (result.search && Array.isArray(result.search.counts)) {
+    out.push(table("Verified search by spring count", result.search.counts, rs, ["search", "counts"]));
+  }
+  return out;
+}
+
+// -- the parts -----------------------------------------------------------------------------
+function warningsOf(result) {
+  const list = [...(Array.isArray(result.warnings) ? result.warnings : [])];
+  if (result.design && Array.isArray(result.design.warnings)) list.push(...result.design.warnings);
+  return list;
+}
+
+function warningsBox(result) {
+  const list = warningsOf(result);
+  if (!list.length) return null;
+  return h("section", { class: "warnings", id: "warnings", role: "alert" },
+    h("h3", { text: list.length === 1 ? "1 warning" : `${list.length} warnings` }),
+    h("ul", {}, list.map((w) => {
+      const extra = [w.value !== undefined && w.value !== null ? `value ${fmt(w.value)}` : "",
+        w.limit !== undefined && w.limit !== null ? `limit ${fmt(w.limit)}` : ""].filter(Boolean).join(", ");
+      return h("li", {}, w.code ? h("code", { text: w.code }) : null, w.code ? " " : null,
+        typeof w === "string" ? w : w.message || "", extra ? ` (${extra})` : "");
+    })));
+}
+
+export function verificationSentence(v) {
+  if (!v) return "No verification: there is no design to check.";
+  const residual = typeof v.max_residual === "number" ? `${fmt(100 * v.max_residual)} %` : "—";
+  const abs = typeof v.max_residual_abs === "number" ? ` (${fmt(v.max_residual_abs)} ${v.unit || ""})`.replace(" )", ")") : "";
+  const tol = typeof v.tolerance === "number" ? `${fmt(100 * v.tolerance)} %` : "its tolerance";
+  const samples = v.samples ? ` over ${v.samples} samples` : "";
+  const verdict = v.passed ? `within the tolerance of ${tol}: passed.` : `beyond the tolerance of ${tol}: NOT passed.`;
+  return `Checked by ${v.method}${samples}: the largest residual is ${residual} of ${v.relative_to}${abs}, ${verdict}`;
+}
+
+function outcome(design) {
+  const r = design.result;
+  if (design.status === "failed") {
+    return h("div", { class: "outcome bad", id: "outcome" }, h("strong", { text: "Failed. " }), design.error || "The solver did not finish.");
+  }
+  if (design.status === "cancelled") return h("div", { class: "outcome muted", id: "outcome", text: "Cancelled." });
+  if (!r) return h("div", { class: "outcome muted", id: "outcome", text: `${design.status}…` });
+  if (!r.feasible) {
+    return h("div", { class: "outcome bad", id: "outcome" }, h("strong", { text: "Not feasible" }),
+      r.code ? h("code", { text: ` ${r.code}` }) : null, r.reason ? `: ${r.reason}` : ".");
+  }
+  return h("div", { class: "outcome good", id: "outcome" }, h("strong", { text: "Feasible" }),
+    r.verification ? (r.verification.passed ? ", verified." : ", but the verification did not pass.") : ".");
+}
+
+function notes(result) {
+  const all = [...(result.notes || []), ...(result.design?.notes || [])];
+  if (result.remark) all.push(result.remark);
+  if (!all.length) return null;
+  return h("details", { class: "notes" }, h("summary", { text: `Notes (${all.length})` }),
+    h("ul", {}, all.map((n) => h("li", { text: String(n) }))));
+}
+
+// -- files -----------------------------------------------------------------------------------
+const TEXT_FILES = /\.(csv|dxf|xml|txt|json|step)$/i;
+
+async function download(url, name) {
+  const blob = await fileBlob(url);
+  const a = h("a", { href: URL.createObjectURL(blob), download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 10_000);
+}
+
+function downloadLink(url, name) {
+  return h("a", {
+    href: url, download: name, class: "button-like", "aria-label": `Download ${name}`, text: "Download",
+    onclick: (e) => {
+      // A plain link cannot send the API key; with one set, fetch the file and save that.
+      if (!apiKey()) return;
+      e.preventDefault();
+      download(url, name).catch((err) => alert(`Could not download ${name}: ${err.message}`));
+    },
+  });
+}
+
+function filesSection(design) {
+  const files = Object.entries(design.links?.files || {});
+  if (!files.length) return null;
+  const figures = h("div", { class: "figures" });
+  const list = h("ul", { class: "files" });
+  for (const [name, url] of files) {
+    if (name.endsWith(".svg")) {
+      const img = h("img", { alt: `${name}: drawing of the design` });
+      const fig = h("figure", { "data-file": name }, img, h("figcaption", {}, h("span", { text: name }), " ", downloadLink(url, name)));
+      figures.append(fig);
+      // As an <img> from a blob: fetched with the key, and an SVG shown this way runs no script.
+      fileBlob(url).then((blob) => { img.src = URL.createObjectURL(blob); })
+        .catch((err) => fig.append(h("p", { class: "bad", text: `${name}: ${err.message}` })));
+    } else {
+      const li = h("li", { "data-file": name }, h("span", { class: "file-name", text: name }), " ", downloadLink(url, name));
+      if (TEXT_FILES.test(name)) {
+        const pre = h("pre", { class: "file-text", hidden: true, tabindex: "0" });
+        const show = h("button", {
+          type: "button", class: "small", text: "View", "aria-expanded": "false", "aria-label": `View ${name}`,
+          onclick: async () => {
+            const open = show.getAttribute("aria-expanded") === "true";
+            if (!open && !pre.textContent) {
+              const text = await (await fileBlob(url)).text();
+              const lines = text.split("\n");
+              pre.textContent = lines.slice(0, 200).join("\n") + (lines.length > 200 ? `\n… ${lines.length - 200} more lines` : "");
+            }
+            pre.hidden = open;
+            show.setAttribute("aria-expanded", String(!open));
+            show.textContent = open ? "View" : "Hide";
+          },
+        });
+        li.append(" ", show, pre);
+      }
+      list.append(li);
+    }
+  }
+  return h("section", { class: "files-section", id: "files" }, h("h3", { text: "Files" }), figures, list);
+}
+
+/** Everything about ``design`` for ``container``; ``solver`` is its /v1/solvers entry. */
+export function renderDesign(container, design, solver) {
+  const r = design.result;
+  const rs = new ResultSchema(solver?.result_schema);
+  const parts = [
+    h("h2", { id: "result-title", tabindex: "-1", text: design.name || design.type }),
+    h("p", { class: "muted meta" }, `${design.type} · ${design.status} · `,
+      h("code", { text: design.id }), design.timings?.run_s != null ? ` · solved in ${fmt(design.timings.run_s)} s` : ""),
+    outcome(design),
+  ];
+  if (r) {
+    parts.push(warningsBox(r));
+    const keys = keyNumbers(design.type, r, rs);
+    if (keys.length) {
+      parts.push(h("dl", { class: "keys", id: "key-numbers" }, keys.map((k) => h("div", { class: "key", "data-key": k.key },
+        h("dt", { text: k.label, title: k.title || undefined }), h("dd", { text: k.shown })))));
+    }
+    parts.push(h("p", { class: "verification " + (r.verification?.passed ? "good" : "bad"), id: "verification",
+      text: verificationSentence(r.verification) }));
+    parts.push(...tables(design.type, r, rs));
+    parts.push(notes(r));
+  }
+  parts.push(filesSection(design));
+  parts.push(h("details", { class: "raw" }, h("summary", { text: "The design as JSON" }),
+    h("pre", { tabindex: "0", text: JSON.stringify(design, null, 2) })));
+  container.replaceChildren(...parts.filter(Boolean));
+}
