@@ -13,6 +13,7 @@ ENV PYTHONDONTWRITEBYTECODE=1 \
     PIP_NO_CACHE_DIR=1 \
     MPLCONFIGDIR=/tmp/matplotlib \
     EQUIPOISE_DATABASE_URL=sqlite:////data/equipoise.db \
+    EQUIPOISE_EXAMPLES_DIR=/app/examples \
     EQUIPOISE_HOST=0.0.0.0 \
     EQUIPOISE_PORT=8000
 
@@ -22,6 +23,8 @@ COPY schemas ./schemas
 COPY solvers ./solvers
 COPY service ./service
 COPY migrations ./migrations
+# The example requests the page at / offers (GET /v1/examples).
+COPY examples ./examples
 RUN pip install . && useradd --create-home --uid 10001 equipoise \
     && mkdir -p /data && chown equipoise:equipoise /data
 
