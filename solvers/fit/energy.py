@@ -1,7 +1,8 @@
 r"""Independent check: total potential energy over postures and its finite differences.
 
-Written from the request's own frames (complex numbers for the plane, scipy rotations for
-the sphere), without the Jacobians or torque maps the fit uses. A spring with free length
+Written from the request's own frames (a plane rotation for the link, complex numbers for
+the planar arm, scipy rotations for the sphere), without the Jacobians or torque maps the
+fit uses. A spring with free length
 :math:`L_0` and initial tension :math:`F_0` pulls with :math:`F(s) = k (s - L_0) + F_0`
 for :math:`s \ge L_0`, so its stored energy is
 
@@ -29,6 +30,7 @@ from schemas.fit import (
 )
 from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import MechanismModel
+from solvers.geometry import rotate
 
 Complex = NDArray[np.complex128]
 
@@ -70,10 +72,7 @@ def _positions(mech: MechanismModel, q: Array, springs: list[RealSpring]
         for sp in springs:
             att = sp.attachment
             assert isinstance(att, LinkAttachment)
-            xl, yl = att.point
-            # R(-theta) applied to the link-frame point (clockwise turn).
-            moving = np.stack([xl * np.cos(th) + yl * np.sin(th),
-                               -xl * np.sin(th) + yl * np.cos(th)], 1)
+            moving = rotate(np.array(att.point), -th)  # the link turns clockwise by theta
             ends.append((np.broadcast_to(np.array(att.base), (S, 2)), moving))
         return heights, ends
     if isinstance(mech, FitPlanarArm):

@@ -22,6 +22,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import rotation, rotation_about, unit
+
 Array = NDArray[np.float64]
 
 
@@ -63,18 +65,6 @@ class Pose:
         return int(self.rot.shape[0])
 
 
-def _rz(t: Array) -> Array:
-    c, s = np.cos(t), np.sin(t)
-    z, o = np.zeros_like(t), np.ones_like(t)
-    rows = [np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)]
-    return np.stack(rows, -2)
-
-
-def _rx(t: float) -> Array:
-    c, s = np.cos(t), np.sin(t)
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
-
-
 def pose(chain: Chain, q: Array) -> Pose:
     """Frames of links 1..n at joint values ``q`` (S, n) [rad], in the request's convention."""
     phi = chain.sign * np.atleast_2d(np.asarray(q, dtype=float))
@@ -82,16 +72,15 @@ def pose(chain: Chain, q: Array) -> Pose:
     if chain.kind == "planar":
         assert chain.lengths is not None
         psi = chain.psi1 + np.cumsum(phi, axis=1)
-        c, s = np.cos(psi), np.sin(psi)
-        rot = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)
-        step = chain.lengths[None, :, None] * np.stack([c, s], -1)
+        rot = rotation(psi)
+        step = chain.lengths[None, :, None] * unit(psi)  # r_i q_i
         origin = np.concatenate([np.zeros((S, 1, 2)), np.cumsum(step, axis=1)[:, :-1]], axis=1)
         return Pose(rot, origin)
     assert chain.twists is not None
     rot = np.empty((S, n, 3, 3))
     current = np.broadcast_to(np.eye(3), (S, 3, 3))
     for i in range(n):
-        current = current @ _rx(float(chain.twists[i])) @ _rz(phi[:, i])
+        current = current @ rotation_about("x", chain.twists[i]) @ rotation_about("z", phi[:, i])
         rot[:, i] = current
     return Pose(rot, np.zeros((S, n, 3)))
 

@@ -21,7 +21,7 @@ from schemas.fit import (
 )
 from solvers.fit.kinematics import Array, Chain
 from solvers.fit.torques import Ends
-from solvers.geometry import rotate
+from solvers.geometry import rotate, unit
 
 MechanismModel = FitLink | FitPlanarArm | FitSphericalChain
 
@@ -51,8 +51,7 @@ def chain_of(mech: MechanismModel, gravity: float) -> Chain:
 
 
 def _polar(r: float, angle_deg: float) -> Array:
-    a = np.radians(angle_deg)
-    return np.array([r * np.cos(a), r * np.sin(a)])
+    return r * unit(np.radians(angle_deg))
 
 
 def ends_of(mech: MechanismModel, att: Attachment) -> Ends:

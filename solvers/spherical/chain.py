@@ -47,9 +47,10 @@ from schemas.spherical import (
     SphericalLinkReport,
     SphericalSpring,
 )
+from solvers.geometry import rotate, rotation_about
 from solvers.progress import Progress, no_progress
 from solvers.spherical.energy import STEP, PointModel, Sampled, sample, sample_postures
-from solvers.spherical.kinematics import frames, height_range, rot_x
+from solvers.spherical.kinematics import frames, height_range
 from solvers.verify import residual_verification
 
 Array = NDArray[np.float64]
@@ -121,7 +122,7 @@ def constant_height_reason(com: Array, twists: Array, link: int) -> str | None:
             path.append(f"{who} lies on the fixed first joint axis")
             return "; ".join(path) + ", so it does not move"
         path.append(f"it lies on the axis of joint {j + 1}, a point of link {j}")
-        p = rot_x(twists[j]) @ p
+        p = rotation_about("x", twists[j]) @ p
         j -= 1
 
 
@@ -203,8 +204,7 @@ def _on_fixed_axis(
         phi, lam = math.atan2(cross, dot), b / r
     h = m * g / (k * lam)
     e = G.T @ np.array([0.0, 0.0, 1.0])  # up, in frame i at the zero posture
-    cp, sp = math.cos(phi), math.sin(phi)
-    e_turned = np.array([cp * e[0] - sp * e[1], sp * e[0] + cp * e[1], e[2]])
+    e_turned = np.concatenate([rotate(e[:2], phi), e[2:]])  # Rot_{z_i}(phi) e
     h_local = q * (G.T @ u1) + h * e_turned  # G^T u_1 = +-z_i: Q lies on the axis
     H = G @ h_local
     d.attachment, d.base_point, d.base_height, d.ratio, d.turn = beta, H, h, lam, phi

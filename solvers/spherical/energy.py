@@ -18,12 +18,12 @@ is that of the gravity terms rather than of the (possibly huge) spring energies.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import rotate
 from solvers.spherical.kinematics import iter_frames
 
 Array = NDArray[np.float64]
@@ -164,11 +164,12 @@ def _sample(model: PointModel, thetas: Array, step: float) -> Sampled:
         assert l2 is not None
         V[i], L2[i] = v, l2
         Rs.append(R)
-    cd, sd = math.cos(step), math.sin(step)
+    shifts = np.array([[step], [-step]])
     torque = np.empty((N, n))
     for j in range(n):
-        cj = np.concatenate([c[j] * cd - s[j] * sd, c[j] * cd + s[j] * sd])
-        sj = np.concatenate([s[j] * cd + c[j] * sd, s[j] * cd - c[j] * sd])
+        # (cos, sin)(theta_j +- step): (cos, sin) theta_j turned by +-step, both batches in a row.
+        turned = rotate(np.stack([c[j], s[j]], -1), shifts)  # (2, N, 2)
+        cj, sj = turned[..., 0].ravel(), turned[..., 1].ravel()
         cb = np.concatenate([cj[None], np.tile(c[j + 1 :], 2)])
         sb = np.concatenate([sj[None], np.tile(s[j + 1 :], 2)])
         prev = None if j == 0 else np.concatenate([Rs[j - 1], Rs[j - 1]], axis=-1)

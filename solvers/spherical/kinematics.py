@@ -7,9 +7,10 @@ joint i, ``twist_deg``), then about z by the joint angle theta_i:
 .. math:: {}^{i-1}\mathbf{R}_i = \mathbf{R}_x(\alpha_i)\,\mathbf{R}_z(\theta_i), \qquad
           {}^{0}\mathbf{R}_i = \prod_{j=1}^{i} \mathbf{R}_x(\alpha_j)\mathbf{R}_z(\theta_j)
 
-Eqs. (3), (6) of [1]_ follow this sign; eqs. (13)-(15) and (C1)-(C3) are the same
-transforms with the twists after the first entering as R_x(-alpha). Positions here come
-from the matrices only, never from the paper's printed expansions.
+(R_x, R_z: :func:`solvers.geometry.rotation_about`). Eqs. (3), (6) of [1]_ follow this
+sign; eqs. (13)-(15) and (C1)-(C3) are the same transforms with the twists after the first
+entering as R_x(-alpha). Positions here come from the matrices only, never from the
+paper's printed expansions.
 
 References
 ----------
@@ -27,26 +28,6 @@ from numpy.typing import ArrayLike, NDArray
 
 Array = NDArray[np.float64]
 EZ = np.array([0.0, 0.0, 1.0])
-
-
-def rot_x(alpha: ArrayLike) -> Array:
-    """R_x(alpha), right-handed, shape ``alpha.shape + (3, 3)``."""
-    a = np.asarray(alpha, dtype=float)
-    c, s = np.cos(a), np.sin(a)
-    o, z = np.ones_like(a), np.zeros_like(a)
-    return np.stack(
-        [np.stack([o, z, z], -1), np.stack([z, c, -s], -1), np.stack([z, s, c], -1)], -2
-    )
-
-
-def rot_z(theta: ArrayLike) -> Array:
-    """R_z(theta), right-handed, shape ``theta.shape + (3, 3)``."""
-    t = np.asarray(theta, dtype=float)
-    c, s = np.cos(t), np.sin(t)
-    o, z = np.ones_like(t), np.zeros_like(t)
-    return np.stack(
-        [np.stack([c, -s, z], -1), np.stack([s, c, z], -1), np.stack([z, z, o], -1)], -2
-    )
 
 
 def iter_frames(

@@ -14,9 +14,10 @@ from hypothesis import strategies as st
 from pydantic import ValidationError
 
 from schemas.spherical import MAX_LINKS, SphericalChainProblem, SphericalChainResult
+from solvers.geometry import rotation_about
 from solvers.spherical import chain
 from solvers.spherical.energy import link_potentials, sample_postures
-from solvers.spherical.kinematics import frames, height_range, rot_x, rot_z
+from solvers.spherical.kinematics import frames, height_range
 from tests import contract
 
 G = 9.81
@@ -71,8 +72,8 @@ def test_transforms_match_convention() -> None:
            c * C(tw) + b * C(th) * S(tw) + a * S(th) * S(tw)]
     assert pytest.approx(eq6, abs=1e-15) == P
     # The first axis for twist -90 deg is +y, as in eq. (13).
-    assert (rot_x(-math.pi / 2) @ [0, 0, 1]) == pytest.approx([0, 1, 0], abs=1e-15)
-    assert rot_z(0.3) @ rot_z(-0.3) == pytest.approx(np.eye(3))
+    assert (rotation_about("x", -math.pi / 2) @ [0, 0, 1]) == pytest.approx([0, 1, 0], abs=1e-15)
+    assert rotation_about("z", 0.3) @ rotation_about("z", -0.3) == pytest.approx(np.eye(3))
 
 
 def test_wangkong2019_eq13_first_link_horizontal() -> None:
@@ -203,7 +204,7 @@ def test_wangkong2019_appendix_b_fixed_axis_line(
     assert spring.base_height == pytest.approx(0.9 * G * r / (200.0 * b), rel=1e-12)
     assert spring.attachment_ratio == pytest.approx(lam, rel=1e-9)
     # The base point sits right above Q = q u_1 on the first axis.
-    u1 = rot_x(math.radians(first)) @ [0, 0, 1]
+    u1 = rotation_about("x", math.radians(first)) @ [0, 0, 1]
     assert np.array(spring.base_point) - spring.base_height * np.array([0, 0, 1]) == pytest.approx(
         q * u1, abs=1e-12)
 
@@ -443,7 +444,7 @@ def test_fixed_axis_attachment_off_the_appendix_b_lines(
         assert spring.base_turn_deg == pytest.approx(turn, abs=1e-9)
         assert spring.base_height == pytest.approx(1.3 * G * r / (150.0 * b), rel=1e-12)
     # The base point lies at distance |h| from the point Q = q u_1 of the axis.
-    u1 = rot_x(math.radians(first)) @ [0, 0, 1]
+    u1 = rotation_about("x", math.radians(first)) @ [0, 0, 1]
     assert np.linalg.norm(np.array(spring.base_point) - q * u1) == pytest.approx(
         abs(spring.base_height), rel=1e-9)
     assert res.links[0].energy_sampled == pytest.approx(res.link_energies[0], rel=1e-9)
