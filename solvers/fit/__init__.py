@@ -7,7 +7,7 @@ linear program in cvxpy, wrapped in a scipy search over attachment points.
 import numpy as np
 
 from schemas.fit import FitLink, SpringFitProblem, SpringFitResult
-from solvers.fit.solver import REASONS, VERSION, solve
+from solvers.fit.spring_fit import REASONS, VERSION, solve_spring_fit
 from solvers.registry import Solver
 
 
@@ -27,7 +27,7 @@ SOLVERS = [
         type="spring_fit",
         problem=SpringFitProblem,
         result=SpringFitResult,
-        solve=solve,
+        solve=solve_spring_fit,
         version=VERSION,
         summary="Fit real springs (free length, initial tension, tension only, stroke) "
         "by a cvxpy linear program over sampled postures, with an outer attachment search.",
@@ -35,4 +35,4 @@ SOLVERS = [
     )
 ]
 
-__all__ = ["REASONS", "SOLVERS", "solve"]
+__all__ = ["REASONS", "SOLVERS", "solve_spring_fit"]

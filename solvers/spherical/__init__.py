@@ -14,7 +14,9 @@ from schemas.spherical import (
     SphericalCompositionResult,
 )
 from solvers.registry import Solver
-from solvers.spherical import chain, composition, substitution
+from solvers.spherical.chain import solve_spherical_chain
+from solvers.spherical.composition import solve_spherical_composition
+from solvers.spherical.substitution import solve_mass_substitution
 
 
 def _chain_sizes(problem: SphericalChainProblem) -> dict[str, tuple[str, int]]:
@@ -32,7 +34,7 @@ SOLVERS = [
         type="spherical_chain",
         problem=SphericalChainProblem,
         result=SphericalChainResult,
-        solve=chain.solve,
+        solve=solve_spherical_chain,
         version="1.0.0",
         summary="Wang-Kong springs for a spherical chain: one spring per link from above O "
         "(or Appendix B lines), constant energies, verified over sampled postures.",
@@ -42,7 +44,7 @@ SOLVERS = [
         type="mass_substitution",
         problem=MassSubstitutionProblem,
         result=MassSubstitutionResult,
-        solve=substitution.solve,
+        solve=solve_mass_substitution,
         version="1.0.0",
         summary="Two point masses on the joint axes of an RR link with parallel, intersecting "
         "or skew axes (Wang-Kong eqs. 19-27), checked for mass and first moment.",
@@ -51,10 +53,17 @@ SOLVERS = [
         type="spherical_composition",
         problem=SphericalCompositionProblem,
         result=SphericalCompositionResult,
-        solve=composition.solve,
+        solve=solve_spherical_composition,
         version="1.0.0",
         summary="A mechanism reduced to spherical chain units by mass substitution "
         "(Bennett plano-spherical linkage, 3-RRS): augmented links and springs per unit.",
         sizes=_composition_sizes,
     ),
+]
+
+__all__ = [
+    "SOLVERS",
+    "solve_mass_substitution",
+    "solve_spherical_chain",
+    "solve_spherical_composition",
 ]

@@ -366,7 +366,7 @@ def assemble(
     )
 
 
-def solve(
+def solve_spherical_chain(
     problem: SphericalChainProblem, *, progress: Progress = no_progress
 ) -> SphericalChainResult:
     r"""Springs that balance a spherical chain in every posture (section 3.1 of [1]_).

@@ -74,7 +74,7 @@ def place(
     return placed, ground
 
 
-def solve(
+def solve_spherical_composition(
     problem: SphericalCompositionProblem, *, progress: Progress = no_progress
 ) -> SphericalCompositionResult:
     r"""Substitute, augment (eqs. 22-23), and balance every spherical chain unit.

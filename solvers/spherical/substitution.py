@@ -213,7 +213,7 @@ def solve_points(body: PointsSubstitution) -> MassSubstitutionResult:
     return out
 
 
-def solve(
+def solve_mass_substitution(
     problem: MassSubstitutionProblem, *, progress: Progress = no_progress
 ) -> MassSubstitutionResult:
     r"""Two point masses that replace an RR link (eqs. 19-27 of [1]_).

@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from schemas.fit import SpringFitProblem
-from solvers.fit import program, solve
+from solvers.fit import program, solve_spring_fit
 from solvers.fit.mechanism import chain_of, ends_of, fit_postures
 from solvers.fit.torques import torque_maps
 from tests.benchmarks.report import best_of, report
@@ -74,7 +74,7 @@ def inner_lp(samples: int) -> dict[str, Any]:
 def full_fit() -> dict[str, Any]:
     problem = lin_problem(300)
     t0 = time.perf_counter()
-    res = solve(problem)
+    res = solve_spring_fit(problem)
     dt = time.perf_counter() - t0
     assert res.check is not None
     return {"case": "full fit + Powell search, Lin arm, L0 >= 20 % of length, F0 <= 300 N",

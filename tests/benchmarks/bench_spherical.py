@@ -12,7 +12,7 @@ from typing import Any
 import numpy as np
 
 from schemas.spherical import SphericalChainProblem
-from solvers.spherical import chain
+from solvers.spherical import solve_spherical_chain
 from solvers.spherical.chain import design_chain, point_model
 from solvers.spherical.energy import sample, sample_postures
 from tests.benchmarks.report import best_of, report
@@ -31,13 +31,13 @@ def random_chain(n: int, samples: int = 1000, seed: int = 0) -> SphericalChainPr
 
 def row(n: int, samples: int = 1000) -> dict[str, Any]:
     problem = random_chain(n, samples)
-    result = chain.solve(problem)
+    result = solve_spherical_chain(problem)
     assert result.feasible and result.verification is not None and result.verification.passed
     rates = problem.stiffness()
     designs = design_chain(problem.links, rates, problem.gravity)
     model = point_model(problem.links, rates, designs, problem.gravity)
     thetas = sample_postures(n, samples, 0)
-    total = best_of(lambda: chain.solve(problem), repeat=30)
+    total = best_of(lambda: solve_spherical_chain(problem), repeat=30)
     design = best_of(lambda: design_chain(problem.links, rates, problem.gravity), repeat=30)
     check = best_of(lambda: sample(model, thetas), repeat=30)
     out: dict[str, Any] = {

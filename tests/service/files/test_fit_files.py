@@ -6,7 +6,7 @@ import pytest
 
 from schemas.fit import SpringFitProblem
 from service.files import FileUnavailable, file_names, render
-from solvers.fit import solve
+from solvers.fit import solve_spring_fit
 
 
 def _problem(**spring: object) -> SpringFitProblem:
@@ -23,7 +23,7 @@ def _problem(**spring: object) -> SpringFitProblem:
 
 def test_torque_svg() -> None:
     problem = _problem()
-    result = solve(problem)
+    result = solve_spring_fit(problem)
     assert "torque.svg" in file_names("spring_fit")
     out = render("spring_fit", "torque.svg", problem, result)
     assert out.media_type == "image/svg+xml"
@@ -34,7 +34,7 @@ def test_torque_svg() -> None:
 
 def test_no_svg_without_springs() -> None:
     problem = _problem(max_extension=0.001)
-    result = solve(problem)
+    result = solve_spring_fit(problem)
     assert not result.feasible
     with pytest.raises(FileUnavailable):
         render("spring_fit", "torque.svg", problem, result)

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from schemas.fit import PlanarAttachment, SpringFitProblem
-from solvers.fit import ideal, solve
+from solvers.fit import ideal, solve_spring_fit
 from tests.solvers.fit.conftest import LIN_TABLE3, zero_free_length
 
 Factory = Callable[..., dict[str, Any]]
@@ -25,7 +25,7 @@ def _by_between(request: dict[str, Any]) -> dict[str, Any]:
 def test_lin2012_table3_from_the_planar_solver(lin: Factory) -> None:
     """The planar_arm start reproduces Table III to its printed digits and balances exactly."""
     problem = SpringFitProblem.model_validate(_by_between(lin(ideal=True, search=False)))
-    res = solve(problem)
+    res = solve_spring_fit(problem)
     assert res.ideal_source == ideal.PLANAR_SOLVER
     assert res.check is not None and res.check.max_fraction < 1e-8
     for sp, (between, k, a, alpha, b, beta) in zip(res.springs, LIN_TABLE3, strict=True):
@@ -41,7 +41,7 @@ def test_lin2012_table3_from_the_planar_solver(lin: Factory) -> None:
 def test_lin2012_real_springs_from_between_pairs(lin: Factory) -> None:
     """Without attachments the real-spring fit starts from the planar_arm design."""
     req = _by_between(lin(search=False))
-    res = solve(SpringFitProblem.model_validate(req))
+    res = solve_spring_fit(SpringFitProblem.model_validate(req))
     assert res.ideal is not None and res.ideal.max_fraction < 1e-8
     assert res.start_status == "infeasible"  # spring 3 spans 0.02 to 0.28 m: no 20 % free length
 
@@ -70,7 +70,7 @@ def test_planar_without_a_planar_solver_names_the_field(
     monkeypatch.setattr(ideal, "_foreign", lambda module, problem_type: None)
     problem = SpringFitProblem.model_validate(_by_between(lin(ideal=True, search=False)))
     with pytest.raises(SolverInputError) as info:
-        solve(problem)
+        solve_spring_fit(problem)
     assert info.value.field == "springs"
 
 

@@ -15,7 +15,7 @@ from pydantic import ValidationError
 
 from schemas.spherical import MAX_LINKS, SphericalChainProblem, SphericalChainResult
 from solvers.geometry import rotation_about
-from solvers.spherical import chain
+from solvers.spherical import chain, solve_spherical_chain
 from solvers.spherical.energy import link_potentials, sample_postures
 from solvers.spherical.kinematics import frames, height_range
 from tests import contract
@@ -42,7 +42,7 @@ def _assert_balanced(res: SphericalChainResult) -> None:
 def test_contract_example_spherical_chain_3() -> None:
     body = contract.example("spherical-chain-3.json")
     prob = SphericalChainProblem.model_validate(body["problem"])
-    res = chain.solve(prob)
+    res = solve_spherical_chain(prob)
     _assert_balanced(res)
     assert res.unsprung_links == []
     for spring, link in zip(res.springs, prob.links, strict=True):
@@ -101,7 +101,7 @@ def test_wangkong2019_eqs16_18_random_chains(
 ) -> None:
     links[0] = {**links[0], "twist_deg": first_twist}
     prob = problem(links, rate=k, samples=200)
-    res = chain.solve(prob)
+    res = solve_spherical_chain(prob)
     _assert_balanced(res)
     for i, lk in enumerate(prob.links):
         if i + 1 in res.unsprung_links:
@@ -135,13 +135,13 @@ def test_wangkong2019_eq7_tilted_link_without_spring_swings() -> None:
     lo, hi = height_range(com, [alpha], 0)
     assert m * G * (hi - lo) == pytest.approx(swing, rel=1e-12)
     # With the spring, the swing is gone.
-    res = chain.solve(prob)
+    res = solve_spherical_chain(prob)
     _assert_balanced(res)
     assert res.links[0].energy_spread < 1e-12
 
 
 def test_wangkong2019_eq9_com_on_axis_needs_no_spring() -> None:
-    res = chain.solve(problem([{"twist_deg": 50.0, "mass": 1.0, "com": [0, 0, 0.3]},
+    res = solve_spherical_chain(problem([{"twist_deg": 50.0, "mass": 1.0, "com": [0, 0, 0.3]},
                                {"twist_deg": 0.0, "mass": 1.0, "com": [0.0, 0.0, -0.2]},
                                {"twist_deg": 70.0, "mass": 1.0, "com": [0.1, 0.0, 0.0]}]))
     _assert_balanced(res)
@@ -154,7 +154,7 @@ def test_wangkong2019_appendix_a1_yaw_roll() -> None:
     """A1-A4: vertical first axis, horizontal second: one spring, V = eq. (A4)."""
     l1 = {"twist_deg": 0.0, "mass": 0.8, "com": [0.05, 0.02, 0.1]}
     l2 = {"twist_deg": -90.0, "mass": 0.6, "com": [0.1, 0.2, 0.3]}
-    res = chain.solve(problem([l1, l2], rate=400.0))
+    res = solve_spherical_chain(problem([l1, l2], rate=400.0))
     _assert_balanced(res)
     assert res.unsprung_links == [1] and [s.link for s in res.springs] == [2]
     a4 = paper_energy(0.6, l2["com"], 400.0) + 0.8 * G * 0.1
@@ -163,7 +163,7 @@ def test_wangkong2019_appendix_a1_yaw_roll() -> None:
 
 def test_vertical_axes_chain_needs_no_springs() -> None:
     links = [{"twist_deg": t, "mass": 1.0, "com": [0.1, 0.2, 0.3]} for t in (0.0, 180.0, 0.0)]
-    res = chain.solve(problem(links))
+    res = solve_spherical_chain(problem(links))
     _assert_balanced(res)
     assert res.unsprung_links == [1, 2, 3] and res.springs == []
 
@@ -173,7 +173,7 @@ def test_wangkong2019_appendix_a13_pitch_roll_offset_base() -> None:
     a, b, c, m, k, s_ = 0.1, 0.05, 0.2, 1.1, 300.0, 0.07
     links = [{"twist_deg": -90.0, "mass": m, "com": [a, b, c], "spring": {"base_offset": -s_}},
              {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.1, 0.1]}]
-    res = chain.solve(problem(links, rate=k))
+    res = solve_spherical_chain(problem(links, rate=k))
     _assert_balanced(res)
     assert res.springs[0].base_point == pytest.approx([0, -s_, m * G / k], abs=1e-15)
     a13 = (a * a * k * k + b * b * k * k + c * c * k * k + G * G * m * m + 2 * c * s_ * k * k
@@ -197,7 +197,7 @@ def test_wangkong2019_appendix_b_fixed_axis_line(
          "spring": {"attachment": list(B), "base_offset": q}},
         {"twist_deg": 60.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]},
     ]
-    res = chain.solve(problem(links, rate=200.0, samples=200))
+    res = solve_spherical_chain(problem(links, rate=200.0, samples=200))
     _assert_balanced(res)
     spring = next(s for s in res.springs if s.link == 2)
     r, b = math.hypot(com[0], com[1]), math.hypot(B[0], B[1])
@@ -215,7 +215,7 @@ def test_wangkong2019_appendix_b_line_through_O_scaled() -> None:
     links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
              {"twist_deg": 60.0, "mass": 0.7, "com": com,
               "spring": {"attachment": [0.5 * x for x in com]}}]
-    res = chain.solve(problem(links))
+    res = solve_spherical_chain(problem(links))
     _assert_balanced(res)
     assert res.springs[1].base_point == pytest.approx([0, 0, 0.7 * G / (250.0 * 0.5)])
     lam = 0.5
@@ -233,7 +233,7 @@ def test_wangkong2019_appendix_b_other_links_refused(spring: dict[str, Any], cod
     """Only the line through O balances a link that is not on the fixed axis."""
     links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
              {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14], "spring": spring}]
-    res = chain.solve(problem(links))
+    res = solve_spherical_chain(problem(links))
     assert not res.feasible and res.status == code
     assert res.reason is not None and "Link 2" in res.reason
     assert res.verification is not None and not res.verification.passed
@@ -246,7 +246,7 @@ def test_wangkong2019_appendix_b_other_links_refused(spring: dict[str, Any], cod
 def test_height_and_length_ranges_are_exact(links: list[dict[str, Any]]) -> None:
     """Sampled heights and spring lengths stay in the exact ranges and come close to their ends."""
     prob = problem(links, samples=4000, seed=3)
-    res = chain.solve(prob)
+    res = solve_spherical_chain(prob)
     _assert_balanced(res)
     twists = np.radians([lk.twist_deg for lk in prob.links])
     th = sample_postures(len(links), 4000, 3)
@@ -263,7 +263,7 @@ def test_height_and_length_ranges_are_exact(links: list[dict[str, Any]]) -> None
 def test_spring_lengths_within_range_over_samples() -> None:
     body = contract.example("spherical-chain-3.json")["problem"]
     prob = SphericalChainProblem.model_validate({**body, "samples": 5000})
-    res = chain.solve(prob)
+    res = solve_spherical_chain(prob)
     designs = chain.design_chain(prob.links, prob.stiffness(), G)
     model = chain.point_model(prob.links, prob.stiffness(), designs, G)
     th = sample_postures(3, 5000, 0)
@@ -278,7 +278,7 @@ def test_spring_lengths_within_range_over_samples() -> None:
 def test_rates_one_per_link() -> None:
     links = [{"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]},
              {"twist_deg": 45.0, "mass": 2.0, "com": [0.0, 0.1, 0.2]}]
-    res = chain.solve(problem(links, rate=None, rates=[100.0, 800.0]))
+    res = solve_spherical_chain(problem(links, rate=None, rates=[100.0, 800.0]))
     _assert_balanced(res)
     assert [s.rate for s in res.springs] == [100.0, 800.0]
     assert res.springs[1].base_point[2] == pytest.approx(2.0 * G / 800.0)
@@ -320,7 +320,7 @@ def test_bad_input_names_the_field(body: dict[str, Any], loc: tuple[Any, ...]) -
 def test_bound_is_at_least_twelve_links() -> None:
     links = [{"twist_deg": 30.0 * i - 90.0, "mass": 1.0, "com": [0.1, 0.05 * i, 0.1]}
              for i in range(12)]
-    res = chain.solve(problem(links))
+    res = solve_spherical_chain(problem(links))
     _assert_balanced(res)
     assert len(res.springs) == 12
 
@@ -434,7 +434,7 @@ def test_fixed_axis_attachment_off_the_appendix_b_lines(
     links = [{"twist_deg": first, "mass": 1.3, "com": com,
               "spring": {"attachment": [*bxy, bz], "base_offset": q}},
              {"twist_deg": 70.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]}]
-    res = chain.solve(problem(links, rate=150.0, samples=300))
+    res = solve_spherical_chain(problem(links, rate=150.0, samples=300))
     _assert_balanced(res)
     spring = res.springs[0]
     r, b = math.hypot(*com[:2]), math.hypot(*bxy)

@@ -13,14 +13,14 @@ from hypothesis import strategies as st
 from pydantic import ValidationError
 
 from schemas.spherical import SphericalCompositionProblem, SphericalCompositionResult
-from solvers.spherical import chain, composition
+from solvers.spherical import chain, solve_spherical_composition
 from solvers.spherical.energy import sample, sample_postures
 
 G, K, M = 9.81, 400.0, 0.8
 
 
 def compose(**kw: Any) -> SphericalCompositionResult:
-    return composition.solve(
+    return solve_spherical_composition(
         SphericalCompositionProblem.model_validate({"type": "spherical_composition", **kw})
     )
 

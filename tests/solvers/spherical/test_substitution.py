@@ -12,13 +12,13 @@ from hypothesis import strategies as st
 from pydantic import ValidationError
 
 from schemas.spherical import MassSubstitutionProblem, MassSubstitutionResult
-from solvers.spherical import substitution
+from solvers.spherical import solve_mass_substitution
 from solvers.spherical.substitution import split_points
 from tests import contract
 
 
-def solve(**kw: Any) -> MassSubstitutionResult:
-    return substitution.solve(
+def substitute(**kw: Any) -> MassSubstitutionResult:
+    return solve_mass_substitution(
         MassSubstitutionProblem.model_validate({"type": "mass_substitution", **kw})
     )
 
@@ -38,7 +38,7 @@ def _reproduces(res: MassSubstitutionResult, m: float, com: list[float]) -> None
 def test_contract_example_mass_substitution_intersecting() -> None:
     body = contract.example("mass-substitution-intersecting.json")
     prob = MassSubstitutionProblem.model_validate(body["problem"])
-    res = substitution.solve(prob)
+    res = solve_mass_substitution(prob)
     _reproduces(res, 1.5, [0.0, 0.12, 0.25])
     al = math.radians(50.0)
     # Eq. (24): P_i1 = (0, 0, t1), P_i2 = (0, t2 S, t2 C).
@@ -55,7 +55,7 @@ def test_contract_example_mass_substitution_intersecting() -> None:
        c=st.floats(-1, 1), t2=st.floats(-1, 1))
 def test_wangkong2019_eq21_parallel(m: float, t0: float, frac: float, c: float, t2: float) -> None:
     b = frac * t0
-    res = solve(axes="parallel", mass=m, com=[0.0, b, c], t0=t0, t2=t2)
+    res = substitute(axes="parallel", mass=m, com=[0.0, b, c], t0=t0, t2=t2)
     _reproduces(res, m, [0.0, b, c])
     t1 = (c * t0 - b * t2) / (t0 - b)  # eq. (21)
     m2 = m * b / t0
@@ -74,7 +74,7 @@ def test_wangkong2019_eq25_intersecting(
     assume(abs(alpha - 90) > 1)
     al = math.radians(alpha)
     b = frac * t2 * math.sin(al)
-    res = solve(axes="intersecting", mass=m, com=[0.0, b, c], angle_deg=alpha, t2=t2)
+    res = substitute(axes="intersecting", mass=m, com=[0.0, b, c], angle_deg=alpha, t2=t2)
     _reproduces(res, m, [0.0, b, c])
     t1 = t2 * math.cos(al) * (c * math.tan(al) - b) / (t2 * math.sin(al) - b)  # eq. (25)
     assert res.t1 == pytest.approx(t1, rel=1e-9, abs=1e-12)
@@ -89,7 +89,7 @@ def test_wangkong2019_eq27_skew(
     assume(abs(alpha - 90) > 1)
     al = math.radians(alpha)
     a = frac * t0
-    res = solve(axes="skew", mass=m, com=[a, b, c], angle_deg=alpha, t0=t0)
+    res = substitute(axes="skew", mass=m, com=[a, b, c], angle_deg=alpha, t0=t0)
     _reproduces(res, m, [a, b, c])
     assert res.t2 == pytest.approx(b * t0 / (a * math.sin(al)), rel=1e-12, abs=1e-15)
     t1 = t0 * (c * math.tan(al) - b) / (math.tan(al) * (t0 - a))  # eq. (27), whole product
@@ -101,7 +101,7 @@ def test_wangkong2019_eq27_skew(
 def test_wangkong2019_eq27_slash_divides_the_whole_product() -> None:
     """Read left to right, t0 (c tan a - b) / tan a * (t0 - a) breaks the first moment."""
     m, a, b, c, t0, al = 2.0, 0.1, 0.15, 0.3, 0.4, math.radians(40.0)
-    res = solve(axes="skew", mass=m, com=[a, b, c], angle_deg=40.0, t0=t0)
+    res = substitute(axes="skew", mass=m, com=[a, b, c], angle_deg=40.0, t0=t0)
     m2 = m * a / t0
     t2 = b * t0 / (a * math.sin(al))
     left_to_right = t0 * (c * math.tan(al) - b) / math.tan(al) * (t0 - a)
@@ -113,7 +113,7 @@ def test_wangkong2019_eq27_slash_divides_the_whole_product() -> None:
 
 def test_skew_at_right_angle() -> None:
     """alpha = 90 deg: tan is infinite, the cot form still holds: t1 = t0 c / (t0 - a)."""
-    res = solve(axes="skew", mass=1.0, com=[0.1, 0.2, 0.3], angle_deg=90.0, t0=0.4)
+    res = substitute(axes="skew", mass=1.0, com=[0.1, 0.2, 0.3], angle_deg=90.0, t0=0.4)
     _reproduces(res, 1.0, [0.1, 0.2, 0.3])
     assert res.t1 == pytest.approx(0.4 * 0.3 / 0.3)
 
@@ -143,7 +143,7 @@ def test_skew_at_right_angle() -> None:
     ],
 )
 def test_infeasible_substitutions_say_why(kw: dict[str, Any], code: str) -> None:
-    res = solve(mass=1.0, **kw)
+    res = substitute(mass=1.0, **kw)
     assert not res.feasible and res.status == code
     assert res.reason and res.points == []
 

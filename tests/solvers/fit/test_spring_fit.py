@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from schemas.fit import SpringFitProblem, SpringFitResult
-from solvers.fit import solve
+from solvers.fit import solve_spring_fit
 from solvers.fit.energy import RealSpring, spring_lengths
 from solvers.fit.mechanism import check_postures
 from solvers.registry import get_solver
@@ -21,7 +21,7 @@ LONG = {"base": [0.0, 0.5], "point": [0.0, 0.3]}
 
 def fit(request: dict[str, Any]) -> tuple[SpringFitProblem, SpringFitResult]:
     problem = SpringFitProblem.model_validate(request)
-    return problem, solve(problem)
+    return problem, solve_spring_fit(problem)
 
 
 def _assert_fit(res: SpringFitResult) -> None:
@@ -37,7 +37,7 @@ def lin_real() -> tuple[SpringFitProblem, SpringFitResult]:
 
 
 def test_registered() -> None:
-    assert get_solver("spring_fit").solve is solve
+    assert get_solver("spring_fit").solve is solve_spring_fit
 
 
 def test_zero_free_length_link_recovers_balance(one_link: Factory) -> None:
@@ -185,7 +185,8 @@ def test_search_reports_progress_and_never_worsens(one_link: Factory) -> None:
         "search": {"enabled": True, "radius": 0.05, "max_evaluations": 80, "samples": 40}}
     seen: list[float] = []
     _, res = fit(req)
-    res2 = solve(SpringFitProblem.model_validate(req), progress=lambda f, s: seen.append(f))
+    res2 = solve_spring_fit(SpringFitProblem.model_validate(req),
+                            progress=lambda f, s: seen.append(f))
     assert res2.model_dump() == res.model_dump()
     assert seen[0] == 0.0 and seen[-1] == 1.0 and all(0 <= f <= 1 for f in seen)
     assert res.search.evaluations <= 80

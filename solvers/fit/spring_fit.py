@@ -6,7 +6,7 @@ The steps, each a small function below:
    a link and a spherical chain; least squares for a planar arm, ``search.start``);
 2. the ideal: zero-free-length springs at the start (L0 = F0 = 0), for comparison;
 3. the inner program (:mod:`solvers.fit.program`) at the start, then the outer search
-   (:mod:`solvers.fit.search`) over attachments, then the final program with the
+   (:mod:`solvers.fit.attachment_search`) over attachments, then the final program with the
    constraints imposed at every fit and check posture;
 4. with candidate attachments, the L1 term's choice is kept and the program re-solved on
    the chosen springs only;
@@ -31,6 +31,7 @@ from schemas.fit import (
     TorquePath,
 )
 from solvers.fit import program
+from solvers.fit.attachment_search import SearchSetup, search_attachments
 from solvers.fit.energy import RealSpring, potential, spring_lengths, torque_by_differences
 from solvers.fit.ideal import NoIdealError, balance_zero_free_length, closed_form
 from solvers.fit.kinematics import Array, Chain
@@ -44,7 +45,6 @@ from solvers.fit.mechanism import (
     halton,
     path_postures,
 )
-from solvers.fit.search import search
 from solvers.fit.torques import Ends, TorqueMaps, torque_maps
 from solvers.progress import Progress, no_progress
 from solvers.verify import residual_verification
@@ -156,7 +156,9 @@ def _start(problem: SpringFitProblem, chain: Chain, lay: Layout, source: str
     return lay, source + ", moved to the exact zero-free-length balance (least squares)"
 
 
-def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> SpringFitResult:
+def solve_spring_fit(
+    problem: SpringFitProblem, *, progress: Progress = no_progress
+) -> SpringFitResult:
     r"""Fit real springs to a mechanism by linear programming (cvxpy) and an outer search.
 
     For fixed attachments the residual joint torque is linear in (k, k L0, F0)
@@ -209,12 +211,15 @@ def solve(problem: SpringFitProblem, *, progress: Progress = no_progress) -> Spr
     report = SearchReport(enabled=False, evaluations=0, start_objective=sol.value,
                           objective=sol.value, message="search disabled")
     if problem.search.enabled and movable:
-        out = search(chain, halton(ws, problem.search.samples, seed=2), ends, movable, cols,
-                     objective=problem.objective, residual_bound=problem.residual_bound,
-                     selection_weight=problem.selection_weight, radius=problem.search.radius,
-                     max_evaluations=problem.search.max_evaluations,
-                     q_constraint=np.concatenate([q_fit, q_check]),
-                     progress=lambda f, s: progress(0.05 + 0.85 * f, s))
+        setup = SearchSetup(
+            chain, halton(ws, problem.search.samples, seed=2), cols,
+            objective=problem.objective, residual_bound=problem.residual_bound,
+            selection_weight=problem.selection_weight, radius=problem.search.radius,
+            max_evaluations=problem.search.max_evaluations,
+            q_constraint=np.concatenate([q_fit, q_check]),
+        )
+        out = search_attachments(setup, ends, movable,
+                                 progress=lambda f, s: progress(0.05 + 0.85 * f, s))
         report = SearchReport(enabled=True, evaluations=out.evaluations,
                               start_objective=out.start, objective=out.best, message=out.message)
         trial, _, _ = _fit(chain, q_fit, q_check, out.ends, cols, problem)

@@ -33,36 +33,48 @@ class SearchOutcome:
     message: str
 
 
-def search(
-    chain: Chain,
-    q: Array,
-    ends: list[Ends],
-    movable: list[int],
-    columns: program.Columns,
-    *,
-    objective: str,
-    residual_bound: float | None,
-    selection_weight: float,
-    radius: float,
-    max_evaluations: int,
-    q_constraint: Array | None = None,
-    progress: Progress = no_progress,
-) -> SearchOutcome:
-    """Powell search over the coordinates of ``ends[i]`` for i in ``movable``.
+@dataclass(frozen=True)
+class SearchSetup:
+    """What the search holds fixed while it moves attachments: chain, postures, program.
 
     The residual is taken at ``q``; the length constraints hold at ``q`` and at
-    ``q_constraint`` (e.g. the check postures), so the final fit stays feasible.
+    ``q_constraint`` (e.g. the fit and check postures), so the final fit stays feasible.
+    ``objective``, ``residual_bound`` and ``selection_weight`` are those of
+    :func:`solvers.fit.program.build`; each coordinate moves at most ``radius`` [m], and
+    at most ``max_evaluations`` programs are solved.
     """
+
+    chain: Chain
+    q: Array
+    columns: program.Columns
+    objective: str
+    residual_bound: float | None
+    selection_weight: float
+    radius: float
+    max_evaluations: int
+    q_constraint: Array | None = None
+
+
+def search_attachments(
+    setup: SearchSetup,
+    ends: list[Ends],
+    movable: list[int],
+    *,
+    progress: Progress = no_progress,
+) -> SearchOutcome:
+    """Powell search over the coordinates of ``ends[i]`` for i in ``movable``."""
+    chain, q = setup.chain, setup.q
     maps = torque_maps(chain, q, ends)
-    extra = q[:0] if q_constraint is None else q_constraint
+    extra = q[:0] if setup.q_constraint is None else setup.q_constraint
 
     def lengths(trial: list[Ends], m: TorqueMaps) -> Array:
         return np.concatenate([m.lengths, lengths_at(chain, extra, trial)])
 
     # Infeasible attachments get a finite, graded price, so Powell can walk out of them.
     price = 1e6 * max(float(np.abs(maps.gravity).max()), 1.0)
-    prog = program.build(maps, columns, objective=objective, residual_bound=residual_bound,
-                         selection_weight=selection_weight, elastic=price,
+    prog = program.build(maps, setup.columns, objective=setup.objective,
+                         residual_bound=setup.residual_bound,
+                         selection_weight=setup.selection_weight, elastic=price,
                          constraint_lengths=lengths(ends, maps))
     x0 = pack([ends[i] for i in movable])
     count = 0
@@ -81,18 +93,18 @@ def search(
         f = sol.value if sol.present and sol.value is not None else PENALTY
         if f < best[0]:
             best = (f, x.copy())
-        fraction = min(count / max_evaluations, 1.0)
+        fraction = min(count / setup.max_evaluations, 1.0)
         if int(100 * fraction) > reported:  # at most a hundred reports, not one per program
             reported = int(100 * fraction)
             progress(fraction, "searching attachments")
         return f
 
     start = value(x0)
-    if not movable or max_evaluations <= 1:
+    if not movable or setup.max_evaluations <= 1:
         return SearchOutcome(ends, _finite(start), _finite(start), count, "nothing to move")
-    bounds = list(zip(x0 - radius, x0 + radius, strict=True))
+    bounds = list(zip(x0 - setup.radius, x0 + setup.radius, strict=True))
     res = minimize(value, x0, method="Powell", bounds=bounds,
-                   options={"maxfev": max_evaluations - 1, "xtol": 1e-5, "ftol": 1e-7})
+                   options={"maxfev": setup.max_evaluations - 1, "xtol": 1e-5, "ftol": 1e-7})
     out = list(ends)
     for i, e in zip(movable, unpack([ends[i] for i in movable], best[1]), strict=True):
         out[i] = e
