@@ -144,11 +144,22 @@ class LinkDesign:
     code: str = "ok"
 
 
-def _through_o(
-    d: LinkDesign, c: Array, beta: Array, m: float, k: float, g: float, q: float, u1: Array,
-    twists: Array,
-) -> LinkDesign:
+@dataclass(frozen=True)
+class LinkSpring:
+    """What one sprung link's spring must balance, in the paper's symbols."""
+
+    c: Array  # centre of mass P_i = (a_i, b_i, c_i), link frame
+    beta: Array  # the requested attachment B_i, link frame
+    m: float  # mass [kg]
+    k: float  # rate [N/m]
+    g: float  # gravity [m/s^2]
+    q: float  # base offset OQ along the first axis [m] (Appendix B)
+    u1: Array  # the first joint axis, base frame
+
+
+def _through_o(d: LinkDesign, s: LinkSpring, twists: Array) -> LinkDesign:
     """Section 3.1: B = lambda P on the line through O, H = (0, 0, m g / (k lambda))."""
+    c, beta, m, k, g, q, u1 = s.c, s.beta, s.m, s.k, s.g, s.q, s.u1
     scale = float(np.linalg.norm(c))
     lam = float(beta @ c / (c @ c))
     off = float(np.linalg.norm(beta - lam * c))
@@ -172,10 +183,7 @@ def _through_o(
     return d
 
 
-def _on_fixed_axis(
-    d: LinkDesign, c: Array, beta: Array, m: float, k: float, g: float, q: float, G: Array,
-    u1: Array,
-) -> LinkDesign:
+def _on_fixed_axis(d: LinkDesign, s: LinkSpring, G: Array) -> LinkDesign:
     r"""Appendix B, and beyond it, for a link turning about the fixed first axis.
 
     R_i(theta) = G R_z(psi) with G = R_i(0), so with e' = G^T e_z and h' = G^T H the
@@ -189,6 +197,7 @@ def _on_fixed_axis(
     lines B_xy = lambda c_xy, phi = 0 and H is right above a point of the axis at
     h = m g / (k lambda); off them the base point turns by phi, which the paper misses.
     """
+    c, beta, m, k, g, q, u1 = s.c, s.beta, s.m, s.k, s.g, s.q, s.u1
     cxy, bxy = c[:2], beta[:2]
     r, b = float(np.hypot(*cxy)), float(np.hypot(*bxy))
     if b <= _GEOM_TOL * float(np.linalg.norm(c)):
@@ -249,9 +258,10 @@ def design_link(
     q = 0.0 if opt is None else opt.base_offset
     d = LinkDesign(link, True, why, height)
     u1 = R0[0] @ np.array([0.0, 0.0, 1.0])  # first joint axis, base frame
+    spring = LinkSpring(c, beta, m, k, gravity, q, u1)
     if fixed_axis:
-        return _on_fixed_axis(d, c, beta, m, k, gravity, q, R0[link], u1)
-    return _through_o(d, c, beta, m, k, gravity, q, u1, twists)
+        return _on_fixed_axis(d, spring, R0[link])
+    return _through_o(d, spring, twists)
 
 
 def design_chain(
