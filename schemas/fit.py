@@ -15,6 +15,7 @@ frames (see the API contract, ``shared/contract/README.md``):
 
 from __future__ import annotations
 
+import math
 from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
@@ -332,37 +333,51 @@ class SpringFitProblem(Model):
             )
         if self.objective == "min_stiffness" and self.residual_bound is None:
             raise field_error(("residual_bound",), "missing", "min_stiffness needs a bound", None)
+        mixed = any(s.attachment is not None or s.candidates is not None for s in self.springs)
         for i, spring in enumerate(self.springs):
-            if spring.between is not None and not isinstance(mech, FitPlanarArm):
-                raise field_error(("springs", i, "between"), "not_planar",
-                            "`between` is for planar arms", spring.between)
-            if spring.attachment is not None:
-                _check_attachment(mech, spring.attachment, ("springs", i, "attachment"))
-            elif spring.candidates is not None:
-                for c, cand in enumerate(spring.candidates):
-                    _check_attachment(mech, cand, ("springs", i, "candidates", c))
-            elif isinstance(mech, FitPlanarArm):
-                if spring.between is None:
-                    raise field_error(
-                        ("springs", i, "between"), "missing",
-                        "a planar spring needs an attachment, candidates or `between`", None,
-                    )
-                u, v = spring.between
-                if not 1 <= u < v <= n + 1:
-                    raise field_error(("springs", i, "between"), "off_link",
-                                f"need 1 <= u < v <= {n + 1}", spring.between)
-                if any(s.attachment is not None or s.candidates is not None
-                       for s in self.springs):
-                    raise field_error(("springs", i, "between"), "mixed",
-                                "the planar_arm start needs every spring by `between`", None)
-            elif spring.link is not None and spring.link > n:
-                raise field_error(("springs", i, "link"), "off_link", f"there are {n} links",
-                                  spring.link)
+            _check_spring(mech, spring, ("springs", i), mixed=mixed)
         return self
 
 
-def _joint_count(mech: FitLink | FitPlanarArm | FitSphericalChain) -> int:
+_Mechanism = FitLink | FitPlanarArm | FitSphericalChain
+_Loc = tuple[str | int, ...]
+
+
+def _joint_count(mech: _Mechanism) -> int:
     return 1 if isinstance(mech, FitLink) else len(mech.links)
+
+
+def _check_spring(mech: _Mechanism, spring: FitSpring, loc: _Loc, *, mixed: bool) -> None:
+    """A spring's attachment or candidates must suit the mechanism, or what stands in for them.
+
+    ``mixed``: some spring of the request has an attachment or candidates.
+    """
+    n = _joint_count(mech)
+    if spring.between is not None and not isinstance(mech, FitPlanarArm):
+        raise field_error((*loc, "between"), "not_planar", "`between` is for planar arms",
+                          spring.between)
+    if spring.attachment is not None:
+        _check_attachment(mech, spring.attachment, (*loc, "attachment"))
+    elif spring.candidates is not None:
+        for c, cand in enumerate(spring.candidates):
+            _check_attachment(mech, cand, (*loc, "candidates", c))
+    elif isinstance(mech, FitPlanarArm):
+        _check_between(spring.between, n, (*loc, "between"), mixed=mixed)
+    elif spring.link is not None and spring.link > n:
+        raise field_error((*loc, "link"), "off_link", f"there are {n} links", spring.link)
+
+
+def _check_between(between: list[int] | None, n: int, loc: _Loc, *, mixed: bool) -> None:
+    """A planar spring without attachments names its links for the planar_arm start."""
+    if between is None:
+        raise field_error(loc, "missing",
+                          "a planar spring needs an attachment, candidates or `between`", None)
+    u, v = between
+    if not 1 <= u < v <= n + 1:
+        raise field_error(loc, "off_link", f"need 1 <= u < v <= {n + 1}", between)
+    if mixed:
+        raise field_error(loc, "mixed", "the planar_arm start needs every spring by `between`",
+                          None)
 
 
 def _segment_distance(p: tuple[float, float], length: float) -> float:
@@ -371,51 +386,56 @@ def _segment_distance(p: tuple[float, float], length: float) -> float:
     return float(((p[0] - x) ** 2 + p[1] ** 2) ** 0.5)
 
 
-def _check_attachment(
-    mech: FitLink | FitPlanarArm | FitSphericalChain, att: Attachment, loc: tuple[str | int, ...]
-) -> None:
+def _check_attachment(mech: _Mechanism, att: Attachment, loc: _Loc) -> None:
     """An attachment must suit the mechanism and lie on (or near) its link."""
-    import math
-
     if isinstance(mech, FitLink):
-        if not isinstance(att, LinkAttachment):
-            raise field_error(loc, "wrong_kind", "a link spring has `base` and `point`", None)
-        # Link frame: the link runs along +y; "on the link" = within one length of it.
-        if _segment_distance((att.point[1], att.point[0]), mech.length) > mech.length:
-            raise field_error((*loc, "point"), "off_link", "the point is off the link", att.point)
+        _check_link_attachment(mech, att, loc)
     elif isinstance(mech, FitPlanarArm):
-        if not isinstance(att, PlanarAttachment):
-            raise field_error(loc, "wrong_kind",
-                              "a planar spring has between, a, alpha, b, beta", None)
-        n = len(mech.links) + 1
-        u, v = att.between
-        if not 1 <= u < v <= n:
-            raise field_error(
-                (*loc, "between"), "off_link", f"need 1 <= u < v <= {n}", att.between
-            )
-        for end, link, dist, ang, origin_distal in (
-            ("a", u, att.a, att.alpha_deg, True),
-            ("b", v, att.b, att.beta_deg, False),
-        ):
-            if link == 1:
-                continue
-            r = mech.links[link - 2].length
-            x = dist * math.cos(math.radians(ang)) + (r if origin_distal else 0.0)
-            y = dist * math.sin(math.radians(ang))
-            if _segment_distance((x, y), r) > r:
-                raise field_error((*loc, end), "off_link", f"the point is off link {link}", dist)
+        _check_planar_attachment(mech, att, loc)
     else:
-        if not isinstance(att, SphericalAttachment):
-            raise field_error(loc, "wrong_kind",
-                              "a spherical spring has link, base_point, attachment", None)
-        n = len(mech.links)
-        if att.link > n:
-            raise field_error((*loc, "link"), "off_link", f"there are {n} links", att.link)
-        body = mech.links[att.link - 1]
-        reach = body.reach if body.reach is not None else 2 * math.hypot(*body.com) + 0.05
-        if math.hypot(*att.attachment) > reach:
-            raise field_error((*loc, "attachment"), "off_link",
-                              f"farther than {reach:.3g} m from O", att.attachment)
+        _check_spherical_attachment(mech, att, loc)
+
+
+def _check_link_attachment(mech: FitLink, att: Attachment, loc: _Loc) -> None:
+    if not isinstance(att, LinkAttachment):
+        raise field_error(loc, "wrong_kind", "a link spring has `base` and `point`", None)
+    # Link frame: the link runs along +y; "on the link" = within one length of it.
+    if _segment_distance((att.point[1], att.point[0]), mech.length) > mech.length:
+        raise field_error((*loc, "point"), "off_link", "the point is off the link", att.point)
+
+
+def _check_planar_attachment(mech: FitPlanarArm, att: Attachment, loc: _Loc) -> None:
+    if not isinstance(att, PlanarAttachment):
+        raise field_error(loc, "wrong_kind", "a planar spring has between, a, alpha, b, beta", None)
+    n = len(mech.links) + 1
+    u, v = att.between
+    if not 1 <= u < v <= n:
+        raise field_error((*loc, "between"), "off_link", f"need 1 <= u < v <= {n}", att.between)
+    for end, link, dist, ang, origin_distal in (
+        ("a", u, att.a, att.alpha_deg, True),
+        ("b", v, att.b, att.beta_deg, False),
+    ):
+        if link == 1:
+            continue
+        r = mech.links[link - 2].length
+        x = dist * math.cos(math.radians(ang)) + (r if origin_distal else 0.0)
+        y = dist * math.sin(math.radians(ang))
+        if _segment_distance((x, y), r) > r:
+            raise field_error((*loc, end), "off_link", f"the point is off link {link}", dist)
+
+
+def _check_spherical_attachment(mech: FitSphericalChain, att: Attachment, loc: _Loc) -> None:
+    if not isinstance(att, SphericalAttachment):
+        raise field_error(loc, "wrong_kind",
+                          "a spherical spring has link, base_point, attachment", None)
+    n = len(mech.links)
+    if att.link > n:
+        raise field_error((*loc, "link"), "off_link", f"there are {n} links", att.link)
+    body = mech.links[att.link - 1]
+    reach = body.reach if body.reach is not None else 2 * math.hypot(*body.com) + 0.05
+    if math.hypot(*att.attachment) > reach:
+        raise field_error((*loc, "attachment"), "off_link",
+                          f"farther than {reach:.3g} m from O", att.attachment)
 
 
 # --------------------------------------------------------------------------- result
