@@ -1,4 +1,4 @@
-"""Request factories for the spring_fit tests (plain dicts, validated by each test)."""
+"""Fixtures of the spring_fit tests: the request factories of :mod:`tests.helpers.fit`."""
 
 from __future__ import annotations
 
@@ -7,76 +7,7 @@ from typing import Any
 
 import pytest
 
-LIN_LINKS = [  # Lin 2012, Table II: links 2..4 (m_i, s_i, r_i)
-    {"length": 0.127, "mass": 4.55, "com": 0.127},
-    {"length": 0.757, "mass": 11.42, "com": 0.378},
-    {"length": 0.28, "mass": 42.60, "com": 0.140},
-]
-LIN_TABLE3 = [  # Lin 2012, Table III: between, k, a, alpha, b, beta
-    ([1, 4], 1000.0, 0.491, 180.0, 0.119, 0.0),
-    ([2, 4], 600.0, 0.127, 180.0, 0.198, 180.0),
-    ([1, 3], 8000.0, 0.010, 180.0, 0.151, 180.0),
-]
-WANG_KONG_LINKS = [  # the contract's spherical-chain-3 example
-    {"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
-    {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14]},
-    {"twist_deg": 45.0, "mass": 0.4, "com": [0.05, 0.12, 0.25]},
-]
-
-
-def zero_free_length() -> dict[str, Any]:
-    """Bounds forcing an ideal spring: L0 = 0 and F0 = 0."""
-    return {"free_length": {"min": 0, "max": 0}, "initial_tension": {"min": 0, "max": 0}}
-
-
-def lin_request(*, rate_factor: float = 2.0, ideal: bool = False, ratio: float = 0.2,
-                tension: float = 300.0, joint_deg: float = 60.0, search: bool = True,
-                **extra: Any) -> dict[str, Any]:
-    springs = []
-    for between, k, a, alpha, b, beta in LIN_TABLE3:
-        spring: dict[str, Any] = {
-            "attachment": {"between": between, "a": a, "alpha_deg": alpha, "b": b,
-                           "beta_deg": beta},
-            "rate": {"min": k / rate_factor, "max": k * rate_factor},
-        }
-        if ideal:
-            spring |= zero_free_length()
-        else:
-            spring |= {"free_length": {"min": 0, "max": 1}, "min_free_length_ratio": ratio,
-                       "initial_tension": {"min": 0, "max": tension}}
-        springs.append(spring)
-    req = {
-        "type": "spring_fit",
-        "mechanism": {"kind": "planar_arm", "ground_angle_deg": 270.0, "links": LIN_LINKS},
-        "springs": springs,
-        "workspace": {"joints": [{"min_deg": -joint_deg, "max_deg": joint_deg}] * 3,
-                      "samples": 200, "check_samples": 1000},
-        "search": {"enabled": search, "start": "zero_free_length", "radius": 0.1,
-                   "max_evaluations": 600, "samples": 150},
-    }
-    return req | extra
-
-
-def link_request(**spring: Any) -> dict[str, Any]:
-    return {
-        "type": "spring_fit",
-        "mechanism": {"kind": "link", "length": 0.5, "mass": 2.0, "com": 0.3},
-        "springs": [{"rate": {"min": 10, "max": 5000}} | spring],
-        "workspace": {"joints": [{"min_deg": -120, "max_deg": 120}], "samples": 60,
-                      "check_samples": 400},
-        "search": {"enabled": False},
-    }
-
-
-def spherical_request(**spring: Any) -> dict[str, Any]:
-    return {
-        "type": "spring_fit",
-        "mechanism": {"kind": "spherical_chain", "links": WANG_KONG_LINKS},
-        "springs": [{"link": i + 1, "rate": {"min": 250, "max": 250}} | spring for i in range(3)],
-        "workspace": {"joints": [{"min_deg": -90, "max_deg": 90}] * 3, "samples": 120,
-                      "check_samples": 600},
-        "search": {"enabled": False},
-    }
+from tests.helpers.fit import lin_request, link_request, spherical_request
 
 
 @pytest.fixture

@@ -10,7 +10,7 @@ import pytest
 
 from schemas.fit import PlanarAttachment, SpringFitProblem
 from solvers.fit import ideal, solve_spring_fit
-from tests.solvers.fit.conftest import LIN_TABLE3, zero_free_length
+from tests.helpers.fit import LIN_TABLE3, zero_free_length
 
 Factory = Callable[..., dict[str, Any]]
 

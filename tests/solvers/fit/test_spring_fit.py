@@ -13,6 +13,8 @@ from solvers.fit import solve_spring_fit
 from solvers.fit.energy import RealSpring, spring_lengths
 from solvers.fit.mechanism import check_postures
 from solvers.registry import get_solver
+from tests.helpers import assert_verified
+from tests.helpers.fit import lin_request, zero_free_length
 
 Factory = Callable[..., dict[str, Any]]
 LONG = {"base": [0.0, 0.5], "point": [0.0, 0.3]}
@@ -24,15 +26,8 @@ def fit(request: dict[str, Any]) -> tuple[SpringFitProblem, SpringFitResult]:
     return problem, solve_spring_fit(problem)
 
 
-def _assert_fit(res: SpringFitResult) -> None:
-    """Like scipy's _assert_success: say the status and reason before any number."""
-    assert res.springs and res.check is not None, f"{res.status}: {res.reason}"
-
-
 @pytest.fixture(scope="module")
 def lin_real() -> tuple[SpringFitProblem, SpringFitResult]:
-    from tests.solvers.fit.conftest import lin_request
-
     return fit(lin_request())
 
 
@@ -41,10 +36,9 @@ def test_registered() -> None:
 
 
 def test_zero_free_length_link_recovers_balance(one_link: Factory) -> None:
-    from tests.solvers.fit.conftest import zero_free_length
-
     _, res = fit(one_link(**zero_free_length()))
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.check is not None and res.ideal is not None
     assert res.check.max_fraction < 1e-8
     assert res.ideal.max_fraction < 1e-8
@@ -55,10 +49,9 @@ def test_zero_free_length_link_recovers_balance(one_link: Factory) -> None:
 
 def test_wang_kong2019_zero_free_length_spherical(spherical: Factory) -> None:
     """One spring per link from m g / k above O to the com balances the chain exactly."""
-    from tests.solvers.fit.conftest import zero_free_length
-
     _, res = fit(spherical(**zero_free_length()))
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.check is not None and res.check.max_fraction < 1e-8
     assert res.verification is not None and res.verification.energy_spread is not None
     assert res.verification.energy_spread < 1e-8
@@ -72,7 +65,8 @@ def test_lin2012_table3_rounded_is_near_balance(lin: Factory) -> None:
     request = lin(ideal=True, search=False)
     request["search"]["start"] = "request"
     _, res = fit(request)
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.check is not None
     assert 1e-6 < res.check.max_fraction < 5e-3
     rates = [sp.rate for sp in res.springs]
@@ -82,7 +76,8 @@ def test_lin2012_table3_rounded_is_near_balance(lin: Factory) -> None:
 def test_lin2012_table3_exact_zero_free_length(lin: Factory) -> None:
     """With L0 = F0 = 0 forced the fit recovers the perfect balance of Lin's design."""
     _, res = fit(lin(ideal=True, search=False))
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.check is not None and res.ideal is not None
     assert res.check.max_fraction < 1e-8
     assert res.ideal.max_fraction < 1e-8
@@ -94,7 +89,8 @@ def test_lin2012_real_springs_torque_reduction(
 ) -> None:
     """Free length >= 20 % of the stretched length: torque reduction past the 98.2 % published."""
     _, res = lin_real
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.check is not None and res.samples is not None
     assert res.check.torque_reduction > 0.982
     # At Lin's own attachments spring 3 (|d| from 0.02 to 0.28 m) cannot keep L0 >= 0.2 |d|.
@@ -125,7 +121,8 @@ def test_tension_only_and_stroke_at_every_check_posture(
 def test_stroke_limit_holds(one_link: Factory) -> None:
     _, res = fit(one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
                           max_extension=0.6, initial_tension={"min": 0, "max": 5}))
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     sp = res.springs[0]
     assert sp.length[0] == pytest.approx(0.2, abs=1e-3)  # straight up, |0.5 - 0.3|
     assert sp.extension[0] >= -1e-9 and sp.extension[1] <= 0.6 + 1e-9
@@ -144,14 +141,13 @@ def test_infeasible_is_a_result_with_status(one_link: Factory) -> None:
 
 
 def test_candidates_l1_picks_the_balancing_one(one_link: Factory) -> None:
-    from tests.solvers.fit.conftest import zero_free_length
-
     # 2 kg, com 0.3: k h = m g; with k = 196.2, h = 0.1 balances exactly.
     good = {"base": [0.0, 0.1], "point": [0.0, 0.3]}
     bad = [{"base": [0.1, 0.05], "point": [0.05, 0.2]}, {"base": [-0.1, 0.3], "point": [0, 0.1]}]
     req = one_link(candidates=[bad[0], good, bad[1]], **zero_free_length())
     _, res = fit(req)
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.springs[0].candidate == 1
     assert res.springs[0].rate == pytest.approx(2.0 * 9.81 / 0.1, rel=1e-6)
     assert res.check is not None and res.check.max_fraction < 1e-6
@@ -163,7 +159,8 @@ def test_min_stiffness_meets_bound_and_loosening_lowers_stiffness(one_link: Fact
     totals = []
     for bound in (0.2, 0.5, 1.0):
         _, res = fit(req | {"objective": "min_stiffness", "residual_bound": bound})
-        _assert_fit(res)
+        # Not assert_verified: bounds above the tolerance leave designs that fail the check.
+        assert res.springs and res.check is not None, f"{res.status}: {res.reason}"
         assert res.samples is not None and res.samples.max_abs <= bound * (1 + 1e-6)
         totals.append(sum(sp.rate for sp in res.springs))
     assert totals[0] >= totals[1] - 1e-6 >= totals[2] - 2e-6
@@ -173,8 +170,10 @@ def test_rms_objective(one_link: Factory) -> None:
     req = one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5}) | {"objective": "rms"}
     _, rms = fit(req)
     _, worst = fit(req | {"objective": "minimax"})
-    _assert_fit(rms)
-    _assert_fit(worst)
+    assert_verified(rms)
+    assert rms.springs and rms.check is not None
+    assert_verified(worst)
+    assert worst.springs and worst.check is not None
     assert rms.samples is not None and worst.samples is not None
     assert rms.samples.rms_abs <= worst.samples.rms_abs * (1 + 1e-4)
     assert worst.samples.max_abs <= rms.samples.max_abs * (1 + 1e-4)
@@ -201,12 +200,11 @@ def test_round_trip(lin_real: tuple[SpringFitProblem, SpringFitResult]) -> None:
 
 
 def test_grid_workspace_fits_on_the_grid(one_link: Factory) -> None:
-    from tests.solvers.fit.conftest import zero_free_length
-
     req = one_link(**zero_free_length())
     req["workspace"]["grid"] = [37]
     _, res = fit(req)
-    _assert_fit(res)
+    assert_verified(res)
+    assert res.springs and res.check is not None
     assert res.samples is not None and res.samples.postures == 37
     assert res.check is not None and res.check.postures == 400 + 2  # Halton + both corners
     assert res.path is not None

@@ -19,6 +19,7 @@ from solvers.spherical import chain, solve_spherical_chain
 from solvers.spherical.energy import link_potentials, sample_postures
 from solvers.spherical.kinematics import frames, height_range
 from tests import contract
+from tests.helpers import assert_verified
 
 G = 9.81
 
@@ -34,16 +35,11 @@ def paper_energy(m: float, com: list[float], k: float, g: float = G) -> float:
     return (a * a * k * k + b * b * k * k + c * c * k * k + m * m * g * g) / (2 * k)
 
 
-def _assert_balanced(res: SphericalChainResult) -> None:
-    assert res.feasible, (res.status, res.reason)
-    assert res.verification is not None and res.verification.passed, res.verification
-
-
 def test_contract_example_spherical_chain_3() -> None:
     body = contract.example("spherical-chain-3.json")
     prob = SphericalChainProblem.model_validate(body["problem"])
     res = solve_spherical_chain(prob)
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.unsprung_links == []
     for spring, link in zip(res.springs, prob.links, strict=True):
         # Eq. (12): H_i = (0, 0, m_i g / k) and the spring on the centre of mass.
@@ -76,7 +72,7 @@ def test_transforms_match_convention() -> None:
     assert rotation_about("z", 0.3) @ rotation_about("z", -0.3) == pytest.approx(np.eye(3))
 
 
-def test_wangkong2019_eq13_first_link_horizontal() -> None:
+def test_wang_kong2019_eq13_first_link_horizontal() -> None:
     """Eq. (13) is this convention with first twist -90 deg: P_1 = (aC - bS, c, -aS - bC)."""
     a, b, c = 0.12, 0.04, 0.18
     for th in np.linspace(0, 2 * np.pi, 7):
@@ -96,13 +92,13 @@ link_st = st.fixed_dictionaries({
     "first_twist", [0.0, -90.0, 35.0], ids=["vertical", "horizontal", "tilted"]
 )
 @given(links=st.lists(link_st, min_size=1, max_size=6), k=st.floats(10, 5000))
-def test_wangkong2019_eqs16_18_random_chains(
+def test_wang_kong2019_eqs16_18_random_chains(
     first_twist: float, links: list[dict[str, Any]], k: float
 ) -> None:
     links[0] = {**links[0], "twist_deg": first_twist}
     prob = problem(links, rate=k, samples=200)
     res = solve_spherical_chain(prob)
-    _assert_balanced(res)
+    assert_verified(res)
     for i, lk in enumerate(prob.links):
         if i + 1 in res.unsprung_links:
             continue
@@ -121,7 +117,7 @@ def test_wangkong2019_eqs16_18_random_chains(
     assert res.verification.energy_spread <= 1e-9 * max(1.0, res.energy)
 
 
-def test_wangkong2019_eq7_tilted_link_without_spring_swings() -> None:
+def test_wang_kong2019_eq7_tilted_link_without_spring_swings() -> None:
     """Without a spring, a tilted first link's energy swings by 2 m g sin(alpha) sqrt(a^2 + b^2)."""
     m, com, alpha = 1.3, [0.11, -0.07, 0.2], math.radians(35.0)
     prob = problem([{"twist_deg": 35.0, "mass": m, "com": com}])
@@ -136,26 +132,26 @@ def test_wangkong2019_eq7_tilted_link_without_spring_swings() -> None:
     assert m * G * (hi - lo) == pytest.approx(swing, rel=1e-12)
     # With the spring, the swing is gone.
     res = solve_spherical_chain(prob)
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.links[0].energy_spread < 1e-12
 
 
-def test_wangkong2019_eq9_com_on_axis_needs_no_spring() -> None:
+def test_wang_kong2019_eq9_com_on_axis_needs_no_spring() -> None:
     res = solve_spherical_chain(problem([{"twist_deg": 50.0, "mass": 1.0, "com": [0, 0, 0.3]},
                                {"twist_deg": 0.0, "mass": 1.0, "com": [0.0, 0.0, -0.2]},
                                {"twist_deg": 70.0, "mass": 1.0, "com": [0.1, 0.0, 0.0]}]))
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.unsprung_links == [1, 2]
     assert "fixed first joint axis" in res.links[0].why
     assert res.links[2].needs_spring
 
 
-def test_wangkong2019_appendix_a1_yaw_roll() -> None:
+def test_wang_kong2019_appendix_a1_yaw_roll() -> None:
     """A1-A4: vertical first axis, horizontal second: one spring, V = eq. (A4)."""
     l1 = {"twist_deg": 0.0, "mass": 0.8, "com": [0.05, 0.02, 0.1]}
     l2 = {"twist_deg": -90.0, "mass": 0.6, "com": [0.1, 0.2, 0.3]}
     res = solve_spherical_chain(problem([l1, l2], rate=400.0))
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.unsprung_links == [1] and [s.link for s in res.springs] == [2]
     a4 = paper_energy(0.6, l2["com"], 400.0) + 0.8 * G * 0.1
     assert res.energy == pytest.approx(a4, rel=1e-12)
@@ -164,17 +160,17 @@ def test_wangkong2019_appendix_a1_yaw_roll() -> None:
 def test_vertical_axes_chain_needs_no_springs() -> None:
     links = [{"twist_deg": t, "mass": 1.0, "com": [0.1, 0.2, 0.3]} for t in (0.0, 180.0, 0.0)]
     res = solve_spherical_chain(problem(links))
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.unsprung_links == [1, 2, 3] and res.springs == []
 
 
-def test_wangkong2019_appendix_a13_pitch_roll_offset_base() -> None:
+def test_wang_kong2019_appendix_a13_pitch_roll_offset_base() -> None:
     """(A11)-(A13): horizontal first axis, H_1 = (0, -s, m g / k): V has 2 c s k^2 + s^2 k^2."""
     a, b, c, m, k, s_ = 0.1, 0.05, 0.2, 1.1, 300.0, 0.07
     links = [{"twist_deg": -90.0, "mass": m, "com": [a, b, c], "spring": {"base_offset": -s_}},
              {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.1, 0.1]}]
     res = solve_spherical_chain(problem(links, rate=k))
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.springs[0].base_point == pytest.approx([0, -s_, m * G / k], abs=1e-15)
     a13 = (a * a * k * k + b * b * k * k + c * c * k * k + G * G * m * m + 2 * c * s_ * k * k
            + s_ * s_ * k * k) / (2 * k)
@@ -183,7 +179,7 @@ def test_wangkong2019_appendix_a13_pitch_roll_offset_base() -> None:
 
 @given(lam=st.floats(0.2, 3.0), t=st.floats(-0.5, 0.5), q=st.floats(-0.5, 0.5),
        first=st.floats(10, 170), twist2=st.sampled_from([0.0, 180.0]))
-def test_wangkong2019_appendix_b_fixed_axis_line(
+def test_wang_kong2019_appendix_b_fixed_axis_line(
     lam: float, t: float, q: float, first: float, twist2: float
 ) -> None:
     """B1-B5: on the fixed axis, attach anywhere on T -> P; base point m g r / (k b) above Q."""
@@ -198,7 +194,7 @@ def test_wangkong2019_appendix_b_fixed_axis_line(
         {"twist_deg": 60.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]},
     ]
     res = solve_spherical_chain(problem(links, rate=200.0, samples=200))
-    _assert_balanced(res)
+    assert_verified(res)
     spring = next(s for s in res.springs if s.link == 2)
     r, b = math.hypot(com[0], com[1]), math.hypot(B[0], B[1])
     assert spring.base_height == pytest.approx(0.9 * G * r / (200.0 * b), rel=1e-12)
@@ -209,14 +205,14 @@ def test_wangkong2019_appendix_b_fixed_axis_line(
         q * u1, abs=1e-12)
 
 
-def test_wangkong2019_appendix_b_line_through_O_scaled() -> None:
+def test_wang_kong2019_appendix_b_line_through_O_scaled() -> None:
     """Links off the fixed axis: B = lambda P on the line through O, h = m g / (k lambda)."""
     com = [0.1, -0.06, 0.14]
     links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
              {"twist_deg": 60.0, "mass": 0.7, "com": com,
               "spring": {"attachment": [0.5 * x for x in com]}}]
     res = solve_spherical_chain(problem(links))
-    _assert_balanced(res)
+    assert_verified(res)
     assert res.springs[1].base_point == pytest.approx([0, 0, 0.7 * G / (250.0 * 0.5)])
     lam = 0.5
     expect = 250.0 * lam**2 * sum(x * x for x in com) / 2 + (0.7 * G) ** 2 / (2 * 250.0 * lam**2)
@@ -229,7 +225,7 @@ def test_wangkong2019_appendix_b_line_through_O_scaled() -> None:
      ({"base_offset": 0.05}, "base_not_above_axis"),
      ({"attachment": [0.0, 0.0, 0.0]}, "attachment_on_axis")],
 )
-def test_wangkong2019_appendix_b_other_links_refused(spring: dict[str, Any], code: str) -> None:
+def test_wang_kong2019_appendix_b_other_links_refused(spring: dict[str, Any], code: str) -> None:
     """Only the line through O balances a link that is not on the fixed axis."""
     links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
              {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14], "spring": spring}]
@@ -247,7 +243,7 @@ def test_height_and_length_ranges_are_exact(links: list[dict[str, Any]]) -> None
     """Sampled heights and spring lengths stay in the exact ranges and come close to their ends."""
     prob = problem(links, samples=4000, seed=3)
     res = solve_spherical_chain(prob)
-    _assert_balanced(res)
+    assert_verified(res)
     twists = np.radians([lk.twist_deg for lk in prob.links])
     th = sample_postures(len(links), 4000, 3)
     P = np.einsum("nijk,ik->nij", frames(twists, th), np.array([lk.com for lk in prob.links]))
@@ -279,7 +275,7 @@ def test_rates_one_per_link() -> None:
     links = [{"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]},
              {"twist_deg": 45.0, "mass": 2.0, "com": [0.0, 0.1, 0.2]}]
     res = solve_spherical_chain(problem(links, rate=None, rates=[100.0, 800.0]))
-    _assert_balanced(res)
+    assert_verified(res)
     assert [s.rate for s in res.springs] == [100.0, 800.0]
     assert res.springs[1].base_point[2] == pytest.approx(2.0 * G / 800.0)
 
@@ -321,7 +317,7 @@ def test_bound_is_at_least_twelve_links() -> None:
     links = [{"twist_deg": 30.0 * i - 90.0, "mass": 1.0, "com": [0.1, 0.05 * i, 0.1]}
              for i in range(12)]
     res = solve_spherical_chain(problem(links))
-    _assert_balanced(res)
+    assert_verified(res)
     assert len(res.springs) == 12
 
 
@@ -353,7 +349,7 @@ def _paper_c1_c3(p: list[float], al1: float, al2: float, th: np.ndarray) -> np.n
     return np.array([x, y, z])
 
 
-def test_wangkong2019_eq14_c1_c3_use_the_opposite_twist_sign() -> None:
+def test_wang_kong2019_eq14_c1_c3_use_the_opposite_twist_sign() -> None:
     """Eqs. (14) and (C1)-(C3) are R_x(-90) R_z R_x(-alpha_1) R_z [R_x(-alpha_2) R_z]:
     the twists after the first enter with the sign opposite to eqs. (3) and (6).
     Eq. (14) also carries a spurious '/2' and a sign error in P_2z (its b and a terms)."""
@@ -381,7 +377,7 @@ def test_wangkong2019_eq14_c1_c3_use_the_opposite_twist_sign() -> None:
         assert np.linalg.norm(eq14 / 2) != pytest.approx(np.linalg.norm(p2))
 
 
-def test_wangkong2019_eq_a6_is_not_a_rotation() -> None:
+def test_wang_kong2019_eq_a6_is_not_a_rotation() -> None:
     """(A6) as printed changes |P_2|; flipping the sign of its S2(...) term in P_2y fixes it."""
     rng = np.random.default_rng(2)
     C, S = np.cos, np.sin
@@ -396,7 +392,7 @@ def test_wangkong2019_eq_a6_is_not_a_rotation() -> None:
     assert math.hypot(x, y_fixed, z) == pytest.approx(math.hypot(a, b, c), rel=1e-12)
 
 
-def test_wangkong2019_eq7_energy_of_one_tilted_link() -> None:
+def test_wang_kong2019_eq7_energy_of_one_tilted_link() -> None:
     """Eq. (7) from eqs. (4)-(6): spring H = (0, -t S, t C + h) to P, potential from points."""
     a, b, c, m, k, t, h = 0.1, -0.2, 0.15, 1.4, 200.0, 0.3, 0.05
     al = math.radians(40.0)
@@ -435,7 +431,7 @@ def test_fixed_axis_attachment_off_the_appendix_b_lines(
               "spring": {"attachment": [*bxy, bz], "base_offset": q}},
              {"twist_deg": 70.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]}]
     res = solve_spherical_chain(problem(links, rate=150.0, samples=300))
-    _assert_balanced(res)
+    assert_verified(res)
     spring = res.springs[0]
     r, b = math.hypot(*com[:2]), math.hypot(*bxy)
     turn = math.degrees(math.atan2(com[0] * bxy[1] - com[1] * bxy[0],

@@ -15,6 +15,7 @@ from pydantic import ValidationError
 from schemas.spherical import SphericalCompositionProblem, SphericalCompositionResult
 from solvers.spherical import chain, solve_spherical_composition
 from solvers.spherical.energy import sample, sample_postures
+from tests.helpers import assert_verified
 
 G, K, M = 9.81, 400.0, 0.8
 
@@ -60,10 +61,9 @@ def bennett(link2_com: list[float] | None = None) -> dict[str, Any]:
     }
 
 
-def test_wangkong2019_section4_2_bennett_plano_spherical() -> None:
+def test_wang_kong2019_section4_2_bennett_plano_spherical() -> None:
     res = compose(**bennett())
-    assert res.feasible, res.reason
-    assert res.verification is not None and res.verification.passed
+    assert_verified(res)
     # Link 2 splits into two halves.
     sub = res.substitutions[0]
     assert [p.mass for p in sub.points] == pytest.approx([M / 2, M / 2], rel=1e-12)
@@ -110,7 +110,7 @@ def test_substitution_failure_is_reported() -> None:
     assert res.reason is not None and "link 2" in res.reason and "a_i" in res.reason
 
 
-def test_wangkong2019_section4_3_three_rrs() -> None:
+def test_wang_kong2019_section4_3_three_rrs() -> None:
     """Section 4.3: the platform becomes m_u/3 at each S joint; three 2R units with payloads."""
     mu, r = 1.2, 0.15
     angles = [math.radians(a) for a in (30.0, 150.0, 270.0)]
@@ -126,8 +126,7 @@ def test_wangkong2019_section4_3_three_rrs() -> None:
               for j in range(3)]
     res = compose(units=units, substitutions=[
         {"kind": "points", "name": "platform", "mass": mu, "com": [0, 0, 0], "points": points}])
-    assert res.feasible, res.reason
-    assert res.verification is not None and res.verification.passed
+    assert_verified(res)
     assert [p.mass for p in res.substitutions[0].points] == pytest.approx([mu / 3] * 3)
     for j in range(3):
         aug = next(a for a in res.augmented if a.unit == j + 1 and a.link == 2)
@@ -190,8 +189,7 @@ def test_random_rr_substitutions_balance_and_keep_mass(
         "samples": 100,
     }
     res = compose(**body)
-    assert res.feasible, res.reason
-    assert res.verification is not None and res.verification.passed
+    assert_verified(res)
     total = sum(lk["mass"] for lk in u1 + u2) + m
     assert sum(a.mass for a in res.augmented) + res.ground_mass == pytest.approx(total)
     assert SphericalCompositionResult.model_validate_json(res.model_dump_json()) == res

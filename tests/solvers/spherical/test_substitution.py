@@ -15,6 +15,7 @@ from schemas.spherical import MassSubstitutionProblem, MassSubstitutionResult
 from solvers.spherical import solve_mass_substitution
 from solvers.spherical.substitution import split_points
 from tests import contract
+from tests.helpers import assert_verified
 
 
 def substitute(**kw: Any) -> MassSubstitutionResult:
@@ -25,14 +26,13 @@ def substitute(**kw: Any) -> MassSubstitutionResult:
 
 def _reproduces(res: MassSubstitutionResult, m: float, com: list[float]) -> None:
     """Eq. (20), summed here independently of the solver."""
-    assert res.feasible, res.reason
+    assert_verified(res)
     masses = np.array([p.mass for p in res.points])
     pts = np.array([p.position for p in res.points])
     assert masses.sum() == pytest.approx(m, rel=1e-12)
     tol = 1e-10 * m * max(1.0, np.abs(pts).max())
     assert pytest.approx(m * np.array(com), abs=tol) == masses @ pts
     assert np.all(masses > 0)
-    assert res.verification is not None and res.verification.passed
 
 
 def test_contract_example_mass_substitution_intersecting() -> None:
@@ -53,7 +53,7 @@ def test_contract_example_mass_substitution_intersecting() -> None:
 
 @given(m=st.floats(0.1, 50), t0=st.floats(0.05, 2), frac=st.floats(0.05, 0.95),
        c=st.floats(-1, 1), t2=st.floats(-1, 1))
-def test_wangkong2019_eq21_parallel(m: float, t0: float, frac: float, c: float, t2: float) -> None:
+def test_wang_kong2019_eq21_parallel(m: float, t0: float, frac: float, c: float, t2: float) -> None:
     b = frac * t0
     res = substitute(axes="parallel", mass=m, com=[0.0, b, c], t0=t0, t2=t2)
     _reproduces(res, m, [0.0, b, c])
@@ -68,7 +68,7 @@ def test_wangkong2019_eq21_parallel(m: float, t0: float, frac: float, c: float, 
 
 @given(m=st.floats(0.1, 50), alpha=st.floats(5, 175), t2=st.floats(0.05, 2),
        frac=st.floats(0.05, 0.95), c=st.floats(-1, 1))
-def test_wangkong2019_eq25_intersecting(
+def test_wang_kong2019_eq25_intersecting(
     m: float, alpha: float, t2: float, frac: float, c: float
 ) -> None:
     assume(abs(alpha - 90) > 1)
@@ -83,7 +83,7 @@ def test_wangkong2019_eq25_intersecting(
 
 @given(m=st.floats(0.1, 50), alpha=st.floats(5, 175), t0=st.floats(0.05, 2),
        frac=st.floats(0.05, 0.95), b=st.floats(-1, 1), c=st.floats(-1, 1))
-def test_wangkong2019_eq27_skew(
+def test_wang_kong2019_eq27_skew(
     m: float, alpha: float, t0: float, frac: float, b: float, c: float
 ) -> None:
     assume(abs(alpha - 90) > 1)
@@ -98,7 +98,7 @@ def test_wangkong2019_eq27_skew(
     assert res.points[1].position == pytest.approx([t0, t2 * math.sin(al), t2 * math.cos(al)])
 
 
-def test_wangkong2019_eq27_slash_divides_the_whole_product() -> None:
+def test_wang_kong2019_eq27_slash_divides_the_whole_product() -> None:
     """Read left to right, t0 (c tan a - b) / tan a * (t0 - a) breaks the first moment."""
     m, a, b, c, t0, al = 2.0, 0.1, 0.15, 0.3, 0.4, math.radians(40.0)
     res = substitute(axes="skew", mass=m, com=[a, b, c], angle_deg=40.0, t0=t0)
@@ -175,7 +175,7 @@ def test_bad_input_names_the_field(kw: dict[str, Any], loc: tuple[Any, ...]) -> 
 
 
 @given(phi1=st.floats(1, 89), m=st.floats(0.1, 10), r=st.floats(0.05, 1))
-def test_wangkong2019_eqs28_30_platform(phi1: float, m: float, r: float) -> None:
+def test_wang_kong2019_eqs28_30_platform(phi1: float, m: float, r: float) -> None:
     """Eqs. (28)-(30): symmetric S joints give m1 = m2 and m3 = 2 m1 sin(phi1).
 
     The paper's m_u/3 each holds only for phi1 = 30 deg (S joints 120 deg apart).
@@ -190,7 +190,7 @@ def test_wangkong2019_eqs28_30_platform(phi1: float, m: float, r: float) -> None
     assert masses == pytest.approx([m1, m1, 2 * m1 * math.sin(p1)], rel=1e-9)
 
 
-def test_wangkong2019_eq30_equal_thirds_at_120_degrees() -> None:
+def test_wang_kong2019_eq30_equal_thirds_at_120_degrees() -> None:
     r = 0.2
     pts = np.array([[0, r * math.cos(a), r * math.sin(a)]
                     for a in (math.radians(30), math.radians(150), math.radians(270))])
