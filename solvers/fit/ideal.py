@@ -76,6 +76,7 @@ def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
         share = mech.mass / len(missing)
         for i in missing:
             k = nominal_rate(springs[i].rate.min, springs[i].rate.max)
+            # Wang-Kong 2019, eq. (12): h = m g / k above the pivot, at the centre of mass.
             out[i] = LinkAttachment(base=[0.0, share * gravity / k], point=[0.0, mech.com])
         return out, WANG_KONG
     if isinstance(mech, FitPlanarArm):
@@ -92,6 +93,7 @@ def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
         lk = mech.links[link - 1]
         share = lk.mass / sum(1 for v in links.values() if v == link)
         k = nominal_rate(springs[i].rate.min, springs[i].rate.max)
+        # Wang-Kong 2019, eq. (12): H_i = (0, 0, m_i g / k), at the centre of mass.
         out[i] = SphericalAttachment(link=link, base_point=[0.0, 0.0, share * gravity / k],
                                      attachment=[float(x) for x in lk.com])
     return out, WANG_KONG
@@ -167,7 +169,7 @@ def balance_zero_free_length(chain: Chain, ends: list[Ends], k: Array, q: Array
     """
     zero = np.zeros(len(ends))
 
-    def residual(x: Array) -> Array:
+    def residual(x: Array) -> Array:  # Lin 2012, eqs. (15), (17) as joint torques
         return torque_maps(chain, q, unpack(ends, x)).residual(k, zero).ravel()
 
     sol = least_squares(residual, pack(ends), xtol=1e-15, ftol=1e-15, gtol=1e-15, max_nfev=200)

@@ -72,7 +72,7 @@ def pose(chain: Chain, q: Array) -> Pose:
     if chain.kind == "planar":
         assert chain.lengths is not None
         psi = chain.psi1 + np.cumsum(phi, axis=1)
-        rot = rotation(psi)
+        rot = rotation(psi)  # Lin 2012, eq. (3)
         step = chain.lengths[None, :, None] * unit(psi)  # r_i q_i
         origin = np.concatenate([np.zeros((S, 1, 2)), np.cumsum(step, axis=1)[:, :-1]], axis=1)
         return Pose(rot, origin)

@@ -51,7 +51,7 @@ def chain_of(mech: MechanismModel, gravity: float) -> Chain:
 
 
 def _polar(r: float, angle_deg: float) -> Array:
-    return r * unit(np.radians(angle_deg))
+    return r * unit(np.radians(angle_deg))  # Lin 2012: r R(angle) q, q along x (eq. 3)
 
 
 def ends_of(mech: MechanismModel, att: Attachment) -> Ends:

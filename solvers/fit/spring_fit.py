@@ -161,15 +161,23 @@ def solve_spring_fit(
 ) -> SpringFitResult:
     r"""Fit real springs to a mechanism by linear programming (cvxpy) and an outer search.
 
-    For fixed attachments the residual joint torque is linear in (k, k L0, F0)
-    (:mod:`solvers.fit.torques`), so the inner problem is an LP (an SOCP for ``rms``);
-    Powell's method moves the attachments around it.
+    For fixed attachments the residual joint torque at posture s is linear in the rates
+    k, the preloads p = k L0 and the initial tensions F0 (:mod:`solvers.fit.torques`),
+
+    .. math:: \mathbf r_s = \mathbf G_s + \mathbf H_s \mathbf k
+              + \mathbf g_s (\mathbf F_0 - \mathbf p),
+
+    so the inner problem, min max_s |r_s| under the catalogue bounds, is an LP (an SOCP
+    for ``rms``); Powell's method moves the attachments around it. The start is the
+    zero-free-length design of [1]_ (planar arm, eqs. 15 and 17) or [2]_ (a link or a
+    spherical chain, eq. 12); with L0 = F0 = 0 forced the fit recovers those designs
+    (tests/solvers/fit/test_spring_fit.py).
 
     Parameters
     ----------
     problem : SpringFitProblem
         Mechanism, springs with bounds (and attachments or candidates), workspace, objective.
-    progress : Progress
+    progress : Progress, optional
         Called with (fraction, stage) during the outer search.
 
     Returns
@@ -178,6 +186,14 @@ def solve_spring_fit(
         Springs (k [N/m], L0 [m], F0 [N], attachments), residuals over the fit and check
         postures (N m and fractions of the unbalanced gravity torque), the ideal
         zero-free-length residual, cvxpy's status, and the energy-based verification.
+
+    References
+    ----------
+    .. [1] P.-Y. Lin, W.-B. Shieh, D.-Z. Chen, "Design of Statically Balanced Planar
+       Articulated Manipulators With Spring Suspension", IEEE T-RO 28(1), 2012.
+    .. [2] J. Wang, X. Kong, "A geometric approach to the static balancing of mechanisms
+       constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
+       305-320.
     """
     mech = problem.mechanism
     g = problem.gravity

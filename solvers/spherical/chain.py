@@ -85,7 +85,7 @@ _GEOM_TOL = 1e-9
 
 
 def _vertical(alpha: float) -> bool:
-    return abs(math.sin(alpha)) <= _GEOM_TOL
+    return abs(math.sin(alpha)) <= _GEOM_TOL  # eq. (10): alpha = 0 (or 180 deg)
 
 
 def on_first_axis(twists: Array) -> NDArray[np.bool_]:
@@ -112,10 +112,10 @@ def constant_height_reason(com: Array, twists: Array, link: int) -> str | None:
         if float(np.linalg.norm(p)) <= _GEOM_TOL * scale:
             end = "the centre of mass is at O" if not path else "that point is O"
             return "; ".join([*path, end]) + ", so it never changes height"
-        if all(_vertical(a) for a in twists[: j + 1]):
+        if all(_vertical(a) for a in twists[: j + 1]):  # eq. (10), for axes 1..j
             axes = "the first joint axis is" if j == 0 else f"joint axes 1..{j + 1} are all"
             return "; ".join([*path, f"{axes} vertical"]) + ", so its height never changes"
-        if math.hypot(p[0], p[1]) > _GEOM_TOL * scale:
+        if math.hypot(p[0], p[1]) > _GEOM_TOL * scale:  # eq. (9) fails: a, b not both 0
             return None
         if j == 0:
             who = "that point" if path else "the centre of mass"
@@ -161,7 +161,7 @@ def _through_o(d: LinkDesign, s: LinkSpring, twists: Array) -> LinkDesign:
     """Section 3.1: B = lambda P on the line through O, H = (0, 0, m g / (k lambda))."""
     c, beta, m, k, g, q, u1 = s.c, s.beta, s.m, s.k, s.g, s.q, s.u1
     scale = float(np.linalg.norm(c))
-    lam = float(beta @ c / (c @ c))
+    lam = float(beta @ c / (c @ c))  # B = lambda P, as eq. (1) asks
     off = float(np.linalg.norm(beta - lam * c))
     code = "ok"
     if q != 0.0:
@@ -170,15 +170,16 @@ def _through_o(d: LinkDesign, s: LinkSpring, twists: Array) -> LinkDesign:
         code = "attachment_off_line"
     elif abs(lam) <= _GEOM_TOL:
         code = "attachment_on_axis"
-    h = m * g / (k * lam) if abs(lam) > _GEOM_TOL else m * g / k
+    h = m * g / (k * lam) if abs(lam) > _GEOM_TOL else m * g / k  # eq. (1): r = (k h / m g) b
     d.attachment, d.ratio, d.base_height, d.code = beta, lam, h, code
-    d.base_point = q * u1 + np.array([0.0, 0.0, h])
+    d.base_point = q * u1 + np.array([0.0, 0.0, h])  # eq. (12): H_i = (0, 0, m_i g / k)
     if code != "ok":
         return d
     # |B - H|^2 = |B|^2 + h^2 - 2 h z_B, z_B over its exact range.
     zlo, zhi = height_range(beta, twists, d.link)
     ends = [max(float(beta @ beta) + h * h - 2.0 * h * z, 0.0) for z in (zlo, zhi)]
     d.length = (math.sqrt(min(ends)), math.sqrt(max(ends)))
+    # Eqs. (16)-(18), for B = lambda P: (lambda^2 |P|^2 k^2 + m^2 g^2 / lambda^2) / 2k.
     d.energy = 0.5 * k * lam * lam * float(c @ c) + (m * g) ** 2 / (2 * k * lam * lam)
     return d
 
@@ -211,7 +212,7 @@ def _on_fixed_axis(d: LinkDesign, s: LinkSpring, G: Array) -> LinkDesign:
         phi, lam = 0.0, dot / (r * r)  # Appendix B: on a line T -> P, lambda may be < 0
     else:
         phi, lam = math.atan2(cross, dot), b / r
-    h = m * g / (k * lam)
+    h = m * g / (k * lam)  # eq. (B5): h = m g r / (k b)
     e = G.T @ np.array([0.0, 0.0, 1.0])  # up, in frame i at the zero posture
     e_turned = np.concatenate([rotate(e[:2], phi), e[2:]])  # Rot_{z_i}(phi) e
     h_local = q * (G.T @ u1) + h * e_turned  # G^T u_1 = +-z_i: Q lies on the axis
@@ -224,6 +225,7 @@ def _on_fixed_axis(d: LinkDesign, s: LinkSpring, G: Array) -> LinkDesign:
     base = float(beta @ beta) + float(H @ H) - 2.0 * float(h_local[2] * beta[2])
     ends = [max(base - 2.0 * hxy * b, 0.0), max(base + 2.0 * hxy * b, 0.0)]
     d.length = (math.sqrt(ends[0]), math.sqrt(ends[1]))
+    # The constant of eq. (B5), generalized (the module's V; eq. A13 when q = -s, u_1z = 0).
     d.energy = 0.5 * k * (float(beta @ beta) + float(H @ H)) - k * float(h_local[2] * beta[2]) \
         + m * g * float(e[2] * c[2])
     return d
@@ -250,10 +252,11 @@ def design_link(
     if why is not None:
         if spec.spring is not None:
             why += "; its spring option is ignored"
-        # Unsprung: its energy is its weight times its fixed height (the m_1 g c_1 of eq. A4).
+        # Unsprung: its energy is its weight times its fixed height (eq. A4: m_1 g c_1).
         return LinkDesign(link, False, why, height, energy=m * gravity * height[0])
     why = f"its centre of mass moves between heights {height[0]:.6g} m and {height[1]:.6g} m"
     opt = spec.spring
+    # Eq. (12): on the centre of mass, unless the request places it (Appendix B).
     beta = c.copy() if opt is None or opt.attachment is None else np.asarray(opt.attachment)
     q = 0.0 if opt is None else opt.base_offset
     d = LinkDesign(link, True, why, height)
@@ -379,7 +382,18 @@ def assemble(
 def solve_spherical_chain(
     problem: SphericalChainProblem, *, progress: Progress = no_progress
 ) -> SphericalChainResult:
-    r"""Springs that balance a spherical chain in every posture (section 3.1 of [1]_).
+    r"""One spring per link balancing a spherical chain in every posture (section 3.1 of [1]_).
+
+    Each link i that can change height gets a zero-free-length spring of rate k_i from
+    H_i = (0, 0, m_i g / k_i) above O to its centre of mass P_i (eq. 12), or to a point
+    of the lines of Appendix B, so that its potential is the same in every posture
+    (eqs. 16-18):
+
+    .. math:: V_i = \tfrac12 k_i |\mathbf{P}_i - \mathbf{H}_i|^2 + m_i g P_{iz}
+              = \frac{a_i^2 k_i^2 + b_i^2 k_i^2 + c_i^2 k_i^2 + m_i^2 g^2}{2 k_i}
+
+    A link whose centre of mass keeps its height needs none (eqs. 9-10). Reproduces
+    eqs. (16)-(18) and Appendices A and B of [1]_ (tests/solvers/spherical/test_chain.py).
 
     Parameters
     ----------
@@ -400,7 +414,9 @@ def solve_spherical_chain(
 
     References
     ----------
-    .. [1] J. Wang, X. Kong, Mech. Mach. Theory 140 (2019) 305-320.
+    .. [1] J. Wang, X. Kong, "A geometric approach to the static balancing of mechanisms
+       constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
+       305-320.
     """
     progress(0.0, "design")
     rates = problem.stiffness()

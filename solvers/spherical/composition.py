@@ -60,6 +60,7 @@ def place(
         ts = [res.t1 or 0.0, res.t2 or 0.0]
         for recv, t, pm in zip((sub.first, sub.second), ts, res.points, strict=True):
             d = np.asarray(recv.axis_direction, dtype=float)
+            # P_i1, P_i2 at t1, t2 along the axes (eqs. 19, 24, 26), in the receiving link.
             pos = np.asarray(recv.axis_point, dtype=float) + t * d / np.linalg.norm(d)
             if recv.unit is None:
                 ground += pm.mass
@@ -77,7 +78,17 @@ def place(
 def solve_spherical_composition(
     problem: SphericalCompositionProblem, *, progress: Progress = no_progress
 ) -> SphericalCompositionResult:
-    r"""Substitute, augment (eqs. 22-23), and balance every spherical chain unit.
+    r"""Balance a mechanism of spherical chain units by mass substitution (section 4 of [1]_).
+
+    Each substituted body becomes point masses (eqs. 19-30) fixed to the links that
+    receive them; a receiving link's mass and centre of mass become (eqs. 22-23)
+
+    .. math:: {}^{i-1}\mathbf{P}'_{i-1} = \frac{m_{i-1}\,{}^{i-1}\mathbf{P}_{i-1}
+              + m_{i1}\,{}^{i-1}\mathbf{P}_{i1}}{m_{i-1} + m_{i1}},
+
+    and each unit is balanced as a spherical chain (:func:`.chain.solve_spherical_chain`).
+    Reproduces the Bennett plano-spherical linkage (section 4.2) and the 3-RRS platform
+    (section 4.3) of [1]_ (tests/solvers/spherical/test_composition.py).
 
     Parameters
     ----------
@@ -94,6 +105,12 @@ def solve_spherical_composition(
         The substitutions' point masses, the augmented links' masses and centres of
         mass, each unit's springs (as a ``spherical_chain`` result), the total energy
         and a verification over sampled postures of every unit.
+
+    References
+    ----------
+    .. [1] J. Wang, X. Kong, "A geometric approach to the static balancing of mechanisms
+       constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
+       305-320.
     """
     subs = [solve_rr(s) if isinstance(s, RRSubstitution) else solve_points(s)
             for s in problem.substitutions]
@@ -121,7 +138,7 @@ def solve_spherical_composition(
         for i, lk in enumerate(unit.links):
             extra = [(m, np.asarray(pos)) for (li, m, pos) in mine if li == i]
             added = sum(m for m, _ in extra)
-            mass = lk.mass + added
+            mass = lk.mass + added  # m_{i-1} + m_i1, the denominators of eqs. (22)-(23)
             moment = lk.mass * np.asarray(lk.com) + sum((m * p for m, p in extra), np.zeros(3))
             com = moment / mass  # eqs. (22)-(23)
             augmented.append(AugmentedLink(unit=u + 1, link=i + 1, mass=mass,

@@ -68,6 +68,7 @@ def link_energy(
     Pz = model.coms[i] @ R[2]  # height of the centre of mass
     B = np.einsum("rkb,k->rb", R, model.attachments[i])  # attachment, base frame
     H = model.base_points[i]
+    # Eqs. (16)-(18) as summed from points: m g P_z + k |B - H|^2 / 2 less k (|B|^2 + |H|^2) / 2.
     V = model.gravity * model.masses[i] * Pz - model.rates[i] * (H @ B)
     if i in extra and model.extra_masses is not None and model.extra_points is not None:
         pts = extra[i]

@@ -69,6 +69,8 @@ def iter_frames(
         ca, sa = math.cos(al[start + row]), math.sin(al[start + row])
         c, s = cos_t[row], sin_t[row]
         r0, r1, r2 = prev[:, 0, :], prev[:, 1, :], prev[:, 2, :]
+        # Eq. (3) with no offsets, ^0R_i = ^0R_{i-1} R_x(alpha_i) R_z(theta_i), written out
+        # by columns on rows of B postures: faster than a batched 3x3 matmul per link.
         w = ca * r1 + sa * r2
         R = np.empty((3, 3, B))
         R[:, 0, :] = c * r0 + s * w

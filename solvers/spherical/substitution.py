@@ -103,7 +103,7 @@ def split_rr(
     a, b, c = (float(x) for x in com)
     L = max(float(np.linalg.norm(com)), t0, abs(t2), 1e-300)
     Sa, Ca = math.sin(alpha), math.cos(alpha)
-    if axes in ("parallel", "intersecting") and abs(a) > _ZERO * L:
+    if axes in ("parallel", "intersecting") and abs(a) > _ZERO * L:  # a_i = 0 (eqs. 21, 25)
         return Split("com_off_plane", info={"a": a, "axes": axes})
     if axes == "skew" and abs(a) <= _ZERO * L:
         return Split("skew_a_zero")
@@ -113,19 +113,19 @@ def split_rr(
     if axes == "parallel":
         m2 = m * b / t0  # eq. (21)
         den = t0 - b
-        p2 = np.array([0.0, t0, t2])
+        p2 = np.array([0.0, t0, t2])  # eq. (19)
     elif axes == "intersecting":
         if abs(t2) <= _ZERO * L:
             return Split("point_at_O")
         m2 = m * b / (t2 * Sa)  # eq. (25)
         den = t2 * Sa - b
-        p2 = np.array([0.0, t2 * Sa, t2 * Ca])
+        p2 = np.array([0.0, t2 * Sa, t2 * Ca])  # eq. (24)
     else:
         m2 = m * a / t0  # eq. (27)
-        t2 = b * t0 / (a * Sa)
+        t2 = b * t0 / (a * Sa)  # eq. (27)
         den = t0 - a
-        p2 = np.array([t0, t2 * Sa, t2 * Ca])
-    m1 = m - m2
+        p2 = np.array([t0, t2 * Sa, t2 * Ca])  # eq. (26)
+    m1 = m - m2  # eq. (20); the m_i1 of eqs. (21), (25), (27) once t1 is known
     if not (m1 > 0 and m2 > 0) or abs(den) <= _ZERO * L:
         return Split("mass_not_positive", info={"m1": m1, "m2": m2})
     if axes == "parallel":
@@ -134,7 +134,8 @@ def split_rr(
         t1 = t2 * (c * Sa - b * Ca) / den  # eq. (25), tan form multiplied through by Ca
     else:
         t1 = t0 * (c - b * Ca / Sa) / den  # eq. (27), tan form divided through by tan
-    return Split("ok", (m1, m2), (np.array([0.0, 0.0, t1]), p2), t1, t2)
+    p1 = np.array([0.0, 0.0, t1])  # eqs. (19), (24), (26)
+    return Split("ok", (m1, m2), (p1, p2), t1, t2)
 
 
 def split_points(m: float, com: Array, points: Array) -> tuple[Array, float]:
@@ -143,7 +144,7 @@ def split_points(m: float, com: Array, points: Array) -> tuple[Array, float]:
     Least squares on the 4 x k system; the residual says whether an exact solution
     exists (eqs. 28-29 for the 3-RRS platform).
     """
-    A = np.vstack([np.ones(len(points)), points.T])
+    A = np.vstack([np.ones(len(points)), points.T])  # eq. (28): sum m_j, sum m_j p_j
     rhs = np.concatenate([[m], m * com])
     masses, *_ = np.linalg.lstsq(A, rhs, rcond=None)
     return masses, float(np.linalg.norm(A @ masses - rhs))
@@ -153,7 +154,7 @@ def check(
     m: float, com: Array, masses: Array, points: Array, length: float
 ) -> MassSubstitutionResult:
     """Result with the verification: mass and first moment summed back from the points."""
-    moment = masses @ points - m * com  # (3,)
+    moment = masses @ points - m * com  # eq. (20), summed back: (3,)
     mass_err = float(abs(masses.sum() - m))
     scale = m * max(length, 1e-300)
     ver = residual_verification(
@@ -218,6 +219,15 @@ def solve_mass_substitution(
 ) -> MassSubstitutionResult:
     r"""Two point masses that replace an RR link (eqs. 19-27 of [1]_).
 
+    The masses m_i1 at P_i1 on the axis of R_i and m_i2 at P_i2 on the axis of R_{i+1}
+    keep the link's mass and first moment about O (eq. 20):
+
+    .. math:: m_i = m_{i1} + m_{i2}, \qquad m_i\,{}^i\mathbf{P}_i =
+              m_{i1}\,{}^i\mathbf{P}_{i1} + m_{i2}\,{}^i\mathbf{P}_{i2},
+
+    solved in closed form for parallel (eq. 21), intersecting (eq. 25) and skew (eq. 27)
+    axes (tests/solvers/spherical/test_substitution.py).
+
     Parameters
     ----------
     problem : MassSubstitutionProblem
@@ -237,6 +247,8 @@ def solve_mass_substitution(
 
     References
     ----------
-    .. [1] J. Wang, X. Kong, Mech. Mach. Theory 140 (2019) 305-320.
+    .. [1] J. Wang, X. Kong, "A geometric approach to the static balancing of mechanisms
+       constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
+       305-320.
     """
     return solve_rr(problem)
