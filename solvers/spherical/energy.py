@@ -165,12 +165,14 @@ def _sample(model: PointModel, thetas: Array, step: float) -> Sampled:
         assert l2 is not None
         V[i], L2[i] = v, l2
         Rs.append(R)
-    shifts = np.array([[step], [-step]])
+    # (cos, sin)(theta_j +- step): (cos, sin) theta_j turned by +-step; row j holds both
+    # batches, + then -, for every joint at once.
+    turned = rotate(np.stack([c, s], -1), np.array([step, -step])[:, None, None])  # (2, n, N, 2)
+    c_shift = turned[..., 0].transpose(1, 0, 2).reshape(n, 2 * N)
+    s_shift = turned[..., 1].transpose(1, 0, 2).reshape(n, 2 * N)
     torque = np.empty((N, n))
     for j in range(n):
-        # (cos, sin)(theta_j +- step): (cos, sin) theta_j turned by +-step, both batches in a row.
-        turned = rotate(np.stack([c[j], s[j]], -1), shifts)  # (2, N, 2)
-        cj, sj = turned[..., 0].ravel(), turned[..., 1].ravel()
+        cj, sj = c_shift[j], s_shift[j]
         cb = np.concatenate([cj[None], np.tile(c[j + 1 :], 2)])
         sb = np.concatenate([sj[None], np.tile(s[j + 1 :], 2)])
         prev = None if j == 0 else np.concatenate([Rs[j - 1], Rs[j - 1]], axis=-1)
