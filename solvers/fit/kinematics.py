@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from solvers.geometry import rotation, rotation_about, unit
+from solvers.geometry import rotation, rotation_about
 
 Array = NDArray[np.float64]
 
@@ -73,14 +73,16 @@ def pose(chain: Chain, q: Array) -> Pose:
         assert chain.lengths is not None
         psi = chain.psi1 + np.cumsum(phi, axis=1)
         rot = rotation(psi)  # Lin 2012, eq. (3)
-        step = chain.lengths[None, :, None] * unit(psi)  # r_i q_i
+        step = chain.lengths[None, :, None] * rot[..., 0]  # r_i q_i, q_i = R(psi_i) e_x
         origin = np.concatenate([np.zeros((S, 1, 2)), np.cumsum(step, axis=1)[:, :-1]], axis=1)
         return Pose(rot, origin)
     assert chain.twists is not None
     rot = np.empty((S, n, 3, 3))
     current = np.broadcast_to(np.eye(3), (S, 3, 3))
+    twist = rotation_about("x", chain.twists)  # (n, 3, 3)
+    turn = rotation_about("z", phi)  # (S, n, 3, 3)
     for i in range(n):
-        current = current @ rotation_about("x", chain.twists[i]) @ rotation_about("z", phi[:, i])
+        current = current @ twist[i] @ turn[:, i]
         rot[:, i] = current
     return Pose(rot, np.zeros((S, n, 3)))
 
