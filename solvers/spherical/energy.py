@@ -18,12 +18,12 @@ is that of the gravity terms rather than of the (possibly huge) spring energies.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
 
+from solvers.geometry import rotate
 from solvers.spherical.kinematics import iter_frames
 
 Array = NDArray[np.float64]
@@ -68,6 +68,7 @@ def link_energy(
     Pz = model.coms[i] @ R[2]  # height of the centre of mass
     B = np.einsum("rkb,k->rb", R, model.attachments[i])  # attachment, base frame
     H = model.base_points[i]
+    # Eqs. (16)-(18) as summed from points: m g P_z + k |B - H|^2 / 2 less k (|B|^2 + |H|^2) / 2.
     V = model.gravity * model.masses[i] * Pz - model.rates[i] * (H @ B)
     if i in extra and model.extra_masses is not None and model.extra_points is not None:
         pts = extra[i]
@@ -164,11 +165,14 @@ def _sample(model: PointModel, thetas: Array, step: float) -> Sampled:
         assert l2 is not None
         V[i], L2[i] = v, l2
         Rs.append(R)
-    cd, sd = math.cos(step), math.sin(step)
+    # (cos, sin)(theta_j +- step): (cos, sin) theta_j turned by +-step; row j holds both
+    # batches, + then -, for every joint at once.
+    turned = rotate(np.stack([c, s], -1), np.array([step, -step])[:, None, None])  # (2, n, N, 2)
+    c_shift = turned[..., 0].transpose(1, 0, 2).reshape(n, 2 * N)
+    s_shift = turned[..., 1].transpose(1, 0, 2).reshape(n, 2 * N)
     torque = np.empty((N, n))
     for j in range(n):
-        cj = np.concatenate([c[j] * cd - s[j] * sd, c[j] * cd + s[j] * sd])
-        sj = np.concatenate([s[j] * cd + c[j] * sd, s[j] * cd - c[j] * sd])
+        cj, sj = c_shift[j], s_shift[j]
         cb = np.concatenate([cj[None], np.tile(c[j + 1 :], 2)])
         sb = np.concatenate([sj[None], np.tile(s[j + 1 :], 2)])
         prev = None if j == 0 else np.concatenate([Rs[j - 1], Rs[j - 1]], axis=-1)
