@@ -84,7 +84,9 @@ def test_wang_kong2019_eq13_first_link_horizontal() -> None:
 link_st = st.fixed_dictionaries({
     "twist_deg": st.floats(-180, 180),
     "mass": st.floats(0.05, 20),
-    "com": st.lists(st.floats(-0.5, 0.5), min_size=3, max_size=3),
+    # Rounded to the nanometre: hypothesis also draws constants such as 3.5e-203, whose
+    # squares underflow, so the solver rightly reads them as a centre of mass at O.
+    "com": st.lists(st.floats(-0.5, 0.5).map(lambda x: round(x, 9)), min_size=3, max_size=3),
 })
 
 
