@@ -17,6 +17,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from schemas.common import Verification
+from solvers.geometry import rotate, unit
 from solvers.planar.arm import Arm, Pairs
 from solvers.verify import residual_verification
 
@@ -55,7 +56,7 @@ def link_angles(arm: Arm, phi: Real) -> Real:
 
 def chain_points(arm: Arm, theta: Real) -> tuple[Real, Real, Real]:
     """q_u, proximal joints J(u-1,u) and distal joints J(u,u+1), each (S, n+1, 2)."""
-    q = np.stack([np.cos(theta), np.sin(theta)], axis=-1)
+    q = unit(theta)
     q[:, 0] = 0
     step = arm.r[None, :, None] * q  # r_u q_u; the ground's r is 0
     distal = np.cumsum(step, axis=1)
@@ -63,18 +64,13 @@ def chain_points(arm: Arm, theta: Real) -> tuple[Real, Real, Real]:
     return q, proximal, distal
 
 
-def _turn(q: Real, angle: Real) -> Real:
-    c, s = np.cos(angle), np.sin(angle)
-    return np.stack([c * q[..., 0] - s * q[..., 1], s * q[..., 0] + c * q[..., 1]], -1)
-
-
 def attachment_points(arm: Arm, springs: Springs, theta: Real) -> tuple[Real, Real]:
     """World positions of each spring's two ends, each (S, N, 2)."""
     q, proximal, distal = chain_points(arm, theta)
     u = np.array([p[0] for p in springs.pairs])
     v = np.array([p[1] for p in springs.pairs])
-    on_u = distal[:, u] + springs.a[None, :, None] * _turn(q[:, u], springs.alpha[None, :])
-    on_v = proximal[:, v] + springs.b[None, :, None] * _turn(q[:, v], springs.beta[None, :])
+    on_u = distal[:, u] + springs.a[None, :, None] * rotate(q[:, u], springs.alpha[None, :])
+    on_v = proximal[:, v] + springs.b[None, :, None] * rotate(q[:, v], springs.beta[None, :])
     return on_u, on_v
 
 
