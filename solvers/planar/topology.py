@@ -28,9 +28,11 @@ from itertools import combinations
 import numpy as np
 from numpy.typing import NDArray
 
+from schemas.planar import PlanarConfiguration, PlanarTopologyProblem, PlanarTopologyResult
 from solvers.errors import SolverLimitError
 from solvers.planar.arm import Pairs
 from solvers.progress import Progress, no_progress
+from solvers.verify import residual_verification
 
 BATCH = 200_000
 """Partial matrices expanded together; bounds the memory of one level of the search."""
@@ -38,15 +40,18 @@ BATCH = 200_000
 MAX_TOTAL = 20_000_000
 """Most admissible matrices enumerated (n = 9 has 4.3 million)."""
 
+LISTED_UP_TO = 9
+"""Largest n whose admissible matrices are listed (n = 10 has of the order of 1e9)."""
+
 
 def minimum_springs(n: int) -> int:
     r""":math:`N^* = \lceil n(n-1)/4 \rceil` (eq. 19)."""
-    return math.ceil(n * (n - 1) / 4)
+    return math.ceil(n * (n - 1) / 4)  # eq. (19)
 
 
 def superdiagonal_required(n: int) -> int:
     """Springs on the superdiagonal (monoarticular) that C5 requires (eq. 30)."""
-    return 0 if (n * (n - 1)) % 4 == 0 else 1
+    return 0 if (n * (n - 1)) % 4 == 0 else 1  # eq. (30)
 
 
 def pair_index(n: int) -> dict[tuple[int, int], int]:
@@ -76,23 +81,23 @@ def conditions(n: int, pairs: Pairs, count: int | None = None) -> list[str]:
     bad = []
     if len(s) != (minimum_springs(n) if count is None else count):
         bad.append("count")
-    if (1, n) not in s:
+    if (1, n) not in s:  # Lin 2012, C1
         bad.append("C1")
-    if n > 2 and (2, n) not in s:
+    if n > 2 and (2, n) not in s:  # Lin 2012, C2
         bad.append("C2")
     for w in range(1, n):
         out = sum(1 for u, _ in s if u == w)
         span = sum(1 for u, v in s if u < w < v)
-        if 4 * out + 2 * span < 2 * (n - w):
+        if 4 * out + 2 * span < 2 * (n - w):  # Lin 2012, C3: eq. (20)
             bad.append(f"C3 row {w}")
             break
     for w in range(2, n + 1):
         inn = sum(1 for _, v in s if v == w)
         span = sum(1 for u, v in s if u < w < v)
-        if 4 * inn + 2 * span < 2 * (w - 1):
+        if 4 * inn + 2 * span < 2 * (w - 1):  # Lin 2012, C4
             bad.append(f"C4 column {w}")
             break
-    if sum((u, u + 1) in s for u in range(1, n)) != superdiagonal_required(n):
+    if sum((u, u + 1) in s for u in range(1, n)) != superdiagonal_required(n):  # Lin 2012, C5
         bad.append("C5")
     return bad
 
@@ -114,6 +119,8 @@ def _rows(n: int) -> dict[int, _Row]:
     rows = {}
     for u in range(1, n):
         cols = list(range(u + 1, n + 1))
+        # Lin 2012, C1 (row 1 holds 1Sn) and C2 (row 2 holds 2Sn, n > 2): pruned here, as
+        # no row without its forced spring is ever generated.
         forced = [n] if (u == 1 or (u == 2 and n > 2)) else []
         free = [c for c in cols if c not in forced]
         opts = [tuple(forced) + c for r in range(len(free) + 1) for c in combinations(free, r)]
@@ -124,7 +131,7 @@ def _rows(n: int) -> dict[int, _Row]:
             inn=np.zeros((size, n + 1), dtype=np.int64),
             span=np.zeros((size, n + 1), dtype=np.int64),
             mask=np.zeros(size, dtype=np.int64),
-            R=np.array([sum(v - u + 1 for v in o) for o in opts]),
+            R=np.array([sum(v - u + 1 for v in o) for o in opts]),  # eqs. (32), (33)
         )
         for i, o in enumerate(opts):
             for v in o:
@@ -154,10 +161,13 @@ class _Batch:
 def _extend(b: _Batch, row: _Row, u: int, n: int, N: int, rest: int, need_sup: int) -> _Batch:
     """Every admissible way to fill row u of each partial matrix in ``b``."""
     used = b.used[:, None] + row.count[None, :]
-    ok = (used <= N) & (used + rest >= N)
+    ok = (used <= N) & (used + rest >= N)  # N* springs (eq. 19) still reachable
+    # Lin 2012, C5 (eq. 30): never more superdiagonal springs than it allows; the exact
+    # count is required when the matrix is complete (enumerate_admissible).
     ok &= b.sup[:, None] + row.sup[None, :] <= need_sup
-    ok &= 2 * row.count[None, :] + b.span[:, u, None] >= n - u  # C3, row u final
-    w = u + 1  # C4, column u + 1 final
+    # C3 and C4 are halved: 2 out + span >= n - u is eq. (20)'s 4 out + 2 span >= 2(n - u).
+    ok &= 2 * row.count[None, :] + b.span[:, u, None] >= n - u  # Lin 2012, C3, row u final
+    w = u + 1  # Lin 2012, C4, column u + 1 final
     ok &= 2 * (b.inn[:, w, None] + row.inn[None, :, w]) + b.span[:, w, None] + row.span[
         None, :, w
     ] >= w - 1
@@ -200,7 +210,7 @@ def enumerate_admissible(
 
     def walk(b: _Batch, u: int) -> Iterator[_Batch]:
         if u == n:
-            keep = (b.used == N) & (b.sup == need_sup)
+            keep = (b.used == N) & (b.sup == need_sup)  # eq. (19); Lin 2012, C5 (eq. 30)
             yield b.take(np.flatnonzero(keep))
             return
         nxt = _extend(b, rows[u], u, n, N, rest[u + 1], need_sup)
@@ -225,7 +235,7 @@ def enumerate_admissible(
 @lru_cache(maxsize=4)
 def _ranked(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     masks, R = enumerate_admissible(n)
-    order = np.lexsort((masks, R))
+    order = np.lexsort((masks, R))  # by R (eq. 33), lowest first
     masks, R = masks[order], R[order]
     masks.flags.writeable = False
     R.flags.writeable = False
@@ -244,3 +254,96 @@ def naive_admissible(n: int) -> list[Pairs]:
     """Every admissible matrix by filtering all N*-subsets (the baseline; slow past n = 7)."""
     pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
     return [c for c in combinations(pairs, minimum_springs(n)) if not conditions(n, c)]
+
+
+def solve_planar_topology(
+    problem: PlanarTopologyProblem, *, progress: Progress = no_progress
+) -> PlanarTopologyResult:
+    r"""N* and a page of the configuration matrices satisfying C1-C5, ranked by R.
+
+    Lists every spring configuration matrix :math:`\Lambda` of [1]_ with the minimum
+    number of springs :math:`N^*` (eq. 19), one at most per pair, satisfying its
+    characteristics C1-C5 (Sec. IV), ranked by the robustness index R (eqs. 32, 33),
+    lowest first, then by mask; each matrix of the page is recounted independently.
+    Reproduces Table I of [1]_ and its robustness indexes 19, 19, 19, 18 for n = 5
+    (tests/solvers/planar/test_topology.py).
+
+    .. math:: N^* = \lceil n(n-1)/4 \rceil, \qquad R(\Lambda) = \sum_j (v^*_j - u^*_j + 1)
+
+    Parameters
+    ----------
+    problem : PlanarTopologyProblem
+        ``links`` = n (ground included), ``offset`` and ``limit`` of the page.
+    progress : callable, optional
+        ``progress(fraction, stage)``.
+
+    Returns
+    -------
+    PlanarTopologyResult
+        ``minimum_springs``, ``total``, ``configurations`` ranked best (lowest R) first;
+        infeasible with ``too_many`` past n = 9 (of the order of 1e9 matrices).
+
+    References
+    ----------
+    .. [1] P.-Y. Lin, W.-B. Shieh, D.-Z. Chen, "Design of Statically Balanced Planar
+       Articulated Manipulators With Spring Suspension", IEEE T-RO 28(1), 2012.
+    """
+    n = problem.links
+    N = minimum_springs(n)  # eq. (19)
+    if n > LISTED_UP_TO:
+        return PlanarTopologyResult(
+            feasible=False,
+            reason=f"too_many: n = {n} has of the order of 1e9 admissible matrices; they are "
+            f"listed up to n = {LISTED_UP_TO}. N* = {N}.",
+            minimum_springs=N,
+            total=None,
+            count=0,
+        )
+    progress(0.0, "enumerating")
+    masks, R = ranked(n)
+    progress(0.9, "paging")
+    lo = min(problem.offset, masks.size)
+    hi = min(lo + problem.limit, masks.size)
+    page = [
+        PlanarConfiguration(
+            rank=i, springs=[list(p) for p in decode(n, int(masks[i]))], robustness=int(R[i])
+        )
+        for i in range(lo, hi)
+    ]
+    # Independent recount of C1-C5 on every listed matrix, by direct counting.
+    bad = np.array([len(conditions(n, decode(n, int(masks[i])))) for i in range(lo, hi)])
+    ver = residual_verification(
+        bad if bad.size else np.zeros(1),
+        scale=1.0,
+        relative_to="one violated condition",
+        unit="conditions",
+        method="direct recount of C1-C5 (eqs. 20, 30) on every matrix of the page",
+        tolerance=0.0,
+    ).model_copy(update={"samples": int(bad.size)})
+    values, counts = np.unique(R, return_counts=True)
+    progress(1.0, "done")
+    return PlanarTopologyResult(
+        feasible=True,
+        verification=ver,
+        minimum_springs=N,
+        total=int(masks.size),
+        offset=lo,
+        count=len(page),
+        next_offset=hi if hi < masks.size else None,
+        robustness_counts={int(v): int(c) for v, c in zip(values, counts, strict=True)},
+        configurations=page,
+        remark=_remark(n, N),
+    )
+
+
+def _remark(n: int, N: int) -> str | None:
+    """Where eq. (19) overcounts: n - 1 springs balanced every arm the verified search tried."""
+    if n - 1 >= N:
+        return None
+    fewest = ", ".join([f"1S1{v}" for v in range(3, n + 1)] + [f"2S2{n}"])
+    return (
+        f"N* = {N} counts {n * (n - 1)} equations as independent; many are not (blocks K_uv "
+        f"of links u that no spring starts from repeat, scaled by r_u). The verified search "
+        f"(planar_arm with one rate and no springs) finds {n - 1} springs ({fewest}) balancing "
+        f"every arm tried, and some matrices listed here fail for every arm."
+    )

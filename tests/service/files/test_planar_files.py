@@ -9,7 +9,7 @@ import pytest
 from schemas.planar import PlanarArmProblem
 from service.files import FileUnavailable, file_names, render
 from solvers.planar import solve_planar_arm
-from tests.solvers.planar.conftest import arm_request, example
+from tests.helpers.planar import arm_request, example
 
 
 def test_planar_file_names() -> None:

@@ -7,7 +7,7 @@ from typing import Any
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from schemas.planar import (
     PlanarArmProblem,
@@ -16,7 +16,7 @@ from schemas.planar import (
     PlanarTopologyResult,
 )
 from solvers.planar import solve_planar_arm, solve_planar_topology
-from tests.solvers.planar.conftest import arm_request, example
+from tests.helpers.planar import arm_request, example
 
 
 @pytest.mark.parametrize("name", ["planar-arm-lin2012", "planar-arm-search"])
@@ -37,7 +37,7 @@ def test_contract_topology_example_validates_and_solves() -> None:
     assert PlanarTopologyResult.model_validate_json(r.model_dump_json()) == r
 
 
-def _loc(req: dict[str, Any], model: type = PlanarArmProblem) -> tuple[Any, ...]:
+def _loc(req: dict[str, Any], model: type[BaseModel] = PlanarArmProblem) -> tuple[Any, ...]:
     with pytest.raises(ValidationError) as info:
         model.model_validate(req)
     return tuple(info.value.errors()[0]["loc"])

@@ -38,7 +38,7 @@ def arms_and_springs(draw: st.DrawFn) -> tuple[Arm, tuple[tuple[int, int], ...],
 
 
 @given(arms_and_springs())
-def test_eq6_eq10_quadratic_form_is_the_point_energy(case: tuple) -> None:  # type: ignore[type-arg]
+def test_eq6_eq10_quadratic_form_is_the_point_energy(case: tuple) -> None:
     arm, pairs, k, A, B = case
     K = block_matrix(arm, pairs, k, A, B)
     assert np.allclose(K, K.T)  # K_vu = K_uv^T (Sec. II.A)
@@ -51,7 +51,7 @@ def test_eq6_eq10_quadratic_form_is_the_point_energy(case: tuple) -> None:  # ty
 
 
 @given(arms_and_springs())
-def test_eq31_pretensile_energy_is_a_quarter_trace(case: tuple) -> None:  # type: ignore[type-arg]
+def test_eq31_pretensile_energy_is_a_quarter_trace(case: tuple) -> None:
     arm, pairs, k, A, B = case
     for j in range(len(pairs)):
         one = (pairs[j],)

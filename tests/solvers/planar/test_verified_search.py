@@ -9,10 +9,10 @@ from hypothesis import strategies as st
 from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
 from solvers.planar.arm import Arm
-from solvers.planar.solve import design
+from solvers.planar.arrangement import solve_arrangement
 from solvers.planar.stiffness import gravity_blocks
 from solvers.planar.topology import minimum_springs
-from tests.solvers.planar.conftest import example
+from tests.helpers.planar import example
 
 FIVE_LINKS = [
     {"length": 0.127, "mass": 4.55, "com": 0.127},
@@ -63,7 +63,7 @@ def test_search_n5_finds_fewer_springs_than_eq19() -> None:
     assert all(d.verification is not None and d.verification.passed for d in s.designs)
     # Designs: the fewest springs first, then by R and pretensile energy.
     keys = [(len(d.springs), d.robustness, d.pretensile_energy) for d in s.designs]
-    assert keys == sorted(keys)  # type: ignore[type-var]
+    assert keys == sorted(keys)
     failing = {tuple(map(tuple, f.springs)): f.reason for f in s.paper_admissible_failing}
     assert list(failing) == [tuple(map(tuple, TABLE1_FAILING))]
     assert failing[tuple(map(tuple, TABLE1_FAILING))].startswith("inconsistent")
@@ -115,5 +115,6 @@ def test_search_reports_no_design_honestly() -> None:
 def test_quick_mode_still_solves_what_is_solvable() -> None:
     p = PlanarArmProblem(type="planar_arm", links=FIVE_LINKS, rate=1000.0)
     arm = Arm.from_problem(p)
-    res, att = design(arm, p, ((1, 3), (1, 4), (1, 5), (2, 5)), np.full(4, 1000.0), quick=True)
+    res, att = solve_arrangement(arm, p, ((1, 3), (1, 4), (1, 5), (2, 5)), np.full(4, 1000.0),
+                                 quick=True)
     assert att.code == "solved" and res.feasible

@@ -7,13 +7,14 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from schemas.planar import PlanarArmProblem, PlanarArmResult
+from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
 from solvers.planar.arm import Arm
+from solvers.planar.balance import BalanceSystem, levenberg_marquardt, pack
 from solvers.planar.check import Springs, joint_torques, potential
-from solvers.planar.design import BalanceSystem, levenberg_marquardt, pack
 from solvers.planar.stiffness import block_matrix, constant_energy
-from tests.solvers.planar.conftest import TABLE3_SPRINGS, arm_request
+from tests.helpers import assert_verified
+from tests.helpers.planar import TABLE3_SPRINGS, arm_request
 
 TABLE3 = [  # (k, a, alpha, b, beta) of springs 1S14, 2S24, 3S13
     (1000, 0.491, 180, 0.119, 0),
@@ -24,19 +25,13 @@ EQ52 = (241.88, 155.93, 1098.41, 37.68)
 """The paper's diagonal of K (each value appears twice in its 8 x 8 matrix)."""
 
 
-def _assert_success(r: PlanarArmResult) -> None:
-    assert r.feasible, r.reason
-    assert r.verification is not None and r.verification.passed, r.verification
-    assert r.verification.samples >= 1000
-
-
 def _angle_close(a: float, b: float, tol: float) -> bool:
     return abs((a - b + 180) % 360 - 180) <= tol
 
 
 def test_lin2012_table3(paper_arm: PlanarArmProblem) -> None:
     r = solve_planar_arm(paper_arm)
-    _assert_success(r)
+    assert_verified(r, min_samples=1000)
     assert r.free_parameters == 0
     for s, (k, a, alpha, _b, beta) in zip(r.springs, TABLE3, strict=True):
         assert s.rate == k
@@ -161,7 +156,7 @@ def test_paper_arrangement_balances_any_three_link_arm(seed: int) -> None:
                for s in TABLE3_SPRINGS]
     p = PlanarArmProblem(type="planar_arm", links=links, springs=springs,
                          ground_angle_deg=float(rng.uniform(0, 360)))
-    _assert_success(solve_planar_arm(p))
+    assert_verified(solve_planar_arm(p), min_samples=1000)
 
 
 def test_free_parameters_give_the_least_pretensile_energy() -> None:
@@ -171,7 +166,7 @@ def test_free_parameters_give_the_least_pretensile_energy() -> None:
     p = PlanarArmProblem(type="planar_arm", links=links,
                          springs=[{"between": b, "rate": 2000.0} for b in pairs])
     r = solve_planar_arm(p)
-    _assert_success(r)
+    assert_verified(r, min_samples=1000)
     assert r.free_parameters == 2
     arm = Arm.from_problem(p)
     tp = tuple((u, v) for u, v in pairs)
@@ -196,7 +191,7 @@ def test_attachment_limit_makes_it_infeasible(paper_arm: PlanarArmProblem) -> No
     r = solve_planar_arm(paper_arm.model_copy(update={"attachment_limit": 0.3}))
     assert not r.feasible and (r.reason or "").startswith("out_of_bounds")
     ok = solve_planar_arm(paper_arm.model_copy(update={"attachment_limit": 0.5}))
-    _assert_success(ok)
+    assert_verified(ok, min_samples=1000)
 
 
 def test_two_blocks_only_the_same_springs_touch_is_infeasible() -> None:
@@ -213,7 +208,7 @@ def test_configuration_route_matches_springs_route(paper_arm: PlanarArmProblem) 
     lam = [[0, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]]
     p = PlanarArmProblem.model_validate(arm_request(springs=None, configuration=lam, rate=1000.0))
     r = solve_planar_arm(p)
-    _assert_success(r)
+    assert_verified(r, min_samples=1000)
     assert r.configuration == lam and r.robustness == 10
 
 

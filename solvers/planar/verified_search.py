@@ -1,0 +1,176 @@
+r"""The verified search: which spring arrangements actually balance this arm, with how few.
+
+N* (eq. 19) and C1-C5 count unknowns against equations; the equations can be
+dependent, so the count proves neither that each admissible matrix can be solved nor
+that fewer springs cannot work. Here every arrangement with C1 and C2 (the only
+conditions that do not come from counting) is solved for this arm and verified by the
+independent energy check, count by count from the smallest C1 and C2 allow, until a
+count yields a verified design; the paper-admissible matrices (N* springs, C1-C5) are
+always solved too, so that those failing for this arm are reported with the reason.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from itertools import combinations
+
+import numpy as np
+
+from schemas.planar import (
+    PlanarArmProblem,
+    PlanarArmResult,
+    PlanarCountTried,
+    PlanarFailure,
+    PlanarSearch,
+)
+from solvers.planar.arm import Arm, Pairs
+from solvers.planar.arrangement import solve_arrangement
+from solvers.planar.balance import BalanceSystem
+from solvers.planar.topology import decode, minimum_springs, ranked
+from solvers.progress import Progress, no_progress
+
+MAX_CANDIDATES = 20_000
+"""Most arrangements solved in one search (n = 6 up to N* needs 4,096)."""
+
+
+def candidates(n: int, count: int) -> list[Pairs]:
+    """Every arrangement of ``count`` springs, one at most per pair, with C1 and C2."""
+    forced = [(1, n)] + ([(2, n)] if n > 2 else [])
+    free = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1) if (u, v) not in forced]
+    if count < len(forced):
+        return []
+    return [tuple(sorted(forced + list(c))) for c in combinations(free, count - len(forced))]
+
+
+def _rank_key(r: PlanarArmResult) -> tuple[int, int, float]:
+    return (len(r.springs), r.robustness or 0, r.pretensile_energy or 0.0)
+
+
+@dataclass
+class _Findings:
+    """What the search has solved so far: the verified designs and the paper's failures."""
+
+    arm: Arm
+    problem: PlanarArmProblem
+    paper: set[Pairs]
+    progress: Progress
+    total: int
+    done: int = 0
+    counts: list[PlanarCountTried] = field(default_factory=list)
+    verified: list[PlanarArmResult] = field(default_factory=list)
+    failing: list[PlanarFailure] = field(default_factory=list)
+
+    def solve(self, pairs: Pairs, *, quick: bool) -> bool:
+        """Solve and verify one arrangement; keep it if verified, or if the paper's, why not."""
+        assert self.problem.rate is not None
+        k = np.full(len(pairs), self.problem.rate)
+        result, _ = solve_arrangement(self.arm, self.problem, pairs, k, quick=quick)
+        if result.feasible:
+            self.verified.append(result)
+        elif pairs in self.paper:
+            self.failing.append(PlanarFailure(springs=[list(p) for p in pairs],
+                                              reason=result.reason or "not balanced"))
+        return result.feasible
+
+    def solve_count(self, count: int, pool: list[Pairs]) -> int:
+        """Solve every arrangement of ``pool`` (``count`` springs); returns how many verify.
+
+        Arrangements outside the paper's list that fail the structural test get the
+        quick solve (fewer starts): they rarely balance, and they are most of the pool.
+        """
+        assert self.problem.rate is not None
+        here = 0
+        for pairs in pool:
+            k = np.full(len(pairs), self.problem.rate)
+            quick = pairs not in self.paper and (
+                BalanceSystem.build(self.arm, pairs, k).deficiency() is not None
+            )
+            here += self.solve(pairs, quick=quick)
+            self.done += 1
+            if self.done % 16 == 0:
+                self.progress(min(0.99, self.done / self.total),
+                              f"solving {count}-spring arrangements")
+        self.counts.append(PlanarCountTried(springs=count, candidates=len(pool), verified=here))
+        return here
+
+
+def _pool(n: int, count: int, Nstar: int, found: int | None, paper: set[Pairs]
+          ) -> list[Pairs] | None:
+    """The arrangements still worth solving at ``count`` springs; None to stop the search.
+
+    Once a count balances the arm, the smaller ones are done and only N* is still of
+    interest (for the paper's matrices that fail).
+    """
+    if found is None:
+        return candidates(n, count)
+    if count > Nstar:
+        return None
+    if count < Nstar:
+        return []
+    return [p for p in candidates(n, count) if p in paper]
+
+
+def _by_count(f: _Findings, n: int, plan: list[int], Nstar: int) -> tuple[int | None, bool]:
+    """Solve count by count; returns the fewest springs verified and whether N* was tried."""
+    found: int | None = None
+    seen_paper = False
+    for count in plan:
+        pool = _pool(n, count, Nstar, found, f.paper)
+        if pool is None or f.done + len(pool) > MAX_CANDIDATES:
+            break
+        if found is not None and count < Nstar:
+            continue
+        here = f.solve_count(count, pool)
+        seen_paper |= count == Nstar
+        if here and found is None:
+            found = count
+    return found, seen_paper
+
+
+def _paper_admissible(f: _Findings, Nstar: int) -> None:
+    """Solve the paper's matrices (N* springs, C1-C5) when the count search stopped short."""
+    for pairs in sorted(f.paper):
+        f.solve(pairs, quick=False)
+    f.counts.append(PlanarCountTried(springs=Nstar, candidates=len(f.paper),
+                                     verified=sum(len(r.springs) == Nstar for r in f.verified)))
+
+
+def search(
+    arm: Arm, problem: PlanarArmProblem, *, progress: Progress = no_progress
+) -> PlanarArmResult:
+    """Run the verified search; the result's ``search`` block holds the findings.
+
+    Counts from the smallest C1 and C2 allow up to ``max_springs`` (default N* + 1,
+    eq. 19): every arrangement of a count is solved and verified, until a count yields
+    a verified design; then the paper-admissible matrices are solved too.
+    """
+    assert problem.rate is not None
+    n = arm.n
+    Nstar = minimum_springs(n)  # eq. (19)
+    npairs = n * (n - 1) // 2
+    top = min(problem.max_springs or Nstar + 1, npairs)
+    paper = {decode(n, int(m)) for m in ranked(n)[0]}
+    lowest = 1 if n == 2 else 2  # Lin 2012, C1 and C2: springs 1Sn and 2Sn
+    plan = list(range(lowest, top + 1))
+    total = sum(len(candidates(n, c)) for c in plan if c <= Nstar) or 1
+    f = _Findings(arm, problem, paper, progress, total)
+    found, seen_paper = _by_count(f, n, plan, Nstar)
+    if not seen_paper and found is not None and found < Nstar:
+        _paper_admissible(f, Nstar)
+    progress(1.0, "done")
+    f.verified.sort(key=_rank_key)
+    block = PlanarSearch(
+        minimum_springs_found=found,
+        paper_minimum=Nstar,
+        counts=f.counts,
+        designs=f.verified[: problem.max_designs],
+        paper_admissible=len(paper),
+        paper_admissible_failing=f.failing,
+    )
+    if not f.verified:
+        return PlanarArmResult(
+            feasible=False,
+            reason=f"no_design: no arrangement of {lowest} to {top} springs balances this arm",
+            search=block,
+        )
+    return f.verified[0].model_copy(update={"search": block})
