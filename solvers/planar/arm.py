@@ -69,7 +69,7 @@ def robustness(pairs: Pairs) -> int:
     Eqs. (32)-(33): the number of nonzero diagonal blocks each spring adds; lower is
     more robust.
     """
-    return int(sum(v - u + 1 for u, v in pairs))
+    return int(sum(v - u + 1 for u, v in pairs))  # eqs. (32), (33)
 
 
 def matrix(n: int, pairs: Pairs) -> list[list[int]]:

@@ -43,7 +43,7 @@ def bounded_least_energy(
     z0 = np.concatenate([unpack(x0)[0].conj(), unpack(x0)[1]])
     y0c = red.Z.T @ (z0 - red.zp)
     y0 = np.concatenate([y0c.real, y0c.imag])
-    wz = np.concatenate([k, k])
+    wz = np.concatenate([k, k])  # eq. (31) is sum k |z|^2 / 2 plus a fixed part
     e0 = max(float(np.sum(wz * np.abs(z0) ** 2)), 1e-300)
 
     def zof(y: Real) -> Complex:
@@ -123,7 +123,7 @@ def kkt_newton(
     KKT matrix singular, so each step is a least-squares solve. Returns None when it
     does not converge to a point of no higher energy than x0.
     """
-    w = np.tile(k, 4)
+    w = np.tile(k, 4)  # W: eq. (31) is x^T W x / 2 plus a fixed part
     x = x0.copy()
     J = system.jacobian(x)
     lam: Real = np.asarray(np.linalg.lstsq(J.T, -w * x, rcond=None)[0], dtype=float)

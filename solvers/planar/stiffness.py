@@ -37,7 +37,7 @@ def gravity_blocks(arm: Arm) -> Complex:
     """
     outboard = np.cumsum(arm.m[::-1])[::-1] - arm.m  # sum_{i > v} m_i
     tg = arm.g * np.exp(1j * (arm.theta1 - np.pi / 2))
-    G = tg * (arm.m * (arm.s + 1j * arm.e) + arm.r * outboard)
+    G = tg * (arm.m * (arm.s + 1j * arm.e) + arm.r * outboard)  # eq. (34)
     G[:2] = 0
     return G.astype(complex)
 
@@ -55,7 +55,7 @@ def link_factors(arm: Arm, pairs: Pairs, A: Complex, B: Complex) -> Complex:
 def spring_blocks(arm: Arm, pairs: Pairs, k: Real, A: Complex, B: Complex) -> Complex:
     r"""All spring blocks :math:`\sum_j k_j \bar t_{ju} t_{jv}` (eqs. 5, 11), shape (n+1, n+1)."""
     t = link_factors(arm, pairs, A, B)
-    return np.einsum("j,ju,jv->uv", k, t.conj(), t)
+    return np.einsum("j,ju,jv->uv", k, t.conj(), t)  # eq. (11), each term eq. (5)
 
 
 def block_matrix(arm: Arm, pairs: Pairs, k: Real, A: Complex, B: Complex) -> Real:
@@ -79,7 +79,7 @@ def block_matrix(arm: Arm, pairs: Pairs, k: Real, A: Complex, B: Complex) -> Rea
 
 def constant_energy(K: Real) -> float:
     r"""Energy :math:`U = \operatorname{tr}(\mathcal{K})/4` of a balanced arm (eq. 13)."""
-    return float(np.trace(K) / 4)
+    return float(np.trace(K) / 4)  # eq. (13)
 
 
 def off_diagonal_max(K: Real) -> float:
@@ -99,4 +99,4 @@ def pretensile_energy(arm: Arm, pairs: Pairs, k: Real, A: Complex, B: Complex) -
         \tfrac12 k_j\Big(a_j^2 + b_j^2 + \sum_{i=u^*+1}^{v^*-1} r_i^2\Big)
     """
     span = np.array([np.sum(arm.r[u + 1 : v] ** 2) for u, v in pairs])
-    return 0.5 * k * (np.abs(A) ** 2 + np.abs(B) ** 2 + span)
+    return 0.5 * k * (np.abs(A) ** 2 + np.abs(B) ** 2 + span)  # eq. (31)
