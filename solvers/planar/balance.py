@@ -257,7 +257,7 @@ def levenberg_marquardt(
     Hand-written rather than :func:`scipy.optimize.least_squares` because it stops at an
     absolute residual (``tol * scale``), which least_squares cannot: in the n = 6 verified
     search least_squares took 3 (starts) to 10 (polishes) times as long a call, the search
-    twice as long, and 10 of 719 polishes ended above tol against 1 here (issue 11).
+    twice as long, and 9 of 719 polishes ended above tol against 1 here (issue 11).
     """
     x = x0.copy()
     f = system.residual(x)
