@@ -72,7 +72,7 @@ class Attachments:
     free_parameters: int
 
     @classmethod
-    def none(cls, proof: Proof, N: int, *, residual: float = float("inf"),
+    def failure(cls, proof: Proof, N: int, *, residual: float = float("inf"),
              free: int = 0) -> Attachments:
         """No attachments, for the reason ``proof`` = (code, detail)."""
         code, detail = proof
@@ -234,7 +234,7 @@ def solve_attachments(
     scale = arm.gravity_scale()
     why = disproof(system, scale=scale, tol=tol, screen=screen)
     if why is not None:
-        return Attachments.none(why, N)
+        return Attachments.failure(why, N)
     red = Reduction.of(system)
     tally = Tally()
     rng = np.random.default_rng(seed)
@@ -246,7 +246,7 @@ def solve_attachments(
             break
     if not tally.found:
         # The count said one start more than were run; kept so that reasons stay as they were.
-        return Attachments.none(
+        return Attachments.failure(
             ("no_solution", f"none of {tally.tried + 1} starts reached a solution; the best "
              f"leaves {tally.best:.3g} of the largest gravity torque, with attachments up to "
              f"{tally.reach:.3g} m"),
@@ -256,7 +256,7 @@ def solve_attachments(
     chosen, need = least_energy_member(system, tally.found, k, free=free, limit=limit,
                                        scale=scale, tol=tol)
     if chosen is None:
-        return Attachments.none(
+        return Attachments.failure(
             ("out_of_bounds", f"every solution found has an attachment beyond {limit} m "
              f"(the least needs {need:.4g} m)"),
             N, residual=tally.best, free=free,

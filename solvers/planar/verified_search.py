@@ -35,7 +35,7 @@ MAX_CANDIDATES = 20_000
 
 def candidates(n: int, count: int) -> list[Pairs]:
     """Every arrangement of ``count`` springs, one at most per pair, with C1 and C2."""
-    forced = [(1, n)] + ([(2, n)] if n > 2 else [])
+    forced = [(1, n)] + ([(2, n)] if n > 2 else [])  # Lin 2012, C1 and C2
     free = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1) if (u, v) not in forced]
     if count < len(forced):
         return []
@@ -75,8 +75,9 @@ class _Findings:
     def solve_count(self, count: int, pool: list[Pairs]) -> int:
         """Solve every arrangement of ``pool`` (``count`` springs); returns how many verify.
 
-        Arrangements outside the paper's list that fail the structural test get the
-        quick solve (fewer starts): they rarely balance, and they are most of the pool.
+        Arrangements outside the paper's list that fail the structural test (a count
+        of unknowns reaching each block, blind to dependent equations) get the quick
+        solve, 2 starts to a round instead of 8.
         """
         assert self.problem.rate is not None
         here = 0
@@ -94,32 +95,20 @@ class _Findings:
         return here
 
 
-def _pool(n: int, count: int, Nstar: int, found: int | None, paper: set[Pairs]
-          ) -> list[Pairs] | None:
-    """The arrangements still worth solving at ``count`` springs; None to stop the search.
-
-    Once a count balances the arm, the smaller ones are done and only N* is still of
-    interest (for the paper's matrices that fail).
-    """
-    if found is None:
-        return candidates(n, count)
-    if count > Nstar:
-        return None
-    if count < Nstar:
-        return []
-    return [p for p in candidates(n, count) if p in paper]
-
-
 def _by_count(f: _Findings, n: int, plan: list[int], Nstar: int) -> tuple[int | None, bool]:
     """Solve count by count; returns the fewest springs verified and whether N* was tried."""
     found: int | None = None
     seen_paper = False
     for count in plan:
-        pool = _pool(n, count, Nstar, found, f.paper)
-        if pool is None or f.done + len(pool) > MAX_CANDIDATES:
+        if found is not None and count > Nstar:
             break
         if found is not None and count < Nstar:
-            continue
+            continue  # a smaller count already balances the arm; only N* is still of interest
+        pool = candidates(n, count)
+        if found is not None:
+            pool = [p for p in pool if p in f.paper]
+        if f.done + len(pool) > MAX_CANDIDATES:
+            break
         here = f.solve_count(count, pool)
         seen_paper |= count == Nstar
         if here and found is None:
