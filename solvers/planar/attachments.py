@@ -72,8 +72,9 @@ class Attachments:
     free_parameters: int
 
     @classmethod
-    def failure(cls, proof: Proof, N: int, *, residual: float = float("inf"),
-             free: int = 0) -> Attachments:
+    def failure(
+        cls, proof: Proof, N: int, *, residual: float = float("inf"), free: int = 0
+    ) -> Attachments:
         """No attachments, for the reason ``proof`` = (code, detail)."""
         code, detail = proof
         nothing = np.zeros(N, dtype=complex)
@@ -115,8 +116,11 @@ class Tally:
 
     @property
     def settled(self) -> bool:
-        """Isolated solutions agreeing from enough starts. A family of solutions may have
-        several local minima of the energy on it, so there every start is tried."""
+        """True once isolated solutions (no free parameters) agree from enough starts.
+
+        A family of solutions may have several local minima of the energy on it, so
+        there every start is tried.
+        """
         return self.free == 0 and len(self.found) >= AGREEING
 
 
@@ -156,6 +160,8 @@ def schedule(
             else:
                 spread = base * np.exp(rng.uniform(np.log(0.1), np.log(10.0)))
                 name = "random, reduced Newton"
+            # Drawn for the least-norm start too (times 0): the stream, and so every
+            # later start, stays what it has always been.
             y0 = spread * (rng.standard_normal(d) + 1j * rng.standard_normal(d)) / np.sqrt(2)
             yield Start(name, y=y0)
             s += 1
