@@ -8,6 +8,7 @@ the copy's own code. A repo that reads outside itself fails here.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -64,3 +65,12 @@ def test_example_tests_pass_in_a_lone_copy(copy: Path) -> None:
                            cwd=copy, env={**os.environ, "PYTHONPATH": str(copy)},
                            capture_output=True, text=True, check=True)
     assert Path(probe.stdout.strip()) == copy
+
+
+def test_readme_python_snippets_run_in_a_lone_copy(copy: Path) -> None:
+    snippets = re.findall(r"```python\n(.*?)```", (copy / "README.md").read_text(), re.S)
+    assert snippets, "the README has no python snippet"
+    for code in snippets:
+        r = subprocess.run([sys.executable, "-c", code], cwd=copy, capture_output=True, text=True,
+                           env={**os.environ, "PYTHONPATH": str(copy)}, timeout=120)
+        assert r.returncode == 0, code + r.stderr[-2000:]
