@@ -84,11 +84,29 @@ class Verification(Model):
     passed: bool
 
 
+class DesignWarning(Model):
+    """A number an engineer would question, in a design that may still be feasible."""
+
+    code: str = Field(description="Short machine-readable code, e.g. `attachment_off_link`.")
+    message: str = Field(description="What is questionable and why, in a sentence.")
+    value: float | None = Field(default=None, description="The questioned value (SI units).")
+    limit: float | None = Field(default=None, description="The threshold it passes (SI units).")
+
+
 class ResultBase(Model):
     """Fields every result carries (see the contract)."""
 
     feasible: bool = Field(description="True when the design meets the request.")
+    code: str | None = Field(
+        default=None,
+        description="Machine-readable outcome, one of the family's documented codes "
+        "(docs/conventions.md); null when the design is feasible and clean.",
+    )
     reason: str | None = Field(default=None, description="Why not, when `feasible` is false.")
     verification: Verification | None = Field(
         default=None, description="Independent check; absent only when there is no design."
+    )
+    warnings: list[DesignWarning] = Field(
+        default_factory=list,
+        description="Numbers an engineer would question (a design can be feasible and warned).",
     )
