@@ -4,19 +4,57 @@
 It is assembled from the problem classes the solver registry lists
 (:func:`build_problem_union`), so a new solver plugs in by registering, without an
 edit here or in the routes.
+
+:class:`DesignStatus` is the one spelling of a design's status: these schemas, the
+database's CHECK constraint, the queries, the workers and the routes all use it.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from datetime import datetime
-from typing import Annotated, Any, Literal, Union
+from enum import StrEnum
+from typing import Annotated, Any, Union
 
-from pydantic import BaseModel, Field, create_model
+from pydantic import BaseModel, Field, GetCoreSchemaHandler, create_model
+from pydantic_core import CoreSchema, core_schema
 
 from schemas.common import Model
 
-Status = Literal["queued", "running", "succeeded", "failed", "cancelled"]
+
+class DesignStatus(StrEnum):
+    """Where a design is: ``queued -> running ->`` one of the three finished states.
+
+    A queued or running design may also be cancelled; a running one whose worker
+    stopped goes back to queued.
+    """
+
+    QUEUED = "queued"
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+    CANCELLED = "cancelled"
+
+    @property
+    def finished(self) -> bool:
+        """Succeeded, failed or cancelled: nothing changes the design any more."""
+        return self not in ACTIVE
+
+    @classmethod
+    def __get_pydantic_core_schema__(cls, source: Any, handler: GetCoreSchemaHandler
+                                     ) -> CoreSchema:
+        # Validated as the Literal of its values that it replaced, then made a member: the
+        # wire stays as it was (the JSON schema inline, not a $ref, and a bad value is a
+        # `literal_error`), while Python code gets the enum.
+        return core_schema.no_info_after_validator_function(
+            cls, core_schema.literal_schema([s.value for s in cls]))
+
+
+ACTIVE = (DesignStatus.QUEUED, DesignStatus.RUNNING)
+"""Statuses a worker may still change (and DELETE cancels rather than deletes)."""
+FINISHED = (DesignStatus.SUCCEEDED, DesignStatus.FAILED, DesignStatus.CANCELLED)
+"""Statuses nothing changes any more (and DELETE deletes)."""
+
 DesignName = Annotated[
     str, Field(min_length=1, max_length=200, description="A label for people; not unique.")
 ]
@@ -61,7 +99,7 @@ class DesignPublic(Model):
     id: str
     name: str
     type: str
-    status: Status
+    status: DesignStatus
     problem: dict[str, Any] = Field(description="The problem as sent (after defaults).")
     result: dict[str, Any] | None = Field(
         default=None, description="The solver's result once `succeeded`; see /v1/solvers."
@@ -83,7 +121,7 @@ class DesignSummary(Model):
     id: str
     name: str
     type: str
-    status: Status
+    status: DesignStatus
     feasible: bool | None = Field(default=None, description="The result's `feasible`, once known.")
     error: str | None = None
     progress: Progress

@@ -2,24 +2,33 @@
 
 Keys are 32 random bytes, so an unsalted fast hash is enough (as for GitHub tokens):
 there is no dictionary to attack, and lookups stay one indexed query.
+
+:func:`create_key` and :func:`revoke_key` own their unit of work: they commit once.
 """
 
 from __future__ import annotations
 
 import hashlib
 import secrets
+from collections.abc import Mapping
+from typing import ClassVar
 
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from service.db.base import utcnow
 from service.db.models import ApiKey
+from service.db.session import unit_of_work
+from service.errors import ApiError
 
 PREFIX = "eqp_"
 
 
-class InvalidKey(Exception):
+class InvalidKey(ApiError):
     """Missing, malformed, unknown or revoked key."""
+
+    status = 401
+    headers: ClassVar[Mapping[str, str]] = {"WWW-Authenticate": 'Bearer realm="equipoise"'}
 
 
 def hash_secret(key: str) -> str:
@@ -31,18 +40,30 @@ def create_key(session: Session, name: str) -> tuple[ApiKey, str]:
     key_id = secrets.token_hex(6)
     plain = f"{PREFIX}{key_id}_{secrets.token_urlsafe(32)}"
     row = ApiKey(id=key_id, name=name, secret_hash=hash_secret(plain), created_at=utcnow())
-    session.add(row)
-    session.commit()
+    with unit_of_work(session):
+        session.add(row)
     return row, plain
 
 
 def revoke_key(session: Session, key_id: str) -> bool:
-    row = session.get(ApiKey, key_id)
-    if row is None or row.revoked_at is not None:
-        return False
-    row.revoked_at = utcnow()
-    session.commit()
+    """Revoke an active key; False if there is none of that id."""
+    with unit_of_work(session):
+        row = session.get(ApiKey, key_id)
+        if row is None or row.revoked_at is not None:
+            return False
+        row.revoked_at = utcnow()
     return True
+
+
+def list_keys(session: Session) -> list[ApiKey]:
+    """Every key, oldest first (revoked ones too)."""
+    return list(session.scalars(select(ApiKey).order_by(ApiKey.created_at)))
+
+
+def has_active_key(session: Session) -> bool:
+    """Whether some key is not revoked (anyone could use the service otherwise)."""
+    query = select(ApiKey.id).where(ApiKey.revoked_at.is_(None)).limit(1)
+    return session.scalar(query) is not None
 
 
 def authenticate(session: Session, authorization: str | None) -> str:

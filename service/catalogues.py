@@ -3,6 +3,8 @@
 A ``pulley_design`` problem may name a catalogue its key stored earlier. The name is
 resolved when the design is created: the rows are written into the stored problem,
 so the design stays reproducible when the catalogue later changes or goes.
+
+:func:`put` and :func:`delete` own their unit of work: they commit once.
 """
 
 from __future__ import annotations
@@ -18,28 +20,40 @@ from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummar
 from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
+from service.db.session import unit_of_work
+from service.errors import ApiError
 from solvers.pulley.catalogue import NAMED
 
 API = "/v1/catalogues"
 
 
-class CatalogueNotFound(LookupError):
+class CatalogueNotFound(ApiError):
     """No catalogue of that name for this key."""
 
+    status = 404
 
-class UnknownCatalogue(ValueError):
-    """A problem names a catalogue that is neither shipped nor stored; ``errors`` name it."""
+
+class UnknownCatalogue(ApiError):
+    """A problem names a catalogue that is neither shipped nor stored."""
+
+    status = 422
+    title = "Invalid request"
+    kind = "unknown_catalogue"
+    field = "problem.catalogue.name"
+    pointer = "/problem/catalogue/name"
 
     def __init__(self, name: str) -> None:
-        message = (f"no catalogue named {name!r}: store one with PUT {API}/{name}, or use a "
-                   f"shipped one ({', '.join(sorted(NAMED))})")
-        super().__init__(message)
-        self.errors = [{"field": "problem.catalogue.name", "pointer": "/problem/catalogue/name",
-                        "message": message, "kind": "unknown_catalogue"}]
+        super().__init__(f"no catalogue named {name!r}: store one with PUT {API}/{name}, or "
+                         f"use a shipped one ({', '.join(sorted(NAMED))})")
 
 
-class ReservedName(ValueError):
+class ReservedName(ApiError):
     """The name of a shipped catalogue cannot be stored over."""
+
+    status = 422
+    title = "Invalid request"
+    kind = "reserved_name"
+    field = "path.name"
 
 
 def put(session: Session, *, owner: str, name: str, body: CatalogueCreate
@@ -48,16 +62,16 @@ def put(session: Session, *, owner: str, name: str, body: CatalogueCreate
     if name in NAMED:
         raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
     rows = [s.model_dump(mode="json") for s in body.springs or []]
-    row = _find(session, owner, name)
-    created = row is None
-    now = utcnow()
-    if row is None:
-        row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=rows,
-                              created_at=now, updated_at=now)
-        session.add(row)
-    else:
-        row.springs, row.updated_at = rows, now
-    session.commit()
+    with unit_of_work(session):
+        row = _find(session, owner, name)
+        created = row is None
+        now = utcnow()
+        if row is None:
+            row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=rows,
+                                  created_at=now, updated_at=now)
+            session.add(row)
+        else:
+            row.springs, row.updated_at = rows, now
     return row, created
 
 
@@ -74,8 +88,8 @@ def listing(session: Session, *, owner: str) -> list[SpringCatalogue]:
 
 
 def delete(session: Session, *, owner: str, name: str) -> None:
-    session.delete(get(session, owner=owner, name=name))
-    session.commit()
+    with unit_of_work(session):
+        session.delete(get(session, owner=owner, name=name))
 
 
 def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:

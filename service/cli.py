@@ -16,6 +16,8 @@ from typing import Any
 
 from pydantic import ValidationError
 
+from schemas.designs import DesignStatus
+
 
 def _settings(**overrides: Any) -> Any:
     from service.settings import Settings
@@ -34,31 +36,27 @@ def _die(message: str, code: int = 2) -> None:
 # -- serve ------------------------------------------------------------------------------
 def cmd_serve(args: argparse.Namespace) -> None:
     import uvicorn
-    from sqlalchemy import func, select
 
+    from service import auth
     from service.db.migrate import upgrade
-    from service.db.models import ApiKey
-    from service.db.session import make_engine, make_sessionmaker
     from service.main import create_app
 
     settings = _settings(host=args.host, port=args.port, workers=args.workers)
-    engine = make_engine(settings.database_url)
-    upgrade(engine)
+    app = create_app(settings)  # the process's one engine and sessionmaker are the app's
+    upgrade(app.state.engine)
     if settings.auth_required:
-        with make_sessionmaker(engine)() as s:
-            keys = s.scalar(select(func.count()).select_from(ApiKey)
-                            .where(ApiKey.revoked_at.is_(None)))
-        if not keys:
+        with app.state.sessionmaker() as s:
+            keyed = auth.has_active_key(s)
+        if not keyed:
             _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
                  "reach it could read and delete every design. Create one with "
                  "`equipoise keys create NAME`, or listen on 127.0.0.1.")
-    engine.dispose()
     print(f"equipoise: serving on http://{settings.host}:{settings.port} "
           f"(database {settings.database_url.split('@')[-1]}, queue {settings.queue}, "
           f"{settings.workers} workers, auth {'on' if settings.auth_required else 'off'})",
           file=sys.stderr)
-    uvicorn.run(create_app(settings), host=settings.host, port=settings.port,
-                log_level=args.log_level, timeout_graceful_shutdown=5)
+    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
+                timeout_graceful_shutdown=5)
 
 
 # -- solve ------------------------------------------------------------------------------
@@ -108,18 +106,20 @@ def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
     parsed: Any = create.model_validate_json(json.dumps(body), strict=True)  # as the API does
     solver = solvers[parsed.problem.type]
     design = Design(id=str(uuid.uuid4()), owner=ANONYMOUS, name=parsed.name,
-                    type=solver.type, status="running", attempts=1, progress=0.0,
+                    type=solver.type, status=DesignStatus.RUNNING, attempts=1, progress=0.0,
                     problem=parsed.problem.model_dump(mode="json"),
                     solver_version=solver.version, created_at=utcnow())
     design.started_at = design.created_at
     try:
         result = solver.run(parsed.problem, progress=progress)
         design.result = solver.result.model_validate(result).model_dump(mode="json")
-        design.status, design.progress, design.stage = "succeeded", 1.0, "done"
+        design.status, design.progress, design.stage = DesignStatus.SUCCEEDED, 1.0, "done"
     except SolverInputError as exc:
-        design.status, design.error = "failed", f"the solver could not use this input: {exc}"
+        design.status = DesignStatus.FAILED
+        design.error = f"the solver could not use this input: {exc}"
     except Exception as exc:
-        design.status, design.error = "failed", f"the solver crashed: {type(exc).__name__}: {exc}"
+        design.status = DesignStatus.FAILED
+        design.error = f"the solver crashed: {type(exc).__name__}: {exc}"
     design.finished_at = utcnow()
     return designs.public(design).model_dump(mode="json")
 
@@ -169,7 +169,7 @@ def cmd_solve(args: argparse.Namespace) -> None:
         Path(args.output).write_text(text + "\n")
     else:
         print(text)
-    if out["status"] != "succeeded":
+    if out["status"] != DesignStatus.SUCCEEDED:
         _die(f"design failed: {out['error']}", code=1)
     res = out["result"] or {}
     feasible = "feasible" if res.get("feasible") else f"infeasible: {res.get('reason')}"
@@ -188,15 +188,11 @@ def cmd_worker(args: argparse.Namespace) -> None:
 
 
 def cmd_keys(args: argparse.Namespace) -> None:
-    from sqlalchemy import select
-
     from service import auth
     from service.db.migrate import upgrade
-    from service.db.models import ApiKey
     from service.db.session import make_engine, make_sessionmaker
 
-    settings = _settings()
-    engine = make_engine(settings.database_url)
+    engine = make_engine(_settings().database_url)
     upgrade(engine)
     with make_sessionmaker(engine)() as s:
         if args.keys_command == "create":
@@ -209,16 +205,19 @@ def cmd_keys(args: argparse.Namespace) -> None:
                 _die(f"no active key {args.id!r}")
             print(f"equipoise: revoked {args.id}", file=sys.stderr)
         else:
-            for row in s.scalars(select(ApiKey).order_by(ApiKey.created_at)):
+            for row in auth.list_keys(s):
                 state = "revoked" if row.revoked_at else "active"
                 print(f"{row.id}\t{state}\t{row.created_at:%Y-%m-%d %H:%M}\t{row.name}")
+    engine.dispose()
 
 
 def cmd_migrate(args: argparse.Namespace) -> None:
     from service.db.migrate import upgrade
     from service.db.session import make_engine
 
-    upgrade(make_engine(_settings().database_url))
+    engine = make_engine(_settings().database_url)
+    upgrade(engine)
+    engine.dispose()
     print("equipoise: database at head", file=sys.stderr)
 
 

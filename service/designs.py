@@ -1,24 +1,39 @@
 """What the design routes do, one function each, and how a row becomes a response.
 
 Routes parse and shape; these functions decide. Nothing here solves: solving happens
-in workers (``service.jobs``) or in ``equipoise solve``.
+in workers (``service.jobs``) or in ``equipoise solve``. A function that changes
+designs owns its unit of work and commits once (see ``service.db.repo``).
 """
 
 from __future__ import annotations
 
+import base64
+import binascii
 import hashlib
 import json
 from dataclasses import dataclass
+from datetime import datetime
 from typing import Any
 
 from pydantic import BaseModel
+from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
-from schemas.designs import DesignLinks, DesignPublic, DesignSummary, Progress, Timings
+from schemas.designs import (
+    ACTIVE,
+    DesignLinks,
+    DesignPublic,
+    DesignStatus,
+    DesignSummary,
+    Progress,
+    Timings,
+)
 from service import catalogues, files
 from service.db import repo
-from service.db.models import FINISHED, Design
+from service.db.models import Design
+from service.db.session import session_scope, unit_of_work
+from service.errors import ApiError
 from service.jobs.queue import JobQueue
 from service.settings import Settings
 from solvers.registry import get_solver
@@ -26,20 +41,44 @@ from solvers.registry import get_solver
 API = "/v1/designs"
 
 
-class DesignNotFound(LookupError):
+class DesignNotFound(ApiError):
     """No such design, or it belongs to another key (the same answer, on purpose)."""
 
+    status = 404
 
-class IdempotencyConflict(ValueError):
+
+class IdempotencyConflict(ApiError):
     """An Idempotency-Key reused with a different body."""
 
+    status = 422
+    title = "Idempotency-Key reused"
+    kind = "idempotency_conflict"
+    field = "Idempotency-Key"
 
-class LimitExceeded(ValueError):
+
+class CursorError(ApiError):
+    """A list cursor that this service did not make."""
+
+    status = 422
+    title = "Invalid request"
+    kind = "cursor"
+    field = "cursor"
+
+
+class LimitExceeded(ApiError):
     """A valid request bigger than this deployment's limits; ``errors`` name the fields."""
+
+    status = 422
+    title = "Request too large for this service"
+    kind = "limit_exceeded"
 
     def __init__(self, errors: list[dict[str, Any]]) -> None:
         super().__init__("; ".join(e["message"] for e in errors))
-        self.errors = errors
+        self._errors = errors
+
+    @property
+    def errors(self) -> list[dict[str, Any]]:
+        return self._errors
 
 
 def check_limits(problem: BaseModel, settings: Settings) -> None:
@@ -51,7 +90,7 @@ def check_limits(problem: BaseModel, settings: Settings) -> None:
             errors.append({
                 "field": f"problem.{field}", "pointer": "/problem/" + field.replace(".", "/"),
                 "message": f"{value} {limit} exceed this service's limit of {bound} "
-                f"(EQUIPOISE_MAX_{limit.upper()})", "kind": "limit_exceeded",
+                f"(EQUIPOISE_MAX_{limit.upper()})", "kind": LimitExceeded.kind,
             })
     if errors:
         raise LimitExceeded(errors)
@@ -71,23 +110,53 @@ def request_hash(body: dict[str, Any]) -> str:
 
 def create(session: Session, *, owner: str, name: str, problem: BaseModel,
            idempotency_key: str | None) -> Created:
-    """Store a queued design and commit it (the caller enqueues it afterwards)."""
+    """Add a queued design to the session, or find the one an Idempotency-Key made.
+
+    The caller commits (:func:`store`), then enqueues the design.
+    """
     problem_type: str = problem.type  # type: ignore[attr-defined]
     # The hash is of the problem as sent, so a replay still matches after a catalogue it
     # names has changed; the stored problem has the catalogue's rows as they are now.
     digest = request_hash({"name": name, "problem": problem.model_dump(mode="json")})
     problem_json = catalogues.resolve(session, owner, problem).model_dump(mode="json")
-    design, created = repo.create_design(
+    if idempotency_key is not None:
+        earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
+        if earlier is not None:
+            return _replay(earlier, digest)
+    design = repo.create_design(
         session, owner=owner, name=name, problem_type=problem_type, problem=problem_json,
         solver_version=get_solver(problem_type).version, idempotency_key=idempotency_key,
         request_hash=digest,
     )
-    if not created and design.request_hash != digest:
+    return Created(design, True)
+
+
+def _replay(earlier: Design, digest: str) -> Created:
+    if earlier.request_hash != digest:
         raise IdempotencyConflict(
             "this Idempotency-Key was already used with a different body; "
             "use a new key for a new design"
         )
-    return Created(design, created)
+    return Created(earlier, False)
+
+
+def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: BaseModel,
+          idempotency_key: str | None) -> Created:
+    """:func:`create` as one unit of work, committed before this returns."""
+    try:
+        with session_scope(factory) as session:
+            return create(session, owner=owner, name=name, problem=problem,
+                          idempotency_key=idempotency_key)
+    except IntegrityError:
+        if idempotency_key is None:
+            raise
+        # Two requests with one key raced and the other committed first: its design stands.
+        with factory() as session:
+            earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
+        if earlier is None:
+            raise
+        return _replay(earlier, request_hash({"name": name,
+                                              "problem": problem.model_dump(mode="json")}))
 
 
 async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
@@ -98,13 +167,8 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
     Returns the design as it stands and whether it was created (False: an
     Idempotency-Key replay). Database work runs in threads, off the event loop.
     """
-
-    def store() -> Created:
-        with factory() as session:
-            return create(session, owner=owner, name=name, problem=problem,
-                          idempotency_key=idempotency_key)
-
-    created = await run_in_threadpool(store)
+    created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
+                                      idempotency_key=idempotency_key)
     design_id = created.design.id
     if created.created:
         queue.enqueue(design_id)
@@ -135,26 +199,54 @@ def get(session: Session, design_id: str, owner: str) -> Design:
 
 def is_finished(session: Session, design_id: str) -> bool:
     status = repo.status_of(session, design_id)
-    return status is None or status in FINISHED
+    return status is None or status.finished
 
 
-def remove(session: Session, design_id: str, owner: str) -> tuple[str, Design | None]:
-    """Cancel a queued or running design, or delete a finished one.
+def encode_cursor(design: Design) -> str:
+    raw = json.dumps([design.created_at.isoformat(), design.id]).encode()
+    return base64.urlsafe_b64encode(raw).decode().rstrip("=")
 
-    Returns ``("cancelled", design)`` or ``("deleted", None)``.
+
+def decode_cursor(cursor: str) -> tuple[datetime, str]:
+    """The ``(created_at, id)`` of the design a cursor points after."""
+    try:
+        raw = base64.urlsafe_b64decode(cursor + "=" * (-len(cursor) % 4))
+        created, design_id = json.loads(raw)
+        return datetime.fromisoformat(created), str(design_id)
+    except (ValueError, TypeError, binascii.Error, json.JSONDecodeError) as exc:
+        raise CursorError("cursor is not one this service returned") from exc
+
+
+def listing(session: Session, *, owner: str, limit: int, cursor: str | None = None,
+            problem_type: str | None = None, status: DesignStatus | None = None,
+            ) -> tuple[list[Design], str | None]:
+    """A page of the owner's designs, newest first, and the cursor of the next page."""
+    after = decode_cursor(cursor) if cursor is not None else None
+    rows = repo.list_designs(session, owner=owner, limit=limit + 1, after=after,
+                             problem_type=problem_type, status=status)
+    more = len(rows) > limit
+    rows = rows[:limit]
+    return rows, encode_cursor(rows[-1]) if more and rows else None
+
+
+def remove(session: Session, design_id: str, owner: str) -> Design | None:
+    """Cancel a queued or running design, or delete a finished one, and commit.
+
+    Returns the cancelled design, or None when it was deleted.
     """
-    design = get(session, design_id, owner)
-    if design.status in ("queued", "running") and repo.cancel_design(session, design_id):
-        session.refresh(design)
-        return "cancelled", design
-    if repo.delete_finished(session, design_id):
-        return "deleted", None
-    raise DesignNotFound(f"no design {design_id!r}")  # deleted by a concurrent request
+    with unit_of_work(session):
+        design = get(session, design_id, owner)
+        if design.status in ACTIVE and repo.cancel_design(session, design_id):
+            session.refresh(design)
+            return design
+        if repo.delete_finished(session, design_id):
+            return None
+        raise DesignNotFound(f"no design {design_id!r}")  # deleted by a concurrent request
 
 
 def render_file(design: Design, name: str) -> files.File:
     """A file of a succeeded design; :class:`files.FileUnavailable` otherwise."""
-    if design.status != "succeeded" or design.result is None:
+    if design.status != DesignStatus.SUCCEEDED or design.result is None:
         raise files.FileUnavailable(
             f"design {design.id} is {design.status}; files exist once it has succeeded"
         )
@@ -168,7 +260,7 @@ def render_file(design: Design, name: str) -> files.File:
 def _links(design: Design) -> DesignLinks:
     base = f"{API}/{design.id}"
     names = (files.file_names(design.type, design.problem, design.result)
-             if design.status == "succeeded" and design.result is not None else [])
+             if design.status == DesignStatus.SUCCEEDED and design.result is not None else [])
     return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names})
 
 

@@ -1,5 +1,9 @@
 """create_app(settings): routers, problem+json handlers, and a lifespan that migrates
-the database and starts the job queue."""
+the database and starts the job queue.
+
+The app's engine and sessionmaker are the process's (``app.state.engine``,
+``app.state.sessionmaker``); the queue is handed the same sessionmaker.
+"""
 
 from __future__ import annotations
 
@@ -8,6 +12,7 @@ from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
 
 from fastapi import FastAPI
+from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import build_design_create
 from service.api import errors
@@ -25,31 +30,32 @@ from solvers.registry import registry
 log = logging.getLogger("equipoise")
 
 
-def make_queue(settings: Settings) -> JobQueue:
-    """The queue backend the settings name."""
+def make_queue(settings: Settings, factory: sessionmaker[Session]) -> JobQueue:
+    """The queue backend the settings name, on the app's sessions."""
     if settings.queue == "inline":
         from service.jobs.inline import InlineQueue
 
-        return InlineQueue(settings)
+        return InlineQueue(settings, factory)
     if settings.queue == "dramatiq":
         from service.jobs.dramatiq import DramatiqQueue
 
-        return DramatiqQueue(settings)
+        return DramatiqQueue(settings, factory)
     from service.jobs.local import LocalQueue
 
-    return LocalQueue(settings)
+    return LocalQueue(settings, factory)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     """The FastAPI application for ``settings`` (default: from the environment)."""
     settings = settings or get_settings()
     engine = make_engine(settings.database_url)
+    factory = make_sessionmaker(engine)
     solvers = registry()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
         upgrade(engine)
-        app.state.queue = make_queue(settings)
+        app.state.queue = make_queue(settings, factory)
         app.state.queue.start()
         try:
             yield
@@ -66,7 +72,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         lifespan=lifespan,
     )
     app.state.settings = settings
-    app.state.sessionmaker = make_sessionmaker(engine)
+    app.state.engine = engine
+    app.state.sessionmaker = factory
     design_create = build_design_create([s.problem for s in solvers.values()])
     app.include_router(designs_routes.build_router(design_create))
     app.include_router(files_routes.router)

@@ -22,6 +22,9 @@ def get_settings(request: Request) -> Settings:
 
 
 def get_session(request: Request) -> Iterator[Session]:
+    """The request's session. Routes read with it; the one service function a route calls
+    commits what it changes (``service.db.repo`` states the rule); closing rolls back the rest.
+    """
     with request.app.state.sessionmaker() as session:
         yield session
 

@@ -8,6 +8,7 @@ from typing import Any
 from sqlalchemy import (
     Boolean,
     CheckConstraint,
+    Enum,
     Float,
     Index,
     Integer,
@@ -17,10 +18,12 @@ from sqlalchemy import (
 )
 from sqlalchemy.orm import Mapped, mapped_column
 
+from schemas.designs import DesignStatus
 from service.db.base import Base, JSONType, UTCDateTime, utcnow
 
-STATUSES = ("queued", "running", "succeeded", "failed", "cancelled")
-FINISHED = ("succeeded", "failed", "cancelled")
+STATUS_CHECK = "status IN (" + ", ".join(f"'{s.value}'" for s in DesignStatus) + ")"
+"""The design table's CHECK, from the enum; migration 0001 wrote the same text by hand."""
+
 ANONYMOUS = "-"
 """Owner of designs created while authentication is off."""
 
@@ -42,9 +45,7 @@ class Design(Base):
 
     __tablename__ = "design"
     __table_args__ = (
-        CheckConstraint(
-            "status IN ('queued', 'running', 'succeeded', 'failed', 'cancelled')", name="status"
-        ),
+        CheckConstraint(STATUS_CHECK, name="status"),
         UniqueConstraint("owner", "idempotency_key", name="design_owner_idempotency_key_key"),
         Index("design_owner_created_idx", "owner", "created_at", "id"),
         Index("design_status_created_idx", "status", "created_at"),
@@ -54,7 +55,13 @@ class Design(Base):
     owner: Mapped[str] = mapped_column(String(32), default=ANONYMOUS)
     name: Mapped[str] = mapped_column(String(200))
     type: Mapped[str] = mapped_column(String(64))
-    status: Mapped[str] = mapped_column(String(16), default="queued")
+    # A VARCHAR holding the values (not the names), checked by STATUS_CHECK above; rows
+    # load as DesignStatus members.
+    status: Mapped[DesignStatus] = mapped_column(
+        Enum(DesignStatus, native_enum=False, create_constraint=False, length=16,
+             values_callable=lambda enum: [s.value for s in enum]),
+        default=DesignStatus.QUEUED,
+    )
     problem: Mapped[dict[str, Any]] = mapped_column(JSONType)
     result: Mapped[dict[str, Any] | None] = mapped_column(JSONType, nullable=True)
     error: Mapped[str | None] = mapped_column(Text, nullable=True)

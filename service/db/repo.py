@@ -1,29 +1,37 @@
-"""Every query the service makes, as small functions over a Session.
+"""Every query the service makes on designs, as small functions over a Session.
+
+The transaction rule: these functions never commit (nor roll back). They execute
+their statements and flush, so a constraint fails where it is broken; the caller that
+opened the session owns the unit of work and commits it once, with
+``service.db.session.unit_of_work`` or ``session_scope``: the one service function a
+route calls (for the route's session), each job step, each CLI command.
 
 State changes of a design are conditional updates (``UPDATE ... WHERE status = ...``)
 so that two workers, a redelivered message or a cancel racing a finish can never
-both win: the row is the source of truth.
+both win: the row is the source of truth. Their callers commit straight after (a
+claim is its own unit of work), so the row lock a conditional update takes is held
+for no longer than the update itself.
 """
 
 from __future__ import annotations
 
-import base64
-import binascii
-import json
 import uuid
 from datetime import datetime, timedelta
-from typing import Any
+from typing import Any, NamedTuple
 
-from sqlalchemy import and_, delete, or_, select, update
-from sqlalchemy.exc import IntegrityError
+from sqlalchemy import Result, and_, delete, or_, select, update
 from sqlalchemy.orm import Session
 
+from schemas.designs import ACTIVE, FINISHED, DesignStatus
 from service.db.base import utcnow
-from service.db.models import FINISHED, Design
+from service.db.models import Design
+
+QUEUED, RUNNING = DesignStatus.QUEUED, DesignStatus.RUNNING
 
 
-class CursorError(ValueError):
-    """A list cursor that this service did not make."""
+def _changed(result: Result[Any]) -> int:
+    """Rows an UPDATE or DELETE matched."""
+    return int(result.rowcount)  # type: ignore[attr-defined]
 
 
 def create_design(
@@ -36,22 +44,18 @@ def create_design(
     solver_version: str,
     idempotency_key: str | None = None,
     request_hash: str | None = None,
-) -> tuple[Design, bool]:
-    """Insert a queued design and commit; returns ``(design, created)``.
+) -> Design:
+    """Add a queued design and flush it.
 
-    With an ``idempotency_key`` already used by ``owner``, nothing is inserted and the
-    earlier design is returned with ``created=False`` (the caller compares hashes).
+    An ``idempotency_key`` that ``owner`` already used raises ``IntegrityError`` here
+    (the unique constraint): the caller rolls back and replays the earlier design.
     """
-    if idempotency_key is not None:
-        earlier = find_by_idempotency_key(session, owner=owner, key=idempotency_key)
-        if earlier is not None:
-            return earlier, False
     design = Design(
         id=str(uuid.uuid4()),
         owner=owner,
         name=name,
         type=problem_type,
-        status="queued",
+        status=QUEUED,
         problem=problem,
         solver_version=solver_version,
         idempotency_key=idempotency_key,
@@ -62,18 +66,8 @@ def create_design(
         created_at=utcnow(),
     )
     session.add(design)
-    try:
-        session.commit()
-    except IntegrityError:
-        # Two requests with one key raced; the other one's row stands.
-        session.rollback()
-        if idempotency_key is None:
-            raise
-        earlier = find_by_idempotency_key(session, owner=owner, key=idempotency_key)
-        if earlier is None:
-            raise
-        return earlier, False
-    return design, True
+    session.flush()
+    return design
 
 
 def find_by_idempotency_key(session: Session, *, owner: str, key: str) -> Design | None:
@@ -90,18 +84,12 @@ def get_owned_design(session: Session, design_id: str, owner: str) -> Design | N
     return design
 
 
-def encode_cursor(design: Design) -> str:
-    raw = json.dumps([design.created_at.isoformat(), design.id]).encode()
-    return base64.urlsafe_b64encode(raw).decode().rstrip("=")
-
-
-def decode_cursor(cursor: str) -> tuple[datetime, str]:
-    try:
-        raw = base64.urlsafe_b64decode(cursor + "=" * (-len(cursor) % 4))
-        created, design_id = json.loads(raw)
-        return datetime.fromisoformat(created), str(design_id)
-    except (ValueError, TypeError, binascii.Error, json.JSONDecodeError) as exc:
-        raise CursorError("cursor is not one this service returned") from exc
+def held_design(session: Session, design_id: str, *, worker: str) -> Design | None:
+    """The design if it is running and ``worker`` holds it; None otherwise."""
+    design = session.get(Design, design_id)
+    if design is None or design.status != RUNNING or design.worker != worker:
+        return None
+    return design
 
 
 def list_designs(
@@ -109,36 +97,34 @@ def list_designs(
     *,
     owner: str,
     limit: int,
-    cursor: str | None = None,
+    after: tuple[datetime, str] | None = None,
     problem_type: str | None = None,
-    status: str | None = None,
-) -> tuple[list[Design], str | None]:
-    """A page of the owner's designs, newest first, and the cursor of the next page."""
+    status: DesignStatus | None = None,
+) -> list[Design]:
+    """Up to ``limit`` of the owner's designs, newest first, older than ``after``
+    (a ``(created_at, id)`` pair: the last design of the previous page)."""
     query = select(Design).where(Design.owner == owner)
     if problem_type is not None:
         query = query.where(Design.type == problem_type)
     if status is not None:
         query = query.where(Design.status == status)
-    if cursor is not None:
-        created, design_id = decode_cursor(cursor)
+    if after is not None:
+        created, design_id = after
         query = query.where(
             or_(
                 Design.created_at < created,
                 and_(Design.created_at == created, Design.id < design_id),
             )
         )
-    query = query.order_by(Design.created_at.desc(), Design.id.desc()).limit(limit + 1)
-    rows = list(session.scalars(query))
-    more = len(rows) > limit
-    rows = rows[:limit]
-    return rows, encode_cursor(rows[-1]) if more and rows else None
+    query = query.order_by(Design.created_at.desc(), Design.id.desc()).limit(limit)
+    return list(session.scalars(query))
 
 
 def next_queued_ids(session: Session, limit: int = 8) -> list[str]:
     """Oldest queued designs first (candidates to claim)."""
     query = (
         select(Design.id)
-        .where(Design.status == "queued")
+        .where(Design.status == QUEUED)
         .order_by(Design.created_at, Design.id)
         .limit(limit)
     )
@@ -149,7 +135,6 @@ def mark_sent(session: Session, design_ids: list[str]) -> None:
     """Record that a broker message was sent for these designs."""
     if design_ids:
         session.execute(update(Design).where(Design.id.in_(design_ids)).values(sent_at=utcnow()))
-        session.commit()
 
 
 def due_for_sending(session: Session, *, resend_after_s: float, limit: int = 500) -> list[str]:
@@ -157,7 +142,7 @@ def due_for_sending(session: Session, *, resend_after_s: float, limit: int = 500
     stale = utcnow() - timedelta(seconds=resend_after_s)
     query = (
         select(Design.id)
-        .where(Design.status == "queued",
+        .where(Design.status == QUEUED,
                or_(Design.sent_at.is_(None), Design.sent_at < stale))
         .order_by(Design.created_at, Design.id)
         .limit(limit)
@@ -166,13 +151,17 @@ def due_for_sending(session: Session, *, resend_after_s: float, limit: int = 500
 
 
 def claim_design(session: Session, design_id: str, *, worker: str, lease_s: float) -> bool:
-    """Move a design from ``queued`` to ``running`` for ``worker``; False if someone else did."""
+    """Move a design from ``queued`` to ``running`` for ``worker``; False if someone else did.
+
+    Commit right after: until then the claim is invisible to the others, and the row
+    (on SQLite: the database) stays locked for writing.
+    """
     now = utcnow()
     done = session.execute(
         update(Design)
-        .where(Design.id == design_id, Design.status == "queued")
+        .where(Design.id == design_id, Design.status == QUEUED)
         .values(
-            status="running",
+            status=RUNNING,
             worker=worker,
             started_at=now,
             lease_expires_at=now + timedelta(seconds=lease_s),
@@ -181,8 +170,7 @@ def claim_design(session: Session, design_id: str, *, worker: str, lease_s: floa
             stage="starting",
         )
     )
-    session.commit()
-    return done.rowcount == 1  # type: ignore[attr-defined]
+    return _changed(done) == 1
 
 
 def renew_lease(
@@ -202,11 +190,20 @@ def renew_lease(
         values["stage"] = stage[:200]
     done = session.execute(
         update(Design)
-        .where(Design.id == design_id, Design.status == "running", Design.worker == worker)
+        .where(Design.id == design_id, Design.status == RUNNING, Design.worker == worker)
         .values(**values)
     )
-    session.commit()
-    return done.rowcount == 1  # type: ignore[attr-defined]
+    return _changed(done) == 1
+
+
+def expire_lease(session: Session, design_id: str, *, worker: str) -> bool:
+    """End ``worker``'s lease on a running design now (the worker died: retry it at once)."""
+    done = session.execute(
+        update(Design)
+        .where(Design.id == design_id, Design.status == RUNNING, Design.worker == worker)
+        .values(lease_expires_at=utcnow() - timedelta(seconds=1))
+    )
+    return _changed(done) == 1
 
 
 def finish_design(
@@ -214,39 +211,38 @@ def finish_design(
     design_id: str,
     *,
     worker: str,
-    status: str,
+    status: DesignStatus,
     result: dict[str, Any] | None = None,
     error: str | None = None,
 ) -> bool:
     """Store the outcome of a run we hold; False if the design was cancelled or taken over."""
-    assert status in FINISHED
+    assert status.finished
+    succeeded = status == DesignStatus.SUCCEEDED
     done = session.execute(
         update(Design)
-        .where(Design.id == design_id, Design.status == "running", Design.worker == worker)
+        .where(Design.id == design_id, Design.status == RUNNING, Design.worker == worker)
         .values(
             status=status,
             result=result,
             error=error,
             finished_at=utcnow(),
             lease_expires_at=None,
-            progress=1.0 if status == "succeeded" else Design.progress,
-            stage="done" if status == "succeeded" else status,
+            progress=1.0 if succeeded else Design.progress,
+            stage="done" if succeeded else status.value,
         )
     )
-    session.commit()
-    return done.rowcount == 1  # type: ignore[attr-defined]
+    return _changed(done) == 1
 
 
 def fail_running(session: Session, design_id: str, *, error: str) -> bool:
     """Fail a running design whoever holds it (time limit, too many worker deaths)."""
     done = session.execute(
         update(Design)
-        .where(Design.id == design_id, Design.status == "running")
-        .values(status="failed", error=error, finished_at=utcnow(), lease_expires_at=None,
-                stage="failed")
+        .where(Design.id == design_id, Design.status == RUNNING)
+        .values(status=DesignStatus.FAILED, error=error, finished_at=utcnow(),
+                lease_expires_at=None, stage=DesignStatus.FAILED.value)
     )
-    session.commit()
-    return done.rowcount == 1  # type: ignore[attr-defined]
+    return _changed(done) == 1
 
 
 def requeue_expired(session: Session, *, max_attempts: int) -> tuple[list[str], list[str]]:
@@ -258,33 +254,29 @@ def requeue_expired(session: Session, *, max_attempts: int) -> tuple[list[str], 
     stale = list(
         session.execute(
             select(Design.id, Design.attempts).where(
-                Design.status == "running", Design.lease_expires_at < now
+                Design.status == RUNNING, Design.lease_expires_at < now
             )
         )
     )
     requeued: list[str] = []
     failed: list[str] = []
     for design_id, attempts in stale:
+        still_stale = update(Design).where(Design.id == design_id, Design.status == RUNNING,
+                                           Design.lease_expires_at < now)
         if attempts >= max_attempts:
-            done = session.execute(
-                update(Design)
-                .where(Design.id == design_id, Design.status == "running",
-                       Design.lease_expires_at < now)
-                .values(status="failed", finished_at=now, lease_expires_at=None, stage="failed",
-                        error=f"the worker running this design died {attempts} times; "
-                        "it is not tried again")
-            )
-            (failed if done.rowcount else []).append(design_id)  # type: ignore[attr-defined]
+            done = session.execute(still_stale.values(
+                status=DesignStatus.FAILED, finished_at=now, lease_expires_at=None,
+                stage=DesignStatus.FAILED.value,
+                error=f"the worker running this design died {attempts} times; "
+                "it is not tried again"))
+            if _changed(done):
+                failed.append(design_id)
         else:
-            done = session.execute(
-                update(Design)
-                .where(Design.id == design_id, Design.status == "running",
-                       Design.lease_expires_at < now)
-                .values(status="queued", worker=None, lease_expires_at=None, stage="requeued",
-                        progress=0.0, sent_at=None)
-            )
-            (requeued if done.rowcount else []).append(design_id)  # type: ignore[attr-defined]
-    session.commit()
+            done = session.execute(still_stale.values(
+                status=QUEUED, worker=None, lease_expires_at=None, stage="requeued",
+                progress=0.0, sent_at=None))
+            if _changed(done):
+                requeued.append(design_id)
     return requeued, failed
 
 
@@ -292,24 +284,22 @@ def release(session: Session, *, workers: list[str]) -> int:
     """Put the running designs of stopped ``workers`` back in the queue (not an attempt)."""
     done = session.execute(
         update(Design)
-        .where(Design.status == "running", Design.worker.in_(workers))
-        .values(status="queued", worker=None, lease_expires_at=None, stage="requeued",
+        .where(Design.status == RUNNING, Design.worker.in_(workers))
+        .values(status=QUEUED, worker=None, lease_expires_at=None, stage="requeued",
                 progress=0.0, attempts=Design.attempts - 1, sent_at=None)
     )
-    session.commit()
-    return int(done.rowcount)  # type: ignore[attr-defined]
+    return _changed(done)
 
 
 def cancel_design(session: Session, design_id: str) -> bool:
     """Cancel a queued or running design; False if it had already finished."""
     done = session.execute(
         update(Design)
-        .where(Design.id == design_id, Design.status.in_(("queued", "running")))
-        .values(status="cancelled", cancel_requested=True, finished_at=utcnow(),
-                lease_expires_at=None, stage="cancelled")
+        .where(Design.id == design_id, Design.status.in_(ACTIVE))
+        .values(status=DesignStatus.CANCELLED, cancel_requested=True, finished_at=utcnow(),
+                lease_expires_at=None, stage=DesignStatus.CANCELLED.value)
     )
-    session.commit()
-    return done.rowcount == 1  # type: ignore[attr-defined]
+    return _changed(done) == 1
 
 
 def delete_finished(session: Session, design_id: str) -> bool:
@@ -317,9 +307,24 @@ def delete_finished(session: Session, design_id: str) -> bool:
     done = session.execute(
         delete(Design).where(Design.id == design_id, Design.status.in_(FINISHED))
     )
-    session.commit()
-    return done.rowcount == 1  # type: ignore[attr-defined]
+    return _changed(done) == 1
 
 
-def status_of(session: Session, design_id: str) -> str | None:
+def status_of(session: Session, design_id: str) -> DesignStatus | None:
     return session.scalar(select(Design.status).where(Design.id == design_id))
+
+
+class RunState(NamedTuple):
+    """What the supervisor needs of a design a worker runs."""
+
+    id: str
+    status: DesignStatus
+    started_at: datetime | None
+
+
+def run_states(session: Session, design_ids: list[str]) -> list[RunState]:
+    """Status and start time of these designs (those that still exist)."""
+    rows = session.execute(
+        select(Design.id, Design.status, Design.started_at).where(Design.id.in_(design_ids))
+    )
+    return [RunState(*row) for row in rows]

@@ -1,5 +1,11 @@
-"""Engine and sessions. SQLite runs in WAL mode with a busy timeout so that the
-service and its worker processes can share one file."""
+"""Engine, sessions and the unit of work. SQLite runs in WAL mode with a busy timeout so
+that the service and its worker processes can share one file.
+
+Each process builds one engine and one sessionmaker (``create_app``, each worker
+process, each CLI command) and hands the sessionmaker to what needs it. The
+transaction rule is in ``service.db.repo``; :func:`unit_of_work` is the one place
+that commits.
+"""
 
 from __future__ import annotations
 
@@ -34,12 +40,22 @@ def make_sessionmaker(engine: Engine) -> sessionmaker[Session]:
 
 
 @contextmanager
+def unit_of_work(session: Session) -> Iterator[Session]:
+    """Commit what the block did on ``session`` once, when it ends; roll back if it raises.
+
+    The session's transaction may have begun before the block (a route's session has
+    read the caller's key by then): those reads belong to the same unit.
+    """
+    try:
+        yield session
+        session.commit()
+    except BaseException:
+        session.rollback()
+        raise
+
+
+@contextmanager
 def session_scope(factory: sessionmaker[Session]) -> Iterator[Session]:
-    """A session committed on success and rolled back on error."""
-    with factory() as session:
-        try:
-            yield session
-            session.commit()
-        except BaseException:
-            session.rollback()
-            raise
+    """A new session whose block is one unit of work (committed once at its end)."""
+    with factory() as session, unit_of_work(session):
+        yield session

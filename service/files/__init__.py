@@ -18,6 +18,8 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from service.errors import ApiError
+
 
 @dataclass(frozen=True)
 class File:
@@ -35,8 +37,10 @@ Available = Callable[[dict[str, Any], dict[str, Any]], list[str]]
 """``available(problem_json, result_json) -> names`` of the files this design offers."""
 
 
-class FileUnavailable(LookupError):
+class FileUnavailable(ApiError):
     """The design has no such file (e.g. an infeasible pulley has no profile to draw)."""
+
+    status = 404
 
 
 FAMILIES: tuple[str, ...] = (

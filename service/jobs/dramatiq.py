@@ -10,6 +10,11 @@ Solver errors are stored as ``failed`` and never retried; only infrastructure er
 The service runs a reaper beside the broker: it requeues designs whose worker died
 (lease expired) and (re)sends queued designs whose message was never sent (Redis
 down when they were posted) or may have been lost (a Redis restart keeps nothing).
+
+Nothing is read from the environment at import: a :class:`DramatiqQueue` builds its
+broker and actor from the settings it is given, in the service (``create_app``) and
+in each worker process (:func:`boot_worker`, which ``equipoise worker`` names to the
+``dramatiq`` command and hands the settings it was started with).
 """
 
 from __future__ import annotations
@@ -20,7 +25,6 @@ import socket
 import sys
 import threading
 from collections.abc import Awaitable, Callable
-from functools import cache
 
 import dramatiq
 from dramatiq.brokers.redis import RedisBroker
@@ -32,12 +36,12 @@ from service.db import repo
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
 from service.jobs.run import run_design
-from service.settings import Settings, get_settings
+from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
 QUEUE_NAME = "equipoise"
-DONE_CHANNEL = f"{get_settings().redis_namespace}:done"
-"""Workers publish a design's id here when they finish it, to wake `?wait` requests."""
+SETTINGS_ENV = "_EQUIPOISE_WORKER_SETTINGS"
+"""How ``equipoise worker`` hands its settings (JSON) to the processes it execs."""
 
 
 def make_broker(settings: Settings) -> RedisBroker:
@@ -46,10 +50,6 @@ def make_broker(settings: Settings) -> RedisBroker:
     return RedisBroker(url=settings.redis_url, namespace=settings.redis_namespace,
                        heartbeat_timeout=int(settings.lease_s * 3000),
                        maintenance_chance=100_000, socket_timeout=5, socket_connect_timeout=5)
-
-
-broker = make_broker(get_settings())
-dramatiq.set_broker(broker)
 
 
 class _Preload(dramatiq.Middleware):
@@ -61,52 +61,54 @@ class _Preload(dramatiq.Middleware):
         registry()
 
 
-broker.add_middleware(_Preload())
-
-
-@cache
-def _factory(url: str) -> sessionmaker[Session]:
-    return make_sessionmaker(make_engine(url))
-
-
 def _retry_infrastructure(retries: int, exc: BaseException) -> bool:
     return isinstance(exc, DBAPIError) and retries < 10
 
 
-@dramatiq.actor(queue_name=QUEUE_NAME, max_retries=10, min_backoff=500, max_backoff=30_000,
-                retry_when=_retry_infrastructure,
-                time_limit=int(get_settings().time_limit_s * 1000))
-def solve_design(design_id: str) -> None:
-    """Claim, solve and store one design (a no-op if it is not queued any more)."""
-    settings = get_settings()
-    factory = _factory(settings.database_url)
-    name = f"{socket.gethostname()}:{os.getpid()}:{threading.get_ident()}"
-    with session_scope(factory) as s:
-        if not repo.claim_design(s, design_id, worker=name, lease_s=settings.lease_s):
-            return
-    try:
-        run_design(factory, design_id, worker=name, lease_s=settings.lease_s)
-    except TimeLimitExceeded:
-        with session_scope(factory) as s:
-            repo.fail_running(s, design_id, error=f"time limit exceeded: still running after "
-                              f"{settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)")
-    try:
-        broker.client.publish(DONE_CHANNEL, design_id)
-    except Exception:  # waiters also poll the database; a lost wake-up only delays them
-        log.debug("could not publish the end of %s", design_id)
-
-
 class DramatiqQueue:
-    """The service's side: send ids, reap expired leases, resend what Redis lost."""
+    """The broker and the ``solve_design`` actor for one set of settings.
 
-    def __init__(self, settings: Settings) -> None:
+    The service sends ids with it, reaps expired leases and resends what Redis lost;
+    a worker process runs its actor.
+    """
+
+    def __init__(self, settings: Settings, factory: sessionmaker[Session]) -> None:
         self.settings = settings
-        self.factory = make_sessionmaker(make_engine(settings.database_url))
+        self.factory = factory
+        self.broker = make_broker(settings)
+        self.done_channel = f"{settings.redis_namespace}:done"
+        """Workers publish a design's id here when they finish it, to wake `?wait` requests."""
+        self.solve_design = dramatiq.actor(
+            actor_name="solve_design", broker=self.broker, queue_name=QUEUE_NAME,
+            max_retries=10, min_backoff=500, max_backoff=30_000,
+            retry_when=_retry_infrastructure, time_limit=int(settings.time_limit_s * 1000),
+        )(self._solve)
         self.waiters = Waiters(poll_s=0.5)
         self._stop = threading.Event()
         self._reaper: threading.Thread | None = None
         self._redis_ok = True
 
+    # -- the worker's side ----------------------------------------------------------------
+    def _solve(self, design_id: str) -> None:
+        """Claim, solve and store one design (a no-op if it is not queued any more)."""
+        settings = self.settings
+        name = f"{socket.gethostname()}:{os.getpid()}:{threading.get_ident()}"
+        with session_scope(self.factory) as s:
+            claimed = repo.claim_design(s, design_id, worker=name, lease_s=settings.lease_s)
+        if not claimed:
+            return
+        try:
+            run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s)
+        except TimeLimitExceeded:
+            with session_scope(self.factory) as s:
+                repo.fail_running(s, design_id, error=f"time limit exceeded: still running "
+                                  f"after {settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)")
+        try:
+            self.broker.client.publish(self.done_channel, design_id)
+        except Exception:  # waiters also poll the database; a lost wake-up only delays them
+            log.debug("could not publish the end of %s", design_id)
+
+    # -- the service's side (JobQueue) ----------------------------------------------------
     def start(self) -> None:
         self._reaper = threading.Thread(target=self._reap, name="reaper", daemon=True)
         self._reaper.start()
@@ -116,8 +118,8 @@ class DramatiqQueue:
         """Wake waiters when a worker publishes that it finished a design."""
         while not self._stop.is_set():
             try:
-                pubsub = broker.client.pubsub(ignore_subscribe_messages=True)
-                pubsub.subscribe(DONE_CHANNEL)
+                pubsub = self.broker.client.pubsub(ignore_subscribe_messages=True)
+                pubsub.subscribe(self.done_channel)
                 while not self._stop.is_set():
                     message = pubsub.get_message(timeout=1.0)
                     if message is not None:
@@ -139,7 +141,7 @@ class DramatiqQueue:
     def _send(self, design_ids: list[str]) -> bool:
         try:
             for design_id in design_ids:
-                solve_design.send(design_id)
+                self.solve_design.send(design_id)
         except Exception as exc:  # redis.ConnectionError, TimeoutError, ...
             self._redis_ok = False
             log.debug("send failed: %s", exc)
@@ -156,7 +158,7 @@ class DramatiqQueue:
 
     def healthy(self) -> bool:
         try:
-            broker.client.ping()
+            self.broker.client.ping()
             self._redis_ok = True
         except Exception:
             self._redis_ok = False
@@ -179,13 +181,26 @@ class DramatiqQueue:
                 log.exception("reaper step failed")
 
 
+def boot_worker() -> None:
+    """Set up one Dramatiq worker process: the ``dramatiq`` command calls this by name.
+
+    The settings are those ``equipoise worker`` was started with (:func:`run_workers`
+    passes them on); the process makes its engine and sessionmaker here, once.
+    """
+    raw = os.environ.get(SETTINGS_ENV)
+    settings = Settings.model_validate_json(raw) if raw else Settings()
+    queue = DramatiqQueue(settings, make_sessionmaker(make_engine(settings.database_url)))
+    queue.broker.add_middleware(_Preload())
+    dramatiq.set_broker(queue.broker)
+
+
 def run_workers(settings: Settings, *, processes: int) -> None:
     """``equipoise worker``: Dramatiq worker processes, one design at a time each."""
-    cmd = [sys.executable, "-m", "dramatiq", "service.jobs.dramatiq", "--processes",
+    cmd = [sys.executable, "-m", "dramatiq", f"{__name__}:boot_worker", "--processes",
            str(processes), "--threads", "1", "--queues", QUEUE_NAME]
     print(f"equipoise: {processes} worker process(es) on {settings.redis_url}, database "
           f"{settings.database_url.split('@')[-1]}", file=sys.stderr)
-    os.environ.setdefault("EQUIPOISE_QUEUE", "dramatiq")
+    os.environ[SETTINGS_ENV] = settings.model_dump_json()
     sys.stdout.flush()
     sys.stderr.flush()
     os.execv(sys.executable, cmd)  # the worker is this process: signals reach dramatiq itself

@@ -11,17 +11,19 @@ import threading
 from collections.abc import Awaitable, Callable
 from concurrent.futures import ThreadPoolExecutor
 
+from sqlalchemy.orm import Session, sessionmaker
+
 from service.db import repo
-from service.db.session import make_engine, make_sessionmaker, session_scope
+from service.db.session import session_scope
 from service.jobs.queue import Waiters
 from service.jobs.run import run_design
 from service.settings import Settings
 
 
 class InlineQueue:
-    def __init__(self, settings: Settings) -> None:
+    def __init__(self, settings: Settings, factory: sessionmaker[Session]) -> None:
         self.settings = settings
-        self.factory = make_sessionmaker(make_engine(settings.database_url))
+        self.factory = factory
         self.waiters = Waiters(poll_s=0.2)
         self._pool: ThreadPoolExecutor | None = None
         self._name = f"inline:{id(self)}"
@@ -47,9 +49,10 @@ class InlineQueue:
     def _run(self, design_id: str) -> None:
         try:
             with session_scope(self.factory) as s:
-                if not repo.claim_design(s, design_id, worker=self._name,
-                                         lease_s=self.settings.lease_s):
-                    return
+                claimed = repo.claim_design(s, design_id, worker=self._name,
+                                            lease_s=self.settings.lease_s)
+            if not claimed:
+                return
             run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s)
         finally:
             self.waiters.notify(design_id)

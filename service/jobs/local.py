@@ -22,11 +22,11 @@ from datetime import timedelta
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-from sqlalchemy import select, update
+from sqlalchemy.orm import Session, sessionmaker
 
+from schemas.designs import DesignStatus
 from service.db import repo
 from service.db.base import utcnow
-from service.db.models import Design
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
 from service.jobs.run import run_design
@@ -39,7 +39,7 @@ _ID_BYTES = 40
 
 def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current: Any,
                  ready: Any, parent_pid: int) -> None:
-    """Body of one worker process."""
+    """Body of one worker process (its engine and sessionmaker are made here, once)."""
     settings = Settings.model_validate_json(settings_json)
     factory = make_sessionmaker(make_engine(settings.database_url))
     from solvers.registry import registry
@@ -90,9 +90,9 @@ class _Slot:
 class LocalQueue:
     """Worker processes on this machine; see the module docstring."""
 
-    def __init__(self, settings: Settings) -> None:
+    def __init__(self, settings: Settings, factory: sessionmaker[Session]) -> None:
         self.settings = settings
-        self.factory = make_sessionmaker(make_engine(settings.database_url))
+        self.factory = factory
         self.waiters = Waiters()
         self._hints: Any = _CTX.Queue()
         self._done: Any = _CTX.Queue()
@@ -208,12 +208,7 @@ class LocalQueue:
         if not design_id:
             return
         with session_scope(self.factory) as s:
-            s.execute(
-                update(Design)
-                .where(Design.id == design_id, Design.status == "running",
-                       Design.worker == self._name(slot))
-                .values(lease_expires_at=utcnow() - timedelta(seconds=1))
-            )
+            repo.expire_lease(s, design_id, worker=self._name(slot))
 
     def _drain_done(self, timeout: float) -> None:
         try:
@@ -232,18 +227,14 @@ class LocalQueue:
         if not running:
             return
         with self.factory() as s:
-            rows = s.execute(
-                select(Design.id, Design.status, Design.started_at).where(
-                    Design.id.in_(list(running))
-                )
-            ).all()
+            rows = repo.run_states(s, list(running))
         limit = timedelta(seconds=self.settings.time_limit_s)
         for design_id, status, started_at in rows:
             slot = running[design_id]
-            if status == "cancelled":  # while it ran: stop the work
+            if status == DesignStatus.CANCELLED:  # while it ran: stop the work
                 self._restart(slot, reason=f"design {design_id} was cancelled")
                 self.waiters.notify(design_id)
-            elif status != "running":
+            elif status != DesignStatus.RUNNING:
                 continue  # the worker stored the outcome and is about to clear `current`
             elif started_at is not None and utcnow() - started_at > limit:
                 with session_scope(self.factory) as s:

@@ -2,7 +2,11 @@
 
 The route commits the design row first and only then calls ``enqueue(id)``; the row,
 not the message, is the source of truth, so a lost message delays a design (workers
-also poll for queued rows) but never loses it.
+also poll for queued rows) but never loses it. That is also why ``enqueue`` never
+refuses: with the broker down the design waits, committed, and is sent later.
+
+A backend is built with the process's sessionmaker (``create_app`` makes it) and
+commits each of its steps as one unit of work (``session_scope``).
 """
 
 from __future__ import annotations
@@ -35,10 +39,6 @@ class JobQueue(Protocol):
     async def wait(self, design_id: str, timeout: float,
                    finished: Callable[[], Awaitable[bool]]) -> None:
         """Return when the design finished or ``timeout`` passed."""
-
-
-class QueueUnavailable(RuntimeError):
-    """The queue cannot take the design now (e.g. its broker is unreachable)."""
 
 
 class Waiters:

@@ -15,8 +15,8 @@ from dataclasses import dataclass, field
 from pydantic import ValidationError
 from sqlalchemy.orm import Session, sessionmaker
 
+from schemas.designs import DesignStatus
 from service.db import repo
-from service.db.models import Design
 from service.db.session import session_scope
 from solvers.errors import SolverInputError
 from solvers.registry import get_solver
@@ -65,7 +65,7 @@ class _Heartbeat:
 
 
 def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
-               lease_s: float) -> str | None:
+               lease_s: float) -> DesignStatus | None:
     """Solve a design that ``worker`` has claimed, and store the outcome.
 
     Returns the final status, or None when the design was no longer ours to finish
@@ -73,12 +73,12 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
     a crash becomes a ``failed`` design with a readable reason.
     """
     with factory() as s:
-        design = s.get(Design, design_id)
-        if design is None or design.status != "running" or design.worker != worker:
+        design = repo.held_design(s, design_id, worker=worker)
+        if design is None:
             return None
         problem_type, problem_json = design.type, design.problem
 
-    status, result, error = "failed", None, None
+    status, result, error = DesignStatus.FAILED, None, None
     t0 = time.perf_counter()
     with _Heartbeat(factory, design_id, worker, lease_s) as beat:
         try:
@@ -86,7 +86,7 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
             problem = solver.problem.model_validate(problem_json)
             outcome = solver.run(problem, progress=beat.progress)
             result = solver.result.model_validate(outcome).model_dump(mode="json")
-            status = "succeeded"
+            status = DesignStatus.SUCCEEDED
         except KeyError:
             error = f"no solver is registered for problem type {problem_type!r}"
         except SolverInputError as exc:

@@ -10,10 +10,9 @@ from fastapi import APIRouter, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
-from schemas.designs import DesignPublic, DesignsPage, ProblemDetail, Status
+from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
 from service import designs
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
-from service.db import repo
 
 ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": ProblemDetail, "content": {"application/problem+json": {}}}
@@ -59,7 +58,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
             request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
             problem=request_body.problem, idempotency_key=idempotency_key,
             wait=min(wait or 0.0, settings.max_wait_s))
-        done = design.status in ("succeeded", "failed", "cancelled")
+        done = design.status.finished
         headers = {"Location": design.links.self}
         if not done:
             headers["Retry-After"] = "1"
@@ -77,13 +76,14 @@ def build_router(design_create: type[Any]) -> APIRouter:
         settings: SettingsDep,
         type: Annotated[str | None,
                         Query(max_length=64, description="Only this problem type.")] = None,
-        status: Annotated[Status | None, Query(description="Only designs in this status.")] = None,
+        status: Annotated[DesignStatus | None,
+                          Query(description="Only designs in this status.")] = None,
         limit: Annotated[int, Query(ge=1, le=1000, description="Page size.")] = 20,
         cursor: Annotated[str | None, Query(max_length=500, description=
                           "`next_cursor` of the previous page.")] = None,
     ) -> DesignsPage:
         """The caller's designs, newest first."""
-        rows, next_cursor = repo.list_designs(
+        rows, next_cursor = designs.listing(
             session, owner=key, limit=min(limit, settings.page_size_max), cursor=cursor,
             problem_type=type, status=status)
         return DesignsPage(data=[designs.summary(d) for d in rows], count=len(rows),
@@ -101,7 +101,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
     def delete_design(design: OwnedDesign, session: SessionDep, key: CurrentKey,
                       queue: QueueDep) -> Response:
         """Cancel a queued or running design (200, with it), or delete a finished one (204)."""
-        _outcome, cancelled = designs.remove(session, design.id, key)
+        cancelled = designs.remove(session, design.id, key)
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)
