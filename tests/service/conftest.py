@@ -1,21 +1,17 @@
 """Fixtures: a temporary SQLite database migrated to head, the app with an inline queue
-(so ``POST ?wait`` finishes in-process), a client whose lifespan runs, and factories."""
+(so ``POST ?wait`` finishes in-process) and a client whose lifespan runs. Helpers the
+tests import are in ``tests.helpers.service``."""
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
 
 from service.main import create_app
 from service.settings import Settings
-from tests import contract
-
-CONTRACT = contract.EXAMPLES
-contract_examples = contract.examples
 
 
 @pytest.fixture
@@ -28,15 +24,3 @@ def settings(tmp_path: Path) -> Settings:
 def client(settings: Settings) -> Iterator[TestClient]:
     with TestClient(create_app(settings)) as c:
         yield c
-
-
-def make_design(client: TestClient, problem: dict[str, Any] | None = None, *,
-                wait: float | None = 10, name: str = "test", headers: dict[str, str] | None = None,
-                ) -> dict[str, Any]:
-    """Post a design (a quick sleep by default) and return the response body."""
-    body = {"name": name, "problem": problem or {"type": "test_sleep"}}
-    url = "/v1/designs" + (f"?wait={wait}" if wait else "")
-    r = client.post(url, json=body, headers=headers or {})
-    assert r.status_code in (201, 202), r.text
-    data: dict[str, Any] = r.json()
-    return data

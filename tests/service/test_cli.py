@@ -11,7 +11,7 @@ import pytest
 from fastapi.testclient import TestClient
 
 from solvers.registry import registry
-from tests.service.conftest import CONTRACT, contract_examples
+from tests.helpers.service import CONTRACT, contract_examples
 
 
 def equipoise(*args: str, stdin: str | None = None, timeout: float = 120

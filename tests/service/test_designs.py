@@ -10,7 +10,7 @@ from fastapi.testclient import TestClient
 
 from service.db.models import Design
 from solvers.registry import registry
-from tests.service.conftest import contract_examples, make_design
+from tests.helpers.service import contract_examples, make_design
 
 
 def _poll(client: TestClient, design_id: str, *, until: tuple[str, ...], timeout: float = 10

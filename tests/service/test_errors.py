@@ -10,7 +10,7 @@ from typing import Any
 import pytest
 from fastapi.testclient import TestClient
 
-from tests.service.conftest import contract_examples
+from tests.helpers.service import contract_examples
 
 PULLEY = contract_examples()["pulley-endo2010-inverted.json"]
 

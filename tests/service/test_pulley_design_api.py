@@ -6,7 +6,7 @@ from typing import Any
 
 from fastapi.testclient import TestClient
 
-from tests.service.conftest import make_design
+from tests.helpers.service import make_design
 from tests.solvers.pulley.conftest import SPRING
 
 PROBLEM: dict[str, Any] = {"type": "pulley_design",
