@@ -135,7 +135,7 @@ class LocalQueue:
     def cancel(self, design_id: str) -> None:
         for slot in self._slots:
             if slot.current.value.decode() == design_id:
-                self._restart(slot, reason="cancelled")
+                self._restart(slot, reason=f"design {design_id} was cancelled")
 
     def healthy(self) -> bool:
         """The supervisor runs and a worker has been ready: designs posted now will run.
