@@ -7,7 +7,7 @@ from typing import Any
 from fastapi.testclient import TestClient
 
 from tests.helpers.pulley import SPRING
-from tests.service.conftest import make_design
+from tests.helpers.service import make_design
 
 PROBLEM: dict[str, Any] = {"type": "pulley_design",
                            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
