@@ -17,7 +17,7 @@ import pytest
 
 from solvers.registry import registry
 from tests import contract
-from tests.service.page.conftest import Browsing, shots_dir
+from tests.helpers.page import Browsing, shots_dir
 from tests.service.servers import Server
 
 pytestmark = [pytest.mark.slow, pytest.mark.browser]
