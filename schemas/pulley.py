@@ -30,6 +30,7 @@ from schemas.common import (
     ResultBase,
     Vec2,
 )
+from schemas.pulley_part import PulleyPart
 
 MAX_POINTS = 100_000
 """Largest number of pitch-curve points a request may ask for."""
@@ -235,6 +236,11 @@ class _PulleySettings(Model):
     tolerance: float = Field(
         default=1e-3, gt=0, le=1,
         description="Largest verified residual torque accepted, as a fraction of max |tau| [-].",
+    )
+    part: PulleyPart = Field(
+        default_factory=PulleyPart,
+        description="Bore, plate thickness and cable fixing of the files (profile.dxf, "
+        "profile.step); the design does not depend on them.",
     )
 
 

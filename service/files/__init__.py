@@ -4,8 +4,10 @@ A solver family adds its files by listing a module in :data:`FAMILIES`; that mod
 defines ``FILES: dict[str, dict[str, Renderer]]``, problem type -> file name -> renderer.
 Writers are pure: (problem, result) in, bytes out. Where a design of a type may lack
 some of its files (an infeasible pulley has no profile), the module also defines
-``AVAILABLE: dict[str, Available]``: which names a design offers, judged from its
-stored JSON so that listing them costs no parsing.
+``AVAILABLE: dict[str, Available]``: for the module's own files of that type, which a
+design lacks and why, judged from its stored JSON so that listing them costs no parsing.
+Each module answers only for its own files, so two modules adding files to one type
+(``springs.svg`` and ``mechanism.xml`` of a planar arm) never overrule each other.
 """
 
 from __future__ import annotations
@@ -31,8 +33,19 @@ Renderer = Callable[[BaseModel, BaseModel], File]
 """``renderer(problem, result) -> File``; :class:`FileUnavailable` if the design has none."""
 
 
-Available = Callable[[dict[str, Any], dict[str, Any]], list[str]]
-"""``available(problem_json, result_json) -> names`` of the files this design offers."""
+Available = Callable[[dict[str, Any], dict[str, Any]], dict[str, str]]
+"""``available(problem_json, result_json) -> {name: why not}`` for the module's files this
+design lacks; a name it leaves out is offered."""
+
+
+MEDIA_TYPES: dict[str, str] = {
+    ".svg": "image/svg+xml",
+    ".dxf": "image/vnd.dxf",
+    ".csv": "text/csv",
+    ".step": "model/step",
+    ".xml": "application/xml",
+}
+"""File suffix -> media type: the writers use these, and the files route declares them."""
 
 
 class FileUnavailable(LookupError):
@@ -45,6 +58,7 @@ FAMILIES: tuple[str, ...] = (
     "service.files.planar",
     "service.files.fit",
     "service.files.spherical",
+    "service.files.mechanism",
 )
 
 
@@ -63,22 +77,31 @@ def renderers() -> dict[str, dict[str, Renderer]]:
     return found
 
 
-@cache
-def _available() -> dict[str, Available]:
-    found: dict[str, Available] = {}
+def _verdicts(problem_type: str, problem: dict[str, Any] | None,
+              result: dict[str, Any] | None) -> dict[str, str | None]:
+    """Every file name of ``problem_type`` -> None (offered) or why this design lacks it."""
+    out: dict[str, str | None] = {}
     for module in _modules():
-        found.update(getattr(module, "AVAILABLE", {}))
-    return found
+        names = module.FILES.get(problem_type, {})
+        check = getattr(module, "AVAILABLE", {}).get(problem_type)
+        missing = check(problem, result) if check and problem is not None and result is not None \
+            else {}
+        for name in names:
+            out[name] = missing.get(name)
+    return out
 
 
 def file_names(problem_type: str, problem: dict[str, Any] | None = None,
                result: dict[str, Any] | None = None) -> list[str]:
     """The file names a design of ``problem_type`` offers (given its JSON: this design's)."""
-    names = set(renderers().get(problem_type, {}))
-    check = _available().get(problem_type)
-    if check is not None and problem is not None and result is not None:
-        names &= set(check(problem, result))
-    return sorted(names)
+    return sorted(n for n, why in _verdicts(problem_type, problem, result).items() if why is None)
+
+
+def missing_files(problem_type: str, problem: dict[str, Any],
+                  result: dict[str, Any]) -> dict[str, str]:
+    """The files designs of this type can have that this one lacks, each with the reason."""
+    return {n: why for n, why in sorted(_verdicts(problem_type, problem, result).items())
+            if why is not None}
 
 
 def render(problem_type: str, name: str, problem: BaseModel, result: BaseModel) -> File:

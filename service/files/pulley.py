@@ -1,22 +1,25 @@
-"""Files of a pulley design: profile.svg, profile.dxf (mm), profile.csv, torque.svg.
+"""Files of a pulley design: profile.svg, profile.dxf (mm), profile.step, profile.csv,
+torque.svg.
 
-A five-bar design offers the same files per joint that has a pulley, named
-``joint1-profile.svg`` and so on. The torque plot recomputes the spring torque by
-the independent statics simulation, so what it shows is what was verified.
+``profile.dxf`` is the plate to cut (:mod:`service.files.plate`, :mod:`service.files.dxf`),
+``profile.step`` the same plate as a solid with its cable groove (:mod:`service.files.step`,
+with the ``cad`` extra). A five-bar design offers the same files per joint that has a
+pulley, named ``joint1-profile.svg`` and so on. The torque plot recomputes the spring
+torque by the independent statics simulation, so what it shows is what was verified.
 """
 
 from __future__ import annotations
 
-import io
 from typing import Any
 
-import ezdxf
 import numpy as np
-from ezdxf import units
 from pydantic import BaseModel
 
 from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
-from service.files import Available, File, FileUnavailable, Renderer
+from schemas.pulley_part import PulleyPart
+from service.files import MEDIA_TYPES, Available, File, FileUnavailable, Renderer, step
+from service.files.dxf import plate_dxf
+from service.files.plate import Plate, PlateError, plate_of
 from service.files.plot import figure, svg
 from solvers.pulley import statics
 from solvers.pulley.design import setup_of
@@ -66,42 +69,88 @@ def profile_svg(problem: BaseModel, result: BaseModel) -> File:
     return svg(fig)
 
 
-def profile_dxf(problem: BaseModel, result: BaseModel) -> File:
-    """Pitch and surface curves as fine polylines in millimetres, layers PITCH, SURFACE, PIVOT."""
+def _plate_of_json(problem: dict[str, Any], result: dict[str, Any]) -> Plate:
+    """The plate of a design given as JSON (the request's ``part``, the result's curves)."""
+    return plate_of(
+        surface_m=result.get("surface_curve") or result["pitch_curve"],
+        pitch_m=result["pitch_curve"],
+        moment_arm_m=(result.get("samples") or {}).get("moment_arm") or [],
+        cable_ccw=result.get("cable_torque") != "clockwise",
+        part=PulleyPart.model_validate(problem.get("part") or {}),
+        cable_thickness_m=float(problem.get("cable_thickness") or 0.0),
+        anchor_m=(result["anchor"]["x"], result["anchor"]["y"]))
+
+
+def plate(problem: BaseModel, result: BaseModel) -> Plate:
+    """The plate to cut for a pulley design; :class:`FileUnavailable` says why there is none."""
     res = _pulley(result)
-    doc = ezdxf.new("R2010", setup=True)
-    doc.units = units.MM
-    doc.header["$INSUNITS"] = units.MM
-    doc.header["$MEASUREMENT"] = 1
-    for name, color in (("PITCH", 5), ("SURFACE", 1), ("PIVOT", 7)):
-        doc.layers.add(name, color=color)
-    msp = doc.modelspace()
-    msp.add_lwpolyline((np.array(res.pitch_curve) * 1e3).tolist(), dxfattribs={"layer": "PITCH"})
-    msp.add_lwpolyline((np.array(res.surface_curve) * 1e3).tolist(),
-                       dxfattribs={"layer": "SURFACE"})
-    msp.add_circle((0.0, 0.0), radius=1.0, dxfattribs={"layer": "PIVOT"})
-    msp.add_point((0.0, 0.0), dxfattribs={"layer": "PIVOT"})
-    buf = io.StringIO()
-    doc.write(buf)
-    return File(buf.getvalue().encode(), "image/vnd.dxf")
+    assert isinstance(problem, PulleyProblem)
+    try:
+        return plate_of(surface_m=res.surface_curve or res.pitch_curve, pitch_m=res.pitch_curve,
+                        moment_arm_m=res.samples.moment_arm,
+                        cable_ccw=res.cable_torque != "clockwise", part=problem.part,
+                        cable_thickness_m=problem.cable_thickness,
+                        anchor_m=(res.anchor.x, res.anchor.y))
+    except PlateError as exc:
+        raise FileUnavailable(f"no plate: {exc}") from exc
+
+
+def plate_notes(problem: PulleyProblem, plate: Plate) -> list[str]:
+    """What a builder must know that the drawing does not show."""
+    bore = f"BORE {2 * plate.bore_radius:g} mm"
+    if plate.bore_chosen:
+        bore += f" (chosen: the cable passes {plate.clearance:.3g} mm from the pivot)"
+    notes = [bore, f"PLATE {plate.thickness:g} mm thick, units mm, pulley frame (= base frame "
+             "at theta = 0)"]
+    if problem.cable_thickness > 0:
+        notes.append(f"OUTLINE = surface curve for a {plate.cable:g} mm cable; PITCH = its centre")
+    else:
+        notes.append("cable thickness 0: OUTLINE = PITCH (the cable's centre line)")
+    return notes
+
+
+def profile_dxf(problem: BaseModel, result: BaseModel) -> File:
+    """The plate to cut, in millimetres, on named layers (see :mod:`service.files.dxf`)."""
+    p = plate(problem, result)
+    assert isinstance(problem, PulleyProblem)
+    return plate_dxf(p, plate_notes(problem, p))
+
+
+def profile_step(problem: BaseModel, result: BaseModel) -> File:
+    """The plate extruded to ``part.thickness`` with its bore, fixing hole and cable groove."""
+    p = plate(problem, result)
+    why = step.unavailable(p)
+    if why is not None:
+        raise FileUnavailable(why)
+    return step.plate_step(p)
 
 
 def profile_csv(problem: BaseModel, result: BaseModel) -> File:
-    """One row per pitch point: theta, x, y, r, F, extension, torque (units in the header)."""
+    """One row per pitch point, lengths in millimetres as in the DXF and SVG (units in the
+    header): theta, pitch x, y, the surface curve's x, y when the cable has thickness, r,
+    force, extension, torque."""
     res = _pulley(result)
     s = res.samples
-    pts = np.array(res.pitch_curve)
+    pts = np.array(res.pitch_curve) * 1e3
     n = len(pts)
     theta = np.array(s.theta_deg)
-    cols = [np.array(s.moment_arm), np.array(s.force), np.array(s.extension), np.array(s.torque)]
+    cols = [np.array(s.moment_arm) * 1e3, np.array(s.force), np.array(s.extension) * 1e3,
+            np.array(s.torque)]
     if len(theta) != n:  # endo2010: vertex C_i is used between theta_{i-1} and theta_i
         theta = theta[1:]
         cols = [c[1:] for c in cols]
-    lines = ["theta_deg,x_m,y_m,r_m,force_N,extension_m,torque_Nm"]
-    for i in range(n):
-        lines.append(",".join(f"{v:.10g}" for v in (theta[i], pts[i, 0], pts[i, 1], cols[0][i],
-                                                     cols[1][i], cols[2][i], cols[3][i])))
-    return File(("\n".join(lines) + "\n").encode(), "text/csv")
+    head = ["theta_deg", "x_mm", "y_mm"]
+    table = [theta, pts[:, 0], pts[:, 1]]
+    thick = isinstance(problem, PulleyProblem) and problem.cable_thickness > 0
+    if thick and len(res.surface_curve) == n:
+        surf = np.array(res.surface_curve) * 1e3
+        head += ["surface_x_mm", "surface_y_mm"]
+        table += [surf[:, 0], surf[:, 1]]
+    head += ["r_mm", "force_N", "extension_mm", "torque_Nm"]
+    table += cols
+    rows = np.column_stack(table)
+    lines = [",".join(head)] + [",".join(f"{v:.10g}" for v in row) for row in rows]
+    return File(("\n".join(lines) + "\n").encode(), MEDIA_TYPES[".csv"])
 
 
 def torque_svg(problem: BaseModel, result: BaseModel) -> File:
@@ -135,6 +184,7 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
 PULLEY_FILES: dict[str, Renderer] = {
     "profile.svg": profile_svg,
     "profile.dxf": profile_dxf,
+    "profile.step": profile_step,
     "profile.csv": profile_csv,
     "torque.svg": torque_svg,
 }
@@ -166,18 +216,31 @@ FILES: dict[str, dict[str, Renderer]] = {
 }
 
 
-def _pulley_available(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
-    return list(PULLEY_FILES) if result.get("pitch_curve") else []
+def pulley_missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    """The pulley files a design (as JSON) lacks, and why."""
+    if not result.get("pitch_curve"):
+        return dict.fromkeys(PULLEY_FILES, "this design has no pulley profile (infeasible at "
+                             "its boundary)")
+    try:
+        p = _plate_of_json(problem, result)
+    except PlateError as exc:
+        return dict.fromkeys(("profile.dxf", "profile.step"), f"no plate: {exc}")
+    why = step.unavailable(p)
+    return {} if why is None else {"profile.step": why}
 
 
-def _five_bar_available(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
-    names = []
-    for j, joint in enumerate(result.get("joints") or []):
-        pulley = joint.get("pulley") or {}
-        if pulley.get("pitch_curve") and j < 2:
-            names += [f"joint{j + 1}-{name}" for name in PULLEY_FILES]
-    return names
+def _five_bar_available(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    missing = {}
+    specs = problem.get("pulleys") or []
+    for j in range(2):
+        joints = result.get("joints") or []
+        pulley = (joints[j].get("pulley") if j < len(joints) else None) or {}
+        spec = specs[j] if j < len(specs) else None
+        lacking = (pulley_missing(spec, pulley) if pulley.get("pitch_curve") and spec
+                   else dict.fromkeys(PULLEY_FILES, f"joint {j + 1} has no pulley"))
+        missing.update({f"joint{j + 1}-{name}": why for name, why in lacking.items()})
+    return missing
 
 
-AVAILABLE: dict[str, Available] = {"pulley": _pulley_available, "five_bar": _five_bar_available}
-"""Which files a stored design offers, judged from its JSON (no profile, no files)."""
+AVAILABLE: dict[str, Available] = {"pulley": pulley_missing, "five_bar": _five_bar_available}
+"""Which files a stored design lacks and why, judged from its JSON (no profile, no files)."""

@@ -15,7 +15,7 @@ from pydantic import BaseModel
 from schemas.pulley_design import PulleyDesignResult
 from service.files import Available, File, FileUnavailable, Renderer
 from service.files.plot import figure, svg
-from service.files.pulley import PULLEY_FILES
+from service.files.pulley import PULLEY_FILES, pulley_missing
 
 
 def _result(result: BaseModel) -> PulleyDesignResult:
@@ -64,14 +64,17 @@ FILES: dict[str, dict[str, Renderer]] = {
 }
 
 
-def _available(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
-    names = []
-    if any((row or {}).get("width_deg", 0) > 0 for row in result.get("tradeoff") or []):
-        names.append("tradeoff.svg")
+def _available(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    missing = {}
+    if not any((row or {}).get("width_deg", 0) > 0 for row in result.get("tradeoff") or []):
+        missing["tradeoff.svg"] = "no feasible design: the trade-off table is empty"
     design = result.get("design") or {}
-    if design.get("pitch_curve") and result.get("design_problem"):
-        names += list(PULLEY_FILES)
-    return names
+    design_problem = result.get("design_problem")
+    if design.get("pitch_curve") and design_problem:
+        missing.update(pulley_missing(design_problem, design))
+    else:
+        missing.update(dict.fromkeys(PULLEY_FILES, "no exact pulley profile was found"))
+    return missing
 
 
 AVAILABLE: dict[str, Available] = {"pulley_design": _available}

@@ -139,12 +139,12 @@ def points_svg(problem: BaseModel, result: BaseModel) -> File:
     return svg(fig)
 
 
-def _substitution_files(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
-    return ["points.svg"] if result.get("points") else []
+def _substitution_files(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    return {} if result.get("points") else {"points.svg": "the substitution failed (see reason)"}
 
 
-def _composition_files(problem: dict[str, Any], result: dict[str, Any]) -> list[str]:
-    return ["springs.svg"] if result.get("units") else []
+def _composition_files(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    return {} if result.get("units") else {"springs.svg": "no unit was balanced"}
 
 
 FILES = {

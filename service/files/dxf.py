@@ -1,0 +1,111 @@
+"""profile.dxf: the pulley plate in millimetres, one named layer per kind of line.
+
+Layers: OUTLINE (the closed cutting contour: the surface curve as a SPLINE through its
+points, the closing tangents as LINEs and the hub's ARC), OUTLINE_POLYLINE (the same
+contour as one closed LWPOLYLINE, for tools that want polylines), BORE (the shaft hole),
+CABLE_FIX (the fixing hole or slot and a point at the end of the cable's wrap), PITCH (the
+cable's centre line as a SPLINE) and PITCH_POLYLINE, ANCHOR (the spring's fixed point at
+theta = 0 and the line from the pivot to it) and REFERENCE (the pivot, the arm's
+direction at theta = 0, the hub circle and notes). Nothing is drawn on layer 0.
+"""
+
+from __future__ import annotations
+
+import io
+from collections.abc import Sequence
+
+import ezdxf
+import numpy as np
+from ezdxf import units
+from ezdxf.enums import TextEntityAlignment
+from ezdxf.math import fit_points_to_cad_cv
+
+from service.files import MEDIA_TYPES, File
+from service.files.plate import Arc, Plate
+
+LAYERS: dict[str, int] = {  # name -> AutoCAD colour index
+    "OUTLINE": 7,
+    "OUTLINE_POLYLINE": 8,
+    "BORE": 1,
+    "CABLE_FIX": 6,
+    "PITCH": 5,
+    "PITCH_POLYLINE": 4,
+    "ANCHOR": 3,
+    "REFERENCE": 9,
+}
+
+
+def _spline(msp: ezdxf.layouts.Modelspace, points: np.ndarray, layer: str) -> None:
+    """A SPLINE through ``points`` carrying both its fit points and the control points of
+    the interpolation CAD programs use, so readers of either kind get the same curve."""
+    fit = [(float(x), float(y), 0.0) for x, y in points]
+    spline = msp.add_spline(fit, dxfattribs={"layer": layer})
+    spline.apply_construction_tool(fit_points_to_cad_cv(fit))
+    spline.fit_points = fit  # type: ignore[assignment]
+
+
+def _slot(msp: ezdxf.layouts.Modelspace, plate: Plate) -> None:
+    fix = plate.fix
+    attribs = {"layer": "CABLE_FIX"}
+    if fix.slot is None:
+        msp.add_circle(fix.centre, fix.radius, dxfattribs=attribs)
+        return
+    a, b = np.array(fix.slot[0]), np.array(fix.slot[1])
+    d = (b - a) / np.hypot(*(b - a))
+    n = np.array([-d[1], d[0]]) * fix.radius
+    ang = float(np.degrees(np.arctan2(d[1], d[0])))
+    msp.add_line(tuple(a + n), tuple(b + n), dxfattribs=attribs)
+    msp.add_arc(tuple(b), fix.radius, ang - 90.0, ang + 90.0, dxfattribs=attribs)
+    msp.add_line(tuple(b - n), tuple(a - n), dxfattribs=attribs)
+    msp.add_arc(tuple(a), fix.radius, ang + 90.0, ang + 270.0, dxfattribs=attribs)
+
+
+def _note(msp: ezdxf.layouts.Modelspace, text: str, at: tuple[float, float], height: float,
+          layer: str = "REFERENCE") -> None:
+    msp.add_text(text, height=height, dxfattribs={"layer": layer}).set_placement(
+        at, align=TextEntityAlignment.LEFT)
+
+
+def plate_dxf(plate: Plate, notes: Sequence[str] = ()) -> File:
+    """The plate as a DXF R2010 document in millimetres ($INSUNITS = 4)."""
+    doc = ezdxf.new("R2010", setup=True)
+    doc.units = units.MM
+    doc.header["$INSUNITS"] = units.MM
+    doc.header["$MEASUREMENT"] = 1
+    for name, color in LAYERS.items():
+        doc.layers.add(name, color=color)
+    msp = doc.modelspace()
+    _spline(msp, plate.surface, "OUTLINE")
+    for piece in plate.closure:
+        if isinstance(piece, Arc):
+            msp.add_arc((0.0, 0.0), piece.radius, piece.start_deg, piece.end_deg,
+                        dxfattribs={"layer": "OUTLINE"})
+        else:
+            msp.add_line(piece.start, piece.end, dxfattribs={"layer": "OUTLINE"})
+    outline = plate.polygon()
+    msp.add_lwpolyline(outline.tolist(), close=True, dxfattribs={"layer": "OUTLINE_POLYLINE"})
+    msp.add_circle((0.0, 0.0), plate.bore_radius, dxfattribs={"layer": "BORE"})
+    _slot(msp, plate)
+    msp.add_point(plate.fix.point, dxfattribs={"layer": "CABLE_FIX"})
+    _spline(msp, plate.pitch, "PITCH")
+    msp.add_lwpolyline(plate.pitch.tolist(), dxfattribs={"layer": "PITCH_POLYLINE"})
+
+    reach = float(np.hypot(*outline.T).max())
+    h = max(reach / 40, 1.0)  # text height [mm]
+    msp.add_circle((0.0, 0.0), plate.hub_radius, dxfattribs={"layer": "REFERENCE"})
+    msp.add_line((-2 * h, 0.0), (2 * h, 0.0), dxfattribs={"layer": "REFERENCE"})
+    msp.add_line((0.0, -2 * h), (0.0, 1.2 * reach), dxfattribs={"layer": "REFERENCE"})
+    _note(msp, "ARM at theta = 0 (+y)", (h, 1.2 * reach), h)
+    ax, ay = plate.anchor
+    msp.add_line((0.0, 0.0), (ax, ay), dxfattribs={"layer": "ANCHOR", "linetype": "DASHED"})
+    msp.add_circle((ax, ay), h, dxfattribs={"layer": "ANCHOR"})
+    msp.add_point((ax, ay), dxfattribs={"layer": "ANCHOR"})
+    _note(msp, "ANCHOR P0 (theta = 0)", (ax + 1.5 * h, ay), h, "ANCHOR")
+    fx, fy = plate.fix.point
+    _note(msp, "CABLE FIXED HERE", (fx + 1.5 * h, fy), 0.7 * h, "CABLE_FIX")
+    lowest = float(outline[:, 1].min())
+    for i, text in enumerate(notes):
+        _note(msp, text, (-reach, lowest - (3 + 1.6 * i) * h), 0.8 * h)
+    buf = io.StringIO()
+    doc.write(buf)
+    return File(buf.getvalue().encode(), MEDIA_TYPES[".dxf"])
