@@ -53,6 +53,10 @@ class Timings(Model):
 class DesignLinks(Model):
     self: str
     files: dict[str, str] = Field(description="File name -> URL, once the design succeeded.")
+    unavailable: dict[str, str] = Field(
+        default_factory=dict,
+        description="Files designs of this type can have that this one has not -> why not.",
+    )
 
 
 class DesignPublic(Model):

@@ -167,9 +167,12 @@ def render_file(design: Design, name: str) -> files.File:
 # -- shaping --------------------------------------------------------------------------
 def _links(design: Design) -> DesignLinks:
     base = f"{API}/{design.id}"
-    names = (files.file_names(design.type, design.problem, design.result)
-             if design.status == "succeeded" and design.result is not None else [])
-    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names})
+    names: list[str] = []
+    missing: dict[str, str] = {}
+    if design.status == "succeeded" and design.result is not None:
+        names, missing = files.listing(design.type, design.problem, design.result)
+    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names},
+                       unavailable=missing)
 
 
 def _progress(design: Design) -> Progress:

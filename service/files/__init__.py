@@ -100,8 +100,15 @@ def file_names(problem_type: str, problem: dict[str, Any] | None = None,
 def missing_files(problem_type: str, problem: dict[str, Any],
                   result: dict[str, Any]) -> dict[str, str]:
     """The files designs of this type can have that this one lacks, each with the reason."""
-    return {n: why for n, why in sorted(_verdicts(problem_type, problem, result).items())
-            if why is not None}
+    return listing(problem_type, problem, result)[1]
+
+
+def listing(problem_type: str, problem: dict[str, Any],
+            result: dict[str, Any]) -> tuple[list[str], dict[str, str]]:
+    """(the files this design offers, {file it lacks: why}), judged once."""
+    verdicts = sorted(_verdicts(problem_type, problem, result).items())
+    return ([n for n, why in verdicts if why is None],
+            {n: why for n, why in verdicts if why is not None})
 
 
 def render(problem_type: str, name: str, problem: BaseModel, result: BaseModel) -> File:

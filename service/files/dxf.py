@@ -41,7 +41,7 @@ def _spline(msp: ezdxf.layouts.Modelspace, points: np.ndarray, layer: str) -> No
     fit = [(float(x), float(y), 0.0) for x, y in points]
     spline = msp.add_spline(fit, dxfattribs={"layer": layer})
     spline.apply_construction_tool(fit_points_to_cad_cv(fit))
-    spline.fit_points = fit  # type: ignore[assignment]
+    spline.fit_points = fit
 
 
 def _slot(msp: ezdxf.layouts.Modelspace, plate: Plate) -> None:

@@ -22,6 +22,7 @@ is zero. Gravity is the request's. The frames per family:
 
 from __future__ import annotations
 
+import itertools
 import math
 from typing import Any
 
@@ -75,7 +76,7 @@ def _planar_chain(ground_deg: float, links: list[tuple[float, float, float, floa
             comment=f"link {u}: origin at J{u - 1}{u}, x along q{u}; joint{u} = angle from "
                     f"q{u - 1} to q{u}, counter-clockwise [rad]; length {length!r} m",
             sites=sites.get(u, [])))
-    for parent, child in zip(bodies, bodies[1:], strict=False):
+    for parent, child in itertools.pairwise(bodies):
         parent.children.append(child)
     return bodies[0]
 
@@ -123,7 +124,7 @@ def _spherical_chain(prefix: str, links: list[tuple[float, float, Any]],
                    comment=f"link {i}: frame {i} = frame {i - 1} R_x({twist!r} deg) R_z(theta_{i})",
                    sites=sites.get(i, []))
               for i, (twist, mass, com) in enumerate(links, start=1)]
-    for parent, child in zip(bodies, bodies[1:], strict=False):
+    for parent, child in itertools.pairwise(bodies):
         parent.children.append(child)
     return bodies[0]
 
@@ -230,10 +231,10 @@ def _fit_bodies(problem: SpringFitProblem, sites: dict[int, list[Site]]) -> tupl
                     sites=sites.get(1, [])), (0.0, -g, 0.0)
     if isinstance(mech, FitPlanarArm):
         # Bodies are numbered by the arm's link numbers (2..n); the fit's joint j moves link j+1.
-        links = [(lk.length, lk.mass, lk.com, 0.0) for lk in mech.links]
-        return _planar_chain(mech.ground_angle_deg, links, sites), (0.0, -g, 0.0)
-    links = [(lk.twist_deg, lk.mass, lk.com) for lk in mech.links]
-    return _spherical_chain("", links, sites), (0.0, 0.0, -g)
+        arm = [(lk.length, lk.mass, lk.com, 0.0) for lk in mech.links]
+        return _planar_chain(mech.ground_angle_deg, arm, sites), (0.0, -g, 0.0)
+    chain = [(lk.twist_deg, lk.mass, lk.com) for lk in mech.links]
+    return _spherical_chain("", chain, sites), (0.0, 0.0, -g)
 
 
 def fit_mechanism(problem: SpringFitProblem, result: SpringFitResult) -> Mechanism:
@@ -246,8 +247,8 @@ def fit_mechanism(problem: SpringFitProblem, result: SpringFitResult) -> Mechani
     springs = []
     for j, s in enumerate(used, start=1):
         ends = _fit_sites(problem.mechanism, s.attachment, j)
-        for body, site in ends:
-            (world if body == 0 else sites.setdefault(body, [])).append(site)
+        for number, site in ends:
+            (world if number == 0 else sites.setdefault(number, [])).append(site)
         length, how = _springlength(s.rate, s.free_length, s.initial_tension)
         springs.append(Spring(f"spring{j}", ends[0][1].name, ends[1][1].name, s.rate, length,
                               comment=f"spring {s.index + 1} of the request: k = {s.rate!r} N/m, "

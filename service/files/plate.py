@@ -101,7 +101,7 @@ class Plate:
         parts = [self.surface]
         for piece in self.closure:
             if isinstance(piece, Arc):
-                n = max(int(math.ceil((piece.end_deg - piece.start_deg) / arc_step_deg)), 1)
+                n = max(math.ceil((piece.end_deg - piece.start_deg) / arc_step_deg), 1)
                 deg = np.linspace(piece.start_deg, piece.end_deg, n + 1)
                 parts.append(np.array([piece.point(float(d)) for d in deg]))
             else:
@@ -175,12 +175,12 @@ def _closure(surface: Array, hub: float) -> tuple[Line | Arc, ...]:
     b_first = math.acos(hub / float(np.hypot(*first)))
     sweep = 2 * math.pi - covered - b_last - b_first
     if sweep <= 0:  # the tangents cross: the chord already clears the hub
-        return (Line(tuple(last), tuple(first)),)  # type: ignore[arg-type]
+        return (Line(tuple(last), tuple(first)),)
     start = math.degrees(float(turn[-1]) + b_last)
     arc = Arc(hub, start, start + math.degrees(sweep))
-    return (Line(tuple(last), arc.point(arc.start_deg)),  # type: ignore[arg-type]
+    return (Line(tuple(last), arc.point(arc.start_deg)),
             arc,
-            Line(arc.point(arc.end_deg), tuple(first)))  # type: ignore[arg-type]
+            Line(arc.point(arc.end_deg), tuple(first)))
 
 
 def _fix(plate_outline: Path, surface: Array, pitch: Array, fixed_first: bool, part: PulleyPart,
@@ -202,7 +202,7 @@ def _fix(plate_outline: Path, surface: Array, pitch: Array, fixed_first: bool, p
         slot = None
         if half > 0:
             slot = (tuple(centre - half * t), tuple(centre + half * t))
-        fix = Fix(tuple(pitch[0 if fixed_first else -1]), tuple(centre), r, slot)  # type: ignore[arg-type]
+        fix = Fix(tuple(pitch[0 if fixed_first else -1]), tuple(centre), r, slot)
         grown = fix.outline(grow=edge)
         if (plate_outline.contains_points(grown).all()
                 and float(np.hypot(*fix.outline().T).min()) >= bore / 2 + edge):
@@ -221,7 +221,7 @@ def plate_of(*, surface_m: Sequence[Sequence[float]], pitch_m: Sequence[Sequence
     fixed_first = cable_ccw
     if not _ccw(surface):
         surface, pitch, fixed_first = surface[::-1], pitch[::-1], not fixed_first
-    clearance = hub_clearance(surface / 1e3, moment_arm_m, cable_thickness_m)
+    clearance = hub_clearance((surface / 1e3).tolist(), moment_arm_m, cable_thickness_m)
     bore, chosen = choose_bore(part, clearance)
     hub = bore / 2 + part.hub_wall * 1e3
     closure = _closure(surface, hub)
@@ -284,7 +284,7 @@ def rim(plate: Plate, d: float) -> tuple[Array, tuple[Line | Arc, ...]]:
         if corner is not None:
             pieces.append(corner)
         n = d * np.array([u[1], -u[0]])
-        pieces.append(Line(tuple(a + n), tuple(b + n)))  # type: ignore[arg-type]
+        pieces.append(Line(tuple(a + n), tuple(b + n)))
         ends.append((b, u))
     corner = _corner(s[0], ends[-1][1], tangent[0], d)
     if corner is not None:

@@ -22,7 +22,7 @@ from typing import Any
 
 import numpy as np
 
-from service.files import MEDIA_TYPES, File
+from service.files import MEDIA_TYPES, File, FileUnavailable
 from service.files.plate import Arc, Line, Plate, groove, rim
 
 SPLINE_POINTS = 240
@@ -33,13 +33,22 @@ FLANGE_MIN_MM = 0.5
 """Thinnest flange beside the groove [mm]."""
 
 
+MISSING = ("profile.step needs the optional cad extra: pip install 'equipoise[cad]' "
+           "(build123d cannot be imported)")
+
+
 @cache
 def cad_missing() -> str | None:
-    """Why no STEP can be written on this installation, or None when it can."""
-    if importlib.util.find_spec("build123d") is None:
-        return ("profile.step needs the optional cad extra: pip install 'equipoise[cad]' "
-                "(build123d is not installed)")
-    return None
+    """Why no STEP can be written on this installation, or None when it can.
+
+    Looks for build123d without importing it (an import takes seconds); a failing
+    import at render time is reported the same way (:func:`plate_step`).
+    """
+    try:
+        found = importlib.util.find_spec("build123d") is not None
+    except (ImportError, ValueError):  # a broken or blocked module
+        found = False
+    return None if found else MISSING
 
 
 def unavailable(plate: Plate) -> str | None:
@@ -94,7 +103,10 @@ def plate_solid(plate: Plate) -> Any:
 
 def plate_step(plate: Plate) -> File:
     """The plate's solid as an AP214 STEP file in millimetres."""
-    import build123d as bd
+    try:
+        import build123d as bd
+    except ImportError as exc:
+        raise FileUnavailable(MISSING) from exc
 
     solid = plate_solid(plate)
     fd, path = tempfile.mkstemp(suffix=".step")

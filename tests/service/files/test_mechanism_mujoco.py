@@ -115,9 +115,11 @@ def test_mjcf_states_its_model(case: dict[str, Any]) -> None:
     parser = ET.XMLParser(target=ET.TreeBuilder(insert_comments=True))
     root = ET.fromstring(case["xml"], parser=parser)
     model, problem, result = case["model"], case["problem"], case["result"]
-    assert model.njnt == model.nq and set(model.jnt_type.tolist()) == {int(mujoco.mjtJoint.mjJNT_HINGE)}
+    hinge = int(mujoco.mjtJoint.mjJNT_HINGE)
+    assert model.njnt == model.nq and set(model.jnt_type.tolist()) == {hinge}
     assert np.linalg.norm(model.opt.gravity) == pytest.approx(problem.gravity)
-    comments = " ".join(c.text or "" for c in root.iter(ET.Comment))
+    found = root.iter(ET.Comment)  # type: ignore[arg-type]
+    comments = " ".join(c.text or "" for c in found)
     assert "point mass" in comments and "diaginertia" in comments
     assert "Tension-only" in comments or "tension-only" in comments.lower()
     if isinstance(problem, SpringFitProblem):
@@ -167,7 +169,7 @@ def _drift(model: Any, q0: np.ndarray, seconds: float = 0.5) -> tuple[float, np.
     data = mujoco.MjData(model)
     data.qpos[:] = q0
     data.qvel[:] = 0.0
-    steps = int(round(seconds / model.opt.timestep))
+    steps = round(seconds / model.opt.timestep)
     path = np.empty((steps, model.nq))
     for i in range(steps):
         mujoco.mj_step(model, data)
