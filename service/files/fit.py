@@ -6,11 +6,13 @@ its highest; the result carries the torques along it, so the renderer only draws
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from pydantic import BaseModel
 
 from schemas.fit import SpringFitResult
-from service.files import File, FileUnavailable, Renderer
+from service.files import Available, File, FileUnavailable, Renderer
 from service.files.plot import figure, svg
 
 
@@ -51,3 +53,11 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
 
 
 FILES: dict[str, dict[str, Renderer]] = {"spring_fit": {"torque.svg": torque_svg}}
+
+
+def _path_missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    return {} if result.get("path") else {"torque.svg": "this design has no fitted springs"}
+
+
+AVAILABLE: dict[str, Available] = {"spring_fit": _path_missing}
+"""A fit that found no springs has no torque path to plot."""

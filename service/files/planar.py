@@ -3,11 +3,13 @@ and 5), and the spring configuration matrix beside it."""
 
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 from pydantic import BaseModel
 
 from schemas.planar import PlanarArmProblem, PlanarArmResult
-from service.files import File, FileUnavailable
+from service.files import Available, File, FileUnavailable
 from service.files.plot import figure, svg, zigzag
 
 PAPER_POSTURE_DEG = (282.0, 8.0, 81.0)
@@ -84,3 +86,13 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
 
 
 FILES = {"planar_arm": {"springs.svg": springs_svg}}
+
+
+def _springs_missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    if result.get("springs"):
+        return {}
+    return {"springs.svg": "this design has no springs to draw (no arrangement balances it)"}
+
+
+AVAILABLE: dict[str, Available] = {"planar_arm": _springs_missing}
+"""An arm that no arrangement balances has no springs to draw."""

@@ -7,9 +7,9 @@ import io
 import numpy as np
 from matplotlib.figure import Figure
 
-from service.files import File
+from service.files import MEDIA_TYPES, File
 
-SVG = "image/svg+xml"
+SVG = MEDIA_TYPES[".svg"]
 
 
 def figure(width_in: float = 7.0, height_in: float = 5.0) -> Figure:

@@ -1,4 +1,4 @@
-"""GET /v1/designs/{id}/files/{name}: SVG, DXF and CSV of a succeeded design."""
+"""GET /v1/designs/{id}/files/{name}: SVG, DXF, CSV, STEP and MJCF of a succeeded design."""
 
 from __future__ import annotations
 
@@ -7,13 +7,14 @@ from fastapi import APIRouter, Path, Response
 from service import designs
 from service.api.deps import OwnedDesign
 from service.api.routes.designs import ERRORS
+from service.files import MEDIA_TYPES
 
 router = APIRouter(prefix="/v1/designs", tags=["files"])
 
 
 @router.get("/{design_id}/files/{name}", responses={
-    200: {"content": {"image/svg+xml": {}, "application/dxf": {}, "text/csv": {}},
-          "description": "The file."},
+    200: {"content": {media: {} for media in MEDIA_TYPES.values()},
+          "description": "The file: SVG, DXF (mm), CSV, STEP (mm) or MJCF (XML)."},
     **ERRORS,
 }, response_class=Response)
 def read_file(design: OwnedDesign,

@@ -10,15 +10,15 @@ import numpy as np
 import pytest
 
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
-from service.files import FileUnavailable, file_names, render
-from solvers.pulley.optimize import solve_pulley_design
+from service.files import FileUnavailable, file_names, listing, render
+from solvers.pulley import solve_pulley_design
 from tests.solvers.pulley.conftest import SPRING
 
 
 def _problem(**over: Any) -> PulleyDesignProblem:
     req: dict[str, Any] = {"type": "pulley_design",
                            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-                           "spring": dict(SPRING), "within_deg": [0.0, 90.0], "points": 300}
+                           "spring": dict(SPRING), "within_deg": [10.0, 90.0], "points": 300}
     req.update(over)
     return PulleyDesignProblem.model_validate(req)
 
@@ -34,7 +34,21 @@ def test_file_names(design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> N
     names = file_names("pulley_design", problem.model_dump(mode="json"),
                        result.model_dump(mode="json"))
     assert names == sorted(["tradeoff.svg", "profile.svg", "profile.dxf", "profile.csv",
-                            "torque.svg"])
+                            "torque.svg", "profile.step"])
+
+
+def test_a_range_from_zero_torque_has_no_plate() -> None:
+    """From theta = 0 the gravity torque, so the moment arm, is zero: the cable runs through
+    the pivot, where no shaft can pass; the profile is offered, the plate is not, and why."""
+    problem = _problem(within_deg=[0.0, 90.0])
+    result = solve_pulley_design(problem)
+    names, missing = listing("pulley_design", problem.model_dump(mode="json"),
+                             result.model_dump(mode="json"))
+    assert {"profile.svg", "profile.csv", "torque.svg"} <= set(names)
+    assert set(missing) == {"profile.dxf", "profile.step"}
+    assert "from the pivot" in missing["profile.dxf"]
+    with pytest.raises(FileUnavailable, match="from the pivot"):
+        render("pulley_design", "profile.dxf", problem, result)
 
 
 def test_tradeoff_svg(design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> None:
@@ -58,8 +72,8 @@ def test_profile_files_are_the_pulley_renderers(
     assert len(csv) == 1 + len(result.design.pitch_curve)
     doc = ezdxf.read(io.StringIO(render("pulley_design", "profile.dxf", problem,
                                         result).content.decode()))
-    pitch = next(e for e in doc.modelspace() if e.dxf.layer == "PITCH")
-    pts = np.array([p[:2] for p in pitch.get_points()])
+    pitch = next(e for e in doc.modelspace() if e.dxf.layer == "PITCH_POLYLINE")
+    pts = np.array([p[:2] for p in pitch.get_points()])  # type: ignore[attr-defined]
     assert np.max(np.hypot(*pts.T)) == pytest.approx(result.design.max_radius * 1e3)  # type: ignore[operator]
 
 
