@@ -24,6 +24,13 @@ def _posture(problem: PlanarArmProblem) -> list[float]:
     return [75.0 - 40.0 * i for i in range(problem.n - 1)]
 
 
+def _foot(seg: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """The point of segment ``seg`` (2, 2) nearest to ``p``."""
+    d = seg[1] - seg[0]
+    t = float(np.clip((p - seg[0]) @ d / max(float(d @ d), 1e-18), 0.0, 1.0))
+    return np.asarray(seg[0] + t * d)
+
+
 def springs_svg(problem: BaseModel, result: BaseModel) -> File:
     """The arm in ``posture_deg`` (default the paper's t = 0 posture for n = 4)."""
     assert isinstance(problem, PlanarArmProblem) and isinstance(result, PlanarArmResult)
@@ -62,14 +69,21 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
         pv = joints[v - 2] + s.b * turn(q[v - 1], np.deg2rad(s.beta_deg))
         zz = zigzag(pu, pv, width=0.01 * scale)
         col = colors[j % len(colors)]
+        ground = (np.array([-0.3, 1.0]) * ground_len)[:, None] * q[0][None, :]
+        for link, end in ((u, pu), (v, pv)):
+            seg = ground if link == 1 else np.array([joints[link - 2], joints[link - 1]])
+            foot = _foot(seg, end)  # the bracket from the link to the spring's end
+            ax.plot([foot[0], end[0]], [foot[1], end[1]], color=col, lw=2.2, alpha=0.45,
+                    solid_capstyle="round")
         ax.plot(zz[:, 0], zz[:, 1], color=col, lw=1.2,
                 label=f"spring {j + 1}: S{u}{v}, k = {s.rate:g} N/m")
-        ax.plot([pu[0], pv[0]], [pu[1], pv[1]], "s", color=col, ms=4)
+        ax.plot([pu[0], pv[0]], [pu[1], pv[1]], "o", color=col, ms=4, mec="k", mew=0.5)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m] (gravity along -y)")
     ax.set_title(f"posture (deg): {', '.join(f'{d:g}' for d in _posture(problem))}")
-    ax.legend(fontsize=7, loc="best")
+    handles, labels = ax.get_legend_handles_labels()  # below the plot: it covers nothing
+    fig.legend(handles, labels, fontsize=7, loc="outside lower center", ncol=min(len(labels), 4))
     ax.grid(True, lw=0.3)
     lam = np.array(result.configuration or [[0] * n for _ in range(n)])
     mx.imshow(np.where(np.triu(np.ones((n, n)), 1) > 0, lam, np.nan), cmap="Greys", vmin=0,

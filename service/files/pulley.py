@@ -13,6 +13,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from matplotlib.axes import Axes
 from pydantic import BaseModel
 
 from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
@@ -46,26 +47,61 @@ def _cable_lines(result: PulleyResult, k: int = 5) -> list[tuple[np.ndarray, np.
     return out
 
 
-def profile_svg(problem: BaseModel, result: BaseModel) -> File:
-    """Pitch and surface curves, pivot, anchor positions and a few cable lines (pulley frame)."""
-    res = _pulley(result)
-    pitch = np.array(res.pitch_curve) * 1e3
-    surf = np.array(res.surface_curve) * 1e3
-    fig = figure(6.0, 6.0)
-    ax = fig.add_subplot()
-    ax.plot(pitch[:, 0], pitch[:, 1], lw=1.5, label="pitch curve (cable centre)")
-    ax.plot(surf[:, 0], surf[:, 1], lw=1.0, ls="--", label="surface curve")
-    for t, p in _cable_lines(res):
-        ax.plot([t[0] * 1e3, p[0] * 1e3], [t[1] * 1e3, p[1] * 1e3], color="0.6", lw=0.7)
-        ax.plot(p[0] * 1e3, p[1] * 1e3, "v", color="0.4", ms=4)
-    ax.plot([0], [0], "k+", ms=10, label="pivot O")
-    ax.plot([res.anchor.x * 1e3], [res.anchor.y * 1e3], "rv", label="anchor P0 (theta = 0)")
+def _frame(ax: Axes, title: str) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x [mm] (pulley frame)")
     ax.set_ylabel("y [mm]")
+    ax.set_title(title, fontsize=9)
+    ax.grid(True, lw=0.3)
+
+
+def profile_svg(problem: BaseModel, result: BaseModel) -> File:
+    """The pulley zoomed (pitch and surface curves, the plate when it has one, pivot and the
+    cable's fixed end) beside an overview with the anchor's positions and cable lines."""
+    res = _pulley(result)
+    pitch = np.array(res.pitch_curve) * 1e3
+    surf = np.array(res.surface_curve) * 1e3
+    fig = figure(10.0, 5.6)
+    ax, over = fig.subplots(1, 2, width_ratios=[1.6, 1.0])
+    try:
+        p: Plate | None = plate(problem, result)
+    except FileUnavailable:
+        p = None
+    if p is not None:
+        outline = p.polygon()
+        ax.fill(outline[:, 0], outline[:, 1], color="0.92", zorder=0)
+        ax.plot(*np.vstack([outline, outline[:1]]).T, color="0.3", lw=0.8,
+                label=f"plate outline, bore {2 * p.bore_radius:g} mm")
+        t = np.linspace(0, 2 * np.pi, 90)
+        ax.plot(p.bore_radius * np.cos(t), p.bore_radius * np.sin(t), color="0.3", lw=0.8)
+        hole = p.fix.outline()
+        ax.plot(*np.vstack([hole, hole[:1]]).T, color="C4", lw=0.8)
+        ax.plot(*p.fix.point, "o", color="C4", ms=4, label="cable fixed here")
+    ax.plot(pitch[:, 0], pitch[:, 1], lw=1.5, color="C0", label="pitch curve (cable centre)")
+    ax.plot(surf[:, 0], surf[:, 1], lw=1.0, ls="--", color="C1", label="surface curve")
+    ax.plot([0], [0], "k+", ms=10, label="pivot O")
+    reach = float(np.abs(np.vstack([pitch, [[0.0, 0.0]]])).max())
+    ax.annotate("", xy=(0, 0.5 * reach), xytext=(0, 0),
+                arrowprops={"arrowstyle": "->", "color": "0.5"})
+    ax.annotate("arm, theta = 0", (0, 0.5 * reach), xytext=(3, 0), textcoords="offset points",
+                fontsize=7, color="0.4")
+    lo, hi = np.vstack([pitch, [[0.0, 0.0]]]).min(0), np.vstack([pitch, [[0.0, 0.0]]]).max(0)
+    pad = 0.12 * float((hi - lo).max()) + 2.0
+    ax.set_xlim(lo[0] - pad, hi[0] + pad)
+    ax.set_ylim(lo[1] - pad, hi[1] + pad)
     rng = res.designed_range_deg or res.range_deg or res.requested_range_deg
-    ax.set_title(f"{res.method}: {rng[0]:.4g} to {rng[1]:.4g} deg, cable on the {res.side}")
+    _frame(ax, f"{res.method}: {rng[0]:.4g} to {rng[1]:.4g} deg, cable on the {res.side}")
     ax.legend(fontsize=7, loc="best")
+    over.plot(pitch[:, 0], pitch[:, 1], lw=1.5, color="C0")
+    for t_pt, a_pt in _cable_lines(res):
+        over.plot([t_pt[0] * 1e3, a_pt[0] * 1e3], [t_pt[1] * 1e3, a_pt[1] * 1e3], color="0.6",
+                  lw=0.7)
+        over.plot(a_pt[0] * 1e3, a_pt[1] * 1e3, "v", color="0.4", ms=4)
+    over.plot([0], [0], "k+", ms=8)
+    over.plot([res.anchor.x * 1e3], [res.anchor.y * 1e3], "rv", label="anchor P0 (theta = 0)")
+    over.plot([], [], "v", color="0.4", ms=4, label="anchor seen from the pulley")
+    _frame(over, "overview: cable lines to the anchor")
+    over.legend(fontsize=7, loc="best")
     return svg(fig)
 
 
@@ -158,9 +194,10 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     res = _pulley(result)
     assert isinstance(problem, PulleyProblem)
     setup = setup_of(problem)
+    # The residual at the midpoints of the design angles, where it was verified: between
+    # them a polygon's torque ripples vertex to vertex, which drawn densely fills a band.
     th = np.deg2rad(np.array(res.samples.theta_deg))
-    fine = np.linspace(th[0], th[-1], 4 * len(th))
-    mid = 0.5 * (fine[1:] + fine[:-1])
+    mid = 0.5 * (th[1:] + th[:-1])
     spring_t, _ = statics.spring_torque(np.array(res.pitch_curve), setup.anchor, mid, setup.sigma,
                                         (setup.theta_b, setup.x_b), setup.spring.force)
     tau = setup.profile(mid)
@@ -171,8 +208,12 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     top.plot(deg, spring_t, ls="--", label="spring torque (statics simulation)")
     top.set_ylabel("torque [N m]")
     top.legend(fontsize=8)
-    bottom.plot(deg, (spring_t - tau) * 1e3, color="C3")
-    bottom.set_ylabel("residual [mN m]")
+    residual = spring_t - tau
+    scale, unit = (1e3, "mN m") if np.abs(residual).max() > 1e-4 else (1e6, "uN m")
+    bottom.plot(deg, residual * scale, color="C3", lw=1.0)
+    bottom.axhline(0.0, color="k", lw=0.5)
+    bottom.set_ylabel(f"residual [{unit}]")
+    bottom.grid(True, lw=0.3)
     bottom.set_xlabel("theta [deg]")
     v = res.verification
     if v is not None:

@@ -63,8 +63,8 @@ def _draw_chain(
             zz = zigzag(np.array([H[h], H[2]]), np.array([B[h], B[2]]), turns=7, width=width)
             ax.plot(zz[:, 0], zz[:, 1], lw=1.0, color="k" if s.admissible else "red")
             ax.plot(H[h], H[2], "^", color="k", ms=7)
-            ax.annotate(f"H{s.link}", (H[h], H[2]), textcoords="offset points", xytext=(5, 3),
-                        fontsize=7)
+            ax.annotate(f"H{s.link}", (H[h], H[2]), textcoords="offset points",
+                        xytext=(6, 9 * s.link - 12), fontsize=7)
         ax.plot(0.0, 0.0, "ks", ms=5)
         ax.annotate("O", (0.0, 0.0), textcoords="offset points", xytext=(-10, -10), fontsize=8)
         ax.set_aspect("equal", adjustable="datalim")
@@ -135,7 +135,9 @@ def points_svg(problem: BaseModel, result: BaseModel) -> File:
         ax.set_xlabel(f"{name}_i [m]")
         ax.set_ylabel("z_i [m]")
         ax.set_title(f"{problem.axes} axes: {name}-z view of the link frame", fontsize=9)
-    fig.axes[0].legend(fontsize=7, loc="best")
+    # below the plots, where it cannot cover a point
+    handles, labels = fig.axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="outside lower center", ncol=len(labels))
     return svg(fig)
 
 
