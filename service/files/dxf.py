@@ -18,7 +18,8 @@ import ezdxf
 import numpy as np
 from ezdxf import units
 from ezdxf.enums import TextEntityAlignment
-from ezdxf.math import fit_points_to_cad_cv
+from ezdxf.math import BSpline
+from scipy.interpolate import make_interp_spline
 
 from service.files import MEDIA_TYPES, File
 from service.files.plate import Arc, Plate
@@ -36,12 +37,19 @@ LAYERS: dict[str, int] = {  # name -> AutoCAD colour index
 
 
 def _spline(msp: ezdxf.layouts.Modelspace, points: np.ndarray, layer: str) -> None:
-    """A SPLINE through ``points`` carrying both its fit points and the control points of
-    the interpolation CAD programs use, so readers of either kind get the same curve."""
-    fit = [(float(x), float(y), 0.0) for x, y in points]
+    """A SPLINE through ``points`` carrying both its fit points and the control points and
+    knots of a cubic through them (chord-length parameters, not-a-knot ends; scipy's banded
+    solve, milliseconds for thousands of points), so readers of either kind get the curve."""
+    u = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(points, axis=0).T))])
+    keep = np.concatenate([[True], np.diff(u) > 1e-12])
+    pts, u = points[keep], u[keep]
+    fit = [(float(x), float(y), 0.0) for x, y in pts]
     spline = msp.add_spline(fit, dxfattribs={"layer": layer})
-    spline.apply_construction_tool(fit_points_to_cad_cv(fit))
-    spline.fit_points = fit
+    if len(pts) >= 4:
+        b = make_interp_spline(u, pts, k=3)
+        cv = [(float(x), float(y), 0.0) for x, y in b.c]
+        spline.apply_construction_tool(BSpline(cv, order=4, knots=[float(t) for t in b.t]))
+        spline.fit_points = fit
 
 
 def _slot(msp: ezdxf.layouts.Modelspace, plate: Plate) -> None:

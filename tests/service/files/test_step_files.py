@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 from ezdxf import path as dxfpath
 
-from schemas.pulley import PulleyProblem, PulleyResult
+from schemas.pulley import PulleyProblem
 from service.files import FileUnavailable, listing, render, step
 from service.files.plate import groove
 from service.files.pulley import plate
@@ -97,8 +97,8 @@ def test_bounding_box(opened: dict[str, Any]) -> None:
     got = (np.array([box.min.X, box.min.Y]), np.array([box.max.X, box.max.Y]))
     assert got[0] == pytest.approx(want[0], abs=2e-3) and got[1] == pytest.approx(want[1],
                                                                                   abs=2e-3)
-    assert (box.min.Z, box.max.Z) == pytest.approx(
-        (0.0, opened["problem"].part.thickness * 1e3), abs=1e-6)
+    assert pytest.approx(
+        (0.0, opened["problem"].part.thickness * 1e3), abs=1e-6) == (box.min.Z, box.max.Z)
 
 
 def test_bore_diameter(opened: dict[str, Any]) -> None:
