@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib.metadata
 import json
 import os
 import sys
@@ -125,22 +126,41 @@ def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
 
 
 @contextmanager
-def _stdout_to_stderr() -> Iterator[None]:
+def _library_output(*, quiet: bool) -> Iterator[None]:
     """Send what libraries print to file descriptor 1 (HiGHS prints a banner) to stderr,
-    so that standard output carries only the design's JSON."""
+    or nowhere when ``quiet``, so that standard output carries only the design's JSON."""
     sys.stdout.flush()
     try:
         saved = os.dup(1)
     except OSError:  # no standard output at all: nothing to protect
         yield
         return
+    target = os.open(os.devnull, os.O_WRONLY) if quiet else 2
     try:
-        os.dup2(2, 1)
+        os.dup2(target, 1)
         yield
     finally:
         sys.stdout.flush()
         os.dup2(saved, 1)
         os.close(saved)
+        if quiet:
+            os.close(target)
+
+
+def _summary(design: dict[str, Any], seconds: float) -> str:
+    """The one line ``equipoise solve`` prints on stderr about a succeeded design."""
+    res = design["result"] or {}
+    feasible = "feasible" if res.get("feasible") else f"infeasible: {res.get('reason')}"
+    ver = res.get("verification")
+    if not ver:
+        checked = "not verified: no design"
+    elif ver.get("passed"):
+        checked = "verification passed"
+    else:
+        checked = "verification NOT passed"
+    if ver and "max_residual" in ver:
+        checked += f" (max residual {ver['max_residual']:.2e} of {ver['relative_to']})"
+    return f"equipoise: {design['type']} solved in {seconds:.3f} s; {feasible}; {checked}"
 
 
 def cmd_solve(args: argparse.Namespace) -> None:
@@ -154,7 +174,7 @@ def cmd_solve(args: argparse.Namespace) -> None:
     bar = _Bar(enabled=(not args.quiet and sys.stderr.isatty()) or args.progress)
     t0 = time.perf_counter()
     try:
-        with _stdout_to_stderr():
+        with _library_output(quiet=args.quiet):
             out = solve_body(body, progress=bar)
     except ValidationError as exc:
         from service.api.errors import field_errors
@@ -171,13 +191,7 @@ def cmd_solve(args: argparse.Namespace) -> None:
         print(text)
     if out["status"] != DesignStatus.SUCCEEDED:
         _die(f"design failed: {out['error']}", code=1)
-    res = out["result"] or {}
-    feasible = "feasible" if res.get("feasible") else f"infeasible: {res.get('reason')}"
-    ver = res.get("verification") or {}
-    print(f"equipoise: {out['type']} solved in {time.perf_counter() - t0:.3f} s; {feasible}; "
-          f"verification {'passed' if ver.get('passed') else 'NOT passed'}"
-          + (f" (max residual {ver['max_residual']:.2e} of {ver['relative_to']})"
-             if 'max_residual' in ver else ""), file=sys.stderr)
+    print(_summary(out, time.perf_counter() - t0), file=sys.stderr)
 
 
 # -- worker, keys, migrate --------------------------------------------------------------
@@ -226,6 +240,7 @@ def parser() -> argparse.ArgumentParser:
         prog="equipoise",
         description="Design spring-based gravity balancers. Settings come from EQUIPOISE_* "
         "environment variables (EQUIPOISE_DATABASE_URL, EQUIPOISE_WORKERS, ...).")
+    p.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     s = sub.add_parser("serve", help="start the service (default 127.0.0.1:8000, SQLite, "
@@ -244,7 +259,8 @@ def parser() -> argparse.ArgumentParser:
                        "2 if the request is invalid.")
     s.add_argument("file", help="request JSON file, or - for standard input")
     s.add_argument("-o", "--output", help="write the design here instead of standard output")
-    s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    s.add_argument("-q", "--quiet", action="store_true",
+                   help="no progress bar, and nothing the numerical libraries print")
     s.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
     s.set_defaults(func=cmd_solve)
 
@@ -266,9 +282,23 @@ def parser() -> argparse.ArgumentParser:
     return p
 
 
+def _version() -> str:
+    try:
+        return importlib.metadata.version("equipoise")
+    except importlib.metadata.PackageNotFoundError:  # run from a source tree, not installed
+        return "(not installed)"
+
+
 def main(argv: list[str] | None = None) -> None:
     args = parser().parse_args(argv)
-    args.func(args)
+    try:
+        args.func(args)
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # The reader went away (`equipoise solve x.json | head`): as the Python docs advise,
+        # point stdout at devnull so the interpreter's final flush cannot fail again.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        raise SystemExit(1) from None
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ from service.api import errors
 from service.api.limits import BodySizeLimit
 from service.api.routes import catalogues as catalogues_routes
 from service.api.routes import designs as designs_routes
+from service.api.routes import docs as docs_routes
 from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
 from service.api.routes import page as page_routes
@@ -71,6 +72,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         description="Post a mechanism to `/v1/designs`; fetch the design, its verification "
         "and CAD files. Units are SI; angles are degrees in fields ending `_deg`.",
         lifespan=lifespan,
+        docs_url=None,  # served offline by routes.docs
+        redoc_url=None,
     )
     app.state.settings = settings
     app.state.engine = engine
@@ -81,6 +84,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(catalogues_routes.router)
     app.include_router(meta_routes.router)
     app.include_router(page_routes.router)
+    docs_routes.install(app)
     errors.install(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     return app

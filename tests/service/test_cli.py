@@ -85,3 +85,44 @@ def test_keys_create_list_revoke(tmp_path: Path) -> None:
     assert run("revoke", key_id).returncode == 0
     assert "revoked" in run("list").stdout
     assert run("revoke", key_id).returncode == 2
+
+
+def test_version() -> None:
+    from importlib.metadata import version
+
+    r = equipoise("--version")
+    assert r.returncode == 0 and r.stdout.strip() == f"equipoise {version('equipoise')}"
+
+
+def test_closed_pipe_is_no_traceback(tmp_path: Path) -> None:
+    """`equipoise solve x.json | head -1`: the reader leaves early; no traceback follows."""
+    cmd = (f"{sys.executable} -m service.cli solve {CONTRACT / 'spherical-chain-3.json'} -q"
+           " | head -c 1")
+    r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, timeout=120)
+    assert r.stdout == "{"
+    assert "Traceback" not in r.stderr and "BrokenPipeError" not in r.stderr, r.stderr
+
+
+def test_infeasible_without_a_design_is_not_verified_rather_than_failed(tmp_path: Path) -> None:
+    body = {"name": "one spring cannot balance two links", "problem": {
+        "type": "planar_arm", "springs": [{"between": [1, 2], "rate": 500.0}],
+        "links": [{"length": 0.3, "mass": 1.0, "com": 0.15}] * 2}}
+    req = tmp_path / "req.json"
+    req.write_text(json.dumps(body))
+    r = equipoise("solve", str(req), "-o", str(tmp_path / "out.json"))
+    assert r.returncode == 0, r.stderr
+    assert "infeasible" in r.stderr and "not verified: no design" in r.stderr
+    assert "NOT passed" not in r.stderr
+
+
+def test_quiet_silences_the_linear_programming_banner(tmp_path: Path) -> None:
+    from tests.helpers.fit import link_request
+
+    req = tmp_path / "req.json"
+    req.write_text(json.dumps({"name": "fit", "problem": link_request()}))
+    loud = equipoise("solve", str(req), "-o", str(tmp_path / "a.json"))
+    quiet = equipoise("solve", str(req), "-o", str(tmp_path / "b.json"), "-q")
+    assert loud.returncode == 0 and quiet.returncode == 0, quiet.stderr
+    assert "HiGHS" in loud.stderr  # what -q is there to remove (a library's own banner)
+    assert "HiGHS" not in quiet.stderr and "THIRD_PARTY" not in quiet.stderr
+    assert "verification passed" in quiet.stderr  # the summary stays
