@@ -1,0 +1,82 @@
+"""``equipoise solve`` wall time per example: the cold start a person waits for.
+
+Each example is solved in a fresh ``python -m service.cli solve FILE -q`` (best of
+``--repeat``), so imports count as they do for a person at a terminal. With
+``--against REV`` the same runs are made, interleaved, on a checkout of that git revision
+(e.g. the commit before the lazy imports), and the ratio is printed. The solve time the CLI
+reports itself is subtracted to give the start-up alone.
+
+    python -m tests.benchmarks cli                 # this tree
+    python -m tests.benchmarks.bench_cli --against 62c5d41
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+from tests.benchmarks.report import report
+from tests.contract import EXAMPLES, ROOT
+
+GOAL_SPHERICAL_S = 1.0
+
+
+def _run(tree: Path, example: Path) -> tuple[float, float]:
+    """Wall time of one ``solve`` in ``tree`` and the solve time the CLI itself reports."""
+    env = {**os.environ, "PYTHONPATH": str(tree)}
+    with tempfile.TemporaryDirectory() as out:
+        t0 = time.perf_counter()
+        r = subprocess.run([sys.executable, "-m", "service.cli", "solve", str(example), "-q",
+                            "-o", str(Path(out) / "d.json")], cwd=tree, env=env,
+                           capture_output=True, text=True, check=True)
+        wall = time.perf_counter() - t0
+    solved = re.search(r"solved in ([0-9.]+) s", r.stderr)
+    return wall, float(solved.group(1)) if solved else float("nan")
+
+
+def _checkout(rev: str, into: Path) -> Path:
+    tree = into / "tree"
+    subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT,
+                   check=True, capture_output=True)
+    return tree
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(prog="bench_cli")
+    ap.add_argument("--against", help="a git revision to compare with, in the same run")
+    ap.add_argument("--repeat", type=int, default=3)
+    args = ap.parse_args(sys.argv[1:])
+    rows: list[dict[str, Any]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        base = _checkout(args.against, Path(tmp)) if args.against else None
+        try:
+            for example in sorted(EXAMPLES.glob("*.json")):
+                now = [_run(ROOT, example) for _ in range(args.repeat)]
+                wall, solve = min(now)
+                row: dict[str, Any] = {"example": example.stem, "wall_s": wall,
+                                       "solve_s": solve, "startup_s": wall - solve}
+                if base is not None:
+                    then = [_run(base, base / "examples" / example.name)
+                            for _ in range(args.repeat)]
+                    row["before_wall_s"] = min(then)[0]
+                    row["wall_ratio"] = wall / row["before_wall_s"]
+                if example.stem == "spherical-chain-3":
+                    row["goal_s"] = GOAL_SPHERICAL_S
+                    row["meets_goal"] = wall < GOAL_SPHERICAL_S
+                rows.append(row)
+        finally:
+            if base is not None:
+                subprocess.run(["git", "worktree", "remove", "--force", str(base)], cwd=ROOT,
+                               capture_output=True)
+    report("bench_cli", rows)
+
+
+if __name__ == "__main__":
+    main()
