@@ -2,21 +2,10 @@
 // previous page's `next_cursor`): open one, post it again, or delete it.
 
 import { ApiError, del, get } from "./api.js";
+import { h } from "./dom.js";
 
 const PAGE = 10;
 
-const h = (tag, attrs = {}, ...children) => {
-  const el = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (v === undefined || v === null || v === false) continue;
-    if (k === "class") el.className = v;
-    else if (k === "text") el.textContent = v;
-    else if (k.startsWith("on")) el.addEventListener(k.slice(2), v);
-    else el.setAttribute(k, v === true ? "" : v);
-  }
-  for (const c of children.flat()) if (c !== null && c !== undefined) el.append(c);
-  return el;
-};
 
 const when = (iso) => {
   const d = new Date(iso);

@@ -6,19 +6,8 @@
 import {
   classify, componentsOf, fillDefaults, humanize, singular, skeleton, titleWords, unitOf, variantOf,
 } from "./schema.js";
+import { h } from "./dom.js";
 
-const h = (tag, attrs = {}, ...children) => {
-  const el = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (v === undefined || v === null || v === false) continue;
-    if (k === "class") el.className = v;
-    else if (k === "text") el.textContent = v;
-    else if (k.startsWith("on")) el.addEventListener(k.slice(2), v);
-    else el.setAttribute(k, v === true ? "" : v);
-  }
-  for (const c of children.flat()) if (c !== null && c !== undefined) el.append(c);
-  return el;
-};
 
 const idFor = (pointer) => "f" + (pointer.replace(/[^A-Za-z0-9]+/g, "-") || "-root");
 

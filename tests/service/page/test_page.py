@@ -502,6 +502,7 @@ def test_assets_are_served_by_the_service(server: Server) -> None:
         "results.js",
         "watch.js",
         "designs.js",
+        "dom.js",
     ):
         text = httpx.get(f"{server.url}/static/{name}", timeout=10).text
         assert not re.search(r"""(?:from|import)\s*\(?\s*["'](?:https?:)?//""", text), name
