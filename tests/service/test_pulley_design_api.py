@@ -21,10 +21,16 @@ def test_post_pulley_design_succeeds_with_files(client: TestClient) -> None:
     assert result["feasible"] and result["verification"]["passed"]
     assert result["design"]["designed_range_deg"][1] - result["design"]["designed_range_deg"][0] \
         >= 72.0
-    assert {"tradeoff.svg", "profile.svg", "profile.dxf", "profile.csv", "torque.svg"} <= set(
+    assert {"tradeoff.svg", "profile.svg", "profile.csv", "torque.svg"} <= set(
         data["links"]["files"])
     r = client.get(data["links"]["files"]["tradeoff.svg"])
     assert r.status_code == 200 and r.headers["content-type"].startswith("image/svg+xml")
+    # From 0 deg the torque, and so the moment arm, is zero: the cable runs through the
+    # pivot and no shaft fits, so there is no plate to cut, and the design says why.
+    assert "profile.dxf" not in data["links"]["files"]
+    assert "pivot" in data["links"]["unavailable"]["profile.dxf"]
+    clear = make_design(client, {**PROBLEM, "within_deg": [10.0, 90.0]}, wait=30)
+    assert {"profile.dxf", "tradeoff.svg"} <= set(clear["links"]["files"])
 
 
 def test_catalogue_missing_column_is_422(client: TestClient) -> None:
