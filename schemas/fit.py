@@ -497,7 +497,7 @@ class TorquePath(Model):
 class SpringFitResult(ResultBase):
     """The fitted springs, how far they are from balance, and the ideal for comparison."""
 
-    status: str = Field(description="cvxpy's status of the final linear program.")
+    solver_status: str = Field(description="cvxpy's status of the final linear program.")
     objective: str
     objective_value: float | None = Field(description="Optimal objective (N m, or N/m).")
     springs: list[FittedSpring]

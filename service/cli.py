@@ -90,10 +90,13 @@ class _Bar:
             sys.stderr.write("\n")
 
 
-def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
+def solve_body(body: dict[str, Any], *, progress: Any = None,
+               limits: Any = None) -> dict[str, Any]:
     """Validate a ``POST /v1/designs`` body, solve it here, and shape it as the API would.
 
-    Raises ``ValidationError`` for an invalid body. A solver crash is a ``failed`` design.
+    ``limits`` (a :class:`solvers.warnings.WarningLimits`) judges the warnings; default
+    thresholds when None. Raises ``ValidationError`` for an invalid body. A solver crash
+    is a ``failed`` design.
     """
     from schemas.designs import build_design_create
     from service import designs
@@ -112,7 +115,7 @@ def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
                     solver_version=solver.version, created_at=utcnow())
     design.started_at = design.created_at
     try:
-        result = solver.run(parsed.problem, progress=progress)
+        result = solver.run(parsed.problem, progress=progress, limits=limits)
         design.result = solver.result.model_validate(result).model_dump(mode="json")
         design.status, design.progress, design.stage = DesignStatus.SUCCEEDED, 1.0, "done"
     except SolverInputError as exc:
@@ -150,7 +153,8 @@ def _library_output(*, quiet: bool) -> Iterator[None]:
 def _summary(design: dict[str, Any], seconds: float) -> str:
     """The one line ``equipoise solve`` prints on stderr about a succeeded design."""
     res = design["result"] or {}
-    feasible = "feasible" if res.get("feasible") else f"infeasible: {res.get('reason')}"
+    feasible = "feasible" if res.get("feasible") else (
+        f"infeasible ({res.get('code')}): {res.get('reason')}")
     ver = res.get("verification")
     if not ver:
         checked = "not verified: no design"
@@ -175,7 +179,7 @@ def cmd_solve(args: argparse.Namespace) -> None:
     t0 = time.perf_counter()
     try:
         with _library_output(quiet=args.quiet):
-            out = solve_body(body, progress=bar)
+            out = solve_body(body, progress=bar, limits=_settings().warning_limits())
     except ValidationError as exc:
         from service.api.errors import field_errors
 
@@ -192,6 +196,8 @@ def cmd_solve(args: argparse.Namespace) -> None:
     if out["status"] != DesignStatus.SUCCEEDED:
         _die(f"design failed: {out['error']}", code=1)
     print(_summary(out, time.perf_counter() - t0), file=sys.stderr)
+    for w in (out["result"] or {}).get("warnings") or []:
+        print(f"equipoise: warning {w['code']}: {w['message']}", file=sys.stderr)
 
 
 # -- worker, keys, migrate --------------------------------------------------------------

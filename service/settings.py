@@ -14,6 +14,10 @@ from typing import Literal
 from pydantic import Field, model_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from solvers.warnings import WarningLimits
+
+_WARN = WarningLimits()
+
 
 def _default_workers() -> int:
     return max(1, min(4, os.cpu_count() or 1))
@@ -77,6 +81,35 @@ class Settings(BaseSettings):
         default=None,
         description="Require API keys. Default: on unless the service listens on loopback.",
     )
+
+    # Thresholds of the result warnings (solvers.warnings.WarningLimits, same names).
+    warn_bracket_width: float = Field(default=_WARN.bracket_width, ge=0, description=(
+        "Attachment across its link's line or beyond a joint [m] before `attachment_off_link`."))
+    warn_ground_reach: float = Field(default=_WARN.ground_reach, gt=0, description=(
+        "Ground end's distance from the base, in arm reaches, before `attachment_off_region`."))
+    warn_force_weight_ratio: float = Field(default=_WARN.force_weight_ratio, gt=0, description=(
+        "Peak spring force in multiples of the weight before `force_over_weight`."))
+    warn_min_spring_length: float = Field(default=_WARN.min_spring_length, ge=0, description=(
+        "Shortest spring length [m] before `spring_too_short`."))
+    warn_rate_min: float = Field(default=_WARN.rate_min, ge=0, description=(
+        "Lowest catalogue rate [N/m] (`rate_outside_catalogue`)."))
+    warn_rate_max: float = Field(default=_WARN.rate_max, gt=0, description=(
+        "Highest catalogue rate [N/m] (`rate_outside_catalogue`)."))
+    warn_min_curvature_radius: float = Field(default=_WARN.min_curvature_radius, ge=0,
+                                             description=(
+        "Smallest pitch radius of curvature [m], or the cable thickness if larger "
+        "(`curvature_below_cable`)."))
+    warn_min_moment_arm: float = Field(default=_WARN.min_moment_arm, ge=0, description=(
+        "Closest the cable may pass to the pivot [m] (`cable_near_pivot`)."))
+    warn_radian_span_deg: float = Field(default=_WARN.radian_span_deg, ge=0, description=(
+        "Degree ranges within +-2 pi narrower than this [deg] look like radians."))
+    warn_gram_mass: float = Field(default=_WARN.gram_mass, gt=0, description=(
+        "A mass above this [kg] on a sub-metre link looks like grams."))
+
+    def warning_limits(self) -> WarningLimits:
+        """The warning thresholds, from the ``EQUIPOISE_WARN_*`` settings."""
+        return WarningLimits(**{f: getattr(self, f"warn_{f}")
+                                for f in WarningLimits.__dataclass_fields__})
 
     @model_validator(mode="after")
     def _auth_beyond_loopback(self) -> Settings:

@@ -17,6 +17,7 @@ from typing import Any
 from pydantic import BaseModel
 
 from solvers.progress import Progress
+from solvers.warnings import WarningLimits
 
 FAMILIES: tuple[str, ...] = (
     "solvers.pulley",
@@ -36,6 +37,9 @@ LIMITS = ("links", "points", "samples", "enumeration")
 """The size measures a deployment can bound (``EQUIPOISE_MAX_LINKS`` and so on)."""
 
 Sizes = Callable[[Any], dict[str, tuple[str, int]]]
+Inspect = Callable[[Any, Any, WarningLimits], list[Any]]
+"""``warnings(problem, result, limits) -> [DesignWarning, ...]``: a pure inspection
+(:mod:`solvers.warnings`), run after the solve."""
 """``sizes(problem) -> {limit: (field path, value)}`` for the limits of :data:`LIMITS`
 that apply to a problem type: how big this request is, and which field makes it so."""
 
@@ -46,7 +50,8 @@ class Solver:
 
     ``solve(problem, *, progress)`` must return ``result`` for every valid ``problem``;
     it raises only :class:`solvers.errors.SolverInputError` (an input the schema could
-    not judge) or on a bug.
+    not judge) or on a bug. ``warnings(problem, result, limits)``, when given, lists the
+    result's questionable numbers; :meth:`run` adds them to ``result.warnings``.
     """
 
     type: str
@@ -56,16 +61,25 @@ class Solver:
     version: str
     summary: str
     sizes: Sizes | None = None
+    warnings: Inspect | None = None
 
     def measure(self, problem: BaseModel) -> dict[str, tuple[str, int]]:
         """The request's sizes by limit name (empty when the type declares none)."""
         return {} if self.sizes is None else self.sizes(problem)
 
-    def run(self, problem: BaseModel, *, progress: Progress | None = None) -> BaseModel:
-        """Solve ``problem``, reporting progress when a callback is given."""
-        if progress is None:
-            return self.solve(problem)
-        return self.solve(problem, progress=progress)
+    def run(self, problem: BaseModel, *, progress: Progress | None = None,
+            limits: WarningLimits | None = None) -> BaseModel:
+        """Solve ``problem`` (reporting progress when a callback is given), then add the
+        warnings of :mod:`solvers.warnings` judged by ``limits`` (default thresholds when
+        None)."""
+        result = self.solve(problem) if progress is None else self.solve(problem,
+                                                                          progress=progress)
+        if self.warnings is None:
+            return result
+        found = self.warnings(problem, result, limits or WarningLimits())
+        if not found:
+            return result
+        return result.model_copy(update={"warnings": [*getattr(result, "warnings", []), *found]})
 
 
 @cache
@@ -87,6 +101,8 @@ def get_solver(problem_type: str) -> Solver:
     return registry()[problem_type]
 
 
-def solve(problem: Any, *, progress: Progress | None = None) -> BaseModel:
-    """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do)."""
-    return get_solver(problem.type).run(problem, progress=progress)
+def solve(problem: Any, *, progress: Progress | None = None,
+          limits: WarningLimits | None = None) -> BaseModel:
+    """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do),
+    with its warnings."""
+    return get_solver(problem.type).run(problem, progress=progress, limits=limits)

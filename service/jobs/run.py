@@ -20,6 +20,7 @@ from service.db import repo
 from service.db.session import session_scope
 from solvers.errors import SolverInputError
 from solvers.registry import get_solver
+from solvers.warnings import WarningLimits
 
 log = logging.getLogger("equipoise.jobs")
 
@@ -65,8 +66,9 @@ class _Heartbeat:
 
 
 def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
-               lease_s: float) -> DesignStatus | None:
-    """Solve a design that ``worker`` has claimed, and store the outcome.
+               lease_s: float, limits: WarningLimits | None = None) -> DesignStatus | None:
+    """Solve a design that ``worker`` has claimed, and store the outcome (with its warnings,
+    judged by ``limits``: the settings' ``EQUIPOISE_WARN_*``).
 
     Returns the final status, or None when the design was no longer ours to finish
     (cancelled, or taken over after our lease ran out). Never raises for a solver error:
@@ -84,7 +86,7 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
         try:
             solver = get_solver(problem_type)
             problem = solver.problem.model_validate(problem_json)
-            outcome = solver.run(problem, progress=beat.progress)
+            outcome = solver.run(problem, progress=beat.progress, limits=limits)
             result = solver.result.model_validate(outcome).model_dump(mode="json")
             status = DesignStatus.SUCCEEDED
         except KeyError:

@@ -122,7 +122,7 @@ const KEYS = {
     [["status"], "Status"]],
   mass_substitution: [[["t1"], "t1"], [["t2"], "t2"], [["mass_error"], "Mass error"],
     [["moment_error"], "First-moment error"], [["status"], "Status"]],
-  spring_fit: [[["status"], "Linear program"], [["objective"], "Objective"],
+  spring_fit: [[["solver_status"], "Linear program"], [["objective"], "Objective"],
     [["check", "max_fraction"], "Worst residual (check postures)"],
     [["check", "torque_reduction"], "Gravity torque removed"], [["check", "max_abs"], "Worst residual torque"]],
   five_bar: [],

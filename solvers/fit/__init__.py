@@ -9,6 +9,7 @@ import numpy as np
 from schemas.fit import FitLink, SpringFitProblem, SpringFitResult
 from solvers.fit.spring_fit import REASONS, VERSION, solve_spring_fit
 from solvers.registry import Solver
+from solvers.warnings import spring_fit_warnings
 
 
 def _sizes(problem: SpringFitProblem) -> dict[str, tuple[str, int]]:
@@ -32,6 +33,7 @@ SOLVERS = [
         summary="Fit real springs (free length, initial tension, tension only, stroke) "
         "by a cvxpy linear program over sampled postures, with an outer attachment search.",
         sizes=_sizes,
+        warnings=spring_fit_warnings,
     )
 ]
 

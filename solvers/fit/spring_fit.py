@@ -61,6 +61,8 @@ REASONS = {
     "not_verified": "the fitted springs leave a residual joint torque above the tolerance "
     "on the check postures",
 }
+"""Outcome code -> sentence; a result's ``code`` is one of these keys (null when feasible),
+independent of ``solver_status`` (cvxpy's own status of the final program)."""
 
 SELECTED = 1e-4
 """A candidate counts as chosen when its rate is above this fraction of the spring's k_max."""
@@ -279,8 +281,9 @@ def solve_spring_fit(
     return SpringFitResult(
         feasible=feasible,
         reason=None if feasible else REASONS["not_verified"],
+        code=None if feasible else "not_verified",
         verification=verification,
-        status=sol.status,
+        solver_status=sol.status,
         objective=problem.objective,
         objective_value=sol.value,
         springs=fitted,
@@ -349,8 +352,8 @@ def _empty(problem: SpringFitProblem, code: str, status: str, ideal: ResidualSta
            start_status: str = "") -> SpringFitResult:
     """A result without springs: cvxpy found no design (or the selection dropped all)."""
     why = f"{REASONS[code]}: {detail}" if detail else f"{REASONS[code]} (cvxpy status: {status})"
-    return SpringFitResult(feasible=False, reason=why,
-                           verification=None, status=status, objective=problem.objective,
+    return SpringFitResult(feasible=False, reason=why, code=code,
+                           verification=None, solver_status=status, objective=problem.objective,
                            objective_value=None, springs=[], samples=None, check=None,
                            start=None, start_status=start_status, ideal=ideal,
                            ideal_source=source, search=report)

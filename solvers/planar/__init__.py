@@ -26,6 +26,7 @@ from schemas.planar import (
 from solvers.planar.arm_design import solve_planar_arm
 from solvers.planar.topology import solve_planar_topology
 from solvers.registry import Solver
+from solvers.warnings import planar_arm_warnings, planar_topology_warnings
 
 VERSION = "1.0.0"
 
@@ -47,6 +48,7 @@ SOLVERS = [
         version=VERSION,
         summary="Lin 2012: minimum spring count N* and admissible configurations ranked by R.",
         sizes=_topology_sizes,
+        warnings=planar_topology_warnings,
     ),
     Solver(
         type="planar_arm",
@@ -57,6 +59,7 @@ SOLVERS = [
         summary="Lin 2012: spring attachments balancing a planar arm, or the verified search "
         "for the fewest springs that do.",
         sizes=_arm_sizes,
+        warnings=planar_arm_warnings,
     ),
 ]
 

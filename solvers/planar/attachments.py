@@ -44,7 +44,11 @@ REASONS = {
     "no_solution": "No start reached attachments satisfying the balance equations (a search "
     "result, not a proof that none exist; `inconsistent` is a proof).",
     "out_of_bounds": "Every solution found puts an attachment beyond attachment_limit.",
+    "not_balanced": "The independent check leaves joint torque above the tolerance.",
+    "no_design": "No arrangement of the springs searched balances this arm.",
 }
+"""Outcome code -> sentence. A ``planar_arm`` result's ``code`` is one of these keys
+(null when feasible; never ``solved``); its ``reason`` begins with the code."""
 
 AGREEING = 3
 """Converged starts that settle isolated solutions (no free parameters): stop there."""

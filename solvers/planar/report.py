@@ -77,6 +77,7 @@ def report(
         )
     return PlanarArmResult(
         feasible=ver.passed,
+        code=None if ver.passed else "not_balanced",
         reason=reason,
         verification=ver,
         springs=out,
@@ -95,6 +96,7 @@ def infeasible(arm: Arm, pairs: Pairs, why: Attachments) -> PlanarArmResult:
     """The result when no attachments balance the arm (no design, so no verification)."""
     return PlanarArmResult(
         feasible=False,
+        code=why.code,
         reason=why.message,
         configuration=matrix(arm.n, pairs),
         robustness=robustness(pairs),

@@ -40,6 +40,11 @@ BATCH = 200_000
 MAX_TOTAL = 20_000_000
 """Most admissible matrices enumerated (n = 9 has 4.3 million)."""
 
+REASONS = {
+    "too_many": "n is beyond the arm sizes whose admissible matrices are listed.",
+}
+"""Outcome code -> sentence (a ``planar_topology`` result's ``code``; null when listed)."""
+
 LISTED_UP_TO = 9
 """Largest n whose admissible matrices are listed (n = 10 has of the order of 1e9)."""
 
@@ -293,6 +298,7 @@ def solve_planar_topology(
     if n > LISTED_UP_TO:
         return PlanarTopologyResult(
             feasible=False,
+            code="too_many",
             reason=f"too_many: n = {n} has of the order of 1e9 admissible matrices; they are "
             f"listed up to n = {LISTED_UP_TO}. N* = {N}.",
             minimum_springs=N,

@@ -159,6 +159,7 @@ def search(
     if not f.verified:
         return PlanarArmResult(
             feasible=False,
+            code="no_design",
             reason=f"no_design: no arrangement of {lowest} to {top} springs balances this arm",
             search=block,
         )

@@ -29,6 +29,7 @@ from solvers.pulley.design_search import solve_pulley_design
 from solvers.pulley.five_bar import solve_five_bar
 from solvers.pulley.synthesis import REASONS, solve_pulley
 from solvers.registry import Solver
+from solvers.warnings import five_bar_warnings, pulley_design_warnings, pulley_warnings
 
 __all__ = ["REASONS", "SOLVERS", "solve_five_bar", "solve_pulley", "solve_pulley_design"]
 
@@ -60,16 +61,16 @@ SOLVERS = [
     Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve_pulley,
            version=VERSION,
            summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II).",
-           sizes=_pulley_sizes),
+           sizes=_pulley_sizes, warnings=pulley_warnings),
     Solver(type="five_bar", problem=FiveBarProblem, result=FiveBarResult, solve=solve_five_bar,
            version=VERSION,
            summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
                    "each optionally with its pulley (Endo 2010, eq. 8).",
-           sizes=_five_bar_sizes),
+           sizes=_five_bar_sizes, warnings=five_bar_warnings),
     Solver(type="pulley_design", problem=PulleyDesignProblem, result=PulleyDesignResult,
            solve=solve_pulley_design, version=VERSION,
            summary="Best spring, count, boundary state and anchor for a torque profile "
                    "(widest, smallest, least energy, most robust); convex best "
                    "approximation where no exact pulley exists.",
-           sizes=_design_sizes),
+           sizes=_design_sizes, warnings=pulley_design_warnings),
 ]

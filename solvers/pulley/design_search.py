@@ -606,10 +606,10 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
         designed = _exact_design(search, best, result, progress)
         if designed is not None:
             progress(1.0, "done")
-            return designed
+            return _coded(problem, designed)
     result = _no_exact_design(search, grid, result, progress)
     progress(1.0, "done")
-    return result
+    return _coded(problem, result)
 
 
 # --------------------------------------------------------------------------- the steps
@@ -882,3 +882,18 @@ def _hardware_check(problem: PulleyDesignProblem, res: PulleyResult) -> str | No
     if problem.max_radius is not None and (res.max_radius or 0) > problem.max_radius * (1 + 1e-6):
         return REASONS["max_radius"] + " (exact design)"
     return None
+
+
+def _coded(problem: PulleyDesignProblem, result: PulleyDesignResult) -> PulleyDesignResult:
+    """The result with its ``code`` (a key of :data:`ALL_REASONS`; null when feasible):
+    ``hub`` or ``max_radius`` when the exact design breaks that limit, ``no_exact_design``
+    when no candidate designs (each candidate's ``condition`` says why)."""
+    if result.feasible:
+        code = None
+    elif result.design is not None:
+        low = result.min_moment_arm is not None and (
+            result.min_moment_arm < problem.hub_radius * (1 - 1e-9))
+        code = "hub" if low else "max_radius"
+    else:
+        code = "no_exact_design"
+    return result.model_copy(update={"code": code})

@@ -50,6 +50,7 @@ REASONS: dict[str, str] = {
     "stroke_energy": "the work of the torque over the range exceeds the energy of the full "
                      "stroke, n (k x_max^2 / 2 + F0 x_max)",
     "none": "no boundary state and anchor distance on the search grid meets every condition",
+    "no_exact_design": "no spring and count meets the requirement exactly (see candidates)",
 }
 """Short code -> sentence for the conditions this module adds to the envelope's."""
 

@@ -37,6 +37,11 @@ from solvers.verify import residual_verification
 
 Array = NDArray[np.float64]
 
+REASONS: dict[str, str] = {
+    "pulley_failed": "a joint's pulley fails (its reason, prefixed by the joint, follows)",
+    "not_verified": "eq. (8) does not verify",
+}
+"""Outcome code -> sentence (the result's ``code``; null when feasible)."""
 
 def paper_combinations(L: FiveBarLengths) -> Array:
     """c_ij of the six point masses of Fig. 7 (rows m1..m6, columns joints 1, 2) [m]."""
@@ -154,5 +159,7 @@ def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress)
                                    equivalent_mass=float(abs(cj) / length),
                                    equivalent_length=float(length), pulley=pulley))
     feasible = ver.passed and not reasons
-    reason = "; ".join(reasons) or (None if ver.passed else "eq. (8) does not verify")
-    return FiveBarResult(feasible=feasible, reason=reason, verification=ver, joints=joints)
+    reason = "; ".join(reasons) or (None if ver.passed else REASONS["not_verified"])
+    code = None if feasible else ("pulley_failed" if reasons else "not_verified")
+    return FiveBarResult(feasible=feasible, code=code, reason=reason, verification=ver,
+                         joints=joints)

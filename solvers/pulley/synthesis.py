@@ -36,8 +36,20 @@ REASONS: dict[str, str] = {
     "not_convex": "the pitch curve is not convex (radius of curvature <= 0, or below half the "
                   "cable thickness, where the surface curve would cusp)",
     "no_root": "no vertex satisfies F r = tau on the previous tangent line (Endo 2010, step 7)",
+    "not_verified": "the design does not verify within the tolerance (see verification)",
 }
-"""Short code -> sentence, for ``failure.condition`` and ``reason``."""
+"""Short code -> sentence, for ``failure.condition`` and ``reason``; the result's ``code``
+is one of these keys (``failure.condition`` when there is a failure), null when feasible."""
+
+
+def outcome_code(feasible: bool, failure: Failure | None, verified: bool) -> str | None:
+    """The result's ``code``: the failing condition, else ``not_verified`` or ``no_root``."""
+    if failure is not None:
+        return failure.condition
+    if feasible:
+        return None
+    return "not_verified" if verified else "no_root"
+
 
 
 def setup_of(problem: PulleyProblem) -> envelope.Setup:
@@ -129,6 +141,7 @@ def _result(problem: PulleyProblem, setup: envelope.Setup, outcome: Outcome,
     left = setup.sigma > 0
     result = PulleyResult(
         feasible=outcome.feasible, reason=outcome.reason, verification=outcome.verification,
+        code=outcome_code(outcome.feasible, outcome.failure, outcome.verification is not None),
         method=problem.method, range_deg=outcome.valid,
         requested_range_deg=list(problem.range_deg), designed_range_deg=outcome.designed,
         anchor=Vec2(x=problem.anchor.x, y=problem.anchor.y),

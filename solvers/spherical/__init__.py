@@ -17,6 +17,11 @@ from solvers.registry import Solver
 from solvers.spherical.chain import solve_spherical_chain
 from solvers.spherical.composition import solve_spherical_composition
 from solvers.spherical.substitution import solve_mass_substitution
+from solvers.warnings import (
+    mass_substitution_warnings,
+    spherical_chain_warnings,
+    spherical_composition_warnings,
+)
 
 
 def _chain_sizes(problem: SphericalChainProblem) -> dict[str, tuple[str, int]]:
@@ -39,6 +44,7 @@ SOLVERS = [
         summary="Wang-Kong springs for a spherical chain: one spring per link from above O "
         "(or Appendix B lines), constant energies, verified over sampled postures.",
         sizes=_chain_sizes,
+        warnings=spherical_chain_warnings,
     ),
     Solver(
         type="mass_substitution",
@@ -48,6 +54,7 @@ SOLVERS = [
         version="1.0.0",
         summary="Two point masses on the joint axes of an RR link with parallel, intersecting "
         "or skew axes (Wang-Kong eqs. 19-27), checked for mass and first moment.",
+        warnings=mass_substitution_warnings,
     ),
     Solver(
         type="spherical_composition",
@@ -58,6 +65,7 @@ SOLVERS = [
         summary="A mechanism reduced to spherical chain units by mass substitution "
         "(Bennett plano-spherical linkage, 3-RRS): augmented links and springs per unit.",
         sizes=_composition_sizes,
+        warnings=spherical_composition_warnings,
     ),
 ]
 

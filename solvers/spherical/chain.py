@@ -75,7 +75,8 @@ REASONS = {
         "sampled postures exceeds the tolerance."
     ),
 }
-"""Outcome code -> sentence (``reason`` of the result)."""
+"""Outcome code -> sentence (``reason`` of the result). ``status`` is the key; ``code`` is
+the same key, null for ``ok``."""
 
 TOLERANCE = 1e-6
 """Largest residual torque accepted, as a fraction of sum m_i g |P_i|."""
@@ -370,6 +371,7 @@ def assemble(
         reason=reason,
         verification=ver,
         status=code,
+        code=None if code == "ok" else code,
         springs=springs,
         unsprung_links=[d.link + 1 for d in designs if not d.needs_spring],
         link_energies=energies,

@@ -44,7 +44,7 @@ REASONS = {
     "unit_failed": "Unit {which}: {why}",
     "not_verified": "The composed design failed the independent check.",
 }
-"""Outcome code -> sentence."""
+"""Outcome code -> sentence; ``status`` is the key, ``code`` the same key (null for ``ok``)."""
 
 Placed = tuple[int, int, float, list[float]]
 """(unit 0-based, link 0-based, mass, position in that link's frame)."""
@@ -118,7 +118,8 @@ def solve_spherical_composition(
         if not r.feasible:
             which = f"{k + 1}" + (f" ({s.name})" if s.name else "")
             return SphericalCompositionResult(
-                feasible=False, status="substitution_failed", substitutions=subs,
+                feasible=False, status="substitution_failed", code="substitution_failed",
+                substitutions=subs,
                 reason=REASONS["substitution_failed"].format(which=which, why=r.reason),
             )
     placed: list[Placed] = []
@@ -182,6 +183,7 @@ def solve_spherical_composition(
     progress(1.0, "done")
     return SphericalCompositionResult(
         feasible=code == "ok", reason=reason, verification=ver, status=code,
+        code=None if code == "ok" else code,
         substitutions=subs, augmented=augmented, units=units, ground_mass=ground,
         energy=float(sum(ur.energy for ur in units)),
     )

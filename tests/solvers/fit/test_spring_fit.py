@@ -135,7 +135,7 @@ def test_infeasible_is_a_result_with_status(one_link: Factory) -> None:
     _, res = fit(one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
                           max_extension=0.001))
     assert res.feasible is False
-    assert res.status == "infeasible"
+    assert res.solver_status == "infeasible" and res.code == "infeasible"
     assert res.reason is not None and "infeasible" in res.reason
     assert res.springs == [] and res.verification is None
 
@@ -160,7 +160,7 @@ def test_min_stiffness_meets_bound_and_loosening_lowers_stiffness(one_link: Fact
     for bound in (0.2, 0.5, 1.0):
         _, res = fit(req | {"objective": "min_stiffness", "residual_bound": bound})
         # Not assert_verified: bounds above the tolerance leave designs that fail the check.
-        assert res.springs and res.check is not None, f"{res.status}: {res.reason}"
+        assert res.springs and res.check is not None, f"{res.solver_status}: {res.reason}"
         assert res.samples is not None and res.samples.max_abs <= bound * (1 + 1e-6)
         totals.append(sum(sp.rate for sp in res.springs))
     assert totals[0] >= totals[1] - 1e-6 >= totals[2] - 2e-6
