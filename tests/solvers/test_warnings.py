@@ -1,0 +1,185 @@
+"""Result warnings (solvers/warnings.py): each code raised by a request that earns it, and
+absent from one that does not. Every request is solved by the registered solver
+(``Solver.run`` adds the warnings), so the inspected numbers are the solvers' own."""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from schemas.pulley import PulleyResult
+from solvers.registry import get_solver
+from solvers.warnings import WarningLimits, planar_gravity_torque, pulley_checks
+from tests.helpers.fit import link_request
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+def example(name: str) -> dict[str, Any]:
+    """The ``problem`` of examples/<name>.json (a fresh copy to modify)."""
+    return copy.deepcopy(json.loads((EXAMPLES / f"{name}.json").read_text())["problem"])
+
+
+def run(problem: dict[str, Any], limits: WarningLimits | None = None) -> Any:
+    solver = get_solver(problem["type"])
+    return solver.run(solver.problem.model_validate(problem), limits=limits)
+
+
+def codes(result: Any) -> set[str]:
+    return {w.code for w in result.warnings}
+
+
+def test_examples_in_range_are_clean() -> None:
+    """The paper examples that are buildable carry none of the codes tested below."""
+    for name in ("spherical-chain-3", "pulley-endo2010-ordinary", "pulley-endo2010-inverted",
+                 "five-bar-endo2010", "mass-substitution-intersecting", "planar-topology-n5",
+                 "spherical-composition-bennett"):
+        result = run(example(name))
+        assert result.feasible and result.warnings == [], (name, result.warnings)
+
+
+def test_attachment_off_link_on_lin2012() -> None:
+    """Lin 2012's Table III puts 2S4's end on link 4 0.198 m behind its joint (issue 13)."""
+    result = run(example("planar-arm-lin2012"))
+    off = [w for w in result.warnings if w.code == "attachment_off_link"]
+    assert off and all(w.value is not None and w.limit is not None and w.value > w.limit
+                       for w in off)
+    spring = result.springs[1]
+    assert spring.between == [2, 4] and -spring.point_on_v[0] == pytest.approx(off[0].value)
+    wide = run(example("planar-arm-lin2012"), WarningLimits(bracket_width=2.0))
+    assert "attachment_off_link" not in codes(wide)
+
+
+def test_base_point_far_above_o_is_off_region() -> None:
+    """At 1 N/m the base point sits m g / k = 11.8 m above O: far off any frame."""
+    p = example("spherical-chain-3")
+    p["rate"] = 10.0
+    result = run(p)
+    far = [w for w in result.warnings if w.code == "attachment_off_region"]
+    assert result.feasible and far
+    heights = [s.base_height for s in result.springs]
+    assert max(w.value for w in far if w.value is not None) == pytest.approx(max(heights))
+    assert "attachment_off_region" not in codes(run(example("spherical-chain-3")))
+
+
+def test_stiff_spherical_springs_force_rate_and_length() -> None:
+    """k = 1e9 N/m (issue 13): base points nanometres above O, forces of 1e8 N."""
+    p = example("spherical-chain-3")
+    p["rate"] = 1e9
+    result = run(p)
+    got = codes(result)
+    assert {"force_over_weight", "rate_outside_catalogue"} <= got
+    forces = [w for w in result.warnings if w.code == "force_over_weight"]
+    weight = 9.81 * (1.2 + 0.7 + 0.4)
+    assert all(w.limit == pytest.approx(10 * weight) for w in forces)
+    assert [w.value for w in forces] == [s.force_max for s in result.springs]
+    clean = codes(run(example("spherical-chain-3")))
+    assert not {"force_over_weight", "rate_outside_catalogue"} & clean
+
+
+def test_spring_too_short_near_o() -> None:
+    """A centre of mass 2 mm from O: the spring from m g / k above O is millimetres long."""
+    p = example("spherical-chain-3")
+    p["links"] = [{"twist_deg": -90.0, "mass": 0.1, "com": [0.002, 0.0, 0.002]}]
+    p["rate"] = 1000.0
+    result = run(p)
+    short = [w for w in result.warnings if w.code == "spring_too_short"]
+    assert short and short[0].value == pytest.approx(result.springs[0].length_min)
+    assert short[0].value is not None and short[0].value < 0.005
+    assert "spring_too_short" not in codes(run(example("spherical-chain-3")))
+
+
+def test_rate_below_catalogue() -> None:
+    p = example("spherical-chain-3")
+    p["rate"] = 5.0
+    low = [w for w in run(p).warnings if w.code == "rate_outside_catalogue"]
+    assert low and low[0].value == 5.0 and low[0].limit == 10.0
+
+
+def test_pulley_larger_than_arm() -> None:
+    """The same torque m g l with l / 20 and 20 m: the same pulley, now larger than its arm."""
+    p = example("pulley-endo2010-ordinary")
+    p["torque"] = {"type": "gravity", "mass": 10.0, "length": 0.025}
+    result = run(p)
+    big = [w for w in result.warnings if w.code == "pulley_larger_than_arm"]
+    assert big and big[0].value == pytest.approx(result.max_radius) and big[0].limit == 0.025
+    assert "pulley_larger_than_arm" not in codes(run(example("pulley-endo2010-ordinary")))
+
+
+def test_pulley_larger_than_anchor() -> None:
+    """The check compares the design's largest radius with |OP0|, both ways of the limit."""
+    res = run(example("pulley-endo2010-ordinary"))
+    assert isinstance(res, PulleyResult) and res.max_radius is not None
+    limits = WarningLimits()
+    near = pulley_checks(res, anchor=0.5 * res.max_radius, arm=None, cable=0.0, limits=limits)
+    assert [w.code for w in near] == ["pulley_larger_than_anchor"]
+    far = pulley_checks(res, anchor=0.2, arm=None, cable=0.0, limits=limits)
+    assert far == [] and res.max_radius < 0.2
+
+
+def test_pulley_design_curvature_and_pivot() -> None:
+    """The widest-range design runs its pitch curve to a cusp through the pivot."""
+    result = run(example("pulley-design-endo2010"))
+    assert result.design is not None
+    got = {w.code: w for w in result.warnings}
+    assert {"curvature_below_cable", "cable_near_pivot"} <= set(got)
+    assert got["cable_near_pivot"].value == pytest.approx(min(result.design.samples.moment_arm))
+    assert got["curvature_below_cable"].value == pytest.approx(
+        result.design.min_radius_of_curvature)
+    clean = codes(run(example("pulley-endo2010-ordinary")))
+    assert not {"curvature_below_cable", "cable_near_pivot"} & clean
+
+
+def test_curvature_floor_is_the_cable_thickness_when_thicker() -> None:
+    res = run(example("pulley-endo2010-ordinary"))
+    assert res.min_radius_of_curvature is not None
+    thick = 2 * res.min_radius_of_curvature
+    found = pulley_checks(res, anchor=1.0, arm=None, cable=thick, limits=WarningLimits())
+    assert [w.code for w in found] == ["curvature_below_cable"] and found[0].limit == thick
+
+
+def test_spring_not_needed_on_a_link_balanced_at_its_pivot() -> None:
+    """spring_fit on a link whose centre of mass is on the pivot (issue 13)."""
+    p = link_request()
+    p["mechanism"]["com"] = 0.0
+    result = run(p)
+    assert "spring_not_needed" in codes(result)
+    normal = run(link_request())
+    assert normal.springs and "spring_not_needed" not in codes(normal)
+
+
+def test_planar_gravity_torque_is_zero_only_without_lever() -> None:
+    """The independent planar gravity torque behind ``spring_not_needed``."""
+    from schemas.planar import PlanarLink
+
+    pivoted = [PlanarLink(length=0.3, mass=1.0, com=0.0)]
+    assert planar_gravity_torque(pivoted, 0.0, 9.81) == 0.0
+    lever = [PlanarLink(length=0.3, mass=1.0, com=0.2)]
+    assert planar_gravity_torque(lever, 0.0, 9.81) == pytest.approx(9.81 * 0.2, rel=0.05)
+
+
+def test_twists_given_in_radians() -> None:
+    p = example("spherical-chain-3")
+    for link, rad in zip(p["links"], (-1.5708, 1.0472, 0.7854), strict=True):
+        link["twist_deg"] = rad
+    assert "angles_look_like_radians" in codes(run(p))
+    assert "angles_look_like_radians" not in codes(run(example("spherical-chain-3")))
+
+
+def test_workspace_given_in_radians() -> None:
+    p = link_request()
+    p["workspace"]["joints"] = [{"min_deg": -2.09, "max_deg": 2.09}]
+    assert "angles_look_like_radians" in codes(run(p))
+
+
+def test_grams_given_as_kilograms() -> None:
+    p = example("spherical-chain-3")
+    for link in p["links"]:
+        link["mass"] *= 1000
+    heavy = [w for w in run(p).warnings if w.code == "mass_looks_like_grams"]
+    assert heavy and heavy[0].value == 1200.0 and heavy[0].limit == 100.0
+    assert "mass_looks_like_grams" not in codes(run(example("spherical-chain-3")))
