@@ -1,0 +1,139 @@
+"""Outcome codes (issue 16, item 3): every result's ``code`` is a key of its family's
+REASONS (null when feasible), and agrees with the older fields it sits beside:
+pulley's ``failure.condition``, spherical's ``status``; spring_fit's cvxpy status is
+``solver_status``."""
+
+from __future__ import annotations
+
+import copy
+import json
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from solvers.fit import REASONS as FIT
+from solvers.planar.attachments import REASONS as PLANAR
+from solvers.planar.topology import REASONS as TOPOLOGY
+from solvers.pulley.design_search import ALL_REASONS as PULLEY_DESIGN
+from solvers.pulley.five_bar import REASONS as FIVE_BAR
+from solvers.pulley.synthesis import REASONS as PULLEY
+from solvers.registry import get_solver, registry
+from solvers.spherical.chain import REASONS as CHAIN
+from solvers.spherical.composition import REASONS as COMPOSITION
+from solvers.spherical.substitution import REASONS as SUBSTITUTION
+from tests.helpers.fit import link_request
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+CODES: dict[str, dict[str, str]] = {
+    "pulley": PULLEY, "five_bar": FIVE_BAR, "pulley_design": PULLEY_DESIGN,
+    "planar_arm": PLANAR, "planar_topology": TOPOLOGY, "spring_fit": FIT,
+    "spherical_chain": CHAIN, "mass_substitution": SUBSTITUTION,
+    "spherical_composition": COMPOSITION,
+}
+"""Each registered type's documented codes."""
+
+
+def run(problem: dict[str, Any]) -> Any:
+    solver = get_solver(problem["type"])
+    return solver.run(solver.problem.model_validate(problem))
+
+
+def example(name: str) -> dict[str, Any]:
+    return copy.deepcopy(json.loads((EXAMPLES / f"{name}.json").read_text())["problem"])
+
+
+def assert_coded(result: Any, problem_type: str) -> None:
+    """``code`` null exactly when feasible; otherwise a documented key, and agreeing with
+    ``status`` or ``failure.condition`` where the family has them."""
+    if result.feasible:
+        assert result.code is None, result.code
+    else:
+        assert result.code in CODES[problem_type], (result.code, result.reason)
+    status = getattr(result, "status", None)
+    if status is not None:
+        assert result.code == (None if status == "ok" else status)
+    failure = getattr(result, "failure", None)
+    if failure is not None:
+        assert result.code == failure.condition
+
+
+def test_every_type_has_documented_codes() -> None:
+    assert set(CODES) <= set(registry())
+    for problem_type, reasons in CODES.items():
+        assert reasons and all(isinstance(v, str) and v for v in reasons.values()), problem_type
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in EXAMPLES.glob("*.json")))
+def test_examples_are_clean(name: str) -> None:
+    problem = example(name)
+    result = run(problem)
+    assert result.feasible and result.code is None
+    assert_coded(result, problem["type"])
+
+
+def test_pulley_failure_condition_is_the_code() -> None:
+    """A range beyond what the spring's stroke reaches fails with a condition."""
+    p = example("pulley-endo2010-ordinary")
+    p["range_deg"] = [10.0, 169.0]
+    result = run(p)
+    assert not result.feasible and result.failure is not None
+    assert result.code == result.failure.condition and result.code in PULLEY
+    assert_coded(result, "pulley")
+
+
+def test_five_bar_pulley_failure() -> None:
+    """Joint 1 given Endo's ordinary pulley over a range its spring cannot reach."""
+    p = example("five-bar-endo2010")
+    spec = {k: v for k, v in example("pulley-endo2010-ordinary").items()
+            if k not in ("type", "torque")}
+    spec["range_deg"] = [10.0, 169.0]
+    p["pulleys"] = [spec, None]
+    result = run(p)
+    assert not result.feasible and result.code == "pulley_failed"
+    assert result.joints[0].pulley is not None and result.joints[0].pulley.code in PULLEY
+    assert_coded(result, "five_bar")
+
+
+def test_planar_codes_are_the_reason_prefix() -> None:
+    """planar_arm's reason begins with the code (the convention before ``code``)."""
+    p = example("planar-arm-lin2012")
+    p["springs"] = p["springs"][:1]
+    result = run(p)
+    assert not result.feasible and result.code in PLANAR
+    assert result.reason is not None and result.reason.startswith(f"{result.code}:")
+    assert_coded(result, "planar_arm")
+
+
+def test_topology_too_many() -> None:
+    result = run({"type": "planar_topology", "links": 10})
+    assert result.code == "too_many" and result.reason.startswith("too_many:")
+    assert_coded(result, "planar_topology")
+
+
+def test_spherical_status_agrees() -> None:
+    p = example("spherical-chain-3")
+    p["links"][1]["spring"] = {"attachment": [0.3, 0.3, 0.0]}
+    result = run(p)
+    assert not result.feasible and result.status == result.code == "attachment_off_line"
+    assert_coded(result, "spherical_chain")
+
+
+def test_mass_substitution_status_agrees() -> None:
+    """Intersecting axes need the centre of mass in their plane (a_i = 0)."""
+    p = example("mass-substitution-intersecting")
+    p["com"][0] = 0.07
+    result = run(p)
+    assert not result.feasible and result.status == result.code == "com_off_plane"
+    assert_coded(result, "mass_substitution")
+
+
+def test_spring_fit_solver_status_and_code() -> None:
+    """cvxpy's status is ``solver_status``; ``code`` is the family's own key."""
+    result = run(link_request(free_length={"min": 0.05, "max": 0.5}, max_extension=0.001))
+    assert not result.feasible and result.solver_status == "infeasible"
+    assert result.code == "infeasible"
+    assert_coded(result, "spring_fit")
+    fine = run(link_request())
+    assert fine.feasible and fine.code is None and fine.solver_status == "optimal"
