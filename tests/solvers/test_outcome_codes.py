@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import copy
 import json
+import re
 from pathlib import Path
 from typing import Any
 
@@ -15,7 +16,7 @@ import pytest
 from solvers.fit import REASONS as FIT
 from solvers.planar.attachments import REASONS as PLANAR
 from solvers.planar.topology import REASONS as TOPOLOGY
-from solvers.pulley.design_search import ALL_REASONS as PULLEY_DESIGN
+from solvers.pulley.evaluate import REASONS as PULLEY_DESIGN
 from solvers.pulley.five_bar import REASONS as FIVE_BAR
 from solvers.pulley.synthesis import REASONS as PULLEY
 from solvers.registry import get_solver, registry
@@ -137,3 +138,32 @@ def test_spring_fit_solver_status_and_code() -> None:
     assert_coded(result, "spring_fit")
     fine = run(link_request())
     assert fine.feasible and fine.code is None and fine.solver_status == "optimal"
+
+
+def _table(section: str) -> dict[str, set[str]]:
+    """First column -> backticked words of the other columns, of a docs/conventions.md table."""
+    text = (EXAMPLES.parent / "docs" / "conventions.md").read_text()
+    body = text.split(f"## {section}\n", 1)[1].split("\n## ", 1)[0]
+    rows: dict[str, set[str]] = {}
+    for line in body.splitlines():
+        cells = line.split(" | ")
+        if line.startswith("| `") and len(cells) >= 2:
+            words = set(re.findall(r"`([A-Za-z_0-9]+)`", " | ".join(cells[1:])))
+            rows[cells[0].strip("| `")] = words
+    return rows
+
+
+def test_conventions_table_lists_every_code() -> None:
+    """The documented list is each REASONS (less the success keys `ok` and `solved`)."""
+    table = _table("Outcome codes")
+    assert set(table) == set(CODES)
+    for problem_type, reasons in CODES.items():
+        keys = set(reasons) - {"ok", "solved"}
+        assert keys <= table[problem_type], (problem_type, keys - table[problem_type])
+
+
+def test_conventions_table_lists_every_warning() -> None:
+    import solvers.warnings as module
+
+    emitted = set(re.findall(r'_warn\("([a-z_]+)"', Path(module.__file__).read_text()))
+    assert emitted == set(_table("Warning codes"))
