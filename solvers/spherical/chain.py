@@ -35,7 +35,7 @@ References
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -304,24 +304,40 @@ def torque_scale(model: PointModel) -> float:
     return max(model.gravity * s, 1e-12)
 
 
+def gravity_scale(model: PointModel, thetas: Array) -> float:
+    """The largest |gravity joint torque| over the postures ``thetas`` [N m]: what every
+    type's relative residual divides by (issue 13). The springs are removed and the same
+    central differences taken; a chain gravity never turns falls back on
+    :func:`torque_scale`, so that residuals stay finite."""
+    bare = replace(model, rates=np.zeros_like(model.rates))
+    largest = float(np.max(np.abs(sample(bare, thetas).torque)))
+    bound = torque_scale(model)
+    return largest if largest > 1e-9 * bound else bound
+
+
 def assemble(
     rates: list[float],
     designs: list[LinkDesign],
     model: PointModel,
     got: Sampled,
+    scale: float | None = None,
 ) -> SphericalChainResult:
-    """The result from the designs and what the sampled postures show."""
-    scale = torque_scale(model)
+    """The result from the designs and what the sampled postures show; residuals are
+    fractions of ``scale`` (:func:`gravity_scale`; the bound :func:`torque_scale` when
+    None)."""
+    relative_to = ("largest gravity joint torque over the sampled postures" if scale else
+                   "sum of m_i g |P_i| (a bound on any gravity joint torque)")
+    scale = scale or torque_scale(model)
     varying = got.link_varying.sum(-1)  # same spread as the total, without its constant
     # Round-off of the posture-dependent part bounds how flat it, and how small a
     # central difference of it, can come out: both tolerances carry that floor.
     v_max = float(np.max(np.abs(got.link_varying).sum(-1)))
-    e_tol = TOLERANCE * scale + 64 * EPS * v_max
+    e_tol = TOLERANCE * torque_scale(model) + 64 * EPS * v_max  # an energy: the bound's scale
     t_tol = TOLERANCE + 64 * EPS * v_max / (STEP * scale)
     ver = residual_verification(
         got.torque,
         scale=scale,
-        relative_to="sum of m_i g |P_i| (a bound on any gravity joint torque)",
+        relative_to=relative_to,
         method=(
             f"total potential from point positions (transforms R_x(alpha) R_z(theta)) at "
             f"{got.torque.shape[0]} random postures; joint torques by central differences"
@@ -425,6 +441,7 @@ def solve_spherical_chain(
     designs = design_chain(problem.links, rates, problem.gravity)
     progress(0.3, "verification")
     model = point_model(problem.links, rates, designs, problem.gravity)
-    got = sample(model, sample_postures(len(problem.links), problem.samples, problem.seed))
+    thetas = sample_postures(len(problem.links), problem.samples, problem.seed)
+    got = sample(model, thetas)
     progress(1.0, "done")
-    return assemble(rates, designs, model, got)
+    return assemble(rates, designs, model, got, gravity_scale(model, thetas))

@@ -132,6 +132,7 @@ def solve_spherical_composition(
     augmented: list[AugmentedLink] = []
     units: list[SphericalChainResult] = []
     torques, energies = [], []
+    bounds: list[float] = []
     for u, unit in enumerate(problem.units):
         progress(u / len(problem.units), f"unit {u + 1}")
         mine = [(li, m, pos) for (uu, li, m, pos) in placed if uu == u]
@@ -156,20 +157,26 @@ def solve_spherical_composition(
             extra_masses=np.array([m for _, m, _ in mine], dtype=float),
             extra_points=np.array([pos for _, _, pos in mine], dtype=float).reshape(-1, 3),
         )
-        got = sample(model, sample_postures(len(unit.links), problem.samples, problem.seed + u))
-        units.append(chain.assemble(rates, designs, model, got))
+        thetas = sample_postures(len(unit.links), problem.samples, problem.seed + u)
+        got = sample(model, thetas)
+        units.append(chain.assemble(rates, designs, model, got,
+                                    chain.gravity_scale(model, thetas)))
+        bounds.append(chain.torque_scale(model))
         torques.append(got.torque.ravel())
         energies.append(got.link_varying.sum(-1))
     total = np.sum(energies, axis=0)
-    scale = sum(u.verification.scale for u in units if u.verification is not None)
+    # Residuals are fractions of the largest gravity joint torque of any unit (issue 13);
+    # the energy tolerance keeps the bound sum m g |P| of every unit, as the units' do.
+    scale = max(u.verification.scale for u in units if u.verification is not None)
     tol = max(u.verification.tolerance for u in units if u.verification is not None)
     ver = residual_verification(
         np.concatenate(torques), scale=scale,
-        relative_to="sum over units of sum m g |P| (links and point masses)",
+        relative_to="largest gravity joint torque of any unit over its sampled postures "
+                    "(links and point masses)",
         method=("potential of the original links plus the substituted point masses, from "
                 "point positions over random postures of every unit; joint torques by "
                 "central differences"),
-        tolerance=tol, energy=total, energy_tolerance=tol * scale,
+        tolerance=tol, energy=total, energy_tolerance=tol * sum(bounds),
     ).model_copy(update={"samples": problem.samples})
     code, reason = "ok", None
     for u, ur in enumerate(units):
