@@ -13,6 +13,7 @@ Each module answers only for its own files, so two modules adding files to one t
 from __future__ import annotations
 
 import importlib
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -121,4 +122,23 @@ def render(problem_type: str, name: str, problem: BaseModel, result: BaseModel) 
         renderer = renderers()[problem_type][name]
     except KeyError:
         raise FileUnavailable(f"designs of type {problem_type!r} have no file {name!r}") from None
-    return renderer(problem, result)
+    return with_warnings(renderer(problem, result), getattr(result, "warnings", []))
+
+
+_VIEWBOX = re.compile(rb'viewBox="[-\d.]+ [-\d.]+ [\d.]+ ([\d.]+)"')
+
+
+def with_warnings(file: File, warnings: list[Any]) -> File:
+    """An SVG with the design's warning codes as one note line at its foot (and its
+    ``<desc>``), so a figure passed around on its own still says what is questionable;
+    other files, and designs without warnings, unchanged."""
+    if not warnings or file.media_type != "image/svg+xml":
+        return file
+    codes = ", ".join(dict.fromkeys(w.code for w in warnings))
+    text = f"warnings: {codes}".replace("&", "&amp;").replace("<", "&lt;").encode()
+    found = _VIEWBOX.search(file.content)
+    y = float(found.group(1)) - 3 if found else 12.0
+    note = (b'<desc>' + text + b'</desc><text x="4" y="' + f"{y:g}".encode()
+            + b'" font-size="8" fill="#a40">' + text + b"</text>")
+    content = file.content.replace(b"</svg>", note + b"</svg>", 1)
+    return File(content, file.media_type)
