@@ -57,7 +57,9 @@ def test_service_infeasible_fit_is_succeeded_with_status(client) -> None:  # typ
     r = client.post("/v1/designs?wait=30", json=_body(max_extension=0.001))
     design = r.json()
     assert design["status"] == "succeeded", r.text
-    assert design["result"]["feasible"] is False and design["result"]["status"] == "infeasible"
+    result = design["result"]
+    assert result["feasible"] is False and result["solver_status"] == "infeasible"
+    assert result["code"] == "infeasible"
 
 
 def test_service_crossing_bounds_is_422_naming_the_field(client) -> None:  # type: ignore[no-untyped-def]
