@@ -20,6 +20,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, model_validator
 
+from schemas.build import BuildSheet
 from schemas.common import (
     GRAVITY_DEFAULT,
     AngleDeg,
@@ -515,3 +516,8 @@ class SpringFitResult(ResultBase):
     ideal_source: str = Field(description="Where the start attachments came from.")
     search: SearchReport
     path: TorquePath | None = None
+
+    # --- the builder's sheet (issue 14), planar arms only
+    build: BuildSheet | None = Field(
+        default=None, description="Planar arms: holes to drill (link-local and world mm at "
+        "the workspace's middle posture), spring length and force ranges.")

@@ -17,6 +17,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
 
+from schemas.build import BuildSheet
 from schemas.common import (
     GRAVITY_DEFAULT,
     AngleDeg,
@@ -306,6 +307,11 @@ class PlanarArmResult(ResultBase):
         default=None, description="Dimension of the solution set at the design returned."
     )
     search: PlanarSearch | None = None
+
+    # --- the builder's sheet (issue 14): holes per link, spring ranges, realisations
+    build: BuildSheet | None = Field(
+        default=None, description="Holes to drill (link-local and world mm at a stated "
+        "posture), spring length and force ranges, zero-free-length realisations.")
 
 
 class PlanarSearch(Model):

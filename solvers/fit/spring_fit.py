@@ -32,6 +32,7 @@ from schemas.fit import (
 )
 from solvers.fit import program
 from solvers.fit.attachment_search import SearchSetup, search_attachments
+from solvers.fit.build_sheet import fit_build
 from solvers.fit.energy import RealSpring, potential, spring_lengths, torque_by_differences
 from solvers.fit.ideal import NoIdealError, balance_zero_free_length, closed_form
 from solvers.fit.kinematics import Array, Chain
@@ -295,6 +296,7 @@ def solve_spring_fit(
         ideal_source=source,
         search=report,
         path=path,
+        build=fit_build(problem, fitted),
     )
 
 

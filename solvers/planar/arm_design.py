@@ -12,6 +12,7 @@ import numpy as np
 from schemas.planar import PlanarArmProblem, PlanarArmResult
 from solvers.planar.arm import Arm, pairs_of
 from solvers.planar.arrangement import check_given, solve_arrangement
+from solvers.planar.build_sheet import planar_build
 from solvers.planar.topology import conditions
 from solvers.planar.verified_search import search
 from solvers.progress import Progress, no_progress
@@ -72,7 +73,9 @@ def solve_planar_arm(
     """
     arm = Arm.from_problem(problem)
     if problem.springs is not None and problem.springs[0].attached:
-        return check_given(arm, problem)
-    if problem.springs is None and problem.configuration is None:
-        return search(arm, problem, progress=progress)
-    return solve_requested(arm, problem)
+        result = check_given(arm, problem)
+    elif problem.springs is None and problem.configuration is None:
+        result = search(arm, problem, progress=progress)
+    else:
+        result = solve_requested(arm, problem)
+    return result.model_copy(update={"build": planar_build(problem, result)})

@@ -1,0 +1,109 @@
+"""The builder's sheet of an arm design: where to drill, each spring's ranges, how to make it.
+
+Frames (docs/conventions.md): a link's local frame has its origin at the link's proximal
+joint J(u-1,u) (the ground's at J12), x along q_u and y turned 90 deg counter-clockwise
+from it; ``along_mm`` and ``lateral_mm`` are the x and y of a hole in that frame. World
+coordinates are x right, y up, J12 at the origin, at the sheet's stated ``posture``.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import Field
+
+from schemas.common import Model
+
+
+class BuildPosture(Model):
+    """The posture the world coordinates are given at."""
+
+    link_angles_deg: list[float] = Field(
+        description="Absolute angle of q_u from +x for links 1..n (the ground's first) [deg]."
+    )
+    joint_deg: list[float] = Field(
+        description="Joint angles of links 2..n, each from the link before, CCW [deg]."
+    )
+    source: str = Field(description="Where the posture came from (the request or a default).")
+
+
+class BuildHole(Model):
+    """One spring end: a hole to drill in a link."""
+
+    spring: int = Field(description="The spring (0-based, as in the result's springs).")
+    end: Literal["u", "v"] = Field(description="'u': the spring's end on link u; 'v': on v.")
+    link: int = Field(description="The link drilled (1 = ground).")
+    along_mm: float = Field(description="Along q_link from the link's proximal joint [mm].")
+    lateral_mm: float = Field(description="Perpendicular, CCW from q_link [mm].")
+    world_mm: list[float] = Field(description="[x, y] at the stated posture [mm], J12 = origin.")
+
+
+class BuildLink(Model):
+    """One link's drawing: its joints and the holes to drill (link-N.dxf)."""
+
+    link: int = Field(description="Link number (1 = ground).")
+    length_mm: float = Field(description="r_u, joint to joint [mm] (0 for the ground).")
+    origin_world_mm: list[float] = Field(description="Proximal joint at the posture [mm].")
+    angle_deg: float = Field(description="Absolute angle of q_u at the posture [deg].")
+    holes: list[BuildHole]
+
+
+class CableRealisation(Model):
+    """A zero-free-length spring as an ordinary spring behind a cable over a pulley.
+
+    The pulley's axle is at the spring's end on link u; the spring lies along link u with
+    its fixed hook ``anchor_distance`` from the pulley; the cable runs from the spring's
+    moving hook over the pulley to the hole on link v. The spring's length is then
+    ``s + free_length - initial_tension / rate`` (s the design's point-to-point length),
+    so it pulls ``rate * s``. A pulley of finite radius shifts the cable's departure
+    point; the formulas take the cable as leaving from the axle (small pulley).
+    """
+
+    free_length_mm: float = Field(description="L0 of the spring used [mm].")
+    initial_tension: float = Field(description="F0 of the spring used [N].")
+    cable_length_mm: float = Field(description="From the spring's hook over the pulley to v [mm].")
+    anchor_distance_mm: float = Field(description="Pulley axle to the spring's fixed hook [mm].")
+    spring_length_mm: list[float] = Field(description="[min, max] spring length [mm].")
+
+
+class ZeroFreeLength(Model):
+    """How to make a spring whose force is rate * length (zero free length) real."""
+
+    preloaded_fits: bool = Field(
+        description="True when an extension spring with F0 = rate * L0 (L0 = preloaded "
+        "free_length_mm) works directly: its length never falls below L0."
+    )
+    free_length_mm: float = Field(
+        description="L0 of the preloaded spring: the shortest length over the workspace "
+        "[mm] (F = rate * s exactly for s >= L0)."
+    )
+    initial_tension: float = Field(description="F0 = rate * L0 of the preloaded spring [N].")
+    cable: CableRealisation
+    advice: str
+
+
+class BuildSpring(Model):
+    """One spring's numbers for the builder."""
+
+    spring: int = Field(description="0-based index in the result's springs.")
+    between: list[int]
+    rate: float = Field(description="k [N/m].")
+    free_length_mm: float = Field(description="L0 [mm] (0 for zero free length).")
+    initial_tension: float = Field(description="F0 [N].")
+    length_mm: list[float] = Field(description="[min, max] length over the workspace [mm].")
+    force: list[float] = Field(description="[min, max] force over the workspace [N].")
+    zero_free_length: ZeroFreeLength | None = Field(
+        default=None, description="For a zero-free-length spring: how to realise it."
+    )
+    part_number: str | None = Field(default=None, description="Catalogue part, when chosen.")
+    count: int | None = Field(default=None, description="Identical parts in parallel.")
+
+
+class BuildSheet(Model):
+    """Everything a builder measures: holes per link, spring ranges, realisations."""
+
+    posture: BuildPosture
+    workspace: str = Field(description="The postures the ranges are taken over.")
+    postures: int = Field(description="Number of postures sampled for the ranges.")
+    links: list[BuildLink]
+    springs: list[BuildSpring]
