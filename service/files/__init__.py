@@ -64,6 +64,8 @@ FAMILIES: tuple[str, ...] = (
     "service.files.fit",
     "service.files.spherical",
     "service.files.mechanism",
+    "service.files.springs",
+    "service.files.links",
 )
 
 

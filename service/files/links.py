@@ -1,0 +1,80 @@
+"""link-N.dxf of an arm design: each link's joints and the holes to drill, in its own frame.
+
+Millimetres; origin at the link's proximal joint (the ground's at J12), x along q_N
+(docs/conventions.md). Layers: JOINTS (the joint bores, and the centreline), HOLES (one
+circle per spring end, centred on the drill point), LABELS (the spring each hole is for),
+NOTES (the link's pose at the sheet's posture, to place the drawing in the world).
+"""
+
+from __future__ import annotations
+
+import io
+from typing import Any
+
+import ezdxf
+from ezdxf import units
+from pydantic import BaseModel
+
+from schemas.build import BuildLink
+from service.files import MEDIA_TYPES, File, FileUnavailable, Renderer
+from service.files.springs import has_build, sheet_of
+
+MAX_LINK_FILES = 10
+"""link-1.dxf .. link-10.dxf: planar arms have at most 10 links (schemas.planar.MAX_LINKS)."""
+
+HOLE_RADIUS_MM = 2.5
+JOINT_RADIUS_MM = 4.0
+
+
+def _drawing(link: BuildLink, posture: list[float]) -> bytes:
+    doc = ezdxf.new("R2010", setup=True)
+    doc.units = units.MM
+    doc.header["$INSUNITS"] = units.MM
+    doc.header["$MEASUREMENT"] = 1
+    for name, color in (("JOINTS", 7), ("HOLES", 1), ("LABELS", 3), ("NOTES", 8)):
+        doc.layers.add(name, color=color)
+    msp = doc.modelspace()
+    msp.add_circle((0.0, 0.0), radius=JOINT_RADIUS_MM, dxfattribs={"layer": "JOINTS"})
+    if link.length_mm > 0:
+        msp.add_circle((link.length_mm, 0.0), radius=JOINT_RADIUS_MM,
+                       dxfattribs={"layer": "JOINTS"})
+        msp.add_line((0.0, 0.0), (link.length_mm, 0.0), dxfattribs={"layer": "JOINTS"})
+    for h in link.holes:
+        msp.add_circle((h.along_mm, h.lateral_mm), radius=HOLE_RADIUS_MM,
+                       dxfattribs={"layer": "HOLES"})
+        msp.add_text(f"spring {h.spring} ({h.end})", height=3.0,
+                     dxfattribs={"layer": "LABELS", "insert": (h.along_mm + 4.0,
+                                                               h.lateral_mm + 4.0)})
+    ox, oy = link.origin_world_mm
+    note = (f"link {link.link}: proximal joint at world ({ox:.3f}, {oy:.3f}) mm, q at "
+            f"{link.angle_deg:.4f} deg, posture (deg) {', '.join(f'{a:.4f}' for a in posture)}")
+    msp.add_text(note, height=3.0, dxfattribs={"layer": "NOTES", "insert": (0.0, -15.0)})
+    buf = io.StringIO()
+    doc.write(buf)
+    return buf.getvalue().encode()
+
+
+def _renderer(n: int) -> Renderer:
+    def render(problem: BaseModel, result: BaseModel) -> File:
+        sheet = sheet_of(result)
+        link = next((lk for lk in sheet.links if lk.link == n), None)
+        if link is None:
+            raise FileUnavailable(f"the arm has no link {n}")
+        return File(_drawing(link, sheet.posture.link_angles_deg), MEDIA_TYPES[".dxf"])
+
+    render.__doc__ = f"Link {n}'s joints and spring holes in its own frame [mm]."
+    return render
+
+
+def _missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    mine = {f"link-{n}.dxf" for n in range(1, MAX_LINK_FILES + 1)}
+    if not has_build(problem, result):
+        return dict.fromkeys(sorted(mine), "the design has no springs to build (no build sheet)")
+    drawn = {f"link-{lk['link']}.dxf" for lk in result["build"].get("links", [])}
+    return dict.fromkeys(sorted(mine - drawn), "the arm has no such link")
+
+
+_LINKS = {f"link-{n}.dxf": _renderer(n) for n in range(1, MAX_LINK_FILES + 1)}
+FILES: dict[str, dict[str, Renderer]] = {"planar_arm": dict(_LINKS), "spring_fit": dict(_LINKS)}
+AVAILABLE = {"planar_arm": _missing, "spring_fit": _missing}
+"""link-N.dxf for each link of a design with a build sheet."""

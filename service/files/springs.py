@@ -1,0 +1,89 @@
+"""springs.csv of an arm design: one row per spring, with its holes, ranges and realisation.
+
+Written from the result's build sheet (:mod:`schemas.build`), so the numbers are the
+solver's; units are in the header. World coordinates are at the sheet's posture, whose
+absolute link angles each row repeats (``posture_link_angles_deg``).
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from typing import Any
+
+from pydantic import BaseModel
+
+from schemas.build import BuildHole, BuildSheet
+from service.files import MEDIA_TYPES, File, FileUnavailable, Renderer
+
+HEADER = [
+    "spring", "u", "v", "part_number", "count", "rate [N/mm]", "free_length [mm]",
+    "initial_tension [N]", "length_min [mm]", "length_max [mm]", "force_min [N]",
+    "force_max [N]",
+    "u_along [mm]", "u_lateral [mm]", "u_world_x [mm]", "u_world_y [mm]",
+    "v_along [mm]", "v_lateral [mm]", "v_world_x [mm]", "v_world_y [mm]",
+    "zfl_preloaded_fits", "zfl_free_length [mm]", "zfl_initial_tension [N]",
+    "cable_spring_free_length [mm]", "cable_length [mm]", "cable_anchor_distance [mm]",
+    "advice", "posture_link_angles_deg",
+]
+
+
+def sheet_of(result: BaseModel) -> BuildSheet:
+    """The result's build sheet, or :class:`FileUnavailable` when it has none."""
+    sheet = getattr(result, "build", None)
+    if not isinstance(sheet, BuildSheet):
+        raise FileUnavailable("this design has no springs to build (no build sheet)")
+    return sheet
+
+
+def _f(x: float | None) -> str:
+    return "" if x is None else f"{x:.6f}"
+
+
+def _hole(sheet: BuildSheet, spring: int, end: str) -> BuildHole:
+    return next(h for lk in sheet.links for h in lk.holes if h.spring == spring and h.end == end)
+
+
+def springs_csv(problem: BaseModel, result: BaseModel) -> File:
+    """One row per spring: part, k, L0, F0, ranges, both holes (local and world), realisation."""
+    sheet = sheet_of(result)
+    buf = io.StringIO()
+    out = csv.writer(buf, lineterminator="\n")
+    out.writerow(HEADER)
+    posture = ";".join(f"{a:.6f}" for a in sheet.posture.link_angles_deg)
+    for sp in sheet.springs:
+        hu, hv = _hole(sheet, sp.spring, "u"), _hole(sheet, sp.spring, "v")
+        z = sp.zero_free_length
+        row = [sp.spring, sp.between[0], sp.between[1], sp.part_number or "",
+               "" if sp.count is None else sp.count, _f(sp.rate / 1e3), _f(sp.free_length_mm),
+               _f(sp.initial_tension), _f(sp.length_mm[0]), _f(sp.length_mm[1]),
+               _f(sp.force[0]), _f(sp.force[1]),
+               _f(hu.along_mm), _f(hu.lateral_mm), _f(hu.world_mm[0]), _f(hu.world_mm[1]),
+               _f(hv.along_mm), _f(hv.lateral_mm), _f(hv.world_mm[0]), _f(hv.world_mm[1])]
+        if z is None:
+            row += ["", "", "", "", "", "", ""]
+        else:
+            row += [str(z.preloaded_fits).lower(), _f(z.free_length_mm), _f(z.initial_tension),
+                    _f(z.cable.free_length_mm), _f(z.cable.cable_length_mm),
+                    _f(z.cable.anchor_distance_mm), z.advice]
+        out.writerow([*row, posture])
+    return File(buf.getvalue().encode(), MEDIA_TYPES[".csv"])
+
+
+def has_build(problem: dict[str, Any], result: dict[str, Any]) -> bool:
+    """Whether a stored result carries a build sheet."""
+    return bool(result.get("build"))
+
+
+def _missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
+    if has_build(problem, result):
+        return {}
+    return {"springs.csv": "the design has no springs to build (no build sheet)"}
+
+
+FILES: dict[str, dict[str, Renderer]] = {
+    "planar_arm": {"springs.csv": springs_csv},
+    "spring_fit": {"springs.csv": springs_csv},
+}
+AVAILABLE = {"planar_arm": _missing, "spring_fit": _missing}
+"""springs.csv only for a design with a build sheet (a planar arm with springs)."""
