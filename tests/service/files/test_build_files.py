@@ -28,15 +28,20 @@ from tests import contract
 TOL_MM = 0.01
 
 
+def _example(name: str) -> dict[str, object]:
+    problem: dict[str, object] = contract.example(f"{name}.json")["problem"]
+    return problem
+
+
 @cache
 def planar() -> tuple[PlanarArmProblem, PlanarArmResult]:
-    problem = PlanarArmProblem.model_validate(contract.example("planar-arm-lin2012.json")["problem"])
+    problem = PlanarArmProblem.model_validate(_example("planar-arm-lin2012"))
     return problem, solve_planar_arm(problem)
 
 
 @cache
 def fitted() -> tuple[SpringFitProblem, SpringFitResult]:
-    problem = SpringFitProblem.model_validate(contract.example("spring-fit-lin2012.json")["problem"])
+    problem = SpringFitProblem.model_validate(_example("spring-fit-lin2012"))
     return problem, solve_spring_fit(problem)
 
 
