@@ -34,6 +34,7 @@ from schemas.common import (
     Vec3,
     field_error,
 )
+from schemas.pulley_design import Catalogue
 
 MAX_LINKS = 8
 MAX_SPRINGS = 12
@@ -323,6 +324,20 @@ class SpringFitProblem(Model):
         description="Largest residual accepted, as a fraction of the largest gravity torque.",
     )
 
+    # --- catalogue springs (issue 14): a part number and a count per spring, by a MILP
+    catalogue: Catalogue | None = Field(
+        default=None,
+        description="Pick each spring from this catalogue (as pulley_design's: a shipped name "
+        "such as 'arm_example', CSV with units in the header, inline rows, or a stored "
+        "catalogue's name): the springs are first fitted within their bounds, then, with "
+        "the attachments fixed, a part and a count per spring are chosen by a mixed-integer "
+        "program, then the attachments are refined around the chosen parts.")
+    max_springs_in_parallel: int = Field(
+        default=3, ge=1, le=8,
+        description="Identical parts that may act together as one spring [-], 1-8.")
+    refine: bool = Field(
+        default=True, description="Move the attachments around the chosen parts (outer search).")
+
     @model_validator(mode="after")
     def _consistent(self) -> SpringFitProblem:
         mech = self.mechanism
@@ -517,7 +532,62 @@ class SpringFitResult(ResultBase):
     search: SearchReport
     path: TorquePath | None = None
 
+    # --- catalogue springs (issue 14)
+    catalogue: CatalogueChoice | None = Field(
+        default=None, description="The parts chosen from the request's catalogue, the "
+        "residual they leave, and why the nearest rejected parts fail.")
+
     # --- the builder's sheet (issue 14), planar arms only
     build: BuildSheet | None = Field(
         default=None, description="Planar arms: holes to drill (link-local and world mm at "
         "the workspace's middle posture), spring length and force ranges.")
+
+
+# --------------------------------------------------------------------------- catalogue choice
+
+
+class CatalogueOption(Model):
+    """One part and parallel count for one spring, and how it fares at the fixed attachments."""
+
+    part_number: str
+    count: int = Field(description="Identical parts in parallel [-].")
+    example: bool = Field(default=False, description="An invented example part.")
+    rate: float = Field(description="count x k [N/m].")
+    free_length: float = Field(description="L0 [m].")
+    initial_tension: float = Field(description="count x F0 [N].")
+    max_extension: float = Field(description="x_max [m].")
+    fits: bool = Field(description="Whether it keeps within [0, x_max] over the postures.")
+    condition: str | None = Field(
+        default=None, description="Why it was not chosen: 'slack' (shorter than L0 somewhere), "
+        "'stroke' (stretched past x_max), 'residual' (fits, but leaves more torque), null when "
+        "chosen.")
+    reason: str | None = None
+    worst_residual: float | None = Field(
+        default=None, description="Worst residual joint torque with it in place of this spring "
+        "and the other springs as chosen [N m].")
+
+
+class CataloguePick(Model):
+    """The part chosen for one spring, and the nearest parts that were not."""
+
+    spring: int = Field(description="Index of the spring in the request (0-based).")
+    chosen: CatalogueOption | None = Field(description="Null when no part fits.")
+    rejected: list[CatalogueOption] = Field(
+        description="The nearest rejected options (least worst residual first) and why.")
+
+
+class CatalogueChoice(Model):
+    """What the mixed-integer program chose, and what the refinement did with it."""
+
+    catalogue: str = Field(description="The catalogue's name, or 'inline'.")
+    parts: int = Field(description="Rows of the catalogue.")
+    options: int = Field(description="(part, count) options per spring in total.")
+    fitting: int = Field(description="Of them, those that keep within their stroke.")
+    solver: str = Field(description="The MILP solver used.")
+    status: str = Field(description="Its status.")
+    picks: list[CataloguePick]
+    chosen: ResidualStats | None = Field(
+        description="Residual of the chosen parts at the fit's attachments (check set).")
+    refined: ResidualStats | None = Field(
+        description="Residual after the attachments were refined (check set), if done.")
+    message: str

@@ -198,6 +198,11 @@ def solve_spring_fit(
        constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
        305-320.
     """
+    if problem.catalogue is not None:
+        # Imported here: the catalogue driver calls this function for its own fits.
+        from solvers.fit.catalogue import fit_catalogue
+
+        return fit_catalogue(problem, progress=progress)
     mech = problem.mechanism
     g = problem.gravity
     chain = chain_of(mech, g)

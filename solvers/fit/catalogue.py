@@ -1,0 +1,333 @@
+r"""Catalogue springs for ``spring_fit``: a part number and a count per spring, by a MILP.
+
+With the attachments fixed, option c of spring i (part p, n identical parts in
+parallel) pulls with :math:`n k_p (s - L_{0p}) + n F_{0p}`, so by
+:mod:`solvers.fit.torques` its joint torques at posture s are the constants
+
+.. math:: \mathbf T_{ic}(s) = K_c\,\mathbf h_i(s) + C_c\,\mathbf g_i(s),
+   \qquad K_c = n k_p,\; C_c = n (F_{0p} - k_p L_{0p}).
+
+Choosing one option per spring, boolean :math:`z_{ic}` with :math:`\sum_c z_{ic} = 1`,
+to minimise the worst residual :math:`\max_s |\mathbf G(s) + \sum_i (K_i \mathbf h_i(s)
++ C_i \mathbf g_i(s))|_\infty` with :math:`K_i = \sum_c z_{ic} K_c` and
+:math:`C_i = \sum_c z_{ic} C_c` is a mixed-integer linear program (cvxpy, HiGHS). An
+option enters only if it keeps within its stroke, :math:`L_{0p} \le s \le L_{0p} +
+x_{max,p}`, at every fit and check posture (an extension spring shorter than its body
+would be coil-bound, one stretched past x_max overloaded).
+
+The driver: fit the springs within the request's bounds (:mod:`solvers.fit.spring_fit`),
+choose the parts at those attachments, then refine the attachments around the chosen
+parts (the same fit with each spring's k, L0, F0 pinned to its part's, and the outer
+search on); the result is checked by the independent energy route (:mod:`solvers.fit.energy`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cvxpy as cp
+import numpy as np
+from numpy.typing import NDArray
+
+from schemas.fit import (
+    CatalogueChoice,
+    CatalogueOption,
+    CataloguePick,
+    FitSpring,
+    Interval,
+    SearchOptions,
+    SpringFitProblem,
+    SpringFitResult,
+)
+from schemas.pulley_design import Catalogue, CatalogueSpring, parse_catalogue_csv
+from solvers.errors import SolverInputError
+from solvers.fit.kinematics import Array
+from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures
+from solvers.fit.torques import TorqueMaps, torque_maps
+from solvers.progress import Progress, no_progress
+
+ARM_EXAMPLE_CSV = """\
+part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],\
+outer_diameter [mm],mass [g],example,note
+EXA-1100-280,1.10,300,1200,280,40,900,true,invented example (long spring of the Lin 2012 arm)
+EXA-0560-280,0.56,150,1200,280,32,520,true,invented example
+EXA-1000-300,1.00,250,1150,300,40,860,true,invented example
+EXA-1300-250,1.30,320,1000,250,42,980,true,invented example (stroke too short for it)
+EXA-1200-160,1.20,55,700,160,30,420,true,invented example (mid spring of the Lin 2012 arm)
+EXA-0600-160,0.60,28,700,160,24,230,true,invented example
+EXA-1000-180,1.00,80,650,180,28,380,true,invented example
+EXA-1500-200,1.50,40,500,200,30,450,true,invented example (stroke too short for it)
+EXA-9600-030,9.60,300,140,30,36,260,true,invented example (short stiff spring)
+EXA-4800-030,4.80,150,140,30,28,150,true,invented example
+EXA-3200-028,3.20,100,140,28,24,110,true,invented example
+EXA-9000-040,9.00,280,150,40,36,300,true,invented example (too long a body for it)
+"""
+"""Extension springs for arms, all invented (``example``), around the sizes Lin 2012's
+arm needs with real springs (examples/spring-fit-lin2012.json)."""
+
+NAMED: dict[str, str] = {"arm_example": ARM_EXAMPLE_CSV}
+"""Shipped arm catalogues by name (CSV text); stored ones are resolved by the service."""
+
+NEAREST = 3
+"""Rejected options reported per spring (least worst residual first), plus the nearest
+ones that miss their stroke."""
+
+REASONS = {
+    "no_part": "no part of the catalogue keeps within its stroke at some spring's attachments "
+    "(the springs listed are the fit within the request's bounds, not catalogue parts)",
+    "milp_failed": "the mixed-integer program found no choice",
+}
+
+TIE_BREAK = 1e-7
+"""Price of one part, in units of the largest gravity torque (breaks ties only)."""
+
+Index = NDArray[np.intp]
+
+
+def rows_of(catalogue: Catalogue) -> list[CatalogueSpring]:
+    """The rows of a request's catalogue: inline, CSV, or a shipped name."""
+    if catalogue.springs is not None:
+        return list(catalogue.springs)
+    if catalogue.csv is not None:
+        return parse_catalogue_csv(catalogue.csv)
+    assert catalogue.name is not None
+    if catalogue.name not in NAMED:
+        raise SolverInputError(
+            f"no shipped arm catalogue {catalogue.name!r} (shipped: {sorted(NAMED)}); stored "
+            "catalogues are resolved by the service", field="catalogue.name")
+    return parse_catalogue_csv(NAMED[catalogue.name])
+
+
+@dataclass(frozen=True)
+class Options:
+    """Every (part, count) for one spring as flat arrays, and whether each keeps its stroke."""
+
+    part: Index
+    count: Array
+    K: Array  # n k [N/m]
+    C: Array  # n (F0 - k L0) [N]
+    L0: Array
+    x_max: Array
+    F0: Array  # n F0 [N]
+    condition: list[str | None]  # None, "slack" or "stroke"
+
+    @property
+    def fits(self) -> NDArray[np.bool_]:
+        return np.array([c is None for c in self.condition])
+
+
+def options(rows: list[CatalogueSpring], max_parallel: int, s_min: float, s_max: float
+            ) -> Options:
+    """Each part with 1..``max_parallel`` copies, judged on lengths [s_min, s_max] [m]."""
+    k = np.array([r.rate for r in rows])
+    f0 = np.array([r.initial_tension for r in rows])
+    L0 = np.array([r.free_length for r in rows])
+    xm = np.array([r.max_extension for r in rows])
+    part = np.tile(np.arange(len(rows)), max_parallel)
+    n = np.repeat(np.arange(1, max_parallel + 1), len(rows)).astype(float)
+    cond: list[str | None] = []
+    for p in part:
+        if L0[p] > s_min:
+            cond.append("slack")
+        elif s_max - L0[p] > xm[p]:
+            cond.append("stroke")
+        else:
+            cond.append(None)
+    return Options(part, n, n * k[part], n * (f0[part] - k[part] * L0[part]), L0[part],
+                   xm[part], n * f0[part], cond)
+
+
+def choose(maps: TorqueMaps, opts: list[Options]) -> tuple[list[int], str]:
+    """One fitting option per spring minimising the worst residual (cvxpy MILP, HiGHS).
+
+    Returns the chosen option index per spring (into ``opts[i]``) and cvxpy's status.
+    """
+    S, n, _ = maps.k_map.shape
+    G = maps.gravity.reshape(S * n)
+    scale = max(float(np.abs(G).max()), 1.0)  # residuals in units of the largest gravity torque
+    resid: cp.Expression = cp.Constant(G / scale)
+    cons: list[cp.Constraint] = []
+    zs: list[tuple[cp.Variable, Index]] = []
+    for i, o in enumerate(opts):
+        ok = np.flatnonzero(o.fits)
+        z = cp.Variable(ok.size, boolean=True, name=f"z{i}")
+        Ki, Ci = o.K[ok] @ z, o.C[ok] @ z
+        h = maps.k_map[:, :, i].reshape(S * n) / scale
+        g = maps.c_map[:, :, i].reshape(S * n) / scale
+        resid = resid + h * Ki + g * Ci
+        cons.append(cp.sum(z) == 1)
+        zs.append((z, ok))
+    t = cp.Variable(name="t")
+    # Among equal residuals (2 x half the rate is 1 x the rate), prefer fewer parts.
+    parts = sum(o.count[ok] @ z for (z, ok), o in zip(zs, opts, strict=True))
+    prob = cp.Problem(cp.Minimize(t + TIE_BREAK * parts), [*cons, resid <= t, -resid <= t])
+    prob.solve(solver=cp.HIGHS, output_flag=False, log_to_console=False)
+    status = str(prob.status)
+    if status not in ("optimal", "optimal_inaccurate"):
+        return [], status
+    return [int(ok[int(np.argmax(np.asarray(z.value)))]) for z, ok in zs], status
+
+
+def _worst(maps: TorqueMaps, K: Array, C: Array) -> float:
+    return float(np.abs(maps.residual(K, C)).max())
+
+
+def _option(rows: list[CatalogueSpring], o: Options, c: int, worst: float,
+            condition: str | None, reason: str | None) -> CatalogueOption:
+    r = rows[int(o.part[c])]
+    return CatalogueOption(part_number=r.part_number, count=int(o.count[c]), example=r.example,
+                           rate=float(o.K[c]), free_length=float(o.L0[c]),
+                           initial_tension=float(o.F0[c]), max_extension=float(o.x_max[c]),
+                           fits=o.condition[c] is None, condition=condition, reason=reason,
+                           worst_residual=worst)
+
+
+def _why(rows: list[CatalogueSpring], o: Options, c: int, span: tuple[float, float],
+         worst: float, best: float | None) -> tuple[str, str]:
+    name = f"{rows[int(o.part[c])].part_number} x{int(o.count[c])}"
+    if o.condition[c] == "slack":
+        return "slack", (f"{name}: its free length {1e3 * o.L0[c]:.1f} mm is longer than the "
+                         f"shortest spring length {1e3 * span[0]:.1f} mm (it would be "
+                         "coil-bound or slack there)")
+    if o.condition[c] == "stroke":
+        return "stroke", (f"{name}: needs {1e3 * (span[1] - o.L0[c]):.1f} mm of extension, "
+                          f"it allows {1e3 * o.x_max[c]:.1f} mm")
+    if best is not None and worst <= best * (1 + 1e-9) + 1e-9:
+        return "residual", (f"{name}: as good as the part chosen (the same k and preload) but "
+                            f"{int(o.count[c])} parts")
+    against = "" if best is None else f" against {best:.4g} N m with the part chosen"
+    return "residual", f"{name}: fits its stroke but leaves {worst:.4g} N m{against}"
+
+
+def picks(rows: list[CatalogueSpring], maps: TorqueMaps, opts: list[Options],
+          chosen: list[int], base_K: Array, base_C: Array,
+          spans: list[tuple[float, float]]) -> list[CataloguePick]:
+    """Per spring: the chosen option and the nearest rejected ones, each with why."""
+    K, C = base_K.copy(), base_C.copy()
+    for i, c in enumerate(chosen):
+        K[i], C[i] = opts[i].K[c], opts[i].C[c]
+    best = _worst(maps, K, C) if chosen else None
+    out = []
+    for i, o in enumerate(opts):
+        # each option's worst residual with the other springs as chosen (or as fitted)
+        rest = maps.residual(np.where(np.arange(K.size) == i, 0.0, K),
+                             np.where(np.arange(K.size) == i, 0.0, C)).ravel()
+        worst = np.abs(rest[:, None] + maps.k_map[:, :, i].reshape(-1, 1) * o.K
+                       + maps.c_map[:, :, i].reshape(-1, 1) * o.C).max(axis=0)
+        mine = chosen[i] if chosen else None
+        order = [int(c) for c in np.argsort(worst) if c != mine]
+        misfits = [c for c in order if o.condition[c] is not None][:NEAREST - 1]
+        near = order[:NEAREST] + [c for c in misfits if c not in order[:NEAREST]]
+        rejected = []
+        for c in near:
+            cond, why = _why(rows, o, c, spans[i], float(worst[c]), best)
+            rejected.append(_option(rows, o, c, float(worst[c]), cond, why))
+        pick = None if mine is None else _option(rows, o, mine, float(worst[mine]), None, None)
+        out.append(CataloguePick(spring=i, chosen=pick, rejected=rejected))
+    return out
+
+
+def _pinned(problem: SpringFitProblem, fitted: SpringFitResult, opts: list[Options],
+            chosen: list[int]) -> SpringFitProblem:
+    """The request with each spring's k, L0, F0 pinned to its part's, at the fit's attachments."""
+    springs = []
+    for f, o, c in zip(fitted.springs, opts, chosen, strict=True):
+        springs.append(FitSpring(
+            attachment=f.attachment,
+            rate=Interval(min=float(o.K[c]), max=float(o.K[c])),
+            free_length=Interval(min=float(o.L0[c]), max=float(o.L0[c])),
+            initial_tension=Interval(min=float(o.F0[c]), max=float(o.F0[c])),
+            max_extension=float(o.x_max[c])))
+    search = SearchOptions(enabled=problem.refine, start="request",
+                           radius=min(problem.search.radius, 0.05),
+                           max_evaluations=problem.search.max_evaluations,
+                           samples=problem.search.samples)
+    return problem.model_copy(update={"springs": springs, "search": search, "catalogue": None})
+
+
+def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
+                  ) -> SpringFitResult:
+    r"""Fit, choose catalogue parts by a MILP at the fitted attachments, refine around them.
+
+    Parameters
+    ----------
+    problem : SpringFitProblem
+        A ``spring_fit`` request with ``catalogue`` (and ``max_springs_in_parallel``).
+    progress : Progress, optional
+        Called with (fraction, stage).
+
+    Returns
+    -------
+    SpringFitResult
+        The refined fit of the chosen parts (energy-verified, as every spring_fit), with
+        ``catalogue``: the parts, the residual they leave before and after refinement, and
+        the nearest rejected options with why (module docstring for the program).
+    """
+    from solvers.fit.build_sheet import fit_build
+    from solvers.fit.spring_fit import solve_spring_fit, stats
+
+    assert problem.catalogue is not None
+    rows = rows_of(problem.catalogue)
+    label = problem.catalogue.name or "inline"
+    base = solve_spring_fit(problem.model_copy(update={"catalogue": None}),
+                            progress=lambda f, s: progress(0.45 * f, s))
+    used = [f for f in base.springs if f.used]
+    if not base.springs or len(used) != len(base.springs):
+        return base.model_copy(update={"catalogue": CatalogueChoice(
+            catalogue=label, parts=len(rows), options=0, fitting=0, solver="none",
+            status="not_solved", picks=[], chosen=None, refined=None,
+            message="no fit within the request's bounds to choose parts for")})
+    progress(0.45, "choosing parts")
+    mech = problem.mechanism
+    chain = chain_of(mech, problem.gravity)
+    ends = [ends_of(mech, f.attachment) for f in base.springs]
+    q_fit, q_check = fit_postures(problem.workspace), check_postures(problem.workspace)
+    maps = torque_maps(chain, q_fit, ends)
+    check = torque_maps(chain, q_check, ends)
+    lengths = np.concatenate([maps.lengths, check.lengths])
+    spans = [(float(lengths[:, i].min()), float(lengths[:, i].max())) for i in range(len(ends))]
+    opts = [options(rows, problem.max_springs_in_parallel, *sp) for sp in spans]
+    base_K = np.array([f.rate for f in base.springs])
+    base_C = np.array([f.initial_tension - f.rate * f.free_length for f in base.springs])
+    fitting = int(sum(o.fits.sum() for o in opts))
+    total = int(sum(len(o.K) for o in opts))
+    if any(not o.fits.any() for o in opts):
+        bad = [i for i, o in enumerate(opts) if not o.fits.any()]
+        choice = CatalogueChoice(
+            catalogue=label, parts=len(rows), options=total, fitting=fitting, solver="none",
+            status="not_solved", picks=picks(rows, maps, opts, [], base_K, base_C, spans),
+            chosen=None, refined=None,
+            message=f"no part keeps within its stroke for spring(s) {bad}")
+        return base.model_copy(update={
+            "feasible": False, "code": "no_part",
+            "reason": f"{REASONS['no_part']}: spring(s) {bad}", "catalogue": choice})
+    chosen, status = choose(maps, opts)
+    if not chosen:
+        choice = CatalogueChoice(
+            catalogue=label, parts=len(rows), options=total, fitting=fitting,
+            solver="cvxpy HIGHS (MILP)", status=status, picks=[], chosen=None, refined=None,
+            message="the MILP found no choice")
+        return base.model_copy(update={"feasible": False, "code": "milp_failed",
+                                       "reason": REASONS["milp_failed"], "catalogue": choice})
+    K = np.array([o.K[c] for o, c in zip(opts, chosen, strict=True)])
+    C = np.array([o.C[c] for o, c in zip(opts, chosen, strict=True)])
+    at_choice = stats(check.residual(K, C), check.gravity)
+    progress(0.5, "refining attachments")
+    refined = solve_spring_fit(_pinned(problem, base, opts, chosen),
+                               progress=lambda f, s: progress(0.5 + 0.5 * f, s))
+    names = {i: (rows[int(opts[i].part[c])].part_number, int(opts[i].count[c]))
+             for i, c in enumerate(chosen)}
+    choice = CatalogueChoice(
+        catalogue=label, parts=len(rows), options=total, fitting=fitting,
+        solver="cvxpy HIGHS (MILP)", status=status,
+        picks=picks(rows, maps, opts, chosen, base_K, base_C, spans), chosen=at_choice,
+        refined=refined.check if problem.refine else None,
+        message=f"parts chosen at the fit's attachments leave {at_choice.max_abs:.4g} N m "
+        f"({at_choice.max_fraction:.3%} of the largest gravity torque)"
+        + ("" if refined.check is None or not problem.refine else
+           f"; after refining the attachments {refined.check.max_abs:.4g} N m "
+           f"({refined.check.max_fraction:.3%})"))
+    return refined.model_copy(update={
+        "catalogue": choice,
+        "ideal_source": base.ideal_source + "; then catalogue parts at the fitted attachments",
+        "build": fit_build(problem, refined.springs, names)})
