@@ -1,7 +1,7 @@
 """Stored spring catalogues: put, read, list, delete, and resolving a name in a problem.
 
-A ``pulley_design`` problem may name a catalogue its key stored earlier. The name is
-resolved when the design is created: the rows are written into the stored problem,
+A ``pulley_design`` or ``spring_fit`` problem may name a catalogue its key stored earlier.
+The name is resolved when the design is created: the rows are written into the stored problem,
 so the design stays reproducible when the catalogue later changes or goes.
 
 :func:`put` and :func:`delete` own their unit of work: they commit once.
@@ -17,12 +17,17 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
+from schemas.fit import SpringFitProblem
 from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work
 from service.errors import ApiError
-from solvers.pulley.catalogue import NAMED
+from solvers.fit.catalogue import NAMED as ARM_NAMED
+from solvers.pulley.catalogue import NAMED as PULLEY_NAMED
+
+NAMED = {**PULLEY_NAMED, **ARM_NAMED}
+"""Every shipped catalogue's name (none can be stored over)."""
 
 API = "/v1/catalogues"
 
@@ -94,10 +99,11 @@ def delete(session: Session, *, owner: str, name: str) -> None:
 
 def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
     """The problem with a stored catalogue's rows filled in (unchanged if nothing to do)."""
-    if not isinstance(problem, PulleyDesignProblem) or problem.catalogue is None:
+    if not isinstance(problem, PulleyDesignProblem | SpringFitProblem) or problem.catalogue is None:
         return problem
     cat = problem.catalogue
-    if cat.name is None or cat.springs is not None or cat.name in NAMED:
+    shipped = ARM_NAMED if isinstance(problem, SpringFitProblem) else PULLEY_NAMED
+    if cat.name is None or cat.springs is not None or cat.name in shipped:
         return problem
     row = _find(session, owner, cat.name)
     if row is None:

@@ -41,8 +41,10 @@ from schemas.fit import (
 )
 from schemas.pulley_design import Catalogue, CatalogueSpring, parse_catalogue_csv
 from solvers.errors import SolverInputError
+from solvers.fit.build_sheet import fit_build
 from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures
+from solvers.fit.spring_fit import REASONS, solve_spring_fit, stats
 from solvers.fit.torques import TorqueMaps, torque_maps
 from solvers.progress import Progress, no_progress
 
@@ -71,12 +73,6 @@ NAMED: dict[str, str] = {"arm_example": ARM_EXAMPLE_CSV}
 NEAREST = 3
 """Rejected options reported per spring (least worst residual first), plus the nearest
 ones that miss their stroke."""
-
-REASONS = {
-    "no_part": "no part of the catalogue keeps within its stroke at some spring's attachments "
-    "(the springs listed are the fit within the request's bounds, not catalogue parts)",
-    "milp_failed": "the mixed-integer program found no choice",
-}
 
 TIE_BREAK = 1e-7
 """Price of one part, in units of the largest gravity torque (breaks ties only)."""
@@ -199,6 +195,17 @@ def _why(rows: list[CatalogueSpring], o: Options, c: int, span: tuple[float, flo
     return "residual", f"{name}: fits its stroke but leaves {worst:.4g} N m{against}"
 
 
+def _per_part(o: Options, order: list[int]) -> list[int]:
+    """The first option of each part in ``order``."""
+    seen: set[int] = set()
+    out = []
+    for c in order:
+        if int(o.part[c]) not in seen:
+            seen.add(int(o.part[c]))
+            out.append(c)
+    return out
+
+
 def picks(rows: list[CatalogueSpring], maps: TorqueMaps, opts: list[Options],
           chosen: list[int], base_K: Array, base_C: Array,
           spans: list[tuple[float, float]]) -> list[CataloguePick]:
@@ -215,7 +222,9 @@ def picks(rows: list[CatalogueSpring], maps: TorqueMaps, opts: list[Options],
         worst = np.abs(rest[:, None] + maps.k_map[:, :, i].reshape(-1, 1) * o.K
                        + maps.c_map[:, :, i].reshape(-1, 1) * o.C).max(axis=0)
         mine = chosen[i] if chosen else None
-        order = [int(c) for c in np.argsort(worst) if c != mine]
+        # one entry per part (at its best count), nearest first, and the nearest misfits
+        order = _per_part(o, [int(c) for c in np.argsort(worst)
+                              if mine is None or o.part[c] != o.part[mine]])
         misfits = [c for c in order if o.condition[c] is not None][:NEAREST - 1]
         near = order[:NEAREST] + [c for c in misfits if c not in order[:NEAREST]]
         rejected = []
@@ -263,9 +272,6 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
         ``catalogue``: the parts, the residual they leave before and after refinement, and
         the nearest rejected options with why (module docstring for the program).
     """
-    from solvers.fit.build_sheet import fit_build
-    from solvers.fit.spring_fit import solve_spring_fit, stats
-
     assert problem.catalogue is not None
     rows = rows_of(problem.catalogue)
     label = problem.catalogue.name or "inline"

@@ -61,6 +61,10 @@ REASONS = {
     "no_ideal": "the zero-free-length solver found no design to start from",
     "not_verified": "the fitted springs leave a residual joint torque above the tolerance "
     "on the check postures",
+    # with a catalogue (solvers/fit/catalogue.py)
+    "no_part": "no part of the catalogue keeps within its stroke at some spring's attachments "
+    "(the springs listed are the fit within the request's bounds, not catalogue parts)",
+    "milp_failed": "the mixed-integer program found no choice of parts",
 }
 """Outcome code -> sentence; a result's ``code`` is one of these keys (null when feasible),
 independent of ``solver_status`` (cvxpy's own status of the final program)."""

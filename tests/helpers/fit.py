@@ -78,3 +78,22 @@ def spherical_request(**spring: Any) -> dict[str, Any]:
                       "check_samples": 600},
         "search": {"enabled": False},
     }
+
+
+LIN_REAL_ATTACHMENTS = [  # where examples/spring-fit-lin2012.json's search puts real springs
+    ([1, 4], 0.449652763525328, -179.96885984882783, 0.1184230434271903, 0.11537088356293516),
+    ([2, 4], 0.1225567325880192, -179.4595907000766, 0.12729097758763117, -179.5320873431548),
+    ([1, 3], 0.007121606099405933, -179.63794090128908, 0.1655848310035334, 179.74581233502067),
+]
+
+
+def lin_real_request(**extra: Any) -> dict[str, Any]:
+    """Lin 2012's arm with real springs at fixed attachments that suit them (no search):
+    a fast request for the catalogue tests."""
+    req = lin_request(search=False)
+    for spring, (between, a, alpha, b, beta) in zip(req["springs"], LIN_REAL_ATTACHMENTS,
+                                                    strict=True):
+        spring["attachment"] = {"between": between, "a": a, "alpha_deg": alpha, "b": b,
+                                "beta_deg": beta}
+    req["search"]["start"] = "request"  # keep these attachments as they are
+    return req | extra
