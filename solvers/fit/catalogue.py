@@ -77,6 +77,14 @@ ones that miss their stroke."""
 TIE_BREAK = 1e-7
 """Price of one part, in units of the largest gravity torque (breaks ties only)."""
 
+INITIAL_POSTURES = 8
+"""Postures of largest gravity torque the MILP starts with (with the box's corners)."""
+
+ADDED_POSTURES = 4
+"""Worst postures added per round of constraint generation."""
+
+MAX_ROUNDS = 30
+
 Index = NDArray[np.intp]
 
 
@@ -133,24 +141,18 @@ def options(rows: list[CatalogueSpring], max_parallel: int, s_min: float, s_max:
                    xm[part], n * f0[part], cond)
 
 
-def choose(maps: TorqueMaps, opts: list[Options]) -> tuple[list[int], str]:
-    """One fitting option per spring minimising the worst residual (cvxpy MILP, HiGHS).
-
-    Returns the chosen option index per spring (into ``opts[i]``) and cvxpy's status.
-    """
+def _milp(maps: TorqueMaps, opts: list[Options], scale: float) -> tuple[list[int], float, str]:
+    """The MILP on the postures of ``maps``: choice per spring, optimal t [N m], status."""
     S, n, _ = maps.k_map.shape
-    G = maps.gravity.reshape(S * n)
-    scale = max(float(np.abs(G).max()), 1.0)  # residuals in units of the largest gravity torque
-    resid: cp.Expression = cp.Constant(G / scale)
+    resid: cp.Expression = cp.Constant(maps.gravity.reshape(S * n) / scale)
     cons: list[cp.Constraint] = []
     zs: list[tuple[cp.Variable, Index]] = []
     for i, o in enumerate(opts):
         ok = np.flatnonzero(o.fits)
         z = cp.Variable(ok.size, boolean=True, name=f"z{i}")
-        Ki, Ci = o.K[ok] @ z, o.C[ok] @ z
         h = maps.k_map[:, :, i].reshape(S * n) / scale
         g = maps.c_map[:, :, i].reshape(S * n) / scale
-        resid = resid + h * Ki + g * Ci
+        resid = resid + h * (o.K[ok] @ z) + g * (o.C[ok] @ z)
         cons.append(cp.sum(z) == 1)
         zs.append((z, ok))
     t = cp.Variable(name="t")
@@ -159,9 +161,46 @@ def choose(maps: TorqueMaps, opts: list[Options]) -> tuple[list[int], str]:
     prob = cp.Problem(cp.Minimize(t + TIE_BREAK * parts), [*cons, resid <= t, -resid <= t])
     prob.solve(solver=cp.HIGHS, output_flag=False, log_to_console=False)
     status = str(prob.status)
-    if status not in ("optimal", "optimal_inaccurate"):
-        return [], status
-    return [int(ok[int(np.argmax(np.asarray(z.value)))]) for z, ok in zs], status
+    if status not in ("optimal", "optimal_inaccurate") or t.value is None:
+        return [], np.inf, status
+    chosen = [int(ok[int(np.argmax(np.asarray(z.value)))]) for z, ok in zs]
+    return chosen, float(t.value) * scale, status
+
+
+def _rows(maps: TorqueMaps, idx: Index) -> TorqueMaps:
+    return TorqueMaps(maps.gravity[idx], maps.k_map[idx], maps.c_map[idx], maps.lengths[idx])
+
+
+def choose(maps: TorqueMaps, opts: list[Options]) -> tuple[list[int], str]:
+    r"""One fitting option per spring minimising the worst residual (cvxpy MILP, HiGHS).
+
+    Solved by constraint generation over the postures: the MILP on a few postures (the
+    corners of the workspace box and the largest gravity torques) gives a lower bound
+    :math:`t^*` of the worst residual over all; its choice's worst residual over every
+    posture of ``maps`` is an upper bound. While they differ, the postures where that
+    choice does worst join the set. When they meet the choice is optimal over ``maps``.
+
+    Returns the chosen option index per spring (into ``opts[i]``) and the MILP's status.
+    """
+    S = maps.k_map.shape[0]
+    scale = max(float(np.abs(maps.gravity).max()), 1.0)  # residuals per largest gravity torque
+    worst_gravity = np.argsort(-np.abs(maps.gravity).max(axis=1))[:INITIAL_POSTURES]
+    # fit_postures puts the box's corners last
+    corners = np.arange(max(S - 2 ** maps.k_map.shape[1], 0), S)
+    active = set(worst_gravity.tolist()) | set(corners.tolist())
+    chosen: list[int] = []
+    status = "not_solved"
+    for _ in range(MAX_ROUNDS):
+        chosen, lower, status = _milp(_rows(maps, np.array(sorted(active))), opts, scale)
+        if not chosen:
+            return [], status
+        K = np.array([o.K[c] for o, c in zip(opts, chosen, strict=True)])
+        C = np.array([o.C[c] for o, c in zip(opts, chosen, strict=True)])
+        per = np.abs(maps.residual(K, C)).max(axis=1)
+        if per.max() <= lower * (1 + 1e-6) + 1e-9 * scale:
+            return chosen, status
+        active |= {int(i) for i in np.argsort(-per)[:ADDED_POSTURES]}
+    return chosen, f"{status} (posture set not converged in {MAX_ROUNDS} rounds)"
 
 
 def _worst(maps: TorqueMaps, K: Array, C: Array) -> float:
