@@ -73,7 +73,7 @@ def _choice_only(rows: list[CatalogueSpring]) -> dict[str, Any]:
             "s": t, "result": f"{status}: {parts}; {fitting} of {sum(len(o.K) for o in opts)} "
                               f"options fit; residual {worst:.3g} N m "
                               f"(reduction {1 - worst / gmax:.2%}, check set)",
-            "verified": "MILP vs its own maps"}
+            "verified": "bounds meet (exact over the fit postures)"}
 
 
 def _whole(rows: list[CatalogueSpring]) -> dict[str, Any]:
