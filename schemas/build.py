@@ -107,3 +107,26 @@ class BuildSheet(Model):
     postures: int = Field(description="Number of postures sampled for the ranges.")
     links: list[BuildLink]
     springs: list[BuildSpring]
+
+
+class SphericalBuildSpring(Model):
+    """One zero-free-length spring of a spherical chain, where a builder measures it."""
+
+    spring: int = Field(description="0-based index in the result's springs.")
+    link: int = Field(description="The link it pulls on (1-based).")
+    rate: float = Field(description="k [N/m].")
+    base_world_mm: list[float] = Field(description="Fixed end in the base frame [mm].")
+    attachment_local_mm: list[float] = Field(description="Moving end in frame `link` [mm].")
+    attachment_world_mm: list[float] = Field(
+        description="Moving end in the base frame at the stated posture [mm].")
+    length_mm: list[float] = Field(description="[min, max] length over the workspace [mm].")
+    force: list[float] = Field(description="[min, max] force, rate x length [N].")
+    zero_free_length: ZeroFreeLength
+
+
+class SphericalBuildSheet(Model):
+    """The spherical chain's springs for the builder (no DXF: the links are not plates)."""
+
+    posture_deg: list[float] = Field(description="Joint angles theta_i of the posture [deg].")
+    source: str = Field(description="Where the posture came from.")
+    springs: list[SphericalBuildSpring]

@@ -19,6 +19,7 @@ from typing import Annotated, Literal
 
 from pydantic import Field, ValidationInfo, field_validator
 
+from schemas.build import SphericalBuildSheet
 from schemas.common import (
     GRAVITY_DEFAULT,
     AngleDeg,
@@ -412,6 +413,11 @@ class SphericalChainResult(ResultBase):
     max_joint_torque: float = Field(
         default=0.0, description="Largest |joint torque| over the sampled postures [N m]."
     )
+
+    # --- the builder's sheet (issue 14)
+    build: SphericalBuildSheet | None = Field(
+        default=None, description="Each spring's ends in mm (link frame, and the base frame at "
+        "a stated posture), length and force ranges, and how to make it real.")
 
 
 class PointMass(Model):

@@ -13,7 +13,7 @@ from typing import Any
 
 from pydantic import BaseModel
 
-from schemas.build import BuildHole, BuildSheet
+from schemas.build import BuildHole, BuildSheet, SphericalBuildSheet
 from service.files import MEDIA_TYPES, File, FileUnavailable, Renderer
 
 HEADER = [
@@ -70,6 +70,37 @@ def springs_csv(problem: BaseModel, result: BaseModel) -> File:
     return File(buf.getvalue().encode(), MEDIA_TYPES[".csv"])
 
 
+SPHERICAL_HEADER = [
+    "spring", "link", "rate [N/mm]", "length_min [mm]", "length_max [mm]", "force_min [N]",
+    "force_max [N]", "base_x [mm]", "base_y [mm]", "base_z [mm]", "local_x [mm]",
+    "local_y [mm]", "local_z [mm]", "world_x [mm]", "world_y [mm]", "world_z [mm]",
+    "zfl_preloaded_fits", "zfl_free_length [mm]", "zfl_initial_tension [N]",
+    "cable_spring_free_length [mm]", "cable_length [mm]", "cable_anchor_distance [mm]",
+    "advice", "posture_deg",
+]
+
+
+def spherical_springs_csv(problem: BaseModel, result: BaseModel) -> File:
+    """One row per spring of a spherical chain: ends (base, link frame, world), ranges, how."""
+    sheet = getattr(result, "build", None)
+    if not isinstance(sheet, SphericalBuildSheet):
+        raise FileUnavailable("this design has no springs to build (no build sheet)")
+    buf = io.StringIO()
+    out = csv.writer(buf, lineterminator="\n")
+    out.writerow(SPHERICAL_HEADER)
+    posture = ";".join(f"{a:.6f}" for a in sheet.posture_deg)
+    for sp in sheet.springs:
+        z = sp.zero_free_length
+        out.writerow([sp.spring, sp.link, _f(sp.rate / 1e3), _f(sp.length_mm[0]),
+                      _f(sp.length_mm[1]), _f(sp.force[0]), _f(sp.force[1]),
+                      *map(_f, sp.base_world_mm), *map(_f, sp.attachment_local_mm),
+                      *map(_f, sp.attachment_world_mm), str(z.preloaded_fits).lower(),
+                      _f(z.free_length_mm), _f(z.initial_tension), _f(z.cable.free_length_mm),
+                      _f(z.cable.cable_length_mm), _f(z.cable.anchor_distance_mm), z.advice,
+                      posture])
+    return File(buf.getvalue().encode(), MEDIA_TYPES[".csv"])
+
+
 def has_build(problem: dict[str, Any], result: dict[str, Any]) -> bool:
     """Whether a stored result carries a build sheet."""
     return bool(result.get("build"))
@@ -84,6 +115,7 @@ def _missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
 FILES: dict[str, dict[str, Renderer]] = {
     "planar_arm": {"springs.csv": springs_csv},
     "spring_fit": {"springs.csv": springs_csv},
+    "spherical_chain": {"springs.csv": spherical_springs_csv},
 }
-AVAILABLE = {"planar_arm": _missing, "spring_fit": _missing}
-"""springs.csv only for a design with a build sheet (a planar arm with springs)."""
+AVAILABLE = {"planar_arm": _missing, "spring_fit": _missing, "spherical_chain": _missing}
+"""springs.csv only for a design with a build sheet (an arm or chain with springs)."""

@@ -49,6 +49,7 @@ from schemas.spherical import (
 )
 from solvers.geometry import rotate, rotation_about
 from solvers.progress import Progress, no_progress
+from solvers.spherical.build_sheet import spherical_build
 from solvers.spherical.energy import STEP, PointModel, Sampled, sample, sample_postures
 from solvers.spherical.kinematics import frames, height_range
 from solvers.verify import residual_verification
@@ -444,4 +445,5 @@ def solve_spherical_chain(
     thetas = sample_postures(len(problem.links), problem.samples, problem.seed)
     got = sample(model, thetas)
     progress(1.0, "done")
-    return assemble(rates, designs, model, got, gravity_scale(model, thetas))
+    result = assemble(rates, designs, model, got, gravity_scale(model, thetas))
+    return result.model_copy(update={"build": spherical_build(problem, result)})
