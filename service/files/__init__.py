@@ -41,6 +41,11 @@ Available = Callable[[dict[str, Any], dict[str, Any]], dict[str, str]]
 design lacks; a name it leaves out is offered."""
 
 
+class NotApplicable(str):
+    """A reason that means the file could never exist for this design (``link-7.dxf`` of a
+    three-link arm): it is neither offered nor listed among the files the design lacks."""
+
+
 MEDIA_TYPES: dict[str, str] = {
     ".svg": "image/svg+xml",
     ".dxf": "image/vnd.dxf",
@@ -115,7 +120,8 @@ def listing(problem_type: str, problem: dict[str, Any],
     """(the files this design offers, {file it lacks: why}), judged once."""
     verdicts = sorted(_verdicts(problem_type, problem, result).items())
     return ([n for n, why in verdicts if why is None],
-            {n: why for n, why in verdicts if why is not None})
+            {n: why for n, why in verdicts
+             if why is not None and not isinstance(why, NotApplicable)})
 
 
 def render(problem_type: str, name: str, problem: BaseModel, result: BaseModel) -> File:

@@ -16,7 +16,7 @@ from ezdxf import units
 from pydantic import BaseModel
 
 from schemas.build import BuildLink
-from service.files import MEDIA_TYPES, File, FileUnavailable, Renderer
+from service.files import MEDIA_TYPES, File, FileUnavailable, NotApplicable, Renderer
 from service.files.springs import has_build, sheet_of
 
 MAX_LINK_FILES = 10
@@ -66,12 +66,26 @@ def _renderer(n: int) -> Renderer:
     return render
 
 
+def _link_count(problem: dict[str, Any]) -> int:
+    """Links of the arm, the ground included (link 1), from the stored request."""
+    mech = problem.get("mechanism", problem)
+    if mech.get("kind") == "link":
+        return 2
+    if mech.get("kind") == "spherical_chain":  # not plates: no link drawings at all
+        return 0
+    return len(mech.get("links", [])) + 1
+
+
 def _missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
-    mine = {f"link-{n}.dxf" for n in range(1, MAX_LINK_FILES + 1)}
-    if not has_build(problem, result):
-        return dict.fromkeys(sorted(mine), "the design has no springs to build (no build sheet)")
-    drawn = {f"link-{lk['link']}.dxf" for lk in result["build"].get("links", [])}
-    return dict.fromkeys(sorted(mine - drawn), "the arm has no such link")
+    mine = [f"link-{n}.dxf" for n in range(1, MAX_LINK_FILES + 1)]
+    real = set(mine[:_link_count(problem)])
+    if has_build(problem, result):
+        real &= {f"link-{lk['link']}.dxf" for lk in result["build"].get("links", [])}
+        lacking = ""
+    else:
+        lacking = "the design has no springs to build (no build sheet)"
+    return {name: lacking if name in real else NotApplicable("the arm has no such link")
+            for name in mine if name not in real or lacking}
 
 
 _LINKS = {f"link-{n}.dxf": _renderer(n) for n in range(1, MAX_LINK_FILES + 1)}

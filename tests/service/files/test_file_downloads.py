@@ -63,7 +63,8 @@ def test_infeasible_planar_arm_lists_only_files_that_exist(client: TestClient) -
     design = _post(client, {k: v for k, v in problem.items() if v is not None})
     assert design["result"]["feasible"] is False
     assert design["links"]["files"] == {}
-    # springs.csv and link-N.dxf (service/files/springs.py, links.py) need a build sheet too
+    # springs.csv and link-N.dxf (service/files/springs.py, links.py) need a build sheet too;
+    # only the arm's own four links are named (link-5.dxf and beyond could never exist)
     assert set(design["links"]["unavailable"]) == {"springs.svg", "mechanism.xml", "springs.csv"
-                                                   } | {f"link-{n}.dxf" for n in range(1, 11)}
+                                                   } | {f"link-{n}.dxf" for n in range(1, 5)}
     _downloads(client, design)  # the unavailable ones answer 404
