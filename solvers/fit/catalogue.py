@@ -24,8 +24,8 @@ search on); the result is checked by the independent energy route (:mod:`solvers
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import cvxpy as cp
 import numpy as np
 from numpy.typing import NDArray
 
@@ -46,7 +46,13 @@ from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures
 from solvers.fit.spring_fit import REASONS, solve_spring_fit, stats
 from solvers.fit.torques import TorqueMaps, torque_maps
+from solvers.lazy import lazy_module
 from solvers.progress import Progress, no_progress
+
+if TYPE_CHECKING:
+    import cvxpy as cp
+else:  # a second to import: loaded when a problem first needs it (solvers.lazy)
+    cp = lazy_module("cvxpy")
 
 ARM_EXAMPLE_CSV = """\
 part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],\

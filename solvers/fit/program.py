@@ -23,13 +23,18 @@ their rate, and enter an L1 term ``w * sum k / k_max`` that picks few of them.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-import cvxpy as cp
 import numpy as np
-from cvxpy import settings as cps
 
 from solvers.fit.kinematics import Array
 from solvers.fit.torques import TorqueMaps
+from solvers.lazy import lazy_module
+
+if TYPE_CHECKING:
+    import cvxpy as cp
+else:  # a second to import: loaded when a problem first needs it (solvers.lazy)
+    cp = lazy_module("cvxpy")
 
 
 @dataclass(frozen=True)
@@ -108,7 +113,7 @@ class FitSolution:
 
     @property
     def present(self) -> bool:
-        return self.status in cps.SOLUTION_PRESENT and self.k is not None
+        return self.status in cp.settings.SOLUTION_PRESENT and self.k is not None
 
     @property
     def preload(self) -> Array:
@@ -230,7 +235,7 @@ def solve(prog: FitProgram) -> FitSolution:
     except cp.SolverError as exc:
         return FitSolution(status=f"solver_error: {exc}", value=None)
     status = str(prog.problem.status)
-    if status not in cps.SOLUTION_PRESENT or prog.k.value is None:
+    if status not in cp.settings.SOLUTION_PRESENT or prog.k.value is None:
         return FitSolution(status=status, value=None)
     K = prog.scale
     k = np.maximum(np.asarray(prog.k.value), 0.0) * K

@@ -19,7 +19,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from cvxpy import settings as cps
 
 from schemas.fit import (
     Attachment,
@@ -126,7 +125,7 @@ def stats(residual: Array, gravity: Array) -> ResidualStats:
 
 
 def _code(status: str) -> str:
-    if status in cps.INF_OR_UNB:
+    if status in program.cp.settings.INF_OR_UNB:
         return "unbounded" if status.startswith("unbounded") else "infeasible"
     return "solver_error"
 

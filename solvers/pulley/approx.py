@@ -33,8 +33,8 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import cvxpy as cp
 import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
@@ -42,10 +42,16 @@ from numpy.typing import NDArray
 from schemas.common import Verification
 from schemas.pulley_design import Approximation
 from solvers.geometry import unit
+from solvers.lazy import lazy_module
 from solvers.pulley import envelope, statics
 from solvers.pulley.profile import TorqueProfile
 from solvers.pulley.spring import SpringLaw
 from solvers.verify import residual_verification
+
+if TYPE_CHECKING:
+    import cvxpy as cp
+else:  # a second to import: loaded when a problem first needs it (solvers.lazy)
+    cp = lazy_module("cvxpy")
 
 Array = NDArray[np.float64]
 
