@@ -6,17 +6,40 @@
 - One arm solve with its independent verification (2,000 postures): the paper's 3-DOF
   arm (n = 4, goal < 20 ms) and a 5-DOF arm (n = 6).
 - The verified search for n = 5 and n = 6 (goals < 5 s and < 60 s).
+- The independent check (issue 17, item 3): peak memory of one verification, each in a fresh
+  subprocess (``resource.getrusage`` max RSS), at n = 8 and at the service's limits (n = 10,
+  45 springs, 20k and 100k samples), and the arm solves, before (the finite differences of
+  every shifted posture set at once, kept here as :func:`legacy_verify`) and after (the
+  analytic gradient in chunks) in the same run. Goals: < 300 MB; n >= 5 solves 2x faster.
 
 Run: ``python -m tests.benchmarks.bench_planar``.
 """
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
+import numpy as np
+
+import solvers.planar.report as planar_report
 from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
+from solvers.planar.arm import Arm
+from solvers.planar.check import (
+    STEP,
+    Check,
+    Springs,
+    attachment_points,
+    link_angles,
+    potential,
+    sample_joints,
+)
 from solvers.planar.topology import enumerate_admissible, minimum_springs, naive_admissible
 from tests import contract
 from tests.benchmarks.report import best_of, report
@@ -61,6 +84,91 @@ def enumeration() -> None:
     report("bench_planar_enumeration", rows)
 
 
+def _legacy_torques(arm: Arm, springs: Springs, phi: Any) -> Any:
+    """The check before issue 17: every shifted posture set built at once, then differenced."""
+    S, J = phi.shape
+    shifted = np.repeat(phi[None], 2 * J, axis=0)
+    for i in range(J):
+        shifted[2 * i, :, i] += STEP
+        shifted[2 * i + 1, :, i] -= STEP
+    V = potential(arm, springs, shifted.reshape(-1, J)).reshape(2 * J, S)
+    return -(V[0::2] - V[1::2]).T / (2 * STEP)
+
+
+def legacy_verify(arm: Arm, springs: Springs, *, samples: int, seed: int,
+                  tolerance: float) -> Check:
+    """:func:`solvers.planar.check.verify` as it was before issue 17 (unchunked differences)."""
+    from solvers.verify import residual_verification
+
+    phi = sample_joints(arm.n, samples, seed)
+    torques = _legacy_torques(arm, springs, phi)
+    V = potential(arm, springs, phi)
+    scale = arm.gravity_scale()
+    on_u, on_v = attachment_points(arm, springs, link_angles(arm, phi))
+    lengths = np.linalg.norm(on_v - on_u, axis=-1)
+    ver = residual_verification(torques, scale=scale, relative_to="", method="legacy",
+                                tolerance=tolerance, energy=V,
+                                energy_tolerance=tolerance * scale * np.pi * (arm.n - 1))
+    return Check(ver, float(np.mean(V)), lengths.min(axis=0), lengths.max(axis=0),
+                 springs.k * lengths.max(axis=0))
+
+
+@contextmanager
+def _legacy() -> Iterator[None]:
+    current = planar_report.verify
+    planar_report.verify = legacy_verify
+    try:
+        yield
+    finally:
+        planar_report.verify = current
+
+
+_MEMORY_SCRIPT = """
+import json, resource, sys
+import numpy as np
+from schemas.planar import PlanarArmProblem
+from solvers.planar.arm import Arm
+from solvers.planar.check import Springs, verify
+from tests.benchmarks.bench_planar import legacy_verify
+n, samples, legacy = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "1"
+links = [{"length": 0.3, "mass": 1.0, "com": 0.15}] * (n - 1)
+pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+arm = Arm.from_problem(PlanarArmProblem(
+    type="planar_arm", links=links,
+    springs=[{"between": list(p), "rate": 100.0} for p in pairs]))
+N = len(pairs)
+rng = np.random.default_rng(0)
+springs = Springs(pairs, np.full(N, 100.0), rng.uniform(0, .3, N), rng.uniform(-3, 3, N),
+                  rng.uniform(0, .3, N), rng.uniform(-3, 3, N))
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+(legacy_verify if legacy else verify)(arm, springs, samples=samples, seed=0, tolerance=1e-6)
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({"peak_mb": peak / 1024, "imports_mb": base / 1024, "springs": N}))
+"""
+
+
+def _peak(n: int, samples: int, legacy: bool) -> dict[str, Any]:
+    out = subprocess.run([sys.executable, "-c", _MEMORY_SCRIPT, str(n), str(samples),
+                          "1" if legacy else "0"], capture_output=True, text=True, check=True)
+    row: dict[str, Any] = json.loads(out.stdout)
+    return row
+
+
+def check_memory() -> None:
+    rows: list[dict[str, Any]] = []
+    # The legacy route at n = 10 and 100k samples needs about 10 GB; it is not run.
+    for n, samples, run_legacy in ((8, 20_000, True), (8, 100_000, True),
+                                   (10, 20_000, True), (10, 100_000, False)):
+        after = _peak(n, samples, legacy=False)
+        row: dict[str, Any] = {"case": f"n={n}, {after['springs']} springs, {samples} samples",
+                               "imports_mb": after["imports_mb"]}
+        if run_legacy:
+            row["before_peak_mb"] = _peak(n, samples, legacy=True)["peak_mb"]
+        row["after_peak_mb"] = after["peak_mb"]
+        rows.append(row)
+    report("bench_planar_check_memory", rows)
+
+
 def arm_solves() -> None:
     paper = PlanarArmProblem.model_validate(
         contract.example("planar-arm-lin2012.json")["problem"])
@@ -80,7 +188,10 @@ def arm_solves() -> None:
         result = solve_planar_arm(problem)
         assert result.verification is not None
         t = best_of(lambda problem=problem: solve_planar_arm(problem), repeat=15)
-        rows.append({"case": name, "ms_per_design": t * 1e3,
+        with _legacy():
+            before = best_of(lambda problem=problem: solve_planar_arm(problem), repeat=15)
+        rows.append({"case": name, "before_ms": before * 1e3, "ms_per_design": t * 1e3,
+                     "speedup": before / t,
                      "samples": result.verification.samples,
                      "max_residual": result.verification.max_residual,
                      "free_parameters": result.free_parameters,
@@ -106,6 +217,7 @@ def searches() -> None:
 
 
 def main() -> None:
+    check_memory()
     enumeration()
     arm_solves()
     searches()
