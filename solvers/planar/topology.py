@@ -15,6 +15,10 @@ Matrices are built row by row, and every condition is applied as soon as the row
 it depends on are complete: out(w) and span(w) are final with row w, in(w+1) and
 span(w+1) with row w too. The search is depth first over rows, vectorized over the
 partial matrices of a batch, so that n = 9 (4.3 million matrices) is listed in seconds.
+
+Pages are slices of one sorted key per matrix (R << 40 | mask), built once per process in
+small batches (issue 17: n = 9 held masks, R and a lexsort index of all 4.3 million
+matrices and the expansion of 200,000 partial matrices at once, 480 MB).
 """
 
 from __future__ import annotations
@@ -23,7 +27,7 @@ import math
 from collections.abc import Iterator
 from dataclasses import dataclass
 from functools import lru_cache
-from itertools import combinations
+from itertools import chain, combinations, islice
 
 import numpy as np
 from numpy.typing import NDArray
@@ -44,6 +48,10 @@ REASONS = {
     "too_many": "n is beyond the arm sizes whose admissible matrices are listed.",
 }
 """Outcome code -> sentence (a ``planar_topology`` result's ``code``; null when listed)."""
+
+COUNTER = np.int16
+"""Dtype of the spring counts, spans and R of partial matrices (all < 200 up to n = 9):
+a quarter of int64's memory in the row expansions."""
 
 LISTED_UP_TO = 9
 """Largest n whose admissible matrices are listed (n = 10 has of the order of 1e9)."""
@@ -111,12 +119,12 @@ def conditions(n: int, pairs: Pairs, count: int | None = None) -> list[str]:
 class _Row:
     """Every choice of springs leaving link u that C1 and C2 allow, as arrays."""
 
-    count: NDArray[np.int64]
-    sup: NDArray[np.int64]
-    inn: NDArray[np.int64]  # (O, n+1): in(v) added
-    span: NDArray[np.int64]  # (O, n+1): span(w) added
+    count: NDArray[np.int16]
+    sup: NDArray[np.int16]
+    inn: NDArray[np.int16]  # (O, n+1): in(v) added
+    span: NDArray[np.int16]  # (O, n+1): span(w) added
     mask: NDArray[np.int64]
-    R: NDArray[np.int64]
+    R: NDArray[np.int16]
 
 
 def _rows(n: int) -> dict[int, _Row]:
@@ -131,12 +139,12 @@ def _rows(n: int) -> dict[int, _Row]:
         opts = [tuple(forced) + c for r in range(len(free) + 1) for c in combinations(free, r)]
         size = len(opts)
         row = _Row(
-            count=np.array([len(o) for o in opts]),
-            sup=np.array([int(u + 1 in o) for o in opts]),
-            inn=np.zeros((size, n + 1), dtype=np.int64),
-            span=np.zeros((size, n + 1), dtype=np.int64),
+            count=np.array([len(o) for o in opts], dtype=COUNTER),
+            sup=np.array([int(u + 1 in o) for o in opts], dtype=COUNTER),
+            inn=np.zeros((size, n + 1), dtype=COUNTER),
+            span=np.zeros((size, n + 1), dtype=COUNTER),
             mask=np.zeros(size, dtype=np.int64),
-            R=np.array([sum(v - u + 1 for v in o) for o in opts]),  # eqs. (32), (33)
+            R=np.array([sum(v - u + 1 for v in o) for o in opts], dtype=COUNTER),  # (32), (33)
         )
         for i, o in enumerate(opts):
             for v in o:
@@ -149,12 +157,12 @@ def _rows(n: int) -> dict[int, _Row]:
 
 @dataclass
 class _Batch:
-    used: NDArray[np.int64]
-    sup: NDArray[np.int64]
-    inn: NDArray[np.int64]
-    span: NDArray[np.int64]
+    used: NDArray[np.int16]
+    sup: NDArray[np.int16]
+    inn: NDArray[np.int16]
+    span: NDArray[np.int16]
     mask: NDArray[np.int64]
-    R: NDArray[np.int64]
+    R: NDArray[np.int16]
 
     def take(self, i: NDArray[np.intp]) -> _Batch:
         return _Batch(self.used[i], self.sup[i], self.inn[i], self.span[i], self.mask[i], self.R[i])
@@ -187,6 +195,37 @@ def _extend(b: _Batch, row: _Row, u: int, n: int, N: int, rest: int, need_sup: i
     )
 
 
+def _complete(n: int, *, batch: int = BATCH, progress: Progress = no_progress) -> Iterator[_Batch]:
+    """The admissible matrices (C1-C5, N* springs), batch by batch in search order.
+
+    Depth first over rows, so that at most ``batch`` partial matrices per row are held.
+    """
+    N = minimum_springs(n)
+    need_sup = superdiagonal_required(n)
+    rows = _rows(n)
+    rest = [0] * (n + 1)
+    for u in range(n - 1, 0, -1):
+        rest[u] = rest[u + 1] + (n - u)
+    z = np.zeros(1, dtype=COUNTER)
+    root = _Batch(z, z, np.zeros((1, n + 1), dtype=COUNTER),
+                  np.zeros((1, n + 1), dtype=COUNTER), np.zeros(1, dtype=np.int64), z)
+    first = _extend(root, rows[1], 1, n, N, rest[2], need_sup)
+
+    def walk(b: _Batch, u: int) -> Iterator[_Batch]:
+        if u == n:
+            keep = (b.used == N) & (b.sup == need_sup)  # eq. (19); Lin 2012, C5 (eq. 30)
+            yield b.take(np.flatnonzero(keep))
+            return
+        nxt = _extend(b, rows[u], u, n, N, rest[u + 1], need_sup)
+        for i in range(0, len(nxt), batch):
+            yield from walk(nxt.take(np.arange(i, min(i + batch, len(nxt)))), u + 1)
+
+    step = max(1, len(first) // 50)
+    for i in range(0, len(first), step):
+        yield from walk(first.take(np.arange(i, min(i + step, len(first)))), 2)
+        progress(min(1.0, (i + step) / max(1, len(first))), "enumerating")
+
+
 def enumerate_admissible(
     n: int, *, progress: Progress = no_progress, max_total: int = MAX_TOTAL
 ) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
@@ -197,68 +236,125 @@ def enumerate_admissible(
     SolverLimitError
         When more than ``max_total`` matrices exist.
     """
-    N = minimum_springs(n)
-    need_sup = superdiagonal_required(n)
     if n == 2:
         return np.array([encode(2, ((1, 2),))]), np.array([2])
-    rows = _rows(n)
-    rest = [0] * (n + 1)
-    for u in range(n - 1, 0, -1):
-        rest[u] = rest[u + 1] + (n - u)
     masks: list[NDArray[np.int64]] = []
     Rs: list[NDArray[np.int64]] = []
     total = 0
-    z = np.zeros(1, dtype=np.int64)
-    root = _Batch(z, z, np.zeros((1, n + 1), dtype=np.int64),
-                  np.zeros((1, n + 1), dtype=np.int64), z, z)
-    first = _extend(root, rows[1], 1, n, N, rest[2], need_sup)
-
-    def walk(b: _Batch, u: int) -> Iterator[_Batch]:
-        if u == n:
-            keep = (b.used == N) & (b.sup == need_sup)  # eq. (19); Lin 2012, C5 (eq. 30)
-            yield b.take(np.flatnonzero(keep))
-            return
-        nxt = _extend(b, rows[u], u, n, N, rest[u + 1], need_sup)
-        for i in range(0, len(nxt), BATCH):
-            yield from walk(nxt.take(np.arange(i, min(i + BATCH, len(nxt)))), u + 1)
-
-    step = max(1, len(first) // 50)
-    for i in range(0, len(first), step):
-        part = first.take(np.arange(i, min(i + step, len(first))))
-        for done in walk(part, 2):
-            masks.append(done.mask)
-            Rs.append(done.R)
-            total += len(done)
-            if total > max_total:
-                raise SolverLimitError(
-                    f"more than {max_total} admissible matrices for n = {n}", field="links"
-                )
-        progress(min(1.0, (i + step) / len(first)), "enumerating")
+    for done in _complete(n, progress=progress):
+        masks.append(done.mask)
+        Rs.append(done.R.astype(np.int64))
+        total += len(done)
+        if total > max_total:
+            raise SolverLimitError(
+                f"more than {max_total} admissible matrices for n = {n}", field="links"
+            )
     return np.concatenate(masks), np.concatenate(Rs)
 
 
+PAGING_BATCH = 50_000
+"""Partial matrices per row when listing for pages: keeps the row expansion's temporaries
+(batch x 2^(n-2) choices) near 100 MB at n = 9."""
+
+_KEY_SHIFT = 40
+"""A ranked key is R << 40 | mask: masks have n(n-1)/2 <= 36 bits, R < 2^7 up to n = 9."""
+
+
+@dataclass(frozen=True)
+class _Ranked:
+    keys: NDArray[np.int64]  # R << 40 | mask, sorted
+    counts: tuple[tuple[int, int], ...]  # (R, matrices with it), R ascending
+
+
 @lru_cache(maxsize=4)
-def _ranked(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
-    masks, R = enumerate_admissible(n)
-    order = np.lexsort((masks, R))  # by R (eq. 33), lowest first
-    masks, R = masks[order], R[order]
-    masks.flags.writeable = False
-    R.flags.writeable = False
-    return masks, R
+def _ranked_keys(n: int) -> _Ranked:
+    """R << 40 | mask of every admissible matrix, sorted (R ascending, then mask), and the
+    count at each R.
+
+    One int64 per matrix (35 MB at n = 9), sorted in place, so no index array or second
+    copy is made; cached per process, so every later page is a slice.
+    """
+    if n == 2:
+        keys = np.array([(2 << _KEY_SHIFT) | encode(2, ((1, 2),))], dtype=np.int64)
+        return _Ranked(keys, ((2, 1),))
+    parts: list[NDArray[np.int64]] = []
+    per_R = np.zeros(1, dtype=np.int64)
+    for d in _complete(n, batch=PAGING_BATCH):
+        parts.append((d.R.astype(np.int64) << _KEY_SHIFT) | d.mask)
+        c = np.bincount(d.R)
+        per_R = np.pad(per_R, (0, max(0, c.size - per_R.size)))
+        per_R[: c.size] += c
+    keys = np.concatenate(parts)
+    del parts
+    keys.sort()
+    keys.flags.writeable = False
+    counts = tuple((int(r), int(c)) for r, c in enumerate(per_R.tolist()) if c)
+    return _Ranked(keys, counts)
+
+
+def _split(keys: NDArray[np.int64]) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    return keys & ((1 << _KEY_SHIFT) - 1), keys >> _KEY_SHIFT
 
 
 def ranked(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
     """Masks and R of every admissible matrix, best (lowest R) first, then by mask.
 
-    Cached, so that paging through a large n enumerates it once per process.
+    Cached (as one sorted key per matrix), so that paging through a large n enumerates it
+    once per process.
     """
-    return _ranked(n)
+    return _split(_ranked_keys(n).keys)
+
+
+def robustness_counts(n: int) -> tuple[tuple[int, int], ...]:
+    """(R, how many admissible matrices have it), R ascending."""
+    return _ranked_keys(n).counts
+
+
+def ranked_page(n: int, offset: int, limit: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
+    """Masks and R of ranks ``offset`` .. ``offset + limit - 1`` of :func:`ranked`."""
+    return _split(_ranked_keys(n).keys[offset : offset + limit])
 
 
 def naive_admissible(n: int) -> list[Pairs]:
     """Every admissible matrix by filtering all N*-subsets (the baseline; slow past n = 7)."""
     pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
     return [c for c in combinations(pairs, minimum_springs(n)) if not conditions(n, c)]
+
+
+def naive_admissible_vectorized(n: int, *, chunk: int = 200_000) -> NDArray[np.int64]:
+    """Masks of every admissible matrix by filtering all N*-subsets, vectorized (the baseline).
+
+    The honest naive baseline of the row-by-row search: every N*-subset of the pairs, C1-C5
+    counted for a chunk of subsets at once by incidence products (out, in and span of each
+    link as integer matrix products), nothing pruned early.
+    """
+    pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+    M, N = len(pairs), minimum_springs(n)
+    out_of = np.zeros((M, n + 1), dtype=np.int64)
+    into = np.zeros((M, n + 1), dtype=np.int64)
+    over = np.zeros((M, n + 1), dtype=np.int64)
+    for i, (u, v) in enumerate(pairs):
+        out_of[i, u] = into[i, v] = 1
+        over[i, u + 1 : v] = 1
+    sup = np.array([int(v == u + 1) for u, v in pairs])
+    bit = np.array([1 << i for i in range(M)], dtype=np.int64)
+    w = np.arange(n + 1)
+    found: list[NDArray[np.int64]] = []
+    combos = combinations(range(M), N)
+    while True:
+        idx = np.fromiter(chain.from_iterable(islice(combos, chunk)), dtype=np.int64)
+        if idx.size == 0:
+            break
+        X = np.zeros((idx.size // N, M), dtype=np.int64)
+        np.put_along_axis(X, idx.reshape(-1, N), 1, axis=1)
+        span = X @ over
+        ok = (X[:, pairs.index((1, n))] == 1) & (X @ sup == superdiagonal_required(n))
+        if n > 2:
+            ok &= X[:, pairs.index((2, n))] == 1
+        ok &= np.all((4 * (X @ out_of) + 2 * span >= 2 * (n - w))[:, 1:n], axis=1)  # C3
+        ok &= np.all((4 * (X @ into) + 2 * span >= 2 * (w - 1))[:, 2:], axis=1)  # C4
+        found.append(X[ok] @ bit)
+    return np.concatenate(found) if found else np.zeros(0, dtype=np.int64)
 
 
 def solve_planar_topology(
@@ -305,19 +401,21 @@ def solve_planar_topology(
             total=None,
             count=0,
         )
-    progress(0.0, "enumerating")
-    masks, R = ranked(n)
-    progress(0.9, "paging")
-    lo = min(problem.offset, masks.size)
-    hi = min(lo + problem.limit, masks.size)
+    progress(0.0, "counting by R")
+    levels = robustness_counts(n)
+    total = sum(c for _, c in levels)
+    progress(0.5, "paging")
+    lo = min(problem.offset, total)
+    hi = min(lo + problem.limit, total)
+    masks, R = ranked_page(n, lo, hi - lo)
     page = [
         PlanarConfiguration(
-            rank=i, springs=[list(p) for p in decode(n, int(masks[i]))], robustness=int(R[i])
+            rank=lo + i, springs=[list(p) for p in decode(n, int(m))], robustness=int(r)
         )
-        for i in range(lo, hi)
+        for i, (m, r) in enumerate(zip(masks.tolist(), R.tolist(), strict=True))
     ]
     # Independent recount of C1-C5 on every listed matrix, by direct counting.
-    bad = np.array([len(conditions(n, decode(n, int(masks[i])))) for i in range(lo, hi)])
+    bad = np.array([len(conditions(n, decode(n, int(m)))) for m in masks.tolist()])
     ver = residual_verification(
         bad if bad.size else np.zeros(1),
         scale=1.0,
@@ -326,17 +424,16 @@ def solve_planar_topology(
         method="direct recount of C1-C5 (eqs. 20, 30) on every matrix of the page",
         tolerance=0.0,
     ).model_copy(update={"samples": int(bad.size)})
-    values, counts = np.unique(R, return_counts=True)
     progress(1.0, "done")
     return PlanarTopologyResult(
         feasible=True,
         verification=ver,
         minimum_springs=N,
-        total=int(masks.size),
+        total=total,
         offset=lo,
         count=len(page),
-        next_offset=hi if hi < masks.size else None,
-        robustness_counts={int(v): int(c) for v, c in zip(values, counts, strict=True)},
+        next_offset=hi if hi < total else None,
+        robustness_counts=dict(levels),
         configurations=page,
         remark=_remark(n, N),
     )

@@ -40,7 +40,12 @@ from solvers.planar.check import (
     potential,
     sample_joints,
 )
-from solvers.planar.topology import enumerate_admissible, minimum_springs, naive_admissible
+from solvers.planar.topology import (
+    enumerate_admissible,
+    minimum_springs,
+    naive_admissible,
+    naive_admissible_vectorized,
+)
 from tests import contract
 from tests.benchmarks.report import best_of, report
 
@@ -65,13 +70,22 @@ def _timed(fn: Any) -> tuple[float, Any]:
 
 
 def enumeration() -> None:
+    """Row-by-row against the vectorized naive filter (the baseline), and the pure-Python one.
+
+    The ratio stated is against the vectorized filter (issue 17, item 6); the pure-Python
+    filter is shown for what the earlier "542x" meant.
+    """
     rows: list[dict[str, Any]] = []
     naive: dict[int, float] = {}
     for n in (6, 7):
         t, found = _timed(lambda n=n: naive_admissible(n))
-        naive[n] = t
-        rows.append({"case": f"naive filter n={n}", "n": n, "N*": minimum_springs(n),
+        rows.append({"case": f"naive filter, pure Python n={n}", "n": n, "N*": minimum_springs(n),
                      "matrices": len(found), "seconds": t})
+        tv, vec = _timed(lambda n=n: naive_admissible_vectorized(n))
+        naive[n] = tv
+        rows.append({"case": f"naive filter, vectorized n={n}", "n": n,
+                     "N*": minimum_springs(n), "matrices": int(vec.size), "seconds": tv,
+                     "pure_python_over_vectorized": t / tv})
     for n in (6, 7, 8, 9):
         repeat = 5 if n <= 8 else 1
         t = best_of(lambda n=n: enumerate_admissible(n), repeat=repeat)
@@ -79,7 +93,7 @@ def enumeration() -> None:
         row: dict[str, Any] = {"case": f"row-by-row n={n}", "n": n, "N*": minimum_springs(n),
                                "matrices": int(masks.size), "seconds": t}
         if n in naive:
-            row["speedup_vs_naive"] = naive[n] / t
+            row["speedup_vs_vectorized_naive"] = naive[n] / t
         rows.append(row)
     report("bench_planar_enumeration", rows)
 
@@ -216,8 +230,61 @@ def searches() -> None:
     report("bench_planar_search", rows)
 
 
+_TOPOLOGY_SCRIPT = """
+import json, resource, sys, time
+sys.path.insert(0, sys.argv[2])
+from schemas.planar import PlanarTopologyProblem
+from solvers.planar.topology import solve_planar_topology
+n = int(sys.argv[1])
+times = []
+for offset in (0, 2_000_000, 4_337_500, 1_234_567):
+    t0 = time.perf_counter()
+    r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=n,
+                                                    offset=offset, limit=100))
+    times.append(time.perf_counter() - t0)
+    assert r.verification is not None and r.verification.passed
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(json.dumps({"first_page_s": times[0], "warm_page_s_max": max(times[1:]),
+                  "total": r.total, "peak_mb": peak}))
+"""
+
+
+def _main_tree() -> str | None:
+    """A copy of branch ``main``'s solvers and schemas (the "before"), when git has it."""
+    import tempfile
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    out = Path(tempfile.mkdtemp(prefix="equipoise-main-"))
+    try:
+        archive = subprocess.run(["git", "-C", str(root), "archive", "main", "solvers",
+                                  "schemas"], capture_output=True, check=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return str(out)
+
+
+def topology_pages() -> None:
+    """planar_topology at n = 9: first page, later pages (warm), peak memory (issue 17, item 5)."""
+    from pathlib import Path
+
+    here = str(Path(__file__).resolve().parents[2])
+    rows = []
+    trees = [("after", here)]
+    before = _main_tree()
+    if before is not None:
+        trees.insert(0, ("before (branch main)", before))
+    for label, tree in trees:
+        out = subprocess.run([sys.executable, "-c", _TOPOLOGY_SCRIPT, "9", tree],
+                             capture_output=True, text=True, check=True)
+        rows.append({"case": f"n=9 pages of 100, {label}", **json.loads(out.stdout)})
+    report("bench_planar_topology_pages", rows)
+
+
 def main() -> None:
     check_memory()
+    topology_pages()
     enumeration()
     arm_solves()
     searches()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
@@ -15,7 +16,10 @@ from solvers.planar.topology import (
     encode,
     minimum_springs,
     naive_admissible,
+    naive_admissible_vectorized,
     ranked,
+    ranked_page,
+    robustness_counts,
 )
 
 TABLE1 = {
@@ -122,3 +126,30 @@ def test_topology_remarks_where_eq19_overcounts() -> None:
     assert four.remark is None
     r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=5))
     assert r.remark is not None and "4 springs (1S13, 1S14, 1S15, 2S25)" in r.remark
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 6, 7])
+def test_vectorized_naive_filter_matches_the_pure_python_one(n: int) -> None:
+    """The benchmark's baseline lists exactly what the direct recount of C1-C5 admits.
+
+    At n = 7 against the row-by-row list, which the pure-Python filter matches above.
+    """
+    vec = naive_admissible_vectorized(n)
+    assert len(set(vec.tolist())) == vec.size
+    expected = (set(ranked(n)[0].tolist()) if n == 7
+                else {encode(n, c) for c in naive_admissible(n)})
+    assert set(vec.tolist()) == expected
+
+
+@pytest.mark.parametrize("n", [2, 5, 6, 7, 8])
+def test_pages_by_robustness_level_equal_slices_of_the_ranked_list(n: int) -> None:
+    """Paging without the list (counts per R, one R level at a time) gives the same ranks."""
+    masks, R = ranked(n)
+    assert sum(c for _, c in robustness_counts(n)) == masks.size
+    values, counts = np.unique(R, return_counts=True)
+    assert dict(robustness_counts(n)) == dict(zip(values.tolist(), counts.tolist(), strict=True))
+    for offset, limit in [(0, 1), (0, 100), (37, 250), (masks.size - 3, 100), (masks.size, 5)]:
+        offset = max(0, offset)
+        pm, pR = ranked_page(n, offset, limit)
+        assert pm.tolist() == masks[offset : offset + limit].tolist()
+        assert pR.tolist() == R[offset : offset + limit].tolist()
