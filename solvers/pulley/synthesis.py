@@ -52,6 +52,16 @@ def outcome_code(feasible: bool, failure: Failure | None, verified: bool) -> str
 
 
 
+STEPS: dict[str, str] = {
+    "radius": "step 4 (the first tangent line l_0)",
+    "torque_sign": "step 7 (eq. 2 at the next angle)",
+    "no_root": "step 7 (the 1-D search for the next vertex on the previous line)",
+    "slack": "step 10 (the extension of step 6 leaves the stroke)",
+    "overstretched": "step 10 (the extension of step 6 leaves the stroke)",
+}
+"""The step of Endo 2010, Sec. II.B, at which each stop of the polygon happens."""
+
+
 def setup_of(problem: PulleyProblem) -> envelope.Setup:
     """The numbers of a request, in SI and radians; the cable side from the boundary torque."""
     prof = torque_profile(problem.torque, problem.gravity)
@@ -253,7 +263,7 @@ def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) 
         side, m = min(fails, key=lambda f: abs((f[1].stop_theta or 0.0) - th_b))
         assert m.stop is not None and m.stop_theta is not None
         failure = Failure(condition=m.stop, theta_deg=float(np.rad2deg(m.stop_theta)), side=side)
-        reason = _reason(m.stop, m.stop_theta)
+        reason = _endo_stop(problem, m.stop, m.stop_theta, len(m.vertices))
     valid = [float(np.rad2deg(theta[0])), float(np.rad2deg(theta[-1]))]
     if len(verts) < 2:
         return _result(problem, setup, Outcome(False, reason or REASONS["no_root"], valid, None,
@@ -261,7 +271,11 @@ def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) 
     progress(0.6, "statics verification")
     ver = verify(setup, verts, theta, problem.tolerance)
     if failure is None and not ver.passed:
-        reason = "the design does not verify within the tolerance (see verification)"
+        reason = _with_envelope(problem, (
+            f"the polygon of {problem.step_deg:g} deg steps does not verify within the "
+            f"tolerance (largest residual {ver.max_residual:.3g} of max |tau|, allowed "
+            f"{ver.tolerance:.3g}): its error is second order in the step, so a smaller "
+            "step_deg helps"))
     tau = setup.profile(theta)
     return _result(
         problem, setup,
@@ -270,6 +284,32 @@ def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) 
                        "samples are at the design angles, one more than the vertices",)),
         Curve(theta, x, force, r, tau, verts, _polygon_normals(verts, setup.sigma),
               _curvature_radius_of_polygon(verts)))
+
+
+def _endo_stop(problem: PulleyProblem, code: str, theta: float, done: int) -> str:
+    """Where the polygon stopped (the step of Sec. II.B and why), and what the exact method says.
+
+    The paper's march has no way past a step without a root; the envelope method solves
+    the same request exactly, so its verdict on the same request is given alongside.
+    """
+    where = ("at its first angle step" if done == 0 else
+             f"after {done} angle step{'s' if done > 1 else ''}")
+    return _with_envelope(problem, f"endo2010 stopped {where}, at "
+                          f"{STEPS.get(code, 'step 7')}: {_reason(code, theta)}")
+
+
+def _with_envelope(problem: PulleyProblem, text: str) -> str:
+    """``text`` and the envelope method's verdict on the same request."""
+    exact = solve_envelope(problem.model_copy(update={"method": "envelope"}))
+    if exact.feasible:
+        lo, hi = problem.range_deg
+        return (text + f"; method: envelope, which solves the same problem exactly, designs "
+                f"and verifies this request over [{lo:g}, {hi:g}] deg: use it")
+    valid = ("no valid interval" if exact.range_deg is None else
+             f"the request valid only over [{exact.range_deg[0]:.4g}, "
+             f"{exact.range_deg[1]:.4g}] deg")
+    return (text + f"; method: envelope, which solves the same problem exactly, finds "
+            f"{valid}, so no method designs all of it ({exact.reason})")
 
 
 _METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}

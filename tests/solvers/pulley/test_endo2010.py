@@ -171,3 +171,37 @@ def test_envelope_residual_falls_with_points() -> None:
     assert all(b < a for a, b in itertools.pairwise(res))
     slope = np.polyfit(np.log(ns), np.log(res), 1)[0]
     assert -2.3 < slope < -1.7, (slope, res)
+
+
+def test_endo2010_first_step_stop_names_the_step_and_the_exact_verdict() -> None:
+    """Issue 17 item 7: the paper's setup started at 25 deg stops at once; say where and why."""
+    req = pulley_request(method="endo2010", range_deg=[25.0, 90.0],
+                         boundary={"theta_deg": 25.0, "extension": 0.0})
+    res = solve_pulley(PulleyProblem.model_validate(req))
+    assert not res.feasible and res.failure is not None
+    assert res.failure.condition == "no_root"
+    assert res.reason is not None
+    assert "stopped at its first angle step, at step 7" in res.reason
+    assert "method: envelope" in res.reason
+    # the exact method's own verdict on the same request, quoted: here it agrees
+    exact = solve_pulley(PulleyProblem.model_validate({**req, "method": "envelope"}))
+    assert not exact.feasible and exact.reason is not None
+    assert exact.reason in res.reason
+
+
+def test_endo2010_coarse_polygon_points_to_the_envelope_that_verifies() -> None:
+    """10 deg steps miss the tolerance; the envelope designs the same request exactly."""
+    req = pulley_request(method="endo2010", step_deg=10.0)
+    res = solve_pulley(PulleyProblem.model_validate(req))
+    assert not res.feasible and res.verification is not None and not res.verification.passed
+    assert res.reason is not None and "smaller step_deg" in res.reason
+    assert "designs and verifies this request over [18, 90] deg" in res.reason
+    assert_verified(solve_pulley(PulleyProblem.model_validate({**req, "method": "envelope"})))
+
+
+def test_endo2010_stop_after_some_steps_counts_them() -> None:
+    req = pulley_request(method="endo2010", boundary={"theta_deg": 50.0, "extension": 0.02})
+    res = solve_pulley(PulleyProblem.model_validate(req))
+    assert not res.feasible and res.reason is not None and res.failure is not None
+    assert "after 16 angle steps, at step 7" in res.reason
+    assert "valid only over [34.23, 157] deg" in res.reason
