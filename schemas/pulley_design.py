@@ -251,6 +251,9 @@ class PulleyDesignProblem(Model):
     spring_free_length: PositiveLength | None = Field(
         default=None, description="Free length of ``spring`` [m]; needed for spring_on_cable.")
     catalogue: Catalogue | None = None
+    exclude_examples: bool = Field(
+        default=False, description="Leave out the catalogue's invented springs (``example: "
+                                   "true``): choose only among real parts.")
     spring_state: Literal["search", "free_length", "full_stroke"] = Field(
         default="search",
         description="The boundary state: 'search' (found by the optimizer), 'free_length' "
@@ -441,6 +444,10 @@ class PulleyDesignResult(ResultBase):
     design_problem: PulleyProblem | None = Field(
         default=None, description="The `pulley` request that reproduces the design.")
     part_number: str | None = Field(default=None, description="Catalogue spring chosen.")
+    example_choice: bool = Field(
+        default=False, description="True when the chosen catalogue spring is an invented "
+                                   "example, not a part that can be bought (a warning "
+                                   "`example_part` says so too; `exclude_examples` avoids it).")
     springs_in_parallel: int | None = Field(default=None, description="Springs chosen [-].")
     anchor_direction_deg: float | None = Field(
         default=None, description="Polar angle of the anchor chosen for clearance [deg].")

@@ -7,6 +7,7 @@ renderers of :mod:`service.files.pulley`, called with the chosen design's own
 
 from __future__ import annotations
 
+import textwrap
 from typing import Any
 
 import numpy as np
@@ -30,21 +31,30 @@ def tradeoff_svg(problem: BaseModel, result: BaseModel) -> File:
     rows = [r for r in res.tradeoff if r.width_deg > 0]
     if not rows:
         raise FileUnavailable("this design has no trade-off table (no feasible design)")
-    fig = figure(6.5, 4.5)
+    fig = figure(6.5, 5.5)
     ax = fig.add_subplot()
     cap = np.array([r.max_radius for r in rows]) * 1e3
     width = np.array([r.width_deg for r in rows])
-    ax.step(cap, width, where="post", color="C0", label="widest range under the cap")
+    spring = res.part_number or "the spring"
+    count = res.springs_in_parallel or 1
+    ax.step(cap, width, where="post", color="C0",
+            label=f"curve: widest range {spring} x {count} reaches with its largest radius "
+                  "under the cap (search grid, any boundary state and anchor)")
     ax.plot(cap, width, "o", color="C0", ms=4)
     if res.design is not None and res.design.designed_range_deg and res.design.max_radius:
         d = res.design.designed_range_deg
         ax.plot([res.design.max_radius * 1e3], [d[1] - d[0]], "r*", ms=12,
-                label=f"chosen design ({res.objective})")
-    ax.set_xlabel("largest pulley radius allowed [mm]")
+                label=f"star: the chosen design, exact: its range and its own largest radius "
+                      f"(objective {res.objective}; below the curve when the objective is "
+                      "not the widest range)")
+    ax.set_xlabel("largest pulley radius allowed (cap) [mm]")
     ax.set_ylabel("compensated range [deg]")
-    ax.set_title("range against largest radius")
+    ax.set_title("range against the cap on the largest pulley radius")
     ax.grid(True, lw=0.3)
-    ax.legend(fontsize=8, loc="lower right")
+    # the labels are sentences: under the plot, not over the curve
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, [textwrap.fill(t, 90) for t in labels], loc="outside lower center",
+               fontsize=7, frameon=False)
     return svg(fig)
 
 

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from schemas.common import Vec2
+from schemas.common import DesignWarning, Vec2
 from schemas.pulley import Boundary, LinearSpring, PulleyProblem, PulleyResult
 from schemas.pulley_design import (
     Approximation,
@@ -35,6 +35,7 @@ from schemas.pulley_design import (
     Robustness,
     TradeoffRow,
 )
+from solvers.errors import SolverInputError
 from solvers.geometry import unit
 from solvers.progress import Progress, no_progress
 from solvers.pulley import approx, statics
@@ -602,11 +603,13 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     grid = _screen_and_grid(search, progress)
     result = _ranked(search, grid)
     progress(0.7, "refining")
-    for best in _zoomed(search, grid):  # the best that designs and verifies
-        designed = _exact_design(search, best, result, progress)
-        if designed is not None:
-            progress(1.0, "done")
-            return _coded(problem, designed)
+    for best, state in _zoomed(search, grid):  # the best that designs and verifies
+        # the most compact anchor that keeps the objective, else the zoomed row itself
+        for row in (compact_anchor(search, best, state), best):
+            designed = _exact_design(search, row, result, progress)
+            if designed is not None:
+                progress(1.0, "done")
+                return _coded(problem, designed)
     result = _no_exact_design(search, grid, result, progress)
     progress(1.0, "done")
     return _coded(problem, result)
@@ -626,6 +629,11 @@ def _search_of(problem: PulleyDesignProblem, st: Settings) -> Search:
     sigma = _sigma(float(prof(np.array(0.5 * (ref[0] + ref[1])))))
     springs = (springs_of(problem.catalogue) if problem.catalogue is not None
                else [single(problem.spring, problem.spring_free_length)])  # type: ignore[arg-type]
+    if problem.exclude_examples:
+        springs = [s for s in springs if not s.example]
+        if not springs:
+            raise SolverInputError("every spring of the catalogue is an invented example; "
+                                   "exclude_examples leaves none", field="exclude_examples")
     cands = candidates(springs, problem.max_springs_in_parallel)
     hw = Hardware(problem.hub_radius, problem.max_radius or np.inf, problem.spring_on_cable,
                   0.5 * problem.cable_thickness)
@@ -737,7 +745,7 @@ def _graded(search: Search, scored: Scored, j: int, i: np.intp) -> tuple[float, 
         else None))
 
 
-def _zoomed(search: Search, grid: Grid) -> list[Scored]:
+def _zoomed(search: Search, grid: Grid) -> list[tuple[Scored, str]]:
     """Zoom: the few best (candidate, state) pairs of the grid refined, best first.
 
     The grid may misorder them, so several are refined before one is chosen.
@@ -745,10 +753,42 @@ def _zoomed(search: Search, grid: Grid) -> list[Scored]:
     n = len(grid.alive)
     pairs = sorted(((float(s_q.score[j]), q, j) for q, s_q in enumerate(grid.per_state)
                     for j in range(n) if np.isfinite(s_q.score[j])))[:REFINE]
-    zoomed = [zoom(search, _take(grid.per_state[q], np.array([j])), grid.states[q],
-                   grid.settings, n) for _, q, j in pairs]
-    zoomed.sort(key=lambda z: float(z.score[0]))
+    zoomed = [(zoom(search, _take(grid.per_state[q], np.array([j])), grid.states[q],
+                    grid.settings, n), grid.states[q]) for _, q, j in pairs]
+    zoomed.sort(key=lambda z: float(z[0].score[0]))
     return zoomed
+
+
+COMPACT_TOLERANCE = 1e-3
+"""Share of the objective a more compact anchor may give up (0.1 %): below the grid's own
+resolution, so it does not change which design is best."""
+
+
+def compact_anchor(search: Search, best: Scored, state: str, points: int = 24) -> Scored:
+    """The row of ``best`` moved to the smallest anchor distance that keeps the objective.
+
+    The objective is often flat in the anchor distance, and the zoom then leaves it at the
+    largest allowed. Distances from the least allowed up to the zoomed one are scored with
+    the same boundary state; the smallest whose row stays feasible (every margin positive
+    on the fine grid, ends bisected) and within :data:`COMPACT_TOLERANCE` of the objective
+    is taken.
+    """
+    rho0, rho_best = search.rho_range[0], float(best.rows.rho[0])
+    if not np.isfinite(best.score[0]) or rho_best <= rho0 * (1 + 1e-9):
+        return best
+    rr = np.geomspace(rho0, rho_best, points)
+    w0, w1 = (search.space.required if search.space.required is not None
+              else search.space.window)
+    n_theta = int(np.clip(np.ceil(np.rad2deg(w1 - w0) / (0.5 * search.settings.spacing_deg))
+                          + 1, 16, 4000))
+    pp = np.full(points, best.param[0])
+    rows, theta, need = make_rows(search.space, search.cands, np.full(points, best.rows.cand[0]),
+                                  pp, rr, state, n_theta)
+    s = score_rows(search, rows, theta, need, refine=True)
+    s.param = pp
+    slack = COMPACT_TOLERANCE * max(abs(float(best.score[0])), 1e-12)
+    ok = np.nonzero(np.isfinite(s.score) & (s.score <= best.score[0] + slack))[0]
+    return best if not len(ok) else _take(s, ok[:1])
 
 
 def _exact_design(search: Search, best: Scored, result: PulleyDesignResult,
@@ -778,10 +818,14 @@ def _exact_design(search: Search, best: Scored, result: PulleyDesignResult,
         return None
     failed = _hardware_check(problem, res)
     value = _objective_value(search.objective, float(best.score[0]))
+    invented = problem.catalogue is not None and spring.example
     result = result.model_copy(update={
         "feasible": failed is None, "reason": failed, "verification": res.verification,
         "objective_value": value, "design": res, "design_problem": pp,
         "part_number": spring.part_number if problem.catalogue is not None else None,
+        "example_choice": invented,
+        "warnings": [*result.warnings, *([_example_warning(result, spring)] if invented
+                                         else [])],
         "springs_in_parallel": n, "anchor_direction_deg": beta, "anchor_clearance_deg": gap,
         "min_moment_arm": float(min(res.samples.moment_arm)),
         "peak_energy": float(best.peak_energy[0]),
@@ -791,6 +835,19 @@ def _exact_design(search: Search, best: Scored, result: PulleyDesignResult,
     progress(0.9, "trade-off")
     result.tradeoff = _tradeoff_of_design(search, i_best, pp, res)
     return result
+
+
+def _example_warning(result: PulleyDesignResult, spring: CatalogueSpring) -> DesignWarning:
+    """The chosen spring is invented: say so, and name the best real part the ranking found."""
+    real = next((c for c in result.candidates if c.feasible and not c.example), None)
+    tail = (f"; the best real part on the search grid is {real.part_number} x "
+            f"{real.springs_in_parallel}" if real is not None else
+            "; no real part of the catalogue was feasible on the search grid")
+    return DesignWarning(
+        code="example_part",
+        message=f"the chosen spring {spring.part_number} is an invented example of the "
+                f"catalogue, not a part that can be bought{tail}; set exclude_examples to "
+                "choose among real parts only")
 
 
 def _robustness(search: Search, pp: PulleyProblem, res: PulleyResult) -> Robustness:

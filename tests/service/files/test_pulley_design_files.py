@@ -55,7 +55,10 @@ def test_tradeoff_svg(design: tuple[PulleyDesignProblem, PulleyDesignResult]) ->
     problem, result = design
     f = render("pulley_design", "tradeoff.svg", problem, result)
     assert f.media_type == "image/svg+xml" and f.content.lstrip().startswith(b"<?xml")
-    assert b"range against largest radius" in f.content
+    assert b"range against the cap on the largest pulley radius" in f.content
+    # issue 17: the curve and the star say what they are
+    assert b"curve: widest range" in f.content
+    assert b"star: the chosen design, exact" in f.content
 
 
 def test_profile_files_are_the_pulley_renderers(

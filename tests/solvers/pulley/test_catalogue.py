@@ -9,6 +9,7 @@ import pytest
 from pydantic import ValidationError
 
 from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
+from solvers.errors import SolverInputError
 from solvers.pulley import solve_pulley_design
 from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
 from tests.helpers.pulley import residual_with
@@ -165,3 +166,47 @@ def test_most_robust_spring_beats_the_widest_choice() -> None:
     assert robust.feasible and widest.feasible
     for f in (0.9, 1.1):
         assert residual_with(robust, f, (18, 90)) < 0.99 * residual_with(widest, f, (18, 90))
+
+
+def test_an_invented_choice_is_flagged_at_the_top_and_can_be_excluded() -> None:
+    """Issue 17: smallest_radius on the shipped example picks the invented EX-16-160."""
+    res = solve_pulley_design(PulleyDesignProblem.model_validate(
+        catalogue_request({"name": "example"})))
+    assert res.feasible and res.part_number == "EX-16-160" and res.example_choice
+    (w,) = [w for w in res.warnings if w.code == "example_part"]
+    assert "EX-16-160" in w.message and "AUFM12-80" in w.message
+    real = solve_pulley_design(PulleyDesignProblem.model_validate(
+        catalogue_request({"name": "example"}, exclude_examples=True)))
+    assert real.feasible and real.part_number == "AUFM12-80" and not real.example_choice
+    assert not [w for w in real.warnings if w.code == "example_part"]
+    assert all(not c.example for c in real.candidates)
+    # the invented spring is the smaller pulley: excluding it costs radius, as it should
+    assert real.objective_value is not None and res.objective_value is not None
+    assert real.objective_value >= res.objective_value
+
+
+def test_exclude_examples_with_only_examples_names_the_field() -> None:
+    rows = [{"part_number": "EX-1", "rate": 1150.0, "initial_tension": 14.71,
+             "max_extension": 0.07521, "free_length": 0.1, "outer_diameter": 0.012,
+             "mass": 0.01, "example": True}]
+    with pytest.raises(SolverInputError) as err:
+        solve_pulley_design(PulleyDesignProblem.model_validate(
+            catalogue_request({"springs": rows}, exclude_examples=True)))
+    assert err.value.field == "exclude_examples"
+
+
+def test_anchor_is_the_most_compact_that_keeps_the_objective() -> None:
+    """The radius is flat in the anchor distance here: the least allowed one is chosen, and
+    the exact design there still verifies with every margin (feasible)."""
+    req = catalogue_request({"name": "example"}, exclude_examples=True)
+    res = solve_pulley_design(PulleyDesignProblem.model_validate(req))
+    assert res.feasible and res.design_problem is not None and res.design is not None
+    a = res.design_problem.anchor
+    distance = float(np.hypot(a.x, a.y))
+    assert distance == pytest.approx(0.1, rel=1e-6)  # anchor.distance = [0.1, 0.4]
+    assert res.design.verification is not None and res.design.verification.passed
+    # the same spring forced to the far anchor reaches no better objective (within 0.1 %)
+    far = solve_pulley_design(PulleyDesignProblem.model_validate(
+        {**req, "anchor": {"distance": [0.4, 0.4]}}))
+    assert far.feasible and far.objective_value is not None and res.objective_value is not None
+    assert res.objective_value <= far.objective_value * (1 + 1e-3)
