@@ -314,7 +314,17 @@ def grid_search(search: Search, sel: IntArray, state: str, st: Settings, progres
         rho = np.broadcast_to(rhos, (len(part), C, R)).ravel()
         param = np.repeat(param, R)
         rows, theta, need = make_rows(space, cands, cand, param, rho, state, n_theta)
-        s = score_rows(search, rows, theta, need, refine=False)
+        full = np.ones(len(rows), dtype=bool)
+        pre: Scored | None = None
+        if space.required is not None and n_theta > 3 * COARSE_ANGLES:
+            # a required range is met only where every grid angle is: a row that fails on
+            # a subset of those angles fails on all of them, and keeps the subset's score
+            coarse = theta[np.unique(np.linspace(0, n_theta - 1, COARSE_ANGLES).round()
+                                     .astype(int))]
+            pre = score_rows(search, rows, coarse, (0, len(coarse) - 1), refine=False)
+            pre.param = param
+            full = np.isfinite(pre.score)
+        s = _score_some(search, rows, theta, need, full, pre)
         s.param = param
         # keep per candidate the best row; if none is feasible, the one nearest to it
         key = np.where(np.isfinite(s.score), s.score, np.inf).reshape(len(part), per)
@@ -324,6 +334,28 @@ def grid_search(search: Search, sel: IntArray, state: str, st: Settings, progres
         progress(frac[0] + (frac[1] - frac[0]) * min(i0 + chunk, len(sel)) / len(sel),
                  "grid search")
     return _concat(best)
+
+
+COARSE_ANGLES = 12
+"""Angles of the pre-screen of a required range (a subset of the search grid's angles).
+Most rows of a large catalogue fail on it (86 % of the candidates of the 1,300-spring
+benchmark are infeasible); their share of valid angles is then the subset's."""
+
+
+def _score_some(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
+                full: NDArray[np.bool_], pre: Scored | None) -> Scored:
+    """The rows marked ``full`` scored on ``theta``; the others keep their pre-screen ``pre``."""
+    if pre is None:
+        return score_rows(search, rows, theta, need, refine=False)
+    idx = np.nonzero(full)[0]
+    if not len(idx):
+        return pre
+    sub = Rows(rows.cand[idx], rows.rho[idx], rows.c[idx], rows.theta_b[idx], rows.x_b[idx])
+    fine = score_rows(search, sub, theta, need, refine=False)
+    fine.param = pre.param[idx]
+    order = np.arange(len(rows))
+    order[idx] = len(rows) + np.arange(len(idx))
+    return _take(_concat([pre, fine]), order)
 
 
 def _grid_size(space: Space, state: str, n_candidates: int, st: Settings) -> int:

@@ -90,8 +90,9 @@ class Pitch:
     phi: Array
     phi_t: Array
     rho_c: Array
-    points: Array  # (..., 2) pitch points in the pulley frame
-    normal: Array  # (..., 2) outward normals
+    points: Array  # (..., 2) pitch points in the pulley frame; (0, 2) without geometry
+    normal: Array  # (..., 2) outward normals; (0, 2) without geometry
+    radius: Array  # |q| = sqrt(h^2 + h_phi^2), no trigonometry needed
 
     def margins(self, setup: Setup) -> dict[str, Array]:
         """Each condition's margin (> 0 where it holds), in :data:`CONDITIONS` order."""
@@ -107,8 +108,14 @@ class Pitch:
         }
 
 
-def pitch(setup: Setup, theta: Array) -> Pitch:
-    """The envelope quantities at ``theta`` [rad] (see the module docstring for the equations)."""
+def pitch(setup: Setup, theta: Array, *, geometry: bool = True) -> Pitch:
+    r"""The envelope quantities at ``theta`` [rad] (see the module docstring for the equations).
+
+    With ``geometry`` False the normal angle, the normals and the points are not formed
+    (``phi``, ``points`` and ``normal`` are empty): every margin and the radius
+    :math:`|q| = \sqrt{h^2 + h_\phi^2}` (n and n-perp are orthonormal) need none of the
+    trigonometry, which is most of the cost of a catalogue search.
+    """
     prof, law, sig = setup.profile, setup.spring, setup.sigma
     th = np.asarray(theta, dtype=float)
     tau, tau1, tau2 = prof(th), prof(th, 1), prof(th, 2)
@@ -123,15 +130,19 @@ def pitch(setup: Setup, theta: Array) -> Pitch:
     rho = setup.rho
     with np.errstate(invalid="ignore", divide="ignore"):
         S = np.sqrt(rho**2 - h**2)
-        phi = setup.beta0 + th - sig * np.arccos(h / rho)
         phi_t = 1 + r1 / S
         phi_tt = r2 / S + sig * h * r1**2 / S**3
         h_p = h_t / phi_t
         h_pp = (h_tt * phi_t - h_t * phi_tt) / phi_t**3
+        radius = np.sqrt(h**2 + h_p**2)
+        if not geometry:
+            none = np.zeros((0, 2))
+            return Pitch(th, tau, e, x, F, r, np.zeros(0), phi_t, h + h_pp, none, none, radius)
+        phi = setup.beta0 + th - sig * np.arccos(h / rho)
     n = unit(phi)
     nperp = np.stack([-n[..., 1], n[..., 0]], -1)
     pts = h[..., None] * n + h_p[..., None] * nperp
-    return Pitch(th, tau, e, x, F, r, phi, phi_t, h + h_pp, pts, n)
+    return Pitch(th, tau, e, x, F, r, phi, phi_t, h + h_pp, pts, n, radius)
 
 
 def _valid(setup: Setup, theta: Array) -> tuple[NDArray[np.bool_], NDArray[np.intp]]:

@@ -207,11 +207,12 @@ def evaluate(space: Space, cands: Candidates, rows: Rows, theta: Array) -> Evalu
                        rows.x_b[:, None], space.sigma, space.hardware.half_thickness)
     th = theta[None, :] if theta.ndim == 1 else theta
     # BatchSetup has every attribute pitch() and margins() read, with array values.
-    p = envelope.pitch(cast(envelope.Setup, setup), th)
-    margins = list(p.margins(cast(envelope.Setup, setup)).values())
     hw = space.hardware
+    # the points themselves only for the spring-on-cable check; |q| needs no trigonometry
+    p = envelope.pitch(cast(envelope.Setup, setup), th, geometry=hw.spring_fit)
+    margins = list(p.margins(cast(envelope.Setup, setup)).values())
     r = np.abs(p.r)
-    radius = np.hypot(p.points[..., 0], p.points[..., 1])
+    radius = p.radius
     margins.append(r - hw.hub + 1e-12)
     margins.append(hw.max_radius * (1 + 1e-12) - radius)
     margins.append(rows.rho[:, None] - radius - hw.half_thickness)
