@@ -153,14 +153,44 @@ def _valid(setup: Setup, theta: Array) -> tuple[NDArray[np.bool_], NDArray[np.in
     return first < 0, first
 
 
+SMOOTH_ENDS = ("torque_sign", "slack", "overstretched", "not_convex")
+"""Conditions whose crossing leaves the pitch curve finite: their ends are bisected."""
+
+BISECTIONS = 40
+"""Halvings of each end's last bracket (1.5e-5 deg / 2^40: to round-off)."""
+
+
+def _bisect_ends(setup: Setup, brackets: list[tuple[float, float]], has: list[bool]
+                 ) -> list[tuple[float, float]]:
+    """Each (last valid, first invalid) bracket narrowed to where validity is lost.
+
+    The root of the failing margin, found by bisection on validity (both ends in one
+    evaluation per halving). A requested range that ends exactly where a margin crosses
+    zero (a spring at its free length at the range's end, or a design at the convexity
+    limit) then lies inside the interval instead of a grid step beyond its end.
+    """
+    g = np.array([b[0] for b in brackets])
+    f = np.array([b[1] for b in brackets])
+    live = np.array(has, dtype=bool)
+    if not live.any():
+        return brackets
+    for _ in range(BISECTIONS):
+        mid = 0.5 * (g + f)
+        ok, _first = _valid(setup, mid)
+        g = np.where(live & ok, mid, g)
+        f = np.where(live & ~ok, mid, f)
+    return [(float(a), float(b)) for a, b in zip(g, f, strict=True)]
+
+
 def valid_interval(
     setup: Setup, domain: tuple[float, float], *, spacing: float = np.deg2rad(0.5)
 ) -> tuple[float, float, tuple[str, float] | None, tuple[str, float] | None]:
     """The largest interval around ``theta_b`` where every condition holds.
 
-    Scans ``domain`` [rad] on a 0.5 deg grid, then refines each end three times on a
-    32-step grid inside the last step (to about 1.5e-5 deg). Returns ``(lo, hi, fail_lo, fail_hi)``,
-    each ``fail`` being ``(condition, theta)`` or None where the domain itself ends.
+    Scans ``domain`` [rad] on a 0.5 deg grid, refines each end three times on a
+    32-step grid inside the last step (to about 1.5e-5 deg), then bisects to round-off.
+    Returns ``(lo, hi, fail_lo, fail_hi)``, each ``fail`` being ``(condition, theta)``
+    or None where the domain itself ends.
     An empty interval (the boundary state is itself invalid) has lo > hi.
     """
     a, b = domain
@@ -194,6 +224,12 @@ def valid_interval(
             new.append((g + (f - g) * t[k - 1], g + (f - g) * t[k]))
             codes[side] = int(first_part[k])
         brackets = new
+    # to round-off only where the curve stays finite at the crossing: at 'radius' (S -> 0)
+    # and 'anchor_inside' (phi' -> 0) the pitch points run off to infinity, and an end a
+    # grid refinement inside keeps the design sound
+    smooth = [h and CONDITIONS[c] in SMOOTH_ENDS for h, c in zip(has, codes, strict=True)]
+    bisected = _bisect_ends(setup, brackets, smooth)
+    brackets = [b if sm else old for b, old, sm in zip(bisected, brackets, smooth, strict=True)]
     out: list[tuple[float, tuple[str, float] | None]] = []
     for side in (0, 1):
         if has[side]:
