@@ -8,12 +8,24 @@
    15.77 deg convexity limit, so no exact profile exists). Goal < 2 s.
 
 Times include the exact design of the winner, its statics verification and the
-trade-off table. Run: ``python -m tests.benchmarks.bench_pulley_design``.
+trade-off table.
+
+Issue 17, before (branch ``main``, from ``git archive`` when git has it) and after, each in
+a fresh subprocess of the same run: both 1,300-spring cases (goal < 5 s), and whether
+``pulley_design`` finds the designs near the convexity limit (1.2 kg at 0.35 m, 2000 N/m,
+30 N, free length at theta_lo; the limit is 18.76 deg).
+
+Run: ``python -m tests.benchmarks.bench_pulley_design``.
 """
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
+import tempfile
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -37,7 +49,76 @@ def _timed(fn: Any) -> tuple[Any, float]:
     return out, time.perf_counter() - t0
 
 
+_ISSUE17_SCRIPT = """
+import json, sys, time
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+from schemas.pulley_design import PulleyDesignProblem
+from solvers.pulley import solve_pulley_design
+from solvers.pulley.catalogue import synthetic_catalogue
+out = {}
+pend = {"type": "gravity", "mass": 0.5, "length": 0.5}
+springs = [s.model_dump() for s in synthetic_catalogue(1300, seed=2010)]
+small = PulleyDesignProblem.model_validate({
+    "type": "pulley_design", "torque": pend, "catalogue": {"springs": springs},
+    "max_springs_in_parallel": 2, "range_deg": [20.0, 90.0],
+    "objective": "smallest_radius", "anchor": {"distance": [0.05, 0.4]}})
+wide = small.model_copy(update={"objective": "widest_range", "range_deg": None,
+                                "within_deg": [0.0, 90.0]})
+for name, p in (("smallest_radius", small), ("widest_range", wide)):
+    t0 = time.perf_counter()
+    r = solve_pulley_design(p)
+    out[name] = {"s": time.perf_counter() - t0, "part": f"{r.part_number} x{r.springs_in_parallel}",
+                 "objective": r.objective_value,
+                 "feasible_candidates": sum(c.feasible for c in r.candidates)}
+a = 2000.0 * 1.2 * 9.81 * 0.35
+limit = float(np.degrees(np.arccos((-900.0 + np.sqrt(900.0**2 + 4 * a * a)) / (2 * a))))
+for lo in (limit + 0.1, 18.91, 19.3, 20.0):
+    p = PulleyDesignProblem.model_validate({
+        "type": "pulley_design", "torque": {"type": "gravity", "mass": 1.2, "length": 0.35},
+        "spring": {"type": "linear", "rate": 2000.0, "initial_tension": 30.0,
+                   "max_extension": 0.1},
+        "range_deg": [lo, 90.0], "objective": "smallest_radius",
+        "spring_state": "free_length", "approximate": False})
+    out[f"near_limit_{lo:.2f}"] = bool(solve_pulley_design(p).feasible)
+print(json.dumps(out))
+"""
+
+
+def _main_tree() -> str | None:
+    """A copy of branch ``main``'s solvers and schemas (the "before"), when git has it."""
+    root = Path(__file__).resolve().parents[2]
+    out = Path(tempfile.mkdtemp(prefix="equipoise-main-"))
+    try:
+        archive = subprocess.run(["git", "-C", str(root), "archive", "main", "solvers",
+                                  "schemas"], capture_output=True, check=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return str(out)
+
+
+def issue17() -> None:
+    """The 1,300-spring cases and the near-limit designs, before and after, one run."""
+    trees = [("after", str(Path(__file__).resolve().parents[2]))]
+    before = _main_tree()
+    if before is not None:
+        trees.insert(0, ("before (branch main)", before))
+    rows: list[dict[str, Any]] = []
+    near: list[dict[str, Any]] = []
+    for label, tree in trees:
+        got = json.loads(subprocess.run([sys.executable, "-c", _ISSUE17_SCRIPT, tree],
+                                        capture_output=True, text=True, check=True).stdout)
+        for case in ("smallest_radius", "widest_range"):
+            rows.append({"case": f"1,300 springs x 2, {case}", "tree": label, "goal_s": 5.0,
+                         **got[case]})
+        near.append({"tree": label, **{k: v for k, v in got.items() if k.startswith("near")}})
+    report("bench_pulley_design_catalogue", rows)
+    report("bench_pulley_design_near_limit", near)
+
+
 def main() -> None:
+    issue17()
     rows = []
     widest = PulleyDesignProblem.model_validate({
         "type": "pulley_design", "torque": PENDULUM, "spring": ACM12_100,
