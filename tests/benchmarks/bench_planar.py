@@ -6,18 +6,46 @@
 - One arm solve with its independent verification (2,000 postures): the paper's 3-DOF
   arm (n = 4, goal < 20 ms) and a 5-DOF arm (n = 6).
 - The verified search for n = 5 and n = 6 (goals < 5 s and < 60 s).
+- The independent check (issue 17, item 3): peak memory of one verification, each in a fresh
+  subprocess (``resource.getrusage`` max RSS), at n = 8 and at the service's limits (n = 10,
+  45 springs, 20k and 100k samples), and the arm solves, before (the finite differences of
+  every shifted posture set at once, kept here as :func:`legacy_verify`) and after (the
+  analytic gradient in chunks) in the same run. Goals: < 300 MB; n >= 5 solves 2x faster.
 
 Run: ``python -m tests.benchmarks.bench_planar``.
 """
 
 from __future__ import annotations
 
+import json
+import subprocess
+import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from typing import Any
 
+import numpy as np
+
+import solvers.planar.report as planar_report
 from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
-from solvers.planar.topology import enumerate_admissible, minimum_springs, naive_admissible
+from solvers.planar.arm import Arm
+from solvers.planar.check import (
+    STEP,
+    Check,
+    Springs,
+    attachment_points,
+    link_angles,
+    potential,
+    sample_joints,
+)
+from solvers.planar.topology import (
+    enumerate_admissible,
+    minimum_springs,
+    naive_admissible,
+    naive_admissible_vectorized,
+)
 from tests import contract
 from tests.benchmarks.report import best_of, report
 
@@ -42,13 +70,22 @@ def _timed(fn: Any) -> tuple[float, Any]:
 
 
 def enumeration() -> None:
+    """Row-by-row against the vectorized naive filter (the baseline), and the pure-Python one.
+
+    The ratio stated is against the vectorized filter (issue 17, item 6); the pure-Python
+    filter is shown for what the earlier "542x" meant.
+    """
     rows: list[dict[str, Any]] = []
     naive: dict[int, float] = {}
     for n in (6, 7):
         t, found = _timed(lambda n=n: naive_admissible(n))
-        naive[n] = t
-        rows.append({"case": f"naive filter n={n}", "n": n, "N*": minimum_springs(n),
+        rows.append({"case": f"naive filter, pure Python n={n}", "n": n, "N*": minimum_springs(n),
                      "matrices": len(found), "seconds": t})
+        tv, vec = _timed(lambda n=n: naive_admissible_vectorized(n))
+        naive[n] = tv
+        rows.append({"case": f"naive filter, vectorized n={n}", "n": n,
+                     "N*": minimum_springs(n), "matrices": int(vec.size), "seconds": tv,
+                     "pure_python_over_vectorized": t / tv})
     for n in (6, 7, 8, 9):
         repeat = 5 if n <= 8 else 1
         t = best_of(lambda n=n: enumerate_admissible(n), repeat=repeat)
@@ -56,9 +93,94 @@ def enumeration() -> None:
         row: dict[str, Any] = {"case": f"row-by-row n={n}", "n": n, "N*": minimum_springs(n),
                                "matrices": int(masks.size), "seconds": t}
         if n in naive:
-            row["speedup_vs_naive"] = naive[n] / t
+            row["speedup_vs_vectorized_naive"] = naive[n] / t
         rows.append(row)
     report("bench_planar_enumeration", rows)
+
+
+def _legacy_torques(arm: Arm, springs: Springs, phi: Any) -> Any:
+    """The check before issue 17: every shifted posture set built at once, then differenced."""
+    S, J = phi.shape
+    shifted = np.repeat(phi[None], 2 * J, axis=0)
+    for i in range(J):
+        shifted[2 * i, :, i] += STEP
+        shifted[2 * i + 1, :, i] -= STEP
+    V = potential(arm, springs, shifted.reshape(-1, J)).reshape(2 * J, S)
+    return -(V[0::2] - V[1::2]).T / (2 * STEP)
+
+
+def legacy_verify(arm: Arm, springs: Springs, *, samples: int, seed: int,
+                  tolerance: float) -> Check:
+    """:func:`solvers.planar.check.verify` as it was before issue 17 (unchunked differences)."""
+    from solvers.verify import residual_verification
+
+    phi = sample_joints(arm.n, samples, seed)
+    torques = _legacy_torques(arm, springs, phi)
+    V = potential(arm, springs, phi)
+    scale = arm.gravity_scale()
+    on_u, on_v = attachment_points(arm, springs, link_angles(arm, phi))
+    lengths = np.linalg.norm(on_v - on_u, axis=-1)
+    ver = residual_verification(torques, scale=scale, relative_to="", method="legacy",
+                                tolerance=tolerance, energy=V,
+                                energy_tolerance=tolerance * scale * np.pi * (arm.n - 1))
+    return Check(ver, float(np.mean(V)), lengths.min(axis=0), lengths.max(axis=0),
+                 springs.k * lengths.max(axis=0))
+
+
+@contextmanager
+def _legacy() -> Iterator[None]:
+    current = planar_report.verify
+    planar_report.verify = legacy_verify
+    try:
+        yield
+    finally:
+        planar_report.verify = current
+
+
+_MEMORY_SCRIPT = """
+import json, resource, sys
+import numpy as np
+from schemas.planar import PlanarArmProblem
+from solvers.planar.arm import Arm
+from solvers.planar.check import Springs, verify
+from tests.benchmarks.bench_planar import legacy_verify
+n, samples, legacy = int(sys.argv[1]), int(sys.argv[2]), sys.argv[3] == "1"
+links = [{"length": 0.3, "mass": 1.0, "com": 0.15}] * (n - 1)
+pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+arm = Arm.from_problem(PlanarArmProblem(
+    type="planar_arm", links=links,
+    springs=[{"between": list(p), "rate": 100.0} for p in pairs]))
+N = len(pairs)
+rng = np.random.default_rng(0)
+springs = Springs(pairs, np.full(N, 100.0), rng.uniform(0, .3, N), rng.uniform(-3, 3, N),
+                  rng.uniform(0, .3, N), rng.uniform(-3, 3, N))
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+(legacy_verify if legacy else verify)(arm, springs, samples=samples, seed=0, tolerance=1e-6)
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({"peak_mb": peak / 1024, "imports_mb": base / 1024, "springs": N}))
+"""
+
+
+def _peak(n: int, samples: int, legacy: bool) -> dict[str, Any]:
+    out = subprocess.run([sys.executable, "-c", _MEMORY_SCRIPT, str(n), str(samples),
+                          "1" if legacy else "0"], capture_output=True, text=True, check=True)
+    row: dict[str, Any] = json.loads(out.stdout)
+    return row
+
+
+def check_memory() -> None:
+    rows: list[dict[str, Any]] = []
+    # The legacy route at n = 10 and 100k samples needs about 10 GB; it is not run.
+    for n, samples, run_legacy in ((8, 20_000, True), (8, 100_000, True),
+                                   (10, 20_000, True), (10, 100_000, False)):
+        after = _peak(n, samples, legacy=False)
+        row: dict[str, Any] = {"case": f"n={n}, {after['springs']} springs, {samples} samples",
+                               "imports_mb": after["imports_mb"]}
+        if run_legacy:
+            row["before_peak_mb"] = _peak(n, samples, legacy=True)["peak_mb"]
+        row["after_peak_mb"] = after["peak_mb"]
+        rows.append(row)
+    report("bench_planar_check_memory", rows)
 
 
 def arm_solves() -> None:
@@ -80,7 +202,10 @@ def arm_solves() -> None:
         result = solve_planar_arm(problem)
         assert result.verification is not None
         t = best_of(lambda problem=problem: solve_planar_arm(problem), repeat=15)
-        rows.append({"case": name, "ms_per_design": t * 1e3,
+        with _legacy():
+            before = best_of(lambda problem=problem: solve_planar_arm(problem), repeat=15)
+        rows.append({"case": name, "before_ms": before * 1e3, "ms_per_design": t * 1e3,
+                     "speedup": before / t,
                      "samples": result.verification.samples,
                      "max_residual": result.verification.max_residual,
                      "free_parameters": result.free_parameters,
@@ -105,7 +230,61 @@ def searches() -> None:
     report("bench_planar_search", rows)
 
 
+_TOPOLOGY_SCRIPT = """
+import json, resource, sys, time
+sys.path.insert(0, sys.argv[2])
+from schemas.planar import PlanarTopologyProblem
+from solvers.planar.topology import solve_planar_topology
+n = int(sys.argv[1])
+times = []
+for offset in (0, 2_000_000, 4_337_500, 1_234_567):
+    t0 = time.perf_counter()
+    r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=n,
+                                                    offset=offset, limit=100))
+    times.append(time.perf_counter() - t0)
+    assert r.verification is not None and r.verification.passed
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(json.dumps({"first_page_s": times[0], "warm_page_s_max": max(times[1:]),
+                  "total": r.total, "peak_mb": peak}))
+"""
+
+
+def _main_tree() -> str | None:
+    """A copy of branch ``main``'s solvers and schemas (the "before"), when git has it."""
+    import tempfile
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    out = Path(tempfile.mkdtemp(prefix="equipoise-main-"))
+    try:
+        archive = subprocess.run(["git", "-C", str(root), "archive", "main", "solvers",
+                                  "schemas"], capture_output=True, check=True).stdout
+        subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return str(out)
+
+
+def topology_pages() -> None:
+    """planar_topology at n = 9: first page, later pages (warm), peak memory (issue 17, item 5)."""
+    from pathlib import Path
+
+    here = str(Path(__file__).resolve().parents[2])
+    rows = []
+    trees = [("after", here)]
+    before = _main_tree()
+    if before is not None:
+        trees.insert(0, ("before (branch main)", before))
+    for label, tree in trees:
+        out = subprocess.run([sys.executable, "-c", _TOPOLOGY_SCRIPT, "9", tree],
+                             capture_output=True, text=True, check=True)
+        rows.append({"case": f"n=9 pages of 100, {label}", **json.loads(out.stdout)})
+    report("bench_planar_topology_pages", rows)
+
+
 def main() -> None:
+    check_memory()
+    topology_pages()
     enumeration()
     arm_solves()
     searches()
