@@ -13,16 +13,19 @@ from __future__ import annotations
 
 import io
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-import ezdxf
 import numpy as np
-from ezdxf import units
-from ezdxf.enums import TextEntityAlignment
-from ezdxf.math import BSpline
 from scipy.interpolate import make_interp_spline
 
 from service.files import MEDIA_TYPES, File
 from service.files.plate import Arc, Plate
+from solvers.lazy import lazy_module
+
+if TYPE_CHECKING:
+    import ezdxf
+else:  # loaded when a DXF is first written: ezdxf takes ~0.5 s to import
+    ezdxf = lazy_module("ezdxf")
 
 LAYERS: dict[str, int] = {  # name -> AutoCAD colour index
     "OUTLINE": 7,
@@ -48,7 +51,8 @@ def _spline(msp: ezdxf.layouts.Modelspace, points: np.ndarray, layer: str) -> No
     if len(pts) >= 4:
         b = make_interp_spline(u, pts, k=3)
         cv = [(float(x), float(y), 0.0) for x, y in b.c]
-        spline.apply_construction_tool(BSpline(cv, order=4, knots=[float(t) for t in b.t]))
+        knots = [float(t) for t in b.t]
+        spline.apply_construction_tool(ezdxf.math.BSpline(cv, order=4, knots=knots))
         spline.fit_points = fit
 
 
@@ -71,14 +75,14 @@ def _slot(msp: ezdxf.layouts.Modelspace, plate: Plate) -> None:
 def _note(msp: ezdxf.layouts.Modelspace, text: str, at: tuple[float, float], height: float,
           layer: str = "REFERENCE") -> None:
     msp.add_text(text, height=height, dxfattribs={"layer": layer}).set_placement(
-        at, align=TextEntityAlignment.LEFT)
+        at, align=ezdxf.enums.TextEntityAlignment.LEFT)
 
 
 def plate_dxf(plate: Plate, notes: Sequence[str] = ()) -> File:
     """The plate as a DXF R2010 document in millimetres ($INSUNITS = 4)."""
     doc = ezdxf.new("R2010", setup=True)
-    doc.units = units.MM
-    doc.header["$INSUNITS"] = units.MM
+    doc.units = ezdxf.units.MM
+    doc.header["$INSUNITS"] = ezdxf.units.MM
     doc.header["$MEASUREMENT"] = 1
     for name, color in LAYERS.items():
         doc.layers.add(name, color=color)

@@ -9,15 +9,19 @@ NOTES (the link's pose at the sheet's posture, to place the drawing in the world
 from __future__ import annotations
 
 import io
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import ezdxf
-from ezdxf import units
 from pydantic import BaseModel
 
 from schemas.build import BuildLink
 from service.files import MEDIA_TYPES, File, FileUnavailable, NotApplicable, Renderer
 from service.files.springs import has_build, sheet_of
+from solvers.lazy import lazy_module
+
+if TYPE_CHECKING:
+    import ezdxf
+else:  # loaded when a DXF is first written: ezdxf takes ~0.5 s to import
+    ezdxf = lazy_module("ezdxf")
 
 MAX_LINK_FILES = 10
 """link-1.dxf .. link-10.dxf: planar arms have at most 10 links (schemas.planar.MAX_LINKS)."""
@@ -28,8 +32,8 @@ JOINT_RADIUS_MM = 4.0
 
 def _drawing(link: BuildLink, posture: list[float]) -> bytes:
     doc = ezdxf.new("R2010", setup=True)
-    doc.units = units.MM
-    doc.header["$INSUNITS"] = units.MM
+    doc.units = ezdxf.units.MM
+    doc.header["$INSUNITS"] = ezdxf.units.MM
     doc.header["$MEASUREMENT"] = 1
     for name, color in (("JOINTS", 7), ("HOLES", 1), ("LABELS", 3), ("NOTES", 8)):
         doc.layers.add(name, color=color)

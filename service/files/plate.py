@@ -19,12 +19,15 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.path import Path
 from numpy.typing import NDArray
 
 from schemas.pulley_part import STANDARD_BORES_MM, PulleyPart
+
+if TYPE_CHECKING:
+    from matplotlib.path import Path
 
 Array = NDArray[np.float64]
 
@@ -116,6 +119,8 @@ class Plate:
 
     def contains(self, points: Array) -> Array:
         """Which points (K, 2) lie strictly inside the outline (matplotlib's even-odd test)."""
+        from matplotlib.path import Path  # here, not at import: matplotlib is slow to load
+
         return Path(self.polygon(0.25)).contains_points(points)
 
 
@@ -228,6 +233,8 @@ def plate_of(*, surface_m: Sequence[Sequence[float]], pitch_m: Sequence[Sequence
     plate = Plate(surface, pitch, closure, bore / 2, chosen, hub, clearance,
                   Fix((0.0, 0.0), (0.0, 0.0), 0.0, None), part.thickness * 1e3,
                   cable_thickness_m * 1e3, (anchor_m[0] * 1e3, anchor_m[1] * 1e3))
+    from matplotlib.path import Path
+
     fix = _fix(Path(plate.polygon(0.25)), surface, pitch, fixed_first, part, bore)
     return Plate(surface, pitch, closure, bore / 2, chosen, hub, clearance, fix,
                  part.thickness * 1e3, cable_thickness_m * 1e3, plate.anchor)

@@ -3,17 +3,22 @@
 from __future__ import annotations
 
 import io
+from typing import TYPE_CHECKING
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from service.files import MEDIA_TYPES, File
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 SVG = MEDIA_TYPES[".svg"]
 
 
 def figure(width_in: float = 7.0, height_in: float = 5.0) -> Figure:
     """A new figure not registered with pyplot, so renders in threads do not interfere."""
+    from matplotlib.figure import Figure  # here: matplotlib takes ~0.5 s to import
+
     return Figure(figsize=(width_in, height_in), layout="constrained")
 
 

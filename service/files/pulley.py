@@ -10,10 +10,9 @@ torque by the independent statics simulation, so what it shows is what was verif
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from matplotlib.axes import Axes
 from pydantic import BaseModel
 
 from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
@@ -24,6 +23,9 @@ from service.files.plate import Plate, PlateError, plate_of
 from service.files.plot import figure, svg
 from solvers.pulley import statics
 from solvers.pulley.synthesis import setup_of
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 
 def _pulley(result: BaseModel) -> PulleyResult:

@@ -9,10 +9,9 @@ spring as a zigzag from its base point H_i to its attachment B_i.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from matplotlib.axes import Axes
 from pydantic import BaseModel
 
 from schemas.spherical import (
@@ -27,6 +26,9 @@ from schemas.spherical import (
 from service.files import File, FileUnavailable
 from service.files.plot import figure, svg, zigzag
 from solvers.spherical.kinematics import frames
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
 
 VIEWS = (("front (x-z)", 0), ("side (y-z)", 1))
 """Title and horizontal base axis of each view (the vertical one is z)."""

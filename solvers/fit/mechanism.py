@@ -7,7 +7,6 @@ with x along the link, and link 0 as the ground (points in the base frame).
 from __future__ import annotations
 
 import numpy as np
-from scipy.stats import qmc
 
 from schemas.fit import (
     Attachment,
@@ -104,6 +103,8 @@ def joint_bounds(ws: Workspace) -> tuple[Array, Array]:
 
 def halton(ws: Workspace, count: int, seed: int) -> Array:
     """``count`` scrambled Halton postures (count, n) [rad] in the workspace box."""
+    from scipy.stats import qmc  # here: scipy.stats costs a third of a second to import
+
     lo, hi = joint_bounds(ws)
     unit = qmc.Halton(d=lo.size, scramble=True, seed=seed).random(count)
     return lo + unit * (hi - lo)
