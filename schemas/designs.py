@@ -14,7 +14,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from datetime import datetime
 from enum import StrEnum
-from typing import Annotated, Any, Union
+from typing import Annotated, Any, Literal, Union
 
 from pydantic import BaseModel, Field, GetCoreSchemaHandler, create_model
 from pydantic_core import CoreSchema, core_schema
@@ -76,6 +76,41 @@ def build_design_create(problems: Sequence[type[BaseModel]]) -> type[Model]:
         name=(DesignName, ...),
         problem=(build_problem_union(problems), Field(description="The problem to solve.")),
     )
+
+
+def _camel(problem_type: str) -> str:
+    return "".join(part.capitalize() for part in problem_type.split("_"))
+
+
+def build_design_public(types: Sequence[tuple[str, type[BaseModel], type[BaseModel]]]) -> Any:
+    """The typed design, for the OpenAPI document: one model per problem type, in a union
+    discriminated on the design's own ``type``.
+
+    Each member (``DesignPulley``, ``DesignPlanarArm``, ...) is :class:`DesignPublic` with
+    ``type`` a literal, ``problem`` that type's problem and ``result`` its result. The
+    discriminator is the design's ``type`` (already in every design), not a field inside
+    the result, so the JSON stays exactly as it was and a generated client still learns
+    the result's class from the design. Routes serialize :class:`DesignPublic` (the same
+    JSON, without a second validation of a large result); this union documents it.
+
+    ``types`` holds ``(problem type, problem class, result class)`` per registered solver.
+    """
+    members = []
+    for name, problem, result in types:
+        literal: Any = Literal[name]
+        optional_result: Any = Union[result, None]  # noqa: UP007  (built at run time)
+        members.append(create_model(
+            f"Design{_camel(name)}",
+            __base__=DesignPublic,
+            __doc__=f"A `{name}` design: its problem as stored and, once `succeeded`, its result.",
+            type=(literal, Field(description="The problem type.")),
+            problem=(problem, Field(description="The problem as sent (after defaults).")),
+            result=(optional_result, Field(
+                default=None, description="The solver's result once `succeeded`.")),
+        ))
+    if len(members) == 1:
+        return members[0]
+    return Annotated[Union[tuple(members)], Field(discriminator="type")]  # noqa: UP007
 
 
 class Progress(Model):
@@ -169,12 +204,24 @@ class SolversPage(Model):
     limits: Limits
 
 
-class ProblemDetail(BaseModel):
-    """RFC 9457 problem details; 422s add `errors`, one per failing field."""
+class FieldError(BaseModel):
+    """One failing field of a refused request."""
 
-    type: str = "about:blank"
-    title: str
-    status: int
-    detail: str | None = None
-    instance: str | None = None
-    errors: list[dict[str, Any]] | None = None
+    field: str = Field(description="Dotted path in the request (`problem.spring.rate`); "
+                       "`query.wait`, `header.Idempotency-Key` outside the body.")
+    pointer: str = Field(description="The same path as a JSON pointer (`/problem/spring/rate`).")
+    message: str = Field(description="What is wrong, readable.")
+    kind: str = Field(description="pydantic's error type (`greater_than`, `missing`, ...) or "
+                      "the service's (`limit_exceeded`, `idempotency_conflict`, `cursor`).")
+
+
+class ProblemDetail(BaseModel):
+    """RFC 9457 problem details (`application/problem+json`); 422s add `errors`."""
+
+    type: str = Field(default="about:blank", description="A URI naming the problem kind.")
+    title: str = Field(description="The kind of problem, short (`Invalid request`).")
+    status: int = Field(description="The HTTP status.")
+    detail: str | None = Field(default=None, description="This occurrence, readable.")
+    instance: str | None = Field(default=None, description="The request path.")
+    errors: list[FieldError] | None = Field(default=None,
+                                            description="One entry per failing field (422).")

@@ -10,16 +10,22 @@ from __future__ import annotations
 import logging
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
+from typing import Any
 
 from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+from fastapi.openapi.utils import get_openapi
+from fastapi.routing import APIRoute
 from sqlalchemy.orm import Session, sessionmaker
 
-from schemas.designs import build_design_create
+from schemas.designs import build_design_create, build_design_public
 from service.api import errors
+from service.api.errors import PROBLEM_JSON
 from service.api.limits import BodySizeLimit
 from service.api.routes import catalogues as catalogues_routes
 from service.api.routes import designs as designs_routes
 from service.api.routes import docs as docs_routes
+from service.api.routes import events as events_routes
 from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
 from service.api.routes import page as page_routes
@@ -45,6 +51,64 @@ def make_queue(settings: Settings, factory: sessionmaker[Session]) -> JobQueue:
     from service.jobs.local import LocalQueue
 
     return LocalQueue(settings, factory)
+
+
+# Request headers a browser client sends beyond the CORS-safelisted ones; `Authorization`
+# must be named, since the Fetch standard never lets `*` cover it.
+CORS_REQUEST_HEADERS = ["Authorization", "Content-Type", "Idempotency-Key", "Last-Event-ID",
+                        "Accept"]
+CORS_EXPOSED_HEADERS = ["Location", "Retry-After", "Idempotent-Replayed", "Content-Disposition"]
+
+
+def operation_id(route: APIRoute) -> str:
+    """The route function's name (``create_design``), the verb a generated client calls."""
+    return route.name
+
+
+def problem_json_errors(document: dict[str, Any]) -> dict[str, Any]:
+    """Document every error body on ``application/problem+json``, where the handlers send it.
+
+    FastAPI files a response model under ``application/json``; for 4xx and 5xx responses
+    the schema is moved to the media type the service really answers with, so a generated
+    client parses the ``ProblemDetail`` instead of finding nothing.
+    """
+    for operations in document.get("paths", {}).values():
+        for operation in operations.values():
+            for status, response in operation.get("responses", {}).items():
+                content = response.get("content") or {}
+                schema = content.get("application/json", {}).get("schema", {})
+                if status[0] in "45" and schema.get("$ref", "").endswith("/ProblemDetail"):
+                    content[PROBLEM_JSON] = content.pop("application/json")
+    return document
+
+
+def install_openapi(app: FastAPI) -> None:
+    """``app.openapi()`` with :func:`problem_json_errors` applied, built once."""
+    def openapi() -> dict[str, Any]:
+        if app.openapi_schema is None:
+            app.openapi_schema = problem_json_errors(get_openapi(
+                title=app.title, version=app.version, summary=app.summary,
+                description=app.description, routes=app.routes))
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]
+
+
+def add_cors(app: FastAPI, origins: list[str]) -> None:
+    """CORS for ``origins`` (the Fetch standard's rules), nothing when there are none.
+
+    Listed origins are echoed back with ``Access-Control-Allow-Credentials: true`` and
+    ``Vary: Origin``; ``*`` allows any origin but never with credentials (a browser would
+    refuse the pair, and echoing every origin with credentials would let any site act
+    with a user's cookies).
+    """
+    if not origins:
+        return
+    any_origin = origins == ["*"]
+    app.add_middleware(
+        CORSMiddleware, allow_origins=origins, allow_credentials=not any_origin,
+        allow_methods=["GET", "HEAD", "POST", "PUT", "DELETE"],
+        allow_headers=CORS_REQUEST_HEADERS, expose_headers=CORS_EXPOSED_HEADERS, max_age=600)
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -74,17 +138,25 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         lifespan=lifespan,
         docs_url=None,  # served offline by routes.docs
         redoc_url=None,
+        generate_unique_id_function=operation_id,
     )
     app.state.settings = settings
     app.state.engine = engine
     app.state.sessionmaker = factory
     design_create = build_design_create([s.problem for s in solvers.values()])
-    app.include_router(designs_routes.build_router(design_create))
+    design_public = build_design_public([(s.type, s.problem, s.result)
+                                         for s in solvers.values()])
+    app.include_router(designs_routes.build_router(design_create, design_public))
+    app.include_router(events_routes.router)
     app.include_router(files_routes.router)
     app.include_router(catalogues_routes.router)
     app.include_router(meta_routes.router)
     app.include_router(page_routes.router)
     docs_routes.install(app)
     errors.install(app)
+    install_openapi(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    # Added last, so outermost: a preflight is answered before any other middleware, and
+    # error responses (413s included) carry the CORS headers a browser needs to read them.
+    add_cors(app, settings.cors_origins)
     return app

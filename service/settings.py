@@ -9,10 +9,10 @@ from __future__ import annotations
 import ipaddress
 import os
 from functools import lru_cache
-from typing import Literal
+from typing import Annotated, Literal
 
-from pydantic import Field, model_validator
-from pydantic_settings import BaseSettings, SettingsConfigDict
+from pydantic import Field, field_validator, model_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from solvers.warnings import WarningLimits
 
@@ -77,6 +77,12 @@ class Settings(BaseSettings):
     page_size_max: int = Field(default=100, ge=1, le=1000)
     host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
     port: int = Field(default=8000, ge=1, le=65535)
+    cors_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Origins a browser may call the API from, comma-separated "
+        "(`https://cad.example.com,http://localhost:3000`), or `*` for any origin without "
+        "credentials. Empty (the default): no CORS headers at all.",
+    )
     auth: bool | None = Field(
         default=None,
         description="Require API keys. Default: on unless the service listens on loopback.",
@@ -110,6 +116,24 @@ class Settings(BaseSettings):
         """The warning thresholds, from the ``EQUIPOISE_WARN_*`` settings."""
         return WarningLimits(**{f: getattr(self, f"warn_{f}")
                                 for f in WarningLimits.__dataclass_fields__})
+
+    @field_validator("cors_origins", mode="before")
+    @classmethod
+    def _split_origins(cls, value: object) -> object:
+        # One environment variable, comma-separated, rather than JSON: what operators type.
+        if isinstance(value, str):
+            return [o.strip().rstrip("/") for o in value.split(",") if o.strip()]
+        return value
+
+    @field_validator("cors_origins")
+    @classmethod
+    def _origins_are_origins(cls, value: list[str]) -> list[str]:
+        for origin in value:
+            if origin != "*" and not origin.startswith(("http://", "https://")):
+                raise ValueError(f"CORS origin {origin!r} must be `*` or scheme://host[:port]")
+        if "*" in value and len(value) > 1:
+            raise ValueError("CORS origins: `*` stands alone (any origin), not in a list")
+        return value
 
     @model_validator(mode="after")
     def _auth_beyond_loopback(self) -> Settings:

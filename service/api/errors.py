@@ -84,14 +84,18 @@ def field_errors(raw: Sequence[Any], body: Any) -> list[dict[str, Any]]:
     return out
 
 
+METHODS = ("GET", "HEAD", "POST", "PUT", "PATCH", "DELETE")
+
+
 def _allowed_methods(request: Request) -> list[str]:
-    """Every method some route serves at this path (Starlette lists only the first route's)."""
-    methods: set[str] = set()
-    for route in request.app.router.routes:
-        match, _ = route.matches({**request.scope, "method": "GET"})
-        if match != Match.NONE:
-            methods |= set(getattr(route, "methods", None) or ())
-    return sorted(methods)
+    """Every method some route serves at this path (Starlette lists only the first route's).
+
+    Each method is tried against the routes, so included routers (which FastAPI keeps as
+    nested route groups without a ``methods`` of their own) answer for their routes.
+    """
+    return [m for m in METHODS
+            if any(route.matches({**request.scope, "method": m})[0] == Match.FULL
+                   for route in request.app.router.routes)]
 
 
 async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:

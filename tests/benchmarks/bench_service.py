@@ -5,13 +5,15 @@
 Starts a bare FastAPI app and ``equipoise serve`` (SQLite by default, local workers)
 on loopback, then drives each endpoint with N concurrent clients:
 ``GET /ping`` of the bare app (the baseline), ``GET /healthz``, ``GET /v1/designs/{id}``
-and ``POST /v1/designs?wait=30`` of a small pulley problem. Prints a table with
+and ``POST /v1/designs?wait=30`` of a small pulley problem, then GET and POST ?wait of
+the 2000-point pulley example (``examples/pulley-endo2010-inverted.json``). Prints a table with
 throughput and latency as ratios to the bare endpoint, and writes JSON.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import subprocess
 import sys
 import tempfile
@@ -38,6 +40,12 @@ SMALL_PULLEY: dict[str, Any] = {
         "points": 200,
     },
 }
+
+
+# The 2000-point pulley of examples/ (issue 16 measures POST ?wait and GET on it).
+LARGE_PULLEY: dict[str, Any] = json.loads(
+    (Path(__file__).resolve().parents[2] / "examples" / "pulley-endo2010-inverted.json")
+    .read_text())
 
 
 def _bare(port: int) -> subprocess.Popen[bytes]:
@@ -75,7 +83,10 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
         with httpx.Client(base_url=server.url, timeout=60) as c:
             design = c.post("/v1/designs?wait=30", json=SMALL_PULLEY).json()
             assert design["status"] == "succeeded", design
+            large = c.post("/v1/designs?wait=30", json=LARGE_PULLEY).json()
+            assert large["status"] == "succeeded", large
         design_url = f"/v1/designs/{design['id']}"
+        large_url = f"/v1/designs/{large['id']}"
         cases = [
             ("bare FastAPI GET /ping", f"http://127.0.0.1:{bare_port}",
              lambda c, i: c.get("/ping")),
@@ -83,6 +94,10 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
             ("GET /v1/designs/{id}", server.url, lambda c, i: c.get(design_url)),
             ("POST /v1/designs?wait (pulley, 200 points)", server.url,
              lambda c, i: c.post("/v1/designs?wait=30", json=SMALL_PULLEY)),
+            ("GET /v1/designs/{id} (pulley, 2000 points)", server.url,
+             lambda c, i: c.get(large_url)),
+            ("POST /v1/designs?wait (pulley, 2000 points)", server.url,
+             lambda c, i: c.post("/v1/designs?wait=30", json=LARGE_PULLEY)),
         ]
         for name, base, fn in cases:
             ok = (lambda r: r.status_code == 201) if name.startswith("POST") else None

@@ -35,7 +35,7 @@ def list_catalogues(session: SessionDep, key: CurrentKey) -> CataloguesPage:
 
 
 @router.get("/{name}", response_model=CataloguePublic, responses=ERRORS)
-def read_catalogue(name: Name, session: SessionDep, key: CurrentKey) -> CataloguePublic:
+def get_catalogue(name: Name, session: SessionDep, key: CurrentKey) -> CataloguePublic:
     """One catalogue with its rows (SI units)."""
     return catalogues.public(catalogues.get(session, owner=key, name=name))
 

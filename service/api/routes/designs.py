@@ -14,10 +14,26 @@ from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDeta
 from service import designs
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
 
-ERRORS: dict[int | str, dict[str, Any]] = {
-    code: {"model": ProblemDetail, "content": {"application/problem+json": {}}}
-    for code in (400, 401, 404, 413, 422, 503)
+ERROR_DESCRIPTIONS = {
+    400: "Malformed request (the body is not JSON).",
+    401: "Missing or unknown API key.",
+    404: "No such resource, or it belongs to another key.",
+    413: "Request body larger than `max_body_bytes`.",
+    422: "Invalid request: `errors` names each failing field.",
+    500: "Internal error (logged).",
+    503: "The database or the queue is not available.",
 }
+
+
+def problems(*codes: int) -> dict[int | str, dict[str, Any]]:
+    """OpenAPI responses for these error statuses; ``service.main`` documents their body as
+    ``ProblemDetail`` on ``application/problem+json``, the media type the handlers send."""
+    return {code: {"model": ProblemDetail, "description": ERROR_DESCRIPTIONS[code]}
+            for code in codes}
+
+
+ERRORS = problems(400, 401, 404, 413, 422, 500, 503)
+"""The error responses of a route that reads the database with the caller's key."""
 
 
 async def strict_body(request: Request, model: type[BaseModel]) -> Any:
@@ -33,12 +49,16 @@ async def strict_body(request: Request, model: type[BaseModel]) -> Any:
         raise RequestValidationError(exc.errors(), body=json.loads(raw)) from None
 
 
-def build_router(design_create: type[Any]) -> APIRouter:
-    """The designs router for a request body model built from the registered problems."""
+def build_router(design_create: type[Any], design_public: Any = DesignPublic) -> APIRouter:
+    """The designs router for a request body built from the registered problems, and the
+    typed design (``schemas.designs.build_design_public``) its responses are documented as.
+    """
     router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
-    @router.post("", status_code=202, response_model=DesignPublic,
-                 responses={201: {"model": DesignPublic, "description": "Finished within `wait`."},
+    @router.post("", status_code=202, response_model=design_public,
+                 responses={201: {"model": design_public,
+                                  "description": "Finished within `wait`."},
+                            202: {"description": "Accepted: queued (or running)."},
                             **ERRORS})
     async def create_design(
         body: design_create,  # type: ignore[valid-type]  # documents it; see strict_body
@@ -46,8 +66,9 @@ def build_router(design_create: type[Any]) -> APIRouter:
         key: CurrentKey,
         queue: QueueDep,
         settings: SettingsDep,
-        wait: Annotated[float | None, Query(ge=0, le=600, description=
-                        "Wait up to this many seconds for the result; 201 if it finishes.")] = None,
+        wait: Annotated[float | None, Query(ge=0, description=
+                        "Wait up to this many seconds for the result; 201 if it finishes. "
+                        "Longer waits are cut to `max_wait_s` (`GET /v1/solvers`).")] = None,
         idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200, description=
                                    "Retries with the same key return the same design.")] = None,
     ) -> Response:
@@ -89,14 +110,14 @@ def build_router(design_create: type[Any]) -> APIRouter:
         return DesignsPage(data=[designs.summary(d) for d in rows], count=len(rows),
                            next_cursor=next_cursor)
 
-    @router.get("/{design_id}", response_model=DesignPublic, responses=ERRORS)
-    def read_design(design: OwnedDesign) -> Response:
+    @router.get("/{design_id}", response_model=design_public, responses=ERRORS)
+    def get_design(design: OwnedDesign) -> Response:
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
         # validation against the response model would cost more than the database read.
         return Response(designs.public(design).model_dump_json(), media_type="application/json")
 
-    @router.delete("/{design_id}", status_code=200, response_model=DesignPublic,
+    @router.delete("/{design_id}", status_code=200, response_model=design_public,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
     def delete_design(design: OwnedDesign, session: SessionDep, key: CurrentKey,
                       queue: QueueDep) -> Response:

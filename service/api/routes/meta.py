@@ -6,17 +6,29 @@ from importlib import resources
 
 from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, JSONResponse
+from pydantic import Field
 from sqlalchemy import text
 
+from schemas.common import Model
 from schemas.designs import Limits, SolverInfo, SolversPage
 from service import files
 from service.api.deps import QueueDep, SessionDep, SettingsDep
+from service.api.routes.designs import problems
 from solvers.registry import LIMITS, registry
 
 router = APIRouter(tags=["meta"])
 
 
-@router.get("/v1/solvers", response_model=SolversPage)
+class Health(Model):
+    status: str = Field(description="`ok`.")
+
+
+class Readiness(Model):
+    status: str = Field(description="`ok`, or `unavailable` (with a 503).")
+    checks: dict[str, str] = Field(description="`database`, `queue`: `ok` or what is wrong.")
+
+
+@router.get("/v1/solvers", response_model=SolversPage, responses=problems(500))
 def list_solvers(settings: SettingsDep) -> SolversPage:
     """Every problem type: its JSON schemas, version, files, and the service's limits."""
     data = [
@@ -32,13 +44,14 @@ def list_solvers(settings: SettingsDep) -> SolversPage:
     return SolversPage(data=data, limits=limits)
 
 
-@router.get("/healthz")
+@router.get("/healthz", response_model=Health)
 def healthz() -> dict[str, str]:
     """The process is up."""
     return {"status": "ok"}
 
 
-@router.get("/readyz", responses={503: {"description": "Database or queue not ready."}})
+@router.get("/readyz", response_model=Readiness, responses={
+    503: {"model": Readiness, "description": "Database or queue not ready."}})
 def readyz(session: SessionDep, queue: QueueDep) -> JSONResponse:
     """The database answers and the queue can take work."""
     checks = {"database": "ok", "queue": "ok"}

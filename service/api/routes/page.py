@@ -20,6 +20,7 @@ from fastapi import APIRouter, HTTPException
 from fastapi.responses import Response
 
 from schemas.common import Model
+from service.api.routes.designs import problems
 
 router = APIRouter(tags=["page"])
 
@@ -64,7 +65,7 @@ def _read_example(path: Path) -> dict[str, Any] | None:
     return body
 
 
-@router.get("/v1/examples", response_model=ExamplesPage)
+@router.get("/v1/examples", response_model=ExamplesPage, responses=problems(500))
 def list_examples() -> ExamplesPage:
     """The example requests this service carries: name, title and problem type of each."""
     folder = examples_dir()
@@ -77,7 +78,7 @@ def list_examples() -> ExamplesPage:
     return ExamplesPage(data=data)
 
 
-@router.get("/v1/examples/{name}", responses={404: {"description": "No such example."}})
+@router.get("/v1/examples/{name}", responses=problems(404, 422, 500))
 def get_example(name: str) -> dict[str, Any]:
     """One example request, a body ready for ``POST /v1/designs``."""
     stem = name.removesuffix(".json")
