@@ -82,13 +82,28 @@ def problem_json_errors(document: dict[str, Any]) -> dict[str, Any]:
     return document
 
 
+def unique_titles(document: dict[str, Any]) -> dict[str, Any]:
+    """Give same-named models of different modules distinct titles.
+
+    FastAPI keys two ``PointMass`` classes ``schemas__pulley__PointMass`` and
+    ``schemas__spherical__PointMass`` but leaves both titled ``PointMass``, and client
+    generators name classes by title; they become ``PulleyPointMass``, ``SphericalPointMass``.
+    """
+    for key, schema in document.get("components", {}).get("schemas", {}).items():
+        if "__" in key:
+            *modules, name = key.split("__")
+            schema["title"] = "".join(m.title().replace("_", "") for m in modules[1:]) + name
+    return document
+
+
 def install_openapi(app: FastAPI) -> None:
-    """``app.openapi()`` with :func:`problem_json_errors` applied, built once."""
+    """``app.openapi()`` with :func:`problem_json_errors` and :func:`unique_titles`, built once."""
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
-            app.openapi_schema = problem_json_errors(get_openapi(
+            app.openapi_schema = unique_titles(problem_json_errors(get_openapi(
                 title=app.title, version=app.version, summary=app.summary,
-                description=app.description, routes=app.routes))
+                description=app.description, routes=app.routes,
+                separate_input_output_schemas=app.separate_input_output_schemas)))
         return app.openapi_schema
 
     app.openapi = openapi  # type: ignore[method-assign]
@@ -139,6 +154,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         docs_url=None,  # served offline by routes.docs
         redoc_url=None,
         generate_unique_id_function=operation_id,
+        # One schema per model, not `-Input`/`-Output` twins under one title, which client
+        # generators turn into two classes of the same name. No model here serializes
+        # differently from how it validates, so one schema describes both directions.
+        separate_input_output_schemas=False,
     )
     app.state.settings = settings
     app.state.engine = engine

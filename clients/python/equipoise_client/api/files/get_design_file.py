@@ -1,0 +1,245 @@
+from http import HTTPStatus
+from typing import Any, cast
+from urllib.parse import quote
+
+import httpx
+
+from ...client import AuthenticatedClient, Client
+from ...types import Response, UNSET
+from ... import errors
+
+from ...models.problem_detail import ProblemDetail
+from ...types import File, FileTypes
+from io import BytesIO
+from typing import cast
+
+
+
+def _get_kwargs(
+    design_id: str,
+    name: str,
+
+) -> dict[str, Any]:
+    
+
+    
+
+    
+
+    _kwargs: dict[str, Any] = {
+        "method": "get",
+        "url": "/v1/designs/{design_id}/files/{name}".format(design_id=quote(str(design_id), safe=""),name=quote(str(name), safe=""),),
+    }
+
+
+    return _kwargs
+
+
+
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> File | ProblemDetail | None:
+    if response.status_code == 200:
+        response_200 = File(
+             payload = BytesIO(response.text)
+        )
+
+
+
+        return response_200
+
+    if response.status_code == 400:
+        response_400 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_400
+
+    if response.status_code == 401:
+        response_401 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_401
+
+    if response.status_code == 404:
+        response_404 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_404
+
+    if response.status_code == 413:
+        response_413 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_413
+
+    if response.status_code == 422:
+        response_422 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_422
+
+    if response.status_code == 500:
+        response_500 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_500
+
+    if response.status_code == 503:
+        response_503 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_503
+
+    if client.raise_on_unexpected_status:
+        raise errors.UnexpectedStatus(response.status_code, response.content)
+    else:
+        return None
+
+
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[File | ProblemDetail]:
+    return Response(
+        status_code=HTTPStatus(response.status_code),
+        content=response.content,
+        headers=response.headers,
+        parsed=_parse_response(client=client, response=response),
+    )
+
+
+def sync_detailed(
+    design_id: str,
+    name: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> Response[File | ProblemDetail]:
+    """ Get Design File
+
+     Render one of the design's files (names are listed in the design's `links.files`).
+
+    Args:
+        design_id (str):
+        name (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[File | ProblemDetail]
+     """
+
+
+    kwargs = _get_kwargs(
+        design_id=design_id,
+name=name,
+
+    )
+
+    response = client.get_httpx_client().request(
+        **kwargs,
+    )
+
+    return _build_response(client=client, response=response)
+
+def sync(
+    design_id: str,
+    name: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> File | ProblemDetail | None:
+    """ Get Design File
+
+     Render one of the design's files (names are listed in the design's `links.files`).
+
+    Args:
+        design_id (str):
+        name (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        File | ProblemDetail
+     """
+
+
+    return sync_detailed(
+        design_id=design_id,
+name=name,
+client=client,
+
+    ).parsed
+
+async def asyncio_detailed(
+    design_id: str,
+    name: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> Response[File | ProblemDetail]:
+    """ Get Design File
+
+     Render one of the design's files (names are listed in the design's `links.files`).
+
+    Args:
+        design_id (str):
+        name (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        Response[File | ProblemDetail]
+     """
+
+
+    kwargs = _get_kwargs(
+        design_id=design_id,
+name=name,
+
+    )
+
+    response = await client.get_async_httpx_client().request(
+        **kwargs
+    )
+
+    return _build_response(client=client, response=response)
+
+async def asyncio(
+    design_id: str,
+    name: str,
+    *,
+    client: AuthenticatedClient | Client,
+
+) -> File | ProblemDetail | None:
+    """ Get Design File
+
+     Render one of the design's files (names are listed in the design's `links.files`).
+
+    Args:
+        design_id (str):
+        name (str):
+
+    Raises:
+        errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
+        httpx.TimeoutException: If the request takes longer than Client.timeout.
+
+    Returns:
+        File | ProblemDetail
+     """
+
+
+    return (await asyncio_detailed(
+        design_id=design_id,
+name=name,
+client=client,
+
+    )).parsed

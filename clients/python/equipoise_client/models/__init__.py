@@ -1,0 +1,281 @@
+""" Contains all the data models used in inputs/outputs """
+
+from .anchor_limits import AnchorLimits
+from .approximation import Approximation
+from .approximation_anchor import ApproximationAnchor
+from .augmented_link import AugmentedLink
+from .axis_receiver import AxisReceiver
+from .boundary import Boundary
+from .candidate import Candidate
+from .catalogue import Catalogue
+from .catalogue_create import CatalogueCreate
+from .catalogue_public import CataloguePublic
+from .catalogue_spring import CatalogueSpring
+from .catalogue_summary import CatalogueSummary
+from .catalogues_page import CataloguesPage
+from .composition_unit import CompositionUnit
+from .design_create import DesignCreate
+from .design_five_bar import DesignFiveBar
+from .design_five_bar_status import DesignFiveBarStatus
+from .design_links import DesignLinks
+from .design_links_files import DesignLinksFiles
+from .design_mass_substitution import DesignMassSubstitution
+from .design_mass_substitution_status import DesignMassSubstitutionStatus
+from .design_planar_arm import DesignPlanarArm
+from .design_planar_arm_status import DesignPlanarArmStatus
+from .design_planar_topology import DesignPlanarTopology
+from .design_planar_topology_status import DesignPlanarTopologyStatus
+from .design_pulley import DesignPulley
+from .design_pulley_design import DesignPulleyDesign
+from .design_pulley_design_status import DesignPulleyDesignStatus
+from .design_pulley_status import DesignPulleyStatus
+from .design_spherical_chain import DesignSphericalChain
+from .design_spherical_chain_status import DesignSphericalChainStatus
+from .design_spherical_composition import DesignSphericalComposition
+from .design_spherical_composition_status import DesignSphericalCompositionStatus
+from .design_spring_fit import DesignSpringFit
+from .design_spring_fit_status import DesignSpringFitStatus
+from .design_summary import DesignSummary
+from .design_summary_status import DesignSummaryStatus
+from .design_variable import DesignVariable
+from .design_variable_role import DesignVariableRole
+from .design_warning import DesignWarning
+from .designs_page import DesignsPage
+from .example_info import ExampleInfo
+from .examples_page import ExamplesPage
+from .failure import Failure
+from .failure_side import FailureSide
+from .field_error import FieldError
+from .fit_link import FitLink
+from .fit_planar_arm import FitPlanarArm
+from .fit_planar_link import FitPlanarLink
+from .fit_spherical_chain import FitSphericalChain
+from .fit_spherical_link import FitSphericalLink
+from .fit_spring import FitSpring
+from .fitted_spring import FittedSpring
+from .five_bar_joint import FiveBarJoint
+from .five_bar_joint_kind import FiveBarJointKind
+from .five_bar_lengths import FiveBarLengths
+from .five_bar_problem import FiveBarProblem
+from .five_bar_result import FiveBarResult
+from .get_example_response_get_example import GetExampleResponseGetExample
+from .gravity_torque import GravityTorque
+from .health import Health
+from .interval import Interval
+from .joint_pulley import JointPulley
+from .joint_pulley_method import JointPulleyMethod
+from .joint_range import JointRange
+from .limits import Limits
+from .linear_spring import LinearSpring
+from .link_attachment import LinkAttachment
+from .list_designs_status_type_0 import ListDesignsStatusType0
+from .mass_substitution_problem import MassSubstitutionProblem
+from .mass_substitution_problem_axes import MassSubstitutionProblemAxes
+from .mass_substitution_result import MassSubstitutionResult
+from .planar_arm_problem import PlanarArmProblem
+from .planar_arm_result import PlanarArmResult
+from .planar_attachment import PlanarAttachment
+from .planar_configuration import PlanarConfiguration
+from .planar_count_tried import PlanarCountTried
+from .planar_failure import PlanarFailure
+from .planar_link import PlanarLink
+from .planar_search import PlanarSearch
+from .planar_spring import PlanarSpring
+from .planar_spring_spec import PlanarSpringSpec
+from .planar_topology_problem import PlanarTopologyProblem
+from .planar_topology_result import PlanarTopologyResult
+from .planar_topology_result_robustness_counts import PlanarTopologyResultRobustnessCounts
+from .point_receiver import PointReceiver
+from .points_substitution import PointsSubstitution
+from .problem_detail import ProblemDetail
+from .progress import Progress
+from .pulley_design_problem import PulleyDesignProblem
+from .pulley_design_problem_objective import PulleyDesignProblemObjective
+from .pulley_design_problem_spring_state import PulleyDesignProblemSpringState
+from .pulley_design_result import PulleyDesignResult
+from .pulley_design_result_objective import PulleyDesignResultObjective
+from .pulley_point_mass import PulleyPointMass
+from .pulley_problem import PulleyProblem
+from .pulley_problem_method import PulleyProblemMethod
+from .pulley_result import PulleyResult
+from .pulley_result_cable_torque_type_0 import PulleyResultCableTorqueType0
+from .pulley_result_method import PulleyResultMethod
+from .pulley_result_side_type_0 import PulleyResultSideType0
+from .pulley_samples import PulleySamples
+from .readiness import Readiness
+from .readiness_checks import ReadinessChecks
+from .residual_stats import ResidualStats
+from .robustness import Robustness
+from .rr_substitution import RRSubstitution
+from .rr_substitution_axes import RRSubstitutionAxes
+from .search_options import SearchOptions
+from .search_options_start import SearchOptionsStart
+from .search_report import SearchReport
+from .solver_info import SolverInfo
+from .solver_info_problem_schema import SolverInfoProblemSchema
+from .solver_info_result_schema import SolverInfoResultSchema
+from .solvers_page import SolversPage
+from .spherical_attachment import SphericalAttachment
+from .spherical_chain_problem import SphericalChainProblem
+from .spherical_chain_result import SphericalChainResult
+from .spherical_composition_problem import SphericalCompositionProblem
+from .spherical_composition_result import SphericalCompositionResult
+from .spherical_link import SphericalLink
+from .spherical_link_report import SphericalLinkReport
+from .spherical_point_mass import SphericalPointMass
+from .spherical_spring import SphericalSpring
+from .spring_fit_problem import SpringFitProblem
+from .spring_fit_problem_objective import SpringFitProblemObjective
+from .spring_fit_result import SpringFitResult
+from .spring_option import SpringOption
+from .substitution_point import SubstitutionPoint
+from .sum_torque import SumTorque
+from .table_spring import TableSpring
+from .table_torque import TableTorque
+from .timings import Timings
+from .torque_path import TorquePath
+from .tradeoff_row import TradeoffRow
+from .vec_2 import Vec2
+from .verification import Verification
+from .workspace import Workspace
+
+__all__ = (
+    "AnchorLimits",
+    "Approximation",
+    "ApproximationAnchor",
+    "AugmentedLink",
+    "AxisReceiver",
+    "Boundary",
+    "Candidate",
+    "Catalogue",
+    "CatalogueCreate",
+    "CataloguePublic",
+    "CataloguesPage",
+    "CatalogueSpring",
+    "CatalogueSummary",
+    "CompositionUnit",
+    "DesignCreate",
+    "DesignFiveBar",
+    "DesignFiveBarStatus",
+    "DesignLinks",
+    "DesignLinksFiles",
+    "DesignMassSubstitution",
+    "DesignMassSubstitutionStatus",
+    "DesignPlanarArm",
+    "DesignPlanarArmStatus",
+    "DesignPlanarTopology",
+    "DesignPlanarTopologyStatus",
+    "DesignPulley",
+    "DesignPulleyDesign",
+    "DesignPulleyDesignStatus",
+    "DesignPulleyStatus",
+    "DesignsPage",
+    "DesignSphericalChain",
+    "DesignSphericalChainStatus",
+    "DesignSphericalComposition",
+    "DesignSphericalCompositionStatus",
+    "DesignSpringFit",
+    "DesignSpringFitStatus",
+    "DesignSummary",
+    "DesignSummaryStatus",
+    "DesignVariable",
+    "DesignVariableRole",
+    "DesignWarning",
+    "ExampleInfo",
+    "ExamplesPage",
+    "Failure",
+    "FailureSide",
+    "FieldError",
+    "FitLink",
+    "FitPlanarArm",
+    "FitPlanarLink",
+    "FitSphericalChain",
+    "FitSphericalLink",
+    "FitSpring",
+    "FittedSpring",
+    "FiveBarJoint",
+    "FiveBarJointKind",
+    "FiveBarLengths",
+    "FiveBarProblem",
+    "FiveBarResult",
+    "GetExampleResponseGetExample",
+    "GravityTorque",
+    "Health",
+    "Interval",
+    "JointPulley",
+    "JointPulleyMethod",
+    "JointRange",
+    "Limits",
+    "LinearSpring",
+    "LinkAttachment",
+    "ListDesignsStatusType0",
+    "MassSubstitutionProblem",
+    "MassSubstitutionProblemAxes",
+    "MassSubstitutionResult",
+    "PlanarArmProblem",
+    "PlanarArmResult",
+    "PlanarAttachment",
+    "PlanarConfiguration",
+    "PlanarCountTried",
+    "PlanarFailure",
+    "PlanarLink",
+    "PlanarSearch",
+    "PlanarSpring",
+    "PlanarSpringSpec",
+    "PlanarTopologyProblem",
+    "PlanarTopologyResult",
+    "PlanarTopologyResultRobustnessCounts",
+    "PointReceiver",
+    "PointsSubstitution",
+    "ProblemDetail",
+    "Progress",
+    "PulleyDesignProblem",
+    "PulleyDesignProblemObjective",
+    "PulleyDesignProblemSpringState",
+    "PulleyDesignResult",
+    "PulleyDesignResultObjective",
+    "PulleyPointMass",
+    "PulleyProblem",
+    "PulleyProblemMethod",
+    "PulleyResult",
+    "PulleyResultCableTorqueType0",
+    "PulleyResultMethod",
+    "PulleyResultSideType0",
+    "PulleySamples",
+    "Readiness",
+    "ReadinessChecks",
+    "ResidualStats",
+    "Robustness",
+    "RRSubstitution",
+    "RRSubstitutionAxes",
+    "SearchOptions",
+    "SearchOptionsStart",
+    "SearchReport",
+    "SolverInfo",
+    "SolverInfoProblemSchema",
+    "SolverInfoResultSchema",
+    "SolversPage",
+    "SphericalAttachment",
+    "SphericalChainProblem",
+    "SphericalChainResult",
+    "SphericalCompositionProblem",
+    "SphericalCompositionResult",
+    "SphericalLink",
+    "SphericalLinkReport",
+    "SphericalPointMass",
+    "SphericalSpring",
+    "SpringFitProblem",
+    "SpringFitProblemObjective",
+    "SpringFitResult",
+    "SpringOption",
+    "SubstitutionPoint",
+    "SumTorque",
+    "TableSpring",
+    "TableTorque",
+    "Timings",
+    "TorquePath",
+    "TradeoffRow",
+    "Vec2",
+    "Verification",
+    "Workspace",
+)

@@ -1,0 +1,8 @@
+from enum import StrEnum
+
+class PulleyResultSideType0(StrEnum):
+    LEFT = "left"
+    RIGHT = "right"
+
+    def __str__(self) -> str:
+        return str(self.value)

@@ -1,0 +1,252 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..models.spring_fit_problem_objective import SpringFitProblemObjective
+from ..types import UNSET, Unset
+from typing import cast
+from typing import Literal, cast
+
+if TYPE_CHECKING:
+  from ..models.fit_link import FitLink
+  from ..models.fit_planar_arm import FitPlanarArm
+  from ..models.fit_spherical_chain import FitSphericalChain
+  from ..models.fit_spring import FitSpring
+  from ..models.search_options import SearchOptions
+  from ..models.workspace import Workspace
+
+
+
+
+
+T = TypeVar("T", bound="SpringFitProblem")
+
+
+
+@_attrs_define
+class SpringFitProblem:
+    """ Fit real springs (free length, initial tension, tension only, stroke) to a mechanism.
+
+        Attributes:
+            mechanism (FitLink | FitPlanarArm | FitSphericalChain):
+            springs (list[FitSpring]): The springs (1 to 12).
+            type_ (Literal['spring_fit']):
+            workspace (Workspace): The postures the springs must balance: a grid or quasi-random samples of joint ranges.
+            gravity (float | Unset): Magnitude of gravity [m/s^2]; it points along -y or -z. Default: 9.81.
+            objective (SpringFitProblemObjective | Unset): Worst residual joint torque, its RMS, or total stiffness under
+                `residual_bound`. Default: SpringFitProblemObjective.MINIMAX.
+            residual_bound (float | None | Unset): Largest residual joint torque [N m] (min_stiffness).
+            search (SearchOptions | Unset): The outer search over attachment points (scipy Powell) around the linear
+                program.
+            selection_weight (float | Unset): Weight [N m] of the L1 term sum k/k_max over candidate attachments. Default:
+                0.001.
+            tolerance (float | Unset): Largest residual accepted, as a fraction of the largest gravity torque. Default:
+                0.05.
+     """
+
+    mechanism: FitLink | FitPlanarArm | FitSphericalChain
+    springs: list[FitSpring]
+    type_: Literal['spring_fit']
+    workspace: Workspace
+    gravity: float | Unset = 9.81
+    objective: SpringFitProblemObjective | Unset = SpringFitProblemObjective.MINIMAX
+    residual_bound: float | None | Unset = UNSET
+    search: SearchOptions | Unset = UNSET
+    selection_weight: float | Unset = 0.001
+    tolerance: float | Unset = 0.05
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.fit_link import FitLink # noqa: PLC0415
+        from ..models.fit_planar_arm import FitPlanarArm # noqa: PLC0415
+        from ..models.fit_spherical_chain import FitSphericalChain # noqa: PLC0415
+        from ..models.fit_spring import FitSpring # noqa: PLC0415
+        from ..models.search_options import SearchOptions # noqa: PLC0415
+        from ..models.workspace import Workspace # noqa: PLC0415
+        mechanism: dict[str, Any]
+        if isinstance(self.mechanism, FitLink):
+            mechanism = self.mechanism.to_dict()
+        elif isinstance(self.mechanism, FitPlanarArm):
+            mechanism = self.mechanism.to_dict()
+        else:
+            mechanism = self.mechanism.to_dict()
+
+
+        springs = []
+        for springs_item_data in self.springs:
+            springs_item = springs_item_data.to_dict()
+            springs.append(springs_item)
+
+
+
+        type_ = self.type_
+
+        workspace = self.workspace.to_dict()
+
+        gravity = self.gravity
+
+        objective: str | Unset = UNSET
+        if not isinstance(self.objective, Unset):
+            objective = self.objective.value
+
+
+        residual_bound: float | None | Unset
+        if isinstance(self.residual_bound, Unset):
+            residual_bound = UNSET
+        else:
+            residual_bound = self.residual_bound
+
+        search: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.search, Unset):
+            search = self.search.to_dict()
+
+        selection_weight = self.selection_weight
+
+        tolerance = self.tolerance
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "mechanism": mechanism,
+            "springs": springs,
+            "type": type_,
+            "workspace": workspace,
+        })
+        if gravity is not UNSET:
+            field_dict["gravity"] = gravity
+        if objective is not UNSET:
+            field_dict["objective"] = objective
+        if residual_bound is not UNSET:
+            field_dict["residual_bound"] = residual_bound
+        if search is not UNSET:
+            field_dict["search"] = search
+        if selection_weight is not UNSET:
+            field_dict["selection_weight"] = selection_weight
+        if tolerance is not UNSET:
+            field_dict["tolerance"] = tolerance
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.fit_link import FitLink # noqa: PLC0415
+        from ..models.fit_planar_arm import FitPlanarArm # noqa: PLC0415
+        from ..models.fit_spherical_chain import FitSphericalChain # noqa: PLC0415
+        from ..models.fit_spring import FitSpring # noqa: PLC0415
+        from ..models.search_options import SearchOptions # noqa: PLC0415
+        from ..models.workspace import Workspace # noqa: PLC0415
+        d = dict(src_dict)
+        def _parse_mechanism(data: object) -> FitLink | FitPlanarArm | FitSphericalChain:
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                mechanism_type_0 = FitLink.from_dict(data)
+
+
+
+                return mechanism_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                mechanism_type_1 = FitPlanarArm.from_dict(data)
+
+
+
+                return mechanism_type_1
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            if not isinstance(data, dict):
+                raise TypeError()
+            mechanism_type_2 = FitSphericalChain.from_dict(data)
+
+
+
+            return mechanism_type_2
+
+        mechanism = _parse_mechanism(d.pop("mechanism"))
+
+
+        springs = []
+        _springs = d.pop("springs")
+        for springs_item_data in (_springs):
+            springs_item = FitSpring.from_dict(springs_item_data)
+
+
+
+            springs.append(springs_item)
+
+
+        type_ = cast(Literal['spring_fit'] , d.pop("type"))
+        if type_ != 'spring_fit':
+            raise ValueError(f"type must match const 'spring_fit', got '{type_}'")
+
+        workspace = Workspace.from_dict(d.pop("workspace"))
+
+
+
+
+        gravity = d.pop("gravity", UNSET)
+
+        _objective = d.pop("objective", UNSET)
+        objective: SpringFitProblemObjective | Unset
+        if isinstance(_objective,  Unset):
+            objective = UNSET
+        else:
+            objective = SpringFitProblemObjective(_objective)
+
+
+
+
+        def _parse_residual_bound(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        residual_bound = _parse_residual_bound(d.pop("residual_bound", UNSET))
+
+
+        _search = d.pop("search", UNSET)
+        search: SearchOptions | Unset
+        if isinstance(_search,  Unset):
+            search = UNSET
+        else:
+            search = SearchOptions.from_dict(_search)
+
+
+
+
+        selection_weight = d.pop("selection_weight", UNSET)
+
+        tolerance = d.pop("tolerance", UNSET)
+
+        spring_fit_problem = cls(
+            mechanism=mechanism,
+            springs=springs,
+            type_=type_,
+            workspace=workspace,
+            gravity=gravity,
+            objective=objective,
+            residual_bound=residual_bound,
+            search=search,
+            selection_weight=selection_weight,
+            tolerance=tolerance,
+        )
+
+        return spring_fit_problem
+
