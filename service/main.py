@@ -165,7 +165,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     design_create = build_design_create([s.problem for s in solvers.values()])
     design_public = build_design_public([(s.type, s.problem, s.result)
                                          for s in solvers.values()])
-    app.include_router(designs_routes.build_router(design_create, design_public))
+    app.include_router(designs_routes.build_router(design_create, design_public,
+                                                  max_wait_s=settings.max_wait_s))
     app.include_router(events_routes.router)
     app.include_router(files_routes.router)
     app.include_router(catalogues_routes.router)

@@ -12,7 +12,6 @@ own (``pip install clients/python``). The committed copy must match what this wr
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import shutil
 import subprocess

@@ -49,9 +49,11 @@ async def strict_body(request: Request, model: type[BaseModel]) -> Any:
         raise RequestValidationError(exc.errors(), body=json.loads(raw)) from None
 
 
-def build_router(design_create: type[Any], design_public: Any = DesignPublic) -> APIRouter:
-    """The designs router for a request body built from the registered problems, and the
-    typed design (``schemas.designs.build_design_public``) its responses are documented as.
+def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
+                 max_wait_s: float = 60.0) -> APIRouter:
+    """The designs router for a request body built from the registered problems, the typed
+    design (``schemas.designs.build_design_public``) its responses are documented as, and
+    the longest ``?wait`` honoured (``EQUIPOISE_MAX_WAIT_S``), stated in the document.
     """
     router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
@@ -66,9 +68,11 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic) ->
         key: CurrentKey,
         queue: QueueDep,
         settings: SettingsDep,
-        wait: Annotated[float | None, Query(ge=0, description=
-                        "Wait up to this many seconds for the result; 201 if it finishes. "
-                        "Longer waits are cut to `max_wait_s` (`GET /v1/solvers`).")] = None,
+        wait: Annotated[float | None, Query(
+            ge=0, description="Wait up to this many seconds for the result; 201 if it "
+            f"finishes. At most {max_wait_s:g} s are waited (`max_wait_s` of "
+            "`GET /v1/solvers`): a longer wait is cut to that, not refused.",
+            json_schema_extra={"x-maximum-honoured": max_wait_s})] = None,
         idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200, description=
                                    "Retries with the same key return the same design.")] = None,
     ) -> Response:
