@@ -102,4 +102,4 @@ def test_origins_setting_is_checked(monkeypatch: pytest.MonkeyPatch) -> None:
     assert Settings().cors_origins == []
     for bad in ("cad.example.com", "*, https://a.example"):
         with pytest.raises(ValidationError, match="CORS origin"):
-            Settings(cors_origins=bad)  # type: ignore[arg-type]
+            Settings(cors_origins=bad)
