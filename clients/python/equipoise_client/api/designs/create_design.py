@@ -334,7 +334,8 @@ def sync_detailed(
 
     Args:
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
-            finishes. Longer waits are cut to `max_wait_s` (`GET /v1/solvers`).
+            finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
+            cut to that, not refused.
         idempotency_key (None | str | Unset): Retries with the same key return the same design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
@@ -374,7 +375,8 @@ def sync(
 
     Args:
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
-            finishes. Longer waits are cut to `max_wait_s` (`GET /v1/solvers`).
+            finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
+            cut to that, not refused.
         idempotency_key (None | str | Unset): Retries with the same key return the same design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
@@ -409,7 +411,8 @@ async def asyncio_detailed(
 
     Args:
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
-            finishes. Longer waits are cut to `max_wait_s` (`GET /v1/solvers`).
+            finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
+            cut to that, not refused.
         idempotency_key (None | str | Unset): Retries with the same key return the same design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
@@ -449,7 +452,8 @@ async def asyncio(
 
     Args:
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
-            finishes. Longer waits are cut to `max_wait_s` (`GET /v1/solvers`).
+            finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
+            cut to that, not refused.
         idempotency_key (None | str | Unset): Retries with the same key return the same design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
