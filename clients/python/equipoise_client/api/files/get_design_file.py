@@ -39,7 +39,7 @@ def _get_kwargs(
 def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> File | ProblemDetail | None:
     if response.status_code == 200:
         response_200 = File(
-             payload = BytesIO(response.text)
+             payload = BytesIO(response.content)
         )
 
 
