@@ -46,10 +46,11 @@ def _polylines(dxf: bytes) -> dict[str, list[list[float]]]:
     import io
 
     import ezdxf
+    from ezdxf.entities import LWPolyline
 
     doc = ezdxf.read(io.StringIO(dxf.decode()))
     return {e.dxf.layer: [[p[0], p[1]] for p in e.get_points("xy")]
-            for e in doc.modelspace().query("LWPOLYLINE")}
+            for e in doc.modelspace() if isinstance(e, LWPolyline)}
 
 
 @pytest.fixture(scope="module")
