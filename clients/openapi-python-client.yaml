@@ -10,3 +10,5 @@ content_type_overrides:
   image/svg+xml: application/octet-stream
   image/vnd.dxf: application/octet-stream
   text/csv: application/octet-stream
+  model/step: application/octet-stream
+  application/xml: application/octet-stream

@@ -19,6 +19,7 @@ from .design_five_bar import DesignFiveBar
 from .design_five_bar_status import DesignFiveBarStatus
 from .design_links import DesignLinks
 from .design_links_files import DesignLinksFiles
+from .design_links_unavailable import DesignLinksUnavailable
 from .design_mass_substitution import DesignMassSubstitution
 from .design_mass_substitution_status import DesignMassSubstitutionStatus
 from .design_planar_arm import DesignPlanarArm
@@ -94,6 +95,7 @@ from .pulley_design_problem_objective import PulleyDesignProblemObjective
 from .pulley_design_problem_spring_state import PulleyDesignProblemSpringState
 from .pulley_design_result import PulleyDesignResult
 from .pulley_design_result_objective import PulleyDesignResultObjective
+from .pulley_part import PulleyPart
 from .pulley_point_mass import PulleyPointMass
 from .pulley_problem import PulleyProblem
 from .pulley_problem_method import PulleyProblemMethod
@@ -159,6 +161,7 @@ __all__ = (
     "DesignFiveBarStatus",
     "DesignLinks",
     "DesignLinksFiles",
+    "DesignLinksUnavailable",
     "DesignMassSubstitution",
     "DesignMassSubstitutionStatus",
     "DesignPlanarArm",
@@ -234,6 +237,7 @@ __all__ = (
     "PulleyDesignProblemSpringState",
     "PulleyDesignResult",
     "PulleyDesignResultObjective",
+    "PulleyPart",
     "PulleyPointMass",
     "PulleyProblem",
     "PulleyProblemMethod",

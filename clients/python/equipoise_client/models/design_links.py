@@ -8,10 +8,12 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
   from ..models.design_links_files import DesignLinksFiles
+  from ..models.design_links_unavailable import DesignLinksUnavailable
 
 
 
@@ -27,10 +29,13 @@ class DesignLinks:
         Attributes:
             files (DesignLinksFiles): File name -> URL, once the design succeeded.
             self_ (str):
+            unavailable (DesignLinksUnavailable | Unset): Files designs of this type can have that this one has not -> why
+                not.
      """
 
     files: DesignLinksFiles
     self_: str
+    unavailable: DesignLinksUnavailable | Unset = UNSET
 
 
 
@@ -38,9 +43,14 @@ class DesignLinks:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.design_links_files import DesignLinksFiles # noqa: PLC0415
+        from ..models.design_links_unavailable import DesignLinksUnavailable # noqa: PLC0415
         files = self.files.to_dict()
 
         self_ = self.self_
+
+        unavailable: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.unavailable, Unset):
+            unavailable = self.unavailable.to_dict()
 
 
         field_dict: dict[str, Any] = {}
@@ -49,6 +59,8 @@ class DesignLinks:
             "files": files,
             "self": self_,
         })
+        if unavailable is not UNSET:
+            field_dict["unavailable"] = unavailable
 
         return field_dict
 
@@ -57,6 +69,7 @@ class DesignLinks:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design_links_files import DesignLinksFiles # noqa: PLC0415
+        from ..models.design_links_unavailable import DesignLinksUnavailable # noqa: PLC0415
         d = dict(src_dict)
         files = DesignLinksFiles.from_dict(d.pop("files"))
 
@@ -65,9 +78,20 @@ class DesignLinks:
 
         self_ = d.pop("self")
 
+        _unavailable = d.pop("unavailable", UNSET)
+        unavailable: DesignLinksUnavailable | Unset
+        if isinstance(_unavailable,  Unset):
+            unavailable = UNSET
+        else:
+            unavailable = DesignLinksUnavailable.from_dict(_unavailable)
+
+
+
+
         design_links = cls(
             files=files,
             self_=self_,
+            unavailable=unavailable,
         )
 
         return design_links

@@ -15,6 +15,7 @@ from typing import cast
 if TYPE_CHECKING:
   from ..models.boundary import Boundary
   from ..models.linear_spring import LinearSpring
+  from ..models.pulley_part import PulleyPart
   from ..models.table_spring import TableSpring
   from ..models.vec_2 import Vec2
 
@@ -38,6 +39,13 @@ class JointPulley:
             cable_thickness (float | Unset): Cable or belt thickness [m], >= 0; the surface is offset by half. Default: 0.0.
             method (JointPulleyMethod | Unset): 'envelope' (exact, default) or 'endo2010' (the paper's polygon, Sec. II.B).
                 Default: JointPulleyMethod.ENVELOPE.
+            part (PulleyPart | Unset): How the pulley plate is cut: the shaft bore, the hub kept around it, the fixing hole.
+
+                The plate's outline is the surface curve over the wrapped arc, closed around the
+                pivot by the tangents to a hub of diameter ``bore_diameter + 2 hub_wall`` and an arc
+                of it. The hub must clear every cable line of the range (the cable passes the
+                pivot at the smallest moment arm); without ``bore_diameter`` the largest of 8, 6, 5, 4,
+                3, 2 mm whose hub clears it is chosen, and the files say which.
             points (int | Unset): Pitch-curve points for 'envelope' [-], 8 to 100000. Default: 2000.
             springs_in_parallel (int | Unset): Identical springs acting together [-], 1 to 100. Default: 1.
             step_deg (float | Unset): Angle step for 'endo2010' [deg], 0.01 to 10. Default: 1.0.
@@ -51,6 +59,7 @@ class JointPulley:
     spring: LinearSpring | TableSpring
     cable_thickness: float | Unset = 0.0
     method: JointPulleyMethod | Unset = JointPulleyMethod.ENVELOPE
+    part: PulleyPart | Unset = UNSET
     points: int | Unset = 2000
     springs_in_parallel: int | Unset = 1
     step_deg: float | Unset = 1.0
@@ -63,6 +72,7 @@ class JointPulley:
     def to_dict(self) -> dict[str, Any]:
         from ..models.boundary import Boundary # noqa: PLC0415
         from ..models.linear_spring import LinearSpring # noqa: PLC0415
+        from ..models.pulley_part import PulleyPart # noqa: PLC0415
         from ..models.table_spring import TableSpring # noqa: PLC0415
         from ..models.vec_2 import Vec2 # noqa: PLC0415
         anchor = self.anchor.to_dict()
@@ -87,6 +97,10 @@ class JointPulley:
             method = self.method.value
 
 
+        part: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.part, Unset):
+            part = self.part.to_dict()
+
         points = self.points
 
         springs_in_parallel = self.springs_in_parallel
@@ -108,6 +122,8 @@ class JointPulley:
             field_dict["cable_thickness"] = cable_thickness
         if method is not UNSET:
             field_dict["method"] = method
+        if part is not UNSET:
+            field_dict["part"] = part
         if points is not UNSET:
             field_dict["points"] = points
         if springs_in_parallel is not UNSET:
@@ -125,6 +141,7 @@ class JointPulley:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.boundary import Boundary # noqa: PLC0415
         from ..models.linear_spring import LinearSpring # noqa: PLC0415
+        from ..models.pulley_part import PulleyPart # noqa: PLC0415
         from ..models.table_spring import TableSpring # noqa: PLC0415
         from ..models.vec_2 import Vec2 # noqa: PLC0415
         d = dict(src_dict)
@@ -175,6 +192,16 @@ class JointPulley:
 
 
 
+        _part = d.pop("part", UNSET)
+        part: PulleyPart | Unset
+        if isinstance(_part,  Unset):
+            part = UNSET
+        else:
+            part = PulleyPart.from_dict(_part)
+
+
+
+
         points = d.pop("points", UNSET)
 
         springs_in_parallel = d.pop("springs_in_parallel", UNSET)
@@ -190,6 +217,7 @@ class JointPulley:
             spring=spring,
             cable_thickness=cable_thickness,
             method=method,
+            part=part,
             points=points,
             springs_in_parallel=springs_in_parallel,
             step_deg=step_deg,

@@ -17,6 +17,7 @@ if TYPE_CHECKING:
   from ..models.boundary import Boundary
   from ..models.gravity_torque import GravityTorque
   from ..models.linear_spring import LinearSpring
+  from ..models.pulley_part import PulleyPart
   from ..models.sum_torque import SumTorque
   from ..models.table_spring import TableSpring
   from ..models.table_torque import TableTorque
@@ -45,6 +46,13 @@ class PulleyProblem:
             gravity (float | Unset): Magnitude of gravity [m/s^2]; it points along -y or -z. Default: 9.81.
             method (PulleyProblemMethod | Unset): 'envelope' (exact, default) or 'endo2010' (the paper's polygon, Sec.
                 II.B). Default: PulleyProblemMethod.ENVELOPE.
+            part (PulleyPart | Unset): How the pulley plate is cut: the shaft bore, the hub kept around it, the fixing hole.
+
+                The plate's outline is the surface curve over the wrapped arc, closed around the
+                pivot by the tangents to a hub of diameter ``bore_diameter + 2 hub_wall`` and an arc
+                of it. The hub must clear every cable line of the range (the cable passes the
+                pivot at the smallest moment arm); without ``bore_diameter`` the largest of 8, 6, 5, 4,
+                3, 2 mm whose hub clears it is chosen, and the files say which.
             points (int | Unset): Pitch-curve points for 'envelope' [-], 8 to 100000. Default: 2000.
             springs_in_parallel (int | Unset): Identical springs acting together [-], 1 to 100. Default: 1.
             step_deg (float | Unset): Angle step for 'endo2010' [deg], 0.01 to 10. Default: 1.0.
@@ -61,6 +69,7 @@ class PulleyProblem:
     cable_thickness: float | Unset = 0.0
     gravity: float | Unset = 9.81
     method: PulleyProblemMethod | Unset = PulleyProblemMethod.ENVELOPE
+    part: PulleyPart | Unset = UNSET
     points: int | Unset = 2000
     springs_in_parallel: int | Unset = 1
     step_deg: float | Unset = 1.0
@@ -74,6 +83,7 @@ class PulleyProblem:
         from ..models.boundary import Boundary # noqa: PLC0415
         from ..models.gravity_torque import GravityTorque # noqa: PLC0415
         from ..models.linear_spring import LinearSpring # noqa: PLC0415
+        from ..models.pulley_part import PulleyPart # noqa: PLC0415
         from ..models.sum_torque import SumTorque # noqa: PLC0415
         from ..models.table_spring import TableSpring # noqa: PLC0415
         from ..models.table_torque import TableTorque # noqa: PLC0415
@@ -113,6 +123,10 @@ class PulleyProblem:
             method = self.method.value
 
 
+        part: dict[str, Any] | Unset = UNSET
+        if not isinstance(self.part, Unset):
+            part = self.part.to_dict()
+
         points = self.points
 
         springs_in_parallel = self.springs_in_parallel
@@ -138,6 +152,8 @@ class PulleyProblem:
             field_dict["gravity"] = gravity
         if method is not UNSET:
             field_dict["method"] = method
+        if part is not UNSET:
+            field_dict["part"] = part
         if points is not UNSET:
             field_dict["points"] = points
         if springs_in_parallel is not UNSET:
@@ -156,6 +172,7 @@ class PulleyProblem:
         from ..models.boundary import Boundary # noqa: PLC0415
         from ..models.gravity_torque import GravityTorque # noqa: PLC0415
         from ..models.linear_spring import LinearSpring # noqa: PLC0415
+        from ..models.pulley_part import PulleyPart # noqa: PLC0415
         from ..models.sum_torque import SumTorque # noqa: PLC0415
         from ..models.table_spring import TableSpring # noqa: PLC0415
         from ..models.table_torque import TableTorque # noqa: PLC0415
@@ -246,6 +263,16 @@ class PulleyProblem:
 
 
 
+        _part = d.pop("part", UNSET)
+        part: PulleyPart | Unset
+        if isinstance(_part,  Unset):
+            part = UNSET
+        else:
+            part = PulleyPart.from_dict(_part)
+
+
+
+
         points = d.pop("points", UNSET)
 
         springs_in_parallel = d.pop("springs_in_parallel", UNSET)
@@ -264,6 +291,7 @@ class PulleyProblem:
             cable_thickness=cable_thickness,
             gravity=gravity,
             method=method,
+            part=part,
             points=points,
             springs_in_parallel=springs_in_parallel,
             step_deg=step_deg,

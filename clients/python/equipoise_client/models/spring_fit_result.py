@@ -40,9 +40,9 @@ class SpringFitResult:
             objective_value (float | None): Optimal objective (N m, or N/m).
             samples (None | ResidualStats): Residual over the fitted postures.
             search (SearchReport): What the outer search did.
+            solver_status (str): cvxpy's status of the final linear program.
             springs (list[FittedSpring]):
             start (None | ResidualStats): Real springs at the start attachments, before the outer search (check set).
-            status (str): cvxpy's status of the final linear program.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             path (None | TorquePath | Unset):
@@ -61,9 +61,9 @@ class SpringFitResult:
     objective_value: float | None
     samples: None | ResidualStats
     search: SearchReport
+    solver_status: str
     springs: list[FittedSpring]
     start: None | ResidualStats
-    status: str
     code: None | str | Unset = UNSET
     path: None | TorquePath | Unset = UNSET
     reason: None | str | Unset = UNSET
@@ -111,6 +111,8 @@ class SpringFitResult:
 
         search = self.search.to_dict()
 
+        solver_status = self.solver_status
+
         springs = []
         for springs_item_data in self.springs:
             springs_item = springs_item_data.to_dict()
@@ -123,8 +125,6 @@ class SpringFitResult:
             start = self.start.to_dict()
         else:
             start = self.start
-
-        status = self.status
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -177,9 +177,9 @@ class SpringFitResult:
             "objective_value": objective_value,
             "samples": samples,
             "search": search,
+            "solver_status": solver_status,
             "springs": springs,
             "start": start,
-            "status": status,
         })
         if code is not UNSET:
             field_dict["code"] = code
@@ -280,6 +280,8 @@ class SpringFitResult:
 
 
 
+        solver_status = d.pop("solver_status")
+
         springs = []
         _springs = d.pop("springs")
         for springs_item_data in (_springs):
@@ -307,8 +309,6 @@ class SpringFitResult:
 
         start = _parse_start(d.pop("start"))
 
-
-        status = d.pop("status")
 
         def _parse_code(data: object) -> None | str | Unset:
             if data is None:
@@ -393,9 +393,9 @@ class SpringFitResult:
             objective_value=objective_value,
             samples=samples,
             search=search,
+            solver_status=solver_status,
             springs=springs,
             start=start,
-            status=status,
             code=code,
             path=path,
             reason=reason,
