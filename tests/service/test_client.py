@@ -104,7 +104,7 @@ def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(
     # and its pitch curve is the typed result's, in millimetres.
     ours, theirs = (_polylines(b) for b in (dxf.payload.read(), direct.content))
     assert ours == theirs
-    pitch = [c for point in ours["PITCH"] for c in point]
+    pitch = [c for point in ours["PITCH_POLYLINE"] for c in point]
     assert pitch == pytest.approx([1e3 * c for point in design.result.pitch_curve
                                    for c in point], abs=1e-9)
     # Errors parse to the ProblemDetail the document promises.
