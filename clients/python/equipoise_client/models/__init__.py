@@ -6,9 +6,19 @@ from .approximation_anchor import ApproximationAnchor
 from .augmented_link import AugmentedLink
 from .axis_receiver import AxisReceiver
 from .boundary import Boundary
+from .build_hole import BuildHole
+from .build_hole_end import BuildHoleEnd
+from .build_link import BuildLink
+from .build_posture import BuildPosture
+from .build_sheet import BuildSheet
+from .build_spring import BuildSpring
+from .cable_realisation import CableRealisation
 from .candidate import Candidate
 from .catalogue import Catalogue
+from .catalogue_choice import CatalogueChoice
 from .catalogue_create import CatalogueCreate
+from .catalogue_option import CatalogueOption
+from .catalogue_pick import CataloguePick
 from .catalogue_public import CataloguePublic
 from .catalogue_spring import CatalogueSpring
 from .catalogue_summary import CatalogueSummary
@@ -118,6 +128,8 @@ from .solver_info_problem_schema import SolverInfoProblemSchema
 from .solver_info_result_schema import SolverInfoResultSchema
 from .solvers_page import SolversPage
 from .spherical_attachment import SphericalAttachment
+from .spherical_build_sheet import SphericalBuildSheet
+from .spherical_build_spring import SphericalBuildSpring
 from .spherical_chain_problem import SphericalChainProblem
 from .spherical_chain_result import SphericalChainResult
 from .spherical_composition_problem import SphericalCompositionProblem
@@ -140,6 +152,7 @@ from .tradeoff_row import TradeoffRow
 from .vec_2 import Vec2
 from .verification import Verification
 from .workspace import Workspace
+from .zero_free_length import ZeroFreeLength
 
 __all__ = (
     "AnchorLimits",
@@ -148,9 +161,19 @@ __all__ = (
     "AugmentedLink",
     "AxisReceiver",
     "Boundary",
+    "BuildHole",
+    "BuildHoleEnd",
+    "BuildLink",
+    "BuildPosture",
+    "BuildSheet",
+    "BuildSpring",
+    "CableRealisation",
     "Candidate",
     "Catalogue",
+    "CatalogueChoice",
     "CatalogueCreate",
+    "CatalogueOption",
+    "CataloguePick",
     "CataloguePublic",
     "CataloguesPage",
     "CatalogueSpring",
@@ -260,6 +283,8 @@ __all__ = (
     "SolverInfoResultSchema",
     "SolversPage",
     "SphericalAttachment",
+    "SphericalBuildSheet",
+    "SphericalBuildSpring",
     "SphericalChainProblem",
     "SphericalChainResult",
     "SphericalCompositionProblem",
@@ -282,4 +307,5 @@ __all__ = (
     "Vec2",
     "Verification",
     "Workspace",
+    "ZeroFreeLength",
 )

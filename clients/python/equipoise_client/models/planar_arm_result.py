@@ -12,6 +12,7 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.build_sheet import BuildSheet
   from ..models.design_warning import DesignWarning
   from ..models.planar_search import PlanarSearch
   from ..models.planar_spring import PlanarSpring
@@ -31,6 +32,8 @@ class PlanarArmResult:
 
         Attributes:
             feasible (bool): True when the design meets the request.
+            build (BuildSheet | None | Unset): Holes to drill (link-local and world mm at a stated posture), spring length
+                and force ranges, zero-free-length realisations.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             configuration (list[list[int]] | Unset): Lambda, n x n.
@@ -50,6 +53,7 @@ class PlanarArmResult:
      """
 
     feasible: bool
+    build: BuildSheet | None | Unset = UNSET
     code: None | str | Unset = UNSET
     configuration: list[list[int]] | Unset = UNSET
     energy: float | None | Unset = UNSET
@@ -70,11 +74,20 @@ class PlanarArmResult:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.build_sheet import BuildSheet # noqa: PLC0415
         from ..models.design_warning import DesignWarning # noqa: PLC0415
         from ..models.planar_search import PlanarSearch # noqa: PLC0415
         from ..models.planar_spring import PlanarSpring # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
         feasible = self.feasible
+
+        build: dict[str, Any] | None | Unset
+        if isinstance(self.build, Unset):
+            build = UNSET
+        elif isinstance(self.build, BuildSheet):
+            build = self.build.to_dict()
+        else:
+            build = self.build
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -181,6 +194,8 @@ class PlanarArmResult:
         field_dict.update({
             "feasible": feasible,
         })
+        if build is not UNSET:
+            field_dict["build"] = build
         if code is not UNSET:
             field_dict["code"] = code
         if configuration is not UNSET:
@@ -216,12 +231,33 @@ class PlanarArmResult:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.build_sheet import BuildSheet # noqa: PLC0415
         from ..models.design_warning import DesignWarning # noqa: PLC0415
         from ..models.planar_search import PlanarSearch # noqa: PLC0415
         from ..models.planar_spring import PlanarSpring # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
         d = dict(src_dict)
         feasible = d.pop("feasible")
+
+        def _parse_build(data: object) -> BuildSheet | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                build_type_0 = BuildSheet.from_dict(data)
+
+
+
+                return build_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BuildSheet | None | Unset, data)
+
+        build = _parse_build(d.pop("build", UNSET))
+
 
         def _parse_code(data: object) -> None | str | Unset:
             if data is None:
@@ -382,6 +418,7 @@ class PlanarArmResult:
 
         planar_arm_result = cls(
             feasible=feasible,
+            build=build,
             code=code,
             configuration=configuration,
             energy=energy,

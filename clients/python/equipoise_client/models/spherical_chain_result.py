@@ -13,6 +13,7 @@ from typing import cast
 
 if TYPE_CHECKING:
   from ..models.design_warning import DesignWarning
+  from ..models.spherical_build_sheet import SphericalBuildSheet
   from ..models.spherical_link_report import SphericalLinkReport
   from ..models.spherical_spring import SphericalSpring
   from ..models.verification import Verification
@@ -31,6 +32,8 @@ class SphericalChainResult:
 
         Attributes:
             feasible (bool): True when the design meets the request.
+            build (None | SphericalBuildSheet | Unset): Each spring's ends in mm (link frame, and the base frame at a stated
+                posture), length and force ranges, and how to make it real.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             energy (float | Unset): Constant total potential energy [J]. Default: 0.0.
@@ -47,6 +50,7 @@ class SphericalChainResult:
      """
 
     feasible: bool
+    build: None | SphericalBuildSheet | Unset = UNSET
     code: None | str | Unset = UNSET
     energy: float | Unset = 0.0
     link_energies: list[float] | Unset = UNSET
@@ -65,10 +69,19 @@ class SphericalChainResult:
 
     def to_dict(self) -> dict[str, Any]:
         from ..models.design_warning import DesignWarning # noqa: PLC0415
+        from ..models.spherical_build_sheet import SphericalBuildSheet # noqa: PLC0415
         from ..models.spherical_link_report import SphericalLinkReport # noqa: PLC0415
         from ..models.spherical_spring import SphericalSpring # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
         feasible = self.feasible
+
+        build: dict[str, Any] | None | Unset
+        if isinstance(self.build, Unset):
+            build = UNSET
+        elif isinstance(self.build, SphericalBuildSheet):
+            build = self.build.to_dict()
+        else:
+            build = self.build
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -141,6 +154,8 @@ class SphericalChainResult:
         field_dict.update({
             "feasible": feasible,
         })
+        if build is not UNSET:
+            field_dict["build"] = build
         if code is not UNSET:
             field_dict["code"] = code
         if energy is not UNSET:
@@ -171,11 +186,32 @@ class SphericalChainResult:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.design_warning import DesignWarning # noqa: PLC0415
+        from ..models.spherical_build_sheet import SphericalBuildSheet # noqa: PLC0415
         from ..models.spherical_link_report import SphericalLinkReport # noqa: PLC0415
         from ..models.spherical_spring import SphericalSpring # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
         d = dict(src_dict)
         feasible = d.pop("feasible")
+
+        def _parse_build(data: object) -> None | SphericalBuildSheet | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                build_type_0 = SphericalBuildSheet.from_dict(data)
+
+
+
+                return build_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SphericalBuildSheet | Unset, data)
+
+        build = _parse_build(d.pop("build", UNSET))
+
 
         def _parse_code(data: object) -> None | str | Unset:
             if data is None:
@@ -267,6 +303,7 @@ class SphericalChainResult:
 
         spherical_chain_result = cls(
             feasible=feasible,
+            build=build,
             code=code,
             energy=energy,
             link_energies=link_energies,

@@ -14,6 +14,7 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
+  from ..models.catalogue import Catalogue
   from ..models.fit_link import FitLink
   from ..models.fit_planar_arm import FitPlanarArm
   from ..models.fit_spherical_chain import FitSphericalChain
@@ -38,9 +39,15 @@ class SpringFitProblem:
             springs (list[FitSpring]): The springs (1 to 12).
             type_ (Literal['spring_fit']):
             workspace (Workspace): The postures the springs must balance: a grid or quasi-random samples of joint ranges.
+            catalogue (Catalogue | None | Unset): Pick each spring from this catalogue (as pulley_design's: a shipped name
+                such as 'arm_example', CSV with units in the header, inline rows, or a stored catalogue's name): the springs are
+                first fitted within their bounds, then, with the attachments fixed, a part and a count per spring are chosen by
+                a mixed-integer program, then the attachments are refined around the chosen parts.
             gravity (float | Unset): Magnitude of gravity [m/s^2]; it points along -y or -z. Default: 9.81.
+            max_springs_in_parallel (int | Unset): Identical parts that may act together as one spring [-], 1-8. Default: 3.
             objective (SpringFitProblemObjective | Unset): Worst residual joint torque, its RMS, or total stiffness under
                 `residual_bound`. Default: SpringFitProblemObjective.MINIMAX.
+            refine (bool | Unset): Move the attachments around the chosen parts (outer search). Default: True.
             residual_bound (float | None | Unset): Largest residual joint torque [N m] (min_stiffness).
             search (SearchOptions | Unset): The outer search over attachment points (scipy Powell) around the linear
                 program.
@@ -54,8 +61,11 @@ class SpringFitProblem:
     springs: list[FitSpring]
     type_: Literal['spring_fit']
     workspace: Workspace
+    catalogue: Catalogue | None | Unset = UNSET
     gravity: float | Unset = 9.81
+    max_springs_in_parallel: int | Unset = 3
     objective: SpringFitProblemObjective | Unset = SpringFitProblemObjective.MINIMAX
+    refine: bool | Unset = True
     residual_bound: float | None | Unset = UNSET
     search: SearchOptions | Unset = UNSET
     selection_weight: float | Unset = 0.001
@@ -66,6 +76,7 @@ class SpringFitProblem:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.catalogue import Catalogue # noqa: PLC0415
         from ..models.fit_link import FitLink # noqa: PLC0415
         from ..models.fit_planar_arm import FitPlanarArm # noqa: PLC0415
         from ..models.fit_spherical_chain import FitSphericalChain # noqa: PLC0415
@@ -92,12 +103,24 @@ class SpringFitProblem:
 
         workspace = self.workspace.to_dict()
 
+        catalogue: dict[str, Any] | None | Unset
+        if isinstance(self.catalogue, Unset):
+            catalogue = UNSET
+        elif isinstance(self.catalogue, Catalogue):
+            catalogue = self.catalogue.to_dict()
+        else:
+            catalogue = self.catalogue
+
         gravity = self.gravity
+
+        max_springs_in_parallel = self.max_springs_in_parallel
 
         objective: str | Unset = UNSET
         if not isinstance(self.objective, Unset):
             objective = self.objective.value
 
+
+        refine = self.refine
 
         residual_bound: float | None | Unset
         if isinstance(self.residual_bound, Unset):
@@ -122,10 +145,16 @@ class SpringFitProblem:
             "type": type_,
             "workspace": workspace,
         })
+        if catalogue is not UNSET:
+            field_dict["catalogue"] = catalogue
         if gravity is not UNSET:
             field_dict["gravity"] = gravity
+        if max_springs_in_parallel is not UNSET:
+            field_dict["max_springs_in_parallel"] = max_springs_in_parallel
         if objective is not UNSET:
             field_dict["objective"] = objective
+        if refine is not UNSET:
+            field_dict["refine"] = refine
         if residual_bound is not UNSET:
             field_dict["residual_bound"] = residual_bound
         if search is not UNSET:
@@ -141,6 +170,7 @@ class SpringFitProblem:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.catalogue import Catalogue # noqa: PLC0415
         from ..models.fit_link import FitLink # noqa: PLC0415
         from ..models.fit_planar_arm import FitPlanarArm # noqa: PLC0415
         from ..models.fit_spherical_chain import FitSphericalChain # noqa: PLC0415
@@ -199,7 +229,29 @@ class SpringFitProblem:
 
 
 
+        def _parse_catalogue(data: object) -> Catalogue | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                catalogue_type_0 = Catalogue.from_dict(data)
+
+
+
+                return catalogue_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(Catalogue | None | Unset, data)
+
+        catalogue = _parse_catalogue(d.pop("catalogue", UNSET))
+
+
         gravity = d.pop("gravity", UNSET)
+
+        max_springs_in_parallel = d.pop("max_springs_in_parallel", UNSET)
 
         _objective = d.pop("objective", UNSET)
         objective: SpringFitProblemObjective | Unset
@@ -210,6 +262,8 @@ class SpringFitProblem:
 
 
 
+
+        refine = d.pop("refine", UNSET)
 
         def _parse_residual_bound(data: object) -> float | None | Unset:
             if data is None:
@@ -240,8 +294,11 @@ class SpringFitProblem:
             springs=springs,
             type_=type_,
             workspace=workspace,
+            catalogue=catalogue,
             gravity=gravity,
+            max_springs_in_parallel=max_springs_in_parallel,
             objective=objective,
+            refine=refine,
             residual_bound=residual_bound,
             search=search,
             selection_weight=selection_weight,

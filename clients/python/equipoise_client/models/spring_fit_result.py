@@ -12,6 +12,8 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.build_sheet import BuildSheet
+  from ..models.catalogue_choice import CatalogueChoice
   from ..models.design_warning import DesignWarning
   from ..models.fitted_spring import FittedSpring
   from ..models.residual_stats import ResidualStats
@@ -43,6 +45,10 @@ class SpringFitResult:
             solver_status (str): cvxpy's status of the final linear program.
             springs (list[FittedSpring]):
             start (None | ResidualStats): Real springs at the start attachments, before the outer search (check set).
+            build (BuildSheet | None | Unset): Planar arms: holes to drill (link-local and world mm at the workspace's
+                middle posture), spring length and force ranges.
+            catalogue (CatalogueChoice | None | Unset): The parts chosen from the request's catalogue, the residual they
+                leave, and why the nearest rejected parts fail.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             path (None | TorquePath | Unset):
@@ -64,6 +70,8 @@ class SpringFitResult:
     solver_status: str
     springs: list[FittedSpring]
     start: None | ResidualStats
+    build: BuildSheet | None | Unset = UNSET
+    catalogue: CatalogueChoice | None | Unset = UNSET
     code: None | str | Unset = UNSET
     path: None | TorquePath | Unset = UNSET
     reason: None | str | Unset = UNSET
@@ -76,6 +84,8 @@ class SpringFitResult:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.build_sheet import BuildSheet # noqa: PLC0415
+        from ..models.catalogue_choice import CatalogueChoice # noqa: PLC0415
         from ..models.design_warning import DesignWarning # noqa: PLC0415
         from ..models.fitted_spring import FittedSpring # noqa: PLC0415
         from ..models.residual_stats import ResidualStats # noqa: PLC0415
@@ -125,6 +135,22 @@ class SpringFitResult:
             start = self.start.to_dict()
         else:
             start = self.start
+
+        build: dict[str, Any] | None | Unset
+        if isinstance(self.build, Unset):
+            build = UNSET
+        elif isinstance(self.build, BuildSheet):
+            build = self.build.to_dict()
+        else:
+            build = self.build
+
+        catalogue: dict[str, Any] | None | Unset
+        if isinstance(self.catalogue, Unset):
+            catalogue = UNSET
+        elif isinstance(self.catalogue, CatalogueChoice):
+            catalogue = self.catalogue.to_dict()
+        else:
+            catalogue = self.catalogue
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -181,6 +207,10 @@ class SpringFitResult:
             "springs": springs,
             "start": start,
         })
+        if build is not UNSET:
+            field_dict["build"] = build
+        if catalogue is not UNSET:
+            field_dict["catalogue"] = catalogue
         if code is not UNSET:
             field_dict["code"] = code
         if path is not UNSET:
@@ -200,6 +230,8 @@ class SpringFitResult:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.build_sheet import BuildSheet # noqa: PLC0415
+        from ..models.catalogue_choice import CatalogueChoice # noqa: PLC0415
         from ..models.design_warning import DesignWarning # noqa: PLC0415
         from ..models.fitted_spring import FittedSpring # noqa: PLC0415
         from ..models.residual_stats import ResidualStats # noqa: PLC0415
@@ -310,6 +342,46 @@ class SpringFitResult:
         start = _parse_start(d.pop("start"))
 
 
+        def _parse_build(data: object) -> BuildSheet | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                build_type_0 = BuildSheet.from_dict(data)
+
+
+
+                return build_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(BuildSheet | None | Unset, data)
+
+        build = _parse_build(d.pop("build", UNSET))
+
+
+        def _parse_catalogue(data: object) -> CatalogueChoice | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                catalogue_type_0 = CatalogueChoice.from_dict(data)
+
+
+
+                return catalogue_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(CatalogueChoice | None | Unset, data)
+
+        catalogue = _parse_catalogue(d.pop("catalogue", UNSET))
+
+
         def _parse_code(data: object) -> None | str | Unset:
             if data is None:
                 return data
@@ -396,6 +468,8 @@ class SpringFitResult:
             solver_status=solver_status,
             springs=springs,
             start=start,
+            build=build,
+            catalogue=catalogue,
             code=code,
             path=path,
             reason=reason,

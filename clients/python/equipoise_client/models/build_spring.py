@@ -1,0 +1,197 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, TypeVar, BinaryIO, TextIO, TYPE_CHECKING, Generator
+
+from attrs import define as _attrs_define
+from attrs import field as _attrs_field
+
+from ..types import UNSET, Unset
+
+from ..types import UNSET, Unset
+from typing import cast
+
+if TYPE_CHECKING:
+  from ..models.zero_free_length import ZeroFreeLength
+
+
+
+
+
+T = TypeVar("T", bound="BuildSpring")
+
+
+
+@_attrs_define
+class BuildSpring:
+    """ One spring's numbers for the builder.
+
+        Attributes:
+            between (list[int]):
+            force (list[float]): [min, max] force over the workspace [N].
+            free_length_mm (float): L0 [mm] (0 for zero free length).
+            initial_tension (float): F0 [N].
+            length_mm (list[float]): [min, max] length over the workspace [mm].
+            rate (float): k [N/m].
+            spring (int): 0-based index in the result's springs.
+            count (int | None | Unset): Identical parts in parallel.
+            part_number (None | str | Unset): Catalogue part, when chosen.
+            zero_free_length (None | Unset | ZeroFreeLength): For a zero-free-length spring: how to realise it.
+     """
+
+    between: list[int]
+    force: list[float]
+    free_length_mm: float
+    initial_tension: float
+    length_mm: list[float]
+    rate: float
+    spring: int
+    count: int | None | Unset = UNSET
+    part_number: None | str | Unset = UNSET
+    zero_free_length: None | Unset | ZeroFreeLength = UNSET
+
+
+
+
+
+    def to_dict(self) -> dict[str, Any]:
+        from ..models.zero_free_length import ZeroFreeLength # noqa: PLC0415
+        between = self.between
+
+
+
+        force = self.force
+
+
+
+        free_length_mm = self.free_length_mm
+
+        initial_tension = self.initial_tension
+
+        length_mm = self.length_mm
+
+
+
+        rate = self.rate
+
+        spring = self.spring
+
+        count: int | None | Unset
+        if isinstance(self.count, Unset):
+            count = UNSET
+        else:
+            count = self.count
+
+        part_number: None | str | Unset
+        if isinstance(self.part_number, Unset):
+            part_number = UNSET
+        else:
+            part_number = self.part_number
+
+        zero_free_length: dict[str, Any] | None | Unset
+        if isinstance(self.zero_free_length, Unset):
+            zero_free_length = UNSET
+        elif isinstance(self.zero_free_length, ZeroFreeLength):
+            zero_free_length = self.zero_free_length.to_dict()
+        else:
+            zero_free_length = self.zero_free_length
+
+
+        field_dict: dict[str, Any] = {}
+
+        field_dict.update({
+            "between": between,
+            "force": force,
+            "free_length_mm": free_length_mm,
+            "initial_tension": initial_tension,
+            "length_mm": length_mm,
+            "rate": rate,
+            "spring": spring,
+        })
+        if count is not UNSET:
+            field_dict["count"] = count
+        if part_number is not UNSET:
+            field_dict["part_number"] = part_number
+        if zero_free_length is not UNSET:
+            field_dict["zero_free_length"] = zero_free_length
+
+        return field_dict
+
+
+
+    @classmethod
+    def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.zero_free_length import ZeroFreeLength # noqa: PLC0415
+        d = dict(src_dict)
+        between = cast(list[int], d.pop("between"))
+
+
+        force = cast(list[float], d.pop("force"))
+
+
+        free_length_mm = d.pop("free_length_mm")
+
+        initial_tension = d.pop("initial_tension")
+
+        length_mm = cast(list[float], d.pop("length_mm"))
+
+
+        rate = d.pop("rate")
+
+        spring = d.pop("spring")
+
+        def _parse_count(data: object) -> int | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(int | None | Unset, data)
+
+        count = _parse_count(d.pop("count", UNSET))
+
+
+        def _parse_part_number(data: object) -> None | str | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(None | str | Unset, data)
+
+        part_number = _parse_part_number(d.pop("part_number", UNSET))
+
+
+        def _parse_zero_free_length(data: object) -> None | Unset | ZeroFreeLength:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                zero_free_length_type_0 = ZeroFreeLength.from_dict(data)
+
+
+
+                return zero_free_length_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | Unset | ZeroFreeLength, data)
+
+        zero_free_length = _parse_zero_free_length(d.pop("zero_free_length", UNSET))
+
+
+        build_spring = cls(
+            between=between,
+            force=force,
+            free_length_mm=free_length_mm,
+            initial_tension=initial_tension,
+            length_mm=length_mm,
+            rate=rate,
+            spring=spring,
+            count=count,
+            part_number=part_number,
+            zero_free_length=zero_free_length,
+        )
+
+        return build_spring
+
