@@ -46,6 +46,8 @@ class PulleyDesignProblem:
             approximation_points (int | Unset): Support-function grid of the approximation. Default: 200.
             cable_thickness (float | Unset): Cable or belt thickness [m]; the surface is offset by half. Default: 0.0.
             catalogue (Catalogue | None | Unset):
+            exclude_examples (bool | Unset): Leave out the catalogue's invented springs (``example: true``): choose only
+                among real parts. Default: False.
             gravity (float | Unset): Magnitude of gravity [m/s^2]; it points along -y or -z. Default: 9.81.
             hub_radius (float | Unset): Smallest usable moment arm (hub, shaft, cable clearance) [m]. Default: 0.0.
             max_radius (float | None | Unset): Largest pulley (pitch) radius allowed [m]; null: no limit.
@@ -78,6 +80,7 @@ class PulleyDesignProblem:
     approximation_points: int | Unset = 200
     cable_thickness: float | Unset = 0.0
     catalogue: Catalogue | None | Unset = UNSET
+    exclude_examples: bool | Unset = False
     gravity: float | Unset = 9.81
     hub_radius: float | Unset = 0.0
     max_radius: float | None | Unset = UNSET
@@ -134,6 +137,8 @@ class PulleyDesignProblem:
             catalogue = self.catalogue.to_dict()
         else:
             catalogue = self.catalogue
+
+        exclude_examples = self.exclude_examples
 
         gravity = self.gravity
 
@@ -228,6 +233,8 @@ class PulleyDesignProblem:
             field_dict["cable_thickness"] = cable_thickness
         if catalogue is not UNSET:
             field_dict["catalogue"] = catalogue
+        if exclude_examples is not UNSET:
+            field_dict["exclude_examples"] = exclude_examples
         if gravity is not UNSET:
             field_dict["gravity"] = gravity
         if hub_radius is not UNSET:
@@ -345,6 +352,8 @@ class PulleyDesignProblem:
 
         catalogue = _parse_catalogue(d.pop("catalogue", UNSET))
 
+
+        exclude_examples = d.pop("exclude_examples", UNSET)
 
         gravity = d.pop("gravity", UNSET)
 
@@ -484,6 +493,7 @@ class PulleyDesignProblem:
             approximation_points=approximation_points,
             cable_thickness=cable_thickness,
             catalogue=catalogue,
+            exclude_examples=exclude_examples,
             gravity=gravity,
             hub_radius=hub_radius,
             max_radius=max_radius,

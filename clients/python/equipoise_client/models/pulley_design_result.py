@@ -48,6 +48,8 @@ class PulleyDesignResult:
                 null when the design is feasible and clean.
             design (None | PulleyResult | Unset): The best design, verified.
             design_problem (None | PulleyProblem | Unset): The `pulley` request that reproduces the design.
+            example_choice (bool | Unset): True when the chosen catalogue spring is an invented example, not a part that can
+                be bought (a warning `example_part` says so too; `exclude_examples` avoids it). Default: False.
             min_moment_arm (float | None | Unset): [m]
             notes (list[str] | Unset): Assumptions and warnings.
             objective_unit (None | str | Unset): Unit of objective_value.
@@ -74,6 +76,7 @@ class PulleyDesignResult:
     code: None | str | Unset = UNSET
     design: None | PulleyResult | Unset = UNSET
     design_problem: None | PulleyProblem | Unset = UNSET
+    example_choice: bool | Unset = False
     min_moment_arm: float | None | Unset = UNSET
     notes: list[str] | Unset = UNSET
     objective_unit: None | str | Unset = UNSET
@@ -156,6 +159,8 @@ class PulleyDesignResult:
             design_problem = self.design_problem.to_dict()
         else:
             design_problem = self.design_problem
+
+        example_choice = self.example_choice
 
         min_moment_arm: float | None | Unset
         if isinstance(self.min_moment_arm, Unset):
@@ -269,6 +274,8 @@ class PulleyDesignResult:
             field_dict["design"] = design
         if design_problem is not UNSET:
             field_dict["design_problem"] = design_problem
+        if example_choice is not UNSET:
+            field_dict["example_choice"] = example_choice
         if min_moment_arm is not UNSET:
             field_dict["min_moment_arm"] = min_moment_arm
         if notes is not UNSET:
@@ -420,6 +427,8 @@ class PulleyDesignResult:
 
         design_problem = _parse_design_problem(d.pop("design_problem", UNSET))
 
+
+        example_choice = d.pop("example_choice", UNSET)
 
         def _parse_min_moment_arm(data: object) -> float | None | Unset:
             if data is None:
@@ -580,6 +589,7 @@ class PulleyDesignResult:
             code=code,
             design=design,
             design_problem=design_problem,
+            example_choice=example_choice,
             min_moment_arm=min_moment_arm,
             notes=notes,
             objective_unit=objective_unit,
