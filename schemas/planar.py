@@ -28,6 +28,7 @@ from schemas.common import (
     PositiveMass,
     PositiveRate,
     ResultBase,
+    field_error,
 )
 
 MAX_LINKS = 10
@@ -75,10 +76,14 @@ class PlanarLink(Model):
 
 
 class PlanarSpringSpec(Model):
-    """A spring of a given rate between two links; attachments are solved unless given."""
+    """A spring between two links: its rate given (fixed) or chosen; attachments solved unless given."""
 
     between: Pair
-    rate: PositiveRate
+    rate: PositiveRate | None = Field(
+        default=None,
+        description="k_j [N/m], fixed when given; omitted: chosen within `limits` "
+        "(rate_min..rate_max) together with the attachments.",
+    )
     a: NonNegativeLength | None = Field(
         default=None, description="a_j [m]: give all four of a, alpha_deg, b, beta_deg to check."
     )
@@ -98,6 +103,10 @@ class PlanarSpringSpec(Model):
         given = [x is not None for x in (self.a, self.alpha_deg, self.b, self.beta_deg)]
         if any(given) and not all(given):
             raise ValueError("give all of a, alpha_deg, b, beta_deg or none of them")
+        if all(given) and self.rate is None:
+            raise field_error(("rate",), "rate_required",
+                              "a spring whose attachments are given needs its rate", None,
+                              title="PlanarSpringSpec")
         return self
 
     @property
@@ -106,12 +115,109 @@ class PlanarSpringSpec(Model):
         return self.a is not None
 
 
+
+DEFAULT_BRACKET = 0.05
+"""Largest lateral offset of an attachment from its link's line by default [m]: a bracket
+a few centimetres wide, what a clamp or an eye bolt on a tube reaches."""
+
+DEFAULT_BEHIND_JOINT = 0.5
+"""Default tail of a link behind its proximal joint, a fraction of its length. Strictly
+between the joints, every term of an off-diagonal block (u, v), u >= 2, of Lin's eq. (17)
+has the same sign except the lateral k Im(A) Im(B) (solvers/planar/limits.py), so arms of
+three or more moving links have no balancing design there beyond bracket-sized offsets; a
+counter-lever of half the link (Table III itself puts b 0.71 r behind J34) makes them
+balance with peak forces about twice the weight (tests/solvers/planar/test_bounded.py)."""
+
+DEFAULT_RATE_MIN = 50.0
+"""Softest rate chosen by default [N/m]: an eighth of the softest shipped catalogue spring
+(EX-6-40, 0.40 N/mm); small-wire extension springs go down to about this."""
+
+DEFAULT_RATE_MAX = 50_000.0
+"""Stiffest rate chosen by default [N/m]: about twenty of the stiffest shipped catalogue
+spring (EX-16-100, 2.40 N/mm) in parallel, or one heavy-wire extension spring."""
+
+
+class AttachmentRegion(Model):
+    """Where springs may attach on one link, a rectangle in the link's frame [m].
+
+    The frame: origin at the link's proximal joint J(u-1,u) (the ground: J12), x along
+    q_u, y to its left, as ``point_on_u`` and ``point_on_v`` of the result.
+    """
+
+    link: LinkIndex
+    along: list[Annotated[float, Field(ge=-1e3, le=1e3)]] = Field(
+        min_length=2, max_length=2, description="[min, max] along q_u [m]."
+    )
+    across: list[Annotated[float, Field(ge=-1e3, le=1e3)]] = Field(
+        min_length=2, max_length=2, description="[min, max] across q_u, to its left [m]."
+    )
+
+    @model_validator(mode="after")
+    def _ordered(self) -> AttachmentRegion:
+        for name in ("along", "across"):
+            lo, hi = getattr(self, name)
+            if lo > hi:
+                raise field_error((name,), "region_order", f"{name} must be [min, max]",
+                                  [lo, hi], title="AttachmentRegion")
+        return self
+
+
+class PlanarLimits(Model):
+    """What a buildable design must respect; the defaults mean "buildable".
+
+    Default regions: on each moving link, from ``behind_joint`` of its length behind its
+    proximal joint (a counter-lever) to its distal joint, at most ``bracket`` off its line; on the ground, within ``ground_reach`` (default: the longest link) of J12 along
+    and across q_1. ``regions`` replaces the default of the links it names.
+    """
+
+    regions: list[AttachmentRegion] = Field(
+        default_factory=list, max_length=MAX_LINKS, description="Per-link regions (override)."
+    )
+    bracket: NonNegativeLength = Field(
+        default=DEFAULT_BRACKET, description="Default lateral offset allowed on a link [m]."
+    )
+    behind_joint: float = Field(
+        default=DEFAULT_BEHIND_JOINT, ge=0, le=10,
+        description="Default tail behind a link's proximal joint, a fraction of its length.",
+    )
+    ground_reach: PositiveLength | None = Field(
+        default=None, description="Default ground region half-width [m]; default: longest link."
+    )
+    rate_min: PositiveRate = Field(default=DEFAULT_RATE_MIN, description="Softest rate [N/m].")
+    rate_max: PositiveRate = Field(default=DEFAULT_RATE_MAX, description="Stiffest rate [N/m].")
+    force_max: float | None = Field(
+        default=None, gt=0, le=1e9, description="Largest spring force over the workspace [N]."
+    )
+    length_min: NonNegativeLength | None = Field(
+        default=None, description="Shortest spring length over the workspace [m]."
+    )
+    objective: Literal["max_force", "energy", "springs"] = Field(
+        default="max_force",
+        description="What the chosen rates minimize: the largest spring force, the stored "
+        "(pretensile, eq. 31) energy, or (search) the spring count, then the largest force.",
+    )
+
+    @model_validator(mode="after")
+    def _rates(self) -> PlanarLimits:
+        if self.rate_min > self.rate_max:
+            raise field_error(("rate_max",), "rate_range", "rate_max must be >= rate_min",
+                              self.rate_max, title="PlanarLimits")
+        seen = [r.link for r in self.regions]
+        if len(seen) != len(set(seen)):
+            raise field_error(("regions",), "region_twice", "one region per link", seen,
+                              title="PlanarLimits")
+        return self
+
+
 class PlanarArmProblem(Model):
     """A planar serial arm and its springs: solve the attachments, or search the arrangements.
 
-    Three uses: ``springs`` (rates, optionally attachments to check); ``configuration``
-    (a 0/1 matrix) with one ``rate``; or only ``rate``: the verified search over
-    arrangements (the contract's ``search`` block).
+    Three uses: ``springs`` (optionally attachments to check); ``configuration`` (a 0/1
+    matrix); or neither: the verified search over arrangements (the contract's ``search``
+    block). A rate the request states is fixed (the paper's problem, with attachments
+    anywhere within ``attachment_limit``, default 50 reaches); rates it leaves out are
+    chosen within ``limits`` together with attachments inside the limits' regions. Stating
+    ``limits`` bounds fixed-rate solves by the regions too.
     """
 
     type: Literal["planar_arm"]
@@ -133,10 +239,19 @@ class PlanarArmProblem(Model):
     rate: PositiveRate | None = Field(
         default=None,
         validate_default=True,
-        description="One rate for all springs [N/m] (configuration or search).",
+        description="One fixed rate for all springs [N/m] (configuration or search); "
+        "omitted: each spring's rate is chosen within `limits`.",
     )
     attachment_limit: PositiveLength | None = Field(
-        default=None, description="Largest a and b accepted [m]; none by default."
+        default=None,
+        description="Fixed-rate solves: largest a and b accepted [m]; default 50 times the "
+        "arm's reach (the sum of the link lengths).",
+    )
+    limits: PlanarLimits | None = Field(
+        default=None,
+        validate_default=True,
+        description="Buildable limits (regions, rate range, force, length, objective); "
+        "default PlanarLimits() wherever a rate is chosen.",
     )
     samples: int = Field(
         default=2000, ge=1000, le=100_000, description="Random postures verified (1000..100000)."
@@ -213,17 +328,42 @@ class PlanarArmProblem(Model):
             raise ValueError("has no spring")
         return m
 
+    @property
+    def rates_chosen(self) -> bool:
+        """True when some spring's rate is left to the solver."""
+        if self.springs is not None:
+            return any(s.rate is None for s in self.springs)
+        return self.rate is None
+
+    @property
+    def bounded(self) -> bool:
+        """True when the limits' regions bound the attachments (rates chosen, or limits given)."""
+        return self.rates_chosen or self.limits is not None
+
+    @property
+    def limits_or_default(self) -> PlanarLimits:
+        """The stated limits, or the buildable defaults."""
+        return self.limits if self.limits is not None else PlanarLimits()
+
     @field_validator("rate")
     @classmethod
     def _rate(cls, v: float | None, info: ValidationInfo) -> float | None:
-        if v is None and info.data.get("springs") is None:
-            raise ValueError("rate is required without springs")
         links = info.data.get("links")
         searching = info.data.get("springs") is None and info.data.get("configuration") is None
         if searching and links is not None and len(links) + 1 > SEARCH_UP_TO:
             raise ValueError(
                 f"the verified search (no springs, no configuration) takes n <= {SEARCH_UP_TO}"
             )
+        return v
+
+    @field_validator("limits")
+    @classmethod
+    def _limits(cls, v: PlanarLimits | None, info: ValidationInfo) -> PlanarLimits | None:
+        links = info.data.get("links")
+        if v is not None and links is not None:
+            for r in v.regions:
+                if r.link > len(links) + 1:
+                    raise ValueError(f"region of link {r.link}: n = {len(links) + 1}")
         return v
 
     @field_validator("posture_deg")
@@ -285,6 +425,17 @@ class PlanarCountTried(Model):
     verified: int = Field(description="Of them, how many balance this arm and verify.")
 
 
+class PlanarLimitExceeded(Model):
+    """How far the nearest design leaves one limit."""
+
+    limit: str = Field(description="`region`, `rate_min`, `rate_max`, `force_max`, `length_min`.")
+    spring: list[int] = Field(description="[u, v] of the spring.")
+    link: int | None = Field(default=None, description="The link whose region is left.")
+    value: float = Field(description="The design's value (m, N/m or N).")
+    bound: float = Field(description="The limit it passes.")
+    excess: float = Field(description="How far beyond, in the value's unit (> 0).")
+
+
 class PlanarArmResult(ResultBase):
     """Solved springs, the stiffness block matrix's diagonal, the constant energy."""
 
@@ -305,6 +456,14 @@ class PlanarArmResult(ResultBase):
     pretensile_energy: float | None = Field(default=None, description="Sum of eq. (31) [J].")
     free_parameters: int | None = Field(
         default=None, description="Dimension of the solution set at the design returned."
+    )
+    objective: float | None = Field(
+        default=None, description="The limits' objective at this design (N or J), when rates "
+        "were chosen."
+    )
+    exceeded: list[PlanarLimitExceeded] = Field(
+        default_factory=list,
+        description="When infeasible: how far the nearest balancing design leaves each limit.",
     )
     search: PlanarSearch | None = None
 

@@ -60,7 +60,10 @@ class Arm:
     def gravity_scale(self) -> float:
         """Largest gravity torque about J12, arm stretched horizontally [N m] (> 0)."""
         reach = np.cumsum(self.r) - self.r + np.hypot(self.s, self.e)  # |J12 -> com_u| bound
-        return float(self.g * np.sum(self.m[2:] * reach[2:]))
+        scale = float(self.g * np.sum(self.m[2:] * reach[2:]))
+        # Zero only for one link with its centre of mass on J12 (no torque at all): then the
+        # weight times the link's length keeps residuals finite.
+        return scale if scale > 0 else float(self.g * np.sum(self.m[2:] * self.r[2:]))
 
 
 def robustness(pairs: Pairs) -> int:

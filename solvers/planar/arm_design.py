@@ -13,6 +13,8 @@ from schemas.planar import PlanarArmProblem, PlanarArmResult
 from solvers.planar.arm import Arm, pairs_of
 from solvers.planar.arrangement import check_given, solve_arrangement
 from solvers.planar.build_sheet import planar_build
+from solvers.planar.report import no_spring_needed
+from solvers.planar.stiffness import gravity_blocks
 from solvers.planar.topology import conditions
 from solvers.planar.verified_search import search
 from solvers.progress import Progress, no_progress
@@ -22,11 +24,11 @@ def solve_requested(arm: Arm, problem: PlanarArmProblem) -> PlanarArmResult:
     """Solve the attachments of the springs or configuration the request gives."""
     if problem.springs is not None:
         pairs = tuple((s.between[0], s.between[1]) for s in problem.springs)
-        k = np.array([s.rate for s in problem.springs])
+        k = np.array([np.nan if s.rate is None else s.rate for s in problem.springs])
     else:
-        assert problem.configuration is not None and problem.rate is not None
+        assert problem.configuration is not None
         pairs = pairs_of(problem.configuration)
-        k = np.full(len(pairs), problem.rate)
+        k = np.full(len(pairs), np.nan if problem.rate is None else problem.rate)
     result, att = solve_arrangement(arm, problem, pairs, k)
     if att.code != "solved":
         # Say which counting condition the arrangement breaks, if any: a hint, not a proof.
@@ -72,7 +74,9 @@ def solve_planar_arm(
        Articulated Manipulators With Spring Suspension", IEEE T-RO 28(1), 2012.
     """
     arm = Arm.from_problem(problem)
-    if problem.springs is not None and problem.springs[0].attached:
+    if not np.any(np.abs(gravity_blocks(arm)) > 0):
+        result = no_spring_needed(arm, problem)
+    elif problem.springs is not None and problem.springs[0].attached:
         result = check_given(arm, problem)
     elif problem.springs is None and problem.configuration is None:
         result = search(arm, problem, progress=progress)

@@ -46,6 +46,13 @@ REASONS = {
     "out_of_bounds": "Every solution found puts an attachment beyond attachment_limit.",
     "not_balanced": "The independent check leaves joint torque above the tolerance.",
     "no_design": "No arrangement of the springs searched balances this arm.",
+    "limit_attachment": "No balancing design found has every attachment inside its link's "
+    "region; the nearest leaves it by `exceeded`.",
+    "limit_rate": "No balancing design found has every rate inside rate_min..rate_max.",
+    "limit_force": "No balancing design found keeps every spring force below force_max.",
+    "limit_length": "No balancing design found keeps every spring longer than length_min.",
+    "no_spring_needed": "Gravity exerts no torque on any joint: the arm is balanced without "
+    "springs.",
 }
 """Outcome code -> sentence. A ``planar_arm`` result's ``code`` is one of these keys
 (null when feasible; never ``solved``); its ``reason`` begins with the code."""

@@ -285,7 +285,9 @@ def levenberg_marquardt(
             x, f, cost = xn, fn, cn
             J = system.jacobian(x)
             H = J.T @ J
-            lam *= max(1 / 3, 1 - (2 * rho - 1) ** 3)
+            # rho is capped at 1 before the cube: a huge rho (stiff springs, tiny predicted
+            # decrease) raised OverflowError in Python floats, and gives 1/3 either way.
+            lam *= max(1 / 3, 1 - (2 * min(rho, 1.0) - 1) ** 3)
             nu = 2.0
         else:
             lam, nu = lam * nu, nu * 2

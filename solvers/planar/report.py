@@ -11,8 +11,9 @@ import numpy as np
 
 from schemas.planar import PlanarArmProblem, PlanarArmResult, PlanarSpring
 from solvers.planar.arm import Arm, Pairs, matrix, robustness
-from solvers.planar.attachments import Attachments
+from solvers.planar.attachments import REASONS, Attachments
 from solvers.planar.check import Springs, verify
+from solvers.planar.limits import length_range
 from solvers.planar.stiffness import (
     Complex,
     Real,
@@ -47,6 +48,9 @@ def report(
     check = verify(arm, springs, samples=problem.samples, seed=problem.seed,
                    tolerance=problem.tolerance)
     ver = check.verification.model_copy(update={"samples": problem.samples})
+    # The workspace extremes are exact (every joint turns fully), so between the samples
+    # no spring is shorter or longer than reported.
+    lmin, lmax = length_range(arm, pairs, A, B)
     out = []
     for j, (u, v) in enumerate(pairs):
         on_u = arm.r[u] + A[j] if u > 1 else A[j]
@@ -63,9 +67,9 @@ def report(
                 point_on_v=[float(B[j].real), float(B[j].imag)],
                 pretensile_energy=float(ped[j]),
                 length_stretched=float(abs(A[j]) + abs(B[j]) + span),
-                length_min=float(check.length_min[j]),
-                length_max=float(check.length_max[j]),
-                force_max=float(check.force_max[j]),
+                length_min=float(min(lmin[j], check.length_min[j])),
+                length_max=float(max(lmax[j], check.length_max[j])),
+                force_max=float(k[j] * max(lmax[j], check.length_max[j])),
             )
         )
     reason = None
@@ -100,4 +104,23 @@ def infeasible(arm: Arm, pairs: Pairs, why: Attachments) -> PlanarArmResult:
         reason=why.message,
         configuration=matrix(arm.n, pairs),
         robustness=robustness(pairs),
+    )
+
+
+def no_spring_needed(arm: Arm, problem: PlanarArmProblem) -> PlanarArmResult:
+    """The result for an arm gravity exerts no torque on: balanced with no spring, checked."""
+    check = verify(arm, Springs((), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
+                                np.zeros(0)), samples=problem.samples, seed=problem.seed,
+                   tolerance=problem.tolerance)
+    return PlanarArmResult(
+        feasible=check.verification.passed,
+        code="no_spring_needed",
+        reason=f"no_spring_needed: {REASONS['no_spring_needed']}",
+        verification=check.verification,
+        configuration=matrix(arm.n, ()),
+        robustness=0,
+        energy=float(check.energy_mean),
+        energy_sampled_mean=check.energy_mean,
+        pretensile_energy=0.0,
+        free_parameters=0,
     )

@@ -60,10 +60,14 @@ class _Findings:
     verified: list[PlanarArmResult] = field(default_factory=list)
     failing: list[PlanarFailure] = field(default_factory=list)
 
+    def rates(self, count: int) -> np.ndarray:
+        """The search's one rate for every spring, or NaN (chosen) when the request gives none."""
+        rate = self.problem.rate
+        return np.full(count, np.nan if rate is None else rate)
+
     def solve(self, pairs: Pairs, *, quick: bool) -> bool:
         """Solve and verify one arrangement; keep it if verified, or if the paper's, why not."""
-        assert self.problem.rate is not None
-        k = np.full(len(pairs), self.problem.rate)
+        k = self.rates(len(pairs))
         result, _ = solve_arrangement(self.arm, self.problem, pairs, k, quick=quick)
         if result.feasible:
             self.verified.append(result)
@@ -79,10 +83,10 @@ class _Findings:
         of unknowns reaching each block, blind to dependent equations) get the quick
         solve, 2 starts to a round instead of 8.
         """
-        assert self.problem.rate is not None
         here = 0
         for pairs in pool:
-            k = np.full(len(pairs), self.problem.rate)
+            k = self.rates(len(pairs))
+            k = np.where(np.isnan(k), 1.0, k)  # the structure test needs rates, not values
             quick = pairs not in self.paper and (
                 BalanceSystem.build(self.arm, pairs, k).deficiency() is not None
             )
@@ -133,7 +137,6 @@ def search(
     eq. 19): every arrangement of a count is solved and verified, until a count yields
     a verified design; then the paper-admissible matrices are solved too.
     """
-    assert problem.rate is not None
     n = arm.n
     Nstar = minimum_springs(n)  # eq. (19)
     npairs = n * (n - 1) // 2

@@ -1,0 +1,323 @@
+r"""Rates chosen with the attachments, inside the limits (Lin 2012, eqs. 15 and 17, bounded).
+
+With the rates unknown too, block (u, v) of the balance equations reads
+
+.. math:: E_{uv} = {}^gK_{1v}[u = 1] + \sum_j k_j\big(c_{j,uv} - [uv = u^*v^*]\,\bar A_j B_j
+    - [u = u^*]\,r_v \bar A_j + [v = v^*]\,r_u B_j\big) = 0,
+
+polynomial in :math:`(k, A, B)` (:class:`RatedBalance`). Each unknown has a box from the
+limits (:mod:`solvers.planar.limits`). Two phases from several starts:
+
+1. bounded least squares on E (scipy's trust-region reflective) finds a balancing point
+   inside the boxes, the rates searched in log scale;
+2. SLSQP moves along the solution set to the least objective (largest spring force
+   :math:`\max_j k_j(a_j + b_j + \sum r)`, or the pretensile energy of eq. 31), with the
+   force and shortest-length limits as inequalities;
+
+then Levenberg-Marquardt at the rates found polishes the residual to the tolerance and the
+design is kept only if it is still inside every limit.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import qr
+from scipy.optimize import least_squares, minimize
+
+from solvers.planar.arm import Arm, Pairs
+from solvers.planar.balance import BalanceSystem, levenberg_marquardt, pack, unpack
+from solvers.planar.limits import Box, exceeded, length_range, spans
+from solvers.planar.stiffness import Complex, Real
+
+EPS = 1e-9
+"""Smoothing of |A| = sqrt(Re^2 + Im^2 + EPS^2) [m] so the force is differentiable at 0."""
+
+
+@dataclass(frozen=True)
+class RatedBalance:
+    r"""The balance equations with the rates as unknowns: E = Cg + Cs k + (per-unit-k terms) k."""
+
+    arm: Arm
+    pairs: Pairs
+    Cg: Complex
+    Cs: Complex
+    unit: BalanceSystem
+
+    @classmethod
+    def build(cls, arm: Arm, pairs: Pairs) -> RatedBalance:
+        """Assemble the gravity part and each spring's per-unit-rate part of eqs. (15), (17)."""
+        N = len(pairs)
+        gravity = BalanceSystem.build(arm, pairs, np.zeros(N))
+        unit = BalanceSystem.build(arm, pairs, np.ones(N))
+        Cs = np.zeros((gravity.C.size, N), dtype=complex)
+        for j in range(N):
+            e = np.zeros(N)
+            e[j] = 1.0
+            Cs[:, j] = BalanceSystem.build(arm, pairs, e).C - gravity.C
+        return cls(arm, pairs, gravity.C, Cs, unit)
+
+    def system(self, k: Real) -> BalanceSystem:
+        """The fixed-rate system at rates ``k`` (:class:`~solvers.planar.balance.BalanceSystem`)."""
+        u = self.unit
+        return BalanceSystem(u.blocks, self.Cg + self.Cs @ k, u.P * k, u.QA * k, u.QB * k)
+
+    def dk(self, k: Real, x: Real) -> Real:
+        """d(residual)/dk, shape (2M, N)."""
+        A, B = unpack(x)
+        u = self.unit
+        d = self.Cs + u.P * (A.conj() * B) + u.QA * A.conj() + u.QB * B
+        return np.vstack([d.real, d.imag])
+
+
+@dataclass(frozen=True)
+class Variables:
+    """z = [log k of the chosen rates, x]: which rates are free and their fixed values."""
+
+    free: np.ndarray
+    k_fixed: Real
+
+    def split(self, z: Real) -> tuple[Real, Real]:
+        """(k, x) of z."""
+        nf = int(self.free.sum())
+        k = self.k_fixed.copy()
+        k[self.free] = np.exp(z[:nf])
+        return k, z[nf:]
+
+    def join(self, k: Real, x: Real) -> Real:
+        """z of (k, x)."""
+        return np.concatenate([np.log(k[self.free]), x])
+
+
+def _force_parts(rb: RatedBalance, k: Real, x: Real) -> tuple[Real, Real, Real]:
+    """Peak force of each spring (k times its longest length) and its gradients in k and x."""
+    N = len(rb.pairs)
+    A, B = unpack(x)
+    na = np.sqrt(np.abs(A) ** 2 + EPS**2)
+    nb = np.sqrt(np.abs(B) ** 2 + EPS**2)
+    length = na + nb + spans(rb.arm, rb.pairs)
+    dx = np.zeros((N, 4 * N))
+    idx = np.arange(N)
+    dx[idx, idx] = k * A.real / na
+    dx[idx, N + idx] = k * A.imag / na
+    dx[idx, 2 * N + idx] = k * B.real / nb
+    dx[idx, 3 * N + idx] = k * B.imag / nb
+    return k * length, np.diag(length), dx
+
+
+@dataclass(frozen=True)
+class Bounded:
+    """A balancing design inside the limits, or the best miss."""
+
+    ok: bool
+    k: Real
+    A: Complex
+    B: Complex
+    residual: float
+    objective: float
+
+
+class Problem:
+    """One arrangement's bounded problem: residual, objective, constraints in z."""
+
+    def __init__(self, rb: RatedBalance, bounds: Box, objective: str, scale: float,
+                 weight: float) -> None:
+        self.rb, self.bounds, self.objective = rb, bounds, objective
+        self.scale, self.weight = scale, weight
+        free = bounds.k_hi > bounds.k_lo
+        self.v = Variables(free, np.where(free, np.nan, bounds.k_lo))
+        self.lo = np.concatenate([np.log(bounds.k_lo[free]), bounds.lo])
+        self.hi = np.concatenate([np.log(bounds.k_hi[free]), bounds.hi])
+        self.flat = self.hi <= self.lo  # a zero-width box (e.g. across = [0, 0])
+
+    def clip(self, z: Real) -> Real:
+        """z moved into the boxes."""
+        return np.clip(z, self.lo, self.hi)
+
+    def residual(self, z: Real) -> Real:
+        """Residual of eqs. (15), (17) relative to the largest gravity torque."""
+        k, x = self.v.split(z)
+        return self.rb.system(k).residual(x) / self.scale
+
+    def jacobian(self, z: Real) -> Real:
+        """d(residual)/dz."""
+        k, x = self.v.split(z)
+        Jx = self.rb.system(k).jacobian(x)
+        Jk = self.rb.dk(k, x)[:, self.v.free] * k[self.v.free]
+        return np.hstack([Jk, Jx]) / self.scale
+
+    def cost(self, z: Real) -> tuple[float, Real]:
+        """The objective (relative to the weight, or to the weight times the reach) and its gradient."""
+        k, x = self.v.split(z)
+        nf = int(self.v.free.sum())
+        if self.objective == "energy":
+            A, B = unpack(x)
+            s = spans(self.rb.arm, self.rb.pairs)
+            # eq. (31) on r^2 of each spanned link; sum r^2 >= (sum r)^2 / count is not
+            # needed: the exact sum is what the report states.
+            rr = np.array([float(np.sum(self.rb.arm.r[u + 1 : v] ** 2)) for u, v in self.rb.pairs])
+            e = 0.5 * k * (np.abs(A) ** 2 + np.abs(B) ** 2 + rr)
+            ref = self.weight * float(np.sum(self.rb.arm.r)) + 1e-300
+            gk = (e * 1.0)[self.v.free]  # d e / d log k = e
+            gx = np.concatenate([k * A.real, k * A.imag, k * B.real, k * B.imag])
+            del s
+            return float(np.sum(e)) / ref, np.concatenate([gk, gx]) / ref
+        # max force: a smooth maximum (log-sum-exp, sharp) of the peak forces
+        F, dFk, dFx = _force_parts(self.rb, k, x)
+        f = F / self.weight
+        sharp = 40.0
+        m = float(np.max(f))
+        w = np.exp(sharp * (f - m))
+        w /= w.sum()
+        val = m + np.log(np.sum(np.exp(sharp * (f - m)))) / sharp
+        gk = (w @ dFk)[self.v.free] * k[self.v.free] / self.weight
+        gx = (w @ dFx) / self.weight
+        del nf
+        return float(val), np.concatenate([gk, gx])
+
+    def inequalities(self, z: Real) -> Real:
+        """Force and shortest-length limits, >= 0 when met (relative)."""
+        k, x = self.v.split(z)
+        out = []
+        if self.bounds.force_max is not None:
+            F, _, _ = _force_parts(self.rb, k, x)
+            out.append(1.0 - F / self.bounds.force_max)
+        if self.bounds.length_min is not None:
+            A, B = unpack(x)
+            lmin, _ = length_range(self.rb.arm, self.rb.pairs, A, B)
+            out.append((lmin - self.bounds.length_min) / max(self.bounds.length_min, 1e-3))
+        return np.concatenate(out) if out else np.zeros(0)
+
+
+def _feasible_point(p: Problem, z0: Real) -> tuple[Real, float]:
+    """Bounded least squares from z0; returns (z, max relative residual)."""
+    lo, hi = p.lo.copy(), p.hi.copy()
+    hi[p.flat] = lo[p.flat] + 1e-12  # least_squares needs lo < hi
+    z0 = np.clip(z0, lo, hi)
+    try:
+        sol = least_squares(p.residual, z0, jac=p.jacobian, bounds=(lo, hi), method="trf",
+                            xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=200)
+        z = np.clip(sol.x, p.lo, p.hi)
+    except (ValueError, np.linalg.LinAlgError):
+        return z0, float("inf")
+    return z, float(np.max(np.abs(p.residual(z))))
+
+
+def _independent_rows(J: Real) -> np.ndarray:
+    """Rows of J that are linearly independent (pivoted QR of J^T)."""
+    if J.size == 0:
+        return np.zeros(0, dtype=int)
+    _, R, piv = qr(J.T, pivoting=True, mode="economic")
+    d = np.abs(np.diag(R))
+    rank = int(np.sum(d > d[0] * 1e-9)) if d.size and d[0] > 0 else 0
+    return np.sort(piv[:rank])
+
+
+def _improve(p: Problem, z0: Real) -> Real:
+    """SLSQP from a balancing point to the least objective on the solution set."""
+    rows = _independent_rows(p.jacobian(z0))
+    if rows.size == 0:
+        return z0
+    cons = [{"type": "eq", "fun": lambda z: p.residual(z)[rows],
+             "jac": lambda z: p.jacobian(z)[rows]}]
+    if p.bounds.force_max is not None or p.bounds.length_min is not None:
+        cons.append({"type": "ineq", "fun": p.inequalities})
+    try:
+        sol = minimize(lambda z: p.cost(z)[0], z0, jac=lambda z: p.cost(z)[1], method="SLSQP",
+                       bounds=list(zip(p.lo, p.hi, strict=True)), constraints=cons,
+                       options={"maxiter": 200, "ftol": 1e-10})
+    except (ValueError, np.linalg.LinAlgError):
+        return z0
+    return p.clip(sol.x)
+
+
+def _polish(p: Problem, z: Real, tol: float) -> tuple[Real, Real, float]:
+    """LM at the rates of z to the tolerance: returns (k, x, relative residual)."""
+    k, x = p.v.split(z)
+    system = p.rb.system(k)
+    x, err = levenberg_marquardt(system, x, scale=p.scale, tol=tol, max_iter=50)
+    return k, x, err
+
+
+def starts(p: Problem, x_ref: Real | None, count: int, rng: np.random.Generator) -> list[Real]:
+    """Where the phases start: the fixed-rate solution at the reference rate, then random."""
+    out: list[Real] = []
+    nf = int(p.v.free.sum())
+    mid = 0.5 * (p.lo[:nf] + p.hi[:nf])
+    if x_ref is not None:
+        out.append(p.clip(np.concatenate([mid, x_ref])))
+    while len(out) < count:
+        out.append(rng.uniform(p.lo, p.hi))
+    return out
+
+
+def solve_bounded(
+    arm: Arm, pairs: Pairs, bounds: Box, *, objective: str, x_ref: Real | None = None,
+    count: int = 4, tol: float = 1e-10, seed: int = 0,
+) -> Bounded:
+    """The least-objective balancing design inside ``bounds``, from ``count`` starts.
+
+    Parameters
+    ----------
+    arm, pairs : the arm and the arrangement.
+    bounds : Box
+        Boxes of the unknowns (:func:`solvers.planar.limits.box`).
+    objective : {"max_force", "energy", "springs"}
+        What to minimize ("springs" is the search's: the largest force here).
+    x_ref : ndarray, optional
+        A fixed-rate solution to start from (clipped into the boxes).
+    count : int
+        Number of starts.
+    tol : float
+        Largest residual of (15) and (17) accepted, relative to the largest gravity torque.
+    seed : int
+        Seed of the random starts.
+
+    Returns
+    -------
+    Bounded
+        ``ok`` when a design inside every limit balances to ``tol``; else the start that
+        came closest (least residual).
+    """
+    rb = RatedBalance.build(arm, pairs)
+    weight = arm.g * float(np.sum(arm.m[2:]))
+    p = Problem(rb, bounds, "energy" if objective == "energy" else "max_force",
+                arm.gravity_scale(), weight)
+    rng = np.random.default_rng(seed)
+    best: Bounded | None = None
+    for z0 in starts(p, x_ref, count, rng):
+        z, err = _feasible_point(p, z0)
+        if err > 1e-4:
+            cand = _candidate(p, z, err, ok=False)
+        else:
+            z = _improve(p, z)
+            k, x, err = _polish(p, z, tol)
+            A, B = unpack(x)
+            inside = err <= tol and not exceeded(arm, pairs, k, A, B, bounds)
+            if not inside:
+                k, x, err = _polish(p, _feasible_point(p, z)[0], tol)
+                A, B = unpack(x)
+                inside = err <= tol and not exceeded(arm, pairs, k, A, B, bounds)
+            cand = _candidate(p, p.v.join(k, x), err, ok=inside)
+        if best is None or _better(cand, best):
+            best = cand
+    assert best is not None
+    return best
+
+
+def _candidate(p: Problem, z: Real, err: float, *, ok: bool) -> Bounded:
+    k, x = p.v.split(z)
+    A, B = unpack(x)
+    return Bounded(ok, k, A, B, err, p.cost(p.v.join(k, x))[0])
+
+
+def _better(a: Bounded, b: Bounded) -> bool:
+    if a.ok != b.ok:
+        return a.ok
+    if a.ok:
+        return a.objective < b.objective
+    return a.residual < b.residual
+
+
+__all__ = ["Bounded", "RatedBalance", "pack", "solve_bounded"]
