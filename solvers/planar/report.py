@@ -109,8 +109,10 @@ def infeasible(arm: Arm, pairs: Pairs, why: Attachments) -> PlanarArmResult:
 
 def no_spring_needed(arm: Arm, problem: PlanarArmProblem) -> PlanarArmResult:
     """The result for an arm gravity exerts no torque on: balanced with no spring, checked."""
-    check = verify(arm, Springs((), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0),
-                                np.zeros(0)), samples=problem.samples, seed=problem.seed,
+    # The check is run on a spring of zero rate at J12 (it measures spring lengths, so it
+    # needs one): its energy is zero, what is checked is gravity alone.
+    none = Springs(((1, 2),), np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1))
+    check = verify(arm, none, samples=problem.samples, seed=problem.seed,
                    tolerance=problem.tolerance)
     return PlanarArmResult(
         feasible=check.verification.passed,

@@ -1,0 +1,175 @@
+"""Buildable planar arms (issue 13): limits stated and enforced, rates chosen, round trips.
+
+Every design here is checked by the independent point-position energy of
+solvers/planar/check.py (``assert_verified``), its attachments against the regions by
+their reported link-frame points, and its length extremes against a dense posture grid.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+
+from schemas.planar import DEFAULT_RATE_MAX, DEFAULT_RATE_MIN, PlanarArmProblem, PlanarArmResult
+from solvers.planar import solve_planar_arm
+from solvers.planar.arm import Arm
+from solvers.planar.check import Springs, attachment_points, link_angles
+from tests import contract
+from tests.benchmarks.bench_planar import _arm
+from tests.helpers import assert_verified
+
+FORCE_MULTIPLE = 5.0
+"""Peak spring force accepted in these checks, a multiple of the arm's weight."""
+
+
+def _inside(problem: PlanarArmProblem, result: PlanarArmResult) -> None:
+    """Every attachment in its link's default region, every rate in the default range."""
+    lim = problem.limits_or_default
+    r = [0.0, 0.0] + [lk.length for lk in problem.links]
+    reach = max(r)
+    eps = 1e-9
+    for s in result.springs:
+        assert DEFAULT_RATE_MIN * (1 - eps) <= s.rate <= DEFAULT_RATE_MAX * (1 + eps)
+        for link, (x, y) in ((s.between[0], s.point_on_u), (s.between[1], s.point_on_v)):
+            if link == 1:
+                assert abs(x) <= reach + eps and abs(y) <= reach + eps, (s.between, x, y)
+            else:
+                assert -lim.behind_joint * r[link] - eps <= x <= r[link] + eps, (s.between, x)
+                assert abs(y) <= lim.bracket + eps, (s.between, y)
+
+
+def _weight(problem: PlanarArmProblem) -> float:
+    return problem.gravity * sum(lk.mass for lk in problem.links)
+
+
+@pytest.mark.parametrize("n", [4, 5])
+def test_default_search_with_payload_is_buildable(n: int) -> None:
+    # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given.
+    problem = PlanarArmProblem(type="planar_arm", links=_arm(n))
+    result = solve_planar_arm(problem)
+    assert_verified(result, min_samples=1000)
+    assert result.search is not None and result.search.designs
+    for design in result.search.designs:
+        assert design.feasible
+        _inside(problem, design)
+        assert max(s.force_max for s in design.springs) <= FORCE_MULTIPLE * _weight(problem)
+
+
+def test_ten_newton_per_metre_spring_is_never_a_121_m_attachment() -> None:
+    req = contract.example("planar-arm-lin2012.json")["problem"]
+    req["springs"][2]["rate"] = 10.0
+    fixed = solve_planar_arm(PlanarArmProblem.model_validate(req))
+    reach = sum(lk["length"] for lk in req["links"])
+    if fixed.feasible:
+        assert max(max(s.a, s.b) for s in fixed.springs) <= 50 * reach
+    else:
+        assert fixed.code in {"out_of_bounds", "no_solution", "inconsistent"}
+        assert fixed.reason and fixed.code in fixed.reason
+    # Leaving that rate to the solver: a bounded design, or infeasible naming the limit.
+    del req["springs"][2]["rate"]
+    problem = PlanarArmProblem.model_validate(req)
+    chosen = solve_planar_arm(problem)
+    if chosen.feasible:
+        assert_verified(chosen, min_samples=1000)
+        _inside(problem, chosen)
+        assert chosen.springs[0].rate == 1000.0 and chosen.springs[1].rate == 600.0
+    else:
+        assert chosen.code is not None and chosen.code.startswith("limit_")
+        assert chosen.exceeded and all(e.excess > 0 for e in chosen.exceeded)
+
+
+@pytest.mark.parametrize("extra", [{"springs": [{"between": [1, 2], "rate": 100.0}]},
+                                   {"rate": 100.0}, {}])
+def test_com_on_the_joint_needs_no_spring(extra: dict[str, Any]) -> None:
+    req = {"type": "planar_arm", "links": [{"length": 0.3, "mass": 1.0, "com": 0.0}], **extra}
+    result = solve_planar_arm(PlanarArmProblem.model_validate(req))
+    assert result.feasible and result.code == "no_spring_needed"
+    assert result.springs == []
+    assert result.verification is not None and result.verification.passed
+
+
+@pytest.mark.parametrize(("rate", "mass"), [(1e7, 1.0), (1e8, 1.0), (2e8, 2.0), (3e8, 1.0),
+                                            (1e9, 1.0)])
+def test_stiff_springs_answer_without_overflow(rate: float, mass: float) -> None:
+    req = {"type": "planar_arm", "links": [{"length": 0.3, "mass": mass, "com": 0.2}],
+           "springs": [{"between": [1, 2], "rate": rate}]}
+    result = solve_planar_arm(PlanarArmProblem.model_validate(req))
+    # Whether the finite-difference check resolves such stiff springs is issue 17's; here
+    # the solve must answer and the attachments must satisfy k a b = m g s exactly.
+    s = result.springs[0]
+    assert s.rate * s.a * s.b == pytest.approx(mass * 9.81 * 0.2, rel=1e-8)
+
+
+def _posted_back(problem: PlanarArmProblem, result: PlanarArmResult) -> PlanarArmProblem:
+    req = problem.model_dump(exclude_none=True)
+    for key in ("rate", "configuration"):
+        req.pop(key, None)
+    req["springs"] = [{"between": s.between, "rate": s.rate, "a": s.a, "alpha_deg": s.alpha_deg,
+                       "b": s.b, "beta_deg": s.beta_deg} for s in result.springs]
+    return PlanarArmProblem.model_validate(req)
+
+
+@pytest.mark.parametrize("case", ["table3", "chosen", "search"])
+def test_returned_design_round_trips(case: str) -> None:
+    req = contract.example("planar-arm-lin2012.json")["problem"]
+    if case == "chosen":
+        for s in req["springs"]:
+            del s["rate"]
+    if case == "search":
+        req = {"type": "planar_arm", "links": _arm(4)}
+    problem = PlanarArmProblem.model_validate(req)
+    first = solve_planar_arm(problem)
+    again = solve_planar_arm(_posted_back(problem, first))
+    assert first.feasible and again.feasible
+    assert again.verification is not None and first.verification is not None
+    assert again.verification.passed == first.verification.passed
+    for a, b in zip(first.springs, again.springs, strict=True):
+        assert b.point_on_u == pytest.approx(a.point_on_u, abs=1e-12)
+        assert b.point_on_v == pytest.approx(a.point_on_v, abs=1e-12)
+        assert b.force_max == pytest.approx(a.force_max, rel=1e-12)
+
+
+def test_length_extremes_hold_over_the_workspace() -> None:
+    # A two-link arm with rates chosen: the reported shortest and longest lengths are the
+    # workspace's, so a dense grid of postures never passes them and comes within 1e-4.
+    problem = PlanarArmProblem(type="planar_arm", links=_arm(3)[:1] + _arm(3)[-1:],
+                               springs=[{"between": [1, 3]}, {"between": [2, 3]}])
+    result = solve_planar_arm(problem)
+    assert_verified(result, min_samples=1000)
+    arm = Arm.from_problem(problem)
+    sp = result.springs
+    springs = Springs(((1, 3), (2, 3)), np.array([s.rate for s in sp]),
+                      np.array([s.a for s in sp]), np.deg2rad([s.alpha_deg for s in sp]),
+                      np.array([s.b for s in sp]), np.deg2rad([s.beta_deg for s in sp]))
+    g = np.linspace(-np.pi, np.pi, 721)
+    phi = np.stack(np.meshgrid(g, g), axis=-1).reshape(-1, 2)
+    on_u, on_v = attachment_points(arm, springs, link_angles(arm, phi))
+    lengths = np.linalg.norm(on_v - on_u, axis=-1)
+    for j, s in enumerate(sp):
+        assert lengths[:, j].min() >= s.length_min - 1e-12
+        assert lengths[:, j].max() <= s.length_max + 1e-12
+        assert lengths[:, j].min() == pytest.approx(s.length_min, abs=1e-4)
+        assert lengths[:, j].max() == pytest.approx(s.length_max, abs=1e-4)
+
+
+def test_force_limit_binds_and_is_named() -> None:
+    problem = PlanarArmProblem(type="planar_arm", links=_arm(4),
+                               springs=[{"between": [1, 3]}, {"between": [1, 4]},
+                                        {"between": [2, 4]}],
+                               limits={"force_max": 50.0})
+    result = solve_planar_arm(problem)
+    assert not result.feasible
+    assert result.code is not None and result.code.startswith("limit_")
+    assert result.exceeded
+
+
+def test_wide_limits_keep_the_fixed_rate_solution() -> None:
+    # Stated limits wide enough for Table III: the bounded route finds a design as good.
+    req = contract.example("planar-arm-lin2012.json")["problem"]
+    req["limits"] = {"regions": [{"link": u, "along": [-2.0, 2.0], "across": [-2.0, 2.0]}
+                                 for u in (1, 2, 3, 4)]}
+    result = solve_planar_arm(PlanarArmProblem.model_validate(req))
+    assert_verified(result, min_samples=1000)
+    assert [s.rate for s in result.springs] == [1000.0, 600.0, 8000.0]
