@@ -49,6 +49,13 @@ Vec2List = Annotated[
 # --------------------------------------------------------------------------- bounds
 
 
+DEFAULT_FREE_LENGTH_RATIO = 0.25
+"""Default least L0 / longest length. Catalogue extension springs stretch to 1.7-1.8 L0
+(the shipped catalogue's max_extension is 0.69-0.83 of the free length); 0.25 (at most
+4 L0) still admits a spring that runs on a cable, the cable making up the rest, and rules
+out a 10 mm spring stretched by 0.95 m (issue 13). Set 0 for the old, unconstrained fit."""
+
+
 class Interval(Model):
     """A closed interval [min, max] of one spring parameter."""
 
@@ -82,6 +89,10 @@ class FitPlanarLink(Model):
     length: PositiveLength = Field(description="r_u: joint-to-joint length [m], > 0.")
     mass: PositiveMass = Field(description="m_u [kg], > 0.")
     com: NonNegativeLength = Field(description="s_u: centre of mass along q_u from J(u-1,u) [m].")
+    com_offset: float = Field(
+        default=0.0, ge=-1e3, le=1e3,
+        description="Centre of mass across the link, to the left of q_u [m] (as planar_arm).",
+    )
 
 
 class FitPlanarArm(Model):
@@ -93,6 +104,12 @@ class FitPlanarArm(Model):
     )
     links: list[FitPlanarLink] = Field(
         min_length=1, max_length=MAX_LINKS, description="Links 2..n, in order (1 to 8)."
+    )
+    start_limits: Literal["buildable", "none"] = Field(
+        default="buildable",
+        description="The planar_arm start for springs given by `between`: rates chosen in "
+        "their bounds with attachments in the links' default regions (buildable), or the "
+        "paper's problem at each bound's geometric mean, attachments anywhere (none).",
     )
 
 
@@ -199,11 +216,20 @@ class FitSpring(Model):
         default=None, description="x_max: largest extension |d| - L0 [m]; none = unlimited."
     )
     min_free_length_ratio: float = Field(
-        default=0.0,
+        default=DEFAULT_FREE_LENGTH_RATIO,
         ge=0.0,
         lt=1.0,
-        description="L0 at least this fraction of the longest stretched length, in [0, 1).",
+        description="L0 at least this fraction of the longest stretched length, in [0, 1); "
+        "default 0.25 (a spring stretched to at most 4 L0).",
     )
+
+    @model_validator(mode="after")
+    def _ratio_default(self) -> FitSpring:
+        # A zero-free-length spring (free_length max 0) cannot meet the default ratio; the
+        # default applies only where the request leaves L0 free.
+        if "min_free_length_ratio" not in self.model_fields_set and self.free_length.max == 0:
+            self.min_free_length_ratio = 0.0
+        return self
 
     @model_validator(mode="after")
     def _one_kind(self) -> FitSpring:

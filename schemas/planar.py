@@ -84,6 +84,10 @@ class PlanarSpringSpec(Model):
         description="k_j [N/m], fixed when given; omitted: chosen within `limits` "
         "(rate_min..rate_max) together with the attachments.",
     )
+    rate_range: list[PositiveRate] | None = Field(
+        default=None, min_length=2, max_length=2,
+        description="[min, max] of this spring's chosen rate [N/m]; default the limits'.",
+    )
     a: NonNegativeLength | None = Field(
         default=None, description="a_j [m]: give all four of a, alpha_deg, b, beta_deg to check."
     )
@@ -103,6 +107,9 @@ class PlanarSpringSpec(Model):
         given = [x is not None for x in (self.a, self.alpha_deg, self.b, self.beta_deg)]
         if any(given) and not all(given):
             raise ValueError("give all of a, alpha_deg, b, beta_deg or none of them")
+        if self.rate_range is not None and self.rate_range[0] > self.rate_range[1]:
+            raise field_error(("rate_range",), "rate_range", "rate_range must be [min, max]",
+                              self.rate_range, title="PlanarSpringSpec")
         if all(given) and self.rate is None:
             raise field_error(("rate",), "rate_required",
                               "a spring whose attachments are given needs its rate", None,

@@ -77,7 +77,9 @@ def _positions(mech: MechanismModel, q: Array, springs: list[RealSpring]
         return heights, ends
     if isinstance(mech, FitPlanarArm):
         joints, direction = _planar_points(mech, q)
-        heights = np.stack([np.imag(joints[u + 1] + mech.links[u].com * direction[u + 1])
+        # com along q_u and com_offset to its left: (com + i offset) q_u in complex form.
+        heights = np.stack([np.imag(joints[u + 1] + (mech.links[u].com + 1j * mech.links[u]
+                                                     .com_offset) * direction[u + 1])
                             for u in range(len(mech.links))], 1)
         for sp in springs:
             att = sp.attachment

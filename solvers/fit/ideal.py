@@ -7,7 +7,8 @@ r"""Zero-free-length starting designs: closed forms, and a least-squares balance
   chain, the ``spherical_chain`` solver is asked first (same design); this closed form is
   the fallback when that family is absent.
 - planar arm without attachments: the ``planar_arm`` solver (Lin 2012) for the springs'
-  ``between`` pairs, at the geometric mean of each spring's rate bounds.
+  ``between`` pairs, rates chosen within their bounds and attachments inside the links'
+  default regions (the bounded design of :mod:`solvers.planar.bounded`).
 - planar arm (Lin 2012): :func:`balance_zero_free_length` moves given attachments (e.g. the
   rounded Table III) to an exact balance, solving eqs. (15), (17) in their torque form: the
   zero-free-length residual joint torque vanishes at every sampled posture.
@@ -107,9 +108,12 @@ def _planar(mech: FitPlanarArm, springs: list[FitSpring], gravity: float) -> dic
                                field="springs")
     request = solver.problem.model_validate({
         "type": "planar_arm", "gravity": gravity, "ground_angle_deg": mech.ground_angle_deg,
-        "links": [{"length": lk.length, "mass": lk.mass, "com": lk.com} for lk in mech.links],
-        "springs": [{"between": s.between, "rate": nominal_rate(s.rate.min, s.rate.max)}
-                    for s in springs],
+        "links": [{"length": lk.length, "mass": lk.mass, "com": lk.com,
+                   "com_offset": lk.com_offset} for lk in mech.links],
+        # Rates left to the solver, within the springs' common rate range: the bounded
+        # design keeps every attachment in its link's region (issue 13), so the fit starts
+        # from, and its search moves around, attachments a builder can make.
+        **_planar_springs(mech, springs),
     })
     result = solver.solve(request)
     if not result.feasible or len(result.springs) != len(springs):
@@ -120,6 +124,17 @@ def _planar(mech: FitPlanarArm, springs: list[FitSpring], gravity: float) -> dic
         out[i] = PlanarAttachment(between=list(got.between), a=got.a, alpha_deg=got.alpha_deg,
                                   b=got.b, beta_deg=got.beta_deg)
     return out
+
+
+def _planar_springs(mech: FitPlanarArm, springs: list[FitSpring]) -> dict[str, Any]:
+    """The planar_arm request's springs (and limits) for the start ``mech`` asks."""
+    if mech.start_limits == "none":
+        return {"springs": [{"between": s.between, "rate": nominal_rate(s.rate.min, s.rate.max)}
+                            for s in springs]}
+    # Each spring's rate chosen within its own bounds (a zero lower bound: 1e-3 N/m).
+    return {"springs": [{"between": s.between,
+                         "rate_range": [max(s.rate.min, 1e-3), max(s.rate.max, 1e-3)]}
+                        for s in springs]}
 
 
 def _spherical(mech: FitSphericalChain, springs: list[FitSpring], links: dict[int, int],

@@ -36,7 +36,7 @@ def chain_of(mech: MechanismModel, gravity: float) -> Chain:
         return Chain(
             "planar",
             np.array([lk.mass for lk in mech.links]),
-            np.array([[lk.com, 0.0] for lk in mech.links]),
+            np.array([[lk.com, lk.com_offset] for lk in mech.links]),
             gravity,
             lengths=np.array([lk.length for lk in mech.links]),
             psi1=float(np.radians(mech.ground_angle_deg)),

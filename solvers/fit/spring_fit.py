@@ -22,6 +22,7 @@ import numpy as np
 from cvxpy import settings as cps
 
 from schemas.fit import (
+    FitSpring,
     Attachment,
     FittedSpring,
     ResidualStats,
@@ -47,6 +48,7 @@ from solvers.fit.mechanism import (
     path_postures,
 )
 from solvers.fit.torques import Ends, TorqueMaps, torque_maps
+from solvers.fit.workspace_lengths import Extremes, extremes
 from solvers.progress import Progress, no_progress
 from solvers.verify import residual_verification
 
@@ -65,9 +67,18 @@ REASONS = {
     "no_part": "no part of the catalogue keeps within its stroke at some spring's attachments "
     "(the springs listed are the fit within the request's bounds, not catalogue parts)",
     "milp_failed": "the mixed-integer program found no choice of parts",
+    "length_between_samples": "between the sampled postures a spring passes its tension-only, "
+    "stroke or free-length-ratio limit, and no fit at these attachments meets them at the true "
+    "extremes too (the lengths reported are the true extremes)",
+    "no_spring_needed": "gravity exerts no torque on any joint over the workspace (the centres "
+    "of mass are on the pivots): no spring is needed",
 }
 """Outcome code -> sentence; a result's ``code`` is one of these keys (null when feasible),
 independent of ``solver_status`` (cvxpy's own status of the final program)."""
+
+NO_TORQUE = 1e-12
+"""Gravity torque [N m] per unit of m g times the largest length below which none is
+counted: a centre of mass on its pivot, up to round-off."""
 
 SELECTED = 1e-4
 """A candidate counts as chosen when its rate is above this fraction of the spring's k_max."""
@@ -214,6 +225,8 @@ def solve_spring_fit(
     progress(0.0, "start")
     idle = SearchReport(enabled=False, evaluations=0, start_objective=None, objective=None,
                         message="no start")
+    if _no_gravity_torque(problem):
+        return _no_spring_needed(problem, idle)
     try:
         closed, source = closed_form(mech, problem.springs, g)
     except NoIdealError as exc:
@@ -270,8 +283,22 @@ def solve_spring_fit(
                       start_status=start_status)
 
     atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
-    real = [RealSpring(a, float(k), float(L0), float(F0))
-            for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)]
+    real = _real(atts, sol)
+    ext = extremes(mech, ws, real, q_check)
+    for _ in range(2):
+        # Tension only and the stroke must hold between the samples too: where the true
+        # extremes pass them, add those postures to the constraint set and fit again.
+        specs = [problem.springs[lay.spring[c]] for c in keep]
+        if not _between_samples_fail(real, ext, specs):
+            break
+        q_check = np.concatenate([q_check, ext.at_shortest, ext.at_longest])
+        again, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
+        if not again.present or again.k is None or again.L0 is None or again.F0 is None:
+            break
+        sol = again
+        real = _real(atts, sol)
+        ext = extremes(mech, ws, real, q_check)
+    between = _between_samples_fail(real, ext, [problem.springs[lay.spring[c]] for c in keep])
     maps = torque_maps(chain, q_fit, ends)
     residual = torque_by_differences(mech, q_check, real, g)
     gravity = torque_by_differences(mech, q_check, real, g, with_springs=False)
@@ -285,13 +312,16 @@ def solve_spring_fit(
         energy=potential(mech, q_check, real, g),
     )
     feasible = verification.passed
-    fitted = _springs(mech, q_check, problem, lay, keep, real)
+    fitted = _springs(mech, q_check, problem, lay, keep, real, ext)
     path = _path(chain, ws, ends, sol, [ends_of(mech, a) for a in lay.attachment], ideal)
     progress(1.0, "done")
+    code = None if feasible else "not_verified"
+    if feasible and between:
+        code = "length_between_samples"
     return SpringFitResult(
         feasible=feasible,
-        reason=None if feasible else REASONS["not_verified"],
-        code=None if feasible else "not_verified",
+        code=code,
+        reason=None if code is None else REASONS[code],
         verification=verification,
         solver_status=sol.status,
         objective=problem.objective,
@@ -309,6 +339,39 @@ def solve_spring_fit(
     )
 
 
+def _no_gravity_torque(problem: SpringFitProblem) -> bool:
+    """True when gravity has no torque at any check posture (by the independent energy)."""
+    q = check_postures(problem.workspace)
+    tau = torque_by_differences(problem.mechanism, q, [], problem.gravity, with_springs=False)
+    chain = chain_of(problem.mechanism, problem.gravity)
+    size = problem.gravity * float(np.sum(chain.masses)) * max(1.0, float(np.max(np.abs(
+        chain.coms))))
+    return float(np.abs(tau).max()) <= NO_TORQUE * size * 1e3
+
+
+def _no_spring_needed(problem: SpringFitProblem, idle: SearchReport) -> SpringFitResult:
+    """Feasible with every spring unused: the mechanism balances without springs."""
+    q = check_postures(problem.workspace)
+    tau = torque_by_differences(problem.mechanism, q, [], problem.gravity, with_springs=False)
+    verification = residual_verification(
+        tau, scale=1.0, tolerance=problem.tolerance,
+        relative_to="1 N m (gravity has no torque to divide by)",
+        method="central differences (h = 1e-5 rad) of the gravity potential energy at the "
+        "check postures, no spring",
+        energy=potential(problem.mechanism, q, [], problem.gravity, with_springs=False),
+    )
+    zero = [0.0, 0.0]
+    springs = [FittedSpring(index=i, used=False, rate=0.0, free_length=0.0, initial_tension=0.0,
+                            attachment=sp.attachment, length=zero, extension=zero, force=zero)
+               for i, sp in enumerate(problem.springs) if sp.attachment is not None]
+    return SpringFitResult(
+        feasible=True, code="no_spring_needed", reason=REASONS["no_spring_needed"],
+        verification=verification, solver_status="not_solved", objective=problem.objective,
+        objective_value=0.0, springs=springs, samples=None, check=stats(tau, tau),
+        start=None, ideal=None, ideal_source="none", search=idle,
+    )
+
+
 def _selected(cols: program.Columns, k: Array) -> list[int]:
     """Fixed columns, plus the strongest candidate of each group if it is used at all."""
     keep = [c for c in range(cols.m) if not cols.candidate[c]]
@@ -319,9 +382,32 @@ def _selected(cols: program.Columns, k: Array) -> list[int]:
     return sorted(keep)
 
 
+def _real(atts: list[Attachment], sol: program.FitSolution) -> list[RealSpring]:
+    assert sol.k is not None and sol.L0 is not None and sol.F0 is not None
+    return [RealSpring(a, float(k), float(L0), float(F0))
+            for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)]
+
+
+def _between_samples_fail(real: list[RealSpring], ext: Extremes,
+                          specs: list[FitSpring]) -> bool:
+    """True when a true extreme breaks tension only, the stroke or the free-length ratio."""
+    for j, (sp, spec) in enumerate(zip(real, specs, strict=True)):
+        slack = 1e-6 * max(sp.free_length, 1e-3)
+        if ext.shortest[j] < sp.free_length - slack:
+            return True
+        if sp.free_length < spec.min_free_length_ratio * ext.longest[j] - slack:
+            return True
+        if spec.max_extension is not None and (
+                ext.longest[j] - sp.free_length > spec.max_extension + slack):
+            return True
+    return False
+
+
 def _springs(mech: MechanismModel, q: Array, problem: SpringFitProblem, lay: Layout,
-             keep: list[int], real: list[RealSpring]) -> list[FittedSpring]:
+             keep: list[int], real: list[RealSpring], ext: Extremes) -> list[FittedSpring]:
     s = spring_lengths(mech, q, real)
+    # The reported range is the workspace's (refined between samples), not the samples'.
+    s = np.vstack([s, ext.shortest[None], ext.longest[None]])
     out: list[FittedSpring] = []
     for j, (c, sp) in enumerate(zip(keep, real, strict=True)):
         x = s[:, j] - sp.free_length

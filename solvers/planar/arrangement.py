@@ -39,8 +39,11 @@ def solve_bounded_arrangement(
 ) -> tuple[PlanarArmResult, Attachments]:
     """Rates (where ``fixed`` is NaN) and attachments inside the limits, verified."""
     limits = problem.limits_or_default
-    bounds = box(arm, pairs, limits, fixed)
+    ranges = ([s.rate_range for s in problem.springs] if problem.springs is not None
+              else None)
+    bounds = box(arm, pairs, limits, fixed, ranges)
     k0 = reference_rates(arm, fixed, limits.rate_min, limits.rate_max)
+    k0 = np.clip(k0, bounds.k_lo, bounds.k_hi)
     att = solve_attachments(arm, pairs, k0, seed=problem.seed, starts=2, screen=False)
     x_ref = pack(att.A, att.B) if att.code == "solved" else None
     found = solve_bounded(arm, pairs, bounds, objective=limits.objective, x_ref=x_ref,

@@ -57,8 +57,10 @@ def region(arm: Arm, limits: PlanarLimits, link: int) -> tuple[float, float, flo
     return -limits.behind_joint * r, r, -w, w
 
 
-def box(arm: Arm, pairs: Pairs, limits: PlanarLimits, fixed: Real | None) -> Box:
-    """The bounds of every unknown; ``fixed`` holds the stated rates (NaN where chosen)."""
+def box(arm: Arm, pairs: Pairs, limits: PlanarLimits, fixed: Real | None,
+        ranges: list[list[float] | None] | None = None) -> Box:
+    """The bounds of every unknown; ``fixed`` holds the stated rates (NaN where chosen),
+    ``ranges`` each spring's own [min, max] rate (None: the limits')."""
     N = len(pairs)
     lo, hi = np.zeros(4 * N), np.zeros(4 * N)
     for j, (u, v) in enumerate(pairs):
@@ -71,6 +73,9 @@ def box(arm: Arm, pairs: Pairs, limits: PlanarLimits, fixed: Real | None) -> Box
         lo[3 * N + j], hi[3 * N + j] = dl, dh
     k_lo = np.full(N, limits.rate_min)
     k_hi = np.full(N, limits.rate_max)
+    for j, rg in enumerate(ranges or []):
+        if rg is not None:
+            k_lo[j], k_hi[j] = rg
     if fixed is not None:
         given = ~np.isnan(fixed)
         k_lo[given] = fixed[given]

@@ -23,8 +23,10 @@ def _by_between(request: dict[str, Any]) -> dict[str, Any]:
 
 
 def test_lin2012_table3_from_the_planar_solver(lin: Factory) -> None:
-    """The planar_arm start reproduces Table III to its printed digits and balances exactly."""
-    problem = SpringFitProblem.model_validate(_by_between(lin(ideal=True, search=False)))
+    """The paper's planar_arm start reproduces Table III to its printed digits, exactly balanced."""
+    req = _by_between(lin(ideal=True, search=False))
+    req["mechanism"]["start_limits"] = "none"  # Table III leaves the default regions
+    problem = SpringFitProblem.model_validate(req)
     res = solve_spring_fit(problem)
     assert res.ideal_source == ideal.PLANAR_SOLVER
     assert res.check is not None and res.check.max_fraction < 1e-8
@@ -43,7 +45,9 @@ def test_lin2012_real_springs_from_between_pairs(lin: Factory) -> None:
     req = _by_between(lin(search=False))
     res = solve_spring_fit(SpringFitProblem.model_validate(req))
     assert res.ideal is not None and res.ideal.max_fraction < 1e-8
-    assert res.start_status == "infeasible"  # spring 3 spans 0.02 to 0.28 m: no 20 % free length
+    # At Lin's attachments spring 3 spans 0.02 to 0.28 m (no 20 % free length); the
+    # buildable start (rates chosen, attachments on the links, issue 13) admits one.
+    assert res.start_status == "optimal"
 
 
 def test_spherical_closed_form_equals_the_spherical_solver(

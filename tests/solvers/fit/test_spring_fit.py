@@ -100,8 +100,17 @@ def test_lin2012_real_springs_torque_reduction(
     # The search moved the springs to a better design than the ideal's attachments allow.
     assert res.search.objective is not None and res.search.start_objective is not None
     assert res.search.objective <= res.search.start_objective
-    for sp in res.springs:
-        assert sp.free_length >= 0.2 * sp.length[1] - 1e-9
+    # The ratio holds at every sampled posture; the reported range is the workspace's true
+    # one (issue 13), where it may fail by a hair, and then the result says so.
+    problem, _ = lin_real
+    real = [RealSpring(s.attachment, s.rate, s.free_length, s.initial_tension)
+            for s in res.springs]
+    sampled = spring_lengths(problem.mechanism, check_postures(problem.workspace), real)
+    for j, sp in enumerate(res.springs):
+        assert sp.free_length >= 0.2 * sampled[:, j].max() - 1e-9
+        assert sp.length[1] >= sampled[:, j].max() and sp.length[0] <= sampled[:, j].min()
+        if sp.free_length < 0.2 * sp.length[1] - 1e-9:
+            assert res.code == "length_between_samples"
 
 
 def test_tension_only_and_stroke_at_every_check_posture(
@@ -119,8 +128,11 @@ def test_tension_only_and_stroke_at_every_check_posture(
 
 
 def test_stroke_limit_holds(one_link: Factory) -> None:
+    # min_free_length_ratio stated as 0 (the default is 0.25 since issue 13): the stroke
+    # alone is what this test bounds.
     _, res = fit(one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
-                          max_extension=0.6, initial_tension={"min": 0, "max": 5}))
+                          max_extension=0.6, initial_tension={"min": 0, "max": 5},
+                          min_free_length_ratio=0.0))
     assert_verified(res)
     assert res.springs and res.check is not None
     sp = res.springs[0]
@@ -167,7 +179,8 @@ def test_min_stiffness_meets_bound_and_loosening_lowers_stiffness(one_link: Fact
 
 
 def test_rms_objective(one_link: Factory) -> None:
-    req = one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5}) | {"objective": "rms"}
+    req = one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
+                   min_free_length_ratio=0.0) | {"objective": "rms"}
     _, rms = fit(req)
     _, worst = fit(req | {"objective": "minimax"})
     assert_verified(rms)
