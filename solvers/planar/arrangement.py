@@ -13,7 +13,7 @@ from schemas.planar import PlanarArmProblem, PlanarArmResult
 from solvers.planar.arm import Arm, Pairs
 from solvers.planar.attachments import REASONS, Attachments, solve_attachments
 from solvers.planar.balance import pack
-from solvers.planar.bounded import solve_bounded
+from solvers.planar.bounded import RatedBalance, deficient, solve_bounded
 from solvers.planar.limits import binding, box, exceeded
 from solvers.planar.report import infeasible, report
 from solvers.planar.stiffness import Real
@@ -24,6 +24,10 @@ REACH_MULTIPLE = 50.0
 arm's reach. The paper's own random three-link arms (Table III's arrangement, rates 200 to
 9000 N/m) need up to about 21 times; a 10 N/m spring on the Table II arm needed 104 (b =
 121 m), which is no design."""
+
+
+BOUNDED_STARTS = 4
+"""Starts of the bounded solve per arrangement: the fixed-rate solution, then random."""
 
 
 def reference_rates(arm: Arm, fixed: Real, lo: float, hi: float) -> Real:
@@ -44,10 +48,17 @@ def solve_bounded_arrangement(
     bounds = box(arm, pairs, limits, fixed, ranges)
     k0 = reference_rates(arm, fixed, limits.rate_min, limits.rate_max)
     k0 = np.clip(k0, bounds.k_lo, bounds.k_hi)
+    rb = RatedBalance.build(arm, pairs)
+    if quick and deficient(rb):
+        # The search's screen: no rates and attachments can meet every block (generic).
+        why = Attachments.failure(("structural", "fewer independent unknowns (rates included) "
+                                   "reach a set of blocks than the equations they must meet"),
+                                  len(pairs))
+        return infeasible(arm, pairs, why), why
     att = solve_attachments(arm, pairs, k0, seed=problem.seed, starts=2, screen=False)
     x_ref = pack(att.A, att.B) if att.code == "solved" else None
     found = solve_bounded(arm, pairs, bounds, objective=limits.objective, x_ref=x_ref,
-                          count=2 if quick else 4, seed=problem.seed)
+                          count=BOUNDED_STARTS, seed=problem.seed)
     if found.ok:
         result = report(arm, problem, pairs, found.k, found.A, found.B)
         return result.model_copy(update={"objective": found.objective * _unit(arm, limits)}), att

@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import qr
 from scipy.optimize import least_squares, minimize
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import maximum_bipartite_matching
 
 from solvers.planar.arm import Arm, Pairs
 from solvers.planar.balance import BalanceSystem, levenberg_marquardt, pack, unpack
@@ -196,8 +198,10 @@ def _feasible_point(p: Problem, z0: Real) -> tuple[Real, float]:
     hi[p.flat] = lo[p.flat] + 1e-12  # least_squares needs lo < hi
     z0 = np.clip(z0, lo, hi)
     try:
+        # Loose tolerances: this phase only has to land near the solution set (the LM
+        # polish reaches 1e-10); a start that is not there in 60 evaluations rarely gets there.
         sol = least_squares(p.residual, z0, jac=p.jacobian, bounds=(lo, hi), method="trf",
-                            xtol=1e-14, ftol=1e-14, gtol=1e-14, max_nfev=200)
+                            xtol=1e-10, ftol=1e-10, gtol=1e-10, max_nfev=60)
         z = np.clip(sol.x, p.lo, p.hi)
     except (ValueError, np.linalg.LinAlgError):
         return z0, float("inf")
@@ -252,9 +256,32 @@ def starts(p: Problem, x_ref: Real | None, count: int, rng: np.random.Generator)
     return out
 
 
+def deficient(rb: RatedBalance) -> bool:
+    """A structural proof that no rates and attachments balance the arm (generic rates).
+
+    As :meth:`~solvers.planar.balance.BalanceSystem.deficiency`, with each spring's rate
+    as one more real unknown reaching every block the spring reaches: two real equations
+    per loaded block must be matched to distinct unknowns that reach it.
+    """
+    u = rb.unit
+    touchA = (u.P != 0) | (u.QA != 0)
+    touchB = (u.P != 0) | (u.QB != 0)
+    touchK = touchA | touchB | (rb.Cs != 0)
+    live = np.abs(rb.Cg) > 0
+    rows = np.flatnonzero(touchK.any(axis=1) | live)
+    if rows.size == 0:
+        return False
+    if np.any(live & ~touchK.any(axis=1)):
+        return True
+    reach = np.hstack([touchA, touchA, touchB, touchB, touchK])[rows]
+    graph = csr_matrix(np.vstack([reach, reach]).astype(np.int8))
+    match = maximum_bipartite_matching(graph, perm_type="column")
+    return bool(np.any(match < 0))
+
+
 def solve_bounded(
     arm: Arm, pairs: Pairs, bounds: Box, *, objective: str, x_ref: Real | None = None,
-    count: int = 4, tol: float = 1e-10, seed: int = 0,
+    count: int = 4, tol: float = 1e-10, seed: int = 0, screen: bool = False,
 ) -> Bounded:
     """The least-objective balancing design inside ``bounds``, from ``count`` starts.
 
@@ -273,6 +300,8 @@ def solve_bounded(
         Largest residual of (15) and (17) accepted, relative to the largest gravity torque.
     seed : int
         Seed of the random starts.
+    screen : bool
+        Give up at once when :func:`deficient` proves there is no solution.
 
     Returns
     -------
@@ -281,6 +310,10 @@ def solve_bounded(
         came closest (least residual).
     """
     rb = RatedBalance.build(arm, pairs)
+    if screen and deficient(rb):
+        N = len(pairs)
+        none = np.zeros(N, dtype=complex)
+        return Bounded(False, bounds.k_lo.copy(), none, none, float("inf"), float("inf"))
     weight = arm.g * float(np.sum(arm.m[2:]))
     p = Problem(rb, bounds, "energy" if objective == "energy" else "max_force",
                 arm.gravity_scale(), weight)

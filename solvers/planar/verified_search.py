@@ -86,10 +86,14 @@ class _Findings:
         here = 0
         for pairs in pool:
             k = self.rates(len(pairs))
-            k = np.where(np.isnan(k), 1.0, k)  # the structure test needs rates, not values
-            quick = pairs not in self.paper and (
-                BalanceSystem.build(self.arm, pairs, k).deficiency() is not None
-            )
+            if self.problem.bounded:
+                # Bounded: every arrangement gets the quick solve, which first screens it
+                # structurally with the rates as unknowns too (solvers.planar.bounded).
+                quick = True
+            else:
+                quick = pairs not in self.paper and (
+                    BalanceSystem.build(self.arm, pairs, k).deficiency() is not None
+                )
             here += self.solve(pairs, quick=quick)
             self.done += 1
             if self.done % 16 == 0:
@@ -117,6 +121,10 @@ def _by_count(f: _Findings, n: int, plan: list[int], Nstar: int) -> tuple[int | 
         seen_paper |= count == Nstar
         if here and found is None:
             found = count
+            if f.problem.bounded:
+                # Bounded: the fewest springs found is the answer; the paper's matrices are
+                # not re-solved (their failures are the fixed-rate search's report).
+                break
     return found, seen_paper
 
 
@@ -147,7 +155,7 @@ def search(
     total = sum(len(candidates(n, c)) for c in plan if c <= Nstar) or 1
     f = _Findings(arm, problem, paper, progress, total)
     found, seen_paper = _by_count(f, n, plan, Nstar)
-    if not seen_paper and found is not None and found < Nstar:
+    if not seen_paper and found is not None and found < Nstar and not problem.bounded:
         _paper_admissible(f, Nstar)
     progress(1.0, "done")
     f.verified.sort(key=_rank_key)
