@@ -6,6 +6,8 @@
 - One arm solve with its independent verification (2,000 postures): the paper's 3-DOF
   arm (n = 4, goal < 20 ms) and a 5-DOF arm (n = 6).
 - The verified search for n = 5 and n = 6 (goals < 5 s and < 60 s).
+- The bounded search (rates chosen, attachments in the default regions, issue 13) for
+  n = 5 and n = 6 (goal n = 6 < 60 s), against the unbounded one-rate search in the same run.
 
 Run: ``python -m tests.benchmarks.bench_planar``.
 """
@@ -105,10 +107,51 @@ def searches() -> None:
     report("bench_planar_search", rows)
 
 
+def _largest_force(result: Any) -> float:
+    return max((sp.force_max for sp in result.springs), default=float("nan"))
+
+
+def _outside(problem: PlanarArmProblem, result: Any) -> int:
+    """Attachments off the default regions (counted, as the unbounded search returns many)."""
+    lim = problem.limits_or_default
+    r = [0.0, 0.0] + [lk.length for lk in problem.links]
+    count = 0
+    for sp in result.springs:
+        for link, (x, y) in ((sp.between[0], sp.point_on_u), (sp.between[1], sp.point_on_v)):
+            if link == 1:
+                count += abs(x) > max(r) + 1e-9 or abs(y) > max(r) + 1e-9
+            else:
+                count += not (-lim.behind_joint * r[link] - 1e-9 <= x <= r[link] + 1e-9
+                              and abs(y) <= lim.bracket + 1e-9)
+    return count
+
+
+def bounded_searches() -> None:
+    rows = []
+    for n in (5, 6):
+        weight = 9.81 * sum(lk["mass"] for lk in _arm(n))
+        for name, problem in (
+            ("unbounded one-rate search (1000 N/m)",
+             PlanarArmProblem(type="planar_arm", links=_arm(n), rate=1000.0)),
+            ("bounded search (rates chosen, default limits)",
+             PlanarArmProblem(type="planar_arm", links=_arm(n))),
+        ):
+            t, result = _timed(lambda problem=problem: solve_planar_arm(problem))
+            s = result.search
+            assert s is not None
+            rows.append({"case": f"{name} n={n}", "seconds": t, "feasible": result.feasible,
+                         "fewest_found": s.minimum_springs_found,
+                         "solved": sum(c.candidates for c in s.counts),
+                         "peak_force_over_weight": _largest_force(result) / weight,
+                         "attachments_off_region": _outside(problem, result)})
+    report("bench_planar_bounded_search", rows)
+
+
 def main() -> None:
     enumeration()
     arm_solves()
     searches()
+    bounded_searches()
 
 
 if __name__ == "__main__":
