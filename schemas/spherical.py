@@ -15,9 +15,9 @@ free length; gravity points along -z. Every joint turns fully (no joint limits).
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated, ClassVar, Literal
 
-from pydantic import Field, ValidationInfo, field_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from schemas.build import SphericalBuildSheet
 from schemas.common import (
@@ -31,6 +31,7 @@ from schemas.common import (
     PositiveRate,
     ResultBase,
     Vec3,
+    field_error,
 )
 
 MAX_LINKS = 32
@@ -102,6 +103,9 @@ class SphericalLink(Model):
 class _ChainBody(Model):
     """Links and stiffnesses: what a spherical chain and a composition unit share."""
 
+    rates_optional: ClassVar[bool] = False
+    """True where omitted rates are chosen within limits (the chain), not required."""
+
     links: list[SphericalLink] = Field(
         min_length=1,
         max_length=MAX_LINKS,
@@ -130,7 +134,7 @@ class _ChainBody(Model):
     @classmethod
     def _one_rate(cls, v: float | None, info: ValidationInfo) -> float | None:
         rates_given = info.data.get("rates") is not None or "rates" not in info.data
-        if v is None and not rates_given:
+        if v is None and not rates_given and not cls.rates_optional:
             raise ValueError("give `rate` (one stiffness for all) or `rates` (one per link)")
         if v is not None and info.data.get("rates") is not None:
             raise ValueError("give either `rate` or `rates`, not both")
@@ -144,10 +148,60 @@ class _ChainBody(Model):
         return [self.rate] * len(self.links)
 
 
+SPHERICAL_RATE_MIN = 50.0
+"""Softest rate chosen by default [N/m] (as planar_arm: an eighth of the softest shipped
+catalogue spring)."""
+
+SPHERICAL_RATE_MAX = 50_000.0
+"""Stiffest rate chosen by default [N/m] (as planar_arm)."""
+
+
+class SphericalLimits(Model):
+    """What a buildable chain design must respect; the defaults mean "buildable".
+
+    ``base_reach`` bounds |H_i|, the base point's distance from O (default: twice the
+    largest |P_i| plus 5 cm, the reach spring_fit accepts for attachments); a base point
+    nanometres above O (a stiff spring, h = m g / k) or metres away (a soft one) is no
+    bracket anyone builds.
+    """
+
+    rate_min: PositiveRate = Field(default=SPHERICAL_RATE_MIN, description="Softest k [N/m].")
+    rate_max: PositiveRate = Field(default=SPHERICAL_RATE_MAX, description="Stiffest k [N/m].")
+    base_reach: PositiveLength | None = Field(
+        default=None, description="Largest |H_i| [m]; default 2 max |P_i| + 0.05."
+    )
+    base_height_min: float = Field(
+        default=0.005, ge=0, le=1e3,
+        description="Least height of a base point above O [m] (a spring end needs room); "
+        "default 5 mm.",
+    )
+    force_max: float | None = Field(
+        default=None, gt=0, le=1e9, description="Largest spring force over the workspace [N]."
+    )
+
+    @model_validator(mode="after")
+    def _range(self) -> SphericalLimits:
+        if self.rate_min > self.rate_max:
+            raise field_error(("rate_max",), "rate_range", "rate_max must be >= rate_min",
+                              self.rate_max, title="SphericalLimits")
+        return self
+
+
 class SphericalChainProblem(_ChainBody):
-    """A serial chain whose revolute axes meet at O, balanced by one spring per link."""
+    """A serial chain whose revolute axes meet at O, balanced by one spring per link.
+
+    Rates stated (``rate`` or ``rates``) are fixed, as the paper's; omitted, each link's
+    is chosen within ``limits`` (the least peak force whose base point is within reach).
+    Stated ``limits`` are checked either way.
+    """
+
+    rates_optional: ClassVar[bool] = True
 
     type: Literal["spherical_chain"]
+    limits: SphericalLimits | None = Field(
+        default=None, description="Buildable limits; default SphericalLimits() when rates "
+        "are chosen."
+    )
     gravity: Gravity = GRAVITY_DEFAULT
     posture_deg: list[AngleDeg] | None = Field(
         default=None,

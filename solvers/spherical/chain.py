@@ -44,6 +44,7 @@ from schemas.spherical import (
     SphericalChainProblem,
     SphericalChainResult,
     SphericalLink,
+    SphericalLimits,
     SphericalLinkReport,
     SphericalSpring,
 )
@@ -75,6 +76,13 @@ REASONS = {
         "The design failed the independent check: energy spread or joint torque over the "
         "sampled postures exceeds the tolerance."
     ),
+    "limit_rate": "Link {links}: the rate is outside the limits' rate_min..rate_max.",
+    "limit_attachment": (
+        "Link {links}: the base point is farther from O than the limits' base_reach, or "
+        "closer above O than base_height_min (h = m g / k: a stiff spring puts it at O, a soft "
+        "one far away)."
+    ),
+    "limit_force": "Link {links}: the spring's largest force is above the limits' force_max.",
 }
 """Outcome code -> sentence (``reason`` of the result). ``status`` is the key; ``code`` is
 the same key, null for ``ok``."""
@@ -438,7 +446,10 @@ def solve_spherical_chain(
        305-320.
     """
     progress(0.0, "design")
-    rates = problem.stiffness()
+    chosen = problem.rate is None and problem.rates is None
+    limits = problem.limits or (SphericalLimits() if chosen else None)
+    reach = base_reach(problem, limits) if limits is not None else float("inf")
+    rates = chosen_rates(problem, limits, reach) if chosen else problem.stiffness()
     designs = design_chain(problem.links, rates, problem.gravity)
     progress(0.3, "verification")
     model = point_model(problem.links, rates, designs, problem.gravity)
@@ -446,4 +457,55 @@ def solve_spherical_chain(
     got = sample(model, thetas)
     progress(1.0, "done")
     result = assemble(rates, designs, model, got, gravity_scale(model, thetas))
+    if limits is not None:
+        result = enforce_limits(result, limits, reach)
     return result.model_copy(update={"build": spherical_build(problem, result)})
+
+
+def base_reach(problem: SphericalChainProblem, limits: SphericalLimits) -> float:
+    """The largest |H_i| accepted [m]: the limits', or 2 max |P_i| + 0.05."""
+    if limits.base_reach is not None:
+        return float(limits.base_reach)
+    return 2 * max(float(np.linalg.norm(lk.com)) for lk in problem.links) + 0.05
+
+
+def chosen_rates(
+    problem: SphericalChainProblem, limits: SphericalLimits, reach: float
+) -> list[float]:
+    r"""Each link's rate: the least peak force with its base point within reach.
+
+    With the base point H = (0, 0, h), h = m g / k (eq. 12), the spring is at most
+    :math:`h + |P|` long, so its peak force is :math:`k(h + |P|) = m g + k |P|`, least at
+    the softest k; h <= reach needs :math:`k \ge m g / reach`, and h >= base_height_min
+    needs :math:`k \le m g / h_{min}`. Hence k = max(rate_min, m g / reach), within the range.
+    """
+    out = []
+    for lk in problem.links:
+        w = lk.mass * problem.gravity
+        k = max(limits.rate_min, w / reach)
+        if limits.base_height_min > 0:
+            k = min(k, w / limits.base_height_min)
+        out.append(float(np.clip(k, limits.rate_min, limits.rate_max)))
+    return out
+
+
+def enforce_limits(
+    result: SphericalChainResult, limits: SphericalLimits, reach: float
+) -> SphericalChainResult:
+    """The result, infeasible with the binding limit's code when a spring leaves a limit."""
+    over: dict[str, list[int]] = {}
+    for sp in result.springs:
+        H = np.asarray(sp.base_point)
+        height = abs(float(sp.base_height))
+        if not limits.rate_min * (1 - 1e-12) <= sp.rate <= limits.rate_max * (1 + 1e-12):
+            over.setdefault("limit_rate", []).append(sp.link)
+        if float(np.linalg.norm(H)) > reach * (1 + 1e-12) or height < limits.base_height_min:
+            over.setdefault("limit_attachment", []).append(sp.link)
+        if limits.force_max is not None and sp.force_max > limits.force_max * (1 + 1e-12):
+            over.setdefault("limit_force", []).append(sp.link)
+    if not over or not result.feasible:
+        return result
+    code = next(iter(over))
+    reason = " ".join(REASONS[c].format(links=", ".join(map(str, ls))) for c, ls in over.items())
+    return result.model_copy(update={"feasible": False, "status": code, "code": code,
+                                     "reason": reason})

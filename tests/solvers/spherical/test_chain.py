@@ -302,7 +302,8 @@ _one = {"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]}
         ({"links": [{**_one, "com": [0.1, math.inf, 0.0]}], "rate": 1.0}, ("links", 0, "com", 1)),
         ({"links": [], "rate": 1.0}, ("links",)),
         ({"links": [_one] * (MAX_LINKS + 1), "rate": 1.0}, ("links",)),
-        ({"links": [_one]}, ("rate",)),
+        # no rate is no longer an error: the rates are chosen (issue 13)
+        ({"links": [_one], "limits": {"rate_min": 10.0, "rate_max": 5.0}}, ("limits", "rate_max")),
         ({"links": [_one], "rate": 1.0, "rates": [1.0]}, ("rate",)),
         ({"links": [_one, _one], "rates": [1.0]}, ("rates",)),
         ({"links": [_one], "rates": [0.0]}, ("rates", 0)),
