@@ -76,7 +76,7 @@ class PlanarLink(Model):
 
 
 class PlanarSpringSpec(Model):
-    """A spring between two links: its rate given (fixed) or chosen; attachments solved unless given."""
+    """A spring between two links, its rate given (fixed) or chosen; attachments solved or given."""
 
     between: Pair
     rate: PositiveRate | None = Field(
@@ -173,7 +173,8 @@ class PlanarLimits(Model):
     """What a buildable design must respect; the defaults mean "buildable".
 
     Default regions: on each moving link, from ``behind_joint`` of its length behind its
-    proximal joint (a counter-lever) to its distal joint, at most ``bracket`` off its line; on the ground, within ``ground_reach`` (default: the longest link) of J12 along
+    proximal joint (a counter-lever) to its distal joint, at most ``bracket`` off its line;
+    on the ground, within ``ground_reach`` (default: the longest link) of J12 along
     and across q_1. ``regions`` replaces the default of the links it names.
     """
 

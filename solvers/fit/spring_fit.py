@@ -22,8 +22,8 @@ import numpy as np
 from cvxpy import settings as cps
 
 from schemas.fit import (
-    FitSpring,
     Attachment,
+    FitSpring,
     FittedSpring,
     ResidualStats,
     SearchReport,
@@ -283,22 +283,10 @@ def solve_spring_fit(
                       start_status=start_status)
 
     atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
-    real = _real(atts, sol)
-    ext = extremes(mech, ws, real, q_check)
-    for _ in range(2):
-        # Tension only and the stroke must hold between the samples too: where the true
-        # extremes pass them, add those postures to the constraint set and fit again.
-        specs = [problem.springs[lay.spring[c]] for c in keep]
-        if not _between_samples_fail(real, ext, specs):
-            break
-        q_check = np.concatenate([q_check, ext.at_shortest, ext.at_longest])
-        again, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
-        if not again.present or again.k is None or again.L0 is None or again.F0 is None:
-            break
-        sol = again
-        real = _real(atts, sol)
-        ext = extremes(mech, ws, real, q_check)
-    between = _between_samples_fail(real, ext, [problem.springs[lay.spring[c]] for c in keep])
+    specs = [problem.springs[lay.spring[c]] for c in keep]
+    sol, real, ext, between = _hold_between_samples(
+        problem, chain, (q_fit, q_check), ends, cols, atts, sol, specs)
+    assert sol.k is not None
     maps = torque_maps(chain, q_fit, ends)
     residual = torque_by_differences(mech, q_check, real, g)
     gravity = torque_by_differences(mech, q_check, real, g, with_springs=False)
@@ -380,6 +368,33 @@ def _selected(cols: program.Columns, k: Array) -> list[int]:
         if k[best] > SELECTED * cols.k_max[best]:
             keep.append(best)
     return sorted(keep)
+
+
+def _hold_between_samples(
+    problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array], ends: list[Ends],
+    cols: program.Columns, atts: list[Attachment], sol: program.FitSolution,
+    specs: list[FitSpring],
+) -> tuple[program.FitSolution, list[RealSpring], Extremes, bool]:
+    """Tension only, the stroke and the free-length ratio at the true extremes too.
+
+    Where the extremes found between the samples pass a limit, those postures join the
+    constraint set and the fit is repeated (twice at most). Returns the fit, its springs,
+    their extremes, and whether a limit is still passed between samples.
+    """
+    q_fit, q_check = postures
+    real = _real(atts, sol)
+    ext = extremes(problem.mechanism, problem.workspace, real, q_check)
+    for _ in range(2):
+        if not _between_samples_fail(real, ext, specs):
+            break
+        q_check = np.concatenate([q_check, ext.at_shortest, ext.at_longest])
+        again, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
+        if not again.present or again.k is None or again.L0 is None or again.F0 is None:
+            break
+        sol = again
+        real = _real(atts, sol)
+        ext = extremes(problem.mechanism, problem.workspace, real, q_check)
+    return sol, real, ext, _between_samples_fail(real, ext, specs)
 
 
 def _real(atts: list[Attachment], sol: program.FitSolution) -> list[RealSpring]:

@@ -1,7 +1,8 @@
 """One arrangement of springs on one arm: solve its attachments or check given ones.
 
 Fixed rates without ``limits`` are the paper's problem (:func:`solve_attachments`,
-attachments anywhere within ``attachment_limit``, default :data:`REACH_MULTIPLE` reaches); rates left
+attachments anywhere within ``attachment_limit``, default :data:`REACH_MULTIPLE` reaches);
+rates left
 to the solver, or stated ``limits``, are the bounded one (:mod:`solvers.planar.bounded`).
 """
 
@@ -17,7 +18,6 @@ from solvers.planar.bounded import RatedBalance, deficient, solve_bounded
 from solvers.planar.limits import binding, box, exceeded
 from solvers.planar.report import infeasible, report
 from solvers.planar.stiffness import Real
-
 
 REACH_MULTIPLE = 50.0
 """Fixed-rate solves without ``attachment_limit``: the default limit, this many times the

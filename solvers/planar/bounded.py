@@ -150,20 +150,16 @@ class Problem:
         return np.hstack([Jk, Jx]) / self.scale
 
     def cost(self, z: Real) -> tuple[float, Real]:
-        """The objective (relative to the weight, or to the weight times the reach) and its gradient."""
+        """The objective (relative to the weight, or the weight times the reach), its gradient."""
         k, x = self.v.split(z)
-        nf = int(self.v.free.sum())
         if self.objective == "energy":
             A, B = unpack(x)
-            s = spans(self.rb.arm, self.rb.pairs)
-            # eq. (31) on r^2 of each spanned link; sum r^2 >= (sum r)^2 / count is not
-            # needed: the exact sum is what the report states.
+            # eq. (31): k (a^2 + b^2 + sum of the spanned links' r^2) / 2 per spring
             rr = np.array([float(np.sum(self.rb.arm.r[u + 1 : v] ** 2)) for u, v in self.rb.pairs])
             e = 0.5 * k * (np.abs(A) ** 2 + np.abs(B) ** 2 + rr)
             ref = self.weight * float(np.sum(self.rb.arm.r)) + 1e-300
-            gk = (e * 1.0)[self.v.free]  # d e / d log k = e
+            gk = e[self.v.free]  # d e / d log k = e
             gx = np.concatenate([k * A.real, k * A.imag, k * B.real, k * B.imag])
-            del s
             return float(np.sum(e)) / ref, np.concatenate([gk, gx]) / ref
         # max force: a smooth maximum (log-sum-exp, sharp) of the peak forces
         F, dFk, dFx = _force_parts(self.rb, k, x)
@@ -175,7 +171,6 @@ class Problem:
         val = m + np.log(np.sum(np.exp(sharp * (f - m)))) / sharp
         gk = (w @ dFk)[self.v.free] * k[self.v.free] / self.weight
         gx = (w @ dFx) / self.weight
-        del nf
         return float(val), np.concatenate([gk, gx])
 
     def inequalities(self, z: Real) -> Real:
@@ -281,7 +276,7 @@ def deficient(rb: RatedBalance) -> bool:
 
 def solve_bounded(
     arm: Arm, pairs: Pairs, bounds: Box, *, objective: str, x_ref: Real | None = None,
-    count: int = 4, tol: float = 1e-10, seed: int = 0, screen: bool = False,
+    count: int = 4, tol: float = 1e-10, seed: int = 0,
 ) -> Bounded:
     """The least-objective balancing design inside ``bounds``, from ``count`` starts.
 
@@ -300,8 +295,6 @@ def solve_bounded(
         Largest residual of (15) and (17) accepted, relative to the largest gravity torque.
     seed : int
         Seed of the random starts.
-    screen : bool
-        Give up at once when :func:`deficient` proves there is no solution.
 
     Returns
     -------
@@ -310,10 +303,6 @@ def solve_bounded(
         came closest (least residual).
     """
     rb = RatedBalance.build(arm, pairs)
-    if screen and deficient(rb):
-        N = len(pairs)
-        none = np.zeros(N, dtype=complex)
-        return Bounded(False, bounds.k_lo.copy(), none, none, float("inf"), float("inf"))
     weight = arm.g * float(np.sum(arm.m[2:]))
     p = Problem(rb, bounds, "energy" if objective == "energy" else "max_force",
                 arm.gravity_scale(), weight)

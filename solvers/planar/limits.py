@@ -1,4 +1,4 @@
-r"""A request's buildable limits as bounds on the solver's unknowns, and how far a design leaves them.
+r"""A request's buildable limits as bounds on the solver's unknowns; how far a design leaves them.
 
 The attachment regions (:class:`schemas.planar.AttachmentRegion`) are rectangles in each
 link's frame (origin at its proximal joint, x along :math:`q_u`); the solver's unknowns are
@@ -46,15 +46,15 @@ class Box:
 
 def region(arm: Arm, limits: PlanarLimits, link: int) -> tuple[float, float, float, float]:
     """(along_lo, along_hi, across_lo, across_hi) of ``link``'s region [m]."""
-    for r in limits.regions:
-        if r.link == link:
-            return r.along[0], r.along[1], r.across[0], r.across[1]
+    for reg in limits.regions:
+        if reg.link == link:
+            return reg.along[0], reg.along[1], reg.across[0], reg.across[1]
     if link == 1:
         reach = limits.ground_reach or float(np.max(arm.r[2:]))
         return -reach, reach, -reach, reach
     w = limits.bracket
-    r = float(arm.r[link])
-    return -limits.behind_joint * r, r, -w, w
+    length = float(arm.r[link])
+    return -limits.behind_joint * length, length, -w, w
 
 
 def box(arm: Arm, pairs: Pairs, limits: PlanarLimits, fixed: Real | None,

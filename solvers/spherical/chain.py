@@ -43,8 +43,8 @@ from numpy.typing import NDArray
 from schemas.spherical import (
     SphericalChainProblem,
     SphericalChainResult,
-    SphericalLink,
     SphericalLimits,
+    SphericalLink,
     SphericalLinkReport,
     SphericalSpring,
 )
@@ -449,7 +449,8 @@ def solve_spherical_chain(
     chosen = problem.rate is None and problem.rates is None
     limits = problem.limits or (SphericalLimits() if chosen else None)
     reach = base_reach(problem, limits) if limits is not None else float("inf")
-    rates = chosen_rates(problem, limits, reach) if chosen else problem.stiffness()
+    rates = (chosen_rates(problem, limits, reach) if chosen and limits is not None
+             else problem.stiffness())
     designs = design_chain(problem.links, rates, problem.gravity)
     progress(0.3, "verification")
     model = point_model(problem.links, rates, designs, problem.gravity)

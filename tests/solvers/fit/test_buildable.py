@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from schemas.fit import PlanarAttachment, SpringFitProblem
+from schemas.fit import FitPlanarArm, PlanarAttachment, SpringFitProblem
 from solvers.fit import solve_spring_fit
 from solvers.fit.energy import RealSpring, spring_lengths
 from tests.helpers import assert_verified
@@ -28,7 +28,9 @@ def _between(request: dict[str, Any]) -> dict[str, Any]:
 def _on_link(problem: SpringFitProblem, att: PlanarAttachment) -> None:
     """Each end within the planar default region (a half-link tail, a 5 cm bracket) plus
     the outer search's radius."""
-    links = problem.mechanism.links  # type: ignore[union-attr]
+    mech = problem.mechanism
+    assert isinstance(mech, FitPlanarArm)
+    links = mech.links
     radius = problem.search.radius if problem.search.enabled else 0.0
     u, v = att.between
     for link, dist, ang, distal in ((u, att.a, att.alpha_deg, True),
