@@ -49,11 +49,13 @@ Vec2List = Annotated[
 # --------------------------------------------------------------------------- bounds
 
 
-DEFAULT_FREE_LENGTH_RATIO = 0.25
-"""Default least L0 / longest length. Catalogue extension springs stretch to 1.7-1.8 L0
-(the shipped catalogue's max_extension is 0.69-0.83 of the free length); 0.25 (at most
-4 L0) still admits a spring that runs on a cable, the cable making up the rest, and rules
-out a 10 mm spring stretched by 0.95 m (issue 13). Set 0 for the old, unconstrained fit."""
+DEFAULT_FREE_LENGTH_RATIO = 0.1
+"""Default least L0 / longest length: a spring at most 10 L0 long. It rules out the
+absurd (issue 13: a 10 mm spring stretched by 0.95 m, ratio 0.01) and still admits a
+spring that runs on a cable, the cable making up the rest. A bare catalogue extension
+spring needs far more (the shipped catalogue stretches 0.69-0.83 L0, a ratio of about
+0.55): state it. 0.25 made the service's one-link example (0.2 to 0.58 m over +-90 deg)
+miss the 5 % tolerance (0.14), 0.1 keeps it (0.043). Set 0 for the old fit."""
 
 
 class Interval(Model):
@@ -220,7 +222,7 @@ class FitSpring(Model):
         ge=0.0,
         lt=1.0,
         description="L0 at least this fraction of the longest stretched length, in [0, 1); "
-        "default 0.25 (a spring stretched to at most 4 L0).",
+        "default 0.1 (a spring stretched to at most 10 L0).",
     )
 
     @model_validator(mode="after")

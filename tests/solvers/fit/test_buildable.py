@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pytest
 
-from schemas.fit import FitPlanarArm, PlanarAttachment, SpringFitProblem
+from schemas.fit import DEFAULT_FREE_LENGTH_RATIO, FitPlanarArm, PlanarAttachment, SpringFitProblem
 from solvers.fit import solve_spring_fit
 from solvers.fit.energy import RealSpring, spring_lengths
 from tests.helpers import assert_verified
@@ -92,16 +92,16 @@ def test_default_free_length_ratio_rules_out_a_10_mm_spring_stretched_by_a_metre
     res = solve_spring_fit(SpringFitProblem.model_validate(link_request(**spring)))
     for sp in res.springs:
         if sp.used:
-            assert sp.free_length >= 0.25 * sp.length[1] - 1e-9
+            assert sp.free_length >= DEFAULT_FREE_LENGTH_RATIO * sp.length[1] - 1e-9
     old = solve_spring_fit(SpringFitProblem.model_validate(
         link_request(**spring, min_free_length_ratio=0.0)))
-    assert old.springs[0].free_length < 0.25 * old.springs[0].length[1]
+    assert old.springs[0].free_length < DEFAULT_FREE_LENGTH_RATIO * old.springs[0].length[1]
 
 
 def test_com_offset_is_balanced_by_the_planar_start() -> None:
     req = _between(lin_request(search=False, ideal=True))
-    for lk in req["mechanism"]["links"]:
-        lk["com_offset"] = 0.03
+    # copies: the factory's links are shared by every test
+    req["mechanism"]["links"] = [lk | {"com_offset": 0.03} for lk in req["mechanism"]["links"]]
     res = solve_spring_fit(SpringFitProblem.model_validate(req))
     assert_verified(res)
     assert res.check is not None and res.check.max_fraction < 1e-6

@@ -128,7 +128,7 @@ def test_tension_only_and_stroke_at_every_check_posture(
 
 
 def test_stroke_limit_holds(one_link: Factory) -> None:
-    # min_free_length_ratio stated as 0 (the default is 0.25 since issue 13): the stroke
+    # min_free_length_ratio stated as 0 (the default is 0.1 since issue 13): the stroke
     # alone is what this test bounds.
     _, res = fit(one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
                           max_extension=0.6, initial_tension={"min": 0, "max": 5},
