@@ -262,7 +262,9 @@ def planar_arm_warnings(problem: PlanarArmProblem, result: PlanarArmResult,
         out += peak_force(name, s.force_max, weight, limits)
         out += shortest(name, s.length_min, limits)
         out += catalogue_rate(name, s.rate, limits)
-    rates = [s.rate for s in problem.springs or []] + ([problem.rate] if problem.rate else [])
+    # A spring's rate may be left to the solver (None: chosen within the limits, issue 13).
+    rates = [s.rate for s in problem.springs or [] if s.rate is not None] + (
+        [problem.rate] if problem.rate else [])
     if not result.springs:
         for r in rates:
             out += catalogue_rate("requested spring", r, limits)
