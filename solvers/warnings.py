@@ -482,7 +482,10 @@ def spring_fit_warnings(problem: SpringFitProblem, result: SpringFitResult,
         out += catalogue_rate(name, s.rate, limits)
     if result.check is not None:
         scale = problem.gravity * sum(m * size for m, size in links)
-        out += unforced(len(used), result.check.gravity_max, scale)
+        # no_spring_needed (issue 13) uses none of the requested springs: they are the ones
+        # not needed, as planar_arm's requested rates are.
+        asked = len(problem.springs) if result.code == "no_spring_needed" else 0
+        out += unforced(len(used) or asked, result.check.gravity_max, scale)
     out += degree_ranges("workspace joint ranges",
                          [(j.min_deg, j.max_deg) for j in problem.workspace.joints], limits)
     out += masses("link", links, limits)

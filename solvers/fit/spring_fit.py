@@ -76,6 +76,12 @@ REASONS = {
 """Outcome code -> sentence; a result's ``code`` is one of these keys (null when feasible),
 independent of ``solver_status`` (cvxpy's own status of the final program)."""
 
+BETWEEN_SAMPLES_SLACK = 5e-4
+"""How far [m] a true extreme may pass tension only, the stroke or the free-length ratio
+before it counts (plus 0.1 % of L0): half a millimetre, inside the free-length tolerance
+of catalogue springs (1-3 %); the issue's case was 1.38 mm. The Lin 2012 example passes
+its ratio by 0.13 and 0.40 mm between samples (found by the refinement, not flagged)."""
+
 NO_TORQUE = 1e-12
 """Gravity torque [N m] per unit of m g times the largest length below which none is
 counted: a centre of mass on its pivot, up to round-off."""
@@ -407,7 +413,7 @@ def _between_samples_fail(real: list[RealSpring], ext: Extremes,
                           specs: list[FitSpring]) -> bool:
     """True when a true extreme breaks tension only, the stroke or the free-length ratio."""
     for j, (sp, spec) in enumerate(zip(real, specs, strict=True)):
-        slack = 1e-6 * max(sp.free_length, 1e-3)
+        slack = BETWEEN_SAMPLES_SLACK + 1e-3 * sp.free_length
         if ext.shortest[j] < sp.free_length - slack:
             return True
         if sp.free_length < spec.min_free_length_ratio * ext.longest[j] - slack:
