@@ -309,9 +309,7 @@ def solve_spring_fit(
     fitted = _springs(mech, q_check, problem, lay, keep, real, ext)
     path = _path(chain, ws, ends, sol, [ends_of(mech, a) for a in lay.attachment], ideal)
     progress(1.0, "done")
-    code = None if feasible else "not_verified"
-    if feasible and between:
-        code = "length_between_samples"
+    code = _outcome(feasible, between)
     return SpringFitResult(
         feasible=feasible,
         code=code,
@@ -374,6 +372,13 @@ def _selected(cols: program.Columns, k: Array) -> list[int]:
         if k[best] > SELECTED * cols.k_max[best]:
             keep.append(best)
     return sorted(keep)
+
+
+def _outcome(feasible: bool, between: bool) -> str | None:
+    """The result's code: not_verified, length_between_samples (feasible, flagged), or None."""
+    if not feasible:
+        return "not_verified"
+    return "length_between_samples" if between else None
 
 
 def _hold_between_samples(
