@@ -22,6 +22,7 @@ import numpy as np
 
 from schemas.fit import (
     Attachment,
+    FitSpring,
     FittedSpring,
     ResidualStats,
     SearchReport,
@@ -46,6 +47,7 @@ from solvers.fit.mechanism import (
     path_postures,
 )
 from solvers.fit.torques import Ends, TorqueMaps, torque_maps
+from solvers.fit.workspace_lengths import Extremes, extremes
 from solvers.progress import Progress, no_progress
 from solvers.verify import residual_verification
 
@@ -64,9 +66,24 @@ REASONS = {
     "no_part": "no part of the catalogue keeps within its stroke at some spring's attachments "
     "(the springs listed are the fit within the request's bounds, not catalogue parts)",
     "milp_failed": "the mixed-integer program found no choice of parts",
+    "length_between_samples": "between the sampled postures a spring passes its tension-only, "
+    "stroke or free-length-ratio limit, and no fit at these attachments meets them at the true "
+    "extremes too (the lengths reported are the true extremes)",
+    "no_spring_needed": "gravity exerts no torque on any joint over the workspace (the centres "
+    "of mass are on the pivots): no spring is needed",
 }
 """Outcome code -> sentence; a result's ``code`` is one of these keys (null when feasible),
 independent of ``solver_status`` (cvxpy's own status of the final program)."""
+
+BETWEEN_SAMPLES_SLACK = 5e-4
+"""How far [m] a true extreme may pass tension only, the stroke or the free-length ratio
+before it counts (plus 0.1 % of L0): half a millimetre, inside the free-length tolerance
+of catalogue springs (1-3 %); the issue's case was 1.38 mm. The Lin 2012 example passes
+its ratio by 0.13 and 0.40 mm between samples (found by the refinement, not flagged)."""
+
+NO_TORQUE = 1e-12
+"""Gravity torque [N m] per unit of m g times the largest length below which none is
+counted: a centre of mass on its pivot, up to round-off."""
 
 SELECTED = 1e-4
 """A candidate counts as chosen when its rate is above this fraction of the spring's k_max."""
@@ -213,6 +230,8 @@ def solve_spring_fit(
     progress(0.0, "start")
     idle = SearchReport(enabled=False, evaluations=0, start_objective=None, objective=None,
                         message="no start")
+    if _no_gravity_torque(problem):
+        return _no_spring_needed(problem, idle)
     try:
         closed, source = closed_form(mech, problem.springs, g)
     except NoIdealError as exc:
@@ -269,8 +288,10 @@ def solve_spring_fit(
                       start_status=start_status)
 
     atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
-    real = [RealSpring(a, float(k), float(L0), float(F0))
-            for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)]
+    specs = [problem.springs[lay.spring[c]] for c in keep]
+    sol, real, ext, between = _hold_between_samples(
+        problem, chain, (q_fit, q_check), ends, cols, atts, sol, specs)
+    assert sol.k is not None
     maps = torque_maps(chain, q_fit, ends)
     residual = torque_by_differences(mech, q_check, real, g)
     gravity = torque_by_differences(mech, q_check, real, g, with_springs=False)
@@ -284,13 +305,14 @@ def solve_spring_fit(
         energy=potential(mech, q_check, real, g),
     )
     feasible = verification.passed
-    fitted = _springs(mech, q_check, problem, lay, keep, real)
+    fitted = _springs(mech, q_check, problem, lay, keep, real, ext)
     path = _path(chain, ws, ends, sol, [ends_of(mech, a) for a in lay.attachment], ideal)
     progress(1.0, "done")
+    code = _outcome(feasible, between)
     return SpringFitResult(
         feasible=feasible,
-        reason=None if feasible else REASONS["not_verified"],
-        code=None if feasible else "not_verified",
+        code=code,
+        reason=None if code is None else REASONS[code],
         verification=verification,
         solver_status=sol.status,
         objective=problem.objective,
@@ -308,6 +330,39 @@ def solve_spring_fit(
     )
 
 
+def _no_gravity_torque(problem: SpringFitProblem) -> bool:
+    """True when gravity has no torque at any check posture (by the independent energy)."""
+    q = check_postures(problem.workspace)
+    tau = torque_by_differences(problem.mechanism, q, [], problem.gravity, with_springs=False)
+    chain = chain_of(problem.mechanism, problem.gravity)
+    size = problem.gravity * float(np.sum(chain.masses)) * max(1.0, float(np.max(np.abs(
+        chain.coms))))
+    return float(np.abs(tau).max()) <= NO_TORQUE * size * 1e3
+
+
+def _no_spring_needed(problem: SpringFitProblem, idle: SearchReport) -> SpringFitResult:
+    """Feasible with every spring unused: the mechanism balances without springs."""
+    q = check_postures(problem.workspace)
+    tau = torque_by_differences(problem.mechanism, q, [], problem.gravity, with_springs=False)
+    verification = residual_verification(
+        tau, scale=1.0, tolerance=problem.tolerance,
+        relative_to="1 N m (gravity has no torque to divide by)",
+        method="central differences (h = 1e-5 rad) of the gravity potential energy at the "
+        "check postures, no spring",
+        energy=potential(problem.mechanism, q, [], problem.gravity, with_springs=False),
+    )
+    zero = [0.0, 0.0]
+    springs = [FittedSpring(index=i, used=False, rate=0.0, free_length=0.0, initial_tension=0.0,
+                            attachment=sp.attachment, length=zero, extension=zero, force=zero)
+               for i, sp in enumerate(problem.springs) if sp.attachment is not None]
+    return SpringFitResult(
+        feasible=True, code="no_spring_needed", reason=REASONS["no_spring_needed"],
+        verification=verification, solver_status="not_solved", objective=problem.objective,
+        objective_value=0.0, springs=springs, samples=None, check=stats(tau, tau),
+        start=None, ideal=None, ideal_source="none", search=idle,
+    )
+
+
 def _selected(cols: program.Columns, k: Array) -> list[int]:
     """Fixed columns, plus the strongest candidate of each group if it is used at all."""
     keep = [c for c in range(cols.m) if not cols.candidate[c]]
@@ -318,9 +373,66 @@ def _selected(cols: program.Columns, k: Array) -> list[int]:
     return sorted(keep)
 
 
+def _outcome(feasible: bool, between: bool) -> str | None:
+    """The result's code: not_verified, length_between_samples (feasible, flagged), or None."""
+    if not feasible:
+        return "not_verified"
+    return "length_between_samples" if between else None
+
+
+def _hold_between_samples(
+    problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array], ends: list[Ends],
+    cols: program.Columns, atts: list[Attachment], sol: program.FitSolution,
+    specs: list[FitSpring],
+) -> tuple[program.FitSolution, list[RealSpring], Extremes, bool]:
+    """Tension only, the stroke and the free-length ratio at the true extremes too.
+
+    Where the extremes found between the samples pass a limit, those postures join the
+    constraint set and the fit is repeated (twice at most). Returns the fit, its springs,
+    their extremes, and whether a limit is still passed between samples.
+    """
+    q_fit, q_check = postures
+    real = _real(atts, sol)
+    ext = extremes(problem.mechanism, problem.workspace, real, q_check)
+    for _ in range(2):
+        if not _between_samples_fail(real, ext, specs):
+            break
+        q_check = np.concatenate([q_check, ext.at_shortest, ext.at_longest])
+        again, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
+        if not again.present or again.k is None or again.L0 is None or again.F0 is None:
+            break
+        sol = again
+        real = _real(atts, sol)
+        ext = extremes(problem.mechanism, problem.workspace, real, q_check)
+    return sol, real, ext, _between_samples_fail(real, ext, specs)
+
+
+def _real(atts: list[Attachment], sol: program.FitSolution) -> list[RealSpring]:
+    assert sol.k is not None and sol.L0 is not None and sol.F0 is not None
+    return [RealSpring(a, float(k), float(L0), float(F0))
+            for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)]
+
+
+def _between_samples_fail(real: list[RealSpring], ext: Extremes,
+                          specs: list[FitSpring]) -> bool:
+    """True when a true extreme breaks tension only, the stroke or the free-length ratio."""
+    for j, (sp, spec) in enumerate(zip(real, specs, strict=True)):
+        slack = BETWEEN_SAMPLES_SLACK + 1e-3 * sp.free_length
+        if ext.shortest[j] < sp.free_length - slack:
+            return True
+        if sp.free_length < spec.min_free_length_ratio * ext.longest[j] - slack:
+            return True
+        if spec.max_extension is not None and (
+                ext.longest[j] - sp.free_length > spec.max_extension + slack):
+            return True
+    return False
+
+
 def _springs(mech: MechanismModel, q: Array, problem: SpringFitProblem, lay: Layout,
-             keep: list[int], real: list[RealSpring]) -> list[FittedSpring]:
+             keep: list[int], real: list[RealSpring], ext: Extremes) -> list[FittedSpring]:
     s = spring_lengths(mech, q, real)
+    # The reported range is the workspace's (refined between samples), not the samples'.
+    s = np.vstack([s, ext.shortest[None], ext.longest[None]])
     out: list[FittedSpring] = []
     for j, (c, sp) in enumerate(zip(keep, real, strict=True)):
         x = s[:, j] - sp.free_length

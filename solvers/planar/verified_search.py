@@ -60,10 +60,14 @@ class _Findings:
     verified: list[PlanarArmResult] = field(default_factory=list)
     failing: list[PlanarFailure] = field(default_factory=list)
 
+    def rates(self, count: int) -> np.ndarray:
+        """The search's one rate for every spring, or NaN (chosen) when the request gives none."""
+        rate = self.problem.rate
+        return np.full(count, np.nan if rate is None else rate)
+
     def solve(self, pairs: Pairs, *, quick: bool) -> bool:
         """Solve and verify one arrangement; keep it if verified, or if the paper's, why not."""
-        assert self.problem.rate is not None
-        k = np.full(len(pairs), self.problem.rate)
+        k = self.rates(len(pairs))
         result, _ = solve_arrangement(self.arm, self.problem, pairs, k, quick=quick)
         if result.feasible:
             self.verified.append(result)
@@ -79,13 +83,17 @@ class _Findings:
         of unknowns reaching each block, blind to dependent equations) get the quick
         solve, 2 starts to a round instead of 8.
         """
-        assert self.problem.rate is not None
         here = 0
         for pairs in pool:
-            k = np.full(len(pairs), self.problem.rate)
-            quick = pairs not in self.paper and (
-                BalanceSystem.build(self.arm, pairs, k).deficiency() is not None
-            )
+            k = self.rates(len(pairs))
+            if self.problem.bounded:
+                # Bounded: every arrangement gets the quick solve, which first screens it
+                # structurally with the rates as unknowns too (solvers.planar.bounded).
+                quick = True
+            else:
+                quick = pairs not in self.paper and (
+                    BalanceSystem.build(self.arm, pairs, k).deficiency() is not None
+                )
             here += self.solve(pairs, quick=quick)
             self.done += 1
             if self.done % 16 == 0:
@@ -113,6 +121,10 @@ def _by_count(f: _Findings, n: int, plan: list[int], Nstar: int) -> tuple[int | 
         seen_paper |= count == Nstar
         if here and found is None:
             found = count
+            if f.problem.bounded:
+                # Bounded: the fewest springs found is the answer; the paper's matrices are
+                # not re-solved (their failures are the fixed-rate search's report).
+                break
     return found, seen_paper
 
 
@@ -133,7 +145,6 @@ def search(
     eq. 19): every arrangement of a count is solved and verified, until a count yields
     a verified design; then the paper-admissible matrices are solved too.
     """
-    assert problem.rate is not None
     n = arm.n
     Nstar = minimum_springs(n)  # eq. (19)
     npairs = n * (n - 1) // 2
@@ -144,7 +155,7 @@ def search(
     total = sum(len(candidates(n, c)) for c in plan if c <= Nstar) or 1
     f = _Findings(arm, problem, paper, progress, total)
     found, seen_paper = _by_count(f, n, plan, Nstar)
-    if not seen_paper and found is not None and found < Nstar:
+    if not seen_paper and found is not None and found < Nstar and not problem.bounded:
         _paper_admissible(f, Nstar)
     progress(1.0, "done")
     f.verified.sort(key=_rank_key)
