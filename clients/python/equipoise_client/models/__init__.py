@@ -3,6 +3,7 @@
 from .anchor_limits import AnchorLimits
 from .approximation import Approximation
 from .approximation_anchor import ApproximationAnchor
+from .attachment_region import AttachmentRegion
 from .augmented_link import AugmentedLink
 from .axis_receiver import AxisReceiver
 from .boundary import Boundary
@@ -59,6 +60,7 @@ from .failure_side import FailureSide
 from .field_error import FieldError
 from .fit_link import FitLink
 from .fit_planar_arm import FitPlanarArm
+from .fit_planar_arm_start_limits import FitPlanarArmStartLimits
 from .fit_planar_link import FitPlanarLink
 from .fit_spherical_chain import FitSphericalChain
 from .fit_spherical_link import FitSphericalLink
@@ -89,6 +91,9 @@ from .planar_attachment import PlanarAttachment
 from .planar_configuration import PlanarConfiguration
 from .planar_count_tried import PlanarCountTried
 from .planar_failure import PlanarFailure
+from .planar_limit_exceeded import PlanarLimitExceeded
+from .planar_limits import PlanarLimits
+from .planar_limits_objective import PlanarLimitsObjective
 from .planar_link import PlanarLink
 from .planar_search import PlanarSearch
 from .planar_spring import PlanarSpring
@@ -134,6 +139,7 @@ from .spherical_chain_problem import SphericalChainProblem
 from .spherical_chain_result import SphericalChainResult
 from .spherical_composition_problem import SphericalCompositionProblem
 from .spherical_composition_result import SphericalCompositionResult
+from .spherical_limits import SphericalLimits
 from .spherical_link import SphericalLink
 from .spherical_link_report import SphericalLinkReport
 from .spherical_point_mass import SphericalPointMass
@@ -158,6 +164,7 @@ __all__ = (
     "AnchorLimits",
     "Approximation",
     "ApproximationAnchor",
+    "AttachmentRegion",
     "AugmentedLink",
     "AxisReceiver",
     "Boundary",
@@ -214,6 +221,7 @@ __all__ = (
     "FieldError",
     "FitLink",
     "FitPlanarArm",
+    "FitPlanarArmStartLimits",
     "FitPlanarLink",
     "FitSphericalChain",
     "FitSphericalLink",
@@ -244,6 +252,9 @@ __all__ = (
     "PlanarConfiguration",
     "PlanarCountTried",
     "PlanarFailure",
+    "PlanarLimitExceeded",
+    "PlanarLimits",
+    "PlanarLimitsObjective",
     "PlanarLink",
     "PlanarSearch",
     "PlanarSpring",
@@ -289,6 +300,7 @@ __all__ = (
     "SphericalChainResult",
     "SphericalCompositionProblem",
     "SphericalCompositionResult",
+    "SphericalLimits",
     "SphericalLink",
     "SphericalLinkReport",
     "SphericalPointMass",

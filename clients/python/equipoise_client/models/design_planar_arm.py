@@ -42,9 +42,12 @@ class DesignPlanarArm:
             problem (PlanarArmProblem): A planar serial arm and its springs: solve the attachments, or search the
                 arrangements.
 
-                Three uses: ``springs`` (rates, optionally attachments to check); ``configuration``
-                (a 0/1 matrix) with one ``rate``; or only ``rate``: the verified search over
-                arrangements (the contract's ``search`` block).
+                Three uses: ``springs`` (optionally attachments to check); ``configuration`` (a 0/1
+                matrix); or neither: the verified search over arrangements (the contract's ``search``
+                block). A rate the request states is fixed (the paper's problem, with attachments
+                anywhere within ``attachment_limit``, default 50 reaches); rates it leaves out are
+                chosen within ``limits`` together with attachments inside the limits' regions. Stating
+                ``limits`` bounds fixed-rate solves by the regions too.
             progress (Progress):
             solver_version (str):
             status (DesignPlanarArmStatus):

@@ -40,6 +40,10 @@ class DesignSphericalChain:
             links (DesignLinks):
             name (str):
             problem (SphericalChainProblem): A serial chain whose revolute axes meet at O, balanced by one spring per link.
+
+                Rates stated (``rate`` or ``rates``) are fixed, as the paper's; omitted, each link's
+                is chosen within ``limits`` (the least peak force whose base point is within reach).
+                Stated ``limits`` are checked either way.
             progress (Progress):
             solver_version (str):
             status (DesignSphericalChainStatus):

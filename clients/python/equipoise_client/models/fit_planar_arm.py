@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.fit_planar_arm_start_limits import FitPlanarArmStartLimits
 from ..types import UNSET, Unset
 from typing import cast
 from typing import Literal, cast
@@ -31,11 +32,15 @@ class FitPlanarArm:
             kind (Literal['planar_arm']):
             links (list[FitPlanarLink]): Links 2..n, in order (1 to 8).
             ground_angle_deg (float | Unset): Direction of q1 from +x [deg]; 270 = straight down. Default: 270.0.
+            start_limits (FitPlanarArmStartLimits | Unset): The planar_arm start for springs given by `between`: rates
+                chosen in their bounds with attachments in the links' default regions (buildable), or the paper's problem at
+                each bound's geometric mean, attachments anywhere (none). Default: FitPlanarArmStartLimits.BUILDABLE.
      """
 
     kind: Literal['planar_arm']
     links: list[FitPlanarLink]
     ground_angle_deg: float | Unset = 270.0
+    start_limits: FitPlanarArmStartLimits | Unset = FitPlanarArmStartLimits.BUILDABLE
 
 
 
@@ -54,6 +59,11 @@ class FitPlanarArm:
 
         ground_angle_deg = self.ground_angle_deg
 
+        start_limits: str | Unset = UNSET
+        if not isinstance(self.start_limits, Unset):
+            start_limits = self.start_limits.value
+
+
 
         field_dict: dict[str, Any] = {}
 
@@ -63,6 +73,8 @@ class FitPlanarArm:
         })
         if ground_angle_deg is not UNSET:
             field_dict["ground_angle_deg"] = ground_angle_deg
+        if start_limits is not UNSET:
+            field_dict["start_limits"] = start_limits
 
         return field_dict
 
@@ -88,10 +100,21 @@ class FitPlanarArm:
 
         ground_angle_deg = d.pop("ground_angle_deg", UNSET)
 
+        _start_limits = d.pop("start_limits", UNSET)
+        start_limits: FitPlanarArmStartLimits | Unset
+        if isinstance(_start_limits,  Unset):
+            start_limits = UNSET
+        else:
+            start_limits = FitPlanarArmStartLimits(_start_limits)
+
+
+
+
         fit_planar_arm = cls(
             kind=kind,
             links=links,
             ground_angle_deg=ground_angle_deg,
+            start_limits=start_limits,
         )
 
         return fit_planar_arm

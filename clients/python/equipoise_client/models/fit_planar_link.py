@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..types import UNSET, Unset
 
 
 
@@ -26,11 +27,14 @@ class FitPlanarLink:
             com (float): s_u: centre of mass along q_u from J(u-1,u) [m].
             length (float): r_u: joint-to-joint length [m], > 0.
             mass (float): m_u [kg], > 0.
+            com_offset (float | Unset): Centre of mass across the link, to the left of q_u [m] (as planar_arm). Default:
+                0.0.
      """
 
     com: float
     length: float
     mass: float
+    com_offset: float | Unset = 0.0
 
 
 
@@ -43,6 +47,8 @@ class FitPlanarLink:
 
         mass = self.mass
 
+        com_offset = self.com_offset
+
 
         field_dict: dict[str, Any] = {}
 
@@ -51,6 +57,8 @@ class FitPlanarLink:
             "length": length,
             "mass": mass,
         })
+        if com_offset is not UNSET:
+            field_dict["com_offset"] = com_offset
 
         return field_dict
 
@@ -65,10 +73,13 @@ class FitPlanarLink:
 
         mass = d.pop("mass")
 
+        com_offset = d.pop("com_offset", UNSET)
+
         fit_planar_link = cls(
             com=com,
             length=length,
             mass=mass,
+            com_offset=com_offset,
         )
 
         return fit_planar_link

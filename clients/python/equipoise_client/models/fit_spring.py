@@ -45,8 +45,8 @@ class FitSpring:
             initial_tension (Interval | Unset): A closed interval [min, max] of one spring parameter.
             link (int | None | Unset): Spherical chain without attachments: the link pulled on (default: i + 1).
             max_extension (float | None | Unset): x_max: largest extension |d| - L0 [m]; none = unlimited.
-            min_free_length_ratio (float | Unset): L0 at least this fraction of the longest stretched length, in [0, 1).
-                Default: 0.0.
+            min_free_length_ratio (float | Unset): L0 at least this fraction of the longest stretched length, in [0, 1);
+                default 0.1 (a spring stretched to at most 10 L0). Default: 0.1.
             rate (Interval | Unset): A closed interval [min, max] of one spring parameter.
      """
 
@@ -57,7 +57,7 @@ class FitSpring:
     initial_tension: Interval | Unset = UNSET
     link: int | None | Unset = UNSET
     max_extension: float | None | Unset = UNSET
-    min_free_length_ratio: float | Unset = 0.0
+    min_free_length_ratio: float | Unset = 0.1
     rate: Interval | Unset = UNSET
 
 

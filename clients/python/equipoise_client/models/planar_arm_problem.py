@@ -13,6 +13,7 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
+  from ..models.planar_limits import PlanarLimits
   from ..models.planar_link import PlanarLink
   from ..models.planar_spring_spec import PlanarSpringSpec
 
@@ -28,22 +29,29 @@ T = TypeVar("T", bound="PlanarArmProblem")
 class PlanarArmProblem:
     """ A planar serial arm and its springs: solve the attachments, or search the arrangements.
 
-    Three uses: ``springs`` (rates, optionally attachments to check); ``configuration``
-    (a 0/1 matrix) with one ``rate``; or only ``rate``: the verified search over
-    arrangements (the contract's ``search`` block).
+    Three uses: ``springs`` (optionally attachments to check); ``configuration`` (a 0/1
+    matrix); or neither: the verified search over arrangements (the contract's ``search``
+    block). A rate the request states is fixed (the paper's problem, with attachments
+    anywhere within ``attachment_limit``, default 50 reaches); rates it leaves out are
+    chosen within ``limits`` together with attachments inside the limits' regions. Stating
+    ``limits`` bounds fixed-rate solves by the regions too.
 
         Attributes:
             links (list[PlanarLink]): Links 2..n in order (1 to 9).
             type_ (Literal['planar_arm']):
-            attachment_limit (float | None | Unset): Largest a and b accepted [m]; none by default.
+            attachment_limit (float | None | Unset): Fixed-rate solves: largest a and b accepted [m]; default 50 times the
+                arm's reach (the sum of the link lengths).
             configuration (list[list[int]] | None | Unset): n x n spring configuration matrix Lambda (0/1, strictly upper
                 triangular); used with `rate` instead of `springs`.
             gravity (float | Unset): Magnitude of gravity [m/s^2]; it points along -y or -z. Default: 9.81.
             ground_angle_deg (float | Unset): Direction of q1 from +x [deg]; 270 = straight down. Default: 270.0.
+            limits (None | PlanarLimits | Unset): Buildable limits (regions, rate range, force, length, objective); default
+                PlanarLimits() wherever a rate is chosen.
             max_designs (int | Unset): Search: most designs returned. Default: 50.
             max_springs (int | None | Unset): Search: largest spring count tried (default N*+1).
             posture_deg (list[float] | None | Unset): Absolute angles of links 2..n from +x [deg] for springs.svg.
-            rate (float | None | Unset): One rate for all springs [N/m] (configuration or search).
+            rate (float | None | Unset): One fixed rate for all springs [N/m] (configuration or search); omitted: each
+                spring's rate is chosen within `limits`.
             samples (int | Unset): Random postures verified (1000..100000). Default: 2000.
             seed (int | Unset): Seed of the sampled postures. Default: 0.
             springs (list[PlanarSpringSpec] | None | Unset): Springs; omit for the verified search.
@@ -57,6 +65,7 @@ class PlanarArmProblem:
     configuration: list[list[int]] | None | Unset = UNSET
     gravity: float | Unset = 9.81
     ground_angle_deg: float | Unset = 270.0
+    limits: None | PlanarLimits | Unset = UNSET
     max_designs: int | Unset = 50
     max_springs: int | None | Unset = UNSET
     posture_deg: list[float] | None | Unset = UNSET
@@ -71,6 +80,7 @@ class PlanarArmProblem:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.planar_limits import PlanarLimits # noqa: PLC0415
         from ..models.planar_link import PlanarLink # noqa: PLC0415
         from ..models.planar_spring_spec import PlanarSpringSpec # noqa: PLC0415
         links = []
@@ -106,6 +116,14 @@ class PlanarArmProblem:
         gravity = self.gravity
 
         ground_angle_deg = self.ground_angle_deg
+
+        limits: dict[str, Any] | None | Unset
+        if isinstance(self.limits, Unset):
+            limits = UNSET
+        elif isinstance(self.limits, PlanarLimits):
+            limits = self.limits.to_dict()
+        else:
+            limits = self.limits
 
         max_designs = self.max_designs
 
@@ -165,6 +183,8 @@ class PlanarArmProblem:
             field_dict["gravity"] = gravity
         if ground_angle_deg is not UNSET:
             field_dict["ground_angle_deg"] = ground_angle_deg
+        if limits is not UNSET:
+            field_dict["limits"] = limits
         if max_designs is not UNSET:
             field_dict["max_designs"] = max_designs
         if max_springs is not UNSET:
@@ -188,6 +208,7 @@ class PlanarArmProblem:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.planar_limits import PlanarLimits # noqa: PLC0415
         from ..models.planar_link import PlanarLink # noqa: PLC0415
         from ..models.planar_spring_spec import PlanarSpringSpec # noqa: PLC0415
         d = dict(src_dict)
@@ -241,6 +262,26 @@ class PlanarArmProblem:
         gravity = d.pop("gravity", UNSET)
 
         ground_angle_deg = d.pop("ground_angle_deg", UNSET)
+
+        def _parse_limits(data: object) -> None | PlanarLimits | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                limits_type_0 = PlanarLimits.from_dict(data)
+
+
+
+                return limits_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | PlanarLimits | Unset, data)
+
+        limits = _parse_limits(d.pop("limits", UNSET))
+
 
         max_designs = d.pop("max_designs", UNSET)
 
@@ -320,6 +361,7 @@ class PlanarArmProblem:
             configuration=configuration,
             gravity=gravity,
             ground_angle_deg=ground_angle_deg,
+            limits=limits,
             max_designs=max_designs,
             max_springs=max_springs,
             posture_deg=posture_deg,

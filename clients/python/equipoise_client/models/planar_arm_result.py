@@ -14,6 +14,7 @@ from typing import cast
 if TYPE_CHECKING:
   from ..models.build_sheet import BuildSheet
   from ..models.design_warning import DesignWarning
+  from ..models.planar_limit_exceeded import PlanarLimitExceeded
   from ..models.planar_search import PlanarSearch
   from ..models.planar_spring import PlanarSpring
   from ..models.verification import Verification
@@ -39,7 +40,10 @@ class PlanarArmResult:
             configuration (list[list[int]] | Unset): Lambda, n x n.
             energy (float | None | Unset): U = tr(K)/4 (eq. 13) [J].
             energy_sampled_mean (float | None | Unset): Mean point-position energy over the samples [J].
+            exceeded (list[PlanarLimitExceeded] | Unset): When infeasible: how far the nearest balancing design leaves each
+                limit.
             free_parameters (int | None | Unset): Dimension of the solution set at the design returned.
+            objective (float | None | Unset): The limits' objective at this design (N or J), when rates were chosen.
             off_diagonal_max (float | None | Unset): Largest norm of an off-diagonal block K_uv [N m].
             pretensile_energy (float | None | Unset): Sum of eq. (31) [J].
             reason (None | str | Unset): Why not, when `feasible` is false.
@@ -58,7 +62,9 @@ class PlanarArmResult:
     configuration: list[list[int]] | Unset = UNSET
     energy: float | None | Unset = UNSET
     energy_sampled_mean: float | None | Unset = UNSET
+    exceeded: list[PlanarLimitExceeded] | Unset = UNSET
     free_parameters: int | None | Unset = UNSET
+    objective: float | None | Unset = UNSET
     off_diagonal_max: float | None | Unset = UNSET
     pretensile_energy: float | None | Unset = UNSET
     reason: None | str | Unset = UNSET
@@ -76,6 +82,7 @@ class PlanarArmResult:
     def to_dict(self) -> dict[str, Any]:
         from ..models.build_sheet import BuildSheet # noqa: PLC0415
         from ..models.design_warning import DesignWarning # noqa: PLC0415
+        from ..models.planar_limit_exceeded import PlanarLimitExceeded # noqa: PLC0415
         from ..models.planar_search import PlanarSearch # noqa: PLC0415
         from ..models.planar_spring import PlanarSpring # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
@@ -118,11 +125,26 @@ class PlanarArmResult:
         else:
             energy_sampled_mean = self.energy_sampled_mean
 
+        exceeded: list[dict[str, Any]] | Unset = UNSET
+        if not isinstance(self.exceeded, Unset):
+            exceeded = []
+            for exceeded_item_data in self.exceeded:
+                exceeded_item = exceeded_item_data.to_dict()
+                exceeded.append(exceeded_item)
+
+
+
         free_parameters: int | None | Unset
         if isinstance(self.free_parameters, Unset):
             free_parameters = UNSET
         else:
             free_parameters = self.free_parameters
+
+        objective: float | None | Unset
+        if isinstance(self.objective, Unset):
+            objective = UNSET
+        else:
+            objective = self.objective
 
         off_diagonal_max: float | None | Unset
         if isinstance(self.off_diagonal_max, Unset):
@@ -204,8 +226,12 @@ class PlanarArmResult:
             field_dict["energy"] = energy
         if energy_sampled_mean is not UNSET:
             field_dict["energy_sampled_mean"] = energy_sampled_mean
+        if exceeded is not UNSET:
+            field_dict["exceeded"] = exceeded
         if free_parameters is not UNSET:
             field_dict["free_parameters"] = free_parameters
+        if objective is not UNSET:
+            field_dict["objective"] = objective
         if off_diagonal_max is not UNSET:
             field_dict["off_diagonal_max"] = off_diagonal_max
         if pretensile_energy is not UNSET:
@@ -233,6 +259,7 @@ class PlanarArmResult:
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         from ..models.build_sheet import BuildSheet # noqa: PLC0415
         from ..models.design_warning import DesignWarning # noqa: PLC0415
+        from ..models.planar_limit_exceeded import PlanarLimitExceeded # noqa: PLC0415
         from ..models.planar_search import PlanarSearch # noqa: PLC0415
         from ..models.planar_spring import PlanarSpring # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
@@ -299,6 +326,18 @@ class PlanarArmResult:
         energy_sampled_mean = _parse_energy_sampled_mean(d.pop("energy_sampled_mean", UNSET))
 
 
+        _exceeded = d.pop("exceeded", UNSET)
+        exceeded: list[PlanarLimitExceeded] | Unset = UNSET
+        if _exceeded is not UNSET:
+            exceeded = []
+            for exceeded_item_data in _exceeded:
+                exceeded_item = PlanarLimitExceeded.from_dict(exceeded_item_data)
+
+
+
+                exceeded.append(exceeded_item)
+
+
         def _parse_free_parameters(data: object) -> int | None | Unset:
             if data is None:
                 return data
@@ -307,6 +346,16 @@ class PlanarArmResult:
             return cast(int | None | Unset, data)
 
         free_parameters = _parse_free_parameters(d.pop("free_parameters", UNSET))
+
+
+        def _parse_objective(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        objective = _parse_objective(d.pop("objective", UNSET))
 
 
         def _parse_off_diagonal_max(data: object) -> float | None | Unset:
@@ -423,7 +472,9 @@ class PlanarArmResult:
             configuration=configuration,
             energy=energy,
             energy_sampled_mean=energy_sampled_mean,
+            exceeded=exceeded,
             free_parameters=free_parameters,
+            objective=objective,
             off_diagonal_max=off_diagonal_max,
             pretensile_energy=pretensile_energy,
             reason=reason,

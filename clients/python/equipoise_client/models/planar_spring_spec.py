@@ -22,23 +22,26 @@ T = TypeVar("T", bound="PlanarSpringSpec")
 
 @_attrs_define
 class PlanarSpringSpec:
-    """ A spring of a given rate between two links; attachments are solved unless given.
+    """ A spring between two links, its rate given (fixed) or chosen; attachments solved or given.
 
         Attributes:
             between (list[int]): [u, v], 1-based link numbers, u < v.
-            rate (float): Spring rate [N/m], > 0.
             a (float | None | Unset): a_j [m]: give all four of a, alpha_deg, b, beta_deg to check.
             alpha_deg (float | None | Unset): alpha_j [deg], CCW from q_u.
             b (float | None | Unset): b_j [m].
             beta_deg (float | None | Unset): beta_j [deg], CCW from q_v.
+            rate (float | None | Unset): k_j [N/m], fixed when given; omitted: chosen within `limits` (rate_min..rate_max)
+                together with the attachments.
+            rate_range (list[float] | None | Unset): [min, max] of this spring's chosen rate [N/m]; default the limits'.
      """
 
     between: list[int]
-    rate: float
     a: float | None | Unset = UNSET
     alpha_deg: float | None | Unset = UNSET
     b: float | None | Unset = UNSET
     beta_deg: float | None | Unset = UNSET
+    rate: float | None | Unset = UNSET
+    rate_range: list[float] | None | Unset = UNSET
 
 
 
@@ -48,8 +51,6 @@ class PlanarSpringSpec:
         between = self.between
 
 
-
-        rate = self.rate
 
         a: float | None | Unset
         if isinstance(self.a, Unset):
@@ -75,12 +76,27 @@ class PlanarSpringSpec:
         else:
             beta_deg = self.beta_deg
 
+        rate: float | None | Unset
+        if isinstance(self.rate, Unset):
+            rate = UNSET
+        else:
+            rate = self.rate
+
+        rate_range: list[float] | None | Unset
+        if isinstance(self.rate_range, Unset):
+            rate_range = UNSET
+        elif isinstance(self.rate_range, list):
+            rate_range = self.rate_range
+
+
+        else:
+            rate_range = self.rate_range
+
 
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
             "between": between,
-            "rate": rate,
         })
         if a is not UNSET:
             field_dict["a"] = a
@@ -90,6 +106,10 @@ class PlanarSpringSpec:
             field_dict["b"] = b
         if beta_deg is not UNSET:
             field_dict["beta_deg"] = beta_deg
+        if rate is not UNSET:
+            field_dict["rate"] = rate
+        if rate_range is not UNSET:
+            field_dict["rate_range"] = rate_range
 
         return field_dict
 
@@ -100,8 +120,6 @@ class PlanarSpringSpec:
         d = dict(src_dict)
         between = cast(list[int], d.pop("between"))
 
-
-        rate = d.pop("rate")
 
         def _parse_a(data: object) -> float | None | Unset:
             if data is None:
@@ -143,13 +161,42 @@ class PlanarSpringSpec:
         beta_deg = _parse_beta_deg(d.pop("beta_deg", UNSET))
 
 
+        def _parse_rate(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        rate = _parse_rate(d.pop("rate", UNSET))
+
+
+        def _parse_rate_range(data: object) -> list[float] | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, list):
+                    raise TypeError()
+                rate_range_type_0 = cast(list[float], data)
+
+                return rate_range_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(list[float] | None | Unset, data)
+
+        rate_range = _parse_rate_range(d.pop("rate_range", UNSET))
+
+
         planar_spring_spec = cls(
             between=between,
-            rate=rate,
             a=a,
             alpha_deg=alpha_deg,
             b=b,
             beta_deg=beta_deg,
+            rate=rate,
+            rate_range=rate_range,
         )
 
         return planar_spring_spec

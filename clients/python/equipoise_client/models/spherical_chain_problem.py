@@ -13,6 +13,7 @@ from typing import cast
 from typing import Literal, cast
 
 if TYPE_CHECKING:
+  from ..models.spherical_limits import SphericalLimits
   from ..models.spherical_link import SphericalLink
 
 
@@ -27,10 +28,15 @@ T = TypeVar("T", bound="SphericalChainProblem")
 class SphericalChainProblem:
     """ A serial chain whose revolute axes meet at O, balanced by one spring per link.
 
+    Rates stated (``rate`` or ``rates``) are fixed, as the paper's; omitted, each link's
+    is chosen within ``limits`` (the least peak force whose base point is within reach).
+    Stated ``limits`` are checked either way.
+
         Attributes:
             links (list[SphericalLink]): Links 1..n from the base, 1 <= n <= 32.
             type_ (Literal['spherical_chain']):
             gravity (float | Unset): Magnitude of gravity [m/s^2]; it points along -y or -z. Default: 9.81.
+            limits (None | SphericalLimits | Unset): Buildable limits; default SphericalLimits() when rates are chosen.
             posture_deg (list[float] | None | Unset): Joint angles theta_1..theta_n [deg], |.| <= 3600, of the posture drawn
                 in springs.svg; default all zero.
             rate (float | None | Unset): k [N/m], > 0, <= 1e9: one stiffness for every spring (or give `rates`).
@@ -42,6 +48,7 @@ class SphericalChainProblem:
     links: list[SphericalLink]
     type_: Literal['spherical_chain']
     gravity: float | Unset = 9.81
+    limits: None | SphericalLimits | Unset = UNSET
     posture_deg: list[float] | None | Unset = UNSET
     rate: float | None | Unset = UNSET
     rates: list[float] | None | Unset = UNSET
@@ -53,6 +60,7 @@ class SphericalChainProblem:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.spherical_limits import SphericalLimits # noqa: PLC0415
         from ..models.spherical_link import SphericalLink # noqa: PLC0415
         links = []
         for links_item_data in self.links:
@@ -64,6 +72,14 @@ class SphericalChainProblem:
         type_ = self.type_
 
         gravity = self.gravity
+
+        limits: dict[str, Any] | None | Unset
+        if isinstance(self.limits, Unset):
+            limits = UNSET
+        elif isinstance(self.limits, SphericalLimits):
+            limits = self.limits.to_dict()
+        else:
+            limits = self.limits
 
         posture_deg: list[float] | None | Unset
         if isinstance(self.posture_deg, Unset):
@@ -104,6 +120,8 @@ class SphericalChainProblem:
         })
         if gravity is not UNSET:
             field_dict["gravity"] = gravity
+        if limits is not UNSET:
+            field_dict["limits"] = limits
         if posture_deg is not UNSET:
             field_dict["posture_deg"] = posture_deg
         if rate is not UNSET:
@@ -121,6 +139,7 @@ class SphericalChainProblem:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.spherical_limits import SphericalLimits # noqa: PLC0415
         from ..models.spherical_link import SphericalLink # noqa: PLC0415
         d = dict(src_dict)
         links = []
@@ -138,6 +157,26 @@ class SphericalChainProblem:
             raise ValueError(f"type must match const 'spherical_chain', got '{type_}'")
 
         gravity = d.pop("gravity", UNSET)
+
+        def _parse_limits(data: object) -> None | SphericalLimits | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            try:
+                if not isinstance(data, dict):
+                    raise TypeError()
+                limits_type_0 = SphericalLimits.from_dict(data)
+
+
+
+                return limits_type_0
+            except (TypeError, ValueError, AttributeError, KeyError):
+                pass
+            return cast(None | SphericalLimits | Unset, data)
+
+        limits = _parse_limits(d.pop("limits", UNSET))
+
 
         def _parse_posture_deg(data: object) -> list[float] | None | Unset:
             if data is None:
@@ -193,6 +232,7 @@ class SphericalChainProblem:
             links=links,
             type_=type_,
             gravity=gravity,
+            limits=limits,
             posture_deg=posture_deg,
             rate=rate,
             rates=rates,
