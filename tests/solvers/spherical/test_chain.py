@@ -84,9 +84,10 @@ def test_wang_kong2019_eq13_first_link_horizontal() -> None:
 link_st = st.fixed_dictionaries({
     "twist_deg": st.floats(-180, 180),
     "mass": st.floats(0.05, 20),
-    # Rounded to the nanometre: hypothesis also draws constants such as 3.5e-203, whose
-    # squares underflow, so the solver rightly reads them as a centre of mass at O.
-    "com": st.lists(st.floats(-0.5, 0.5).map(lambda x: round(x, 9)), min_size=3, max_size=3),
+    # Rounded to 0.1 mm, as a drawing gives them: hypothesis also draws constants such as
+    # 3.5e-203 (whose squares underflow, so the solver rightly reads a centre of mass at O)
+    # or 1e-9, whose energies sit at the round-off of the others' and fail a relative check.
+    "com": st.lists(st.floats(-0.5, 0.5).map(lambda x: round(x, 4)), min_size=3, max_size=3),
 })
 
 
@@ -113,8 +114,11 @@ def test_wang_kong2019_eqs16_18_random_chains(
         # Eq. (9): otherwise only a centre of mass on the axis needs none.
         a, b, c = prob.links[0].com
         assert (1 in res.unsprung_links) == (math.hypot(a, b) <= 1e-9 * math.hypot(a, b, c))
-    # Independent: the sampled mean energy equals the design's constant.
-    assert [r.energy_sampled for r in res.links] == pytest.approx(res.link_energies, rel=1e-9)
+    # Independent: the sampled mean energy equals the design's constant, to 1e-9 of it or of
+    # the chain's energy scale where a link's constant is itself round-off (-9e-10 J).
+    scale = sum(lk.mass * G * math.hypot(*lk.com) + (lk.mass * G) ** 2 / k for lk in prob.links)
+    assert [r.energy_sampled for r in res.links] == pytest.approx(
+        res.link_energies, rel=1e-9, abs=1e-9 * max(1.0, scale))
     assert res.verification is not None and res.verification.energy_spread is not None
     assert res.verification.energy_spread <= 1e-9 * max(1.0, res.energy)
 
