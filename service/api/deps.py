@@ -40,14 +40,20 @@ QueueDep = Annotated[JobQueue, Depends(get_queue)]
 
 
 def current_key(
-    session: SessionDep,
+    request: Request,
     settings: SettingsDep,
     authorization: Annotated[str | None, Header(include_in_schema=False)] = None,
 ) -> str:
-    """The caller's key id. With auth off, anonymous unless a key is sent (then it is checked)."""
+    """The caller's key id. With auth off, anonymous unless a key is sent (then it is checked).
+
+    The check has a session of its own, closed before the route runs: a request holds one
+    pooled connection at a time, so routes that open their own sessions (a post, its
+    wait) can never deadlock the pool against the key check of the same request.
+    """
     if authorization is None and not settings.auth_required:
         return ANONYMOUS
-    return authenticate(session, authorization)
+    with request.app.state.sessionmaker() as session:
+        return authenticate(session, authorization)
 
 
 CurrentKey = Annotated[str, Depends(current_key)]
