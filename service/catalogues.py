@@ -93,10 +93,16 @@ def delete(session: Session, *, owner: str, name: str) -> None:
 
 
 def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
-    """The problem with a stored catalogue's rows filled in (unchanged if nothing to do)."""
+    """The problem with a stored catalogue's rows filled in, or inline CSV as its parsed rows
+    (unchanged if nothing to do)."""
     if not isinstance(problem, PulleyDesignProblem) or problem.catalogue is None:
         return problem
     cat = problem.catalogue
+    if cat.csv is not None:
+        # Parsed rows replace the text: the stored problem must re-validate in the worker,
+        # and a catalogue holds exactly one of csv and springs.
+        rows = cat.model_copy(update={"csv": None})
+        return problem.model_copy(update={"catalogue": rows})
     if cat.name is None or cat.springs is not None or cat.name in NAMED:
         return problem
     row = _find(session, owner, cat.name)

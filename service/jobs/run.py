@@ -11,6 +11,7 @@ import threading
 import time
 import traceback
 from dataclasses import dataclass, field
+from typing import Any
 
 from pydantic import ValidationError
 from sqlalchemy.orm import Session, sessionmaker
@@ -78,31 +79,51 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
             return None
         problem_type, problem_json = design.type, design.problem
 
-    status, result, error = DesignStatus.FAILED, None, None
     t0 = time.perf_counter()
+    # The heartbeat runs until the outcome is stored: serializing and writing a large
+    # result takes seconds, and a lease that ran out meanwhile would hand a live
+    # worker's design to another (and count a death that never happened).
     with _Heartbeat(factory, design_id, worker, lease_s) as beat:
-        try:
-            solver = get_solver(problem_type)
-            problem = solver.problem.model_validate(problem_json)
-            outcome = solver.run(problem, progress=beat.progress)
-            result = solver.result.model_validate(outcome).model_dump(mode="json")
-            status = DesignStatus.SUCCEEDED
-        except KeyError:
-            error = f"no solver is registered for problem type {problem_type!r}"
-        except SolverInputError as exc:
-            where = f" (field {exc.field})" if exc.field else ""
-            error = f"the solver could not use this input{where}: {exc}"
-        except ValidationError as exc:
-            error = f"the solver produced an invalid result: {_first_error(exc)}"
-            log.error("invalid result for %s:\n%s", design_id, exc)
-        except Exception as exc:  # a bug: keep the service up and say what happened
-            error = f"the solver crashed: {type(exc).__name__}: {exc}"
-            log.error("solver crash on %s:\n%s", design_id, traceback.format_exc())
-    log.info("design %s %s in %.3f s", design_id, status, time.perf_counter() - t0)
-    with session_scope(factory) as s:
-        stored = repo.finish_design(s, design_id, worker=worker, status=status, result=result,
-                                    error=error)
+        status, result, error = _outcome(problem_type, problem_json, beat, design_id)
+        log.info("design %s %s in %.3f s", design_id, status, time.perf_counter() - t0)
+        with session_scope(factory) as s:
+            stored = repo.finish_design(s, design_id, worker=worker, status=status,
+                                        result=result, error=error)
     return status if stored else None
+
+
+def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
+             design_id: str) -> tuple[DesignStatus, dict[str, Any] | None, str | None]:
+    """Validate the stored problem, solve it, validate the result: (status, result, error)."""
+    try:
+        solver = get_solver(problem_type)
+        problem = solver.problem.model_validate(problem_json)
+    except KeyError:
+        return (DesignStatus.FAILED, None,
+                f"no solver is registered for problem type {problem_type!r}")
+    except ValidationError as exc:
+        # It passed at POST, so the stored problem or this version's schema changed: not
+        # the solver's fault, and the reason says so.
+        return (DesignStatus.FAILED, None,
+                f"the stored problem does not validate any more: {_first_error(exc)}")
+    try:
+        outcome = solver.run(problem, progress=beat.progress)
+        result = solver.result.model_validate(outcome).model_dump(mode="json")
+    except SolverInputError as exc:
+        where = f" (field {exc.field})" if exc.field else ""
+        return DesignStatus.FAILED, None, f"the solver could not use this input{where}: {exc}"
+    except ValidationError as exc:
+        log.error("invalid result for %s:\n%s", design_id, exc)
+        return (DesignStatus.FAILED, None,
+                f"the solver produced an invalid result: {_first_error(exc)}")
+    except MemoryError:
+        return (DesignStatus.FAILED, None,
+                "the solver ran out of memory: this design needs more than the worker's "
+                "memory limit (EQUIPOISE_WORKER_MEMORY_MB)")
+    except Exception as exc:  # a bug: keep the service up and say what happened
+        log.error("solver crash on %s:\n%s", design_id, traceback.format_exc())
+        return DesignStatus.FAILED, None, f"the solver crashed: {type(exc).__name__}: {exc}"
+    return DesignStatus.SUCCEEDED, result, None
 
 
 def _first_error(exc: ValidationError) -> str:

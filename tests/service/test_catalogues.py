@@ -70,3 +70,16 @@ def test_bad_catalogue_is_422_naming_the_column(client: TestClient) -> None:
     assert r.status_code == 422 and "rate must be > 0" in r.json()["detail"]
     assert client.put("/v1/catalogues/bad name", json={"csv": CSV}).status_code == 422
     assert client.get("/v1/catalogues").json()["count"] == 0
+
+
+def test_inline_csv_catalogue_succeeds_in_the_service(client: TestClient) -> None:
+    # The reproduction: the stored problem used to keep csv and the parsed springs
+    # together, then failed its own validation in the worker ("exactly one of ...").
+    d = _design(client, {"csv": CSV})
+    assert d.status_code == 201, d.text
+    design = d.json()
+    assert design["status"] == "succeeded", design["error"]
+    assert design["result"]["feasible"], design["result"]["reason"]
+    stored = design["problem"]["catalogue"]
+    assert stored.get("csv") is None  # stored as rows, which re-validate
+    assert [s["part_number"] for s in stored["springs"]] == ["ACM12-100", "STIFF-1"]

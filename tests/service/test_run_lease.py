@@ -1,0 +1,67 @@
+"""run_design keeps the lease until the outcome is stored (issue 19.6)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+from schemas.designs import DesignStatus
+from service.db import repo
+from service.db.migrate import upgrade
+from service.db.models import Design
+from service.db.session import make_engine, make_sessionmaker, session_scope
+from service.jobs import run
+
+
+def test_a_slow_store_keeps_the_lease(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    engine = make_engine(f"sqlite:///{tmp_path / 'lease.db'}")
+    upgrade(engine)
+    factory = make_sessionmaker(engine)
+    lease_s = 0.4
+    with session_scope(factory) as s:
+        design_id = repo.create_design(s, owner="-", name="slow store", problem_type="test_sleep",
+                                       problem={"type": "test_sleep"}, solver_version="0").id
+    with session_scope(factory) as s:
+        assert repo.claim_design(s, design_id, worker="w", lease_s=lease_s)
+    real = repo.finish_design
+    requeued: list[str] = []
+
+    def slow_finish(session: Any, *args: Any, **kwargs: Any) -> bool:
+        # A result that takes several leases to serialize and write, with a reaper
+        # looking meanwhile: it must find the lease alive.
+        time.sleep(4 * lease_s)
+        with session_scope(factory) as other:
+            requeued.extend(repo.requeue_expired(other, max_attempts=3)[0])
+        return real(session, *args, **kwargs)
+
+    monkeypatch.setattr(run.repo, "finish_design", slow_finish)
+    status = run.run_design(factory, design_id, worker="w", lease_s=lease_s)
+    assert requeued == []  # before the fix: [design_id], and the result was discarded
+    assert status == DesignStatus.SUCCEEDED
+    with factory() as s:
+        row = s.get(Design, design_id)
+        assert row is not None and row.status == DesignStatus.SUCCEEDED and row.attempts == 1
+    engine.dispose()
+
+
+def test_a_stored_problem_that_fails_validation_is_not_blamed_on_the_solver(
+        tmp_path: Path) -> None:
+    engine = make_engine(f"sqlite:///{tmp_path / 'bad.db'}")
+    upgrade(engine)
+    factory = make_sessionmaker(engine)
+    with session_scope(factory) as s:
+        design_id = repo.create_design(s, owner="-", name="bad", problem_type="test_sleep",
+                                       problem={"type": "test_sleep", "seconds": -1},
+                                       solver_version="0").id
+    with session_scope(factory) as s:
+        assert repo.claim_design(s, design_id, worker="w", lease_s=5)
+    assert run.run_design(factory, design_id, worker="w", lease_s=5) == DesignStatus.FAILED
+    with factory() as s:
+        row = s.get(Design, design_id)
+        assert row is not None and row.error is not None
+        assert row.error.startswith("the stored problem does not validate any more: seconds")
+        assert "solver" not in row.error
+    engine.dispose()
