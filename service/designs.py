@@ -96,6 +96,10 @@ def check_limits(problem: BaseModel, settings: Settings) -> None:
         raise LimitExceeded(errors)
 
 
+_holding = 0
+"""``?wait`` requests of this process waiting now (see :func:`submit`)."""
+
+
 @dataclass(frozen=True)
 class Created:
     design: Design
@@ -160,9 +164,12 @@ def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: Bas
 
 
 async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
-                 problem: BaseModel, idempotency_key: str | None, wait: float
-                 ) -> tuple[DesignPublic, bool]:
+                 problem: BaseModel, idempotency_key: str | None, wait: float,
+                 max_waiting: int = 16) -> tuple[DesignPublic, bool]:
     """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
+
+    At most ``max_waiting`` requests of this process wait at once; past that a request
+    is answered at once (202), as without ``wait``: waiting is a convenience, not work.
 
     Returns the design as it stands and whether it was created (False: an
     Idempotency-Key replay). Database work runs in threads, off the event loop.
@@ -180,8 +187,13 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
     async def finished_async() -> bool:
         return await run_in_threadpool(finished)
 
-    if wait > 0:
-        await queue.wait(design_id, wait, finished_async)
+    global _holding
+    if wait > 0 and _holding < max_waiting:
+        _holding += 1  # one event loop: the count needs no lock
+        try:
+            await queue.wait(design_id, wait, finished_async)
+        finally:
+            _holding -= 1
 
     def load() -> DesignPublic:
         with factory() as session:

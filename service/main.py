@@ -22,6 +22,7 @@ from service.api.routes import designs as designs_routes
 from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
 from service.api.routes import page as page_routes
+from service.api.shedding import LoadShedding
 from service.db.migrate import upgrade
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
@@ -83,4 +84,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.include_router(page_routes.router)
     errors.install(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    app.add_middleware(LoadShedding, max_in_flight=settings.max_in_flight)  # outermost
     return app

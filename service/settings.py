@@ -71,6 +71,12 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
     page_size_max: int = Field(default=100, ge=1, le=1000)
+    max_in_flight: int = Field(default=48, ge=1, le=10_000,
+                               description="Requests handled at once; more get 503 with "
+                               "Retry-After (health checks are never counted).")
+    max_waiting: int = Field(default=16, ge=0, le=10_000,
+                             description="`?wait` requests held at once; more are answered "
+                             "202 at once, as without `?wait`.")
     host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
     port: int = Field(default=8000, ge=1, le=65535)
     auth: bool | None = Field(

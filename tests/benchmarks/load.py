@@ -37,7 +37,7 @@ class LoadResult:
 
 def run_load(base_url: str, request: Callable[[httpx.Client, int], httpx.Response], *,
              clients: int, seconds: float, ok: Callable[[httpx.Response], bool] | None = None,
-             ) -> LoadResult:
+             timeout: float = 60) -> LoadResult:
     """Each client sends ``request(client, i)`` back to back for ``seconds``."""
     ok = ok or (lambda r: r.status_code < 400)
     lat: list[list[float]] = [[] for _ in range(clients)]
@@ -47,7 +47,7 @@ def run_load(base_url: str, request: Callable[[httpx.Client, int], httpx.Respons
     stop_at = [0.0]
 
     def loop(k: int) -> None:
-        with httpx.Client(base_url=base_url, timeout=60) as c:
+        with httpx.Client(base_url=base_url, timeout=timeout) as c:
             start.wait()
             i = 0
             while time.perf_counter() < stop_at[0]:

@@ -3,8 +3,11 @@ authenticated posts never exhaust the connection pool, and overload is shed with
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
+import threading
+import time
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
@@ -13,10 +16,15 @@ from pathlib import Path
 import httpx
 import pytest
 
+from tests.benchmarks.load import run_load
+from tests.benchmarks.report import report
 from tests.service.pg import pg_schema_url
-from tests.service.servers import running_server
+from tests.service.servers import all_designs, running_server, wait_finished
 
 pytestmark = pytest.mark.slow
+
+OVERLOAD_CLIENTS = int(os.environ.get("EQUIPOISE_OVERLOAD_CLIENTS", "200"))
+OVERLOAD_SECONDS = float(os.environ.get("EQUIPOISE_OVERLOAD_SECONDS", "20"))
 
 
 @contextmanager
@@ -31,7 +39,7 @@ def database(kind: str, tmp: Path) -> Iterator[str]:
 def create_key(database_url: str) -> str:
     """A new API key, made with ``equipoise keys create`` (which also migrates)."""
     out = subprocess.run([sys.executable, "-m", "service.cli", "keys", "create", "load"],
-                         env={**__import__("os").environ, "EQUIPOISE_DATABASE_URL": database_url},
+                         env={**os.environ, "EQUIPOISE_DATABASE_URL": database_url},
                          capture_output=True, text=True, check=True)
     return out.stdout.strip()
 
@@ -59,3 +67,61 @@ def test_fifty_simultaneous_authenticated_posts_are_all_answered(kind: str,
             with httpx.Client(base_url=server.url, timeout=30, headers=headers) as c:
                 designs = [c.get(f"/v1/designs/{i}").json() for i in ids]
             assert len(set(ids)) == 50 and all(d["name"] for d in designs)
+
+
+def test_two_hundred_clients_are_answered_2xx_or_503_and_nothing_is_lost(
+        tmp_path: Path) -> None:
+    # Before: no 503 ever, only client timeouts, late 500s from the pool, and /healthz
+    # answering after a minute. Now past the bound the answer is 503 + Retry-After, at once.
+    posted: list[str] = []
+    lock = threading.Lock()
+
+    def step(c: httpx.Client, i: int) -> httpx.Response:
+        if i % 2 == 0 or not posted:
+            r = c.post("/v1/designs?wait=5", json={"name": f"o{i}", "problem": {
+                "type": "test_sleep", "seconds": 0.05, "tag": str(i)}})
+            if r.status_code in (201, 202):
+                with lock:
+                    posted.append(r.json()["id"])
+            return r
+        with lock:
+            design_id = posted[(i * 7919) % len(posted)]
+        return c.get(f"/v1/designs/{design_id}")
+
+    def answered(r: httpx.Response) -> bool:
+        return r.status_code < 300 or (r.status_code == 503 and "retry-after" in r.headers)
+
+    health: list[float] = []
+    stop = threading.Event()
+
+    def probe(url: str) -> None:
+        with httpx.Client(base_url=url, timeout=5) as c:
+            while not stop.is_set():
+                t0 = time.perf_counter()
+                ok = c.get("/healthz").status_code == 200 and c.get("/readyz").status_code
+                health.append(time.perf_counter() - t0 if ok else float("inf"))
+                time.sleep(0.2)
+
+    with running_server(f"sqlite:///{tmp_path / 'shed.db'}", log=tmp_path / "s.log",
+                        workers=2) as server:
+        prober = threading.Thread(target=probe, args=(server.url,))
+        prober.start()
+        try:
+            res = run_load(server.url, step, clients=OVERLOAD_CLIENTS, seconds=OVERLOAD_SECONDS,
+                           ok=answered, timeout=30)
+        finally:
+            stop.set()
+            prober.join()
+        assert res.errors == 0, res.statuses
+        assert res.statuses.get(503, 0) > 0, res.statuses  # the bound was reached and held
+        # Every probe answered, within its 5 s client timeout (their times are reported:
+        # the 200 client threads of this process compete with the probe for the GIL).
+        assert health and all(t < 5 for t in health), max(health)
+        designs = wait_finished(server.url, sorted(set(posted)), timeout=120)
+        assert all(d["status"] == "succeeded" for d in designs)
+        assert sorted(d["id"] for d in all_designs(server.url)) == sorted(posted)
+    report("overload_sqlite", [{**res.row("post ?wait / poll", OVERLOAD_CLIENTS),
+                                "shed_503": res.statuses.get(503, 0),
+                                "health_p50_s": sorted(health)[len(health) // 2],
+                                "health_max_s": max(health),
+                                "designs_posted": len(posted)}])

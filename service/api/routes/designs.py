@@ -57,7 +57,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
         design, created = await designs.submit(
             request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
             problem=request_body.problem, idempotency_key=idempotency_key,
-            wait=min(wait or 0.0, settings.max_wait_s))
+            wait=min(wait or 0.0, settings.max_wait_s), max_waiting=settings.max_waiting)
         done = design.status.finished
         headers = {"Location": design.links.self}
         if not done:

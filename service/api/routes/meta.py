@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import asyncio
+from concurrent.futures import ThreadPoolExecutor
 from importlib import resources
 
 from fastapi import APIRouter, Request
@@ -10,7 +12,8 @@ from sqlalchemy import text
 
 from schemas.designs import Limits, SolverInfo, SolversPage
 from service import files
-from service.api.deps import QueueDep, SessionDep, SettingsDep
+from service.api.deps import QueueDep, SettingsDep
+from service.jobs.queue import JobQueue
 from solvers.registry import LIMITS, registry
 
 router = APIRouter(tags=["meta"])
@@ -33,21 +36,37 @@ def list_solvers(settings: SettingsDep) -> SolversPage:
 
 
 @router.get("/healthz")
-def healthz() -> dict[str, str]:
-    """The process is up."""
+async def healthz() -> dict[str, str]:
+    """The process is up (answered on the event loop: never behind busy worker threads)."""
     return {"status": "ok"}
 
 
-@router.get("/readyz", responses={503: {"description": "Database or queue not ready."}})
-def readyz(session: SessionDep, queue: QueueDep) -> JSONResponse:
-    """The database answers and the queue can take work."""
+_PROBES = ThreadPoolExecutor(2, thread_name_prefix="readyz")
+"""Threads of /readyz's own: under load the shared pool is busy, and readiness must answer."""
+PROBE_TIMEOUT_S = 0.8
+
+
+def _probe(request: Request, queue: JobQueue) -> dict[str, str]:
     checks = {"database": "ok", "queue": "ok"}
     try:
-        session.execute(text("SELECT 1"))
+        with request.app.state.sessionmaker() as session:
+            session.execute(text("SELECT 1"))
     except Exception as exc:
         checks["database"] = f"error: {type(exc).__name__}"
     if not queue.healthy():
         checks["queue"] = "not ready"
+    return checks
+
+
+@router.get("/readyz", responses={503: {"description": "Database or queue not ready."}})
+async def readyz(request: Request, queue: QueueDep) -> JSONResponse:
+    """The database answers and the queue can take work, within a second."""
+    loop = asyncio.get_running_loop()
+    try:
+        checks = await asyncio.wait_for(loop.run_in_executor(_PROBES, _probe, request, queue),
+                                        PROBE_TIMEOUT_S)
+    except TimeoutError:
+        checks = {"database": "no answer within 1 s", "queue": "unknown"}
     ok = all(v == "ok" for v in checks.values())
     return JSONResponse({"status": "ok" if ok else "unavailable", "checks": checks},
                         status_code=200 if ok else 503)

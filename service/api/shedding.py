@@ -1,0 +1,49 @@
+"""A pure ASGI middleware that bounds the requests in flight and sheds the rest with 503.
+
+Past the bound a request is answered at once with ``503`` and ``Retry-After``, so an
+overloaded service says so within milliseconds instead of queueing work until clients
+time out. ``/healthz`` and ``/readyz`` are never counted nor shed: an orchestrator must
+be able to tell a busy service from a dead one.
+"""
+
+from __future__ import annotations
+
+import json
+
+from starlette.types import ASGIApp, Receive, Scope, Send
+
+EXEMPT = frozenset({"/healthz", "/readyz"})
+
+
+class LoadShedding:
+    def __init__(self, app: ASGIApp, max_in_flight: int, retry_after_s: int = 1) -> None:
+        self.app = app
+        self.max_in_flight = max_in_flight
+        self.retry_after_s = retry_after_s
+        self.in_flight = 0  # one event loop: no lock needed between the awaits below
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http" or scope.get("path") in EXEMPT:
+            await self.app(scope, receive, send)
+            return
+        if self.in_flight >= self.max_in_flight:
+            await self._refuse(scope, send)
+            return
+        self.in_flight += 1
+        try:
+            await self.app(scope, receive, send)
+        finally:
+            self.in_flight -= 1
+
+    async def _refuse(self, scope: Scope, send: Send) -> None:
+        body = json.dumps({
+            "type": "about:blank", "title": "Service Unavailable", "status": 503,
+            "detail": f"the service is at its limit of {self.max_in_flight} requests in "
+            f"flight (EQUIPOISE_MAX_IN_FLIGHT); retry after {self.retry_after_s} s",
+            "instance": scope.get("path"),
+        }).encode()
+        await send({"type": "http.response.start", "status": 503,
+                    "headers": [(b"content-type", b"application/problem+json"),
+                                (b"retry-after", str(self.retry_after_s).encode()),
+                                (b"content-length", str(len(body)).encode())]})
+        await send({"type": "http.response.body", "body": body})
