@@ -19,12 +19,18 @@ in each worker process (:func:`boot_worker`, which ``equipoise worker`` names to
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+import signal
 import socket
+import subprocess
 import sys
 import threading
+import time
 from collections.abc import Awaitable, Callable
+from concurrent.futures import ThreadPoolExecutor
+from urllib.parse import urlsplit, urlunsplit
 
 import dramatiq
 from dramatiq.brokers.redis import RedisBroker
@@ -40,6 +46,9 @@ from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
 QUEUE_NAME = "equipoise"
+HEARTBEAT_KEY = "worker"
+"""Each worker process sets ``<namespace>:worker:<name>`` with a short expiry, again and
+again, while it consumes: /readyz is ready when at least one such key exists."""
 SETTINGS_ENV = "_EQUIPOISE_WORKER_SETTINGS"
 """How ``equipoise worker`` hands its settings (JSON) to the processes it execs."""
 
@@ -59,6 +68,35 @@ class _Preload(dramatiq.Middleware):
         from solvers.registry import registry
 
         registry()
+
+
+class _Heartbeat(dramatiq.Middleware):
+    """Tell the service this worker process is alive and consuming (see HEARTBEAT_KEY)."""
+
+    def __init__(self, settings: Settings) -> None:
+        self.settings = settings
+        self._stop = threading.Event()
+
+    def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
+        threading.Thread(target=self._beat, args=(broker,), name="worker-heartbeat",
+                         daemon=True).start()
+
+    def before_worker_shutdown(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
+        self._stop.set()
+
+    def _beat(self, broker: dramatiq.Broker) -> None:
+        key = f"{self.settings.redis_namespace}:{HEARTBEAT_KEY}:{socket.gethostname()}:" \
+              f"{os.getpid()}"
+        ttl = max(3, int(self.settings.lease_s))
+        while True:
+            try:
+                broker.client.set(key, "1", ex=ttl)  # type: ignore[attr-defined]
+            except Exception:  # Redis away: the key expires, and /readyz says so
+                log.debug("worker heartbeat failed")
+            if self._stop.wait(ttl / 3):
+                with contextlib.suppress(Exception):
+                    broker.client.delete(key)  # type: ignore[attr-defined]
+                return
 
 
 def _retry_infrastructure(retries: int, exc: BaseException) -> bool:
@@ -87,6 +125,9 @@ class DramatiqQueue:
         self._stop = threading.Event()
         self._reaper: threading.Thread | None = None
         self._redis_ok = True
+        self._sender = ThreadPoolExecutor(2, thread_name_prefix="enqueue")
+        self._message_ids: dict[str, str] = {}
+        """design id -> Redis id of the message this process last sent for it."""
 
     # -- the worker's side ----------------------------------------------------------------
     def _solve(self, design_id: str) -> None:
@@ -129,10 +170,16 @@ class DramatiqQueue:
 
     def stop(self) -> None:
         self._stop.set()
+        self._sender.shutdown(wait=False, cancel_futures=True)
         if self._reaper is not None:
             self._reaper.join(timeout=5)
 
     def enqueue(self, design_id: str) -> None:
+        """Send from a thread of the queue's own: a hung Redis must never stall the caller
+        (the event loop). A send that fails is retried by the reaper (``sent_at`` unset)."""
+        self._sender.submit(self._enqueue_now, design_id)
+
+    def _enqueue_now(self, design_id: str) -> None:
         if self._send([design_id]):
             return
         log.warning("broker unreachable; design %s stays queued and is sent when it is back",
@@ -141,7 +188,8 @@ class DramatiqQueue:
     def _send(self, design_ids: list[str]) -> bool:
         try:
             for design_id in design_ids:
-                self.solve_design.send(design_id)
+                sent = self.solve_design.send(design_id)
+                self._message_ids[design_id] = sent.options["redis_message_id"]
         except Exception as exc:  # redis.ConnectionError, TimeoutError, ...
             self._redis_ok = False
             log.debug("send failed: %s", exc)
@@ -157,12 +205,28 @@ class DramatiqQueue:
         self.waiters.notify(design_id)
 
     def healthy(self) -> bool:
+        """Redis answers and some worker process beat within its heartbeat's lifetime."""
         try:
             self.broker.client.ping()
             self._redis_ok = True
+            pattern = f"{self.settings.redis_namespace}:{HEARTBEAT_KEY}:*"
+            return next(iter(self.broker.client.scan_iter(match=pattern, count=1000)),
+                        None) is not None
         except Exception:
             self._redis_ok = False
-        return self._redis_ok
+        return False
+
+    def _still_queued(self, design_id: str) -> bool:
+        """Whether the message last sent for this design is still in Redis (queued, delayed
+        for a retry, or held unacknowledged by a worker): then re-sending would only
+        duplicate it."""
+        message_id = self._message_ids.get(design_id)
+        if message_id is None:
+            return False
+        base = f"{self.settings.redis_namespace}:{QUEUE_NAME}"
+        client = self.broker.client
+        return bool(client.hexists(f"{base}.msgs", message_id)
+                    or client.hexists(f"{base}.DQ.msgs", message_id))
 
     async def wait(self, design_id: str, timeout: float,
                    finished: Callable[[], Awaitable[bool]]) -> None:
@@ -175,8 +239,13 @@ class DramatiqQueue:
                 with session_scope(self.factory) as s:
                     repo.requeue_expired(s, max_attempts=self.settings.max_attempts)
                     due = repo.due_for_sending(s, resend_after_s=self.settings.resend_after_s)
-                if due:
-                    self._send(due)
+                waiting = [d for d in due if self._still_queued(d)]
+                if waiting:  # its message is there: wait on, and look again later
+                    with session_scope(self.factory) as s:
+                        repo.mark_sent(s, waiting)
+                gone = [d for d in due if d not in set(waiting)]
+                if gone:
+                    self._send(gone)
             except Exception:
                 log.exception("reaper step failed")
 
@@ -191,16 +260,63 @@ def boot_worker() -> None:
     settings = Settings.model_validate_json(raw) if raw else Settings()
     queue = DramatiqQueue(settings, make_sessionmaker(make_engine(settings.database_url)))
     queue.broker.add_middleware(_Preload())
+    queue.broker.add_middleware(_Heartbeat(settings))
     dramatiq.set_broker(queue.broker)
 
 
+def redact(url: str) -> str:
+    """``url`` without its password (``redis://:secret@host`` -> ``redis://:***@host``)."""
+    parts = urlsplit(url)
+    if parts.password is None:
+        return url
+    netloc = parts.netloc.replace(f":{parts.password}@", ":***@", 1)
+    return urlunsplit(parts._replace(netloc=netloc))
+
+
+def _spawn_node() -> subprocess.Popen[bytes]:
+    """One Dramatiq node of one worker process (Dramatiq stops a whole node when one of
+    its processes dies, so each node has one, and :func:`run_workers` restarts it)."""
+    return subprocess.Popen([sys.executable, "-m", "dramatiq", f"{__name__}:boot_worker",
+                             "--processes", "1", "--threads", "1", "--queues", QUEUE_NAME])
+
+
 def run_workers(settings: Settings, *, processes: int) -> None:
-    """``equipoise worker``: Dramatiq worker processes, one design at a time each."""
-    cmd = [sys.executable, "-m", "dramatiq", f"{__name__}:boot_worker", "--processes",
-           str(processes), "--threads", "1", "--queues", QUEUE_NAME]
-    print(f"equipoise: {processes} worker process(es) on {settings.redis_url}, database "
-          f"{settings.database_url.split('@')[-1]}", file=sys.stderr)
+    """``equipoise worker``: ``processes`` solver processes, one design at a time each,
+    under a supervisor (this process) that restarts any that dies.
+
+    kill -9 of a solver process ends its Dramatiq node; the supervisor starts a new one
+    (after a short back-off if it keeps dying at once). SIGTERM or SIGINT stops them all:
+    Dramatiq lets the running designs finish first.
+    """
+    print(f"equipoise: {processes} worker process(es) on {redact(settings.redis_url)}, "
+          f"database {redact(settings.database_url).split('@')[-1]}", file=sys.stderr)
     os.environ[SETTINGS_ENV] = settings.model_dump_json()
-    sys.stdout.flush()
-    sys.stderr.flush()
-    os.execv(sys.executable, cmd)  # the worker is this process: signals reach dramatiq itself
+    stopping = threading.Event()
+
+    def stop(signum: int, _frame: object) -> None:
+        stopping.set()
+
+    signal.signal(signal.SIGTERM, stop)
+    signal.signal(signal.SIGINT, stop)
+    nodes = [_spawn_node() for _ in range(processes)]
+    started = [time.monotonic()] * processes
+    backoff = [0.0] * processes
+    while not stopping.wait(0.5):
+        for i, node in enumerate(nodes):
+            code = node.poll()
+            if code is None:
+                continue
+            # A node that dies within seconds of its start backs off (up to 30 s), so a
+            # broken deployment (Redis refusing) does not spin.
+            quick = time.monotonic() - started[i] < 5
+            backoff[i] = min(30.0, backoff[i] * 2 or 1.0) if quick else 0.0
+            print(f"equipoise: worker node {node.pid} exited ({code}); restarting"
+                  + (f" in {backoff[i]:g} s" if backoff[i] else ""), file=sys.stderr)
+            if stopping.wait(backoff[i]):
+                break
+            nodes[i], started[i] = _spawn_node(), time.monotonic()
+    for node in nodes:
+        with contextlib.suppress(ProcessLookupError):
+            node.send_signal(signal.SIGTERM)
+    for node in nodes:
+        node.wait()

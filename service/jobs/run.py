@@ -6,10 +6,13 @@ latest progress, so a design is taken up again only if its worker really stopped
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import threading
 import time
 import traceback
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -25,6 +28,10 @@ from solvers.registry import get_solver
 log = logging.getLogger("equipoise.jobs")
 
 
+class Abandoned(BaseException):  # not an error: the work is no longer wanted
+    """Raised in a solver's thread when its design was cancelled or taken over."""
+
+
 @dataclass
 class _Heartbeat:
     """Renews the lease every ``period`` seconds and writes the latest progress."""
@@ -37,6 +44,30 @@ class _Heartbeat:
     stage: str = "solving"
     lost: threading.Event = field(default_factory=threading.Event)
     _stop: threading.Event = field(default_factory=threading.Event)
+
+    _solving: bool = False
+    _target: int = 0
+    _lock: threading.Lock = field(default_factory=threading.Lock)
+
+    @contextmanager
+    def interruptible(self) -> Iterator[None]:
+        """While the block runs, losing the design raises :class:`Abandoned` in it."""
+        with self._lock:
+            self._target, self._solving = threading.get_ident(), True
+        try:
+            yield
+        finally:
+            with self._lock:
+                self._solving = False
+
+    def _interrupt(self) -> None:
+        # Free the worker for the next design: a cancelled design's solver stops at its
+        # next Python bytecode (a long numpy call first returns), as Dramatiq's own time
+        # limit stops an actor.
+        with self._lock:
+            if self._solving:
+                ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(self._target),
+                                                           ctypes.py_object(Abandoned))
 
     def progress(self, fraction: float, stage: str) -> None:
         self.fraction, self.stage = fraction, stage
@@ -51,6 +82,7 @@ class _Heartbeat:
                                             stage=self.stage)
                 if not mine:
                     self.lost.set()  # cancelled or taken over: our result will not be stored
+                    self._interrupt()
                     return
             except Exception:  # a transient DB error must not kill the run
                 log.exception("lease renewal failed for %s", self.design_id)
@@ -107,8 +139,11 @@ def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
         return (DesignStatus.FAILED, None,
                 f"the stored problem does not validate any more: {_first_error(exc)}")
     try:
-        outcome = solver.run(problem, progress=beat.progress)
+        with beat.interruptible():
+            outcome = solver.run(problem, progress=beat.progress)
         result = solver.result.model_validate(outcome).model_dump(mode="json")
+    except Abandoned:
+        return DesignStatus.CANCELLED, None, "cancelled while it ran"
     except SolverInputError as exc:
         where = f" (field {exc.field})" if exc.field else ""
         return DesignStatus.FAILED, None, f"the solver could not use this input{where}: {exc}"

@@ -30,6 +30,8 @@ from tests.benchmarks.report import report
 from tests.service.pg import pg_schema_url
 from tests.service.servers import running_server
 
+os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers")  # test_sleep
+
 
 @contextmanager
 def _database(postgres: bool, tmp: Path, n: int) -> Iterator[str]:

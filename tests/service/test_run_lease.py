@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import threading
 import time
 from pathlib import Path
 from typing import Any
@@ -64,4 +65,32 @@ def test_a_stored_problem_that_fails_validation_is_not_blamed_on_the_solver(
         assert row is not None and row.error is not None
         assert row.error.startswith("the stored problem does not validate any more: seconds")
         assert "solver" not in row.error
+    engine.dispose()
+
+
+def test_cancelling_a_running_design_frees_its_thread(tmp_path: Path) -> None:
+    # Before: the solver ran to its end (an inline or Dramatiq thread cannot be killed),
+    # so three cancelled long designs kept every worker busy.
+    engine = make_engine(f"sqlite:///{tmp_path / 'cancel.db'}")
+    upgrade(engine)
+    factory = make_sessionmaker(engine)
+    with session_scope(factory) as s:
+        design_id = repo.create_design(s, owner="-", name="long", problem_type="test_sleep",
+                                       problem={"type": "test_sleep", "seconds": 60},
+                                       solver_version="0").id
+    with session_scope(factory) as s:
+        assert repo.claim_design(s, design_id, worker="w", lease_s=0.6)
+    outcome: list[DesignStatus | None] = []
+    worker = threading.Thread(target=lambda: outcome.append(
+        run.run_design(factory, design_id, worker="w", lease_s=0.6)))
+    worker.start()
+    time.sleep(0.5)
+    with session_scope(factory) as s:
+        assert repo.cancel_design(s, design_id)
+    worker.join(timeout=10)
+    assert not worker.is_alive(), "the cancelled solver kept its thread"
+    assert outcome == [None]  # nothing stored: the row stays cancelled
+    with factory() as s:
+        row = s.get(Design, design_id)
+        assert row is not None and row.status == DesignStatus.CANCELLED
     engine.dispose()
