@@ -79,11 +79,13 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
             redis = PrivateRedis(tmp).start()
             stack.callback(redis.stop)
             server = Server(db, log=tmp / "dq.log", queue="dramatiq", redis_url=redis.url,
-                            workers=1).start()
-            stack.callback(server.stop)
+                            workers=1)
+            # Workers first: /readyz (which start() waits for) needs one beating.
             worker = Worker(server.env, processes=n, log=tmp / "worker.log").start()
             stack.callback(worker.stop)
-            time.sleep(3)  # let the worker processes boot and import the solvers
+            server.start()
+            stack.callback(server.stop)
+            time.sleep(3)  # let the other worker processes boot and import the solvers
             run("dramatiq", "postgresql", n, server.url)
     base = next(r["designs_per_s"] for r in rows
                 if r["backend"] == "local" and r["database"] == "sqlite"

@@ -8,6 +8,7 @@ Under ``CI=true`` these run, never skip.
 from __future__ import annotations
 
 import os
+import signal
 import time
 from collections.abc import Iterator
 from contextlib import ExitStack, contextmanager
@@ -42,12 +43,14 @@ def team(tmp: Path, *, workers: int = 2, **settings: Any) -> Iterator[Team]:
         stack.callback(redis.stop)
         common = {"queue": "dramatiq", "redis_url": redis.url, "lease_s": 2,
                   "resend_after_s": 2, **settings}
-        server = Server(db, log=tmp / "server.log", **common).start()
-        stack.callback(server.stop)
+        server = Server(db, log=tmp / "server.log", **common)
         env = dict(server.env)
+        # Workers first: /readyz, which start() waits for, needs a worker beating.
         crew = [Worker(env, log=tmp / f"worker{i}.log").start() for i in range(workers)]
         for w in crew:
             stack.callback(w.stop)
+        server.start(ready="/readyz" if workers else "/healthz")
+        stack.callback(server.stop)
         client = stack.enter_context(httpx.Client(base_url=server.url, timeout=60))
         yield Team(server, crew, redis, env, client)
 
@@ -139,3 +142,83 @@ def test_redis_restart_loses_no_committed_design(tmp_path: Path) -> None:
         assert [d["status"] for d in done] == ["succeeded"] * 3, done
         assert t.client.get("/readyz").status_code == 200
         assert t.client.get("/v1/designs").json()["count"] == 4
+
+
+def test_a_worker_node_survives_kill_9_of_one_process(tmp_path: Path) -> None:
+    # Before: Dramatiq shut the whole `equipoise worker -p 2` node down when one of its
+    # processes died, nothing restarted it, and /readyz still said ok.
+    with team(tmp_path, workers=0) as t:
+        assert t.client.get("/readyz").status_code == 503  # nobody consumes yet
+        node = Worker(t.env, processes=2, log=tmp_path / "node.log").start()
+        try:
+            _wait_ready(t.client)
+            assert node.proc is not None
+            solvers = _solver_processes(node.proc.pid)
+            assert len(solvers) == 2, solvers
+            os.kill(solvers[0], 9)
+            ids = [t.client.post("/v1/designs", json={"name": f"d{i}", "problem": {
+                "type": "test_sleep", "seconds": 0.1, "tag": str(i)}}).json()["id"]
+                for i in range(20)]
+            done = wait_finished(t.server.url, ids, timeout=90)
+            assert [d["status"] for d in done] == ["succeeded"] * 20
+            assert len(_solver_processes(node.proc.pid)) == 2  # the dead one was replaced
+            assert t.client.get("/readyz").status_code == 200
+        finally:
+            node.stop()
+        # Once every worker is gone, its heartbeat expires and /readyz says so.
+        deadline = time.monotonic() + 15
+        while t.client.get("/readyz").status_code != 503:
+            assert time.monotonic() < deadline, "readyz still ok without workers"
+            time.sleep(0.5)
+
+
+def test_a_hung_redis_never_stalls_the_service(tmp_path: Path) -> None:
+    with team(tmp_path, workers=1) as t:
+        assert t.redis.proc is not None
+        t.redis.proc.send_signal(signal.SIGSTOP)
+        try:
+            # Before: each post sent on the event loop, blocking every request for 5 s.
+            with httpx.Client(base_url=t.server.url, timeout=3) as quick:
+                posted = [quick.post("/v1/designs", json={"name": f"h{i}", "problem": {
+                    "type": "test_sleep"}}) for i in range(3)]
+                assert [r.status_code for r in posted] == [202] * 3
+                assert quick.get("/healthz").status_code == 200
+        finally:
+            t.redis.proc.send_signal(signal.SIGCONT)
+        done = wait_finished(t.server.url, [r.json()["id"] for r in posted], timeout=90)
+        assert [d["status"] for d in done] == ["succeeded"] * 3
+
+
+def _wait_ready(client: httpx.Client) -> None:
+    deadline = time.monotonic() + 60
+    while client.get("/readyz").status_code != 200:
+        assert time.monotonic() < deadline, "no worker became ready"
+        time.sleep(0.2)
+
+
+def _solver_processes(supervisor: int) -> list[int]:
+    """The Dramatiq worker processes under an ``equipoise worker``: the children of each
+    of its nodes (read from /proc, to need no package for it)."""
+    nodes = _children(supervisor)
+    return sorted(pid for node in nodes for pid in _children(node)
+                  if b"resource_tracker" not in _cmdline(pid))
+
+
+def _children(pid: int) -> list[int]:
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                found.append(int(entry.name))
+    return found
+
+
+def _cmdline(pid: int) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
