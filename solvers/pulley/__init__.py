@@ -47,9 +47,13 @@ def _pulley_sizes(problem: PulleyProblem) -> dict[str, tuple[str, int]]:
 
 
 def _five_bar_sizes(problem: FiveBarProblem) -> dict[str, tuple[str, int]]:
+    # The work and the result grow with every pulley's profile: the bound is on their
+    # sum (16 pulleys of 100,000 points each once passed a 100,000-point limit).
     joints = [_profile_points(p, f"pulleys.{i}.") for i, p in enumerate(problem.pulleys or [])
               if p is not None]
-    return {"points": max(joints, key=lambda fv: fv[1])} if joints else {}
+    if not joints:
+        return {}
+    return {"points": ("pulleys", sum(n for _, n in joints))}
 
 
 def _design_sizes(problem: PulleyDesignProblem) -> dict[str, tuple[str, int]]:
