@@ -165,14 +165,15 @@ def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: Bas
 
 async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
                  problem: BaseModel, idempotency_key: str | None, wait: float,
-                 max_waiting: int = 16) -> tuple[DesignPublic, bool]:
+                 max_waiting: int = 16) -> tuple[DesignPublic, str, bool]:
     """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
 
     At most ``max_waiting`` requests of this process wait at once; past that a request
     is answered at once (202), as without ``wait``: waiting is a convenience, not work.
 
-    Returns the design as it stands and whether it was created (False: an
-    Idempotency-Key replay). Database work runs in threads, off the event loop.
+    Returns the design as it stands (and as JSON text, result included) and whether it
+    was created (False: an Idempotency-Key replay). Database work runs in threads, off
+    the event loop.
     """
     created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
                                       idempotency_key=idempotency_key)
@@ -195,11 +196,13 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
         finally:
             _holding -= 1
 
-    def load() -> DesignPublic:
+    def load() -> tuple[DesignPublic, str]:
         with factory() as session:
-            return public(get(session, design_id, owner))
+            design = get(session, design_id, owner)
+            return public(design), public_json(design)
 
-    return await run_in_threadpool(load), created.created
+    shown, text = await run_in_threadpool(load)
+    return shown, text, created.created
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:
@@ -256,23 +259,53 @@ def remove(session: Session, design_id: str, owner: str) -> Design | None:
         raise DesignNotFound(f"no design {design_id!r}")  # deleted by a concurrent request
 
 
-def render_file(design: Design, name: str) -> files.File:
-    """A file of a succeeded design; :class:`files.FileUnavailable` otherwise."""
-    if design.status != DesignStatus.SUCCEEDED or design.result is None:
+def stored_file(session: Session, design: Design, name: str) -> tuple[files.File, str]:
+    """A file of a succeeded design and its ETag; :class:`files.FileUnavailable` otherwise.
+
+    A design solved since migration 0004 has its files stored (rendered once by its
+    worker): they are read, never rendered again. An older one's are rendered now.
+    """
+    if design.status != DesignStatus.SUCCEEDED or not _has_result(design):
         raise files.FileUnavailable(
             f"design {design.id} is {design.status}; files exist once it has succeeded"
         )
-    solver = get_solver(design.type)
+    if design.files is not None:
+        row = repo.design_file(session, design.id, name)
+        if row is None:
+            raise files.FileUnavailable(f"design {design.id} has no file {name!r}")
+        return files.File(row.content, row.media_type), row.etag
+    try:
+        solver = get_solver(design.type)
+    except KeyError:
+        raise files.FileUnavailable(f"no solver is registered for type {design.type!r}, "
+                                    "so its files cannot be drawn") from None
     problem = solver.problem.model_validate(design.problem)
-    result = solver.result.model_validate(design.result)
-    return files.render(design.type, name, problem, result)
+    result = solver.result.model_validate(_result_dict(design))
+    file = files.render(design.type, name, problem, result)
+    return file, hashlib.sha256(file.content).hexdigest()[:32]
 
 
 # -- shaping --------------------------------------------------------------------------
+def _has_result(design: Design) -> bool:
+    return design.result_json is not None or design.result is not None
+
+
+def _result_dict(design: Design) -> dict[str, Any] | None:
+    if design.result_json is not None:
+        parsed: dict[str, Any] = json.loads(design.result_json)
+        return parsed
+    return design.result
+
+
 def _links(design: Design) -> DesignLinks:
     base = f"{API}/{design.id}"
-    names = (files.file_names(design.type, design.problem, design.result)
-             if design.status == DesignStatus.SUCCEEDED and design.result is not None else [])
+    if design.status != DesignStatus.SUCCEEDED:
+        names: list[str] = []
+    elif design.files is not None:
+        names = list(design.files)  # rendered when it succeeded: exactly those that exist
+    else:  # stored before files were rendered by workers
+        names = files.file_names(design.type, design.problem, _result_dict(design)) \
+            if _has_result(design) else []
     return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names})
 
 
@@ -281,7 +314,8 @@ def _progress(design: Design) -> Progress:
 
 
 def public(design: Design) -> DesignPublic:
-    """The full representation (GET /v1/designs/{id})."""
+    """The full representation (GET /v1/designs/{id}); its ``result`` is None when the
+    row holds it as text (:func:`public_json` splices that text in)."""
     queued = run = None
     if design.started_at is not None:
         queued = (design.started_at - design.created_at).total_seconds()
@@ -289,16 +323,29 @@ def public(design: Design) -> DesignPublic:
             run = (design.finished_at - design.started_at).total_seconds()
     return DesignPublic(
         id=design.id, name=design.name, type=design.type, status=design.status,
-        problem=design.problem, result=design.result, error=design.error,
-        progress=_progress(design), solver_version=design.solver_version,
+        problem=design.problem, result=None if design.result_json is not None else design.result,
+        error=design.error, progress=_progress(design), solver_version=design.solver_version,
         attempts=design.attempts, created_at=design.created_at, started_at=design.started_at,
         finished_at=design.finished_at, timings=Timings(queued_s=queued, run_s=run),
         links=_links(design),
     )
 
 
+def public_json(design: Design) -> str:
+    """:func:`public` as JSON text, with the stored result text as it is: a GET neither
+    decodes nor re-validates a result of hundreds of kilobytes."""
+    if design.result_json is None:
+        return public(design).model_dump_json()
+    # The other fields, then the result (JSON objects have no order to keep).
+    shown = public(design).model_dump_json(exclude={"result"})
+    return f'{shown[:-1]},"result":{design.result_json}}}'
+
+
 def summary(design: Design) -> DesignSummary:
-    feasible = design.result.get("feasible") if isinstance(design.result, dict) else None
+    feasible = design.feasible
+    if feasible is None and design.status == DesignStatus.SUCCEEDED and design.files is None:
+        legacy = design.result  # rows before migration 0004 (loads this one column)
+        feasible = legacy.get("feasible") if isinstance(legacy, dict) else None
     return DesignSummary(
         id=design.id, name=design.name, type=design.type, status=design.status,
         feasible=feasible, error=design.error, progress=_progress(design),

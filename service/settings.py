@@ -71,6 +71,10 @@ class Settings(BaseSettings):
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
     page_size_max: int = Field(default=100, ge=1, le=1000)
+    max_file_bytes: int = Field(default=20_000_000, ge=1024,
+                                description="Largest file a worker stores for a design.")
+    worker_memory_mb: int = Field(default=0, ge=0, description="Address-space limit of each "
+                                  "solver process (RLIMIT_AS) [MiB]; 0: none.")
     max_in_flight: int = Field(default=48, ge=1, le=10_000,
                                description="Requests handled at once; more get 503 with "
                                "Retry-After (health checks are never counted).")

@@ -10,8 +10,10 @@ from sqlalchemy import (
     CheckConstraint,
     Enum,
     Float,
+    ForeignKey,
     Index,
     Integer,
+    LargeBinary,
     String,
     Text,
     UniqueConstraint,
@@ -63,7 +65,13 @@ class Design(Base):
         default=DesignStatus.QUEUED,
     )
     problem: Mapped[dict[str, Any]] = mapped_column(JSONType)
-    result: Mapped[dict[str, Any] | None] = mapped_column(JSONType, nullable=True)
+    result: Mapped[dict[str, Any] | None] = mapped_column(
+        JSONType, nullable=True, doc="Rows before migration 0004 only: see result_json.")
+    result_json: Mapped[str | None] = mapped_column(
+        Text, nullable=True, doc="The result as the JSON text pydantic wrote, served as is.")
+    feasible: Mapped[bool | None] = mapped_column(Boolean, nullable=True)
+    files: Mapped[list[str] | None] = mapped_column(
+        JSONType, nullable=True, doc="Names of the files rendered when it succeeded.")
     error: Mapped[str | None] = mapped_column(Text, nullable=True)
     progress: Mapped[float] = mapped_column(Float, default=0.0)
     stage: Mapped[str | None] = mapped_column(String(200), nullable=True)
@@ -80,6 +88,19 @@ class Design(Base):
     created_at: Mapped[datetime] = mapped_column(UTCDateTime(), default=utcnow)
     started_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)
     finished_at: Mapped[datetime | None] = mapped_column(UTCDateTime(), nullable=True)
+
+
+class DesignFile(Base):
+    """A file of a succeeded design, rendered once by the worker that solved it."""
+
+    __tablename__ = "design_file"
+
+    design_id: Mapped[str] = mapped_column(
+        String(36), ForeignKey("design.id", ondelete="CASCADE"), primary_key=True)
+    name: Mapped[str] = mapped_column(String(100), primary_key=True)
+    media_type: Mapped[str] = mapped_column(String(100))
+    etag: Mapped[str] = mapped_column(String(64))
+    content: Mapped[bytes] = mapped_column(LargeBinary)
 
 
 class SpringCatalogue(Base):

@@ -15,16 +15,19 @@ for no longer than the update itself.
 
 from __future__ import annotations
 
+import hashlib
 import uuid
+from collections.abc import Mapping
 from datetime import datetime, timedelta
 from typing import Any, NamedTuple
 
 from sqlalchemy import Result, and_, delete, or_, select, update
-from sqlalchemy.orm import Session
+from sqlalchemy.orm import Session, defer
 
 from schemas.designs import ACTIVE, FINISHED, DesignStatus
 from service.db.base import utcnow
-from service.db.models import Design
+from service.db.models import Design, DesignFile
+from service.files import File
 
 QUEUED, RUNNING = DesignStatus.QUEUED, DesignStatus.RUNNING
 
@@ -103,7 +106,10 @@ def list_designs(
 ) -> list[Design]:
     """Up to ``limit`` of the owner's designs, newest first, older than ``after``
     (a ``(created_at, id)`` pair: the last design of the previous page)."""
-    query = select(Design).where(Design.owner == owner)
+    # A page never loads a problem or a result: one large result made a page of five
+    # take seconds. Summaries use the small columns (feasible, files).
+    query = select(Design).options(defer(Design.problem), defer(Design.result),
+                                   defer(Design.result_json)).where(Design.owner == owner)
     if problem_type is not None:
         query = query.where(Design.type == problem_type)
     if status is not None:
@@ -212,10 +218,13 @@ def finish_design(
     *,
     worker: str,
     status: DesignStatus,
-    result: dict[str, Any] | None = None,
+    result_json: str | None = None,
+    feasible: bool | None = None,
+    files: Mapping[str, File] | None = None,
     error: str | None = None,
 ) -> bool:
-    """Store the outcome of a run we hold; False if the design was cancelled or taken over."""
+    """Store the outcome of a run we hold, with its rendered files; False if the design
+    was cancelled or taken over (then nothing is stored)."""
     assert status.finished
     succeeded = status == DesignStatus.SUCCEEDED
     done = session.execute(
@@ -223,7 +232,9 @@ def finish_design(
         .where(Design.id == design_id, Design.status == RUNNING, Design.worker == worker)
         .values(
             status=status,
-            result=result,
+            result_json=result_json,
+            feasible=feasible,
+            files=sorted(files) if succeeded and files is not None else None,
             error=error,
             finished_at=utcnow(),
             lease_expires_at=None,
@@ -231,7 +242,19 @@ def finish_design(
             stage="done" if succeeded else status.value,
         )
     )
-    return _changed(done) == 1
+    if _changed(done) != 1:
+        return False
+    for name, file in (files or {}).items() if succeeded else ():
+        session.add(DesignFile(design_id=design_id, name=name, media_type=file.media_type,
+                               etag=hashlib.sha256(file.content).hexdigest()[:32],
+                               content=file.content))
+    session.flush()
+    return True
+
+
+def design_file(session: Session, design_id: str, name: str) -> DesignFile | None:
+    """A stored file of a design (None: not rendered, or no such file)."""
+    return session.get(DesignFile, (design_id, name))
 
 
 def fail_running(session: Session, design_id: str, *, error: str) -> bool:

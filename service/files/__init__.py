@@ -11,6 +11,7 @@ stored JSON so that listing them costs no parsing.
 from __future__ import annotations
 
 import importlib
+import logging
 from collections.abc import Callable
 from dataclasses import dataclass
 from functools import cache
@@ -19,6 +20,8 @@ from typing import Any
 from pydantic import BaseModel
 
 from service.errors import ApiError
+
+log = logging.getLogger("equipoise.files")
 
 
 @dataclass(frozen=True)
@@ -92,3 +95,29 @@ def render(problem_type: str, name: str, problem: BaseModel, result: BaseModel) 
     except KeyError:
         raise FileUnavailable(f"designs of type {problem_type!r} have no file {name!r}") from None
     return renderer(problem, result)
+
+
+def render_all(problem_type: str, problem: BaseModel, result: BaseModel,
+               problem_json: dict[str, Any], result_json: dict[str, Any], *,
+               max_bytes: int) -> dict[str, File]:
+    """Every file a succeeded design has, rendered once (by the worker that solved it).
+
+    A file its writer cannot draw for this design (:class:`FileUnavailable`), or that
+    fails, or that is larger than ``max_bytes``, is left out and logged: the design
+    then lists only the files that exist.
+    """
+    out: dict[str, File] = {}
+    for name in file_names(problem_type, problem_json, result_json):
+        try:
+            file = render(problem_type, name, problem, result)
+        except FileUnavailable:
+            continue
+        except Exception:  # a writer's bug must not fail a solved design
+            log.exception("could not render %s of a %s design", name, problem_type)
+            continue
+        if len(file.content) > max_bytes:
+            log.warning("%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: "
+                        "left out", name, problem_type, len(file.content), max_bytes)
+            continue
+        out[name] = file
+    return out

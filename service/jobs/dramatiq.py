@@ -139,7 +139,8 @@ class DramatiqQueue:
         if not claimed:
             return
         try:
-            run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s)
+            run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s,
+                       max_file_bytes=settings.max_file_bytes)
         except TimeLimitExceeded:
             with session_scope(self.factory) as s:
                 repo.fail_running(s, design_id, error=f"time limit exceeded: still running "

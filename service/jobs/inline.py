@@ -53,7 +53,8 @@ class InlineQueue:
                                             lease_s=self.settings.lease_s)
             if not claimed:
                 return
-            run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s)
+            run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s,
+                       max_file_bytes=self.settings.max_file_bytes)
         finally:
             self.waiters.notify(design_id)
 

@@ -72,7 +72,8 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
                 continue
             current.value = design_id.encode()
             try:
-                run_design(factory, design_id, worker=name, lease_s=settings.lease_s)
+                run_design(factory, design_id, worker=name, lease_s=settings.lease_s,
+                           max_file_bytes=settings.max_file_bytes)
             finally:
                 current.value = b""
                 done.put(design_id)

@@ -7,6 +7,7 @@ latest progress, so a design is taken up again only if its worker really stopped
 from __future__ import annotations
 
 import ctypes
+import json
 import logging
 import threading
 import time
@@ -20,6 +21,7 @@ from pydantic import ValidationError
 from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import DesignStatus
+from service import files
 from service.db import repo
 from service.db.session import session_scope
 from solvers.errors import SolverInputError
@@ -97,9 +99,21 @@ class _Heartbeat:
         self._thread.join()
 
 
+@dataclass
+class Outcome:
+    """What a run stores: the status and, when it succeeded, the result as the JSON text
+    pydantic wrote, its ``feasible``, and its files, rendered once here."""
+
+    status: DesignStatus
+    error: str | None = None
+    result_json: str | None = None
+    feasible: bool | None = None
+    files: dict[str, files.File] = field(default_factory=dict)
+
+
 def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
-               lease_s: float) -> DesignStatus | None:
-    """Solve a design that ``worker`` has claimed, and store the outcome.
+               lease_s: float, max_file_bytes: int = 20_000_000) -> DesignStatus | None:
+    """Solve a design that ``worker`` has claimed, render its files, and store the outcome.
 
     Returns the final status, or None when the design was no longer ours to finish
     (cancelled, or taken over after our lease ran out). Never raises for a solver error:
@@ -112,53 +126,58 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
         problem_type, problem_json = design.type, design.problem
 
     t0 = time.perf_counter()
-    # The heartbeat runs until the outcome is stored: serializing and writing a large
-    # result takes seconds, and a lease that ran out meanwhile would hand a live
+    # The heartbeat runs until the outcome is stored: serializing, rendering and writing
+    # a large result takes seconds, and a lease that ran out meanwhile would hand a live
     # worker's design to another (and count a death that never happened).
     with _Heartbeat(factory, design_id, worker, lease_s) as beat:
-        status, result, error = _outcome(problem_type, problem_json, beat, design_id)
-        log.info("design %s %s in %.3f s", design_id, status, time.perf_counter() - t0)
+        out = _outcome(problem_type, problem_json, beat, design_id, max_file_bytes)
+        log.info("design %s %s in %.3f s", design_id, out.status, time.perf_counter() - t0)
         with session_scope(factory) as s:
-            stored = repo.finish_design(s, design_id, worker=worker, status=status,
-                                        result=result, error=error)
-    return status if stored else None
+            stored = repo.finish_design(s, design_id, worker=worker, status=out.status,
+                                        result_json=out.result_json, feasible=out.feasible,
+                                        files=out.files, error=out.error)
+    return out.status if stored else None
 
 
 def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
-             design_id: str) -> tuple[DesignStatus, dict[str, Any] | None, str | None]:
-    """Validate the stored problem, solve it, validate the result: (status, result, error)."""
+             design_id: str, max_file_bytes: int) -> Outcome:
+    """Validate the stored problem, solve it, validate the result, render its files."""
+    failed = DesignStatus.FAILED
     try:
         solver = get_solver(problem_type)
         problem = solver.problem.model_validate(problem_json)
     except KeyError:
-        return (DesignStatus.FAILED, None,
-                f"no solver is registered for problem type {problem_type!r}")
+        return Outcome(failed, f"no solver is registered for problem type {problem_type!r}")
     except ValidationError as exc:
         # It passed at POST, so the stored problem or this version's schema changed: not
         # the solver's fault, and the reason says so.
-        return (DesignStatus.FAILED, None,
-                f"the stored problem does not validate any more: {_first_error(exc)}")
+        return Outcome(failed, f"the stored problem does not validate any more: "
+                       f"{_first_error(exc)}")
     try:
         with beat.interruptible():
             outcome = solver.run(problem, progress=beat.progress)
-        result = solver.result.model_validate(outcome).model_dump(mode="json")
+        result = solver.result.model_validate(outcome)
+        beat.progress(1.0, "rendering files")
+        text = result.model_dump_json()
+        rendered = files.render_all(problem_type, problem, result, problem_json,
+                                    json.loads(text), max_bytes=max_file_bytes)
     except Abandoned:
-        return DesignStatus.CANCELLED, None, "cancelled while it ran"
+        return Outcome(DesignStatus.CANCELLED, "cancelled while it ran")
     except SolverInputError as exc:
         where = f" (field {exc.field})" if exc.field else ""
-        return DesignStatus.FAILED, None, f"the solver could not use this input{where}: {exc}"
+        return Outcome(failed, f"the solver could not use this input{where}: {exc}")
     except ValidationError as exc:
         log.error("invalid result for %s:\n%s", design_id, exc)
-        return (DesignStatus.FAILED, None,
-                f"the solver produced an invalid result: {_first_error(exc)}")
+        return Outcome(failed, f"the solver produced an invalid result: {_first_error(exc)}")
     except MemoryError:
-        return (DesignStatus.FAILED, None,
-                "the solver ran out of memory: this design needs more than the worker's "
-                "memory limit (EQUIPOISE_WORKER_MEMORY_MB)")
+        return Outcome(failed, "the solver ran out of memory: this design needs more than "
+                       "the worker's memory limit (EQUIPOISE_WORKER_MEMORY_MB)")
     except Exception as exc:  # a bug: keep the service up and say what happened
         log.error("solver crash on %s:\n%s", design_id, traceback.format_exc())
-        return DesignStatus.FAILED, None, f"the solver crashed: {type(exc).__name__}: {exc}"
-    return DesignStatus.SUCCEEDED, result, None
+        return Outcome(failed, f"the solver crashed: {type(exc).__name__}: {exc}")
+    feasible = getattr(result, "feasible", None)
+    return Outcome(DesignStatus.SUCCEEDED, None, text,
+                   feasible if isinstance(feasible, bool) else None, rendered)
 
 
 def _first_error(exc: ValidationError) -> str:

@@ -33,12 +33,12 @@ def _check_round_trip(engine: Engine, built: Engine) -> None:
     assert _checks(engine) == _checks(built)
     assert _checks(engine)["design"]
     names = set(inspect(engine).get_table_names())
-    assert {"design", "api_key", "spring_catalogue", "alembic_version"} <= names
+    assert {"design", "api_key", "spring_catalogue", "design_file", "alembic_version"} <= names
     downgrade(engine)
     assert set(inspect(engine).get_table_names()) <= {"alembic_version"}
     upgrade(engine)  # and up again, from base
     with engine.connect() as conn:
-        assert conn.execute(text("SELECT version_num FROM alembic_version")).scalar() == "0003"
+        assert conn.execute(text("SELECT version_num FROM alembic_version")).scalar() == "0004"
 
 
 def test_migrations_sqlite(tmp_path: Path) -> None:

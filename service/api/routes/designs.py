@@ -54,7 +54,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
         request_body = await strict_body(request, design_create)
         designs.check_limits(request_body.problem, settings)
-        design, created = await designs.submit(
+        design, text, created = await designs.submit(
             request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
             problem=request_body.problem, idempotency_key=idempotency_key,
             wait=min(wait or 0.0, settings.max_wait_s), max_waiting=settings.max_waiting)
@@ -66,7 +66,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
             headers["Idempotent-Replayed"] = "true"
         # 201 answers `?wait` only: without it a design is accepted (202) even when it
         # happened to finish before this response was written.
-        return Response(design.model_dump_json(), status_code=201 if done and wait else 202,
+        return Response(text, status_code=201 if done and wait else 202,
                         headers=headers, media_type="application/json")
 
     @router.get("", response_model=DesignsPage, responses=ERRORS)
@@ -94,7 +94,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
         # validation against the response model would cost more than the database read.
-        return Response(designs.public(design).model_dump_json(), media_type="application/json")
+        return Response(designs.public_json(design), media_type="application/json")
 
     @router.delete("/{design_id}", status_code=200, response_model=DesignPublic,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
@@ -105,7 +105,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)
-        return Response(designs.public(cancelled).model_dump_json(),
+        return Response(designs.public_json(cancelled),
                         media_type="application/json")
 
     return router

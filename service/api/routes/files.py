@@ -1,11 +1,18 @@
-"""GET /v1/designs/{id}/files/{name}: SVG, DXF and CSV of a succeeded design."""
+"""GET /v1/designs/{id}/files/{name}: SVG, DXF and CSV of a succeeded design.
+
+A design's files are rendered once, by the worker that solved it, and stored; this
+route reads them (never rendering in the request path, except for designs stored
+before that), with an ETag so that a client's second GET is a 304.
+"""
 
 from __future__ import annotations
 
-from fastapi import APIRouter, Path, Response
+from typing import Annotated
+
+from fastapi import APIRouter, Header, Path, Response
 
 from service import designs
-from service.api.deps import OwnedDesign
+from service.api.deps import OwnedDesign, SessionDep
 from service.api.routes.designs import ERRORS
 
 router = APIRouter(prefix="/v1/designs", tags=["files"])
@@ -14,11 +21,17 @@ router = APIRouter(prefix="/v1/designs", tags=["files"])
 @router.get("/{design_id}/files/{name}", responses={
     200: {"content": {"image/svg+xml": {}, "application/dxf": {}, "text/csv": {}},
           "description": "The file."},
+    304: {"description": "Not modified (`If-None-Match` named its ETag)."},
     **ERRORS,
 }, response_class=Response)
-def read_file(design: OwnedDesign,
-              name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$")) -> Response:
-    """Render one of the design's files (names are listed in the design's `links.files`)."""
-    file = designs.render_file(design, name)
-    return Response(file.content, media_type=file.media_type,
-                    headers={"Content-Disposition": f'inline; filename="{design.id}-{name}"'})
+def read_file(design: OwnedDesign, session: SessionDep,
+              name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$"),
+              if_none_match: Annotated[str | None, Header(include_in_schema=False)] = None,
+              ) -> Response:
+    """One of the design's files (names are listed in the design's `links.files`)."""
+    file, etag = designs.stored_file(session, design, name)
+    headers = {"ETag": f'"{etag}"', "Cache-Control": "private, max-age=86400",
+               "Content-Disposition": f'inline; filename="{design.id}-{name}"'}
+    if if_none_match is not None and f'"{etag}"' in {t.strip() for t in if_none_match.split(",")}:
+        return Response(status_code=304, headers=headers)
+    return Response(file.content, media_type=file.media_type, headers=headers)
