@@ -41,7 +41,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.db import repo
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import run_design
+from service.jobs.run import limit_memory, run_design
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -62,12 +62,17 @@ def make_broker(settings: Settings) -> RedisBroker:
 
 
 class _Preload(dramatiq.Middleware):
-    """Import every solver when a worker process boots, not on its first design."""
+    """Import every solver when a worker process boots, not on its first design; then
+    cap the process's memory (EQUIPOISE_WORKER_MEMORY_MB)."""
+
+    def __init__(self, memory_mb: int = 0) -> None:
+        self.memory_mb = memory_mb
 
     def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
         from solvers.registry import registry
 
         registry()
+        limit_memory(self.memory_mb)
 
 
 class _Heartbeat(dramatiq.Middleware):
@@ -260,7 +265,7 @@ def boot_worker() -> None:
     raw = os.environ.get(SETTINGS_ENV)
     settings = Settings.model_validate_json(raw) if raw else Settings()
     queue = DramatiqQueue(settings, make_sessionmaker(make_engine(settings.database_url)))
-    queue.broker.add_middleware(_Preload())
+    queue.broker.add_middleware(_Preload(settings.worker_memory_mb))
     queue.broker.add_middleware(_Heartbeat(settings))
     dramatiq.set_broker(queue.broker)
 

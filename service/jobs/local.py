@@ -29,7 +29,7 @@ from service.db import repo
 from service.db.base import utcnow
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import run_design
+from service.jobs.run import limit_memory, run_design
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -45,6 +45,7 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
     from solvers.registry import registry
 
     registry()  # import every solver once, before the first design
+    limit_memory(settings.worker_memory_mb)
     ready.set()
     name = f"{socket.gethostname()}:{os.getpid()}:{index}"
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import ctypes
 import json
 import logging
+import resource
 import threading
 import time
 import traceback
@@ -109,6 +110,17 @@ class Outcome:
     result_json: str | None = None
     feasible: bool | None = None
     files: dict[str, files.File] = field(default_factory=dict)
+
+
+def limit_memory(megabytes: int) -> None:
+    """Cap this solver process's address space (RLIMIT_AS) at ``megabytes`` (0: no cap).
+
+    A design that needs more then fails with MemoryError, stored as a clear reason,
+    instead of pushing the machine into swap or the OOM killer.
+    """
+    if megabytes > 0:
+        limit = megabytes * 1024 * 1024
+        resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
 
 def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,

@@ -26,6 +26,7 @@ class SleepProblem(Model):
     seconds: float = Field(default=0.0, ge=0, le=3600, description="How long to work [s].")
     outcome: Literal["ok", "crash", "infeasible", "exit"] = "ok"
     tag: str = Field(default="", max_length=100, description="Echoed back, to tell runs apart.")
+    allocate_mb: int = Field(default=0, ge=0, le=100_000, description="Memory to take [MiB].")
 
 
 class SleepResult(ResultBase):
@@ -36,10 +37,12 @@ class SleepResult(ResultBase):
 
 def solve(problem: SleepProblem, *, progress: Progress = no_progress) -> SleepResult:
     started = time.time()
+    hog = bytearray(problem.allocate_mb * 1024 * 1024)  # MemoryError past RLIMIT_AS
     steps = max(1, int(problem.seconds / 0.05))
     for i in range(steps):
         time.sleep(problem.seconds / steps)
         progress((i + 1) / steps, f"sleeping {i + 1}/{steps}")
+    del hog
     if problem.outcome == "crash":
         raise ZeroDivisionError("asked to crash")
     if problem.outcome == "exit":

@@ -118,3 +118,18 @@ def test_serve_beyond_loopback_without_keys_refuses(tmp_path: Path) -> None:
     assert r.returncode == 2
     assert "refusing to listen on 0.0.0.0 without API keys" in r.stderr
     assert "equipoise keys create" in r.stderr
+
+
+def test_a_design_over_the_worker_memory_cap_fails_with_a_reason(tmp_path: Path) -> None:
+    # Before: nothing capped a solver process, so a few large designs could exhaust the
+    # machine's memory. Now RLIMIT_AS makes it a MemoryError, stored as the reason.
+    with running_server(f"sqlite:///{tmp_path / 'mem.db'}", workers=1, worker_memory_mb=1500,
+                        log=tmp_path / "s.log") as server, \
+            httpx.Client(base_url=server.url, timeout=60) as c:
+        big = c.post("/v1/designs?wait=30", json={"name": "big", "problem": {
+            "type": "test_sleep", "allocate_mb": 3000}}).json()
+        assert big["status"] == "failed", big
+        assert "ran out of memory" in big["error"] and "EQUIPOISE_WORKER_MEMORY_MB" in big["error"]
+        small = c.post("/v1/designs?wait=30", json={"name": "small", "problem": {
+            "type": "test_sleep", "allocate_mb": 50}}).json()
+        assert small["status"] == "succeeded"  # the same worker goes on
