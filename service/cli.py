@@ -124,6 +124,23 @@ def solve_body(body: dict[str, Any], *, progress: Any = None) -> dict[str, Any]:
     return designs.public(design).model_dump(mode="json")
 
 
+def write_files(design: dict[str, Any], directory: Path) -> list[str]:
+    """Render every file of a succeeded design (as its worker would) into ``directory``."""
+    from service import files
+    from service.settings import Settings
+    from solvers.registry import get_solver
+
+    solver = get_solver(design["type"])
+    problem = solver.problem.model_validate(design["problem"])
+    result = solver.result.model_validate(design["result"])
+    rendered = files.render_all(design["type"], problem, result, design["problem"],
+                                design["result"], max_bytes=Settings().max_file_bytes)
+    directory.mkdir(parents=True, exist_ok=True)
+    for name, file in rendered.items():
+        (directory / name).write_bytes(file.content)
+    return sorted(rendered)
+
+
 @contextmanager
 def _stdout_to_stderr() -> Iterator[None]:
     """Send what libraries print to file descriptor 1 (HiGHS prints a banner) to stderr,
@@ -171,6 +188,10 @@ def cmd_solve(args: argparse.Namespace) -> None:
         print(text)
     if out["status"] != DesignStatus.SUCCEEDED:
         _die(f"design failed: {out['error']}", code=1)
+    if args.files:
+        written = write_files(out, Path(args.files))
+        print(f"equipoise: wrote {len(written)} file(s) to {args.files}"
+              + (f": {', '.join(written)}" if written else ""), file=sys.stderr)
     res = out["result"] or {}
     feasible = "feasible" if res.get("feasible") else f"infeasible: {res.get('reason')}"
     ver = res.get("verification") or {}
@@ -246,6 +267,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("-o", "--output", help="write the design here instead of standard output")
     s.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
     s.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
+    s.add_argument("--files", metavar="DIR", help="also write every file the design has "
+                   "(SVG, DXF, CSV, ...) into DIR, as the service would serve them")
     s.set_defaults(func=cmd_solve)
 
     s = sub.add_parser("worker", help="start Dramatiq solver workers (EQUIPOISE_QUEUE=dramatiq)")

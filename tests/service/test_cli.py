@@ -85,3 +85,20 @@ def test_keys_create_list_revoke(tmp_path: Path) -> None:
     assert run("revoke", key_id).returncode == 0
     assert "revoked" in run("list").stdout
     assert run("revoke", key_id).returncode == 2
+
+
+def test_solve_writes_every_file_the_design_has(tmp_path: Path, client: TestClient) -> None:
+    name = "pulley-endo2010-inverted.json"
+    r = equipoise("solve", str(CONTRACT / name), "-o", str(tmp_path / "d.json"),
+                  "--files", str(tmp_path / "files"))
+    assert r.returncode == 0, r.stderr
+    written = sorted(p.name for p in (tmp_path / "files").iterdir())
+    via_api = client.post("/v1/designs?wait=60", json=contract_examples()[name]).json()
+    assert written == sorted(via_api["links"]["files"]) and written
+    for f in written:
+        served = client.get(via_api["links"]["files"][f]).content
+        mine = (tmp_path / "files" / f).read_bytes()
+        if f.endswith(".csv"):
+            assert mine == served, f  # SVG and DXF hold ids and times of their writing
+        else:
+            assert mine.splitlines()[0] == served.splitlines()[0] and len(mine) > 1000, f
