@@ -227,7 +227,10 @@ def decode_cursor(cursor: str) -> tuple[datetime, str]:
     try:
         raw = base64.urlsafe_b64decode(cursor + "=" * (-len(cursor) % 4))
         created, design_id = json.loads(raw)
-        return datetime.fromisoformat(created), str(design_id)
+        when = datetime.fromisoformat(created)
+        if when.tzinfo is None:  # every cursor this service makes is in UTC, with its offset
+            raise ValueError("naive datetime")
+        return when, str(design_id)
     except (ValueError, TypeError, binascii.Error, json.JSONDecodeError) as exc:
         raise CursorError("cursor is not one this service returned") from exc
 

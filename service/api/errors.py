@@ -16,7 +16,6 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
-from starlette.routing import Match
 
 from service.errors import ApiError
 
@@ -85,13 +84,28 @@ def field_errors(raw: Sequence[Any], body: Any) -> list[dict[str, Any]]:
 
 
 def _allowed_methods(request: Request) -> list[str]:
-    """Every method some route serves at this path (Starlette lists only the first route's)."""
+    """Every method some route serves at this path (Starlette lists only the first route's).
+
+    Routers included with ``include_router`` are entered: FastAPI keeps their routes
+    (with their prefixed paths) as its ``effective_candidates``.
+    """
+    path = request.url.path
     methods: set[str] = set()
-    for route in request.app.router.routes:
-        match, _ = route.matches({**request.scope, "method": "GET"})
-        if match != Match.NONE:
+    for route in _routes(request.app.router.routes):
+        regex = getattr(route, "path_regex", None)
+        if regex is not None and regex.match(path):
             methods |= set(getattr(route, "methods", None) or ())
     return sorted(methods)
+
+
+def _routes(routes: Sequence[Any]) -> list[Any]:
+    out = []
+    for route in routes:
+        inner = getattr(route, "effective_candidates", None)
+        if callable(inner):
+            inner = inner()
+        out += list(inner) if inner is not None else [route]
+    return out
 
 
 async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:

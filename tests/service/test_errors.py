@@ -145,3 +145,27 @@ def test_size_limits_come_from_settings_and_name_the_field(tmp_path: Any) -> Non
             "name": "small", "problem": {"type": "planar_topology", "links": 3, "limit": 10}})
         assert ok.status_code == 201, ok.text
         assert client.get("/v1/designs").json()["count"] == 2
+
+
+def test_405_lists_every_allowed_method(client: TestClient) -> None:
+    # Before: an empty Allow header and the text "it allows " (included routers were
+    # not looked into).
+    r = client.put("/v1/designs")
+    assert r.status_code == 405 and r.headers["allow"] == "GET, POST"
+    assert r.json()["detail"].endswith("it allows GET, POST")
+    assert client.patch("/v1/designs/x").headers["allow"] == "DELETE, GET"
+
+
+def test_a_body_that_is_not_json_is_415(client: TestClient) -> None:
+    r = client.post("/v1/designs", content=b"name=x",
+                    headers={"Content-Type": "application/x-www-form-urlencoded"})
+    assert r.status_code == 415 and r.headers["content-type"] == "application/problem+json"
+    assert "application/json" in r.json()["detail"]
+
+
+def test_a_cursor_with_a_naive_datetime_is_422_not_500(client: TestClient) -> None:
+    import base64
+
+    forged = base64.urlsafe_b64encode(json.dumps(["2026-01-01T00:00:00", "x"]).encode())
+    r = client.get("/v1/designs", params={"cursor": forged.decode().rstrip("=")})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "cursor"

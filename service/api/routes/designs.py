@@ -6,18 +6,32 @@
 import json
 from typing import Annotated, Any
 
-from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi import APIRouter, Depends, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
 from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
 from service import designs
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
+from service.errors import ApiError
 
 ERRORS: dict[int | str, dict[str, Any]] = {
     code: {"model": ProblemDetail, "content": {"application/problem+json": {}}}
     for code in (400, 401, 404, 413, 422, 503)
 }
+
+
+class UnsupportedMediaType(ApiError):
+    """A body that is not JSON."""
+
+    status = 415
+
+
+def json_body(request: Request) -> None:
+    """415 for a body that is not JSON (a dependency: it runs before the body is parsed)."""
+    media = request.headers.get("content-type", "application/json").split(";")[0].strip()
+    if media != "application/json" and not media.endswith("+json"):
+        raise UnsupportedMediaType(f"the body must be application/json, not {media!r}")
 
 
 async def strict_body(request: Request, model: type[BaseModel]) -> Any:
@@ -38,6 +52,7 @@ def build_router(design_create: type[Any]) -> APIRouter:
     router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
     @router.post("", status_code=202, response_model=DesignPublic,
+                 dependencies=[Depends(json_body)],
                  responses={201: {"model": DesignPublic, "description": "Finished within `wait`."},
                             **ERRORS})
     async def create_design(
