@@ -44,7 +44,8 @@ def test_wait_gives_201_with_the_finished_design(client: TestClient) -> None:
     assert r.status_code == 201
     d = r.json()
     assert d["status"] == "succeeded" and d["result"]["tag"] == "abc"
-    assert d["problem"] == {"type": "test_sleep", "seconds": 0.1, "outcome": "ok", "tag": "abc"}
+    assert d["problem"] == {"type": "test_sleep", "seconds": 0.1, "outcome": "ok", "tag": "abc",
+                            "allocate_mb": 0}
     assert d["solver_version"] == "0" and d["attempts"] == 1
     assert client.get(d["links"]["self"]).json() == d
 
