@@ -75,7 +75,7 @@ class Settings(BaseSettings):
                                 description="Largest file a worker stores for a design.")
     worker_memory_mb: int = Field(default=0, ge=0, description="Address-space limit of each "
                                   "solver process (RLIMIT_AS) [MiB]; 0: none.")
-    max_in_flight: int = Field(default=48, ge=1, le=10_000,
+    max_in_flight: int = Field(default=64, ge=1, le=10_000,
                                description="Requests handled at once; more get 503 with "
                                "Retry-After (health checks are never counted).")
     max_waiting: int = Field(default=16, ge=0, le=10_000,

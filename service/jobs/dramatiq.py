@@ -145,7 +145,7 @@ class DramatiqQueue:
             return
         try:
             run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s,
-                       max_file_bytes=settings.max_file_bytes)
+                       max_file_bytes=settings.max_file_bytes, interrupt=True)
         except TimeLimitExceeded:
             with session_scope(self.factory) as s:
                 repo.fail_running(s, design_id, error=f"time limit exceeded: still running "

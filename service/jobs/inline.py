@@ -54,7 +54,7 @@ class InlineQueue:
             if not claimed:
                 return
             run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s,
-                       max_file_bytes=self.settings.max_file_bytes)
+                       max_file_bytes=self.settings.max_file_bytes, interrupt=True)
         finally:
             self.waiters.notify(design_id)
 

@@ -48,6 +48,9 @@ class _Heartbeat:
     lost: threading.Event = field(default_factory=threading.Event)
     _stop: threading.Event = field(default_factory=threading.Event)
 
+    interrupt: bool = False
+    """Raise :class:`Abandoned` in the solver when the design is lost (threads that
+    nobody can kill: inline, Dramatiq). The local backend kills the process instead."""
     _solving: bool = False
     _target: int = 0
     _lock: threading.Lock = field(default_factory=threading.Lock)
@@ -68,7 +71,7 @@ class _Heartbeat:
         # next Python bytecode (a long numpy call first returns), as Dramatiq's own time
         # limit stops an actor.
         with self._lock:
-            if self._solving:
+            if self.interrupt and self._solving:
                 ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(self._target),
                                                            ctypes.py_object(Abandoned))
 
@@ -124,7 +127,8 @@ def limit_memory(megabytes: int) -> None:
 
 
 def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
-               lease_s: float, max_file_bytes: int = 20_000_000) -> DesignStatus | None:
+               lease_s: float, max_file_bytes: int = 20_000_000,
+               interrupt: bool = False) -> DesignStatus | None:
     """Solve a design that ``worker`` has claimed, render its files, and store the outcome.
 
     Returns the final status, or None when the design was no longer ours to finish
@@ -141,7 +145,7 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
     # The heartbeat runs until the outcome is stored: serializing, rendering and writing
     # a large result takes seconds, and a lease that ran out meanwhile would hand a live
     # worker's design to another (and count a death that never happened).
-    with _Heartbeat(factory, design_id, worker, lease_s) as beat:
+    with _Heartbeat(factory, design_id, worker, lease_s, interrupt=interrupt) as beat:
         out = _outcome(problem_type, problem_json, beat, design_id, max_file_bytes)
         log.info("design %s %s in %.3f s", design_id, out.status, time.perf_counter() - t0)
         with session_scope(factory) as s:

@@ -82,7 +82,7 @@ def test_cancelling_a_running_design_frees_its_thread(tmp_path: Path) -> None:
         assert repo.claim_design(s, design_id, worker="w", lease_s=0.6)
     outcome: list[DesignStatus | None] = []
     worker = threading.Thread(target=lambda: outcome.append(
-        run.run_design(factory, design_id, worker="w", lease_s=0.6)))
+        run.run_design(factory, design_id, worker="w", lease_s=0.6, interrupt=True)))
     worker.start()
     time.sleep(0.5)
     with session_scope(factory) as s:
