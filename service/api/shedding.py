@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import json
 
-from starlette.types import ASGIApp, Receive, Scope, Send
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 EXEMPT = frozenset({"/healthz", "/readyz"})
 
@@ -29,11 +29,27 @@ class LoadShedding:
         if self.in_flight >= self.max_in_flight:
             await self._refuse(scope, send)
             return
+        # A request counts until its response is sent, not until the app returns: the
+        # clean-up after a response (closing a session in a thread) must not make a
+        # client's next request look like one more.
         self.in_flight += 1
+        done = False
+
+        def release() -> None:
+            nonlocal done
+            if not done:
+                done = True
+                self.in_flight -= 1
+
+        async def counting_send(message: Message) -> None:
+            await send(message)
+            if message["type"] == "http.response.body" and not message.get("more_body"):
+                release()
+
         try:
-            await self.app(scope, receive, send)
+            await self.app(scope, receive, counting_send)
         finally:
-            self.in_flight -= 1
+            release()
 
     async def _refuse(self, scope: Scope, send: Send) -> None:
         body = json.dumps({
