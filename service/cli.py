@@ -128,6 +128,23 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
     return designs.public(design).model_dump(mode="json")
 
 
+def write_files(design: dict[str, Any], directory: Path) -> list[str]:
+    """Render every file of a succeeded design (as its worker would) into ``directory``."""
+    from service import files
+    from service.settings import Settings
+    from solvers.registry import get_solver
+
+    solver = get_solver(design["type"])
+    problem = solver.problem.model_validate(design["problem"])
+    result = solver.result.model_validate(design["result"])
+    rendered = files.render_all(design["type"], problem, result, design["problem"],
+                                design["result"], max_bytes=Settings().max_file_bytes)
+    directory.mkdir(parents=True, exist_ok=True)
+    for name, file in rendered.items():
+        (directory / name).write_bytes(file.content)
+    return sorted(rendered)
+
+
 @contextmanager
 def _library_output(*, quiet: bool) -> Iterator[None]:
     """Send what libraries print to file descriptor 1 (HiGHS prints a banner) to stderr,
@@ -195,6 +212,10 @@ def cmd_solve(args: argparse.Namespace) -> None:
         print(text)
     if out["status"] != DesignStatus.SUCCEEDED:
         _die(f"design failed: {out['error']}", code=1)
+    if args.files:
+        written = write_files(out, Path(args.files))
+        print(f"equipoise: wrote {len(written)} file(s) to {args.files}"
+              + (f": {', '.join(written)}" if written else ""), file=sys.stderr)
     print(_summary(out, time.perf_counter() - t0), file=sys.stderr)
     for w in (out["result"] or {}).get("warnings") or []:
         print(f"equipoise: warning {w['code']}: {w['message']}", file=sys.stderr)
@@ -268,6 +289,8 @@ def parser() -> argparse.ArgumentParser:
     s.add_argument("-q", "--quiet", action="store_true",
                    help="no progress bar, and nothing the numerical libraries print")
     s.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
+    s.add_argument("--files", metavar="DIR", help="also write every file the design has "
+                   "(SVG, DXF, CSV, ...) into DIR, as the service would serve them")
     s.set_defaults(func=cmd_solve)
 
     s = sub.add_parser("worker", help="start Dramatiq solver workers (EQUIPOISE_QUEUE=dramatiq)")

@@ -14,6 +14,7 @@ from typing import Any
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
+from fastapi.middleware.gzip import GZipMiddleware
 from fastapi.openapi.utils import get_openapi
 from fastapi.routing import APIRoute
 from sqlalchemy.orm import Session, sessionmaker
@@ -29,6 +30,7 @@ from service.api.routes import events as events_routes
 from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
 from service.api.routes import page as page_routes
+from service.api.shedding import LoadShedding
 from service.db.migrate import upgrade
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
@@ -176,7 +178,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     install_openapi(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    app.add_middleware(GZipMiddleware, minimum_size=4096)  # results and files compress ~5x
+    app.add_middleware(LoadShedding, max_in_flight=settings.max_in_flight)
     # Added last, so outermost: a preflight is answered before any other middleware, and
-    # error responses (413s included) carry the CORS headers a browser needs to read them.
+    # error responses (413s and shed 503s included) carry the CORS headers a browser needs.
     add_cors(app, settings.cors_origins)
     return app

@@ -13,6 +13,7 @@ Each module answers only for its own files, so two modules adding files to one t
 from __future__ import annotations
 
 import importlib
+import logging
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -22,6 +23,8 @@ from typing import Any
 from pydantic import BaseModel
 
 from service.errors import ApiError
+
+log = logging.getLogger("equipoise.files")
 
 
 @dataclass(frozen=True)
@@ -150,3 +153,37 @@ def with_warnings(file: File, warnings: list[Any]) -> File:
             + b'" font-size="8" fill="#a40">' + text + b"</text>")
     content = file.content.replace(b"</svg>", note + b"</svg>", 1)
     return File(content, file.media_type)
+
+
+def render_all(problem_type: str, problem: BaseModel, result: BaseModel,
+               problem_json: dict[str, Any], result_json: dict[str, Any], *,
+               max_bytes: int) -> dict[str, File]:
+    """Every file a succeeded design has, rendered once (by the worker that solved it).
+
+    A file its writer cannot draw for this design (:class:`FileUnavailable`), or that
+    fails, or that is larger than ``max_bytes``, is left out and logged: the design
+    then lists only the files that exist.
+    """
+    out: dict[str, File] = {}
+    for name in file_names(problem_type, problem_json, result_json):
+        try:
+            file = render(problem_type, name, problem, result)
+        except FileUnavailable:
+            continue
+        except Exception:  # a writer's bug must not fail a solved design
+            log.exception("could not render %s of a %s design", name, problem_type)
+            continue
+        if len(file.content) > max_bytes:
+            log.warning("%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: "
+                        "left out", name, problem_type, len(file.content), max_bytes)
+            continue
+        out[name] = file
+    return out
+
+
+def unrendered(problem_type: str, problem_json: dict[str, Any], result_json: dict[str, Any],
+               rendered: dict[str, File]) -> dict[str, str]:
+    """Why a design lacks each file of its type that :func:`render_all` did not store."""
+    offered, missing = listing(problem_type, problem_json, result_json)
+    return missing | {n: "it could not be written (see the service's log)"
+                      for n in offered if n not in rendered}

@@ -54,7 +54,8 @@ class InlineQueue:
             if not claimed:
                 return
             run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s,
-                       limits=self.settings.warning_limits())
+                       limits=self.settings.warning_limits(),
+                       max_file_bytes=self.settings.max_file_bytes, interrupt=True)
         finally:
             self.waiters.notify(design_id)
 

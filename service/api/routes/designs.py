@@ -6,13 +6,14 @@
 import json
 from typing import Annotated, Any
 
-from fastapi import APIRouter, Header, Query, Request, Response
+from fastapi import APIRouter, Depends, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
 from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
 from service import designs
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
+from service.errors import ApiError
 
 ERROR_DESCRIPTIONS = {
     400: "Malformed request (the body is not JSON).",
@@ -34,6 +35,17 @@ def problems(*codes: int) -> dict[int | str, dict[str, Any]]:
 
 ERRORS = problems(400, 401, 404, 413, 422, 500, 503)
 """The error responses of a route that reads the database with the caller's key."""
+class UnsupportedMediaType(ApiError):
+    """A body that is not JSON."""
+
+    status = 415
+
+
+def json_body(request: Request) -> None:
+    """415 for a body that is not JSON (a dependency: it runs before the body is parsed)."""
+    media = request.headers.get("content-type", "application/json").split(";")[0].strip()
+    if media != "application/json" and not media.endswith("+json"):
+        raise UnsupportedMediaType(f"the body must be application/json, not {media!r}")
 
 
 async def strict_body(request: Request, model: type[BaseModel]) -> Any:
@@ -58,6 +70,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
     router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
     @router.post("", status_code=202, response_model=design_public,
+                 dependencies=[Depends(json_body)],
                  responses={201: {"model": design_public,
                                   "description": "Finished within `wait`."},
                             202: {"description": "Accepted: queued (or running)."},
@@ -79,10 +92,10 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
         request_body = await strict_body(request, design_create)
         designs.check_limits(request_body.problem, settings)
-        design, created = await designs.submit(
+        design, text, created = await designs.submit(
             request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
             problem=request_body.problem, idempotency_key=idempotency_key,
-            wait=min(wait or 0.0, settings.max_wait_s))
+            wait=min(wait or 0.0, settings.max_wait_s), max_waiting=settings.max_waiting)
         done = design.status.finished
         headers = {"Location": design.links.self}
         if not done:
@@ -91,7 +104,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
             headers["Idempotent-Replayed"] = "true"
         # 201 answers `?wait` only: without it a design is accepted (202) even when it
         # happened to finish before this response was written.
-        return Response(design.model_dump_json(), status_code=201 if done and wait else 202,
+        return Response(text, status_code=201 if done and wait else 202,
                         headers=headers, media_type="application/json")
 
     @router.get("", response_model=DesignsPage, responses=ERRORS)
@@ -119,7 +132,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
         # validation against the response model would cost more than the database read.
-        return Response(designs.public(design).model_dump_json(), media_type="application/json")
+        return Response(designs.public_json(design), media_type="application/json")
 
     @router.delete("/{design_id}", status_code=200, response_model=design_public,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
@@ -130,7 +143,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)
-        return Response(designs.public(cancelled).model_dump_json(),
+        return Response(designs.public_json(cancelled),
                         media_type="application/json")
 
     return router
