@@ -39,6 +39,13 @@ def fit_build(problem: SpringFitProblem, springs: list[FittedSpring],
     mid = np.radians([[0.5 * (j.min_deg + j.max_deg) for j in problem.workspace.joints]])
     angles = np.degrees(absolute_angles(arm, mid)[0, 1:]).tolist()
     theta = absolute_angles(arm, check_postures(problem.workspace))
-    return build_sheet(arm, used, posture_of(arm, angles, "default: the middle of every joint's "
-                                             "workspace range"), theta,
-                       f"the {theta.shape[0]} check postures of the workspace")
+    sheet = build_sheet(arm, used, posture_of(arm, angles, "default: the middle of every "
+                                              "joint's workspace range"), theta,
+                        f"the {theta.shape[0]} check postures of the workspace, widened to the "
+                        "fit's true extremes between them")
+    # The fit searched between its check postures for the true shortest and longest
+    # lengths (solvers/fit/workspace_lengths.py): the builder gets those, not the samples'.
+    fitted = [f for f in springs if f.used and isinstance(f.attachment, PlanarAttachment)]
+    return sheet.model_copy(update={"springs": [
+        sp.model_copy(update={"length_mm": [1e3 * x for x in f.length], "force": list(f.force)})
+        for sp, f in zip(sheet.springs, fitted, strict=True)]})
