@@ -93,9 +93,9 @@ def _allowed_methods(request: Request) -> list[str]:
     Each method is tried against the routes, so included routers (which FastAPI keeps as
     nested route groups without a ``methods`` of their own) answer for their routes.
     """
-    return [m for m in METHODS
-            if any(route.matches({**request.scope, "method": m})[0] == Match.FULL
-                   for route in request.app.router.routes)]
+    return sorted(m for m in METHODS
+                  if any(route.matches({**request.scope, "method": m})[0] == Match.FULL
+                         for route in request.app.router.routes))
 
 
 async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:

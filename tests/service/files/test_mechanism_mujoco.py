@@ -144,8 +144,11 @@ def test_holding_torques_within_the_verified_residual(case: dict[str, Any]) -> N
     verified = result.verification.max_residual_abs
     print(f"{case['name']}: MuJoCo holding torque {worst:.4g} N m, verified {verified:.4g} N m")
     slack = 1.01 if isinstance(problem, SpringFitProblem) else 1.0
-    # exact designs: both are rounding noise; the floor is 1e-12 of the gravity torque
-    assert worst <= max(verified * slack, 1e-12 * result.verification.scale), (worst, verified)
+    # exact designs: both are rounding noise. Since the planar check takes its torques from
+    # the analytic gradient, its residual (5.5e-10 N m on Lin's arm) is below MuJoCo's own
+    # float64 round-off (9.2e-10 N m, 1.9e-12 of the 490 N m gravity torque): the floor is
+    # 1e-11 of the gravity torque, still a millionth of the verification's tolerance.
+    assert worst <= max(verified * slack, 1e-11 * result.verification.scale), (worst, verified)
 
 
 def test_fit_path_torques_match_the_service(case: dict[str, Any]) -> None:
