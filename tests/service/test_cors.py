@@ -41,7 +41,7 @@ def test_without_origins_there_are_no_cors_headers_and_options_says_what_is_allo
     r = client.get("/v1/designs", headers={"Origin": CAD})
     assert r.status_code == 200
     assert "access-control-allow-origin" not in r.headers
-    assert client.request("PATCH", "/v1/designs/x").headers["Allow"] == "GET, DELETE"
+    assert client.request("PATCH", "/v1/designs/x").headers["Allow"] == "DELETE, GET"
 
 
 def test_a_listed_origin_gets_its_preflight_answered_with_credentials(
