@@ -36,7 +36,7 @@ def _get_kwargs(
 
 
 
-def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> File | ProblemDetail | None:
+def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Any | File | ProblemDetail | None:
     if response.status_code == 200:
         response_200 = File(
              payload = BytesIO(response.content)
@@ -45,6 +45,10 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
 
         return response_200
+
+    if response.status_code == 304:
+        response_304 = cast(Any, None)
+        return response_304
 
     if response.status_code == 400:
         response_400 = ProblemDetail.from_dict(response.json())
@@ -101,7 +105,7 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
         return None
 
 
-def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[File | ProblemDetail]:
+def _build_response(*, client: AuthenticatedClient | Client, response: httpx.Response) -> Response[Any | File | ProblemDetail]:
     return Response(
         status_code=HTTPStatus(response.status_code),
         content=response.content,
@@ -116,10 +120,10 @@ def sync_detailed(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Response[File | ProblemDetail]:
+) -> Response[Any | File | ProblemDetail]:
     """ Get Design File
 
-     Render one of the design's files (names are listed in the design's `links.files`).
+     One of the design's files (names are listed in the design's `links.files`).
 
     Args:
         design_id (str):
@@ -130,7 +134,7 @@ def sync_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[File | ProblemDetail]
+        Response[Any | File | ProblemDetail]
      """
 
 
@@ -152,10 +156,10 @@ def sync(
     *,
     client: AuthenticatedClient | Client,
 
-) -> File | ProblemDetail | None:
+) -> Any | File | ProblemDetail | None:
     """ Get Design File
 
-     Render one of the design's files (names are listed in the design's `links.files`).
+     One of the design's files (names are listed in the design's `links.files`).
 
     Args:
         design_id (str):
@@ -166,7 +170,7 @@ def sync(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        File | ProblemDetail
+        Any | File | ProblemDetail
      """
 
 
@@ -183,10 +187,10 @@ async def asyncio_detailed(
     *,
     client: AuthenticatedClient | Client,
 
-) -> Response[File | ProblemDetail]:
+) -> Response[Any | File | ProblemDetail]:
     """ Get Design File
 
-     Render one of the design's files (names are listed in the design's `links.files`).
+     One of the design's files (names are listed in the design's `links.files`).
 
     Args:
         design_id (str):
@@ -197,7 +201,7 @@ async def asyncio_detailed(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        Response[File | ProblemDetail]
+        Response[Any | File | ProblemDetail]
      """
 
 
@@ -219,10 +223,10 @@ async def asyncio(
     *,
     client: AuthenticatedClient | Client,
 
-) -> File | ProblemDetail | None:
+) -> Any | File | ProblemDetail | None:
     """ Get Design File
 
-     Render one of the design's files (names are listed in the design's `links.files`).
+     One of the design's files (names are listed in the design's `links.files`).
 
     Args:
         design_id (str):
@@ -233,7 +237,7 @@ async def asyncio(
         httpx.TimeoutException: If the request takes longer than Client.timeout.
 
     Returns:
-        File | ProblemDetail
+        Any | File | ProblemDetail
      """
 
 

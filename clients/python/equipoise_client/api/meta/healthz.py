@@ -62,7 +62,7 @@ def sync_detailed(
 ) -> Response[Health]:
     """ Healthz
 
-     The process is up.
+     The process is up (answered on the event loop: never behind busy worker threads).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -90,7 +90,7 @@ def sync(
 ) -> Health | None:
     """ Healthz
 
-     The process is up.
+     The process is up (answered on the event loop: never behind busy worker threads).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -113,7 +113,7 @@ async def asyncio_detailed(
 ) -> Response[Health]:
     """ Healthz
 
-     The process is up.
+     The process is up (answered on the event loop: never behind busy worker threads).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -141,7 +141,7 @@ async def asyncio(
 ) -> Health | None:
     """ Healthz
 
-     The process is up.
+     The process is up (answered on the event loop: never behind busy worker threads).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.

@@ -69,7 +69,7 @@ def sync_detailed(
 ) -> Response[Readiness]:
     """ Readyz
 
-     The database answers and the queue can take work.
+     The database answers and the queue can take work, within a second.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -97,7 +97,7 @@ def sync(
 ) -> Readiness | None:
     """ Readyz
 
-     The database answers and the queue can take work.
+     The database answers and the queue can take work, within a second.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -120,7 +120,7 @@ async def asyncio_detailed(
 ) -> Response[Readiness]:
     """ Readyz
 
-     The database answers and the queue can take work.
+     The database answers and the queue can take work, within a second.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,7 +148,7 @@ async def asyncio(
 ) -> Readiness | None:
     """ Readyz
 
-     The database answers and the queue can take work.
+     The database answers and the queue can take work, within a second.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
