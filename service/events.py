@@ -62,7 +62,10 @@ def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[st
         design = repo.get_owned_design(session, design_id, owner)
         if design is None:
             return None
-        result = design.result if isinstance(design.result, dict) else {}
+        # results are stored as JSON text (design.result only holds rows older than 0004);
+        # the final event is read once per stream, so parsing it here is cheap enough
+        stored = json.loads(design.result_json) if design.result_json else design.result
+        result = stored if isinstance(stored, dict) else {}
         return {"id": design.id, "status": str(design.status), "error": design.error,
                 "feasible": result.get("feasible"), "code": result.get("code"),
                 "href": f"/v1/designs/{design.id}"}
