@@ -25,8 +25,8 @@ def default_posture(problem: PlanarArmProblem) -> tuple[list[float], str]:
 def planar_build(problem: PlanarArmProblem, result: PlanarArmResult) -> BuildSheet | None:
     """The sheet for a design with springs (zero free length, as Lin 2012's), else None.
 
-    Ranges are over the same random postures (full turns of every joint) the independent
-    check samples (``samples``, ``seed``).
+    Hole positions and the posture are from the sheet; length and force ranges are the
+    solver's, exact over the workspace (full turns of every joint).
     """
     if not result.springs:
         return None
@@ -36,6 +36,13 @@ def planar_build(problem: PlanarArmProblem, result: PlanarArmResult) -> BuildShe
     angles, source = default_posture(problem)
     phi = sample_joints(problem.n, problem.samples, problem.seed)
     theta = absolute_angles(arm, np.asarray(phi))
-    return build_sheet(arm, springs, posture_of(arm, angles, source), theta,
-                       f"{problem.samples} random postures, every joint over the full turn "
-                       f"(seed {problem.seed})")
+    sheet = build_sheet(arm, springs, posture_of(arm, angles, source), theta,
+                        f"{problem.samples} random postures, every joint over the full turn "
+                        f"(seed {problem.seed}), widened to the exact extremes over the "
+                        "workspace")
+    # The solver's ranges are exact over the whole workspace (solvers/planar/report.py),
+    # the samples' only a little inside them: the builder gets the exact ones.
+    return sheet.model_copy(update={"springs": [
+        sp.model_copy(update={"length_mm": [1e3 * s.length_min, 1e3 * s.length_max],
+                              "force": [s.rate * s.length_min, s.rate * s.length_max]})
+        for sp, s in zip(sheet.springs, result.springs, strict=True)]})

@@ -46,11 +46,15 @@ def test_sheet_ranges_are_the_energy_checks_lengths() -> None:
                for s in result.springs]
     s = spring_lengths(mech, np.asarray(q), springs)
     for j, sp in enumerate(result.build.springs):
-        assert sp.length_mm == pytest.approx([1e3 * s[:, j].min(), 1e3 * s[:, j].max()],
-                                             abs=1e-6)
-        assert sp.force == pytest.approx([sp.rate * s[:, j].min(), sp.rate * s[:, j].max()])
-        # the planar solver's own range (solvers/planar/check.py) agrees
-        assert sp.length_mm[1] == pytest.approx(1e3 * result.springs[j].length_max, abs=1e-6)
+        # the sheet's range is the solver's exact one over the workspace, which holds every
+        # length the independent route (solvers/fit/energy.py) measures at the samples
+        exact = [1e3 * result.springs[j].length_min, 1e3 * result.springs[j].length_max]
+        assert sp.length_mm == pytest.approx(exact, abs=1e-6)
+        assert sp.length_mm[0] <= 1e3 * s[:, j].min() + 1e-6
+        assert sp.length_mm[1] >= 1e3 * s[:, j].max() - 1e-6
+        # and within a few mm of it: the samples are dense, only the extremes lie between
+        assert sp.length_mm[1] - 1e3 * s[:, j].max() < 10.0
+        assert sp.force == pytest.approx([sp.rate * x / 1e3 for x in sp.length_mm])
 
 
 def test_preloaded_spring_reproduces_the_designs_torques() -> None:
