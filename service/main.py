@@ -178,7 +178,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     errors.install(app)
     install_openapi(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
-    app.add_middleware(GZipMiddleware, minimum_size=4096)  # results and files compress ~5x
+    # level 5, not the default 9: about as small, and several times faster on 1 MB bodies
+    app.add_middleware(GZipMiddleware, minimum_size=4096, compresslevel=5)
     app.add_middleware(LoadShedding, max_in_flight=settings.max_in_flight)
     # Added last, so outermost: a preflight is answered before any other middleware, and
     # error responses (413s and shed 503s included) carry the CORS headers a browser needs.
