@@ -283,7 +283,7 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
         raise files.FileUnavailable(f"no solver is registered for type {design.type!r}, "
                                     "so its files cannot be drawn") from None
     problem = solver.problem.model_validate(design.problem)
-    result = solver.result.model_validate(_result_dict(design))
+    result = solver.result.model_validate(stored_result(design))
     file = files.render(design.type, name, problem, result)
     return file, hashlib.sha256(file.content).hexdigest()[:32]
 
@@ -293,7 +293,9 @@ def _has_result(design: Design) -> bool:
     return design.result_json is not None or design.result is not None
 
 
-def _result_dict(design: Design) -> dict[str, Any] | None:
+def stored_result(design: Design) -> dict[str, Any] | None:
+    """The stored result as a dict: its JSON text, or the ``result`` column of rows older
+    than migration 0004 (None before it has one)."""
     if design.result_json is not None:
         parsed: dict[str, Any] = json.loads(design.result_json)
         return parsed
@@ -309,7 +311,7 @@ def _links(design: Design) -> DesignLinks:
     elif design.files is not None:  # rendered when it succeeded: exactly those that exist
         names = [n for n, why in design.files.items() if why is None]
         missing = {n: why for n, why in design.files.items() if why is not None}
-    elif (result := _result_dict(design)) is not None:  # stored before workers rendered files
+    elif (result := stored_result(design)) is not None:  # stored before workers rendered files
         names, missing = files.listing(design.type, design.problem, result)
     return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names},
                        unavailable=missing)

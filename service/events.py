@@ -21,6 +21,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignStatus
+from service import designs
 from service.db import repo
 from service.db.models import Design
 from service.jobs.queue import JobQueue
@@ -62,10 +63,8 @@ def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[st
         design = repo.get_owned_design(session, design_id, owner)
         if design is None:
             return None
-        # results are stored as JSON text (design.result only holds rows older than 0004);
-        # the final event is read once per stream, so parsing it here is cheap enough
-        stored = json.loads(design.result_json) if design.result_json else design.result
-        result = stored if isinstance(stored, dict) else {}
+        # read once per stream, at its end: parsing the stored result here is cheap enough
+        result = designs.stored_result(design) or {}
         return {"id": design.id, "status": str(design.status), "error": design.error,
                 "feasible": result.get("feasible"), "code": result.get("code"),
                 "href": f"/v1/designs/{design.id}"}
