@@ -32,7 +32,7 @@ def _angles_from(p: Array, v: Array, ref: Array) -> Array:
     return np.copysign(1.0 - s / (np.abs(s) + np.abs(c)), c)
 
 
-def tangent_vertex(polygon: Array, p: Array, sense: float) -> Array:
+def tangent_vertex(polygon: Array, p: Array, sense: float) -> NDArray[np.intp]:
     """Index of the vertex of a convex polygonal arc extreme as seen from each point ``p``.
 
     ``sense`` = +1 picks the most counter-clockwise direction (the cable then turns
