@@ -12,6 +12,8 @@ import time
 import uuid
 from collections.abc import Iterator
 from contextlib import contextmanager
+from dataclasses import dataclass
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -99,21 +101,23 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
     is a ``failed`` design.
     """
     from schemas.designs import build_design_create
-    from service import designs
-    from service.db.base import utcnow
-    from service.db.models import ANONYMOUS, Design
+    from service.representation import public
     from solvers.errors import SolverInputError
-    from solvers.registry import registry
+    from solvers.registry import get_solver, registry
 
-    solvers = registry()
-    create = build_design_create([s.problem for s in solvers.values()])
+    problem = body.get("problem") if isinstance(body, dict) else None
+    named = problem.get("type") if isinstance(problem, dict) else None
+    try:  # only the named type's family is imported: a cold start pays for one solver
+        schemas = [get_solver(named).problem] if isinstance(named, str) else None
+    except KeyError:
+        schemas = None
+    create = build_design_create(schemas or [s.problem for s in registry().values()])
     parsed: Any = create.model_validate_json(json.dumps(body), strict=True)  # as the API does
-    solver = solvers[parsed.problem.type]
-    design = Design(id=str(uuid.uuid4()), owner=ANONYMOUS, name=parsed.name,
-                    type=solver.type, status=DesignStatus.RUNNING, attempts=1, progress=0.0,
-                    problem=parsed.problem.model_dump(mode="json"),
-                    solver_version=solver.version, created_at=utcnow())
-    design.started_at = design.created_at
+    solver = get_solver(parsed.problem.type)
+    now = datetime.now(UTC)
+    design = _Solved(id=str(uuid.uuid4()), name=parsed.name, type=solver.type,
+                     problem=parsed.problem.model_dump(mode="json"),
+                     solver_version=solver.version, created_at=now, started_at=now)
     try:
         result = solver.run(parsed.problem, progress=progress, limits=limits)
         design.result = solver.result.model_validate(result).model_dump(mode="json")
@@ -124,8 +128,33 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
     except Exception as exc:
         design.status = DesignStatus.FAILED
         design.error = f"the solver crashed: {type(exc).__name__}: {exc}"
-    design.finished_at = utcnow()
-    return designs.public(design).model_dump(mode="json")
+    design.finished_at = datetime.now(UTC)
+    return public(design).model_dump(mode="json")
+
+
+@dataclass
+class _Solved:
+    """A design solved here, with the fields the API's representation reads
+    (:class:`service.representation.StoredDesign`) but no database row: the CLI does not
+    import SQLAlchemy."""
+
+    id: str
+    name: str
+    type: str
+    problem: dict[str, Any]
+    solver_version: str
+    created_at: datetime
+    started_at: datetime | None
+    status: DesignStatus = DesignStatus.RUNNING
+    result: dict[str, Any] | None = None
+    result_json: str | None = None
+    feasible: bool | None = None
+    files: dict[str, str | None] | None = None
+    error: str | None = None
+    progress: float | None = 0.0
+    stage: str | None = None
+    attempts: int = 1
+    finished_at: datetime | None = None
 
 
 def write_files(design: dict[str, Any], directory: Path) -> list[str]:

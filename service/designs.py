@@ -20,25 +20,16 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
-from schemas.designs import (
-    ACTIVE,
-    DesignLinks,
-    DesignPublic,
-    DesignStatus,
-    DesignSummary,
-    Progress,
-    Timings,
-)
+from schemas.designs import ACTIVE, DesignPublic, DesignStatus
 from service import catalogues, files
 from service.db import repo
 from service.db.models import Design
 from service.db.session import session_scope, unit_of_work
 from service.errors import ApiError
 from service.jobs.queue import JobQueue
+from service.representation import has_result, public, public_json, stored_result
 from service.settings import Settings
 from solvers.registry import get_solver
-
-API = "/v1/designs"
 
 
 class DesignNotFound(ApiError):
@@ -268,7 +259,7 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
     A design solved since migration 0004 has its files stored (rendered once by its
     worker): they are read, never rendered again. An older one's are rendered now.
     """
-    if design.status != DesignStatus.SUCCEEDED or not _has_result(design):
+    if design.status != DesignStatus.SUCCEEDED or not has_result(design):
         raise files.FileUnavailable(
             f"design {design.id} is {design.status}; files exist once it has succeeded"
         )
@@ -286,76 +277,3 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
     result = solver.result.model_validate(stored_result(design))
     file = files.render(design.type, name, problem, result)
     return file, hashlib.sha256(file.content).hexdigest()[:32]
-
-
-# -- shaping --------------------------------------------------------------------------
-def _has_result(design: Design) -> bool:
-    return design.result_json is not None or design.result is not None
-
-
-def stored_result(design: Design) -> dict[str, Any] | None:
-    """The stored result as a dict: its JSON text, or the ``result`` column of rows older
-    than migration 0004 (None before it has one)."""
-    if design.result_json is not None:
-        parsed: dict[str, Any] = json.loads(design.result_json)
-        return parsed
-    return design.result
-
-
-def _links(design: Design) -> DesignLinks:
-    base = f"{API}/{design.id}"
-    names: list[str] = []
-    missing: dict[str, str] = {}
-    if design.status != DesignStatus.SUCCEEDED:
-        pass
-    elif design.files is not None:  # rendered when it succeeded: exactly those that exist
-        names = [n for n, why in design.files.items() if why is None]
-        missing = {n: why for n, why in design.files.items() if why is not None}
-    elif (result := stored_result(design)) is not None:  # stored before workers rendered files
-        names, missing = files.listing(design.type, design.problem, result)
-    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names},
-                       unavailable=missing)
-
-
-def _progress(design: Design) -> Progress:
-    return Progress(fraction=min(1.0, max(0.0, design.progress or 0.0)), stage=design.stage)
-
-
-def public(design: Design) -> DesignPublic:
-    """The full representation (GET /v1/designs/{id}); its ``result`` is None when the
-    row holds it as text (:func:`public_json` splices that text in)."""
-    queued = run = None
-    if design.started_at is not None:
-        queued = (design.started_at - design.created_at).total_seconds()
-        if design.finished_at is not None:
-            run = (design.finished_at - design.started_at).total_seconds()
-    return DesignPublic(
-        id=design.id, name=design.name, type=design.type, status=design.status,
-        problem=design.problem, result=None if design.result_json is not None else design.result,
-        error=design.error, progress=_progress(design), solver_version=design.solver_version,
-        attempts=design.attempts, created_at=design.created_at, started_at=design.started_at,
-        finished_at=design.finished_at, timings=Timings(queued_s=queued, run_s=run),
-        links=_links(design),
-    )
-
-
-def public_json(design: Design) -> str:
-    """:func:`public` as JSON text, with the stored result text as it is: a GET neither
-    decodes nor re-validates a result of hundreds of kilobytes."""
-    if design.result_json is None:
-        return public(design).model_dump_json()
-    # The other fields, then the result (JSON objects have no order to keep).
-    shown = public(design).model_dump_json(exclude={"result"})
-    return f'{shown[:-1]},"result":{design.result_json}}}'
-
-
-def summary(design: Design) -> DesignSummary:
-    feasible = design.feasible
-    if feasible is None and design.status == DesignStatus.SUCCEEDED and design.files is None:
-        legacy = design.result  # rows before migration 0004 (loads this one column)
-        feasible = legacy.get("feasible") if isinstance(legacy, dict) else None
-    return DesignSummary(
-        id=design.id, name=design.name, type=design.type, status=design.status,
-        feasible=feasible, error=design.error, progress=_progress(design),
-        created_at=design.created_at, finished_at=design.finished_at, links=_links(design),
-    )

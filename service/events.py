@@ -21,7 +21,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignStatus
-from service import designs
+from service import representation
 from service.db import repo
 from service.db.models import Design
 from service.jobs.queue import JobQueue
@@ -64,7 +64,7 @@ def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[st
         if design is None:
             return None
         # read once per stream, at its end: parsing the stored result here is cheap enough
-        result = designs.stored_result(design) or {}
+        result = representation.stored_result(design) or {}
         return {"id": design.id, "status": str(design.status), "error": design.error,
                 "feasible": result.get("feasible"), "code": result.get("code"),
                 "href": f"/v1/designs/{design.id}"}

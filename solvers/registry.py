@@ -1,8 +1,11 @@
 """Problem type -> (schema, solve function, version): the service's only door to the solvers.
 
 A solver family registers itself by listing :class:`Solver` entries in a module-level
-``SOLVERS`` of its package and naming the package in :data:`FAMILIES`. Nothing in the
-service changes when a problem type is added.
+``SOLVERS`` of its package and naming the package, with the types it solves, in
+:data:`FAMILIES`. Nothing in the service changes when a problem type is added.
+
+A family is imported when one of its types is first asked for: ``equipoise solve`` on a
+spherical chain never pays for scipy.optimize, which only the fit and planar families use.
 """
 
 from __future__ import annotations
@@ -19,13 +22,14 @@ from pydantic import BaseModel
 from solvers.progress import Progress
 from solvers.warnings import WarningLimits
 
-FAMILIES: tuple[str, ...] = (
-    "solvers.pulley",
-    "solvers.planar",
-    "solvers.fit",
-    "solvers.spherical",
-)
-"""Packages whose ``SOLVERS`` lists are registered, in the order they are listed."""
+FAMILIES: dict[str, tuple[str, ...]] = {
+    "solvers.pulley": ("pulley", "five_bar", "pulley_design"),
+    "solvers.planar": ("planar_topology", "planar_arm"),
+    "solvers.fit": ("spring_fit",),
+    "solvers.spherical": ("spherical_chain", "mass_substitution", "spherical_composition"),
+}
+"""Packages whose ``SOLVERS`` lists are registered, in this order, with the problem types
+each declares (checked against its ``SOLVERS`` when it is imported)."""
 
 PLUGINS_ENV = "EQUIPOISE_SOLVER_PLUGINS"
 """Comma-separated extra modules with ``SOLVERS`` lists (set by the operator, e.g. for tests)."""
@@ -83,13 +87,24 @@ class Solver:
 
 
 @cache
+def _family(name: str) -> dict[str, Solver]:
+    """The ``SOLVERS`` of one package by type, imported on first use; a built-in family
+    must solve exactly the types :data:`FAMILIES` declares for it."""
+    found = {s.type: s for s in importlib.import_module(name).SOLVERS}
+    declared = FAMILIES.get(name)
+    if declared is not None and set(found) != set(declared):
+        raise RuntimeError(f"{name} registers {sorted(found)} but FAMILIES declares "
+                           f"{sorted(declared)}")
+    return found
+
+
+@cache
 def registry() -> dict[str, Solver]:
-    """Every registered solver by problem type (imported once, on first use)."""
+    """Every registered solver by problem type (every family imported, once)."""
     found: dict[str, Solver] = {}
     plugins = [m.strip() for m in os.environ.get(PLUGINS_ENV, "").split(",") if m.strip()]
     for name in (*FAMILIES, *plugins):
-        module = importlib.import_module(name)
-        for solver in module.SOLVERS:
+        for solver in _family(name).values():
             if solver.type in found:
                 raise RuntimeError(f"problem type {solver.type!r} registered twice")
             found[solver.type] = solver
@@ -97,7 +112,11 @@ def registry() -> dict[str, Solver]:
 
 
 def get_solver(problem_type: str) -> Solver:
-    """The solver for ``problem_type``; ``KeyError`` when none is registered."""
+    """The solver for ``problem_type``, importing only its family when it is a built-in
+    type; ``KeyError`` when none is registered."""
+    family = next((f for f, types in FAMILIES.items() if problem_type in types), None)
+    if family is not None:
+        return _family(family)[problem_type]
     return registry()[problem_type]
 
 

@@ -16,7 +16,6 @@ from collections.abc import Sequence
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.interpolate import make_interp_spline
 
 from service.files import MEDIA_TYPES, File
 from service.files.plate import Arc, Plate
@@ -24,8 +23,10 @@ from solvers.lazy import lazy_module
 
 if TYPE_CHECKING:
     import ezdxf
-else:  # loaded when a DXF is first written: ezdxf takes ~0.5 s to import
-    ezdxf = lazy_module("ezdxf")
+    from scipy import interpolate
+else:  # loaded when a DXF is first written: ezdxf takes ~0.5 s to import, scipy's splines
+    ezdxf = lazy_module("ezdxf")  # 0.3 s more for a command that lists files only
+    interpolate = lazy_module("scipy.interpolate")
 
 LAYERS: dict[str, int] = {  # name -> AutoCAD colour index
     "OUTLINE": 7,
@@ -49,7 +50,7 @@ def _spline(msp: ezdxf.layouts.Modelspace, points: np.ndarray, layer: str) -> No
     fit = [(float(x), float(y), 0.0) for x, y in pts]
     spline = msp.add_spline(fit, dxfattribs={"layer": layer})
     if len(pts) >= 4:
-        b = make_interp_spline(u, pts, k=3)
+        b = interpolate.make_interp_spline(u, pts, k=3)
         cv = [(float(x), float(y), 0.0) for x, y in b.c]
         knots = [float(t) for t in b.t]
         spline.apply_construction_tool(ezdxf.math.BSpline(cv, order=4, knots=knots))

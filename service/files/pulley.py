@@ -21,8 +21,6 @@ from service.files import MEDIA_TYPES, Available, File, FileUnavailable, Rendere
 from service.files.dxf import plate_dxf
 from service.files.plate import Plate, PlateError, plate_of
 from service.files.plot import figure, svg
-from solvers.pulley import statics
-from solvers.pulley.synthesis import setup_of
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -195,6 +193,9 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     """Desired torque against the spring torque of the statics simulation, and the residual."""
     res = _pulley(result)
     assert isinstance(problem, PulleyProblem)
+    from solvers.pulley import statics  # here: listing a design's files needs no solver
+    from solvers.pulley.synthesis import setup_of
+
     setup = setup_of(problem)
     # The residual at the midpoints of the design angles, where it was verified: between
     # them a polygon's torque ripples vertex to vertex, which drawn densely fills a band.

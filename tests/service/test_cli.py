@@ -120,12 +120,24 @@ def test_quiet_silences_the_linear_programming_banner(tmp_path: Path) -> None:
 
     req = tmp_path / "req.json"
     req.write_text(json.dumps({"name": "fit", "problem": link_request()}))
-    loud = equipoise("solve", str(req), "-o", str(tmp_path / "a.json"))
     quiet = equipoise("solve", str(req), "-o", str(tmp_path / "b.json"), "-q")
-    assert loud.returncode == 0 and quiet.returncode == 0, quiet.stderr
-    assert "HiGHS" in loud.stderr  # what -q is there to remove (a library's own banner)
+    assert quiet.returncode == 0, quiet.stderr
     assert "HiGHS" not in quiet.stderr and "THIRD_PARTY" not in quiet.stderr
     assert "verification passed" in quiet.stderr  # the summary stays
+
+
+@pytest.mark.parametrize("quiet", [False, True])
+def test_what_libraries_print_leaves_standard_output_to_the_design(quiet: bool) -> None:
+    # HiGHS writes its banner to file descriptor 1 from C (highspy 1.16 no longer does by
+    # default), so the check writes there the same way rather than relying on a library.
+    code = ("import os\nfrom service.cli import _library_output\n"
+            f"with _library_output(quiet={quiet}):\n    os.write(1, b'BANNER\\n')\n"
+            "print('{}')")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout == "{}\n"
+    assert ("BANNER" in r.stderr) is not quiet
 
 
 def test_solve_writes_every_file_the_design_has(tmp_path: Path, client: TestClient) -> None:
@@ -143,3 +155,26 @@ def test_solve_writes_every_file_the_design_has(tmp_path: Path, client: TestClie
             assert mine == served, f  # SVG and DXF hold ids and times of their writing
         else:
             assert mine.splitlines()[0] == served.splitlines()[0] and len(mine) > 1000, f
+
+
+HEAVY = ("scipy.optimize", "scipy.interpolate", "cvxpy", "sqlalchemy", "matplotlib", "ezdxf",
+         "solvers.fit", "solvers.planar", "solvers.pulley")
+
+
+def test_solving_a_spherical_chain_imports_none_of_the_other_solvers(tmp_path: Path) -> None:
+    # The cold start is the imports: each of these costs 0.1-0.7 s and a spherical chain
+    # needs none of them (timed by `python -m tests.benchmarks.bench_cli`).
+    out = tmp_path / "d.json"
+    # A module that solvers.lazy set up but never used is in sys.modules as a lazy module
+    # object, whose type becomes ModuleType when its code runs.
+    code = ("import sys, types\nfrom service.cli import main\n"
+            f"main(['solve', {str(CONTRACT / 'spherical-chain-3.json')!r}, '-q', '-o', "
+            f"{str(out)!r}])\n"
+            f"print(sorted(m for m in {HEAVY!r} if type(sys.modules.get(m)) is types.ModuleType))")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                       timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[]"
+    design = json.loads(out.read_text())
+    assert design["result"]["verification"]["passed"] is True
+    assert set(design["links"]["files"]) == {"springs.svg", "springs.csv", "mechanism.xml"}

@@ -11,7 +11,7 @@ from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
 from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
-from service import designs
+from service import designs, representation
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
 from service.errors import ApiError
 
@@ -124,7 +124,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         rows, next_cursor = designs.listing(
             session, owner=key, limit=min(limit, settings.page_size_max), cursor=cursor,
             problem_type=type, status=status)
-        return DesignsPage(data=[designs.summary(d) for d in rows], count=len(rows),
+        return DesignsPage(data=[representation.summary(d) for d in rows], count=len(rows),
                            next_cursor=next_cursor)
 
     @router.get("/{design_id}", response_model=design_public, responses=ERRORS)
@@ -132,7 +132,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
         # validation against the response model would cost more than the database read.
-        return Response(designs.public_json(design), media_type="application/json")
+        return Response(representation.public_json(design), media_type="application/json")
 
     @router.delete("/{design_id}", status_code=200, response_model=design_public,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
@@ -143,7 +143,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)
-        return Response(designs.public_json(cancelled),
+        return Response(representation.public_json(cancelled),
                         media_type="application/json")
 
     return router
