@@ -7,9 +7,11 @@ in fields whose names end in ``_deg``; solvers convert them to radians once.
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from enum import Enum
+from typing import Annotated, Any, Literal, Self, get_args, get_origin
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic.fields import FieldInfo
 from pydantic_core import InitErrorDetails, PydanticCustomError
 
 GRAVITY_DEFAULT = 9.81
@@ -17,9 +19,74 @@ GRAVITY_DEFAULT = 9.81
 
 
 class Model(BaseModel):
-    """Base for all schemas: unknown fields and non-finite numbers are rejected."""
+    """Base for all schemas: unknown fields, non-finite numbers and NUL characters are
+    rejected."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True)
+
+    @model_validator(mode="after")
+    def _no_nul(self) -> Self:
+        # PostgreSQL's text and jsonb cannot hold U+0000 (psycopg raises DataError), and
+        # SQLite would store it: refused here, so both databases (and `equipoise solve`)
+        # answer the same 422, located at the string that holds it. One call per model,
+        # over the fields that can hold text: a 20,000-row catalogue pays a few ms.
+        for name in _text_fields(type(self)):
+            where = nul_location(getattr(self, name))
+            if where is not None:
+                raise field_error((name, *where), "nul_character",
+                                  "text must not contain the NUL character (U+0000)", None,
+                                  title=type(self).__name__)
+        return self
+
+
+_TEXT_FIELDS: dict[type, frozenset[str]] = {}
+
+
+def _text_fields(model: type[BaseModel]) -> frozenset[str]:
+    """The fields of ``model`` whose values can hold a string outside a nested model."""
+    names = _TEXT_FIELDS.get(model)
+    if names is None:
+        names = frozenset(n for n, f in model.model_fields.items() if _holds_text(f.annotation))
+        _TEXT_FIELDS[model] = names
+    return names
+
+
+def _holds_text(annotation: Any) -> bool:
+    """Whether a value of this type can hold a string of its own (a model's are its own)."""
+    if annotation is str or annotation is Any:
+        return True
+    if isinstance(annotation, type):
+        # a model checks its fields itself; an enum's or a number's values are fixed
+        return not issubclass(annotation, BaseModel | Enum | int | float | bool | bytes) \
+            and issubclass(annotation, str | list | tuple | dict)
+    if get_origin(annotation) is Literal:
+        return False
+    return any(_holds_text(a) for a in get_args(annotation) if not isinstance(a, FieldInfo))
+
+
+def nul_location(value: Any) -> tuple[str | int, ...] | None:
+    """Where in ``value`` a string (or a mapping's key) holds U+0000, relative to it.
+
+    Lists, tuples and dicts are walked; a nested :class:`Model` is not, since its own
+    fields were checked when it was validated.
+    """
+    if isinstance(value, str):
+        return () if "\x00" in value else None
+    if isinstance(value, list | tuple):
+        for i, item in enumerate(value):
+            if isinstance(item, str | list | tuple | dict):
+                inner = nul_location(item)
+                if inner is not None:
+                    return (i, *inner)
+        return None
+    if isinstance(value, dict):
+        for key, item in value.items():
+            if isinstance(key, str) and "\x00" in key:
+                return (key,)
+            inner = nul_location(item)
+            if inner is not None:
+                return (key, *inner)
+    return None
 
 
 def field_error(

@@ -65,6 +65,15 @@ class CursorError(ApiError):
     field = "cursor"
 
 
+class TypeFilterError(ApiError):
+    """A ``type`` filter no problem type can have (PostgreSQL refuses U+0000 in a query)."""
+
+    status = 422
+    title = "Invalid request"
+    kind = "nul_character"
+    field = "query.type"
+
+
 class LimitExceeded(ApiError):
     """A valid request bigger than this deployment's limits; ``errors`` name the fields."""
 
@@ -206,6 +215,8 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:
+    if "\x00" in design_id:  # no id holds one, and PostgreSQL refuses it in a query
+        raise DesignNotFound(f"no design {design_id!r}")
     design = repo.get_owned_design(session, design_id, owner)
     if design is None:
         raise DesignNotFound(f"no design {design_id!r}")
@@ -230,7 +241,9 @@ def decode_cursor(cursor: str) -> tuple[datetime, str]:
         when = datetime.fromisoformat(created)
         if when.tzinfo is None:  # every cursor this service makes is in UTC, with its offset
             raise ValueError("naive datetime")
-        return when, str(design_id)
+        if not isinstance(design_id, str) or "\x00" in design_id:
+            raise ValueError("not a design id")
+        return when, design_id
     except (ValueError, TypeError, binascii.Error, json.JSONDecodeError) as exc:
         raise CursorError("cursor is not one this service returned") from exc
 
@@ -239,6 +252,8 @@ def listing(session: Session, *, owner: str, limit: int, cursor: str | None = No
             problem_type: str | None = None, status: DesignStatus | None = None,
             ) -> tuple[list[Design], str | None]:
     """A page of the owner's designs, newest first, and the cursor of the next page."""
+    if problem_type is not None and "\x00" in problem_type:
+        raise TypeFilterError("type must not contain the NUL character (U+0000)")
     after = decode_cursor(cursor) if cursor is not None else None
     rows = repo.list_designs(session, owner=owner, limit=limit + 1, after=after,
                              problem_type=problem_type, status=status)
