@@ -7,7 +7,7 @@ from typing import Self
 
 from pydantic import Field, model_validator
 
-from schemas.common import Model
+from schemas.common import Model, field_error
 from schemas.pulley_design import (
     CatalogueCsv,
     CatalogueRows,
@@ -27,7 +27,10 @@ class CatalogueCreate(Model):
         if (self.csv is None) == (self.springs is None):
             raise ValueError("give exactly one of csv and springs")
         if self.csv is not None:
-            self.springs = parse_catalogue_csv(self.csv)
+            try:
+                self.springs = parse_catalogue_csv(self.csv)
+            except ValueError as exc:  # located at csv, as a problem's catalogue.csv is
+                raise field_error(("csv",), "catalogue_csv", str(exc), None) from None
         return self
 
 

@@ -17,6 +17,7 @@ from __future__ import annotations
 import csv
 import io
 import math
+from collections.abc import Iterator
 from typing import Annotated, Literal, Self
 
 from pydantic import Field, ValidationInfo, field_validator, model_validator
@@ -130,19 +131,38 @@ def _spring(row: list[str], r: int, cols: dict[str, tuple[int, float]],
         raise ValueError(f"row {r} ({values['part_number']}): {exc}") from None
 
 
+def _csv_rows(text: str) -> Iterator[list[str]]:
+    """The CSV's rows; the csv module's own refusals (a cell over its field size limit of
+    131,072 characters, say) as a ``ValueError`` naming the row, not ``_csv.Error``."""
+    reader = csv.reader(io.StringIO(text.strip()))
+    while True:
+        try:
+            row = next(reader)
+        except StopIteration:
+            return
+        except csv.Error as exc:
+            line = reader.line_num
+            if "field limit" in str(exc):
+                raise ValueError(f"row {line}: a cell is longer than the "
+                                 f"{csv.field_size_limit()} characters a CSV cell may "
+                                 "hold") from None
+            raise ValueError(f"row {line}: not valid CSV: {exc}") from None
+        yield row
+
+
 def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
     """Rows of a CSV catalogue whose header gives each column's unit, e.g. ``rate [N/mm]``.
 
     Raises ``ValueError`` naming the missing column, the unknown unit, or the row and
     column of a bad value (a non-positive rate among them).
     """
-    reader = csv.reader(io.StringIO(text.strip()))
+    rows = _csv_rows(text)
     try:
-        header = next(reader)
+        header = next(rows)
     except StopIteration:
         raise ValueError("the catalogue is empty") from None
     cols, example_col = _columns(header)
-    springs = [_spring(row, r, cols, example_col) for r, row in enumerate(reader, start=2)
+    springs = [_spring(row, r, cols, example_col) for r, row in enumerate(rows, start=2)
                if any(c.strip() for c in row)]
     if not springs:
         raise ValueError("the catalogue has no rows")

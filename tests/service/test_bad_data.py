@@ -67,3 +67,23 @@ def test_nul_in_ids_and_filters_is_not_a_500(any_client: TestClient) -> None:
     assert c.get("/v1/designs/a%00b/files/profile.svg").status_code == 404
     r = c.get("/v1/designs?type=a%00b")
     assert r.status_code == 422 and fields(r) == ["query.type"], r.text
+
+
+CSV_HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+              "outer_diameter [mm],mass [g]\n")
+
+
+def test_a_csv_cell_longer_than_the_csv_module_reads_is_a_422_naming_the_field(
+        client: TestClient) -> None:
+    # The csv module refuses a field over 131,072 characters with _csv.Error (was a 500).
+    csv = CSV_HEADER + "A," + "1" * 140_000 + ",14.71,75.21,100,12,38\n"
+    r = client.put("/v1/catalogues/long", json={"csv": csv})
+    assert r.status_code == 422 and fields(r) == ["csv"], r.text
+    assert "row 2" in r.json()["errors"][0]["message"]
+    problem = {"type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+               "within_deg": [0, 90], "points": 300, "catalogue": {"csv": csv}}
+    r = client.post("/v1/designs", json={"name": "x", "problem": problem})
+    assert r.status_code == 422 and fields(r) == ["problem.catalogue.csv"], r.text
+    # A bad value in a PUT's CSV is located at csv too, not at the whole body.
+    r = client.put("/v1/catalogues/bad", json={"csv": CSV_HEADER + "A,x,1,1,1,1,1\n"})
+    assert r.status_code == 422 and fields(r) == ["csv"], r.text
