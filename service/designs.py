@@ -11,8 +11,11 @@ import base64
 import binascii
 import hashlib
 import json
+import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime
+from functools import partial
 from typing import Any
 
 from pydantic import BaseModel
@@ -39,12 +42,31 @@ from service.settings import Settings
 from solvers.registry import get_solver
 
 API = "/v1/designs"
+log = logging.getLogger("equipoise.designs")
+
+UNREADABLE = (ValueError, TypeError, LookupError, AttributeError)
+"""What reading or shaping a corrupt stored row raises: JSON that does not parse and a
+date SQLite cannot read (ValueError), a problem or result that no longer validates
+(pydantic's ValidationError is a ValueError), a column of the wrong shape (TypeError,
+AttributeError), an unknown status (LookupError)."""
 
 
 class DesignNotFound(ApiError):
     """No such design, or it belongs to another key (the same answer, on purpose)."""
 
     status = 404
+
+
+class CorruptDesign(ApiError):
+    """A design whose stored row this service cannot read; it can still be deleted."""
+
+    status = 409
+    title = "Stored design unreadable"
+
+    def __init__(self, design_id: str, exc: BaseException) -> None:
+        super().__init__(f"design {design_id} is stored in a form this service cannot read "
+                         f"({type(exc).__name__}: {str(exc)[:200]}); DELETE "
+                         f"{API}/{design_id} removes it")
 
 
 class IdempotencyConflict(ApiError):
@@ -215,9 +237,18 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:
+    """The owner's design; :class:`DesignNotFound`, or :class:`CorruptDesign` for a row that
+    cannot be read (a 409 saying so, not a 500)."""
     if "\x00" in design_id:  # no id holds one, and PostgreSQL refuses it in a query
         raise DesignNotFound(f"no design {design_id!r}")
-    design = repo.get_owned_design(session, design_id, owner)
+    try:
+        design = repo.get_owned_design(session, design_id, owner)
+    except UNREADABLE as exc:
+        session.expunge_all()  # nothing half-loaded stays in the session
+        if repo.owner_of(session, design_id) != owner:
+            raise DesignNotFound(f"no design {design_id!r}") from None
+        log.warning("design %s: its stored row cannot be read: %r", design_id, exc)
+        raise CorruptDesign(design_id, exc) from None
     if design is None:
         raise DesignNotFound(f"no design {design_id!r}")
     return design
@@ -255,11 +286,58 @@ def listing(session: Session, *, owner: str, limit: int, cursor: str | None = No
     if problem_type is not None and "\x00" in problem_type:
         raise TypeFilterError("type must not contain the NUL character (U+0000)")
     after = decode_cursor(cursor) if cursor is not None else None
-    rows = repo.list_designs(session, owner=owner, limit=limit + 1, after=after,
-                             problem_type=problem_type, status=status)
-    more = len(rows) > limit
-    rows = rows[:limit]
+    page = partial(repo.list_designs, session, owner=owner, limit=limit + 1, after=after,
+                   problem_type=problem_type, status=status)
+    try:
+        rows = page()
+        more = len(rows) > limit
+        rows = rows[:limit]
+    except UNREADABLE:
+        session.expunge_all()
+        rows, more = _readable_page(partial(repo.list_design_ids, *page.args, **page.keywords),
+                                    session, limit)
     return rows, encode_cursor(rows[-1]) if more and rows else None
+
+
+def _readable_page(ids_from: Callable[..., list[str]], session: Session, limit: int
+                   ) -> tuple[list[Design], bool]:
+    """A page of ``limit`` readable rows (and whether more follow), loaded one by one.
+
+    A row that cannot be loaded fails the whole page's query, so the page is read again
+    row by row, leaving out (with a log line) those that fail, and reading on until it is
+    full: its cursor is then a readable row's, past the corrupt ones.
+    """
+    rows: list[Design] = []
+    offset = 0
+    while len(rows) <= limit:
+        ids = ids_from(offset=offset)
+        rows += [row for i in ids if (row := _readable_summary_row(session, i))]
+        if len(ids) < limit + 1:
+            break
+        offset += len(ids)
+    return rows[:limit], len(rows) > limit
+
+
+def _readable_summary_row(session: Session, design_id: str) -> Design | None:
+    try:
+        return repo.summary_row(session, design_id)
+    except UNREADABLE as exc:
+        session.expunge_all()
+        log.warning("design %s left out of a list: its stored row cannot be read: %r",
+                    design_id, exc)
+        return None
+
+
+def summaries(rows: list[Design]) -> list[DesignSummary]:
+    """The rows' summaries, leaving out (with a log line) any whose stored row is corrupt."""
+    out = []
+    for design in rows:
+        try:
+            out.append(summary(design))
+        except UNREADABLE as exc:
+            log.warning("design %s left out of a list: its stored row cannot be read: %r",
+                        design.id, exc)
+    return out
 
 
 def remove(session: Session, design_id: str, owner: str) -> Design | None:
@@ -268,7 +346,12 @@ def remove(session: Session, design_id: str, owner: str) -> Design | None:
     Returns the cancelled design, or None when it was deleted.
     """
     with unit_of_work(session):
-        design = get(session, design_id, owner)
+        try:
+            design = get(session, design_id, owner)
+        except CorruptDesign:
+            # Unreadable, so neither cancellable nor worth keeping: deleted whatever its status.
+            repo.delete_design(session, design_id)
+            return None
         if design.status in ACTIVE and repo.cancel_design(session, design_id):
             session.refresh(design)
             return design
@@ -297,8 +380,15 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
     except KeyError:
         raise files.FileUnavailable(f"no solver is registered for type {design.type!r}, "
                                     "so its files cannot be drawn") from None
-    problem = solver.problem.model_validate(design.problem)
-    result = solver.result.model_validate(stored_result(design))
+    try:
+        problem = solver.problem.model_validate(design.problem)
+        result = solver.result.model_validate(stored_result(design))
+    except UNREADABLE as exc:
+        log.warning("design %s: its stored problem or result cannot be read: %r", design.id, exc)
+        raise files.FileUnavailable(
+            f"design {design.id}'s stored problem or result no longer validates against "
+            f"the {design.type} solver ({type(exc).__name__}), so its files cannot be "
+            "drawn") from None
     file = files.render(design.type, name, problem, result)
     return file, hashlib.sha256(file.content).hexdigest()[:32]
 
@@ -356,7 +446,19 @@ def public(design: Design) -> DesignPublic:
 
 def public_json(design: Design) -> str:
     """:func:`public` as JSON text, with the stored result text as it is: a GET neither
-    decodes nor re-validates a result of hundreds of kilobytes."""
+    decodes nor re-validates a result of hundreds of kilobytes.
+
+    :class:`CorruptDesign` when the stored row cannot be shaped (a problem or files column
+    of the wrong shape, say).
+    """
+    try:
+        return _public_json(design)
+    except UNREADABLE as exc:
+        log.warning("design %s: its stored row cannot be read: %r", design.id, exc)
+        raise CorruptDesign(design.id, exc) from None
+
+
+def _public_json(design: Design) -> str:
     if design.result_json is None:
         return public(design).model_dump_json()
     # The other fields, then the result (JSON objects have no order to keep).

@@ -21,7 +21,7 @@ from collections.abc import Mapping
 from datetime import datetime, timedelta
 from typing import Any, NamedTuple
 
-from sqlalchemy import Result, and_, delete, or_, select, update
+from sqlalchemy import Result, Select, and_, delete, or_, select, update
 from sqlalchemy.orm import Session, defer
 
 from schemas.designs import ACTIVE, FINISHED, DesignStatus
@@ -95,21 +95,15 @@ def held_design(session: Session, design_id: str, *, worker: str) -> Design | No
     return design
 
 
-def list_designs(
-    session: Session,
-    *,
-    owner: str,
-    limit: int,
-    after: tuple[datetime, str] | None = None,
-    problem_type: str | None = None,
-    status: DesignStatus | None = None,
-) -> list[Design]:
-    """Up to ``limit`` of the owner's designs, newest first, older than ``after``
-    (a ``(created_at, id)`` pair: the last design of the previous page)."""
-    # A page never loads a problem or a result: one large result made a page of five
-    # take seconds. Summaries use the small columns (feasible, files).
-    query = select(Design).options(defer(Design.problem), defer(Design.result),
-                                   defer(Design.result_json)).where(Design.owner == owner)
+# A page never loads a problem or a result: one large result made a page of five take
+# seconds. Summaries use the small columns (feasible, files).
+_SUMMARY_ONLY = (defer(Design.problem), defer(Design.result), defer(Design.result_json))
+
+
+def _page(query: Select[Any], *, owner: str, limit: int, after: tuple[datetime, str] | None,
+          problem_type: str | None, status: DesignStatus | None) -> Select[Any]:
+    """``query`` narrowed to a page of the owner's designs, newest first."""
+    query = query.where(Design.owner == owner)
     if problem_type is not None:
         query = query.where(Design.type == problem_type)
     if status is not None:
@@ -122,8 +116,55 @@ def list_designs(
                 and_(Design.created_at == created, Design.id < design_id),
             )
         )
-    query = query.order_by(Design.created_at.desc(), Design.id.desc()).limit(limit)
+    return query.order_by(Design.created_at.desc(), Design.id.desc()).limit(limit)
+
+
+def list_designs(
+    session: Session,
+    *,
+    owner: str,
+    limit: int,
+    after: tuple[datetime, str] | None = None,
+    problem_type: str | None = None,
+    status: DesignStatus | None = None,
+) -> list[Design]:
+    """Up to ``limit`` of the owner's designs, newest first, older than ``after``
+    (a ``(created_at, id)`` pair: the last design of the previous page)."""
+    query = _page(select(Design).options(*_SUMMARY_ONLY), owner=owner, limit=limit,
+                  after=after, problem_type=problem_type, status=status)
     return list(session.scalars(query))
+
+
+def list_design_ids(  # list_designs' filters, and where to start
+    session: Session,
+    *,
+    owner: str,
+    limit: int,
+    after: tuple[datetime, str] | None = None,
+    problem_type: str | None = None,
+    status: DesignStatus | None = None,
+    offset: int = 0,
+) -> list[str]:
+    """The ids :func:`list_designs` would return (from the ``offset``-th on), read without
+    any column a corrupt row could fail to load."""
+    query = _page(select(Design.id), owner=owner, limit=limit, after=after,
+                  problem_type=problem_type, status=status)
+    return list(session.scalars(query.offset(offset)))
+
+
+def summary_row(session: Session, design_id: str) -> Design | None:
+    """One design as :func:`list_designs` loads it (without problem or result)."""
+    return session.scalar(select(Design).options(*_SUMMARY_ONLY).where(Design.id == design_id))
+
+
+def owner_of(session: Session, design_id: str) -> str | None:
+    """The design's owner (one short column: readable when the rest of the row is not)."""
+    return session.scalar(select(Design.owner).where(Design.id == design_id))
+
+
+def delete_design(session: Session, design_id: str) -> bool:
+    """Delete a design whatever its status (a row too corrupt to read, cancelled or not)."""
+    return _changed(session.execute(delete(Design).where(Design.id == design_id))) == 1
 
 
 def next_queued_ids(session: Session, limit: int = 8) -> list[str]:

@@ -10,6 +10,7 @@ from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
+from sqlalchemy import text
 
 from service.main import create_app
 from service.settings import Settings
@@ -87,3 +88,76 @@ def test_a_csv_cell_longer_than_the_csv_module_reads_is_a_422_naming_the_field(
     # A bad value in a PUT's CSV is located at csv too, not at the whole body.
     r = client.put("/v1/catalogues/bad", json={"csv": CSV_HEADER + "A,x,1,1,1,1,1\n"})
     assert r.status_code == 422 and fields(r) == ["csv"], r.text
+
+
+# How a stored row goes bad: by hand, a failed disk, a schema that moved on. PostgreSQL's
+# jsonb and timestamp columns refuse the first three, so they are SQLite's alone. A list
+# never reads the problem, so a row whose problem alone is bad is still listed.
+CORRUPTIONS = {
+    "problem_not_json": ("sqlite", "UPDATE design SET problem = '{bad' WHERE id = :id", True),
+    "files_not_json": ("sqlite", "UPDATE design SET files = '{bad' WHERE id = :id", False),
+    "created_at_not_a_date": ("sqlite", "UPDATE design SET created_at = 'x' WHERE id = :id",
+                              False),
+    "files_not_a_mapping": ("any", "UPDATE design SET files = '[1, 2]' WHERE id = :id", False),
+    "problem_not_an_object": ("any", "UPDATE design SET problem = '[1, 2]' WHERE id = :id",
+                              True),
+}
+
+
+@pytest.mark.parametrize(("kind", "corruption"), [
+    (kind, name) for name, (where, _, _) in sorted(CORRUPTIONS.items())
+    for kind in ("sqlite", "postgresql") if where == "any" or kind == where])
+def test_a_corrupt_row_is_left_out_of_lists_answered_409_and_still_deletable(
+        kind: str, corruption: str, tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
+    _, sql, listed_still = CORRUPTIONS[corruption]
+    with database(kind, tmp_path) as url:
+        settings = Settings(database_url=url, queue="inline", workers=2, lease_s=2.0)
+        app = create_app(settings)
+        with TestClient(app, raise_server_exceptions=False) as c:
+            ids = [c.post("/v1/designs?wait=10", json={"name": n, "problem": {
+                "type": "test_sleep"}}).json()["id"] for n in ("old", "bad", "new")]
+            bad = ids[1]
+            with app.state.engine.begin() as conn:
+                conn.execute(text(sql), {"id": bad})
+
+            listed = c.get("/v1/designs?limit=10")
+            assert listed.status_code == 200, listed.text
+            shown = [d["id"] for d in listed.json()["data"]]
+            if listed_still:
+                assert shown == ids[::-1]
+            else:
+                assert shown == [ids[2], ids[0]]
+                assert any(bad in r.getMessage() and "left out" in r.getMessage()
+                           for r in caplog.records)
+            # Paging through it a design at a time sees the others, once each, no 500.
+            seen, cursor = [], ""
+            while cursor is not None:
+                page = c.get(f"/v1/designs?limit=1{cursor and '&cursor=' + cursor}")
+                assert page.status_code == 200, page.text
+                seen += [d["id"] for d in page.json()["data"]]
+                cursor = page.json()["next_cursor"]
+            assert sorted(seen) == sorted(shown)
+
+            got = c.get(f"/v1/designs/{bad}")
+            assert got.status_code == 409, got.text
+            assert got.headers["content-type"] == "application/problem+json"
+            assert f"DELETE /v1/designs/{bad}" in got.json()["detail"]
+            # Another key's corrupt design does not exist for this one (not a 409).
+            assert c.delete(f"/v1/designs/{bad}").status_code == 204
+            assert c.get(f"/v1/designs/{bad}").status_code == 404
+            assert c.get(f"/v1/designs/{ids[0]}").status_code == 200
+
+
+def test_files_of_a_stored_row_that_no_longer_validates_are_a_404_saying_why(
+        client: TestClient) -> None:
+    # A row from before workers stored files (files NULL, a legacy result) is drawn on
+    # request; a result that no longer validates was a 500.
+    design = client.post("/v1/designs?wait=10", json={"name": "old", "problem": {
+        "type": "test_sleep"}}).json()
+    engine = client.app.state.engine  # type: ignore[attr-defined]
+    with engine.begin() as conn:
+        conn.execute(text("UPDATE design SET result_json = NULL, files = NULL, "
+                          "result = '{\"feasible\": true}' WHERE id = :id"), {"id": design["id"]})
+    r = client.get(f"/v1/designs/{design['id']}/files/profile.svg")
+    assert r.status_code == 404 and "no longer validates" in r.json()["detail"], r.text
+    assert client.get(f"/v1/designs/{design['id']}/events").status_code == 200

@@ -19,6 +19,7 @@ ERROR_DESCRIPTIONS = {
     400: "Malformed request (the body is not JSON).",
     401: "Missing or unknown API key.",
     404: "No such resource, or it belongs to another key.",
+    409: "The design's stored row cannot be read (DELETE still removes it).",
     413: "Request body larger than `max_body_bytes`.",
     422: "Invalid request: `errors` names each failing field.",
     500: "Internal error (logged).",
@@ -35,6 +36,8 @@ def problems(*codes: int) -> dict[int | str, dict[str, Any]]:
 
 ERRORS = problems(400, 401, 404, 413, 422, 500, 503)
 """The error responses of a route that reads the database with the caller's key."""
+DESIGN_ERRORS = problems(400, 401, 404, 409, 413, 422, 500, 503)
+"""Those of a route that reads one whole design (409: its stored row cannot be read)."""
 class UnsupportedMediaType(ApiError):
     """A body that is not JSON."""
 
@@ -124,10 +127,10 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         rows, next_cursor = designs.listing(
             session, owner=key, limit=min(limit, settings.page_size_max), cursor=cursor,
             problem_type=type, status=status)
-        return DesignsPage(data=[designs.summary(d) for d in rows], count=len(rows),
-                           next_cursor=next_cursor)
+        data = designs.summaries(rows)  # a corrupt row is left out (and logged)
+        return DesignsPage(data=data, count=len(data), next_cursor=next_cursor)
 
-    @router.get("/{design_id}", response_model=design_public, responses=ERRORS)
+    @router.get("/{design_id}", response_model=design_public, responses=DESIGN_ERRORS)
     def get_design(design: OwnedDesign) -> Response:
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
@@ -136,10 +139,13 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
 
     @router.delete("/{design_id}", status_code=200, response_model=design_public,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
-    def delete_design(design: OwnedDesign, session: SessionDep, key: CurrentKey,
+    def delete_design(design_id: str, session: SessionDep, key: CurrentKey,
                       queue: QueueDep) -> Response:
-        """Cancel a queued or running design (200, with it), or delete a finished one (204)."""
-        cancelled = designs.remove(session, design.id, key)
+        """Cancel a queued or running design (200, with it), or delete a finished one (204).
+
+        A design whose stored row cannot be read is deleted, whatever its status (204)."""
+        # Not OwnedDesign: that loads the whole row, and a corrupt one must stay deletable.
+        cancelled = designs.remove(session, design_id, key)
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)

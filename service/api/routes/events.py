@@ -7,7 +7,7 @@ from fastapi.responses import StreamingResponse
 
 from service import events
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep
-from service.api.routes.designs import ERRORS
+from service.api.routes.designs import DESIGN_ERRORS
 
 router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
@@ -22,7 +22,7 @@ DESCRIBED = (
 
 @router.get("/{design_id}/events", response_class=StreamingResponse, responses={
     200: {"content": {EVENT_STREAM: {"schema": {"type": "string"}}}, "description": DESCRIBED},
-    **ERRORS,
+    **DESIGN_ERRORS,
 })
 def stream_design_events(design: OwnedDesign, request: Request, key: CurrentKey,
                          queue: QueueDep) -> StreamingResponse:

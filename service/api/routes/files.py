@@ -13,7 +13,7 @@ from fastapi import APIRouter, Header, Path, Response
 
 from service import designs
 from service.api.deps import OwnedDesign, SessionDep
-from service.api.routes.designs import ERRORS
+from service.api.routes.designs import DESIGN_ERRORS
 from service.files import MEDIA_TYPES
 
 router = APIRouter(prefix="/v1/designs", tags=["files"])
@@ -24,7 +24,7 @@ router = APIRouter(prefix="/v1/designs", tags=["files"])
                       for media in MEDIA_TYPES.values()},
           "description": "The file: SVG, DXF (mm), CSV, STEP (mm) or MJCF (XML)."},
     304: {"description": "Not modified (`If-None-Match` named its ETag)."},
-    **ERRORS,
+    **DESIGN_ERRORS,
 }, response_class=Response)
 def get_design_file(design: OwnedDesign, session: SessionDep,
                     name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$"),

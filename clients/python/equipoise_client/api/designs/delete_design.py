@@ -215,6 +215,8 @@ def sync_detailed(
 
      Cancel a queued or running design (200, with it), or delete a finished one (204).
 
+    A design whose stored row cannot be read is deleted, whatever its status (204).
+
     Args:
         design_id (str):
 
@@ -248,6 +250,8 @@ def sync(
 
      Cancel a queued or running design (200, with it), or delete a finished one (204).
 
+    A design whose stored row cannot be read is deleted, whatever its status (204).
+
     Args:
         design_id (str):
 
@@ -275,6 +279,8 @@ async def asyncio_detailed(
     """ Delete Design
 
      Cancel a queued or running design (200, with it), or delete a finished one (204).
+
+    A design whose stored row cannot be read is deleted, whatever its status (204).
 
     Args:
         design_id (str):
@@ -308,6 +314,8 @@ async def asyncio(
     """ Delete Design
 
      Cancel a queued or running design (200, with it), or delete a finished one (204).
+
+    A design whose stored row cannot be read is deleted, whatever its status (204).
 
     Args:
         design_id (str):
