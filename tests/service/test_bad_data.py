@@ -161,3 +161,14 @@ def test_files_of_a_stored_row_that_no_longer_validates_are_a_404_saying_why(
     r = client.get(f"/v1/designs/{design['id']}/files/profile.svg")
     assert r.status_code == 404 and "no longer validates" in r.json()["detail"], r.text
     assert client.get(f"/v1/designs/{design['id']}/events").status_code == 200
+
+
+def test_a_catalogue_put_is_validated_strictly(client: TestClient) -> None:
+    # Lax validation stored `"rate": true` as 1 N/m and `"mass": "0.038"` as a number.
+    for field, value in (("rate", True), ("mass", "0.038"), ("example", 1)):
+        r = client.put("/v1/catalogues/strict", json={"springs": [{**SPRING, field: value}]})
+        assert r.status_code == 422 and fields(r) == [f"springs.0.{field}"], r.text
+    assert client.get("/v1/catalogues/strict").status_code == 404
+    assert client.put("/v1/catalogues/strict", json={"springs": [SPRING]}).status_code == 201
+    r = client.put("/v1/catalogues/strict", content=b"a,b", headers={"content-type": "text/csv"})
+    assert r.status_code == 415, r.text

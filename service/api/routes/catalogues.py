@@ -4,24 +4,32 @@ from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Path, Response
+from fastapi import APIRouter, Depends, Path, Request, Response
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CataloguesPage
 from service import catalogues
 from service.api.deps import CurrentKey, SessionDep
-from service.api.routes.designs import ERRORS
+from service.api.routes.designs import ERRORS, json_body, strict_body
 
 router = APIRouter(prefix="/v1/catalogues", tags=["catalogues"])
 Name = Annotated[str, Path(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
                            description="The name problems refer to (`catalogue.name`).")]
 
 
+async def strict_catalogue(request: Request) -> CatalogueCreate:
+    """The body validated strictly, as a design's is: ``"rate": true`` is not 1 N/m."""
+    body: CatalogueCreate = await strict_body(request, CatalogueCreate)
+    return body
+
+
 @router.put("/{name}", response_model=CataloguePublic, status_code=200,
+            dependencies=[Depends(json_body)],
             responses={201: {"model": CataloguePublic, "description": "Created."}, **ERRORS})
-def put_catalogue(name: Name, body: CatalogueCreate, session: SessionDep, key: CurrentKey
-                  ) -> Response:
+def put_catalogue(name: Name, body: CatalogueCreate, session: SessionDep, key: CurrentKey,
+                  strict: Annotated[CatalogueCreate, Depends(strict_catalogue)]) -> Response:
     """Store (201) or replace (200) a catalogue of this key; rows are checked like a request's."""
-    row, created = catalogues.put(session, owner=key, name=name, body=body)
+    # `body` documents the request (FastAPI's lax validation); `strict` is what is stored.
+    row, created = catalogues.put(session, owner=key, name=name, body=strict)
     return Response(catalogues.public(row).model_dump_json(), status_code=201 if created else 200,
                     media_type="application/json",
                     headers={"Location": f"{catalogues.API}/{name}"})
