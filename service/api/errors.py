@@ -41,19 +41,24 @@ def problem_response(status: int, detail: str | None = None, *, title: str | Non
     return JSONResponse(body, status_code=status, media_type=PROBLEM_JSON, headers=headers)
 
 
+DISCRIMINATORS = ("type", "kind")
+"""The fields the schemas' tagged unions are discriminated on (``Field(discriminator=...)``)."""
+
+
 def _clean_loc(loc: Sequence[Any], body: Any) -> list[str]:
     """The path of a failing field in the request, without pydantic's union tags.
 
     pydantic puts the discriminator value of a tagged union member into the path
-    (``problem.pulley.spring.linear.rate``); it is not a field of the request, so a
-    path element that is not a key of the body but is that object's ``type`` is dropped.
+    (``problem.pulley.spring.linear.rate``, ``problem.mechanism.planar_arm.links``); it is
+    not a field of the request, so a path element that is not a key of the body but is
+    that object's discriminator (:data:`DISCRIMINATORS`) is dropped.
     """
     node, out = body, []
     for part in loc:
         if isinstance(node, dict):
             if part in node:
                 node = node[part]
-            elif node.get("type") == part:
+            elif any(node.get(tag) == part for tag in DISCRIMINATORS):
                 continue
             else:
                 node = None

@@ -3,6 +3,7 @@ PostgreSQL alike: PostgreSQL cannot store U+0000, so both refuse it at validatio
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
@@ -12,10 +13,12 @@ import pytest
 from fastapi.testclient import TestClient
 from sqlalchemy import text
 
+from service.api.errors import DISCRIMINATORS
 from service.main import create_app
 from service.settings import Settings
 from tests.service.pg import pg_schema_url
 
+EXAMPLES = Path(__file__).parents[2] / "examples"
 SPRING = {"part_number": "A-1", "rate": 1150.0, "initial_tension": 14.71,
           "max_extension": 0.07521, "free_length": 0.1, "outer_diameter": 0.012, "mass": 0.038}
 
@@ -172,3 +175,27 @@ def test_a_catalogue_put_is_validated_strictly(client: TestClient) -> None:
     assert client.put("/v1/catalogues/strict", json={"springs": [SPRING]}).status_code == 201
     r = client.put("/v1/catalogues/strict", content=b"a,b", headers={"content-type": "text/csv"})
     assert r.status_code == 415, r.text
+
+
+def test_422_paths_drop_the_tags_of_kind_unions_too(client: TestClient) -> None:
+    # pydantic puts a discriminated member's tag into the path, for `type` and `kind`
+    # unions alike; it is no field of the request (was problem.mechanism.planar_arm.links).
+    body = json.loads((EXAMPLES / "spring-fit-lin2012.json").read_text())
+    body["problem"]["mechanism"]["links"][1]["mass"] = -1
+    r = client.post("/v1/designs", json=body)
+    assert r.status_code == 422, r.text
+    assert fields(r) == ["problem.mechanism.links.1.mass"]
+    assert r.json()["errors"][0]["pointer"] == "/problem/mechanism/links/1/mass"
+
+
+def test_every_union_discriminator_of_the_api_is_one_422_paths_drop(client: TestClient) -> None:
+    def tags(node: Any) -> set[str]:
+        if isinstance(node, dict):
+            found = {node["discriminator"]["propertyName"]} if "discriminator" in node else set()
+            return found.union(*(tags(v) for v in node.values()))
+        if isinstance(node, list):
+            return set().union(*(tags(v) for v in node))
+        return set()
+
+    found = tags(client.get("/openapi.json").json())
+    assert found and found <= set(DISCRIMINATORS), found
