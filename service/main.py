@@ -22,6 +22,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from schemas.designs import build_design_create, build_design_public
 from service.api import errors
 from service.api.errors import PROBLEM_JSON
+from service.api.hosts import LOOPBACK_NAMES, AllowedHosts
 from service.api.limits import BodySizeLimit
 from service.api.routes import catalogues as catalogues_routes
 from service.api.routes import designs as designs_routes
@@ -181,6 +182,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     # level 5, not the default 9: about as small, and several times faster on 1 MB bodies
     app.add_middleware(GZipMiddleware, minimum_size=4096, compresslevel=5)
     app.add_middleware(LoadShedding, max_in_flight=settings.max_in_flight)
+    if settings.checks_host:
+        app.add_middleware(AllowedHosts,
+                           allowed=LOOPBACK_NAMES | frozenset(settings.allowed_hosts))
     # Added last, so outermost: a preflight is answered before any other middleware, and
     # error responses (413s and shed 503s included) carry the CORS headers a browser needs.
     add_cors(app, settings.cors_origins)

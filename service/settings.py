@@ -93,6 +93,12 @@ class Settings(BaseSettings):
         "(`https://cad.example.com,http://localhost:3000`), or `*` for any origin without "
         "credentials. Empty (the default): no CORS headers at all.",
     )
+    allowed_hosts: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Host names (comma-separated) answered besides localhost, 127.0.0.1 "
+        "and [::1] while the service is on loopback without API keys, where every other "
+        "`Host` gets 421 (against DNS rebinding).",
+    )
     auth: bool | None = Field(
         default=None,
         description="Require API keys. Default: on unless the service listens on loopback.",
@@ -126,6 +132,13 @@ class Settings(BaseSettings):
         """The warning thresholds, from the ``EQUIPOISE_WARN_*`` settings."""
         return WarningLimits(**{f: getattr(self, f"warn_{f}")
                                 for f in WarningLimits.__dataclass_fields__})
+
+    @field_validator("allowed_hosts", mode="before")
+    @classmethod
+    def _split_hosts(cls, value: object) -> object:
+        if isinstance(value, str):
+            return [h.strip() for h in value.split(",") if h.strip()]
+        return value
 
     @field_validator("cors_origins", mode="before")
     @classmethod
@@ -162,6 +175,12 @@ class Settings(BaseSettings):
     def auth_required(self) -> bool:
         """Whether requests must carry an API key."""
         return (not is_loopback(self.host)) if self.auth is None else self.auth
+
+    @property
+    def checks_host(self) -> bool:
+        """Whether only loopback (and allowed) ``Host`` names are answered: on loopback
+        with keys off, where DNS rebinding is the one way in from a browser."""
+        return is_loopback(self.host) and not self.auth_required
 
     @property
     def is_sqlite(self) -> bool:

@@ -16,3 +16,7 @@ settings.load_profile("equipoise")
 import os  # noqa: E402
 
 os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers")
+
+# FastAPI's TestClient sends `Host: testserver`; a loopback service without keys answers
+# only loopback names (and EQUIPOISE_ALLOWED_HOSTS), so the suite allows that one.
+os.environ.setdefault("EQUIPOISE_ALLOWED_HOSTS", "testserver")

@@ -1,0 +1,56 @@
+"""A pure ASGI middleware that answers only requests naming a loopback host (DNS rebinding).
+
+A service on loopback without API keys trusts whoever can reach 127.0.0.1. A web page
+on another site can reach it too, through DNS rebinding: its name first resolves to
+the attacker's server, then to 127.0.0.1, and the browser sends the page's requests
+(``Host: evil.example``) to this service as same-origin ones. Refusing every request
+whose ``Host`` is not a loopback name (``localhost``, ``127.0.0.1``, ``[::1]``, with
+any port) or one the operator allowed (``EQUIPOISE_ALLOWED_HOSTS``) closes that door;
+``service.main`` installs it exactly when the service is on loopback with keys off.
+"""
+
+from __future__ import annotations
+
+import json
+
+from starlette.types import ASGIApp, Receive, Scope, Send
+
+LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "[::1]"})
+
+
+def host_name(host: str) -> str:
+    """The name of a ``Host`` header, without its port, lower case (``[::1]:8000`` -> ``[::1]``)."""
+    host = host.strip().lower()
+    if host.startswith("["):  # an IPv6 literal: the port follows the bracket
+        end = host.find("]")
+        return host[: end + 1] if end != -1 else host
+    return host.partition(":")[0]
+
+
+class AllowedHosts:
+    """Answer 421 (problem+json) to an HTTP request whose ``Host`` is not in ``allowed``."""
+
+    def __init__(self, app: ASGIApp, allowed: frozenset[str]) -> None:
+        self.app = app
+        self.allowed = frozenset(host_name(h) for h in allowed)
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        raw = dict(scope.get("headers") or []).get(b"host", b"")
+        name = host_name(raw.decode("latin-1"))
+        if name in self.allowed:
+            await self.app(scope, receive, send)
+            return
+        body = json.dumps({
+            "type": "about:blank", "title": "Misdirected Request", "status": 421,
+            "detail": f"this service answers only requests for a loopback host, not "
+            f"{name or '(no Host)'!r}: it runs on loopback without API keys. Add the name "
+            "to EQUIPOISE_ALLOWED_HOSTS if it is yours.",
+            "instance": scope.get("path"),
+        }).encode()
+        await send({"type": "http.response.start", "status": 421,
+                    "headers": [(b"content-type", b"application/problem+json"),
+                                (b"content-length", str(len(body)).encode())]})
+        await send({"type": "http.response.body", "body": body})
