@@ -34,6 +34,41 @@ def _die(message: str, code: int = 2) -> None:
     raise SystemExit(code)
 
 
+def _where(url: str) -> str:
+    """The database a URL names, for a message: a SQLite file's full path, or the URL
+    without its password."""
+    from sqlalchemy.engine import make_url
+
+    parsed = make_url(url)
+    if parsed.get_backend_name() == "sqlite":
+        name = (parsed.database or "").removeprefix("file:")
+        return str(Path(name).resolve()) if name and name != ":memory:" else url
+    return parsed.render_as_string(hide_password=True)
+
+
+@contextmanager
+def _database(url: str) -> Iterator[None]:
+    """A database that cannot be opened, migrated or written is one line naming it, not
+    a traceback of a hundred."""
+    from sqlalchemy.exc import DBAPIError
+
+    try:
+        yield
+    except DBAPIError as exc:
+        reason = str(exc.orig).strip().splitlines()[0] if exc.orig else str(exc)
+        _die(f"cannot use the database {_where(url)}: {reason}")
+
+
+def _check_writable(engine: Any) -> None:
+    """Write to the database and roll back, so a read-only one fails at start, not at the
+    first design (migrating a database already at head writes nothing)."""
+    from sqlalchemy import text
+
+    with engine.connect() as c:
+        c.execute(text("UPDATE alembic_version SET version_num = version_num"))
+        c.rollback()
+
+
 # -- serve ------------------------------------------------------------------------------
 def cmd_serve(args: argparse.Namespace) -> None:
     import uvicorn
@@ -44,12 +79,15 @@ def cmd_serve(args: argparse.Namespace) -> None:
 
     settings = _settings(host=args.host, port=args.port, workers=args.workers)
     app = create_app(settings)  # the process's one engine and sessionmaker are the app's
-    upgrade(app.state.engine)
-    if settings.auth_required:
-        with app.state.sessionmaker() as s:
-            keyed = auth.has_active_key(s)
-        if not keyed:
-            _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
+    with _database(settings.database_url):
+        upgrade(app.state.engine)
+        _check_writable(app.state.engine)
+        keyed = True
+        if settings.auth_required:
+            with app.state.sessionmaker() as s:
+                keyed = auth.has_active_key(s)
+    if not keyed:
+        _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
                  "reach it could read and delete every design. Create one with "
                  "`equipoise keys create NAME`, or listen on 127.0.0.1.")
     print(f"equipoise: serving on http://{settings.host}:{settings.port} "
@@ -223,9 +261,15 @@ def cmd_solve(args: argparse.Namespace) -> None:
 
 # -- worker, keys, migrate --------------------------------------------------------------
 def cmd_worker(args: argparse.Namespace) -> None:
+    from service.db.session import make_engine
     from service.jobs.dramatiq import run_workers
 
-    run_workers(_settings(workers=args.processes), processes=args.processes)
+    settings = _settings(workers=args.processes)
+    engine = make_engine(settings.database_url)
+    with _database(settings.database_url):  # before any node starts (and restarts) on it
+        _check_writable(engine)
+    engine.dispose()
+    run_workers(settings, processes=args.processes)
 
 
 def cmd_keys(args: argparse.Namespace) -> None:
@@ -233,9 +277,11 @@ def cmd_keys(args: argparse.Namespace) -> None:
     from service.db.migrate import upgrade
     from service.db.session import make_engine, make_sessionmaker
 
-    engine = make_engine(_settings().database_url)
-    upgrade(engine)
-    with make_sessionmaker(engine)() as s:
+    url = _settings().database_url
+    engine = make_engine(url)
+    with _database(url):
+        upgrade(engine)
+    with _database(url), make_sessionmaker(engine)() as s:
         if args.keys_command == "create":
             row, plain = auth.create_key(s, args.name)
             print(plain)
@@ -256,8 +302,10 @@ def cmd_migrate(args: argparse.Namespace) -> None:
     from service.db.migrate import upgrade
     from service.db.session import make_engine
 
-    engine = make_engine(_settings().database_url)
-    upgrade(engine)
+    url = _settings().database_url
+    engine = make_engine(url)
+    with _database(url):
+        upgrade(engine)
     engine.dispose()
     print("equipoise: database at head", file=sys.stderr)
 
