@@ -199,3 +199,19 @@ def test_every_union_discriminator_of_the_api_is_one_422_paths_drop(client: Test
 
     found = tags(client.get("/openapi.json").json())
     assert found and found <= set(DISCRIMINATORS), found
+
+
+def test_an_idempotency_key_lasts_as_long_as_its_design(client: TestClient) -> None:
+    # Chosen and documented (README, the header's OpenAPI description): the key is kept
+    # with the design, so deleting the design forgets the key.
+    body, key = {"name": "k", "problem": {"type": "test_sleep"}}, {"Idempotency-Key": "k-1"}
+    first = client.post("/v1/designs?wait=10", json=body, headers=key)
+    again = client.post("/v1/designs?wait=10", json=body, headers=key)
+    assert again.json()["id"] == first.json()["id"] and again.headers["Idempotent-Replayed"]
+    assert client.delete(f"/v1/designs/{first.json()['id']}").status_code == 204
+    fresh = client.post("/v1/designs?wait=10", json=body, headers=key)
+    assert fresh.status_code == 201 and "Idempotent-Replayed" not in fresh.headers
+    assert fresh.json()["id"] != first.json()["id"]
+    described = client.get("/openapi.json").json()["paths"]["/v1/designs"]["post"]
+    header = next(p for p in described["parameters"] if p["name"] == "idempotency-key")
+    assert "once that design is deleted" in header["description"]

@@ -90,7 +90,10 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
             "`GET /v1/solvers`): a longer wait is cut to that, not refused.",
             json_schema_extra={"x-maximum-honoured": max_wait_s})] = None,
         idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200, description=
-                                   "Retries with the same key return the same design.")] = None,
+                                   "Retries with the same key return the same design. A key "
+                                   "lasts as long as its design: once that design is deleted "
+                                   "(DELETE of a finished one), the same key makes a new "
+                                   "design.")] = None,
     ) -> Response:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
         request_body = await strict_body(request, design_create)

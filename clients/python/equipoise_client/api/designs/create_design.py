@@ -336,7 +336,9 @@ def sync_detailed(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
@@ -377,7 +379,9 @@ def sync(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
@@ -413,7 +417,9 @@ async def asyncio_detailed(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
@@ -454,7 +460,9 @@ async def asyncio(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
