@@ -13,7 +13,7 @@ import uuid
 from typing import Any
 
 from pydantic import BaseModel
-from sqlalchemy import select
+from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
@@ -22,7 +22,7 @@ from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work
-from service.errors import ApiError
+from service.errors import ApiError, QuotaExceeded
 from solvers.fit.catalogue import NAMED as ARM_NAMED
 from solvers.pulley.catalogue import NAMED as PULLEY_NAMED
 
@@ -61,9 +61,13 @@ class ReservedName(ApiError):
     field = "path.name"
 
 
-def put(session: Session, *, owner: str, name: str, body: CatalogueCreate
-        ) -> tuple[SpringCatalogue, bool]:
-    """Store or replace the key's catalogue ``name``; returns it and whether it is new."""
+def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
+        max_catalogues: int = 0) -> tuple[SpringCatalogue, bool]:
+    """Store or replace the key's catalogue ``name``; returns it and whether it is new.
+
+    A new one past ``max_catalogues`` of the key's (0: no quota) is :class:`QuotaExceeded`;
+    replacing one never is.
+    """
     if name in NAMED:
         raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
     rows = [s.model_dump(mode="json") for s in body.springs or []]
@@ -71,6 +75,8 @@ def put(session: Session, *, owner: str, name: str, body: CatalogueCreate
         row = _find(session, owner, name)
         created = row is None
         now = utcnow()
+        if row is None and max_catalogues and _count(session, owner) >= max_catalogues:
+            raise QuotaExceeded("catalogues", max_catalogues, "EQUIPOISE_MAX_CATALOGUES_PER_KEY")
         if row is None:
             row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=rows,
                                   created_at=now, updated_at=now)
@@ -127,6 +133,11 @@ def public(row: SpringCatalogue) -> CataloguePublic:
     fields: dict[str, Any] = summary(row).model_dump()
     return CataloguePublic(**fields, springs=[CatalogueSpring.model_validate(s)
                                               for s in row.springs])
+
+
+def _count(session: Session, owner: str) -> int:
+    return int(session.scalar(select(func.count()).select_from(SpringCatalogue)
+                              .where(SpringCatalogue.owner == owner)) or 0)
 
 
 def _find(session: Session, owner: str, name: str) -> SpringCatalogue | None:

@@ -36,7 +36,7 @@ from service import catalogues, files
 from service.db import repo
 from service.db.models import Design
 from service.db.session import session_scope, unit_of_work
-from service.errors import ApiError
+from service.errors import ApiError, QuotaExceeded
 from service.jobs.queue import JobQueue
 from service.settings import Settings
 from solvers.registry import get_solver
@@ -144,10 +144,12 @@ def request_hash(body: dict[str, Any]) -> str:
 
 
 def create(session: Session, *, owner: str, name: str, problem: BaseModel,
-           idempotency_key: str | None) -> Created:
+           idempotency_key: str | None, max_designs: int = 0) -> Created:
     """Add a queued design to the session, or find the one an Idempotency-Key made.
 
-    The caller commits (:func:`store`), then enqueues the design.
+    :class:`QuotaExceeded` when ``owner`` already holds ``max_designs`` designs (0: no
+    quota; a replay is never refused). The caller commits (:func:`store`), then enqueues
+    the design.
     """
     problem_type: str = problem.type  # type: ignore[attr-defined]
     # The hash is of the problem as sent, so a replay still matches after a catalogue it
@@ -158,6 +160,8 @@ def create(session: Session, *, owner: str, name: str, problem: BaseModel,
         earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
         if earlier is not None:
             return _replay(earlier, digest)
+    if max_designs and repo.count_designs(session, owner) >= max_designs:
+        raise QuotaExceeded("designs", max_designs, "EQUIPOISE_MAX_DESIGNS_PER_KEY")
     design = repo.create_design(
         session, owner=owner, name=name, problem_type=problem_type, problem=problem_json,
         solver_version=get_solver(problem_type).version, idempotency_key=idempotency_key,
@@ -176,12 +180,12 @@ def _replay(earlier: Design, digest: str) -> Created:
 
 
 def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: BaseModel,
-          idempotency_key: str | None) -> Created:
+          idempotency_key: str | None, max_designs: int = 0) -> Created:
     """:func:`create` as one unit of work, committed before this returns."""
     try:
         with session_scope(factory) as session:
             return create(session, owner=owner, name=name, problem=problem,
-                          idempotency_key=idempotency_key)
+                          idempotency_key=idempotency_key, max_designs=max_designs)
     except IntegrityError:
         if idempotency_key is None:
             raise
@@ -196,18 +200,21 @@ def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: Bas
 
 async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
                  problem: BaseModel, idempotency_key: str | None, wait: float,
-                 max_waiting: int = 16) -> tuple[DesignPublic, str, bool]:
+                 settings: Settings) -> tuple[DesignPublic, str, bool]:
     """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
 
-    At most ``max_waiting`` requests of this process wait at once; past that a request
-    is answered at once (202), as without ``wait``: waiting is a convenience, not work.
+    ``settings`` give the key's quota of designs (``max_designs_per_key``) and how many
+    requests may wait: at most ``max_waiting`` requests of this process wait at once;
+    past that a request is answered at once (202), as without ``wait``: waiting is a
+    convenience, not work.
 
     Returns the design as it stands (and as JSON text, result included) and whether it
     was created (False: an Idempotency-Key replay). Database work runs in threads, off
     the event loop.
     """
     created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
-                                      idempotency_key=idempotency_key)
+                                      idempotency_key=idempotency_key,
+                                      max_designs=settings.max_designs_per_key)
     design_id = created.design.id
     if created.created:
         queue.enqueue(design_id)
@@ -220,7 +227,7 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
         return await run_in_threadpool(finished)
 
     global _holding
-    if wait > 0 and _holding < max_waiting:
+    if wait > 0 and _holding < settings.max_waiting:
         _holding += 1  # one event loop: the count needs no lock
         try:
             await queue.wait(design_id, wait, finished_async)

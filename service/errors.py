@@ -45,3 +45,16 @@ class ApiError(Exception):
             return None
         return [{"field": self.field, "pointer": self.pointer, "message": str(self),
                  "kind": self.kind}]
+
+
+class QuotaExceeded(ApiError):
+    """A key holds as many designs or catalogues as its quota allows (a setting)."""
+
+    status = 403
+    title = "Quota exceeded"
+    kind = "quota"
+
+    def __init__(self, what: str, quota: int, setting: str) -> None:
+        super().__init__(f"this key already holds {quota} {what}, its quota ({setting}); "
+                         f"delete some to store more")
+        self.field = setting  # type: ignore[misc]  # the quota is what the error names

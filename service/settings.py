@@ -85,6 +85,10 @@ class Settings(BaseSettings):
     max_waiting: int = Field(default=16, ge=0, le=10_000,
                              description="`?wait` requests held at once; more are answered "
                              "202 at once, as without `?wait`.")
+    max_designs_per_key: int = Field(default=0, ge=0, description="Designs one key may hold "
+                                     "(any status); a POST past it is a 403. 0: no quota.")
+    max_catalogues_per_key: int = Field(default=0, ge=0, description="Catalogues one key may "
+                                        "hold; a new one past it is a 403. 0: no quota.")
     host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
     port: int = Field(default=8000, ge=1, le=65535)
     cors_origins: Annotated[list[str], NoDecode] = Field(

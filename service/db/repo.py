@@ -21,7 +21,7 @@ from collections.abc import Mapping
 from datetime import datetime, timedelta
 from typing import Any, NamedTuple
 
-from sqlalchemy import Result, Select, and_, delete, or_, select, update
+from sqlalchemy import Result, Select, and_, delete, func, or_, select, update
 from sqlalchemy.orm import Session, defer
 
 from schemas.designs import ACTIVE, FINISHED, DesignStatus
@@ -71,6 +71,12 @@ def create_design(
     session.add(design)
     session.flush()
     return design
+
+
+def count_designs(session: Session, owner: str) -> int:
+    """How many designs ``owner`` holds, in any status."""
+    return int(session.scalar(select(func.count()).select_from(Design)
+                              .where(Design.owner == owner)) or 0)
 
 
 def find_by_idempotency_key(session: Session, *, owner: str, key: str) -> Design | None:

@@ -215,3 +215,34 @@ def test_an_idempotency_key_lasts_as_long_as_its_design(client: TestClient) -> N
     described = client.get("/openapi.json").json()["paths"]["/v1/designs"]["post"]
     header = next(p for p in described["parameters"] if p["name"] == "idempotency-key")
     assert "once that design is deleted" in header["description"]
+
+
+def test_per_key_quotas_of_designs_and_catalogues(tmp_path: Path) -> None:
+    settings = Settings(database_url=f"sqlite:///{tmp_path / 'q.db'}", queue="inline",
+                        max_designs_per_key=2, max_catalogues_per_key=1)
+    body = {"name": "q", "problem": {"type": "test_sleep"}}
+    with TestClient(create_app(settings)) as c:
+        first = c.post("/v1/designs?wait=10", json=body, headers={"Idempotency-Key": "q1"})
+        assert c.post("/v1/designs", json=body).status_code == 202
+        over = c.post("/v1/designs", json=body)
+        assert over.status_code == 403, over.text
+        assert over.headers["content-type"] == "application/problem+json"
+        assert over.json()["errors"][0]["field"] == "EQUIPOISE_MAX_DESIGNS_PER_KEY"
+        assert "EQUIPOISE_MAX_DESIGNS_PER_KEY" in over.json()["detail"]
+        # A replay is no new design; deleting one makes room.
+        replay = c.post("/v1/designs", json=body, headers={"Idempotency-Key": "q1"})
+        assert replay.status_code == 202 and replay.json()["id"] == first.json()["id"]
+        assert c.delete(f"/v1/designs/{first.json()['id']}").status_code == 204
+        assert c.post("/v1/designs", json=body).status_code == 202
+        assert c.get("/v1/designs").json()["count"] == 2
+
+        assert c.put("/v1/catalogues/one", json={"springs": [SPRING]}).status_code == 201
+        assert c.put("/v1/catalogues/one", json={"springs": [SPRING]}).status_code == 200
+        over = c.put("/v1/catalogues/two", json={"springs": [SPRING]})
+        assert over.status_code == 403, over.text
+        assert "EQUIPOISE_MAX_CATALOGUES_PER_KEY" in over.json()["detail"]
+        assert c.get("/v1/catalogues").json()["count"] == 1
+
+
+def test_quotas_are_off_by_default() -> None:
+    assert Settings().max_designs_per_key == 0 and Settings().max_catalogues_per_key == 0

@@ -8,8 +8,8 @@ from fastapi import APIRouter, Depends, Path, Request, Response
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CataloguesPage
 from service import catalogues
-from service.api.deps import CurrentKey, SessionDep
-from service.api.routes.designs import ERRORS, json_body, strict_body
+from service.api.deps import CurrentKey, SessionDep, SettingsDep
+from service.api.routes.designs import ERRORS, json_body, problems, strict_body
 
 router = APIRouter(prefix="/v1/catalogues", tags=["catalogues"])
 Name = Annotated[str, Path(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
@@ -24,12 +24,15 @@ async def strict_catalogue(request: Request) -> CatalogueCreate:
 
 @router.put("/{name}", response_model=CataloguePublic, status_code=200,
             dependencies=[Depends(json_body)],
-            responses={201: {"model": CataloguePublic, "description": "Created."}, **ERRORS})
+            responses={201: {"model": CataloguePublic, "description": "Created."}, **ERRORS,
+                       **problems(403)})
 def put_catalogue(name: Name, body: CatalogueCreate, session: SessionDep, key: CurrentKey,
-                  strict: Annotated[CatalogueCreate, Depends(strict_catalogue)]) -> Response:
+                  strict: Annotated[CatalogueCreate, Depends(strict_catalogue)],
+                  settings: SettingsDep) -> Response:
     """Store (201) or replace (200) a catalogue of this key; rows are checked like a request's."""
     # `body` documents the request (FastAPI's lax validation); `strict` is what is stored.
-    row, created = catalogues.put(session, owner=key, name=name, body=strict)
+    row, created = catalogues.put(session, owner=key, name=name, body=strict,
+                                  max_catalogues=settings.max_catalogues_per_key)
     return Response(catalogues.public(row).model_dump_json(), status_code=201 if created else 200,
                     media_type="application/json",
                     headers={"Location": f"{catalogues.API}/{name}"})

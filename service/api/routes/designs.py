@@ -18,6 +18,7 @@ from service.errors import ApiError
 ERROR_DESCRIPTIONS = {
     400: "Malformed request (the body is not JSON).",
     401: "Missing or unknown API key.",
+    403: "The key's quota of designs or catalogues is full (`EQUIPOISE_MAX_*_PER_KEY`).",
     404: "No such resource, or it belongs to another key.",
     409: "The design's stored row cannot be read (DELETE still removes it).",
     413: "Request body larger than `max_body_bytes`.",
@@ -77,7 +78,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
                  responses={201: {"model": design_public,
                                   "description": "Finished within `wait`."},
                             202: {"description": "Accepted: queued (or running)."},
-                            **ERRORS})
+                            **ERRORS, **problems(403)})
     async def create_design(
         body: design_create,  # type: ignore[valid-type]  # documents it; see strict_body
         request: Request,
@@ -101,7 +102,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         design, text, created = await designs.submit(
             request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
             problem=request_body.problem, idempotency_key=idempotency_key,
-            wait=min(wait or 0.0, settings.max_wait_s), max_waiting=settings.max_waiting)
+            wait=min(wait or 0.0, settings.max_wait_s), settings=settings)
         done = design.status.finished
         headers = {"Location": design.links.self}
         if not done:
