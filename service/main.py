@@ -21,6 +21,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import build_design_create, build_design_public
 from service.api import errors
+from service.api.crashes import CrashesAsProblems
 from service.api.errors import PROBLEM_JSON
 from service.api.hosts import LOOPBACK_NAMES, AllowedHosts
 from service.api.limits import BodySizeLimit
@@ -178,6 +179,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     docs_routes.install(app)
     errors.install(app)
     install_openapi(app)
+    # Innermost: an unhandled exception becomes a 500 answered on a connection that stays
+    # open (Starlette's own 500 re-raises, and the server then drops the connection).
+    app.add_middleware(CrashesAsProblems)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     # level 5, not the default 9: about as small, and several times faster on 1 MB bodies
     app.add_middleware(GZipMiddleware, minimum_size=4096, compresslevel=5)

@@ -134,9 +134,19 @@ async def _api_error(request: Request, exc: ApiError) -> JSONResponse:
                             errors=exc.errors, headers=dict(exc.headers) or None)
 
 
+CRASH_DETAIL = "internal error; it has been logged"
+
+
+def crash_body(path: str | None) -> bytes:
+    """The 500's problem+json body (``service.api.crashes`` sends it without a Request)."""
+    return bytes(problem_response(500, CRASH_DETAIL, instance=path).body)
+
+
 async def _crash(request: Request, exc: Exception) -> JSONResponse:
+    # Reached only for an exception outside service.api.crashes (in a middleware): the
+    # server then closes the connection after this answer.
     log.exception("unhandled error on %s %s", request.method, request.url.path)
-    return problem_response(500, "internal error; it has been logged", instance=request.url.path)
+    return problem_response(500, CRASH_DETAIL, instance=request.url.path)
 
 
 HANDLERS: dict[type[Exception], Any] = {
