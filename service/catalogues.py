@@ -18,7 +18,7 @@ from sqlalchemy.orm import Session
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
 from schemas.fit import SpringFitProblem
-from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
+from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, PulleyDesignProblem
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work
@@ -52,6 +52,24 @@ class UnknownCatalogue(ApiError):
                          f"use a shipped one ({', '.join(sorted(NAMED))})")
 
 
+class CatalogueTooLarge(ApiError):
+    """A catalogue with more rows than ``EQUIPOISE_MAX_CATALOGUE_ROWS``.
+
+    Every design that uses a catalogue stores its rows, to stay reproducible when the
+    catalogue changes or goes: the bound on rows bounds what each such design stores.
+    """
+
+    status = 422
+    title = "Request too large for this service"
+    kind = "limit_exceeded"
+
+    def __init__(self, count: int, limit: int, field: str) -> None:
+        super().__init__(f"{count} catalogue rows exceed this service's limit of {limit} "
+                         "(EQUIPOISE_MAX_CATALOGUE_ROWS)")
+        self.field = field  # type: ignore[misc]  # where the rows were given
+        self.pointer = "/" + field.replace(".", "/")  # type: ignore[misc]
+
+
 class ReservedName(ApiError):
     """The name of a shipped catalogue cannot be stored over."""
 
@@ -62,14 +80,17 @@ class ReservedName(ApiError):
 
 
 def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
-        max_catalogues: int = 0) -> tuple[SpringCatalogue, bool]:
+        max_catalogues: int = 0, max_rows: int = MAX_CATALOGUE) -> tuple[SpringCatalogue, bool]:
     """Store or replace the key's catalogue ``name``; returns it and whether it is new.
 
     A new one past ``max_catalogues`` of the key's (0: no quota) is :class:`QuotaExceeded`;
-    replacing one never is.
+    replacing one never is. More than ``max_rows`` rows is :class:`CatalogueTooLarge`.
     """
     if name in NAMED:
         raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
+    if len(body.springs or []) > max_rows:
+        raise CatalogueTooLarge(len(body.springs or []), max_rows,
+                                "csv" if body.csv is not None else "springs")
     rows = [s.model_dump(mode="json") for s in body.springs or []]
     with unit_of_work(session):
         row = _find(session, owner, name)
@@ -103,12 +124,20 @@ def delete(session: Session, *, owner: str, name: str) -> None:
         session.delete(get(session, owner=owner, name=name))
 
 
-def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
+def resolve(session: Session, owner: str, problem: BaseModel,
+            max_rows: int = MAX_CATALOGUE) -> BaseModel:
     """The problem with a stored catalogue's rows filled in, or inline CSV as its parsed rows
-    (unchanged if nothing to do)."""
+    (unchanged if nothing to do).
+
+    :class:`CatalogueTooLarge` for a catalogue of more than ``max_rows`` rows (inline, or
+    stored before the limit was lowered): the stored problem holds every row.
+    """
     if not isinstance(problem, PulleyDesignProblem | SpringFitProblem) or problem.catalogue is None:
         return problem
     cat = problem.catalogue
+    if cat.springs is not None and len(cat.springs) > max_rows:
+        raise CatalogueTooLarge(len(cat.springs), max_rows, "problem.catalogue."
+                                + ("csv" if cat.csv is not None else "springs"))
     if cat.csv is not None:
         # Parsed rows replace the text: the stored problem must re-validate in the worker,
         # and a catalogue holds exactly one of csv and springs.
@@ -120,6 +149,8 @@ def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
     row = _find(session, owner, cat.name)
     if row is None:
         raise UnknownCatalogue(cat.name)
+    if len(row.springs) > max_rows:
+        raise CatalogueTooLarge(len(row.springs), max_rows, "problem.catalogue.name")
     springs = [CatalogueSpring.model_validate(s) for s in row.springs]
     return problem.model_copy(update={"catalogue": cat.model_copy(update={"springs": springs})})
 

@@ -144,7 +144,8 @@ def request_hash(body: dict[str, Any]) -> str:
 
 
 def create(session: Session, *, owner: str, name: str, problem: BaseModel,
-           idempotency_key: str | None, max_designs: int = 0) -> Created:
+           idempotency_key: str | None, max_designs: int = 0,
+           max_catalogue_rows: int = catalogues.MAX_CATALOGUE) -> Created:
     """Add a queued design to the session, or find the one an Idempotency-Key made.
 
     :class:`QuotaExceeded` when ``owner`` already holds ``max_designs`` designs (0: no
@@ -155,7 +156,8 @@ def create(session: Session, *, owner: str, name: str, problem: BaseModel,
     # The hash is of the problem as sent, so a replay still matches after a catalogue it
     # names has changed; the stored problem has the catalogue's rows as they are now.
     digest = request_hash({"name": name, "problem": problem.model_dump(mode="json")})
-    problem_json = catalogues.resolve(session, owner, problem).model_dump(mode="json")
+    problem_json = catalogues.resolve(session, owner, problem,
+                                      max_catalogue_rows).model_dump(mode="json")
     if idempotency_key is not None:
         earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
         if earlier is not None:
@@ -180,12 +182,16 @@ def _replay(earlier: Design, digest: str) -> Created:
 
 
 def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: BaseModel,
-          idempotency_key: str | None, max_designs: int = 0) -> Created:
-    """:func:`create` as one unit of work, committed before this returns."""
+          idempotency_key: str | None, settings: Settings | None = None) -> Created:
+    """:func:`create` as one unit of work, committed before this returns (with the quota
+    and the catalogue row limit of ``settings``, none without)."""
+    limits = {} if settings is None else {
+        "max_designs": settings.max_designs_per_key,
+        "max_catalogue_rows": settings.max_catalogue_rows}
     try:
         with session_scope(factory) as session:
             return create(session, owner=owner, name=name, problem=problem,
-                          idempotency_key=idempotency_key, max_designs=max_designs)
+                          idempotency_key=idempotency_key, **limits)
     except IntegrityError:
         if idempotency_key is None:
             raise
@@ -213,8 +219,7 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
     the event loop.
     """
     created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
-                                      idempotency_key=idempotency_key,
-                                      max_designs=settings.max_designs_per_key)
+                                      idempotency_key=idempotency_key, settings=settings)
     design_id = created.design.id
     if created.created:
         queue.enqueue(design_id)

@@ -72,6 +72,11 @@ class Settings(BaseSettings):
                              description="Most postures a verification or fit may sample.")
     max_enumeration: int = Field(default=10_000, ge=1,
                                  description="Most configurations listed in one result page.")
+    max_catalogue_rows: int = Field(
+        default=5000, ge=1, le=20_000,
+        description="Most rows of a catalogue (stored with PUT, or inline in a problem): "
+        "each design using one stores its rows (about 175 bytes each), to stay "
+        "reproducible, so this bounds what one design stores.")
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
     page_size_max: int = Field(default=100, ge=1, le=1000)

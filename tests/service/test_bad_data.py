@@ -246,3 +246,53 @@ def test_per_key_quotas_of_designs_and_catalogues(tmp_path: Path) -> None:
 
 def test_quotas_are_off_by_default() -> None:
     assert Settings().max_designs_per_key == 0 and Settings().max_catalogues_per_key == 0
+
+
+def pulley_design(catalogue: dict[str, Any]) -> dict[str, Any]:
+    return {"name": "x", "problem": {
+        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "within_deg": [0, 90], "points": 300, "catalogue": catalogue}}
+
+
+def test_catalogue_rows_are_bounded_so_a_design_naming_one_stores_a_bounded_problem(
+        tmp_path: Path) -> None:
+    # Item 3: a 208-byte pulley_design naming a 20,000-row catalogue stored a 3.5 MB
+    # problem (the rows are kept in it, so the design stays reproducible).
+    db = f"sqlite:///{tmp_path / 'rows.db'}"
+    rows = [{**SPRING, "part_number": f"P{i}"} for i in range(3)]
+    csv = CSV_HEADER + "".join(f"P{i},1.15,14.71,75.21,100,12,38\n" for i in range(3))
+    with TestClient(create_app(Settings(database_url=db, queue="inline",
+                                        max_catalogue_rows=3))) as c:
+        assert c.put("/v1/catalogues/three", json={"springs": rows}).status_code == 201
+        for body, field in (({"springs": [*rows, SPRING]}, "springs"),
+                            ({"csv": csv + "P9,1,1,1,1,1,1\n"}, "csv")):
+            r = c.put("/v1/catalogues/four", json=body)
+            assert r.status_code == 422 and fields(r) == [field], r.text
+            assert "EQUIPOISE_MAX_CATALOGUE_ROWS" in r.json()["detail"]
+    with TestClient(create_app(Settings(database_url=db, queue="inline",
+                                        max_catalogue_rows=2))) as c:
+        # Stored before the limit was lowered: refused when a design would copy it.
+        r = c.post("/v1/designs", json=pulley_design({"name": "three"}))
+        assert r.status_code == 422 and fields(r) == ["problem.catalogue.name"], r.text
+        r = c.post("/v1/designs", json=pulley_design({"springs": rows}))
+        assert r.status_code == 422 and fields(r) == ["problem.catalogue.springs"], r.text
+        r = c.post("/v1/designs", json=pulley_design({"csv": csv}))
+        assert r.status_code == 422 and fields(r) == ["problem.catalogue.csv"], r.text
+        assert c.get("/v1/designs").json()["count"] == 0
+
+
+def test_the_default_row_limit_keeps_a_stored_problem_under_a_megabyte(
+        tmp_path: Path) -> None:
+    settings = Settings(database_url=f"sqlite:///{tmp_path / 'big.db'}", queue="inline",
+                        max_body_bytes=2_000_000)
+    rows = [{**SPRING, "part_number": f"PART-{i:06d}"} for i in range(settings.max_catalogue_rows)]
+    with TestClient(create_app(settings)) as c:
+        assert c.put("/v1/catalogues/big", json={"springs": [*rows, SPRING]}).status_code == 422
+        assert c.put("/v1/catalogues/big", json={"springs": rows}).status_code == 201
+        design = c.post("/v1/designs", json=pulley_design({"name": "big"})).json()
+        c.delete(f"/v1/designs/{design['id']}")  # cancelled: the solve is not the point
+        engine = c.app.state.engine  # type: ignore[attr-defined]
+        with engine.connect() as conn:
+            stored = conn.execute(text("SELECT problem FROM design WHERE id = :id"),
+                                  {"id": design["id"]}).scalar_one()
+        assert len(stored if isinstance(stored, str) else json.dumps(stored)) < 1_000_000

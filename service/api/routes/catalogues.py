@@ -32,7 +32,8 @@ def put_catalogue(name: Name, body: CatalogueCreate, session: SessionDep, key: C
     """Store (201) or replace (200) a catalogue of this key; rows are checked like a request's."""
     # `body` documents the request (FastAPI's lax validation); `strict` is what is stored.
     row, created = catalogues.put(session, owner=key, name=name, body=strict,
-                                  max_catalogues=settings.max_catalogues_per_key)
+                                  max_catalogues=settings.max_catalogues_per_key,
+                                  max_rows=settings.max_catalogue_rows)
     return Response(catalogues.public(row).model_dump_json(), status_code=201 if created else 200,
                     media_type="application/json",
                     headers={"Location": f"{catalogues.API}/{name}"})
