@@ -13,16 +13,16 @@ import uuid
 from typing import Any
 
 from pydantic import BaseModel
-from sqlalchemy import select
+from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
 from schemas.fit import SpringFitProblem
-from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
+from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, PulleyDesignProblem
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work
-from service.errors import ApiError
+from service.errors import ApiError, QuotaExceeded
 from solvers.fit.catalogue import NAMED as ARM_NAMED
 from solvers.pulley.catalogue import NAMED as PULLEY_NAMED
 
@@ -52,6 +52,24 @@ class UnknownCatalogue(ApiError):
                          f"use a shipped one ({', '.join(sorted(NAMED))})")
 
 
+class CatalogueTooLarge(ApiError):
+    """A catalogue with more rows than ``EQUIPOISE_MAX_CATALOGUE_ROWS``.
+
+    Every design that uses a catalogue stores its rows, to stay reproducible when the
+    catalogue changes or goes: the bound on rows bounds what each such design stores.
+    """
+
+    status = 422
+    title = "Request too large for this service"
+    kind = "limit_exceeded"
+
+    def __init__(self, count: int, limit: int, field: str) -> None:
+        super().__init__(f"{count} catalogue rows exceed this service's limit of {limit} "
+                         "(EQUIPOISE_MAX_CATALOGUE_ROWS)")
+        self.field = field  # type: ignore[misc]  # where the rows were given
+        self.pointer = "/" + field.replace(".", "/")  # type: ignore[misc]
+
+
 class ReservedName(ApiError):
     """The name of a shipped catalogue cannot be stored over."""
 
@@ -61,16 +79,25 @@ class ReservedName(ApiError):
     field = "path.name"
 
 
-def put(session: Session, *, owner: str, name: str, body: CatalogueCreate
-        ) -> tuple[SpringCatalogue, bool]:
-    """Store or replace the key's catalogue ``name``; returns it and whether it is new."""
+def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
+        max_catalogues: int = 0, max_rows: int = MAX_CATALOGUE) -> tuple[SpringCatalogue, bool]:
+    """Store or replace the key's catalogue ``name``; returns it and whether it is new.
+
+    A new one past ``max_catalogues`` of the key's (0: no quota) is :class:`QuotaExceeded`;
+    replacing one never is. More than ``max_rows`` rows is :class:`CatalogueTooLarge`.
+    """
     if name in NAMED:
         raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
+    if len(body.springs or []) > max_rows:
+        raise CatalogueTooLarge(len(body.springs or []), max_rows,
+                                "csv" if body.csv is not None else "springs")
     rows = [s.model_dump(mode="json") for s in body.springs or []]
     with unit_of_work(session):
         row = _find(session, owner, name)
         created = row is None
         now = utcnow()
+        if row is None and max_catalogues and _count(session, owner) >= max_catalogues:
+            raise QuotaExceeded("catalogues", max_catalogues, "EQUIPOISE_MAX_CATALOGUES_PER_KEY")
         if row is None:
             row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=rows,
                                   created_at=now, updated_at=now)
@@ -97,12 +124,20 @@ def delete(session: Session, *, owner: str, name: str) -> None:
         session.delete(get(session, owner=owner, name=name))
 
 
-def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
+def resolve(session: Session, owner: str, problem: BaseModel,
+            max_rows: int = MAX_CATALOGUE) -> BaseModel:
     """The problem with a stored catalogue's rows filled in, or inline CSV as its parsed rows
-    (unchanged if nothing to do)."""
+    (unchanged if nothing to do).
+
+    :class:`CatalogueTooLarge` for a catalogue of more than ``max_rows`` rows (inline, or
+    stored before the limit was lowered): the stored problem holds every row.
+    """
     if not isinstance(problem, PulleyDesignProblem | SpringFitProblem) or problem.catalogue is None:
         return problem
     cat = problem.catalogue
+    if cat.springs is not None and len(cat.springs) > max_rows:
+        raise CatalogueTooLarge(len(cat.springs), max_rows, "problem.catalogue."
+                                + ("csv" if cat.csv is not None else "springs"))
     if cat.csv is not None:
         # Parsed rows replace the text: the stored problem must re-validate in the worker,
         # and a catalogue holds exactly one of csv and springs.
@@ -114,6 +149,8 @@ def resolve(session: Session, owner: str, problem: BaseModel) -> BaseModel:
     row = _find(session, owner, cat.name)
     if row is None:
         raise UnknownCatalogue(cat.name)
+    if len(row.springs) > max_rows:
+        raise CatalogueTooLarge(len(row.springs), max_rows, "problem.catalogue.name")
     springs = [CatalogueSpring.model_validate(s) for s in row.springs]
     return problem.model_copy(update={"catalogue": cat.model_copy(update={"springs": springs})})
 
@@ -127,6 +164,11 @@ def public(row: SpringCatalogue) -> CataloguePublic:
     fields: dict[str, Any] = summary(row).model_dump()
     return CataloguePublic(**fields, springs=[CatalogueSpring.model_validate(s)
                                               for s in row.springs])
+
+
+def _count(session: Session, owner: str) -> int:
+    return int(session.scalar(select(func.count()).select_from(SpringCatalogue)
+                              .where(SpringCatalogue.owner == owner)) or 0)
 
 
 def _find(session: Session, owner: str, name: str) -> SpringCatalogue | None:

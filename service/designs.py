@@ -11,8 +11,11 @@ import base64
 import binascii
 import hashlib
 import json
+import logging
+from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime
+from functools import partial
 from typing import Any
 
 from pydantic import BaseModel
@@ -20,22 +23,42 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
-from schemas.designs import ACTIVE, DesignPublic, DesignStatus
-from service import catalogues, files
+from schemas.designs import ACTIVE, DesignPublic, DesignStatus, DesignSummary
+from service import catalogues, files, representation
 from service.db import repo
 from service.db.models import Design
 from service.db.session import session_scope, unit_of_work
-from service.errors import ApiError
+from service.errors import ApiError, QuotaExceeded
 from service.jobs.queue import JobQueue
-from service.representation import has_result, public, public_json, stored_result
+from service.representation import API, has_result, public, stored_result
 from service.settings import Settings
 from solvers.registry import get_solver
+
+log = logging.getLogger("equipoise.designs")
+
+UNREADABLE = (ValueError, TypeError, LookupError, AttributeError)
+"""What reading or shaping a corrupt stored row raises: JSON that does not parse and a
+date SQLite cannot read (ValueError), a problem or result that no longer validates
+(pydantic's ValidationError is a ValueError), a column of the wrong shape (TypeError,
+AttributeError), an unknown status (LookupError)."""
 
 
 class DesignNotFound(ApiError):
     """No such design, or it belongs to another key (the same answer, on purpose)."""
 
     status = 404
+
+
+class CorruptDesign(ApiError):
+    """A design whose stored row this service cannot read; it can still be deleted."""
+
+    status = 409
+    title = "Stored design unreadable"
+
+    def __init__(self, design_id: str, exc: BaseException) -> None:
+        super().__init__(f"design {design_id} is stored in a form this service cannot read "
+                         f"({type(exc).__name__}: {str(exc)[:200]}); DELETE "
+                         f"{API}/{design_id} removes it")
 
 
 class IdempotencyConflict(ApiError):
@@ -54,6 +77,15 @@ class CursorError(ApiError):
     title = "Invalid request"
     kind = "cursor"
     field = "cursor"
+
+
+class TypeFilterError(ApiError):
+    """A ``type`` filter no problem type can have (PostgreSQL refuses U+0000 in a query)."""
+
+    status = 422
+    title = "Invalid request"
+    kind = "nul_character"
+    field = "query.type"
 
 
 class LimitExceeded(ApiError):
@@ -104,20 +136,26 @@ def request_hash(body: dict[str, Any]) -> str:
 
 
 def create(session: Session, *, owner: str, name: str, problem: BaseModel,
-           idempotency_key: str | None) -> Created:
+           idempotency_key: str | None, max_designs: int = 0,
+           max_catalogue_rows: int = catalogues.MAX_CATALOGUE) -> Created:
     """Add a queued design to the session, or find the one an Idempotency-Key made.
 
-    The caller commits (:func:`store`), then enqueues the design.
+    :class:`QuotaExceeded` when ``owner`` already holds ``max_designs`` designs (0: no
+    quota; a replay is never refused). The caller commits (:func:`store`), then enqueues
+    the design.
     """
     problem_type: str = problem.type  # type: ignore[attr-defined]
     # The hash is of the problem as sent, so a replay still matches after a catalogue it
     # names has changed; the stored problem has the catalogue's rows as they are now.
     digest = request_hash({"name": name, "problem": problem.model_dump(mode="json")})
-    problem_json = catalogues.resolve(session, owner, problem).model_dump(mode="json")
+    problem_json = catalogues.resolve(session, owner, problem,
+                                      max_catalogue_rows).model_dump(mode="json")
     if idempotency_key is not None:
         earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
         if earlier is not None:
             return _replay(earlier, digest)
+    if max_designs and repo.count_designs(session, owner) >= max_designs:
+        raise QuotaExceeded("designs", max_designs, "EQUIPOISE_MAX_DESIGNS_PER_KEY")
     design = repo.create_design(
         session, owner=owner, name=name, problem_type=problem_type, problem=problem_json,
         solver_version=get_solver(problem_type).version, idempotency_key=idempotency_key,
@@ -136,12 +174,16 @@ def _replay(earlier: Design, digest: str) -> Created:
 
 
 def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: BaseModel,
-          idempotency_key: str | None) -> Created:
-    """:func:`create` as one unit of work, committed before this returns."""
+          idempotency_key: str | None, settings: Settings | None = None) -> Created:
+    """:func:`create` as one unit of work, committed before this returns (with the quota
+    and the catalogue row limit of ``settings``, none without)."""
+    limits = {} if settings is None else {
+        "max_designs": settings.max_designs_per_key,
+        "max_catalogue_rows": settings.max_catalogue_rows}
     try:
         with session_scope(factory) as session:
             return create(session, owner=owner, name=name, problem=problem,
-                          idempotency_key=idempotency_key)
+                          idempotency_key=idempotency_key, **limits)
     except IntegrityError:
         if idempotency_key is None:
             raise
@@ -156,18 +198,20 @@ def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: Bas
 
 async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
                  problem: BaseModel, idempotency_key: str | None, wait: float,
-                 max_waiting: int = 16) -> tuple[DesignPublic, str, bool]:
+                 settings: Settings) -> tuple[DesignPublic, str, bool]:
     """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
 
-    At most ``max_waiting`` requests of this process wait at once; past that a request
-    is answered at once (202), as without ``wait``: waiting is a convenience, not work.
+    ``settings`` give the key's quota of designs (``max_designs_per_key``) and how many
+    requests may wait: at most ``max_waiting`` requests of this process wait at once;
+    past that a request is answered at once (202), as without ``wait``: waiting is a
+    convenience, not work.
 
     Returns the design as it stands (and as JSON text, result included) and whether it
     was created (False: an Idempotency-Key replay). Database work runs in threads, off
     the event loop.
     """
     created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
-                                      idempotency_key=idempotency_key)
+                                      idempotency_key=idempotency_key, settings=settings)
     design_id = created.design.id
     if created.created:
         queue.enqueue(design_id)
@@ -180,7 +224,7 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
         return await run_in_threadpool(finished)
 
     global _holding
-    if wait > 0 and _holding < max_waiting:
+    if wait > 0 and _holding < settings.max_waiting:
         _holding += 1  # one event loop: the count needs no lock
         try:
             await queue.wait(design_id, wait, finished_async)
@@ -197,7 +241,18 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:
-    design = repo.get_owned_design(session, design_id, owner)
+    """The owner's design; :class:`DesignNotFound`, or :class:`CorruptDesign` for a row that
+    cannot be read (a 409 saying so, not a 500)."""
+    if "\x00" in design_id:  # no id holds one, and PostgreSQL refuses it in a query
+        raise DesignNotFound(f"no design {design_id!r}")
+    try:
+        design = repo.get_owned_design(session, design_id, owner)
+    except UNREADABLE as exc:
+        session.expunge_all()  # nothing half-loaded stays in the session
+        if repo.owner_of(session, design_id) != owner:
+            raise DesignNotFound(f"no design {design_id!r}") from None
+        log.warning("design %s: its stored row cannot be read: %r", design_id, exc)
+        raise CorruptDesign(design_id, exc) from None
     if design is None:
         raise DesignNotFound(f"no design {design_id!r}")
     return design
@@ -221,7 +276,9 @@ def decode_cursor(cursor: str) -> tuple[datetime, str]:
         when = datetime.fromisoformat(created)
         if when.tzinfo is None:  # every cursor this service makes is in UTC, with its offset
             raise ValueError("naive datetime")
-        return when, str(design_id)
+        if not isinstance(design_id, str) or "\x00" in design_id:
+            raise ValueError("not a design id")
+        return when, design_id
     except (ValueError, TypeError, binascii.Error, json.JSONDecodeError) as exc:
         raise CursorError("cursor is not one this service returned") from exc
 
@@ -230,12 +287,61 @@ def listing(session: Session, *, owner: str, limit: int, cursor: str | None = No
             problem_type: str | None = None, status: DesignStatus | None = None,
             ) -> tuple[list[Design], str | None]:
     """A page of the owner's designs, newest first, and the cursor of the next page."""
+    if problem_type is not None and "\x00" in problem_type:
+        raise TypeFilterError("type must not contain the NUL character (U+0000)")
     after = decode_cursor(cursor) if cursor is not None else None
-    rows = repo.list_designs(session, owner=owner, limit=limit + 1, after=after,
-                             problem_type=problem_type, status=status)
-    more = len(rows) > limit
-    rows = rows[:limit]
+    page = partial(repo.list_designs, session, owner=owner, limit=limit + 1, after=after,
+                   problem_type=problem_type, status=status)
+    try:
+        rows = page()
+        more = len(rows) > limit
+        rows = rows[:limit]
+    except UNREADABLE:
+        session.expunge_all()
+        rows, more = _readable_page(partial(repo.list_design_ids, *page.args, **page.keywords),
+                                    session, limit)
     return rows, encode_cursor(rows[-1]) if more and rows else None
+
+
+def _readable_page(ids_from: Callable[..., list[str]], session: Session, limit: int
+                   ) -> tuple[list[Design], bool]:
+    """A page of ``limit`` readable rows (and whether more follow), loaded one by one.
+
+    A row that cannot be loaded fails the whole page's query, so the page is read again
+    row by row, leaving out (with a log line) those that fail, and reading on until it is
+    full: its cursor is then a readable row's, past the corrupt ones.
+    """
+    rows: list[Design] = []
+    offset = 0
+    while len(rows) <= limit:
+        ids = ids_from(offset=offset)
+        rows += [row for i in ids if (row := _readable_summary_row(session, i))]
+        if len(ids) < limit + 1:
+            break
+        offset += len(ids)
+    return rows[:limit], len(rows) > limit
+
+
+def _readable_summary_row(session: Session, design_id: str) -> Design | None:
+    try:
+        return repo.summary_row(session, design_id)
+    except UNREADABLE as exc:
+        session.expunge_all()
+        log.warning("design %s left out of a list: its stored row cannot be read: %r",
+                    design_id, exc)
+        return None
+
+
+def summaries(rows: list[Design]) -> list[DesignSummary]:
+    """The rows' summaries, leaving out (with a log line) any whose stored row is corrupt."""
+    out = []
+    for design in rows:
+        try:
+            out.append(representation.summary(design))
+        except UNREADABLE as exc:
+            log.warning("design %s left out of a list: its stored row cannot be read: %r",
+                        design.id, exc)
+    return out
 
 
 def remove(session: Session, design_id: str, owner: str) -> Design | None:
@@ -244,7 +350,12 @@ def remove(session: Session, design_id: str, owner: str) -> Design | None:
     Returns the cancelled design, or None when it was deleted.
     """
     with unit_of_work(session):
-        design = get(session, design_id, owner)
+        try:
+            design = get(session, design_id, owner)
+        except CorruptDesign:
+            # Unreadable, so neither cancellable nor worth keeping: deleted whatever its status.
+            repo.delete_design(session, design_id)
+            return None
         if design.status in ACTIVE and repo.cancel_design(session, design_id):
             session.refresh(design)
             return design
@@ -273,7 +384,24 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
     except KeyError:
         raise files.FileUnavailable(f"no solver is registered for type {design.type!r}, "
                                     "so its files cannot be drawn") from None
-    problem = solver.problem.model_validate(design.problem)
-    result = solver.result.model_validate(stored_result(design))
+    try:
+        problem = solver.problem.model_validate(design.problem)
+        result = solver.result.model_validate(stored_result(design))
+    except UNREADABLE as exc:
+        log.warning("design %s: its stored problem or result cannot be read: %r", design.id, exc)
+        raise files.FileUnavailable(
+            f"design {design.id}'s stored problem or result no longer validates against "
+            f"the {design.type} solver ({type(exc).__name__}), so its files cannot be "
+            "drawn") from None
     file = files.render(design.type, name, problem, result)
     return file, hashlib.sha256(file.content).hexdigest()[:32]
+
+
+def public_json(design: Design) -> str:
+    """:func:`service.representation.public_json`, or :class:`CorruptDesign` when the stored
+    row cannot be shaped (a problem or files column of the wrong shape, say)."""
+    try:
+        return representation.public_json(design)
+    except UNREADABLE as exc:
+        log.warning("design %s: its stored row cannot be read: %r", design.id, exc)
+        raise CorruptDesign(design.id, exc) from None

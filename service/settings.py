@@ -72,6 +72,11 @@ class Settings(BaseSettings):
                              description="Most postures a verification or fit may sample.")
     max_enumeration: int = Field(default=10_000, ge=1,
                                  description="Most configurations listed in one result page.")
+    max_catalogue_rows: int = Field(
+        default=5000, ge=1, le=20_000,
+        description="Most rows of a catalogue (stored with PUT, or inline in a problem): "
+        "each design using one stores its rows (about 175 bytes each), to stay "
+        "reproducible, so this bounds what one design stores.")
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
     page_size_max: int = Field(default=100, ge=1, le=1000)
@@ -85,6 +90,10 @@ class Settings(BaseSettings):
     max_waiting: int = Field(default=16, ge=0, le=10_000,
                              description="`?wait` requests held at once; more are answered "
                              "202 at once, as without `?wait`.")
+    max_designs_per_key: int = Field(default=0, ge=0, description="Designs one key may hold "
+                                     "(any status); a POST past it is a 403. 0: no quota.")
+    max_catalogues_per_key: int = Field(default=0, ge=0, description="Catalogues one key may "
+                                        "hold; a new one past it is a 403. 0: no quota.")
     host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
     port: int = Field(default=8000, ge=1, le=65535)
     cors_origins: Annotated[list[str], NoDecode] = Field(
@@ -92,6 +101,12 @@ class Settings(BaseSettings):
         description="Origins a browser may call the API from, comma-separated "
         "(`https://cad.example.com,http://localhost:3000`), or `*` for any origin without "
         "credentials. Empty (the default): no CORS headers at all.",
+    )
+    allowed_hosts: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Host names (comma-separated) answered besides localhost, 127.0.0.1 "
+        "and [::1] while the service is on loopback without API keys, where every other "
+        "`Host` gets 421 (against DNS rebinding).",
     )
     auth: bool | None = Field(
         default=None,
@@ -126,6 +141,13 @@ class Settings(BaseSettings):
         """The warning thresholds, from the ``EQUIPOISE_WARN_*`` settings."""
         return WarningLimits(**{f: getattr(self, f"warn_{f}")
                                 for f in WarningLimits.__dataclass_fields__})
+
+    @field_validator("allowed_hosts", mode="before")
+    @classmethod
+    def _split_hosts(cls, value: object) -> object:
+        if isinstance(value, str):
+            return [h.strip() for h in value.split(",") if h.strip()]
+        return value
 
     @field_validator("cors_origins", mode="before")
     @classmethod
@@ -162,6 +184,12 @@ class Settings(BaseSettings):
     def auth_required(self) -> bool:
         """Whether requests must carry an API key."""
         return (not is_loopback(self.host)) if self.auth is None else self.auth
+
+    @property
+    def checks_host(self) -> bool:
+        """Whether only loopback (and allowed) ``Host`` names are answered: on loopback
+        with keys off, where DNS rebinding is the one way in from a browser."""
+        return is_loopback(self.host) and not self.auth_required
 
     @property
     def is_sqlite(self) -> bool:

@@ -11,14 +11,16 @@ from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
 
 from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
-from service import designs, representation
+from service import designs
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
 from service.errors import ApiError
 
 ERROR_DESCRIPTIONS = {
     400: "Malformed request (the body is not JSON).",
     401: "Missing or unknown API key.",
+    403: "The key's quota of designs or catalogues is full (`EQUIPOISE_MAX_*_PER_KEY`).",
     404: "No such resource, or it belongs to another key.",
+    409: "The design's stored row cannot be read (DELETE still removes it).",
     413: "Request body larger than `max_body_bytes`.",
     422: "Invalid request: `errors` names each failing field.",
     500: "Internal error (logged).",
@@ -35,6 +37,8 @@ def problems(*codes: int) -> dict[int | str, dict[str, Any]]:
 
 ERRORS = problems(400, 401, 404, 413, 422, 500, 503)
 """The error responses of a route that reads the database with the caller's key."""
+DESIGN_ERRORS = problems(400, 401, 404, 409, 413, 422, 500, 503)
+"""Those of a route that reads one whole design (409: its stored row cannot be read)."""
 class UnsupportedMediaType(ApiError):
     """A body that is not JSON."""
 
@@ -74,7 +78,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
                  responses={201: {"model": design_public,
                                   "description": "Finished within `wait`."},
                             202: {"description": "Accepted: queued (or running)."},
-                            **ERRORS})
+                            **ERRORS, **problems(403)})
     async def create_design(
         body: design_create,  # type: ignore[valid-type]  # documents it; see strict_body
         request: Request,
@@ -87,7 +91,10 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
             "`GET /v1/solvers`): a longer wait is cut to that, not refused.",
             json_schema_extra={"x-maximum-honoured": max_wait_s})] = None,
         idempotency_key: Annotated[str | None, Header(min_length=1, max_length=200, description=
-                                   "Retries with the same key return the same design.")] = None,
+                                   "Retries with the same key return the same design. A key "
+                                   "lasts as long as its design: once that design is deleted "
+                                   "(DELETE of a finished one), the same key makes a new "
+                                   "design.")] = None,
     ) -> Response:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
         request_body = await strict_body(request, design_create)
@@ -95,7 +102,7 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         design, text, created = await designs.submit(
             request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
             problem=request_body.problem, idempotency_key=idempotency_key,
-            wait=min(wait or 0.0, settings.max_wait_s), max_waiting=settings.max_waiting)
+            wait=min(wait or 0.0, settings.max_wait_s), settings=settings)
         done = design.status.finished
         headers = {"Location": design.links.self}
         if not done:
@@ -124,26 +131,29 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         rows, next_cursor = designs.listing(
             session, owner=key, limit=min(limit, settings.page_size_max), cursor=cursor,
             problem_type=type, status=status)
-        return DesignsPage(data=[representation.summary(d) for d in rows], count=len(rows),
-                           next_cursor=next_cursor)
+        data = designs.summaries(rows)  # a corrupt row is left out (and logged)
+        return DesignsPage(data=data, count=len(data), next_cursor=next_cursor)
 
-    @router.get("/{design_id}", response_model=design_public, responses=ERRORS)
+    @router.get("/{design_id}", response_model=design_public, responses=DESIGN_ERRORS)
     def get_design(design: OwnedDesign) -> Response:
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
         # validation against the response model would cost more than the database read.
-        return Response(representation.public_json(design), media_type="application/json")
+        return Response(designs.public_json(design), media_type="application/json")
 
     @router.delete("/{design_id}", status_code=200, response_model=design_public,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
-    def delete_design(design: OwnedDesign, session: SessionDep, key: CurrentKey,
+    def delete_design(design_id: str, session: SessionDep, key: CurrentKey,
                       queue: QueueDep) -> Response:
-        """Cancel a queued or running design (200, with it), or delete a finished one (204)."""
-        cancelled = designs.remove(session, design.id, key)
+        """Cancel a queued or running design (200, with it), or delete a finished one (204).
+
+        A design whose stored row cannot be read is deleted, whatever its status (204)."""
+        # Not OwnedDesign: that loads the whole row, and a corrupt one must stay deletable.
+        cancelled = designs.remove(session, design_id, key)
         if cancelled is None:
             return Response(status_code=204)
         queue.cancel(cancelled.id)
-        return Response(representation.public_json(cancelled),
+        return Response(designs.public_json(cancelled),
                         media_type="application/json")
 
     return router

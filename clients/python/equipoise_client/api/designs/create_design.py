@@ -270,6 +270,13 @@ def _parse_response(*, client: AuthenticatedClient | Client, response: httpx.Res
 
         return response_401
 
+    if response.status_code == 403:
+        response_403 = ProblemDetail.from_dict(response.json())
+
+
+
+        return response_403
+
     if response.status_code == 404:
         response_404 = ProblemDetail.from_dict(response.json())
 
@@ -336,7 +343,9 @@ def sync_detailed(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
@@ -377,7 +386,9 @@ def sync(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
@@ -413,7 +424,9 @@ async def asyncio_detailed(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
@@ -454,7 +467,9 @@ async def asyncio(
         wait (float | None | Unset): Wait up to this many seconds for the result; 201 if it
             finishes. At most 60 s are waited (`max_wait_s` of `GET /v1/solvers`): a longer wait is
             cut to that, not refused.
-        idempotency_key (None | str | Unset): Retries with the same key return the same design.
+        idempotency_key (None | str | Unset): Retries with the same key return the same design. A
+            key lasts as long as its design: once that design is deleted (DELETE of a finished one),
+            the same key makes a new design.
         body (DesignCreate): A mechanism to design springs for; `problem.type` picks the solver.
 
     Raises:
