@@ -7,7 +7,9 @@ searched (:mod:`solvers.pulley.evaluate` says which matter and why):
 1. screen every (spring, count) in closed form (stroke energy, hub and radius bounds
    of a linear spring at the extreme boundary states);
 2. evaluate the survivors on a grid of boundary states and anchor distances, all
-   rows in one vectorized envelope evaluation per chunk;
+   rows in one vectorized envelope evaluation per chunk (for the widest range, branch
+   and bound: a row is scored on every angle only if a bound from a few angles says it
+   may beat its candidate's best row, :func:`_score_bounded`);
 3. refine the best by zooming the grid and bisecting the range ends;
 4. design the winner with the exact envelope (:func:`solvers.pulley.synthesis.solve_envelope`)
    and verify it with the statics simulation, as every pulley design is.
@@ -18,7 +20,7 @@ convex profile with the least worst residual torque.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -51,6 +53,7 @@ from solvers.pulley.evaluate import (
     evaluate,
     place_boundary,
     refine_ends,
+    run_bound,
     runs,
     worst_tolerance_residual,
 )
@@ -85,6 +88,10 @@ class Settings:
     rho_points: int = 6
     spacing_deg: float = 0.5
     zoom_rounds: int = 12
+    prune: bool = True
+    """Widest range: score a row on every angle only where a bound from every
+    :data:`BOUND_STEP`-th angle says it may beat its candidate's best row (the same best
+    rows as scoring every row, :func:`_score_bounded`); False scores every row."""
 
 
 @dataclass
@@ -324,7 +331,10 @@ def grid_search(search: Search, sel: IntArray, state: str, st: Settings, progres
             pre = score_rows(search, rows, coarse, (0, len(coarse) - 1), refine=False)
             pre.param = param
             full = np.isfinite(pre.score)
-        s = _score_some(search, rows, theta, need, full, pre)
+        if search.widest and st.prune:
+            s = _score_bounded(search, rows, theta, need, per)
+        else:
+            s = _score_some(search, rows, theta, need, full, pre)
         s.param = param
         # keep per candidate the best row; if none is feasible, the one nearest to it
         key = np.where(np.isfinite(s.score), s.score, np.inf).reshape(len(part), per)
@@ -356,6 +366,87 @@ def _score_some(search: Search, rows: Rows, theta: Array, need: tuple[object, ob
     order = np.arange(len(rows))
     order[idx] = len(rows) + np.arange(len(idx))
     return _take(_concat([pre, fine]), order)
+
+
+BOUND_STEP = 8
+"""Every this many angles of a row's grid (and its last) bound the row's widest run."""
+BOUND_ROUNDS = 2
+"""Rounds of one row per candidate (the most promising) before the rest that may win."""
+
+
+def _score_bounded(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
+                   per: int) -> Scored:
+    """Widest range: each candidate's best row (of ``per`` consecutive rows), exactly as
+    :func:`score_rows` on every row would pick it, scoring fewer rows on every angle.
+
+    Branch and bound per candidate. :func:`grid_search` picks the widest valid row, the
+    first of equals, or when none is valid the row valid at the most angles: the largest
+    key (valid, width) or (not valid, share of valid angles). Every row is evaluated on
+    every :data:`BOUND_STEP`-th angle first. A valid run on the full grid lies between
+    angles found invalid there, so :func:`solvers.pulley.evaluate.run_bound` bounds its
+    width (-inf: certainly not valid); the angles not evaluated bound the share. Rows are
+    then scored on every angle, the largest bound of each candidate first, until no row
+    left has a bound above its candidate's best key (or equal to it and before it). Keys
+    and bounds are differences (or counts over N) of the same angles, and rounded
+    subtraction is monotone, so the comparisons need no tolerance. The rows left out are
+    marked not valid with no valid angle, so that no pick falls on them.
+    """
+    K, N = len(rows), theta.shape[-1]
+    G = K // per
+    cols = np.unique(np.r_[np.arange(0, N, BOUND_STEP), N - 1]).astype(np.intp)
+    th = np.broadcast_to(theta, (K, N))
+    ev = evaluate(search.space, search.cands, rows, th[:, cols])
+    at = None if need is None else int(need[0])  # type: ignore[call-overload]
+    width = run_bound(ev.ok, cols, th, at)
+    may = np.isfinite(width)
+    up_tier = may.astype(np.intp).reshape(G, per)
+    up_val = np.where(may, width, (ev.ok.sum(1) + (N - len(cols))) / N).reshape(G, per)
+    tier = np.full((G, per), -1)  # the key of each scored row; -1: not scored
+    val = np.full((G, per), -np.inf)
+    where = np.full(K, -1)  # row -> its place in the scored parts
+    parts: list[Scored] = []
+    for rnd in range(BOUND_ROUNDS + 1):
+        bt, bv, bj = (a[:, None] for a in _best_key(tier, val))
+        col = np.arange(per)[None, :]
+        left = (tier < 0) & ((up_tier > bt) | ((up_tier == bt) & (
+            (up_val > bv) | ((up_val == bv) & (col < bj)))))
+        if rnd < BOUND_ROUNDS:  # the most promising row of each candidate that has one
+            t, _, j = _best_key(np.where(left, up_tier, -1), np.where(left, up_val, -np.inf))
+            g = np.nonzero(t >= 0)[0]
+            idx = g * per + j[g]
+        else:
+            idx = np.nonzero(left.ravel())[0]
+        if not len(idx):
+            break
+        s = _score_of(search, rows, theta, need, idx)
+        where[idx] = sum(len(p.score) for p in parts) + np.arange(len(idx))
+        parts.append(s)
+        ok = np.isfinite(s.score)
+        tier.flat[idx] = ok
+        val.flat[idx] = np.where(ok, -s.score, s.valid_share)
+    s = _concat(parts)
+    first = np.repeat(where.reshape(G, per).max(1), per)  # a scored row of the same candidate
+    out = _take(s, np.where(where >= 0, where, first))
+    skipped = where < 0
+    out.score[skipped] = np.inf
+    out.valid_share[skipped] = -1.0
+    return out
+
+
+def _best_key(tier: NDArray[np.intp], val: Array) -> tuple[NDArray[np.intp], Array, IntArray]:
+    """Per row of (G, per) keys (tier, value): the largest and the first column holding it."""
+    bt = tier.max(1)
+    v = np.where(tier == bt[:, None], val, -np.inf)
+    bv = v.max(1)
+    bj = np.argmax((tier == bt[:, None]) & (v == bv[:, None]), 1)
+    return bt, bv, bj
+
+
+def _score_of(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
+              idx: IntArray) -> Scored:
+    """Rows ``idx`` scored on every angle of their grid."""
+    sub = Rows(rows.cand[idx], rows.rho[idx], rows.c[idx], rows.theta_b[idx], rows.x_b[idx])
+    return score_rows(search, sub, theta if theta.ndim == 1 else theta[idx], need, refine=False)
 
 
 def _grid_size(space: Space, state: str, n_candidates: int, st: Settings) -> int:
@@ -684,8 +775,8 @@ def _screen_and_grid(search: Search, progress: Progress) -> Grid:
     code = screen(search.space, search.cands, search.state)
     alive = np.nonzero(code < 0)[0]
     # a large catalogue is ranked on a coarser grid; the best rows are refined finely
-    grid_st = st if len(alive) <= COARSE_ABOVE else Settings(
-        c_points=10, rho_points=4, spacing_deg=2 * st.spacing_deg, zoom_rounds=st.zoom_rounds)
+    grid_st = st if len(alive) <= COARSE_ABOVE else replace(
+        st, c_points=10, rho_points=4, spacing_deg=2 * st.spacing_deg)
     # the widest range often ends where the spring is slack or at full stroke: try those too
     states = (("search", "free_length", "full_stroke")
               if search.state == "search" and search.widest and len(alive) else (search.state,))

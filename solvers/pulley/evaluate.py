@@ -255,6 +255,42 @@ def runs(ok: BoolArray, need: tuple[NDArray[np.intp] | int, NDArray[np.intp] | i
     return end - length + 1, end, length
 
 
+def run_bound(ok_sub: BoolArray, cols: NDArray[np.intp], theta: Array,
+              need: int | None = None) -> Array:
+    """An upper bound on the width [rad] of each row's longest valid run, from some columns.
+
+    ``ok_sub`` (K, M) is the validity at the grid columns ``cols`` (sorted, within the N
+    columns of ``theta``, (N,) or (K, N)). Every point of a run on the full grid is valid,
+    so a run contains no column found invalid: it lies inside a gap between two invalid
+    columns of ``cols`` (or a grid end), and its width is at most that gap's, measured
+    from the column after the one invalid to the column before the next. With ``need``
+    the run must contain that column (:func:`runs`): only the gap around it counts, and
+    -inf when ``need`` is itself among the invalid columns. -inf: no run at all.
+    """
+    K = ok_sub.shape[0]
+    th = np.broadcast_to(theta, (K, theta.shape[-1]))
+    N = th.shape[1]
+    k = np.arange(K)[:, None]
+    bad = np.logical_not(ok_sub)
+    bad_at = np.where(bad, cols[None, :], N)  # N: this column is valid
+    if need is not None:
+        before = np.max(np.where(bad & (cols < need)[None, :], cols[None, :], -1), 1)
+        after = np.min(np.where((cols > need)[None, :], bad_at, N), 1)
+        hit = np.any(bad & (cols == need)[None, :], 1)
+        lo, hi = before[:, None] + 1, after[:, None] - 1
+        use = np.logical_not(hit)[:, None] & (hi >= lo)
+    else:
+        # the gap before the first invalid column, then the one after each invalid column
+        next_bad = np.minimum.accumulate(bad_at[:, ::-1], axis=1)[:, ::-1]
+        after = np.concatenate([next_bad[:, 1:], np.full((K, 1), N)], 1)
+        lo = np.concatenate([np.zeros((K, 1), dtype=np.intp),
+                             np.broadcast_to(cols + 1, (K, len(cols)))], 1)
+        hi = np.concatenate([next_bad[:, :1], after], 1) - 1
+        use = np.concatenate([np.ones((K, 1), dtype=bool), bad], 1) & (hi >= lo)
+    width = th[k, np.clip(hi, 0, N - 1)] - th[k, np.clip(lo, 0, N - 1)]
+    return np.asarray(np.where(use, width, -np.inf).max(1), dtype=float)
+
+
 def refine_ends(space: Space, cands: Candidates, rows: Rows, theta: Array,
                 start: NDArray[np.intp], end: NDArray[np.intp], rounds: int = 4,
                 split: int = 16) -> tuple[Array, Array, NDArray[np.intp], NDArray[np.intp]]:

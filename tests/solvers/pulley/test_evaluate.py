@@ -10,7 +10,15 @@ from hypothesis.extra import numpy as hnp
 from schemas.pulley import LinearSpring
 from solvers.pulley import envelope
 from solvers.pulley.catalogue import candidates, single
-from solvers.pulley.evaluate import Hardware, Rows, Space, evaluate, place_boundary, runs
+from solvers.pulley.evaluate import (
+    Hardware,
+    Rows,
+    Space,
+    evaluate,
+    place_boundary,
+    run_bound,
+    runs,
+)
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
 from tests.helpers.pulley import SPRING
@@ -53,3 +61,22 @@ def test_runs_is_the_longest_run(ok: np.ndarray) -> None:
         assert length[i] == best
         if best:
             assert row[start[i]:end[i] + 1].all() and end[i] - start[i] + 1 == best
+
+
+@given(hnp.arrays(np.bool_, st.tuples(st.integers(1, 6), st.integers(2, 40))), st.data())
+def test_run_bound_bounds_every_run(ok: np.ndarray, data: st.DataObject) -> None:
+    """The bound from some columns is at least the width of the longest run (any angles),
+    and with every column it is the widest run itself (evenly spaced angles)."""
+    K, N = ok.shape
+    theta = np.cumsum(data.draw(hnp.arrays(np.float64, N, elements=st.floats(0.01, 1.0))))
+    cols = np.array(sorted(data.draw(st.sets(st.integers(0, N - 1), min_size=1))))
+    need = data.draw(st.none() | st.integers(0, N - 1))
+    bound = run_bound(ok[:, cols], cols, theta, need)
+    start, end, length = runs(ok, None if need is None else (need, need))
+    for i in range(K):
+        if length[i]:
+            assert bound[i] >= theta[end[i]] - theta[start[i]]
+    even = np.arange(N, dtype=float)
+    exact = run_bound(ok, np.arange(N), even, need)
+    for i in range(K):
+        assert exact[i] == (even[end[i]] - even[start[i]] if length[i] else -np.inf)

@@ -42,3 +42,48 @@ def test_prescreen_of_a_required_range_changes_no_outcome(monkeypatch: pytest.Mo
     assert fast.objective_value == pytest.approx(slow.objective_value, rel=1e-9)
     assert ({(c.part_number, c.springs_in_parallel) for c in fast.candidates if c.feasible}
             == {(c.part_number, c.springs_in_parallel) for c in slow.candidates if c.feasible})
+
+
+def _widest(springs: list[dict[str, object]], **over: object) -> PulleyDesignProblem:
+    return PulleyDesignProblem.model_validate({
+        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "catalogue": {"springs": springs}, "max_springs_in_parallel": 2,
+        "within_deg": [0.0, 90.0], "objective": "widest_range",
+        "anchor": {"distance": [0.05, 0.4]}, "points": 400, **over})
+
+
+@pytest.mark.parametrize("over", [{}, {"range_deg": [30.0, 80.0]}, {"hub_radius": 0.004}])
+def test_branch_and_bound_of_the_widest_range_is_the_exhaustive_search(
+        over: dict[str, object], monkeypatch: pytest.MonkeyPatch) -> None:
+    """150 springs x 2 (the coarse grid and its near misses): every field of the result,
+    every candidate's row included, is what scoring every row on every angle gives; and
+    most rows are left out."""
+    problem = _widest([s.model_dump() for s in synthetic_catalogue(150, seed=3)], **over)
+    scored: list[int] = []
+    real = ds.score_rows
+
+    def counting(search: ds.Search, rows: ds.Rows, *args: object, **kw: bool) -> ds.Scored:
+        if not kw["refine"]:
+            scored.append(len(rows))
+        return real(search, rows, *args, **kw)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(ds, "score_rows", counting)
+    slow = ds.solve_pulley_design(problem, settings=ds.Settings(prune=False))
+    every = sum(scored)
+    scored.clear()
+    fast = ds.solve_pulley_design(problem)
+    assert fast.feasible and fast.model_dump() == slow.model_dump()
+    assert sum(scored) < 0.5 * every
+
+
+def test_branch_and_bound_of_one_spring_is_the_exhaustive_search() -> None:
+    """The paper's pendulum and spring (the fine grid, per-row angle grids of the slack and
+    full-stroke states)."""
+    problem = PulleyDesignProblem.model_validate({
+        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "spring": {"type": "linear", "rate": 1150.0, "initial_tension": 14.71,
+                   "max_extension": 0.07521},
+        "within_deg": [0.0, 90.0], "anchor": {"distance": [0.1, 0.4]}, "points": 400})
+    fast = ds.solve_pulley_design(problem)
+    slow = ds.solve_pulley_design(problem, settings=ds.Settings(prune=False))
+    assert fast.feasible and fast.model_dump() == slow.model_dump()
