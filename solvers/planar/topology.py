@@ -16,9 +16,12 @@ it depends on are complete: out(w) and span(w) are final with row w, in(w+1) and
 span(w+1) with row w too. The search is depth first over rows, vectorized over the
 partial matrices of a batch, so that n = 9 (4.3 million matrices) is listed in seconds.
 
-Pages are slices of one sorted key per matrix (R << 40 | mask), built once per process in
-small batches (issue 17: n = 9 held masks, R and a lexsort index of all 4.3 million
-matrices and the expansion of 200,000 partial matrices at once, 480 MB).
+A page is found without listing the matrices (:mod:`solvers.planar.topology_paging`:
+the counts by R and the page's matrices from the graph of row states; n = 9 in 0.3 s
+and 15 MB from a cold start). The whole list, :func:`ranked`, is one sorted key per
+matrix (R << 40 | mask), built once per process in small batches (issue 17: it was
+the only way to a page, 8.5-16 s and 480 MB at n = 9; now the independent route the
+pages are tested against).
 """
 
 from __future__ import annotations
@@ -306,13 +309,24 @@ def ranked(n: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
 
 
 def robustness_counts(n: int) -> tuple[tuple[int, int], ...]:
-    """(R, how many admissible matrices have it), R ascending."""
-    return _ranked_keys(n).counts
+    """(R, how many admissible matrices have it), R ascending, counted without listing them
+    (:func:`solvers.planar.topology_paging.counts`)."""
+    if n == 2:
+        return _ranked_keys(2).counts
+    # imported here: the paging module builds on this one's row expansion
+    from solvers.planar.topology_paging import counts
+
+    return counts(n)
 
 
 def ranked_page(n: int, offset: int, limit: int) -> tuple[NDArray[np.int64], NDArray[np.int64]]:
-    """Masks and R of ranks ``offset`` .. ``offset + limit - 1`` of :func:`ranked`."""
-    return _split(_ranked_keys(n).keys[offset : offset + limit])
+    """Masks and R of ranks ``offset`` .. ``offset + limit - 1`` of :func:`ranked`, found
+    without listing the others (:func:`solvers.planar.topology_paging.page`)."""
+    if n == 2:
+        return _split(_ranked_keys(2).keys[offset : offset + limit])
+    from solvers.planar.topology_paging import page
+
+    return page(n, offset, limit)
 
 
 def naive_admissible(n: int) -> list[Pairs]:

@@ -141,15 +141,54 @@ def test_vectorized_naive_filter_matches_the_pure_python_one(n: int) -> None:
     assert set(vec.tolist()) == expected
 
 
-@pytest.mark.parametrize("n", [2, 5, 6, 7, 8])
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 6, 7, 8])
 def test_pages_by_robustness_level_equal_slices_of_the_ranked_list(n: int) -> None:
-    """Paging without the list (counts per R, one R level at a time) gives the same ranks."""
+    """Paging without the list (counts per R on the graph of row states, each page walked
+    from the last row) gives the same ranks as slicing the whole sorted list."""
     masks, R = ranked(n)
     assert sum(c for _, c in robustness_counts(n)) == masks.size
     values, counts = np.unique(R, return_counts=True)
     assert dict(robustness_counts(n)) == dict(zip(values.tolist(), counts.tolist(), strict=True))
-    for offset, limit in [(0, 1), (0, 100), (37, 250), (masks.size - 3, 100), (masks.size, 5)]:
+    for offset, limit in [(0, 1), (0, 100), (37, 250), (masks.size - 3, 100), (masks.size, 5),
+                          (0, masks.size + 1)]:
         offset = max(0, offset)
         pm, pR = ranked_page(n, offset, limit)
         assert pm.tolist() == masks[offset : offset + limit].tolist()
         assert pR.tolist() == R[offset : offset + limit].tolist()
+
+
+@given(st.integers(5, 8), st.integers(0, 40_000), st.integers(1, 3000))
+def test_any_page_is_the_slice_of_the_ranked_list(n: int, offset: int, limit: int) -> None:
+    masks, R = ranked(n)
+    offset %= masks.size + 1
+    pm, pR = ranked_page(n, offset, limit)
+    assert pm.tolist() == masks[offset : offset + limit].tolist()
+    assert pR.tolist() == R[offset : offset + limit].tolist()
+
+
+def test_a_page_at_n9_lists_nothing_else(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Issue 17, item 5: a page of n = 9 (4.3 million matrices) comes from the graph of row
+    states, without the list; its matrices recount as admissible, in R order."""
+    import tracemalloc
+
+    from solvers.planar import topology, topology_paging
+
+    def listing(n: int) -> None:
+        raise AssertionError("the whole list was built for a page")
+
+    monkeypatch.setattr(topology, "_ranked_keys", listing)
+    topology_paging.graph.cache_clear()
+    tracemalloc.start()
+    try:
+        r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=9,
+                                                        offset=2_000_000, limit=100))
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert r.total == 4_337_533  # the listing's count (it took 10-16 s and 100 MB to build)
+    assert sum(r.robustness_counts.values()) == r.total
+    assert r.verification is not None and r.verification.passed and r.count == 100
+    Rs = [c.robustness for c in r.configurations]
+    assert Rs == sorted(Rs)
+    assert [robustness(tuple(map(tuple, c.springs))) for c in r.configurations] == Rs
+    assert peak < 50 * 2**20
