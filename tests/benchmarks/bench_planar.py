@@ -11,6 +11,10 @@
   45 springs, 20k and 100k samples), and the arm solves, before (the finite differences of
   every shifted posture set at once, kept here as :func:`legacy_verify`) and after (the
   analytic gradient in chunks) in the same run. Goals: < 300 MB; n >= 5 solves 2x faster.
+- ``planar_topology`` pages at n = 9 (issue 17, item 5), before (branch ``main``) and after,
+  each in a fresh process: the cold first page, warm pages, peak memory, and a digest of
+  the pages (the same matrices in the same order). Goals: any page < 1 s warm, < 200 MB.
+  Alone: ``python -c "from tests.benchmarks.bench_planar import topology_pages as t; t()"``.
 - The bounded search (rates chosen, attachments in the default regions, issue 13) for
   n = 5 and n = 6 (goal n = 6 < 60 s), against the unbounded one-rate search in the same run.
 
@@ -233,21 +237,29 @@ def searches() -> None:
 
 
 _TOPOLOGY_SCRIPT = """
-import json, resource, sys, time
+import hashlib, json, resource, sys, time, tracemalloc
 sys.path.insert(0, sys.argv[2])
 from schemas.planar import PlanarTopologyProblem
 from solvers.planar.topology import solve_planar_topology
 n = int(sys.argv[1])
+imported = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 times = []
+digest = hashlib.sha256()
+tracemalloc.start()
 for offset in (0, 2_000_000, 4_337_500, 1_234_567):
     t0 = time.perf_counter()
     r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=n,
                                                     offset=offset, limit=100))
     times.append(time.perf_counter() - t0)
+    if offset == 0:
+        traced = tracemalloc.get_traced_memory()[1] / 2**20
+        tracemalloc.stop()
     assert r.verification is not None and r.verification.passed
+    digest.update(json.dumps([c.model_dump() for c in r.configurations]).encode())
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 print(json.dumps({"first_page_s": times[0], "warm_page_s_max": max(times[1:]),
-                  "total": r.total, "peak_mb": peak}))
+                  "total": r.total, "peak_mb": peak, "imports_mb": imported,
+                  "first_page_traced_mb": traced, "pages_sha256": digest.hexdigest()[:16]}))
 """
 
 
@@ -268,7 +280,13 @@ def _main_tree() -> str | None:
 
 
 def topology_pages() -> None:
-    """planar_topology at n = 9: first page, later pages (warm), peak memory (issue 17, item 5)."""
+    """planar_topology at n = 9: first page, later pages (warm), peak memory (issue 17, item 5).
+
+    Each tree in a fresh process: ``peak_mb`` is the process's largest resident set
+    (``imports_mb`` of it before the first page), ``first_page_traced_mb`` the peak of
+    Python's allocations during the cold page (tracemalloc), ``pages_sha256`` a digest of
+    the four pages (equal when both trees list the same matrices in the same order).
+    """
     from pathlib import Path
 
     here = str(Path(__file__).resolve().parents[2])
