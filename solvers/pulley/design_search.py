@@ -394,10 +394,10 @@ def _score_bounded(search: Search, rows: Rows, theta: Array, need: tuple[object,
     K, N = len(rows), theta.shape[-1]
     G = K // per
     cols = np.unique(np.r_[np.arange(0, N, BOUND_STEP), N - 1]).astype(np.intp)
-    th = np.broadcast_to(theta, (K, N))
-    ev = evaluate(search.space, search.cands, rows, th[:, cols])
+    # one grid for all rows stays one (the torque is evaluated once, not once per row)
+    ev = evaluate(search.space, search.cands, rows, theta[..., cols])
     at = None if need is None else int(need[0])  # type: ignore[call-overload]
-    width = run_bound(ev.ok, cols, th, at)
+    width = run_bound(ev.ok, cols, theta, at)
     may = np.isfinite(width)
     up_tier = may.astype(np.intp).reshape(G, per)
     up_val = np.where(may, width, (ev.ok.sum(1) + (N - len(cols))) / N).reshape(G, per)
