@@ -191,12 +191,18 @@ def place_boundary(space: Space, cands: Candidates, rows: Rows) -> Rows:
     """
     lo_ang, hi_ang = space.required if space.required is not None else space.window
     grid = np.linspace(lo_ang, hi_ang, 129)
-    law = law_of(cands, rows)
-    e = rows.c[:, None] + space.work(grid)[None, :]
+    # rows differing only in rho (consecutive in a search grid) share their boundary:
+    # placed once per run of equal (candidate, c)
+    first = np.ones(len(rows), dtype=bool)
+    first[1:] = (rows.cand[1:] != rows.cand[:-1]) | (rows.c[1:] != rows.c[:-1])
+    head = np.flatnonzero(first)
+    law = law_of(cands, Rows(rows.cand[head], rows.rho[head], rows.c[head]))
+    e = rows.c[head, None] + space.work(grid)[None, :]
     j = np.argmin(np.abs(e - 0.5 * law.energy_max), axis=1)
-    k = np.arange(len(rows))
+    k = np.arange(len(head))
     x_b = law.extension(e[k, j][:, None])[:, 0]
-    rows.theta_b, rows.x_b = grid[j], x_b
+    run = np.cumsum(first) - 1
+    rows.theta_b, rows.x_b = grid[j][run], x_b[run]
     return rows
 
 
