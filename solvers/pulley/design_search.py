@@ -257,7 +257,10 @@ def score_rows(search: Search, rows: Rows, theta: Array, need: tuple[object, obj
         score = worst
     score = np.where(good, score, np.inf)
     bad = ~ev.ok
-    counts = np.stack([(bad & (ev.code == i)).sum(1) for i in range(len(CODES))], 1)
+    # failures per row and code, in one pass (bincount of row * codes + code)
+    nc = len(CODES)
+    flat = np.where(bad, ev.code + nc * k[:, None], K * nc)
+    counts = np.bincount(flat.ravel(), minlength=K * nc + 1)[: K * nc].reshape(K, nc)
     fail = np.where(good, -1, np.argmax(counts, 1))
     first = np.argmax(bad & (ev.code == fail[:, None]), 1)
     return Scored(rows, score, lo, hi, code_lo, code_hi, fail, th[k, first],
