@@ -11,7 +11,9 @@ Times include the exact design of the winner, its statics verification and the
 trade-off table.
 
 Issue 17, before (branch ``main``, from ``git archive`` when git has it) and after, each in
-a fresh subprocess of the same run: both 1,300-spring cases (goal < 5 s), and whether
+a fresh subprocess of the same run: both 1,300-spring cases (goal < 5 s; ``result_sha256``
+is a digest of the whole result, equal when both trees return the same design, ranking
+and candidates), and whether
 ``pulley_design`` finds the designs near the convexity limit (1.2 kg at 0.35 m, 2000 N/m,
 30 N, free length at theta_lo; the limit is 18.76 deg).
 
@@ -50,7 +52,7 @@ def _timed(fn: Any) -> tuple[Any, float]:
 
 
 _ISSUE17_SCRIPT = """
-import json, sys, time
+import hashlib, json, sys, time
 sys.path.insert(0, sys.argv[1])
 import numpy as np
 from schemas.pulley_design import PulleyDesignProblem
@@ -70,7 +72,8 @@ for name, p in (("smallest_radius", small), ("widest_range", wide)):
     r = solve_pulley_design(p)
     out[name] = {"s": time.perf_counter() - t0, "part": f"{r.part_number} x{r.springs_in_parallel}",
                  "objective": r.objective_value,
-                 "feasible_candidates": sum(c.feasible for c in r.candidates)}
+                 "feasible_candidates": sum(c.feasible for c in r.candidates),
+                 "result_sha256": hashlib.sha256(r.model_dump_json().encode()).hexdigest()[:16]}
 a = 2000.0 * 1.2 * 9.81 * 0.35
 limit = float(np.degrees(np.arccos((-900.0 + np.sqrt(900.0**2 + 4 * a * a)) / (2 * a))))
 for lo in (limit + 0.1, 18.91, 19.3, 20.0):
