@@ -11,7 +11,8 @@ Times include the exact design of the winner, its statics verification and the
 trade-off table.
 
 Issue 17, before (branch ``main``, from ``git archive`` when git has it) and after, each in
-a fresh subprocess of the same run: both 1,300-spring cases (goal < 5 s; ``result_sha256``
+a fresh subprocess of the same run (:data:`ROUNDS` alternating rounds, the least time of
+each): both 1,300-spring cases (goal < 5 s; ``result_sha256``
 is a digest of the whole result, equal when both trees return the same design, ranking
 and candidates), and whether
 ``pulley_design`` finds the designs near the convexity limit (1.2 kg at 0.35 m, 2000 N/m,
@@ -101,20 +102,31 @@ def _main_tree() -> str | None:
     return str(out)
 
 
+ROUNDS = 2
+"""Fresh subprocesses per tree, alternating (before, after, before, ...); each case's time
+is the least of its rounds, so that a load that comes and goes favours neither tree."""
+
+
 def issue17() -> None:
     """The 1,300-spring cases and the near-limit designs, before and after, one run."""
     trees = [("after", str(Path(__file__).resolve().parents[2]))]
     before = _main_tree()
     if before is not None:
         trees.insert(0, ("before (branch main)", before))
+    runs: dict[str, list[dict[str, Any]]] = {label: [] for label, _ in trees}
+    for _ in range(ROUNDS):
+        for label, tree in trees:
+            runs[label].append(json.loads(subprocess.run(
+                [sys.executable, "-c", _ISSUE17_SCRIPT, tree],
+                capture_output=True, text=True, check=True).stdout))
     rows: list[dict[str, Any]] = []
     near: list[dict[str, Any]] = []
-    for label, tree in trees:
-        got = json.loads(subprocess.run([sys.executable, "-c", _ISSUE17_SCRIPT, tree],
-                                        capture_output=True, text=True, check=True).stdout)
+    for label, _ in trees:
+        got = runs[label][0]
         for case in ("smallest_radius", "widest_range"):
+            times = [r[case]["s"] for r in runs[label]]
             rows.append({"case": f"1,300 springs x 2, {case}", "tree": label, "goal_s": 5.0,
-                         **got[case]})
+                         **got[case], "s": min(times), "s_rounds": times})
         near.append({"tree": label, **{k: v for k, v in got.items() if k.startswith("near")}})
     report("bench_pulley_design_catalogue", rows)
     report("bench_pulley_design_near_limit", near)
