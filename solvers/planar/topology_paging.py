@@ -62,7 +62,7 @@ class Graph:
     counts: IntArray  # admissible matrices by R (index R)
 
 
-def _state(b: _Batch, u: int, n: int) -> NDArray[np.int16]:
+def _state(b: _Batch, u: int) -> NDArray[np.int16]:
     """What rows after u read of a partial matrix: springs used, superdiagonal springs,
     span(u + 1) (C3 of row u + 1), and in(w), span(w) for w > u + 1 (C4 and later C3)."""
     return np.column_stack([b.used, b.sup, b.span[:, u + 1:], b.inn[:, u + 2:]])
@@ -109,7 +109,7 @@ def graph(n: int) -> Graph:
         ext = _extend(parents, tagged, u, n, N, rest[u + 1], need_sup)
         parent = (ext.mask & ((1 << 32) - 1)).astype(np.intp)
         choice = (ext.mask >> 32).astype(np.intp)
-        states, child = np.unique(_state(ext, u, n), axis=0, return_inverse=True)
+        states, child = np.unique(_state(ext, u), axis=0, return_inverse=True)
         child = child.ravel().astype(np.intp)
         r_row = row.R.astype(np.int64)
         into = _push(into, parent, child, r_row[choice], len(states))
