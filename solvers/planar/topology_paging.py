@@ -190,17 +190,12 @@ def _walk(g: Graph, u: int, allowed: NDArray[np.bool_], budget: int, skip: int,
     ways = prev[layer.parent[e], left]  # prefixes through each edge, with the R left
     per_choice = np.zeros(len(layer.mask), dtype=np.int64)
     np.add.at(per_choice, layer.choice[e], ways)
-    order = np.argsort(layer.mask, kind="stable").tolist()  # the row's bits, ascending
+    order = np.argsort(layer.mask, kind="stable")  # the row's bits, ascending
     if u == 1:  # the last choice: one path each from the root (R 0), no recursion
-        for c in order:
-            if per_choice[c] and skip:
-                skip -= 1
-            elif per_choice[c]:
-                yield suffix | int(layer.mask[c])
+        last = layer.mask[order[per_choice[order] > 0]][skip:]
+        yield from (suffix | last).tolist()
         return
-    for c in order:
-        if per_choice[c] == 0:
-            continue
+    for c in order[per_choice[order] > 0].tolist():
         if skip >= per_choice[c]:
             skip -= int(per_choice[c])
             continue
