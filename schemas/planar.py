@@ -131,9 +131,10 @@ DEFAULT_BEHIND_JOINT = 0.5
 """Default tail of a link behind its proximal joint, a fraction of its length. Strictly
 between the joints, every term of an off-diagonal block (u, v), u >= 2, of Lin's eq. (17)
 has the same sign except the lateral k Im(A) Im(B) (solvers/planar/limits.py), so arms of
-three or more moving links have no balancing design there beyond bracket-sized offsets; a
+three or more moving links balance there only with one stiff bracket-offset spring per
+inner block (n = 4: 5 springs at 5.8 times the weight; n = 5, 6: none found); a
 counter-lever of half the link (Table III itself puts b 0.71 r behind J34) makes them
-balance with peak forces about twice the weight (tests/solvers/planar/test_bounded.py)."""
+balance with fewer springs and lower forces (docs/conventions.md, "Buildable limits")."""
 
 DEFAULT_RATE_MIN = 50.0
 """Softest rate chosen by default [N/m]: an eighth of the softest shipped catalogue spring

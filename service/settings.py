@@ -100,7 +100,8 @@ class Settings(BaseSettings):
 
     # Thresholds of the result warnings (solvers.warnings.WarningLimits, same names).
     warn_bracket_width: float = Field(default=_WARN.bracket_width, ge=0, description=(
-        "Attachment across its link's line or beyond a joint [m] before `attachment_off_link`."))
+        "Attachment across its link's line, or beyond its default region along it [m], "
+        "before `attachment_off_link`."))
     warn_ground_reach: float = Field(default=_WARN.ground_reach, gt=0, description=(
         "Ground end's distance from the base, in arm reaches, before `attachment_off_region`."))
     warn_force_weight_ratio: float = Field(default=_WARN.force_weight_ratio, gt=0, description=(

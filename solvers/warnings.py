@@ -9,8 +9,10 @@ Every threshold is a field of :class:`WarningLimits` (the service reads each fro
 
 Codes (docs/conventions.md, "Warning codes"):
 
-- ``attachment_off_link``: a spring end beyond its link's joints, or further across the
-  link than a bracket reaches;
+- ``attachment_off_link``: a spring end outside its link's region: the request's stated
+  limits exactly, else the default region (from a tail of ``DEFAULT_BEHIND_JOINT`` of the
+  link behind its proximal joint to its distal joint) with a bracket's reach beyond either
+  end and across the link;
 - ``attachment_off_region``: a fixed (ground) end further from the base than the arm reaches;
 - ``force_over_weight``: a peak spring force above a multiple of the mechanism's weight
   (springs on links: planar, spherical, fit; a pulley's cable force is the weight times a
@@ -45,7 +47,7 @@ from schemas.fit import (
     SpringFitProblem,
     SpringFitResult,
 )
-from schemas.planar import PlanarArmProblem, PlanarArmResult
+from schemas.planar import DEFAULT_BEHIND_JOINT, PlanarArmProblem, PlanarArmResult
 from schemas.pulley import FiveBarProblem, FiveBarResult, PulleyProblem, PulleyResult
 from schemas.pulley_design import PulleyDesignProblem, PulleyDesignResult
 from schemas.spherical import (
@@ -66,7 +68,7 @@ class WarningLimits:
     ----------
     bracket_width : float
         Largest distance of an attachment across its link's line [0.05 m]; also how far
-        beyond a joint an end may sit (a bracket's reach).
+        beyond its default region (tail included) along the link an end may sit.
     ground_reach : float
         A ground end may be this multiple of the arm's reach from the base [1.0].
     force_weight_ratio : float
@@ -125,6 +127,45 @@ def on_segment(where: str, x: float, y: float, length: float,
         return [_warn("attachment_off_link", f"{where} is {abs(y):.4g} m across its link",
                       abs(y), reach)]
     return []
+
+
+Region = tuple[float, float, float, float]
+"""(along_lo, along_hi, across_lo, across_hi) in a link's frame [m], as
+:func:`solvers.planar.limits.region`."""
+
+
+def default_region(length: float, limits: WarningLimits) -> Region:
+    """The default region of a ``length`` link as the warning judges it.
+
+    The solver's default (``schemas.planar.PlanarLimits``): from ``DEFAULT_BEHIND_JOINT``
+    of the link behind its proximal joint (the tail: strictly between the joints no
+    design balances three or more moving links, docs/conventions.md) to its distal
+    joint; widened by ``bracket_width`` beyond either end, and ``bracket_width`` across.
+    """
+    reach = limits.bracket_width
+    return -DEFAULT_BEHIND_JOINT * length - reach, length + reach, -reach, reach
+
+
+def in_link_region(where: str, x: float, y: float, length: float, region: Region,
+                   slack: float = 0.0, code: str = "attachment_off_link") -> Warnings:
+    """``attachment_off_link`` when (x, y) in a link frame (x along the link from its proximal
+    joint) lies outside ``region`` by more than ``slack`` (round-off of a stated region);
+    ``code`` ``attachment_off_region`` for the ground's stated region (frame at J12).
+
+    ``value`` and ``limit`` are signed so that value > limit: behind the proximal joint
+    (-x against the region's -along_lo), along (x against along_hi), across to the left
+    (y against across_hi) or right (-y against -across_lo).
+    """
+    lo, hi, clo, chi = region
+    found = [(lo - x, -x, -lo, f"{-x:.4g} m behind the proximal joint"),
+             (x - hi, x, hi, f"{x:.4g} m along"),
+             (y - chi, y, chi, f"{y:.4g} m to the left"),
+             (clo - y, -y, -clo, f"{-y:.4g} m to the right")]
+    gap, value, bound, text = max(found, key=lambda f: f[0])
+    if gap <= slack:
+        return []
+    return [_warn(code, f"{where} is {text} of its {length:.4g} m link, "
+                  f"{gap:.4g} m outside its region", value, bound + slack)]
 
 
 def in_region(where: str, distance: float, reach: float, limits: WarningLimits) -> Warnings:
@@ -242,23 +283,49 @@ def _planar_scale(links: Sequence[Any], g: float) -> float:
 # --------------------------------------------------------------------------- families
 
 
+def _planar_ends(problem: PlanarArmProblem, result: PlanarArmResult,
+                 limits: WarningLimits) -> Warnings:
+    """Attachment warnings of a ``planar_arm`` result against the region in effect.
+
+    Stated ``limits``: their regions exactly (the solver's own boxes, to round-off). Else
+    the default regions with the warning's thresholds (:func:`default_region`) and, for
+    the ground, ``ground_reach`` arm reaches from the base.
+    """
+    # Imported here: solvers.planar registers its solvers, and the registry imports this.
+    from solvers.planar.arm import Arm
+    from solvers.planar.limits import SLACK, region
+
+    links = problem.links
+    reach = sum(link.length for link in links)
+    stated = problem.limits
+    arm = Arm.from_problem(problem) if stated is not None else None
+    slack = SLACK * max(1.0, max(link.length for link in links))
+    out: Warnings = []
+    for j, s in enumerate(result.springs):
+        name = f"spring {j + 1} ({s.between[0]}S{s.between[1]})"
+        for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True):
+            where = f"{name}'s {'ground end' if link == 1 else f'end on link {link}'}"
+            if arm is not None and stated is not None:
+                code = "attachment_off_region" if link == 1 else "attachment_off_link"
+                length = reach if link == 1 else links[link - 2].length
+                out += in_link_region(where, x, y, length, region(arm, stated, link), slack,
+                                      code)
+            elif link == 1:
+                out += in_region(where, math.hypot(x, y), reach, limits)
+            else:
+                length = links[link - 2].length
+                out += in_link_region(where, x, y, length, default_region(length, limits))
+    return out
+
+
 def planar_arm_warnings(problem: PlanarArmProblem, result: PlanarArmResult,
                         limits: WarningLimits) -> Warnings:
     """Warnings of a ``planar_arm`` result (its springs; inputs when there are none)."""
     links = problem.links
     weight = problem.gravity * sum(link.mass for link in links)
-    reach = sum(link.length for link in links)
-    out: Warnings = []
+    out: Warnings = _planar_ends(problem, result, limits)
     for j, s in enumerate(result.springs):
         name = f"spring {j + 1} ({s.between[0]}S{s.between[1]})"
-        u, v = s.between
-        if u == 1:
-            out += in_region(f"{name}'s ground end", math.hypot(*s.point_on_u), reach, limits)
-        else:
-            out += on_segment(f"{name}'s end on link {u}", s.point_on_u[0], s.point_on_u[1],
-                              links[u - 2].length, limits)
-        out += on_segment(f"{name}'s end on link {v}", s.point_on_v[0], s.point_on_v[1],
-                          links[v - 2].length, limits)
         out += peak_force(name, s.force_max, weight, limits)
         out += shortest(name, s.length_min, limits)
         out += catalogue_rate(name, s.rate, limits)
@@ -448,11 +515,15 @@ def _fit_attachment(att: Any, mech: Any, where: str, limits: WarningLimits) -> W
               att.a * math.sin(math.radians(att.alpha_deg)))
         bv = (att.b * math.cos(math.radians(att.beta_deg)),
               att.b * math.sin(math.radians(att.beta_deg)))
+        # The fit starts from planar_arm's default regions (tails included): judged so.
+        ru = lengths[u - 2] if u > 1 else 0.0
         out = (in_region(f"{where}'s ground end", math.hypot(*au), sum(lengths), limits)
                if u == 1 else
-               on_segment(f"{where}'s end on link {u}", lengths[u - 2] + au[0], au[1],
-                          lengths[u - 2], limits))
-        return out + on_segment(f"{where}'s end on link {v}", *bv, lengths[v - 2], limits)
+               in_link_region(f"{where}'s end on link {u}", ru + au[0], au[1], ru,
+                              default_region(ru, limits)))
+        rv = lengths[v - 2]
+        return out + in_link_region(f"{where}'s end on link {v}", *bv, rv,
+                                    default_region(rv, limits))
     return []
 
 

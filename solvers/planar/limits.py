@@ -14,8 +14,12 @@ not sampled ones (:func:`length_range`).
 Why the default region reaches behind the proximal joint: with both ends strictly
 between the joints, Re A <= 0 (A is measured from the distal joint) and Re B >= 0, so in
 block (u, v), u >= 2, each term -k r_v conj(A), k r_u B, k r_u r_v and -k conj(A) B has a
-nonnegative real part but for the lateral -k Im(A) Im(B); the block cannot vanish unless
-every spring reaching it is tiny or bracket-offset.
+nonnegative real part but for the lateral -k Im(A) Im(B) of a spring between u and v
+themselves. The ground spring to link n puts k r_u r_v > 0 in every block
+2 <= u < v <= n - 1, so each needs a spring of its own with k |Im A| |Im B| >= k_1n r_u r_v:
+impossible without lateral offsets, and within a bracket only with stiff short springs
+(n = 4: 5 springs at 5.8 times the weight; n = 5, 6: none found even with every pair
+sprung; docs/conventions.md, "Buildable limits").
 """
 
 from __future__ import annotations

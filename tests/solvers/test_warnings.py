@@ -183,3 +183,48 @@ def test_grams_given_as_kilograms() -> None:
     heavy = [w for w in run(p).warnings if w.code == "mass_looks_like_grams"]
     assert heavy and heavy[0].value == 1200.0 and heavy[0].limit == 100.0
     assert "mass_looks_like_grams" not in codes(run(example("spherical-chain-3")))
+
+
+def _tail_used(result: Any) -> float:
+    """The furthest any attachment on a moving link sits behind its proximal joint [m]."""
+    return max(-p[0] for s in result.springs
+               for link, p in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)
+               if link > 1)
+
+
+def test_default_planar_design_is_in_its_region() -> None:
+    """A design inside the default regions, tails included, is not off its link (issue 13):
+    the 3-DOF payload arm's search puts an end half link 3 behind J23."""
+    links = [{"length": 0.127, "mass": 4.55, "com": 0.127},
+             {"length": 0.757, "mass": 11.42, "com": 0.378},
+             {"length": 0.28, "mass": 20.0, "com": 0.14}]
+    result = run({"type": "planar_arm", "links": links})
+    assert result.feasible and result.search.designs
+    assert _tail_used(result) > 0.3  # well beyond the old "a bracket beyond the joint" rule
+    assert "attachment_off_link" not in codes(result)
+
+
+def _table3_posted(limits: dict[str, Any] | None) -> dict[str, Any]:
+    p = example("planar-arm-lin2012")
+    given = run(p)
+    p["springs"] = [{"between": s.between, "rate": s.rate, "a": s.a, "alpha_deg": s.alpha_deg,
+                     "b": s.b, "beta_deg": s.beta_deg} for s in given.springs]
+    if limits is not None:
+        p["limits"] = limits
+    return p
+
+
+def test_off_link_judges_the_stated_region() -> None:
+    """Table III's 0.198 m tail on the 0.28 m link 4 leaves the default region (half a link)
+    but not a stated one reaching a whole link behind; a stated region with no tail flags
+    Table III's 0.151 m tail on link 3 too."""
+    default = [w for w in run(_table3_posted(None)).warnings if w.code == "attachment_off_link"]
+    assert [w.value for w in default] == [pytest.approx(0.198, abs=1e-3)]
+    assert default[0].limit == pytest.approx(0.5 * 0.28 + 0.05)
+    whole = run(_table3_posted({"behind_joint": 1.0}))
+    assert "attachment_off_link" not in codes(whole)
+    none = [w for w in run(_table3_posted({"behind_joint": 0.0})).warnings
+            if w.code == "attachment_off_link"]
+    assert sorted(w.value for w in none) == [pytest.approx(0.151, abs=1e-3),
+                                             pytest.approx(0.198, abs=1e-3)]
+    assert all(w.limit == pytest.approx(0.0, abs=1e-8) for w in none)
