@@ -11,8 +11,8 @@ limits (:mod:`solvers.planar.limits`). Two phases from several starts:
 1. bounded least squares on E (scipy's trust-region reflective) finds a balancing point
    inside the boxes, the rates searched in log scale;
 2. SLSQP moves along the solution set to the least objective (largest spring force
-   :math:`\max_j k_j(a_j + b_j + \sum r)`, or the pretensile energy of eq. 31), with the
-   force and shortest-length limits as inequalities;
+   :math:`\max_j k_j(a_j + b_j + \sum r)` as the epigraph min t, F_j <= t, or the
+   pretensile energy of eq. 31), with the force and shortest-length limits as inequalities;
 
 then Levenberg-Marquardt at the rates found polishes the residual to the tolerance and the
 design is kept only if it is still inside every limit.
@@ -27,6 +27,7 @@ from scipy.linalg import qr
 from scipy.optimize import least_squares, minimize
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_bipartite_matching
+from threadpoolctl import threadpool_limits
 
 from solvers.planar.arm import Arm, Pairs
 from solvers.planar.balance import BalanceSystem, levenberg_marquardt, pack, unpack
@@ -213,11 +214,64 @@ def _independent_rows(J: Real) -> np.ndarray:
     return np.sort(piv[:rank])
 
 
+def _improve_max_force(p: Problem, z0: Real, rows: np.ndarray) -> Real:
+    r"""SLSQP on the epigraph of the largest force: min t subject to F_j / (m g) <= t.
+
+    The exact largest force, where the smooth maximum (log-sum-exp, :meth:`Problem.cost`)
+    overstates it by up to log(N) / 40 of the weight and blurs which forces tie at the
+    optimum; with t a variable every F_j <= t is smooth. (On the n = 5 and 6 payload arms
+    both reach the same optima, 3.16 and 8.32 times the weight, in about the same time.)
+    """
+    nz = z0.size
+    force = lambda z: _force_parts(p.rb, *p.v.split(z))  # noqa: E731
+
+    def ineq(w: Real) -> Real:
+        F, _, _ = force(w[:nz])
+        return np.concatenate([w[nz] - F / p.weight, p.inequalities(w[:nz])])
+
+    def ineq_jac(w: Real) -> Real:
+        k, _ = p.v.split(w[:nz])
+        F, dFk, dFx = force(w[:nz])
+        jz = -np.hstack([(dFk * k)[:, p.v.free], dFx]) / p.weight
+        top = np.hstack([jz, np.ones((F.size, 1))])
+        extra = _numeric_jacobian(p.inequalities, w[:nz])
+        return np.vstack([top, np.hstack([extra, np.zeros((extra.shape[0], 1))])])
+
+    F0, _, _ = force(z0)
+    w0 = np.concatenate([z0, [float(np.max(F0)) / p.weight]])
+    cons = [{"type": "eq", "fun": lambda w: p.residual(w[:nz])[rows],
+             "jac": lambda w: np.hstack([p.jacobian(w[:nz])[rows],
+                                         np.zeros((rows.size, 1))])},
+            {"type": "ineq", "fun": ineq, "jac": ineq_jac}]
+    grad = np.zeros(nz + 1)
+    grad[-1] = 1.0
+    try:
+        sol = minimize(lambda w: w[-1], w0, jac=lambda w: grad, method="SLSQP",
+                       bounds=[*zip(p.lo, p.hi, strict=True), (0.0, None)], constraints=cons,
+                       options={"maxiter": 200, "ftol": 1e-10})
+    except (ValueError, np.linalg.LinAlgError):
+        return z0
+    return p.clip(sol.x[:nz])
+
+
+def _numeric_jacobian(fun: object, z: Real, step: float = 1e-7) -> Real:
+    """Forward differences of the few limit inequalities (force_max, length_min)."""
+    f0 = fun(z)  # type: ignore[operator]
+    out = np.zeros((f0.size, z.size))
+    for i in range(z.size if f0.size else 0):
+        dz = np.zeros_like(z)
+        dz[i] = step * max(1.0, abs(z[i]))
+        out[:, i] = (fun(z + dz) - f0) / dz[i]  # type: ignore[operator]
+    return out
+
+
 def _improve(p: Problem, z0: Real) -> Real:
     """SLSQP from a balancing point to the least objective on the solution set."""
     rows = _independent_rows(p.jacobian(z0))
     if rows.size == 0:
         return z0
+    if p.objective == "max_force":
+        return _improve_max_force(p, z0, rows)
     cons = [{"type": "eq", "fun": lambda z: p.residual(z)[rows],
              "jac": lambda z: p.jacobian(z)[rows]}]
     if p.bounds.force_max is not None or p.bounds.length_min is not None:
@@ -307,8 +361,18 @@ def solve_bounded(
     p = Problem(rb, bounds, "energy" if objective == "energy" else "max_force",
                 arm.gravity_scale(), weight)
     rng = np.random.default_rng(seed)
+    # One BLAS thread: SLSQP's subproblems are a few dozen unknowns, and on a loaded machine
+    # BLAS threads waiting for each other made them 5 to 10 times slower (n = 6 search:
+    # 90 s against 18 s at a load of 6 on 2 cores).
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _best_of(p, arm, pairs, bounds, starts(p, x_ref, count, rng), tol)
+
+
+def _best_of(p: Problem, arm: Arm, pairs: Pairs, bounds: Box, zs: list[Real],
+             tol: float) -> Bounded:
+    """The best design of the phases run from each start of ``zs``."""
     best: Bounded | None = None
-    for z0 in starts(p, x_ref, count, rng):
+    for z0 in zs:
         z, err = _feasible_point(p, z0)
         if err > 1e-4:
             cand = _candidate(p, z, err, ok=False)

@@ -46,6 +46,39 @@ def _rank_key(r: PlanarArmResult) -> tuple[int, int, float]:
     return (len(r.springs), r.robustness or 0, r.pretensile_energy or 0.0)
 
 
+def _objective_key(r: PlanarArmResult) -> tuple[float, int, int]:
+    """Bounded search with ``max_force`` or ``energy``: the objective first, then as
+    :func:`_rank_key` (fewer springs, then the robustness index R, eq. 33)."""
+    return (r.objective if r.objective is not None else np.inf, len(r.springs),
+            r.robustness or 0)
+
+
+AUGMENT_PARENTS = 2
+"""Verified designs (least peak force first) that :func:`augmented` adds a spring to."""
+
+
+def augmented(designs: list[PlanarArmResult], n: int, count: int) -> list[Pairs]:
+    """Every arrangement of one more spring than one of the ``AUGMENT_PARENTS`` verified
+    ``count``-spring designs of least peak force.
+
+    Why: the fewest springs can force a large peak force. With the n = 6 payload arm's
+    six springs, block (2, 3) of eq. (17) gets k r_2 r_3 from each ground spring past
+    link 3 and only 1S3's end in link 3's tail cancels it, so 1S3 pulls 11.7 times the
+    weight; a 2S3 spring with both ends behind J23 adds -k a b there and brings the peak
+    to 8.3 times. One spring more than a design that balances still balances, and an
+    arrangement that contains a verified one is rarely deficient.
+    """
+    pairs = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
+    out: set[Pairs] = set()
+    parents = sorted((d for d in designs if len(d.springs) == count), key=_objective_key)
+    for d in parents[:AUGMENT_PARENTS]:
+        have = tuple(tuple(s.between) for s in d.springs)
+        for extra in pairs:
+            if extra not in have:
+                out.add(tuple(sorted((*have, extra))))  # type: ignore[arg-type]
+    return sorted(out)
+
+
 @dataclass
 class _Findings:
     """What the search has solved so far: the verified designs and the paper's failures."""
@@ -123,7 +156,10 @@ def _by_count(f: _Findings, n: int, plan: list[int], Nstar: int) -> tuple[int | 
             found = count
             if f.problem.bounded:
                 # Bounded: the fewest springs found is the answer; the paper's matrices are
-                # not re-solved (their failures are the fixed-rate search's report).
+                # not re-solved (their failures are the fixed-rate search's report). The
+                # least peak force may need one spring more (:func:`augmented`).
+                if f.problem.limits_or_default.objective == "max_force" and count < plan[-1]:
+                    f.solve_count(count + 1, augmented(f.verified, n, count))
                 break
     return found, seen_paper
 
@@ -143,7 +179,10 @@ def search(
 
     Counts from the smallest C1 and C2 allow up to ``max_springs`` (default N* + 1,
     eq. 19): every arrangement of a count is solved and verified, until a count yields
-    a verified design; then the paper-admissible matrices are solved too.
+    a verified design; then the paper-admissible matrices are solved too. Bounded (rates
+    chosen): the search stops at the fewest springs; with the ``max_force`` objective it
+    also tries one spring more on the best designs (:func:`augmented`), and ranks by the
+    objective (``springs``: by the count, then the largest force).
     """
     n = arm.n
     Nstar = minimum_springs(n)  # eq. (19)
@@ -158,7 +197,12 @@ def search(
     if not seen_paper and found is not None and found < Nstar and not problem.bounded:
         _paper_admissible(f, Nstar)
     progress(1.0, "done")
-    f.verified.sort(key=_rank_key)
+    if not problem.bounded:
+        f.verified.sort(key=_rank_key)
+    elif problem.limits_or_default.objective == "springs":
+        f.verified.sort(key=lambda r: (len(r.springs), *_objective_key(r)))
+    else:
+        f.verified.sort(key=_objective_key)
     block = PlanarSearch(
         minimum_springs_found=found,
         paper_minimum=Nstar,

@@ -16,14 +16,13 @@ from schemas.planar import DEFAULT_RATE_MAX, DEFAULT_RATE_MIN, PlanarArmProblem,
 from solvers.planar import solve_planar_arm
 from solvers.planar.arm import Arm
 from solvers.planar.check import Springs, attachment_points, link_angles
+from solvers.warnings import WarningLimits, planar_arm_warnings
 from tests import contract
 from tests.benchmarks.bench_planar import _arm
 from tests.helpers import assert_verified
 
-FORCE_MULTIPLE = {4: 5.0, 5: 5.0, 6: 15.0}
-"""Peak spring force accepted in these checks, a multiple of the arm's weight: found 2.0,
-4.7 and 12.0 (n = 6: the ground spring to link 3 must carry the payload's moment with
-both ends at their region's edge)."""
+FORCE_MULTIPLE = WarningLimits().force_weight_ratio
+"""The issue's "default multiple": ``force_over_weight``'s default threshold (10)."""
 
 
 def _inside(problem: PlanarArmProblem, result: PlanarArmResult) -> None:
@@ -46,17 +45,36 @@ def _weight(problem: PlanarArmProblem) -> float:
     return problem.gravity * sum(lk.mass for lk in problem.links)
 
 
-@pytest.mark.parametrize("n", [4, 5, 6])
+def _peak_force(problem: PlanarArmProblem, s: Any) -> float:
+    """A spring's largest force over the workspace, from its returned rate and ends alone:
+    a zero-free-length spring is longest with every link between its ends in line,
+    k (|end on u from J(u,u+1)| + the links between + |end on v from J(v-1,v)|)."""
+    r = [0.0, 0.0] + [lk.length for lk in problem.links]
+    u, v = s.between
+    from_distal = np.hypot(s.point_on_u[0] - (r[u] if u > 1 else 0.0), s.point_on_u[1])
+    return float(s.rate * (from_distal + sum(r[u + 1 : v]) + np.hypot(*s.point_on_v)))
+
+
+@pytest.mark.parametrize("n", [4, 5, pytest.param(6, marks=pytest.mark.slow)])
 def test_default_search_with_payload_is_buildable(n: int) -> None:
-    # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given.
+    # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given: the
+    # answer balances, sits in the default regions and pulls at most the default multiple
+    # of the weight, so it carries neither warning (issue 13's check).
     problem = PlanarArmProblem(type="planar_arm", links=_arm(n))
     result = solve_planar_arm(problem)
     assert_verified(result, min_samples=1000)
     assert result.search is not None and result.search.designs
+    peaks = []
     for design in result.search.designs:
         assert design.feasible
         _inside(problem, design)
-        assert max(s.force_max for s in design.springs) <= FORCE_MULTIPLE[n] * _weight(problem)
+        peak = max(_peak_force(problem, s) for s in design.springs)
+        assert peak == pytest.approx(max(s.force_max for s in design.springs), rel=1e-6)
+        peaks.append(peak)
+    assert peaks == sorted(peaks)  # ranked by the objective, the largest force
+    assert peaks[0] <= FORCE_MULTIPLE * _weight(problem)
+    codes = {w.code for w in planar_arm_warnings(problem, result, WarningLimits())}
+    assert not codes & {"force_over_weight", "attachment_off_link", "attachment_off_region"}
 
 
 def test_ten_newton_per_metre_spring_is_never_a_121_m_attachment() -> None:
