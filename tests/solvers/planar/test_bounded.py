@@ -193,3 +193,73 @@ def test_wide_limits_keep_the_fixed_rate_solution() -> None:
     result = solve_planar_arm(PlanarArmProblem.model_validate(req))
     assert_verified(result, min_samples=1000)
     assert [s.rate for s in result.springs] == [1000.0, 600.0, 8000.0]
+
+
+def _spring_energy_mean(problem: PlanarArmProblem, result: PlanarArmResult,
+                        per_joint: int = 6) -> float:
+    """Mean stored spring energy over the workspace, from the returned link-frame ends alone.
+
+    Forward kinematics written here (not solvers/planar/check.py): link u turns by the sum
+    of the joint angles before it, each end sits at its joint plus x q_u + y q_u^perp. On a
+    grid of ``per_joint`` equally spaced angles per joint every cross term cos(theta_v -
+    theta_u) of |spring|^2 averages to exactly zero, so this mean is exact.
+    """
+    r = [lk.length for lk in problem.links]
+    g = np.linspace(0.0, 2 * np.pi, per_joint, endpoint=False)
+    grid = np.stack(np.meshgrid(*[g] * len(r), indexing="ij"), -1).reshape(-1, len(r))
+    theta0 = np.deg2rad(problem.ground_angle_deg)
+    total = 0.0
+    for phi in grid:
+        ang = np.concatenate([[theta0], theta0 + np.cumsum(phi)])  # links 1..n
+        q = np.exp(1j * ang)
+        joints = np.concatenate([[0.0], np.cumsum(np.array(r) * q[1:])])  # J12, J23, ...
+        for s in result.springs:
+            ends = []
+            for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True):
+                ends.append(joints[max(link - 2, 0)] + (x + 1j * y) * q[link - 1])
+            total += 0.5 * s.rate * abs(ends[1] - ends[0]) ** 2
+    return total / len(grid)
+
+
+def _chosen(objective: str) -> PlanarArmProblem:
+    req = contract.example("planar-arm-lin2012.json")["problem"]
+    for s in req["springs"]:
+        del s["rate"]
+    req["limits"] = {"objective": objective}
+    return PlanarArmProblem.model_validate(req)
+
+
+def test_energy_objective_stores_less_energy() -> None:
+    # Table III's arrangement, rates chosen: least stored energy against the default's
+    # least peak force, each better at its own measure, by the sampled springs themselves.
+    by_force, by_energy = _chosen("max_force"), _chosen("energy")
+    force_design, energy_design = solve_planar_arm(by_force), solve_planar_arm(by_energy)
+    for problem, design in ((by_force, force_design), (by_energy, energy_design)):
+        assert_verified(design, min_samples=1000)
+        _inside(problem, design)
+    e_force = _spring_energy_mean(by_force, force_design)
+    e_energy = _spring_energy_mean(by_energy, energy_design)
+    assert e_energy == pytest.approx(energy_design.objective, rel=1e-9)  # eq. (31)'s energy
+    assert e_energy < 0.95 * e_force
+    peak = {name: max(_peak_force(p, s) for s in d.springs)
+            for name, p, d in (("force", by_force, force_design),
+                               ("energy", by_energy, energy_design))}
+    assert peak["force"] < peak["energy"]
+
+
+def test_springs_objective_uses_fewest_springs() -> None:
+    # The 4-DOF payload arm: the default (least peak force) takes a fifth spring to lower
+    # the peak; `springs` keeps the fewest that balance, both verified independently.
+    links = _arm(5)
+    fewest = PlanarArmProblem(type="planar_arm", links=links, limits={"objective": "springs"})
+    default = PlanarArmProblem(type="planar_arm", links=links)
+    a, b = solve_planar_arm(fewest), solve_planar_arm(default)
+    assert_verified(a, min_samples=1000)
+    assert_verified(b, min_samples=1000)
+    assert a.search is not None and b.search is not None
+    assert len(a.springs) == a.search.minimum_springs_found
+    assert all(len(d.springs) == len(a.springs) for d in a.search.designs)
+    assert len(a.springs) < len(b.springs)
+    peak_a = max(_peak_force(fewest, s) for s in a.springs)
+    peak_b = max(_peak_force(default, s) for s in b.springs)
+    assert peak_b < peak_a
