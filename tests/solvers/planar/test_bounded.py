@@ -263,3 +263,65 @@ def test_springs_objective_uses_fewest_springs() -> None:
     peak_a = max(_peak_force(fewest, s) for s in a.springs)
     peak_b = max(_peak_force(default, s) for s in b.springs)
     assert peak_b < peak_a
+
+
+def _sampled_lengths(problem: PlanarArmProblem, result: PlanarArmResult,
+                     per_joint: int = 90) -> np.ndarray:
+    """Each spring's length at every posture of a full grid (own kinematics, as
+    :func:`_spring_energy_mean`), shape (postures, springs)."""
+    r = np.array([lk.length for lk in problem.links])
+    g = np.linspace(-np.pi, np.pi, per_joint, endpoint=False)
+    phi = np.stack(np.meshgrid(*[g] * len(r), indexing="ij"), -1).reshape(-1, len(r))
+    theta0 = np.deg2rad(problem.ground_angle_deg)
+    ang = np.hstack([np.full((len(phi), 1), theta0), theta0 + np.cumsum(phi, axis=1)])
+    q = np.exp(1j * ang)  # q_1 .. q_n
+    joints = np.hstack([np.zeros((len(phi), 1)), np.cumsum(r * q[:, 1:], axis=1)])
+    out = []
+    for s in result.springs:
+        ends = [joints[:, max(link - 2, 0)] + complex(x, y) * q[:, link - 1]
+                for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)]
+        out.append(np.abs(ends[1] - ends[0]))
+    return np.stack(out, axis=1)
+
+
+def test_length_min_holds_over_the_workspace() -> None:
+    # The 3-DOF payload arm: its default design lets the ground spring to link 4 fold to
+    # nothing; with length_min 0.1 m every spring stays longer everywhere, as sampled.
+    links = _arm(4)
+    free = PlanarArmProblem(type="planar_arm", links=links)
+    bound = PlanarArmProblem(type="planar_arm", links=links, limits={"length_min": 0.1})
+    a, b = solve_planar_arm(free), solve_planar_arm(bound)
+    assert_verified(a, min_samples=1000)
+    assert_verified(b, min_samples=1000)
+    assert _sampled_lengths(free, a).min() < 0.05
+    lengths = _sampled_lengths(bound, b)
+    assert lengths.min() >= 0.1 - 1e-9
+    for j, s in enumerate(b.springs):
+        assert s.length_min >= 0.1 - 1e-9
+        assert lengths[:, j].min() == pytest.approx(s.length_min, abs=2e-3)
+
+
+def test_length_min_constraint_points_out_of_a_fold() -> None:
+    # Where a spring folds to zero length its constraint must still say which way is out:
+    # clipped at zero (as the exact shortest length is), SLSQP saw a flat constraint.
+    from solvers.planar.bounded import Problem, RatedBalance
+    from solvers.planar.limits import box, length_range
+
+    links = _arm(4)
+    problem = PlanarArmProblem(type="planar_arm", links=links)
+    design = solve_planar_arm(problem)
+    pairs = [(s.between[0], s.between[1]) for s in design.springs]
+    arm = Arm.from_problem(problem)
+    k = np.array([s.rate for s in design.springs])
+    A = np.array([s.a * np.exp(1j * np.deg2rad(s.alpha_deg)) for s in design.springs])
+    B = np.array([s.b * np.exp(1j * np.deg2rad(s.beta_deg)) for s in design.springs])
+    folded = int(np.argmin(length_range(arm, pairs, A, B)[0]))
+    assert length_range(arm, pairs, A, B)[0][folded] == 0.0
+    lim = problem.limits_or_default.model_copy(update={"length_min": 0.1})
+    p = Problem(RatedBalance.build(arm, pairs), box(arm, pairs, lim, None), "max_force",
+                arm.gravity_scale(), arm.g * float(np.sum(arm.m[2:])))
+    z = p.v.join(k, np.concatenate([A.real, A.imag, B.real, B.imag]))
+    g0 = p.inequalities(z)[folded]
+    grad = [(p.inequalities(z + dz)[folded] - g0) / 1e-6
+            for dz in np.eye(z.size) * 1e-6]
+    assert np.max(np.abs(grad)) > 0.1
