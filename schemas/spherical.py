@@ -178,6 +178,12 @@ class SphericalLimits(Model):
     force_max: float | None = Field(
         default=None, gt=0, le=1e9, description="Largest spring force over the workspace [N]."
     )
+    attachment_reach: PositiveLength | None = Field(
+        default=None,
+        description="With rates chosen: the attachment B_i = lambda P_i on the line through O "
+        "and the centre of mass is placed this far from O [m] (a link whose spring option "
+        "gives an attachment keeps it); default none: at the centre of mass (eq. 12).",
+    )
 
     @model_validator(mode="after")
     def _range(self) -> SphericalLimits:

@@ -47,6 +47,7 @@ from schemas.spherical import (
     SphericalLink,
     SphericalLinkReport,
     SphericalSpring,
+    SpringOption,
 )
 from solvers.geometry import rotate, rotation_about
 from solvers.progress import Progress, no_progress
@@ -449,11 +450,15 @@ def solve_spherical_chain(
     chosen = problem.rate is None and problem.rates is None
     limits = problem.limits or (SphericalLimits() if chosen else None)
     reach = base_reach(problem, limits) if limits is not None else float("inf")
-    rates = (chosen_rates(problem, limits, reach) if chosen and limits is not None
-             else problem.stiffness())
-    designs = design_chain(problem.links, rates, problem.gravity)
+    links = problem.links
+    if chosen and limits is not None:
+        links, ratios = placed_attachments(problem, limits, reach)
+        rates = chosen_rates(problem, limits, reach, ratios)
+    else:
+        rates = problem.stiffness()
+    designs = design_chain(links, rates, problem.gravity)
     progress(0.3, "verification")
-    model = point_model(problem.links, rates, designs, problem.gravity)
+    model = point_model(links, rates, designs, problem.gravity)
     thetas = sample_postures(len(problem.links), problem.samples, problem.seed)
     got = sample(model, thetas)
     progress(1.0, "done")
@@ -470,19 +475,59 @@ def base_reach(problem: SphericalChainProblem, limits: SphericalLimits) -> float
     return 2 * max(float(np.linalg.norm(lk.com)) for lk in problem.links) + 0.05
 
 
-def chosen_rates(
+def placed_attachments(
     problem: SphericalChainProblem, limits: SphericalLimits, reach: float
+) -> tuple[list[SphericalLink], list[float]]:
+    r"""The links with each attachment chosen: :math:`B_i = \lambda_i P_i`, at most
+    ``attachment_reach`` from O, where the limits state one and the link's spring option
+    gives none; returns the links and each one's lambda (1 where nothing was placed).
+
+    With h = m g / (k lambda) (section 3.1) the spring is at most :math:`\lambda |P| + h`
+    long, so its peak force is :math:`k \lambda |P| + m g / \lambda`. The softest k keeps
+    h <= ``reach``: :math:`k = \max(k_{min}, m g / (\lambda\, reach))`. Below
+    :math:`\lambda_c = m g / (k_{min}\, reach)` the force :math:`m g |P| / reach + m g /
+    \lambda` falls as the attachment moves out; above it :math:`k_{min} \lambda |P| + m g /
+    \lambda` is least at :math:`\lambda^* = \sqrt{m g / (k_{min} |P|)}`. Hence
+    :math:`\lambda = \min(\lambda_{max}, \max(\lambda_c, \lambda^*))`.
+    """
+    out: list[SphericalLink] = []
+    ratios: list[float] = []
+    for lk in problem.links:
+        c = np.asarray(lk.com, dtype=float)
+        size = float(np.linalg.norm(c))
+        given = lk.spring is not None and lk.spring.attachment is not None
+        if limits.attachment_reach is None or size == 0 or given:
+            out.append(lk)
+            ratios.append(1.0)
+            continue
+        w = lk.mass * problem.gravity
+        lam_c = w / (limits.rate_min * reach)
+        lam_star = math.sqrt(w / (limits.rate_min * size))
+        lam = min(limits.attachment_reach / size, max(lam_c, lam_star))
+        beta = [float(x) for x in c * lam]
+        option = (lk.spring.model_copy(update={"attachment": beta}) if lk.spring is not None
+                  else SpringOption(attachment=beta))
+        out.append(lk.model_copy(update={"spring": option}))
+        ratios.append(lam)
+    return out, ratios
+
+
+def chosen_rates(
+    problem: SphericalChainProblem, limits: SphericalLimits, reach: float,
+    ratios: list[float] | None = None,
 ) -> list[float]:
     r"""Each link's rate: the least peak force with its base point within reach.
 
-    With the base point H = (0, 0, h), h = m g / k (eq. 12), the spring is at most
-    :math:`h + |P|` long, so its peak force is :math:`k(h + |P|) = m g + k |P|`, least at
-    the softest k; h <= reach needs :math:`k \ge m g / reach`, and h >= base_height_min
-    needs :math:`k \le m g / h_{min}`. Hence k = max(rate_min, m g / reach), within the range.
+    With the base point H = (0, 0, h), h = m g / (k lambda) (eq. 12; lambda = 1 at the
+    centre of mass, else ``ratios``: :func:`placed_attachments`'), the spring is at most
+    :math:`h + \lambda |P|` long, so its peak force is :math:`m g / \lambda + k \lambda |P|`,
+    least at the softest k; h <= reach needs :math:`k \ge m g / (\lambda\, reach)`, and
+    h >= base_height_min needs :math:`k \le m g / (\lambda h_{min})`. Hence
+    k = max(rate_min, m g / (lambda reach)), within the range.
     """
     out = []
-    for lk in problem.links:
-        w = lk.mass * problem.gravity
+    for lk, lam in zip(problem.links, ratios or [1.0] * len(problem.links), strict=True):
+        w = lk.mass * problem.gravity / lam
         k = max(limits.rate_min, w / reach)
         if limits.base_height_min > 0:
             k = min(k, w / limits.base_height_min)

@@ -30,6 +30,9 @@ class SphericalLimits:
     bracket anyone builds.
 
         Attributes:
+            attachment_reach (float | None | Unset): With rates chosen: the attachment B_i = lambda P_i on the line through
+                O and the centre of mass is placed this far from O [m] (a link whose spring option gives an attachment keeps
+                it); default none: at the centre of mass (eq. 12).
             base_height_min (float | Unset): Least height of a base point above O [m] (a spring end needs room); default 5
                 mm. Default: 0.005.
             base_reach (float | None | Unset): Largest |H_i| [m]; default 2 max |P_i| + 0.05.
@@ -38,6 +41,7 @@ class SphericalLimits:
             rate_min (float | Unset): Softest k [N/m]. Default: 50.0.
      """
 
+    attachment_reach: float | None | Unset = UNSET
     base_height_min: float | Unset = 0.005
     base_reach: float | None | Unset = UNSET
     force_max: float | None | Unset = UNSET
@@ -49,6 +53,12 @@ class SphericalLimits:
 
 
     def to_dict(self) -> dict[str, Any]:
+        attachment_reach: float | None | Unset
+        if isinstance(self.attachment_reach, Unset):
+            attachment_reach = UNSET
+        else:
+            attachment_reach = self.attachment_reach
+
         base_height_min = self.base_height_min
 
         base_reach: float | None | Unset
@@ -72,6 +82,8 @@ class SphericalLimits:
 
         field_dict.update({
         })
+        if attachment_reach is not UNSET:
+            field_dict["attachment_reach"] = attachment_reach
         if base_height_min is not UNSET:
             field_dict["base_height_min"] = base_height_min
         if base_reach is not UNSET:
@@ -90,6 +102,16 @@ class SphericalLimits:
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
         d = dict(src_dict)
+        def _parse_attachment_reach(data: object) -> float | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(float | None | Unset, data)
+
+        attachment_reach = _parse_attachment_reach(d.pop("attachment_reach", UNSET))
+
+
         base_height_min = d.pop("base_height_min", UNSET)
 
         def _parse_base_reach(data: object) -> float | None | Unset:
@@ -117,6 +139,7 @@ class SphericalLimits:
         rate_min = d.pop("rate_min", UNSET)
 
         spherical_limits = cls(
+            attachment_reach=attachment_reach,
             base_height_min=base_height_min,
             base_reach=base_reach,
             force_max=force_max,
