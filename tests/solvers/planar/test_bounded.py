@@ -16,14 +16,13 @@ from schemas.planar import DEFAULT_RATE_MAX, DEFAULT_RATE_MIN, PlanarArmProblem,
 from solvers.planar import solve_planar_arm
 from solvers.planar.arm import Arm
 from solvers.planar.check import Springs, attachment_points, link_angles
+from solvers.warnings import WarningLimits, planar_arm_warnings
 from tests import contract
 from tests.benchmarks.bench_planar import _arm
 from tests.helpers import assert_verified
 
-FORCE_MULTIPLE = {4: 5.0, 5: 5.0, 6: 15.0}
-"""Peak spring force accepted in these checks, a multiple of the arm's weight: found 2.0,
-4.7 and 12.0 (n = 6: the ground spring to link 3 must carry the payload's moment with
-both ends at their region's edge)."""
+FORCE_MULTIPLE = WarningLimits().force_weight_ratio
+"""The issue's "default multiple": ``force_over_weight``'s default threshold (10)."""
 
 
 def _inside(problem: PlanarArmProblem, result: PlanarArmResult) -> None:
@@ -46,17 +45,36 @@ def _weight(problem: PlanarArmProblem) -> float:
     return problem.gravity * sum(lk.mass for lk in problem.links)
 
 
-@pytest.mark.parametrize("n", [4, 5, 6])
+def _peak_force(problem: PlanarArmProblem, s: Any) -> float:
+    """A spring's largest force over the workspace, from its returned rate and ends alone:
+    a zero-free-length spring is longest with every link between its ends in line,
+    k (|end on u from J(u,u+1)| + the links between + |end on v from J(v-1,v)|)."""
+    r = [0.0, 0.0] + [lk.length for lk in problem.links]
+    u, v = s.between
+    from_distal = np.hypot(s.point_on_u[0] - (r[u] if u > 1 else 0.0), s.point_on_u[1])
+    return float(s.rate * (from_distal + sum(r[u + 1 : v]) + np.hypot(*s.point_on_v)))
+
+
+@pytest.mark.parametrize("n", [4, 5, pytest.param(6, marks=pytest.mark.slow)])
 def test_default_search_with_payload_is_buildable(n: int) -> None:
-    # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given.
+    # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given: the
+    # answer balances, sits in the default regions and pulls at most the default multiple
+    # of the weight, so it carries neither warning (issue 13's check).
     problem = PlanarArmProblem(type="planar_arm", links=_arm(n))
     result = solve_planar_arm(problem)
     assert_verified(result, min_samples=1000)
     assert result.search is not None and result.search.designs
+    peaks = []
     for design in result.search.designs:
         assert design.feasible
         _inside(problem, design)
-        assert max(s.force_max for s in design.springs) <= FORCE_MULTIPLE[n] * _weight(problem)
+        peak = max(_peak_force(problem, s) for s in design.springs)
+        assert peak == pytest.approx(max(s.force_max for s in design.springs), rel=1e-6)
+        peaks.append(peak)
+    assert peaks == sorted(peaks)  # ranked by the objective, the largest force
+    assert peaks[0] <= FORCE_MULTIPLE * _weight(problem)
+    codes = {w.code for w in planar_arm_warnings(problem, result, WarningLimits())}
+    assert not codes & {"force_over_weight", "attachment_off_link", "attachment_off_region"}
 
 
 def test_ten_newton_per_metre_spring_is_never_a_121_m_attachment() -> None:
@@ -175,3 +193,135 @@ def test_wide_limits_keep_the_fixed_rate_solution() -> None:
     result = solve_planar_arm(PlanarArmProblem.model_validate(req))
     assert_verified(result, min_samples=1000)
     assert [s.rate for s in result.springs] == [1000.0, 600.0, 8000.0]
+
+
+def _spring_energy_mean(problem: PlanarArmProblem, result: PlanarArmResult,
+                        per_joint: int = 6) -> float:
+    """Mean stored spring energy over the workspace, from the returned link-frame ends alone.
+
+    Forward kinematics written here (not solvers/planar/check.py): link u turns by the sum
+    of the joint angles before it, each end sits at its joint plus x q_u + y q_u^perp. On a
+    grid of ``per_joint`` equally spaced angles per joint every cross term cos(theta_v -
+    theta_u) of |spring|^2 averages to exactly zero, so this mean is exact.
+    """
+    r = [lk.length for lk in problem.links]
+    g = np.linspace(0.0, 2 * np.pi, per_joint, endpoint=False)
+    grid = np.stack(np.meshgrid(*[g] * len(r), indexing="ij"), -1).reshape(-1, len(r))
+    theta0 = np.deg2rad(problem.ground_angle_deg)
+    total = 0.0
+    for phi in grid:
+        ang = np.concatenate([[theta0], theta0 + np.cumsum(phi)])  # links 1..n
+        q = np.exp(1j * ang)
+        joints = np.concatenate([[0.0], np.cumsum(np.array(r) * q[1:])])  # J12, J23, ...
+        for s in result.springs:
+            ends = []
+            for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True):
+                ends.append(joints[max(link - 2, 0)] + (x + 1j * y) * q[link - 1])
+            total += 0.5 * s.rate * abs(ends[1] - ends[0]) ** 2
+    return total / len(grid)
+
+
+def _chosen(objective: str) -> PlanarArmProblem:
+    req = contract.example("planar-arm-lin2012.json")["problem"]
+    for s in req["springs"]:
+        del s["rate"]
+    req["limits"] = {"objective": objective}
+    return PlanarArmProblem.model_validate(req)
+
+
+def test_energy_objective_stores_less_energy() -> None:
+    # Table III's arrangement, rates chosen: least stored energy against the default's
+    # least peak force, each better at its own measure, by the sampled springs themselves.
+    by_force, by_energy = _chosen("max_force"), _chosen("energy")
+    force_design, energy_design = solve_planar_arm(by_force), solve_planar_arm(by_energy)
+    for problem, design in ((by_force, force_design), (by_energy, energy_design)):
+        assert_verified(design, min_samples=1000)
+        _inside(problem, design)
+    e_force = _spring_energy_mean(by_force, force_design)
+    e_energy = _spring_energy_mean(by_energy, energy_design)
+    assert e_energy == pytest.approx(energy_design.objective, rel=1e-9)  # eq. (31)'s energy
+    assert e_energy < 0.95 * e_force
+    peak = {name: max(_peak_force(p, s) for s in d.springs)
+            for name, p, d in (("force", by_force, force_design),
+                               ("energy", by_energy, energy_design))}
+    assert peak["force"] < peak["energy"]
+
+
+def test_springs_objective_uses_fewest_springs() -> None:
+    # The 4-DOF payload arm: the default (least peak force) takes a fifth spring to lower
+    # the peak; `springs` keeps the fewest that balance, both verified independently.
+    links = _arm(5)
+    fewest = PlanarArmProblem(type="planar_arm", links=links, limits={"objective": "springs"})
+    default = PlanarArmProblem(type="planar_arm", links=links)
+    a, b = solve_planar_arm(fewest), solve_planar_arm(default)
+    assert_verified(a, min_samples=1000)
+    assert_verified(b, min_samples=1000)
+    assert a.search is not None and b.search is not None
+    assert len(a.springs) == a.search.minimum_springs_found
+    assert all(len(d.springs) == len(a.springs) for d in a.search.designs)
+    assert len(a.springs) < len(b.springs)
+    peak_a = max(_peak_force(fewest, s) for s in a.springs)
+    peak_b = max(_peak_force(default, s) for s in b.springs)
+    assert peak_b < peak_a
+
+
+def _sampled_lengths(problem: PlanarArmProblem, result: PlanarArmResult,
+                     per_joint: int = 90) -> np.ndarray:
+    """Each spring's length at every posture of a full grid (own kinematics, as
+    :func:`_spring_energy_mean`), shape (postures, springs)."""
+    r = np.array([lk.length for lk in problem.links])
+    g = np.linspace(-np.pi, np.pi, per_joint, endpoint=False)
+    phi = np.stack(np.meshgrid(*[g] * len(r), indexing="ij"), -1).reshape(-1, len(r))
+    theta0 = np.deg2rad(problem.ground_angle_deg)
+    ang = np.hstack([np.full((len(phi), 1), theta0), theta0 + np.cumsum(phi, axis=1)])
+    q = np.exp(1j * ang)  # q_1 .. q_n
+    joints = np.hstack([np.zeros((len(phi), 1)), np.cumsum(r * q[:, 1:], axis=1)])
+    out = []
+    for s in result.springs:
+        ends = [joints[:, max(link - 2, 0)] + complex(x, y) * q[:, link - 1]
+                for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)]
+        out.append(np.abs(ends[1] - ends[0]))
+    return np.stack(out, axis=1)
+
+
+def test_length_min_holds_over_the_workspace() -> None:
+    # The 3-DOF payload arm: its default design lets the ground spring to link 4 fold to
+    # nothing; with length_min 0.1 m every spring stays longer everywhere, as sampled.
+    links = _arm(4)
+    free = PlanarArmProblem(type="planar_arm", links=links)
+    bound = PlanarArmProblem(type="planar_arm", links=links, limits={"length_min": 0.1})
+    a, b = solve_planar_arm(free), solve_planar_arm(bound)
+    assert_verified(a, min_samples=1000)
+    assert_verified(b, min_samples=1000)
+    assert _sampled_lengths(free, a).min() < 0.05
+    lengths = _sampled_lengths(bound, b)
+    assert lengths.min() >= 0.1 - 1e-9
+    for j, s in enumerate(b.springs):
+        assert s.length_min >= 0.1 - 1e-9
+        assert lengths[:, j].min() == pytest.approx(s.length_min, abs=2e-3)
+
+
+def test_length_min_constraint_points_out_of_a_fold() -> None:
+    # Where a spring folds to zero length its constraint must still say which way is out:
+    # clipped at zero (as the exact shortest length is), SLSQP saw a flat constraint.
+    from solvers.planar.bounded import Problem, RatedBalance
+    from solvers.planar.limits import box, length_range
+
+    links = _arm(4)
+    problem = PlanarArmProblem(type="planar_arm", links=links)
+    design = solve_planar_arm(problem)
+    pairs = [(s.between[0], s.between[1]) for s in design.springs]
+    arm = Arm.from_problem(problem)
+    k = np.array([s.rate for s in design.springs])
+    A = np.array([s.a * np.exp(1j * np.deg2rad(s.alpha_deg)) for s in design.springs])
+    B = np.array([s.b * np.exp(1j * np.deg2rad(s.beta_deg)) for s in design.springs])
+    folded = int(np.argmin(length_range(arm, pairs, A, B)[0]))
+    assert length_range(arm, pairs, A, B)[0][folded] == 0.0
+    lim = problem.limits_or_default.model_copy(update={"length_min": 0.1})
+    p = Problem(RatedBalance.build(arm, pairs), box(arm, pairs, lim, None), "max_force",
+                arm.gravity_scale(), arm.g * float(np.sum(arm.m[2:])))
+    z = p.v.join(k, np.concatenate([A.real, A.imag, B.real, B.imag]))
+    g0 = p.inequalities(z)[folded]
+    grad = [(p.inequalities(z + dz)[folded] - g0) / 1e-6
+            for dz in np.eye(z.size) * 1e-6]
+    assert np.max(np.abs(grad)) > 0.1
