@@ -126,6 +126,12 @@ class Timings(Model):
 class DesignLinks(Model):
     self: str
     files: dict[str, str] = Field(description="File name -> URL, once the design succeeded.")
+    rendering: list[str] = Field(
+        default_factory=list,
+        description="Files in `files` that the worker is still writing (it stores the result "
+        "first, then the files, STEP last). A GET of one waits for it up to "
+        "`file_wait_s`, then answers 503 with `Retry-After`.",
+    )
     unavailable: dict[str, str] = Field(
         default_factory=dict,
         description="Files designs of this type can have that this one has not -> why not.",

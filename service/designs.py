@@ -11,13 +11,14 @@ import base64
 import binascii
 import hashlib
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass
 from datetime import datetime
-from typing import Any
+from typing import Any, ClassVar
 
 from pydantic import BaseModel
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, sessionmaker
+from sqlalchemy.orm import Session, object_session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import (
@@ -31,6 +32,7 @@ from schemas.designs import (
 )
 from service import catalogues, files
 from service.db import repo
+from service.db.base import utcnow
 from service.db.models import Design
 from service.db.session import session_scope, unit_of_work
 from service.errors import ApiError
@@ -45,6 +47,14 @@ class DesignNotFound(ApiError):
     """No such design, or it belongs to another key (the same answer, on purpose)."""
 
     status = 404
+
+
+class FileRendering(ApiError):
+    """A file the design offers that its worker has not written yet: ask again shortly."""
+
+    status = 503
+    title = "File being rendered"
+    headers: ClassVar[Mapping[str, str]] = {"Retry-After": "1"}
 
 
 class IdempotencyConflict(ApiError):
@@ -262,8 +272,53 @@ def remove(session: Session, design_id: str, owner: str) -> Design | None:
         raise DesignNotFound(f"no design {design_id!r}")  # deleted by a concurrent request
 
 
+NOT_WRITTEN = ("it was not written within the design's time limit (EQUIPOISE_TIME_LIMIT_S), "
+               "or its worker stopped first")
+
+
+@dataclass(frozen=True)
+class FileStates:
+    """What a design says of its files: offered (each a URL in ``links.files``), the
+    offered ones its worker is still writing, and those it lacks, with why."""
+
+    offered: list[str]
+    rendering: list[str]
+    missing: dict[str, str]
+
+
+def file_states(design: Design) -> FileStates:
+    """The design's files as its row stands.
+
+    A worker stores a succeeded design's result first, then writes its files one by
+    one (``service.jobs.run``): meanwhile the stage is ``repo.RENDERING`` and every
+    offered file not yet stored is ``rendering``. A design whose rendering time ran out
+    (its worker killed, say) lists those among the files it lacks instead.
+    """
+    if design.status != DesignStatus.SUCCEEDED:
+        return FileStates([], [], {})
+    if design.files is None:  # stored before workers rendered files
+        result = stored_result(design)
+        if result is None:
+            return FileStates([], [], {})
+        names, missing = files.listing(design.type, design.problem, result)
+        return FileStates(names, [], missing)
+    names = [n for n, why in design.files.items() if why is None]
+    missing = {n: why for n, why in design.files.items() if why is not None}
+    if design.stage != repo.RENDERING:
+        return FileStates(names, [], missing)
+    session = object_session(design)
+    stored = repo.stored_file_names(session, design.id) if session is not None else set()
+    pending = [n for n in names if n not in stored]
+    deadline = design.lease_expires_at
+    if deadline is not None and deadline > utcnow():
+        return FileStates(names, pending, missing)
+    return FileStates([n for n in names if n in stored], [],
+                      dict(sorted((missing | dict.fromkeys(pending, NOT_WRITTEN)).items())))
+
+
 def stored_file(session: Session, design: Design, name: str) -> tuple[files.File, str]:
-    """A file of a succeeded design and its ETag; :class:`files.FileUnavailable` otherwise.
+    """A file of a succeeded design and its ETag; :class:`FileRendering` while its worker
+    is still writing it, :class:`files.FileUnavailable` when the design has none.
 
     A design solved since migration 0004 has its files stored (rendered once by its
     worker): they are read, never rendered again. An older one's are rendered now.
@@ -274,9 +329,15 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
         )
     if design.files is not None:
         row = repo.design_file(session, design.id, name)
-        if row is None:
-            raise files.FileUnavailable(f"design {design.id} has no file {name!r}")
-        return files.File(row.content, row.media_type), row.etag
+        if row is not None:
+            return files.File(row.content, row.media_type), row.etag
+        states = file_states(design)
+        if name in states.rendering:
+            raise FileRendering(f"{name} of design {design.id} is being rendered; "
+                                "ask again in a second")
+        why = states.missing.get(name)
+        raise files.FileUnavailable(f"design {design.id} has no file {name!r}"
+                                    + (f": {why}" if why else ""))
     try:
         solver = get_solver(design.type)
     except KeyError:
@@ -286,6 +347,33 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
     result = solver.result.model_validate(stored_result(design))
     file = files.render(design.type, name, problem, result)
     return file, hashlib.sha256(file.content).hexdigest()[:32]
+
+
+async def written_file(factory: sessionmaker[Session], queue: JobQueue, *, design_id: str,
+                       owner: str, name: str, wait: float) -> tuple[files.File, str]:
+    """:func:`stored_file`, waiting up to ``wait`` s for a file its worker is writing
+    (woken as the worker stores each file, as ``?wait`` is), then :class:`FileRendering`.
+
+    A client that downloads the files straight after ``POST ?wait`` thus gets them, STEP
+    included, without handling a 503; reads run in threads, the wait is an asyncio wait.
+    """
+    def read() -> tuple[files.File, str]:
+        with factory() as session:
+            return stored_file(session, get(session, design_id, owner), name)
+
+    got: tuple[files.File, str] | None = None
+
+    async def ready() -> bool:
+        nonlocal got
+        try:
+            got = await run_in_threadpool(read)
+        except FileRendering:
+            return False
+        return True
+
+    if not await ready() and wait > 0:
+        await queue.wait(design_id, wait, ready)
+    return got if got is not None else await run_in_threadpool(read)
 
 
 # -- shaping --------------------------------------------------------------------------
@@ -304,17 +392,9 @@ def stored_result(design: Design) -> dict[str, Any] | None:
 
 def _links(design: Design) -> DesignLinks:
     base = f"{API}/{design.id}"
-    names: list[str] = []
-    missing: dict[str, str] = {}
-    if design.status != DesignStatus.SUCCEEDED:
-        pass
-    elif design.files is not None:  # rendered when it succeeded: exactly those that exist
-        names = [n for n, why in design.files.items() if why is None]
-        missing = {n: why for n, why in design.files.items() if why is not None}
-    elif (result := stored_result(design)) is not None:  # stored before workers rendered files
-        names, missing = files.listing(design.type, design.problem, result)
-    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names},
-                       unavailable=missing)
+    states = file_states(design)
+    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in states.offered},
+                       rendering=states.rendering, unavailable=states.missing)
 
 
 def _progress(design: Design) -> Progress:

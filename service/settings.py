@@ -74,6 +74,9 @@ class Settings(BaseSettings):
                                  description="Most configurations listed in one result page.")
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
+    file_wait_s: float = Field(default=10.0, ge=0, le=600,
+                               description="How long a GET of a file its worker is still "
+                               "writing waits for it before answering 503 with Retry-After.")
     page_size_max: int = Field(default=100, ge=1, le=1000)
     max_file_bytes: int = Field(default=20_000_000, ge=1024,
                                 description="Largest file a worker stores for a design.")

@@ -212,6 +212,11 @@ def expire_lease(session: Session, design_id: str, *, worker: str) -> bool:
     return _changed(done) == 1
 
 
+RENDERING = "rendering files"
+"""The stage of a succeeded design whose worker is still writing its files; the row's
+``lease_expires_at`` is then the time by which it must be done (its time limit)."""
+
+
 def finish_design(  # noqa: PLR0913  # the outcome's fields, all keyword-only
     session: Session,
     design_id: str,
@@ -220,14 +225,22 @@ def finish_design(  # noqa: PLR0913  # the outcome's fields, all keyword-only
     status: DesignStatus,
     result_json: str | None = None,
     feasible: bool | None = None,
-    files: Mapping[str, File] | None = None,
-    unavailable: Mapping[str, str] | None = None,
+    files: Mapping[str, str | None] | None = None,
+    render_until: datetime | None = None,
     error: str | None = None,
 ) -> bool:
-    """Store the outcome of a run we hold, with its rendered files; False if the design
-    was cancelled or taken over (then nothing is stored)."""
+    """Store the outcome of a run we hold; False if the design was cancelled or taken over
+    (then nothing is stored).
+
+    ``files`` is every file name of the type -> None (offered) or why this design lacks it.
+    With ``render_until``, a succeeded design that offers files is stored in the stage
+    :data:`RENDERING`, still ``worker``'s, for :func:`store_file` and :func:`end_rendering`
+    until then: the result is served at once, each file as soon as it is written.
+    """
     assert status.finished
     succeeded = status == DesignStatus.SUCCEEDED
+    rendering = (succeeded and render_until is not None
+                 and any(why is None for why in (files or {}).values()))
     done = session.execute(
         update(Design)
         .where(Design.id == design_id, Design.status == RUNNING, Design.worker == worker)
@@ -235,24 +248,55 @@ def finish_design(  # noqa: PLR0913  # the outcome's fields, all keyword-only
             status=status,
             result_json=result_json,
             feasible=feasible,
-            # every file name of the type -> None (stored) or why this design lacks it
-            files=({n: None for n in sorted(files)} | dict(unavailable or {}))
-            if succeeded and files is not None else None,
+            files=dict(sorted(files.items())) if succeeded and files is not None else None,
             error=error,
             finished_at=utcnow(),
-            lease_expires_at=None,
+            lease_expires_at=render_until if rendering else None,
             progress=1.0 if succeeded else Design.progress,
-            stage="done" if succeeded else status.value,
+            stage=RENDERING if rendering else "done" if succeeded else status.value,
         )
     )
-    if _changed(done) != 1:
+    return _changed(done) == 1
+
+
+def _rendering_by(design_id: str, worker: str) -> Any:
+    return and_(Design.id == design_id, Design.status == DesignStatus.SUCCEEDED,
+                Design.stage == RENDERING, Design.worker == worker,
+                Design.lease_expires_at > utcnow())
+
+
+def store_file(session: Session, design_id: str, *, worker: str, name: str,
+               file: File) -> bool:
+    """Store one rendered file of a design ``worker`` is rendering; False (nothing stored)
+    once the design was deleted or its rendering time ran out."""
+    # The update locks the row (PostgreSQL; SQLite locks the database), so a DELETE of the
+    # design cannot slip in between the check and the insert.
+    touched = session.execute(update(Design).where(_rendering_by(design_id, worker))
+                              .values(stage=RENDERING))
+    if _changed(touched) != 1:
         return False
-    for name, file in (files or {}).items() if succeeded else ():
-        session.add(DesignFile(design_id=design_id, name=name, media_type=file.media_type,
-                               etag=hashlib.sha256(file.content).hexdigest()[:32],
-                               content=file.content))
+    session.add(DesignFile(design_id=design_id, name=name, media_type=file.media_type,
+                           etag=hashlib.sha256(file.content).hexdigest()[:32],
+                           content=file.content))
     session.flush()
     return True
+
+
+def end_rendering(session: Session, design_id: str, *, worker: str,
+                  files: Mapping[str, str | None]) -> bool:
+    """The files are written: store why the design lacks those that were not (``files``
+    as in :func:`finish_design`, now final) and move it to the stage ``done``."""
+    done = session.execute(
+        update(Design).where(_rendering_by(design_id, worker))
+        .values(files=dict(sorted(files.items())), stage="done", lease_expires_at=None)
+    )
+    return _changed(done) == 1
+
+
+def stored_file_names(session: Session, design_id: str) -> set[str]:
+    """The names of the files stored for a design (read while it is rendering)."""
+    return set(session.scalars(select(DesignFile.name)
+                               .where(DesignFile.design_id == design_id)))
 
 
 def design_file(session: Session, design_id: str, name: str) -> DesignFile | None:

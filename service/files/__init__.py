@@ -15,7 +15,7 @@ from __future__ import annotations
 import importlib
 import logging
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from functools import cache
 from typing import Any
@@ -155,35 +155,50 @@ def with_warnings(file: File, warnings: list[Any]) -> File:
     return File(content, file.media_type)
 
 
+SLOW_SUFFIXES: tuple[str, ...] = (".step",)
+"""Files written last: STEP imports build123d and takes half a second or more, while the
+others take milliseconds and should not wait behind it."""
+
+
+def render_order(names: Iterable[str]) -> list[str]:
+    """``names`` in the order a worker renders them: the quick files first, STEP last."""
+    return sorted(names, key=lambda n: (n.endswith(SLOW_SUFFIXES), n))
+
+
+def render_one(problem_type: str, name: str, problem: BaseModel, result: BaseModel, *,
+               max_bytes: int) -> File | str:
+    """File ``name`` of a succeeded design, or why it could not be stored.
+
+    A file its writer cannot draw for this design (:class:`FileUnavailable`), or that
+    fails, or that is larger than ``max_bytes``, is logged; the design then lists it among
+    the files it lacks, with the returned reason.
+    """
+    try:
+        file = render(problem_type, name, problem, result)
+    except FileUnavailable as exc:
+        return str(exc)
+    except Exception:  # a writer's bug must not fail a solved design
+        log.exception("could not render %s of a %s design", name, problem_type)
+        return UNWRITTEN
+    if len(file.content) > max_bytes:
+        log.warning("%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: "
+                    "left out", name, problem_type, len(file.content), max_bytes)
+        return f"it is larger than this service's limit of {max_bytes} bytes " \
+               "(EQUIPOISE_MAX_FILE_BYTES)"
+    return file
+
+
+UNWRITTEN = "it could not be written (see the service's log)"
+
+
 def render_all(problem_type: str, problem: BaseModel, result: BaseModel,
                problem_json: dict[str, Any], result_json: dict[str, Any], *,
                max_bytes: int) -> dict[str, File]:
-    """Every file a succeeded design has, rendered once (by the worker that solved it).
-
-    A file its writer cannot draw for this design (:class:`FileUnavailable`), or that
-    fails, or that is larger than ``max_bytes``, is left out and logged: the design
-    then lists only the files that exist.
-    """
+    """Every file a succeeded design has, rendered at once (``equipoise solve --files``;
+    the workers store each with :func:`render_one` as it is written)."""
     out: dict[str, File] = {}
-    for name in file_names(problem_type, problem_json, result_json):
-        try:
-            file = render(problem_type, name, problem, result)
-        except FileUnavailable:
-            continue
-        except Exception:  # a writer's bug must not fail a solved design
-            log.exception("could not render %s of a %s design", name, problem_type)
-            continue
-        if len(file.content) > max_bytes:
-            log.warning("%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: "
-                        "left out", name, problem_type, len(file.content), max_bytes)
-            continue
-        out[name] = file
+    for name in render_order(file_names(problem_type, problem_json, result_json)):
+        file = render_one(problem_type, name, problem, result, max_bytes=max_bytes)
+        if isinstance(file, File):
+            out[name] = file
     return out
-
-
-def unrendered(problem_type: str, problem_json: dict[str, Any], result_json: dict[str, Any],
-               rendered: dict[str, File]) -> dict[str, str]:
-    """Why a design lacks each file of its type that :func:`render_all` did not store."""
-    offered, missing = listing(problem_type, problem_json, result_json)
-    return missing | {n: "it could not be written (see the service's log)"
-                      for n in offered if n not in rendered}

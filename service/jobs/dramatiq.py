@@ -146,11 +146,16 @@ class DramatiqQueue:
         try:
             run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s,
                        limits=settings.warning_limits(),
-                       max_file_bytes=settings.max_file_bytes, interrupt=True)
-        except TimeLimitExceeded:
+                       max_file_bytes=settings.max_file_bytes, interrupt=True,
+                       time_limit_s=settings.time_limit_s, stored=self._publish)
+        except TimeLimitExceeded:  # solving (the design fails) or rendering (no-op: it stays)
             with session_scope(self.factory) as s:
                 repo.fail_running(s, design_id, error=f"time limit exceeded: still running "
                                   f"after {settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)")
+        self._publish(design_id)
+
+    def _publish(self, design_id: str) -> None:
+        """Tell the service's waiters the design moved on (stored, or a file written)."""
         try:
             self.broker.client.publish(self.done_channel, design_id)
         except Exception:  # waiters also poll the database; a lost wake-up only delays them

@@ -55,7 +55,8 @@ class InlineQueue:
                 return
             run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s,
                        limits=self.settings.warning_limits(),
-                       max_file_bytes=self.settings.max_file_bytes, interrupt=True)
+                       max_file_bytes=self.settings.max_file_bytes, interrupt=True,
+                       time_limit_s=self.settings.time_limit_s, stored=self.waiters.notify)
         finally:
             self.waiters.notify(design_id)
 

@@ -35,6 +35,8 @@ from service.settings import Settings
 log = logging.getLogger("equipoise.jobs")
 _CTX = mp.get_context("spawn")  # no fork: the service has threads and open connections
 _ID_BYTES = 40
+_GRACE = timedelta(seconds=5)
+"""How long past the time limit a worker may take to finish storing the file it writes."""
 
 
 def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current: Any,
@@ -73,8 +75,11 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
                 continue
             current.value = design_id.encode()
             try:
+                # `done` wakes the service's waiters: once when the result is stored,
+                # again as each file is, and at the end (below) whatever happened.
                 run_design(factory, design_id, worker=name, lease_s=settings.lease_s,
-                           limits=settings.warning_limits(), max_file_bytes=settings.max_file_bytes)
+                           limits=settings.warning_limits(), max_file_bytes=settings.max_file_bytes,
+                           time_limit_s=settings.time_limit_s, stored=done.put)
             finally:
                 current.value = b""
                 done.put(design_id)
@@ -236,6 +241,11 @@ class LocalQueue:
             if status == DesignStatus.CANCELLED:  # while it ran: stop the work
                 self._restart(slot, reason=f"design {design_id} was cancelled")
                 self.waiters.notify(design_id)
+            elif status == DesignStatus.SUCCEEDED:
+                # Rendering its files: past the time limit a writer hangs; the design keeps
+                # its result and readers say which files were not written in time.
+                if started_at is not None and utcnow() - started_at > limit + _GRACE:
+                    self._restart(slot, reason=f"time limit on the files of {design_id}")
             elif status != DesignStatus.RUNNING:
                 continue  # the worker stored the outcome and is about to clear `current`
             elif started_at is not None and utcnow() - started_at > limit:

@@ -1,7 +1,11 @@
-"""run_design: load, look up, solve, store. The one place solvers meet the database.
+"""run_design: load, look up, solve, store, render. The one place solvers meet the database.
 
 While the solver runs, a heartbeat thread renews the design's lease and records the
 latest progress, so a design is taken up again only if its worker really stopped.
+The result is stored (and the design ``succeeded``, waking ``?wait``) before its files
+are rendered: the worker then writes them one at a time, quick ones first and STEP last,
+each served as soon as it is stored, until the design's time limit (see
+``service.designs.file_states`` for what readers see meanwhile).
 """
 
 from __future__ import annotations
@@ -13,17 +17,19 @@ import resource
 import threading
 import time
 import traceback
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
+from datetime import timedelta
 from typing import Any
 
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import DesignStatus
 from service import files
 from service.db import repo
+from service.db.base import utcnow
 from service.db.session import session_scope
 from solvers.errors import SolverInputError
 from solvers.registry import get_solver
@@ -107,15 +113,16 @@ class _Heartbeat:
 @dataclass
 class Outcome:
     """What a run stores: the status and, when it succeeded, the result as the JSON text
-    pydantic wrote, its ``feasible``, and its files, rendered once here, with why it lacks the
-    others."""
+    pydantic wrote, its ``feasible``, every file name of its type -> None (offered) or why
+    it lacks it, and the validated problem and result to render the files from."""
 
     status: DesignStatus
     error: str | None = None
     result_json: str | None = None
     feasible: bool | None = None
-    files: dict[str, files.File] = field(default_factory=dict)
-    unavailable: dict[str, str] = field(default_factory=dict)
+    files: dict[str, str | None] = field(default_factory=dict)
+    problem: BaseModel | None = None
+    result: BaseModel | None = None
 
 
 def limit_memory(megabytes: int) -> None:
@@ -129,11 +136,17 @@ def limit_memory(megabytes: int) -> None:
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
 
 
-def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
-               lease_s: float, limits: WarningLimits | None = None,
-               max_file_bytes: int = 20_000_000, interrupt: bool = False) -> DesignStatus | None:
-    """Solve a design that ``worker`` has claimed, render its files, and store the outcome
-    (with its warnings, judged by ``limits``: the settings' ``EQUIPOISE_WARN_*``).
+def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
+        factory: sessionmaker[Session], design_id: str, *, worker: str, lease_s: float,
+        limits: WarningLimits | None = None, max_file_bytes: int = 20_000_000,
+        interrupt: bool = False, time_limit_s: float = 120.0,
+        stored: Callable[[str], None] | None = None) -> DesignStatus | None:
+    """Solve a design that ``worker`` has claimed, store the outcome (with its warnings,
+    judged by ``limits``: the settings' ``EQUIPOISE_WARN_*``), then render its files.
+
+    ``stored(design_id)`` is called when the outcome is committed and again as each file
+    is (the backend wakes ``?wait`` and file requests with it). Files are rendered until
+    ``time_limit_s`` after the design started (``EQUIPOISE_TIME_LIMIT_S``).
 
     Returns the final status, or None when the design was no longer ours to finish
     (cancelled, or taken over after our lease ran out). Never raises for a solver error:
@@ -144,25 +157,61 @@ def run_design(factory: sessionmaker[Session], design_id: str, *, worker: str,
         if design is None:
             return None
         problem_type, problem_json = design.type, design.problem
+        started = design.started_at or utcnow()
 
     t0 = time.perf_counter()
-    # The heartbeat runs until the outcome is stored: serializing, rendering and writing
-    # a large result takes seconds, and a lease that ran out meanwhile would hand a live
-    # worker's design to another (and count a death that never happened).
+    # The heartbeat runs until the outcome is stored: serializing and writing a large
+    # result takes time, and a lease that ran out meanwhile would hand a live worker's
+    # design to another (and count a death that never happened).
     with _Heartbeat(factory, design_id, worker, lease_s, interrupt=interrupt) as beat:
-        out = _outcome(problem_type, problem_json, beat, design_id, max_file_bytes, limits)
+        out = _outcome(problem_type, problem_json, beat, design_id, limits)
         log.info("design %s %s in %.3f s", design_id, out.status, time.perf_counter() - t0)
         with session_scope(factory) as s:
-            stored = repo.finish_design(s, design_id, worker=worker, status=out.status,
-                                        result_json=out.result_json, feasible=out.feasible,
-                                        files=out.files, unavailable=out.unavailable,
-                                        error=out.error)
-    return out.status if stored else None
+            done = repo.finish_design(
+                s, design_id, worker=worker, status=out.status, result_json=out.result_json,
+                feasible=out.feasible, files=out.files, error=out.error,
+                render_until=started + timedelta(seconds=time_limit_s))
+    if not done:
+        return None
+    notify = stored or (lambda _id: None)
+    notify(design_id)
+    if out.status == DesignStatus.SUCCEEDED:
+        _render(factory, design_id, worker, problem_type, out, max_file_bytes, notify)
+    return out.status
+
+
+def _render(factory: sessionmaker[Session], design_id: str, worker: str, problem_type: str,
+            out: Outcome, max_bytes: int, notify: Callable[[str], None]) -> None:
+    """Write the offered files one by one, each committed as it is written; then store why
+    the design lacks any that could not be. Stops when the design is deleted or its time
+    is up (readers then say the rest were not written in time)."""
+    assert out.problem is not None and out.result is not None
+    listing = dict(out.files)
+    t0 = time.perf_counter()
+    try:
+        for name in files.render_order(n for n, why in listing.items() if why is None):
+            file = files.render_one(problem_type, name, out.problem, out.result,
+                                    max_bytes=max_bytes)
+            if isinstance(file, str):
+                listing[name] = file
+                continue
+            with session_scope(factory) as s:
+                kept = repo.store_file(s, design_id, worker=worker, name=name, file=file)
+            if not kept:
+                return
+            notify(design_id)
+        with session_scope(factory) as s:
+            repo.end_rendering(s, design_id, worker=worker, files=listing)
+        notify(design_id)
+    except Exception:  # the result is stored: a failure here costs files, not the design
+        log.exception("rendering the files of %s failed", design_id)
+    finally:
+        log.info("design %s files in %.3f s", design_id, time.perf_counter() - t0)
 
 
 def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
-             design_id: str, max_file_bytes: int, limits: WarningLimits | None) -> Outcome:
-    """Validate the stored problem, solve it, validate the result, render its files."""
+             design_id: str, limits: WarningLimits | None) -> Outcome:
+    """Validate the stored problem, solve it, validate the result, list its files."""
     failed = DesignStatus.FAILED
     try:
         solver = get_solver(problem_type)
@@ -178,12 +227,9 @@ def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
         with beat.interruptible():
             outcome = solver.run(problem, progress=beat.progress, limits=limits)
         result = solver.result.model_validate(outcome)
-        beat.progress(1.0, "rendering files")
+        beat.progress(1.0, "storing the result")
         text = result.model_dump_json()
-        result_json = json.loads(text)
-        rendered = files.render_all(problem_type, problem, result, problem_json,
-                                    result_json, max_bytes=max_file_bytes)
-        unavailable = files.unrendered(problem_type, problem_json, result_json, rendered)
+        offered, missing = files.listing(problem_type, problem_json, json.loads(text))
     except Abandoned:
         return Outcome(DesignStatus.CANCELLED, "cancelled while it ran")
     except SolverInputError as exc:
@@ -199,8 +245,9 @@ def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
         log.error("solver crash on %s:\n%s", design_id, traceback.format_exc())
         return Outcome(failed, f"the solver crashed: {type(exc).__name__}: {exc}")
     feasible = getattr(result, "feasible", None)
+    listing: dict[str, str | None] = {n: None for n in offered} | dict(missing)
     return Outcome(DesignStatus.SUCCEEDED, None, text,
-                   feasible if isinstance(feasible, bool) else None, rendered, unavailable)
+                   feasible if isinstance(feasible, bool) else None, listing, problem, result)
 
 
 def _first_error(exc: ValidationError) -> str:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from typing import Any
 
 from fastapi.testclient import TestClient
@@ -22,3 +23,17 @@ def make_design(client: TestClient, problem: dict[str, Any] | None = None, *,
     assert r.status_code in (201, 202), r.text
     data: dict[str, Any] = r.json()
     return data
+
+
+def rendered(client: TestClient, design: dict[str, Any], *, timeout: float = 60.0
+             ) -> dict[str, Any]:
+    """The design once its worker has written every file (``links.rendering`` empty): the
+    result is stored, and ``POST ?wait`` answered, before the files are."""
+    deadline = time.monotonic() + timeout
+    while design["links"].get("rendering"):
+        assert time.monotonic() < deadline, f"files still rendering: {design['links']}"
+        time.sleep(0.05)
+        got = client.get(design["links"]["self"])
+        assert got.status_code == 200, got.text
+        design = got.json()
+    return design

@@ -12,7 +12,7 @@ from fastapi.testclient import TestClient
 
 from service import files
 from service.db.models import Design, DesignFile
-from tests.helpers.service import make_design
+from tests.helpers.service import make_design, rendered
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 
@@ -41,6 +41,7 @@ def test_result_is_stored_as_pydantic_json_and_served_unchanged(client: TestClie
 def test_files_are_rendered_once_and_served_with_an_etag(
         client: TestClient, monkeypatch: pytest.MonkeyPatch) -> None:
     d = client.post("/v1/designs?wait=60", json=_example("pulley-endo2010-inverted.json")).json()
+    d = rendered(client, d)  # the result is stored, and ?wait answered, before the files
     names = sorted(d["links"]["files"])
     assert names and "profile.svg" in names
     with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]

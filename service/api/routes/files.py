@@ -2,17 +2,20 @@
 
 A design's files are rendered once, by the worker that solved it, and stored; this
 route reads them (never rendering in the request path, except for designs stored
-before that), with an ETag so that a client's second GET is a 304.
+before that), with an ETag so that a client's second GET is a 304. The worker stores the
+result before the files: a GET of a file it is still writing (the design's
+`links.rendering`) waits for it up to ``EQUIPOISE_FILE_WAIT_S``, then answers 503 with
+``Retry-After``.
 """
 
 from __future__ import annotations
 
 from typing import Annotated
 
-from fastapi import APIRouter, Header, Path, Response
+from fastapi import APIRouter, Header, Path, Request, Response
 
 from service import designs
-from service.api.deps import OwnedDesign, SessionDep
+from service.api.deps import CurrentKey, QueueDep, SettingsDep
 from service.api.routes.designs import ERRORS
 from service.files import MEDIA_TYPES
 
@@ -25,15 +28,21 @@ router = APIRouter(prefix="/v1/designs", tags=["files"])
           "description": "The file: SVG, DXF (mm), CSV, STEP (mm) or MJCF (XML)."},
     304: {"description": "Not modified (`If-None-Match` named its ETag)."},
     **ERRORS,
+    503: {**ERRORS[503], "description": "The database or the queue is not available, or the "
+          "file is still being rendered (`Retry-After` says when to ask again)."},
 }, response_class=Response)
-def get_design_file(design: OwnedDesign, session: SessionDep,
-                    name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$"),
-                    if_none_match: Annotated[str | None, Header(include_in_schema=False)] = None,
-                    ) -> Response:
+async def get_design_file(request: Request, key: CurrentKey, queue: QueueDep,
+                          settings: SettingsDep, design_id: str,
+                          name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$"),
+                          if_none_match: Annotated[str | None,
+                                                   Header(include_in_schema=False)] = None,
+                          ) -> Response:
     """One of the design's files (names are listed in the design's `links.files`)."""
-    file, etag = designs.stored_file(session, design, name)
+    file, etag = await designs.written_file(
+        request.app.state.sessionmaker, queue, design_id=design_id, owner=key, name=name,
+        wait=settings.file_wait_s)
     headers = {"ETag": f'"{etag}"', "Cache-Control": "private, max-age=86400",
-               "Content-Disposition": f'inline; filename="{design.id}-{name}"'}
+               "Content-Disposition": f'inline; filename="{design_id}-{name}"'}
     if if_none_match is not None and f'"{etag}"' in {t.strip() for t in if_none_match.split(",")}:
         return Response(status_code=304, headers=headers)
     return Response(file.content, media_type=file.media_type, headers=headers)

@@ -29,12 +29,15 @@ class DesignLinks:
         Attributes:
             files (DesignLinksFiles): File name -> URL, once the design succeeded.
             self_ (str):
+            rendering (list[str] | Unset): Files in `files` that the worker is still writing (it stores the result first,
+                then the files, STEP last). A GET of one waits for it up to `file_wait_s`, then answers 503 with `Retry-After`.
             unavailable (DesignLinksUnavailable | Unset): Files designs of this type can have that this one has not -> why
                 not.
      """
 
     files: DesignLinksFiles
     self_: str
+    rendering: list[str] | Unset = UNSET
     unavailable: DesignLinksUnavailable | Unset = UNSET
 
 
@@ -48,6 +51,12 @@ class DesignLinks:
 
         self_ = self.self_
 
+        rendering: list[str] | Unset = UNSET
+        if not isinstance(self.rendering, Unset):
+            rendering = self.rendering
+
+
+
         unavailable: dict[str, Any] | Unset = UNSET
         if not isinstance(self.unavailable, Unset):
             unavailable = self.unavailable.to_dict()
@@ -59,6 +68,8 @@ class DesignLinks:
             "files": files,
             "self": self_,
         })
+        if rendering is not UNSET:
+            field_dict["rendering"] = rendering
         if unavailable is not UNSET:
             field_dict["unavailable"] = unavailable
 
@@ -78,6 +89,9 @@ class DesignLinks:
 
         self_ = d.pop("self")
 
+        rendering = cast(list[str], d.pop("rendering", UNSET))
+
+
         _unavailable = d.pop("unavailable", UNSET)
         unavailable: DesignLinksUnavailable | Unset
         if isinstance(_unavailable,  Unset):
@@ -91,6 +105,7 @@ class DesignLinks:
         design_links = cls(
             files=files,
             self_=self_,
+            rendering=rendering,
             unavailable=unavailable,
         )
 
