@@ -429,6 +429,15 @@ def public_json(design: Design) -> str:
     return f'{shown[:-1]},"result":{design.result_json}}}'
 
 
+def body_key(design: Design) -> tuple[str, str] | None:
+    """What names a design's body for good: a finished design whose files are written
+    never changes again (None while it still can)."""
+    if not design.status.finished or design.stage == repo.RENDERING:
+        return None
+    finished = design.finished_at.isoformat() if design.finished_at is not None else ""
+    return design.id, finished
+
+
 def summary(design: Design) -> DesignSummary:
     feasible = design.feasible
     if feasible is None and design.status == DesignStatus.SUCCEEDED and design.files is None:

@@ -21,6 +21,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import build_design_create, build_design_public
 from service.api import errors
+from service.api.compression import CompressedBodies
 from service.api.errors import PROBLEM_JSON
 from service.api.limits import BodySizeLimit
 from service.api.routes import catalogues as catalogues_routes
@@ -164,6 +165,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.engine = engine
     app.state.sessionmaker = factory
+    app.state.compressed = CompressedBodies()
     design_create = build_design_create([s.problem for s in solvers.values()])
     design_public = build_design_public([(s.type, s.problem, s.result)
                                          for s in solvers.values()])
@@ -179,6 +181,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_openapi(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
     # level 5, not the default 9: about as small, and several times faster on 1 MB bodies
+    # (design bodies come gzipped from service.api.compression, and pass through)
     app.add_middleware(GZipMiddleware, minimum_size=4096, compresslevel=5)
     app.add_middleware(LoadShedding, max_in_flight=settings.max_in_flight)
     # Added last, so outermost: a preflight is answered before any other middleware, and

@@ -27,10 +27,10 @@ def make_design(client: TestClient, problem: dict[str, Any] | None = None, *,
 
 def rendered(client: TestClient, design: dict[str, Any], *, timeout: float = 60.0
              ) -> dict[str, Any]:
-    """The design once its worker has written every file (``links.rendering`` empty): the
-    result is stored, and ``POST ?wait`` answered, before the files are."""
+    """The design once its worker is done with its files (stage no longer ``rendering
+    files``): the result is stored, and ``POST ?wait`` answered, before the files are."""
     deadline = time.monotonic() + timeout
-    while design["links"].get("rendering"):
+    while design["progress"]["stage"] == "rendering files":
         assert time.monotonic() < deadline, f"files still rendering: {design['links']}"
         time.sleep(0.05)
         got = client.get(design["links"]["self"])

@@ -29,11 +29,15 @@ class Server:
     """One ``equipoise serve`` process on 127.0.0.1."""
 
     def __init__(self, database_url: str, *, port: int | None = None, log: Path | None = None,
-                 **settings: str | int | float) -> None:
+                 tree: Path | None = None, **settings: str | int | float) -> None:
+        """``tree``: run the service of that checkout (another revision) instead of this one."""
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
         self.env = {**os.environ, "EQUIPOISE_DATABASE_URL": database_url,
                     "PYTHONUNBUFFERED": "1"}
+        self.tree = tree
+        if tree is not None:
+            self.env["PYTHONPATH"] = str(tree)
         self.env.update({f"EQUIPOISE_{k.upper()}": str(v) for k, v in settings.items()})
         self.log = log
         self.proc: subprocess.Popen[bytes] | None = None
@@ -45,7 +49,7 @@ class Server:
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "service.cli", "serve", "--port", str(self.port),
              "--log-level", "warning"],
-            env=self.env, stdout=out, stderr=out, start_new_session=True)
+            env=self.env, stdout=out, stderr=out, start_new_session=True, cwd=self.tree)
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:

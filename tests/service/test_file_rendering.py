@@ -17,6 +17,7 @@ from fastapi.testclient import TestClient
 
 from schemas.designs import DesignStatus
 from service import designs, files
+from service.api import compression
 from service.db import repo
 from service.db.migrate import upgrade
 from service.db.models import Design, DesignFile
@@ -55,8 +56,8 @@ def _client(tmp_path: Path, **overrides: Any) -> TestClient:
     return TestClient(create_app(settings))
 
 
-def test_post_wait_answers_once_the_result_is_stored(tmp_path: Path,
-                                                     gate: threading.Event) -> None:
+def test_post_wait_answers_once_the_result_is_stored(
+        tmp_path: Path, gate: threading.Event, monkeypatch: pytest.MonkeyPatch) -> None:
     with _client(tmp_path, file_wait_s=0) as client:
         r = client.post("/v1/designs?wait=5", json=BODY)
         # before: the worker rendered every file before the design succeeded, so this
@@ -78,9 +79,20 @@ def test_post_wait_answers_once_the_result_is_stored(tmp_path: Path,
             time.sleep(0.05)
         svg = client.get(links["files"]["profile.svg"])
         assert svg.status_code == 200 and svg.content.lstrip().startswith(b"<")
+        # its body can still change: gzipped afresh each time (quickly), never kept
+        levels: list[int] = []
+        real = compression.gzip.compress
+        monkeypatch.setattr(compression.gzip, "compress", lambda data, level, **kw:
+                            levels.append(level) or real(data, level, **kw))
+        for _ in range(2):
+            again = client.get(links["self"], headers={"Accept-Encoding": "gzip"})
+            assert again.headers["content-encoding"] == "gzip"
+            assert again.json()["links"]["rendering"] == ["profile.step"]
+        assert levels == [compression.LEVEL_EACH] * 2
         gate.set()
-        d = rendered(client, d)
+        d = rendered(client, d)  # not a stale body: GETs of a rendering design are not kept
         assert d["links"]["rendering"] == [] and set(d["links"]["files"]) == set(links["files"])
+        assert d["progress"]["stage"] == "done"
         got = client.get(links["files"]["profile.step"])
         assert got.status_code == 200 and got.content.startswith(b"ISO-10303-21")
         with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]

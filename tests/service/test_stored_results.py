@@ -3,7 +3,9 @@ gzip, listing without results (issues 16.6, 15.6, 19.3)."""
 
 from __future__ import annotations
 
+import gzip
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -93,3 +95,43 @@ def test_listing_loads_no_result(client: TestClient, monkeypatch: pytest.MonkeyP
     assert row["feasible"] is True and "profile.svg" in row["links"]["files"]
     selects = [q for q in loaded if "FROM design" in q]
     assert selects and not any("result" in q.split("FROM")[0] for q in selects), selects
+
+
+def test_a_finished_design_is_gzipped_once(
+        client: TestClient, monkeypatch: pytest.MonkeyPatch) -> None:
+    from service.api import compression
+
+    levels: list[int] = []
+    real = compression.gzip.compress
+
+    def counted(data: bytes, compresslevel: int = 9, *, mtime: float | None = None) -> bytes:
+        levels.append(compresslevel)
+        return real(data, compresslevel, mtime=mtime)
+
+    monkeypatch.setattr(compression.gzip, "compress", counted)
+    d = rendered(client, client.post("/v1/designs?wait=60",
+                                     json=_example("pulley-endo2010-inverted.json")).json())
+    url = d["links"]["self"]
+    client.app.state.compressed = compression.CompressedBodies()  # type: ignore[attr-defined]
+    levels.clear()
+    plain = client.get(url, headers={"Accept-Encoding": "identity"})
+    assert plain.headers.get("content-encoding") is None and levels == []
+    assert plain.headers["vary"] == "Accept-Encoding"
+    zipped = [client.get(url, headers={"Accept-Encoding": "gzip"}) for _ in range(3)]
+    assert levels == [compression.LEVEL_ONCE]  # before: the middleware compressed each GET
+    for z in zipped:
+        assert z.headers["content-encoding"] == "gzip" and z.json() == plain.json()
+        assert z.headers["vary"] == "Accept-Encoding"
+        assert int(z.headers["content-length"]) < len(plain.content) / 2
+
+
+def test_the_cache_of_compressed_bodies_is_bounded() -> None:
+    from service.api.compression import CompressedBodies
+
+    cache = CompressedBodies(max_bytes=3000)
+    bodies = {k: os.urandom(1400) for k in range(5)}  # incompressible: ~1.4 kB gzipped each
+    for k, b in bodies.items():
+        assert gzip.decompress(cache.gzipped(k, b)) == b
+    assert cache._size <= 3000 and list(cache._bodies) == [3, 4]  # the least recent went
+    assert cache.gzipped(3, b"not compressed again") == cache._bodies[3]
+    assert list(cache._bodies) == [4, 3]

@@ -9,9 +9,11 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Depends, Header, Query, Request, Response
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError
+from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
 from service import designs
+from service.api import compression
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
 from service.errors import ApiError
 
@@ -104,8 +106,10 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
             headers["Idempotent-Replayed"] = "true"
         # 201 answers `?wait` only: without it a design is accepted (202) even when it
         # happened to finish before this response was written.
-        return Response(text, status_code=201 if done and wait else 202,
-                        headers=headers, media_type="application/json")
+        # compressed in a thread: gzip of a large result would hold up the event loop
+        return await run_in_threadpool(compression.json_response, request, text, key=None,
+                                       status_code=201 if done and wait else 202,
+                                       headers=headers)
 
     @router.get("", response_model=DesignsPage, responses=ERRORS)
     def list_designs(
@@ -128,11 +132,12 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
                            next_cursor=next_cursor)
 
     @router.get("/{design_id}", response_model=design_public, responses=ERRORS)
-    def get_design(design: OwnedDesign) -> Response:
+    def get_design(design: OwnedDesign, request: Request) -> Response:
         """Status, the problem as sent, the result or the error, timings, solver version."""
         # Serialized by pydantic at once: results hold thousands of numbers, and a second
         # validation against the response model would cost more than the database read.
-        return Response(designs.public_json(design), media_type="application/json")
+        return compression.json_response(request, designs.public_json(design),
+                                         key=designs.body_key(design))
 
     @router.delete("/{design_id}", status_code=200, response_model=design_public,
                    responses={204: {"description": "A finished design was deleted."}, **ERRORS})
