@@ -113,6 +113,11 @@ def build_design_public(types: Sequence[tuple[str, type[BaseModel], type[BaseMod
     return Annotated[Union[tuple(members)], Field(discriminator="type")]  # noqa: UP007
 
 
+RENDERING = "rendering files"
+"""``progress.stage`` of a succeeded design whose worker is still writing its files (each
+named in ``links.rendering`` until it is stored)."""
+
+
 class Progress(Model):
     fraction: float = Field(ge=0, le=1, description="Share of the work done.")
     stage: str | None = Field(default=None, description="What the solver is doing now.")
@@ -126,6 +131,12 @@ class Timings(Model):
 class DesignLinks(Model):
     self: str
     files: dict[str, str] = Field(description="File name -> URL, once the design succeeded.")
+    rendering: list[str] = Field(
+        default_factory=list,
+        description="Files in `files` that the worker is still writing (it stores the result "
+        "first, then the files, STEP last). A GET of one waits for it up to "
+        "`file_wait_s`, then answers 503 with `Retry-After`.",
+    )
     unavailable: dict[str, str] = Field(
         default_factory=dict,
         description="Files designs of this type can have that this one has not -> why not.",

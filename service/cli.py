@@ -193,6 +193,7 @@ class _Solved:
     stage: str | None = None
     attempts: int = 1
     finished_at: datetime | None = None
+    lease_expires_at: datetime | None = None
 
 
 def write_files(design: dict[str, Any], directory: Path) -> list[str]:

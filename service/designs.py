@@ -12,15 +12,15 @@ import binascii
 import hashlib
 import json
 import logging
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from datetime import datetime
 from functools import partial
-from typing import Any
+from typing import Any, ClassVar
 
 from pydantic import BaseModel
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, sessionmaker
+from sqlalchemy.orm import Session, object_session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import ACTIVE, DesignPublic, DesignStatus, DesignSummary
@@ -30,7 +30,7 @@ from service.db.models import Design
 from service.db.session import session_scope, unit_of_work
 from service.errors import ApiError, QuotaExceeded
 from service.jobs.queue import JobQueue
-from service.representation import API, has_result, public, stored_result
+from service.representation import API, FileStates, has_result, stored_result
 from service.settings import Settings
 from solvers.registry import get_solver
 
@@ -59,6 +59,14 @@ class CorruptDesign(ApiError):
         super().__init__(f"design {design_id} is stored in a form this service cannot read "
                          f"({type(exc).__name__}: {str(exc)[:200]}); DELETE "
                          f"{API}/{design_id} removes it")
+
+
+class FileRendering(ApiError):
+    """A file the design offers that its worker has not written yet: ask again shortly."""
+
+    status = 503
+    title = "File being rendered"
+    headers: ClassVar[Mapping[str, str]] = {"Retry-After": "1"}
 
 
 class IdempotencyConflict(ApiError):
@@ -337,7 +345,7 @@ def summaries(rows: list[Design]) -> list[DesignSummary]:
     out = []
     for design in rows:
         try:
-            out.append(representation.summary(design))
+            out.append(representation.summary(design, file_states(design)))
         except UNREADABLE as exc:
             log.warning("design %s left out of a list: its stored row cannot be read: %r",
                         design.id, exc)
@@ -364,8 +372,25 @@ def remove(session: Session, design_id: str, owner: str) -> Design | None:
         raise DesignNotFound(f"no design {design_id!r}")  # deleted by a concurrent request
 
 
+def file_states(design: Design) -> FileStates:
+    """:func:`service.representation.file_states`, reading which files the worker has
+    stored from the design's own session while it is still writing them."""
+    session = object_session(design)
+
+    def written() -> set[str]:
+        return repo.stored_file_names(session, design.id) if session is not None else set()
+
+    return representation.file_states(design, written)
+
+
+def public(design: Design) -> DesignPublic:
+    """:func:`service.representation.public`, with the files the worker has stored."""
+    return representation.public(design, file_states(design))
+
+
 def stored_file(session: Session, design: Design, name: str) -> tuple[files.File, str]:
-    """A file of a succeeded design and its ETag; :class:`files.FileUnavailable` otherwise.
+    """A file of a succeeded design and its ETag; :class:`FileRendering` while its worker
+    is still writing it, :class:`files.FileUnavailable` when the design has none.
 
     A design solved since migration 0004 has its files stored (rendered once by its
     worker): they are read, never rendered again. An older one's are rendered now.
@@ -376,9 +401,15 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
         )
     if design.files is not None:
         row = repo.design_file(session, design.id, name)
-        if row is None:
-            raise files.FileUnavailable(f"design {design.id} has no file {name!r}")
-        return files.File(row.content, row.media_type), row.etag
+        if row is not None:
+            return files.File(row.content, row.media_type), row.etag
+        states = file_states(design)
+        if name in states.rendering:
+            raise FileRendering(f"{name} of design {design.id} is being rendered; "
+                                "ask again in a second")
+        why = states.missing.get(name)
+        raise files.FileUnavailable(f"design {design.id} has no file {name!r}"
+                                    + (f": {why}" if why else ""))
     try:
         solver = get_solver(design.type)
     except KeyError:
@@ -397,11 +428,47 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
     return file, hashlib.sha256(file.content).hexdigest()[:32]
 
 
+async def written_file(factory: sessionmaker[Session], queue: JobQueue, *, design_id: str,
+                       owner: str, name: str, wait: float) -> tuple[files.File, str]:
+    """:func:`stored_file`, waiting up to ``wait`` s for a file its worker is writing
+    (woken as the worker stores each file, as ``?wait`` is), then :class:`FileRendering`.
+
+    A client that downloads the files straight after ``POST ?wait`` thus gets them, STEP
+    included, without handling a 503; reads run in threads, the wait is an asyncio wait.
+    """
+    def read() -> tuple[files.File, str]:
+        with factory() as session:
+            return stored_file(session, get(session, design_id, owner), name)
+
+    got: tuple[files.File, str] | None = None
+
+    async def ready() -> bool:
+        nonlocal got
+        try:
+            got = await run_in_threadpool(read)
+        except FileRendering:
+            return False
+        return True
+
+    if not await ready() and wait > 0:
+        await queue.wait(design_id, wait, ready)
+    return got if got is not None else await run_in_threadpool(read)
+
+
 def public_json(design: Design) -> str:
     """:func:`service.representation.public_json`, or :class:`CorruptDesign` when the stored
     row cannot be shaped (a problem or files column of the wrong shape, say)."""
     try:
-        return representation.public_json(design)
+        return representation.public_json(design, file_states(design))
     except UNREADABLE as exc:
         log.warning("design %s: its stored row cannot be read: %r", design.id, exc)
         raise CorruptDesign(design.id, exc) from None
+
+
+def body_key(design: Design) -> tuple[str, str] | None:
+    """What names a design's body for good: a finished design whose files are written
+    never changes again (None while it still can)."""
+    if not design.status.finished or design.stage == repo.RENDERING:
+        return None
+    finished = design.finished_at.isoformat() if design.finished_at is not None else ""
+    return design.id, finished

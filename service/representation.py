@@ -8,10 +8,13 @@ fields of :class:`StoredDesign` (a ``Design`` row, or the CLI's own record) is s
 from __future__ import annotations
 
 import json
-from datetime import datetime
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
 from typing import Any, Protocol
 
 from schemas.designs import (
+    RENDERING,
     DesignLinks,
     DesignPublic,
     DesignStatus,
@@ -61,6 +64,8 @@ class StoredDesign(Protocol):
     def started_at(self) -> datetime | None: ...
     @property
     def finished_at(self) -> datetime | None: ...
+    @property
+    def lease_expires_at(self) -> datetime | None: ...
 
 
 def has_result(design: StoredDesign) -> bool:
@@ -76,28 +81,65 @@ def stored_result(design: StoredDesign) -> dict[str, Any] | None:
     return design.result
 
 
-def _links(design: StoredDesign) -> DesignLinks:
-    base = f"{API}/{design.id}"
-    names: list[str] = []
-    missing: dict[str, str] = {}
+NOT_WRITTEN = ("it was not written within the design's time limit (EQUIPOISE_TIME_LIMIT_S), "
+               "or its worker stopped first")
+
+
+@dataclass(frozen=True)
+class FileStates:
+    """What a design says of its files: offered (each a URL in ``links.files``), the
+    offered ones its worker is still writing, and those it lacks, with why."""
+
+    offered: list[str]
+    rendering: list[str]
+    missing: dict[str, str]
+
+
+def file_states(design: StoredDesign,
+                written: Callable[[], set[str]] = set) -> FileStates:
+    """The design's files as its row stands; ``written()`` names those already stored
+    (asked only while the worker is writing them).
+
+    A worker stores a succeeded design's result first, then writes its files one by
+    one (``service.jobs.run``): meanwhile the stage is :data:`schemas.designs.RENDERING`
+    and every offered file not yet stored is ``rendering``. A design whose rendering time
+    ran out (its worker killed, say) lists those among the files it lacks instead.
+    """
     if design.status != DesignStatus.SUCCEEDED:
-        pass
-    elif design.files is not None:  # rendered when it succeeded: exactly those that exist
-        names = [n for n, why in design.files.items() if why is None]
-        missing = {n: why for n, why in design.files.items() if why is not None}
-    elif (result := stored_result(design)) is not None:  # stored before workers rendered files
+        return FileStates([], [], {})
+    if design.files is None:  # stored before workers rendered files
+        result = stored_result(design)
+        if result is None:
+            return FileStates([], [], {})
         names, missing = files.listing(design.type, design.problem, result)
-    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in names},
-                       unavailable=missing)
+        return FileStates(names, [], missing)
+    names = [n for n, why in design.files.items() if why is None]
+    missing = {n: why for n, why in design.files.items() if why is not None}
+    if design.stage != RENDERING:
+        return FileStates(names, [], missing)
+    stored = written()
+    pending = [n for n in names if n not in stored]
+    deadline = design.lease_expires_at
+    if deadline is not None and deadline > datetime.now(UTC):
+        return FileStates(names, pending, missing)
+    return FileStates([n for n in names if n in stored], [],
+                      dict(sorted((missing | dict.fromkeys(pending, NOT_WRITTEN)).items())))
+
+
+def _links(design: StoredDesign, states: FileStates) -> DesignLinks:
+    base = f"{API}/{design.id}"
+    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in states.offered},
+                       rendering=states.rendering, unavailable=states.missing)
 
 
 def _progress(design: StoredDesign) -> Progress:
     return Progress(fraction=min(1.0, max(0.0, design.progress or 0.0)), stage=design.stage)
 
 
-def public(design: StoredDesign) -> DesignPublic:
+def public(design: StoredDesign, states: FileStates | None = None) -> DesignPublic:
     """The full representation (GET /v1/designs/{id}); its ``result`` is None when the
-    row holds it as text (:func:`public_json` splices that text in)."""
+    row holds it as text (:func:`public_json` splices that text in). ``states`` are its
+    files' (:func:`file_states` with nothing stored yet, when None)."""
     queued = run = None
     if design.started_at is not None:
         queued = (design.started_at - design.created_at).total_seconds()
@@ -109,21 +151,21 @@ def public(design: StoredDesign) -> DesignPublic:
         error=design.error, progress=_progress(design), solver_version=design.solver_version,
         attempts=design.attempts, created_at=design.created_at, started_at=design.started_at,
         finished_at=design.finished_at, timings=Timings(queued_s=queued, run_s=run),
-        links=_links(design),
+        links=_links(design, states or file_states(design)),
     )
 
 
-def public_json(design: StoredDesign) -> str:
+def public_json(design: StoredDesign, states: FileStates | None = None) -> str:
     """:func:`public` as JSON text, with the stored result text as it is: a GET neither
     decodes nor re-validates a result of hundreds of kilobytes."""
     if design.result_json is None:
-        return public(design).model_dump_json()
+        return public(design, states).model_dump_json()
     # The other fields, then the result (JSON objects have no order to keep).
-    shown = public(design).model_dump_json(exclude={"result"})
+    shown = public(design, states).model_dump_json(exclude={"result"})
     return f'{shown[:-1]},"result":{design.result_json}}}'
 
 
-def summary(design: StoredDesign) -> DesignSummary:
+def summary(design: StoredDesign, states: FileStates | None = None) -> DesignSummary:
     feasible = design.feasible
     if feasible is None and design.status == DesignStatus.SUCCEEDED and design.files is None:
         legacy = design.result  # rows before migration 0004 (loads this one column)
@@ -131,5 +173,6 @@ def summary(design: StoredDesign) -> DesignSummary:
     return DesignSummary(
         id=design.id, name=design.name, type=design.type, status=design.status,
         feasible=feasible, error=design.error, progress=_progress(design),
-        created_at=design.created_at, finished_at=design.finished_at, links=_links(design),
+        created_at=design.created_at, finished_at=design.finished_at,
+        links=_links(design, states or file_states(design)),
     )
