@@ -63,9 +63,14 @@ def _database(url: str) -> Iterator[None]:
 
 def _check_writable(engine: Any) -> None:
     """Write to the database and roll back, so a read-only one fails at start, not at the
-    first design (migrating a database already at head writes nothing)."""
-    from sqlalchemy import text
+    first design (migrating a database already at head writes nothing).
 
+    A database not migrated yet is left alone: workers may start before ``serve`` (or
+    ``migrate``) has created its tables, and wait for them."""
+    from sqlalchemy import inspect, text
+
+    if not inspect(engine).has_table("alembic_version"):
+        return
     with engine.connect() as c:
         c.execute(text("UPDATE alembic_version SET version_num = version_num"))
         c.rollback()
