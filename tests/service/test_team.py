@@ -71,7 +71,8 @@ def test_lifecycle_on_postgresql_with_two_workers(tmp_path: Path) -> None:
                        "max_extension": 0.07521},
             "boundary": {"theta_deg": 18, "extension": 0}}}).json()
         assert real["status"] == "succeeded" and real["result"]["feasible"]
-        assert t.client.get(real["links"]["files"]["profile.svg"]).status_code == 200
+        svg = t.client.get(real["links"]["files"]["profile.svg"])
+        assert svg.status_code == 200, svg.text
         crash = t.client.post("/v1/designs?wait=30", json={"name": "c", "problem": {
             "type": "test_sleep", "outcome": "crash"}}).json()
         assert crash["status"] == "failed" and crash["attempts"] == 1  # not retried
