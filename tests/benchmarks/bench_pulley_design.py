@@ -89,12 +89,12 @@ print(json.dumps(out))
 """
 
 
-def _main_tree() -> str | None:
-    """A copy of branch ``main``'s solvers and schemas (the "before"), when git has it."""
+def _main_tree(rev: str = "main") -> str | None:
+    """A copy of revision ``rev``'s solvers and schemas (the "before"), when git has it."""
     root = Path(__file__).resolve().parents[2]
     out = Path(tempfile.mkdtemp(prefix="equipoise-main-"))
     try:
-        archive = subprocess.run(["git", "-C", str(root), "archive", "main", "solvers",
+        archive = subprocess.run(["git", "-C", str(root), "archive", rev, "solvers",
                                   "schemas"], capture_output=True, check=True).stdout
         subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
     except (OSError, subprocess.CalledProcessError):
@@ -107,12 +107,13 @@ ROUNDS = 2
 is the least of its rounds, so that a load that comes and goes favours neither tree."""
 
 
-def issue17() -> None:
-    """The 1,300-spring cases and the near-limit designs, before and after, one run."""
+def issue17(before_rev: str = "main") -> None:
+    """The 1,300-spring cases and the near-limit designs, before (git revision
+    ``before_rev``) and after (this tree), one run."""
     trees = [("after", str(Path(__file__).resolve().parents[2]))]
-    before = _main_tree()
+    before = _main_tree(before_rev)
     if before is not None:
-        trees.insert(0, ("before (branch main)", before))
+        trees.insert(0, (f"before ({before_rev})", before))
     runs: dict[str, list[dict[str, Any]]] = {label: [] for label, _ in trees}
     for _ in range(ROUNDS):
         for label, tree in trees:
