@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from tests.benchmarks.report import report
+from tests.benchmarks.revisions import checkout
 from tests.contract import EXAMPLES, ROOT
 
 GOAL_SPHERICAL_S = 1.0
@@ -41,13 +42,6 @@ def _run(tree: Path, example: Path) -> tuple[float, float]:
     return wall, float(solved.group(1)) if solved else float("nan")
 
 
-def _checkout(rev: str, into: Path) -> Path:
-    tree = into / "tree"
-    subprocess.run(["git", "worktree", "add", "--detach", str(tree), rev], cwd=ROOT,
-                   check=True, capture_output=True)
-    return tree
-
-
 def main() -> None:
     ap = argparse.ArgumentParser(prog="bench_cli")
     ap.add_argument("--against", help="a git revision to compare with, in the same run")
@@ -55,7 +49,7 @@ def main() -> None:
     args = ap.parse_args(sys.argv[1:])
     rows: list[dict[str, Any]] = []
     with tempfile.TemporaryDirectory() as tmp:
-        base = _checkout(args.against, Path(tmp)) if args.against else None
+        base = checkout(args.against, Path(tmp)) if args.against else None
         try:
             for example in sorted(EXAMPLES.glob("*.json")):
                 now = [_run(ROOT, example) for _ in range(args.repeat)]

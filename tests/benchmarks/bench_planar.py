@@ -54,6 +54,7 @@ from solvers.planar.topology import (
 )
 from tests import contract
 from tests.benchmarks.report import best_of, report
+from tests.benchmarks.revisions import solver_tree
 
 LINKS = [
     {"length": 0.127, "mass": 4.55, "com": 0.127},
@@ -263,23 +264,7 @@ print(json.dumps({"first_page_s": times[0], "warm_page_s_max": max(times[1:]),
 """
 
 
-def _main_tree() -> str | None:
-    """A copy of branch ``main``'s solvers and schemas (the "before"), when git has it."""
-    import tempfile
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[2]
-    out = Path(tempfile.mkdtemp(prefix="equipoise-main-"))
-    try:
-        archive = subprocess.run(["git", "-C", str(root), "archive", "main", "solvers",
-                                  "schemas"], capture_output=True, check=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return str(out)
-
-
-def topology_pages() -> None:
+def topology_pages(before_rev: str = "main") -> None:
     """planar_topology at n = 9: first page, later pages (warm), peak memory (issue 17, item 5).
 
     Each tree in a fresh process: ``peak_mb`` is the process's largest resident set
@@ -292,9 +277,9 @@ def topology_pages() -> None:
     here = str(Path(__file__).resolve().parents[2])
     rows = []
     trees = [("after", here)]
-    before = _main_tree()
+    before = solver_tree(before_rev)
     if before is not None:
-        trees.insert(0, ("before (branch main)", before))
+        trees.insert(0, (f"before ({before_rev})", before))
     for label, tree in trees:
         out = subprocess.run([sys.executable, "-c", _TOPOLOGY_SCRIPT, "9", tree],
                              capture_output=True, text=True, check=True)

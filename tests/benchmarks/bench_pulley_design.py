@@ -26,7 +26,6 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -41,6 +40,7 @@ from solvers.pulley.catalogue import synthetic_catalogue
 from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
 from tests.benchmarks.report import best_of, report
+from tests.benchmarks.revisions import solver_tree
 
 ACM12_100 = {"type": "linear", "rate": 1150.0, "initial_tension": 14.71, "max_extension": 0.07521}
 PENDULUM = {"type": "gravity", "mass": 0.5, "length": 0.5}
@@ -89,19 +89,6 @@ print(json.dumps(out))
 """
 
 
-def _main_tree(rev: str = "main") -> str | None:
-    """A copy of revision ``rev``'s solvers and schemas (the "before"), when git has it."""
-    root = Path(__file__).resolve().parents[2]
-    out = Path(tempfile.mkdtemp(prefix="equipoise-main-"))
-    try:
-        archive = subprocess.run(["git", "-C", str(root), "archive", rev, "solvers",
-                                  "schemas"], capture_output=True, check=True).stdout
-        subprocess.run(["tar", "-x", "-C", str(out)], input=archive, check=True)
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return str(out)
-
-
 ROUNDS = 2
 """Fresh subprocesses per tree, alternating (before, after, before, ...); each case's time
 is the least of its rounds, so that a load that comes and goes favours neither tree."""
@@ -111,7 +98,7 @@ def issue17(before_rev: str = "main") -> None:
     """The 1,300-spring cases and the near-limit designs, before (git revision
     ``before_rev``) and after (this tree), one run."""
     trees = [("after", str(Path(__file__).resolve().parents[2]))]
-    before = _main_tree(before_rev)
+    before = solver_tree(before_rev)
     if before is not None:
         trees.insert(0, (f"before ({before_rev})", before))
     runs: dict[str, list[dict[str, Any]]] = {label: [] for label, _ in trees}

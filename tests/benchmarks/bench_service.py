@@ -33,9 +33,9 @@ from typing import Any
 
 import httpx
 
-from tests.benchmarks.bench_cli import _checkout
 from tests.benchmarks.load import run_load
 from tests.benchmarks.report import report
+from tests.benchmarks.revisions import checkout
 from tests.service.servers import Server, free_port
 
 SMALL_PULLEY: dict[str, Any] = {
@@ -117,7 +117,7 @@ def _against(args: argparse.Namespace) -> list[dict[str, Any]]:
     """Issue 16.6's benchmark: ``POST ?wait`` and ``GET`` of the 2000-point pulley on the
     revision ``args.against`` and on this tree, in one run (see the module docstring)."""
     tmp = Path(tempfile.mkdtemp(prefix="equipoise-bench-"))
-    trees = {f"before ({args.against})": _checkout(args.against, tmp),
+    trees = {f"before ({args.against})": checkout(args.against, tmp),
              "after (this tree)": Path(__file__).resolve().parents[2]}
     servers = {label: Server(f"sqlite:///{tmp / f'{i}.db'}", log=tmp / f"server{i}.log",
                              tree=tree, workers=2).start()
