@@ -11,7 +11,8 @@
   45 springs, 20k and 100k samples), and the arm solves, before (the finite differences of
   every shifted posture set at once, kept here as :func:`legacy_verify`) and after (the
   analytic gradient in chunks) in the same run. Goals: < 300 MB; n >= 5 solves 2x faster.
-- ``planar_topology`` pages at n = 9 (issue 17, item 5), before (branch ``main``) and after,
+- ``planar_topology`` pages at n = 9 (issue 17, item 5), before (a git revision, by default
+  branch ``main``: ``t("4090824")``) and after,
   each in a fresh process: the cold first page, warm pages, peak memory, and a digest of
   the pages (the same matrices in the same order). Goals: any page < 1 s warm, < 200 MB.
   Alone: ``python -c "from tests.benchmarks.bench_planar import topology_pages as t; t()"``.
