@@ -1,10 +1,11 @@
 """The operator's load table: 50 and 200 clients, API keys on and off, SQLite (and
 PostgreSQL with ``--postgres``): req/s, p50/p99, errors, 503s shed, designs lost.
 
-``python -m tests.benchmarks.bench_overload [--seconds S] [--postgres]``
+``python -m tests.benchmarks.bench_overload [--seconds S] [--postgres [--dramatiq]]``
 
 Each client posts a small ``test_sleep`` design with ``?wait=5`` or polls one it posted
-(half and half), for S seconds, against ``equipoise serve`` with two local workers.
+(half and half), for S seconds, against ``equipoise serve`` with two local workers, or
+(``--dramatiq``, with PostgreSQL) with ``equipoise worker -p 2`` and a private redis-server.
 An error is any answer that is neither 2xx nor a 503 with ``Retry-After``, or a client
 timeout (30 s). Lost: a design answered 201/202 that is not stored, or not finished.
 """
@@ -19,7 +20,7 @@ import tempfile
 import threading
 import time
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import ExitStack, contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -28,7 +29,8 @@ import httpx
 from tests.benchmarks.load import run_load
 from tests.benchmarks.report import report
 from tests.service.pg import pg_schema_url
-from tests.service.servers import running_server
+from tests.service.servers import Server
+from tests.service.team import PrivateRedis, Worker
 
 os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers")  # test_sleep
 
@@ -49,7 +51,27 @@ def _key(url: str) -> str:
     return out.stdout.strip()
 
 
-def _run(url: str, tmp: Path, *, clients: int, seconds: float, keys: bool) -> dict[str, Any]:
+@contextmanager
+def _service(url: str, tmp: Path, *, keys: bool, dramatiq: bool) -> Iterator[Server]:
+    """``equipoise serve`` with two local workers, or with two Dramatiq worker processes."""
+    auth = "true" if keys else "false"
+    with ExitStack() as stack:
+        if dramatiq:
+            redis = PrivateRedis(tmp).start()
+            stack.callback(redis.stop)
+            server = Server(url, log=tmp / "server.log", auth=auth, queue="dramatiq",
+                            redis_url=redis.url)
+            worker = Worker(dict(server.env), processes=2, log=tmp / "worker.log").start()
+            stack.callback(worker.stop)
+        else:
+            server = Server(url, log=tmp / "server.log", auth=auth, workers=2)
+        server.start()
+        stack.callback(server.stop)
+        yield server
+
+
+def _run(url: str, tmp: Path, *, clients: int, seconds: float, keys: bool,
+         dramatiq: bool = False) -> dict[str, Any]:
     headers = {"Authorization": f"Bearer {_key(url)}"} if keys else {}
     posted: list[str] = []
     lock = threading.Lock()
@@ -69,8 +91,7 @@ def _run(url: str, tmp: Path, *, clients: int, seconds: float, keys: bool) -> di
     def answered(r: httpx.Response) -> bool:
         return r.status_code < 300 or (r.status_code == 503 and "retry-after" in r.headers)
 
-    settings: dict[str, Any] = {"workers": 2, "auth": "true" if keys else "false"}
-    with running_server(url, log=tmp / "server.log", **settings) as server:
+    with _service(url, tmp, keys=keys, dramatiq=dramatiq) as server:
         res = run_load(server.url, step, clients=clients, seconds=seconds, ok=answered,
                        timeout=30)
         with httpx.Client(base_url=server.url, headers=headers, timeout=30) as c:
@@ -99,7 +120,12 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
     ap.add_argument("--seconds", type=float, default=20.0)
     ap.add_argument("--clients", type=int, nargs="*", default=[50, 200])
     ap.add_argument("--postgres", action="store_true", help="use the PostgreSQL at 127.0.0.1")
+    ap.add_argument("--dramatiq", action="store_true",
+                    help="Dramatiq workers and a private redis-server (needs --postgres)")
     args = ap.parse_args(argv)
+    if args.dramatiq and not args.postgres:
+        ap.error("--dramatiq needs --postgres (the team deployment)")
+    queue = "dramatiq" if args.dramatiq else "local"
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         n = 0
@@ -107,9 +133,12 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
             for keys in (False, True):
                 n += 1
                 with _database(args.postgres, Path(tmp), n) as url:
-                    row = _run(url, Path(tmp), clients=clients, seconds=args.seconds, keys=keys)
-                rows.append({**row, "database": "postgresql" if args.postgres else "sqlite"})
-    report("overload_postgresql" if args.postgres else "overload", rows)
+                    row = _run(url, Path(tmp), clients=clients, seconds=args.seconds, keys=keys,
+                               dramatiq=args.dramatiq)
+                rows.append({**row, "database": "postgresql" if args.postgres else "sqlite",
+                             "queue": queue})
+    name = "overload_postgresql" if args.postgres else "overload"
+    report(f"{name}_dramatiq" if args.dramatiq else name, rows)
     return rows
 
 
