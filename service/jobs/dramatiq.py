@@ -30,9 +30,11 @@ import threading
 import time
 from collections.abc import Awaitable, Callable
 from concurrent.futures import ThreadPoolExecutor
+from typing import Any
 from urllib.parse import urlsplit, urlunsplit
 
 import dramatiq
+from dramatiq.broker import MessageProxy
 from dramatiq.brokers.redis import RedisBroker
 from dramatiq.middleware.time_limit import TimeLimitExceeded
 from sqlalchemy.exc import DBAPIError
@@ -41,7 +43,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.db import repo
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import limit_memory, run_design
+from service.jobs.run import limit_memory, run_design, settle_heap
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -63,7 +65,8 @@ def make_broker(settings: Settings) -> RedisBroker:
 
 class _Preload(dramatiq.Middleware):
     """Import every solver when a worker process boots, not on its first design; then
-    cap the process's memory (EQUIPOISE_WORKER_MEMORY_MB)."""
+    cap the process's memory (EQUIPOISE_WORKER_MEMORY_MB). The heap is settled then and
+    after each design (:func:`service.jobs.run.settle_heap`)."""
 
     def __init__(self, memory_mb: int = 0) -> None:
         self.memory_mb = memory_mb
@@ -72,7 +75,13 @@ class _Preload(dramatiq.Middleware):
         from solvers.registry import registry
 
         registry()
+        settle_heap()
         limit_memory(self.memory_mb)
+
+    def after_process_message(self, broker: dramatiq.Broker, message: MessageProxy,
+                              *, result: Any = None,
+                              exception: BaseException | None = None) -> None:
+        settle_heap()
 
 
 class _Heartbeat(dramatiq.Middleware):

@@ -29,7 +29,7 @@ from service.db import repo
 from service.db.base import utcnow
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import limit_memory, run_design
+from service.jobs.run import limit_memory, run_design, settle_heap
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -47,6 +47,7 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
     from solvers.registry import registry
 
     registry()  # import every solver once, before the first design
+    settle_heap()
     limit_memory(settings.worker_memory_mb)
     ready.set()
     name = f"{socket.gethostname()}:{os.getpid()}:{index}"
@@ -83,6 +84,7 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
             finally:
                 current.value = b""
                 done.put(design_id)
+            settle_heap()
             break
 
 

@@ -11,6 +11,7 @@ each served as soon as it is stored, until the design's time limit (see
 from __future__ import annotations
 
 import ctypes
+import gc
 import logging
 import resource
 import threading
@@ -133,6 +134,19 @@ def limit_memory(megabytes: int) -> None:
     if megabytes > 0:
         limit = megabytes * 1024 * 1024
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+
+
+def settle_heap() -> None:
+    """Between designs: collect, then freeze what survives (:func:`gc.freeze`).
+
+    A worker's heap is mostly modules and their caches (about 400,000 objects once
+    matplotlib, OCP and ezdxf have drawn a design's files), and each full collection walks
+    them all: 0.2 s, landing in whichever design is allocating then, often before its
+    result is stored. Frozen, they are left out of every later collection; objects freed
+    by reference counting are freed as before.
+    """
+    gc.collect()
+    gc.freeze()
 
 
 def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
