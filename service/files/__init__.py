@@ -177,9 +177,9 @@ def render_one(problem_type: str, name: str, problem: BaseModel, result: BaseMod
         file = render(problem_type, name, problem, result)
     except FileUnavailable as exc:
         return str(exc)
-    except Exception:  # a writer's bug must not fail a solved design
+    except Exception as exc:  # a writer's bug must not fail a solved design
         log.exception("could not render %s of a %s design", name, problem_type)
-        return UNWRITTEN
+        return f"{UNWRITTEN}: {type(exc).__name__}: {exc}"[:500]
     if len(file.content) > max_bytes:
         log.warning("%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: "
                     "left out", name, problem_type, len(file.content), max_bytes)
@@ -189,6 +189,8 @@ def render_one(problem_type: str, name: str, problem: BaseModel, result: BaseMod
 
 
 UNWRITTEN = "it could not be written (see the service's log)"
+"""The start of the reason a design gives for a file its writer failed on (the exception
+follows, so that a client sees what went wrong)."""
 
 
 def render_all(problem_type: str, problem: BaseModel, result: BaseModel,

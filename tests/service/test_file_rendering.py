@@ -181,3 +181,26 @@ def test_a_design_deleted_while_its_files_are_written_stores_none(
     with factory() as s:
         assert s.query(DesignFile).filter_by(design_id=design_id).count() == 0
     assert not [r for r in caplog.records if r.levelname == "ERROR"], caplog.text
+
+
+def test_a_file_its_writer_fails_on_is_listed_missing_with_the_error(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    factory, design_id = _claimed_pulley(tmp_path)
+    real = files.render
+
+    def broken_svg(problem_type: str, name: str, *args: Any) -> Any:
+        if name == "profile.svg":
+            raise ValueError("a writer's bug")
+        return real(problem_type, name, *args)
+
+    monkeypatch.setattr(files, "render", broken_svg)
+    status = run.run_design(factory, design_id, worker="w", lease_s=5)
+    assert status == DesignStatus.SUCCEEDED  # the result stands; one file is missing
+    with factory() as s:
+        row = s.get(Design, design_id)
+        assert row is not None and row.stage == "done"
+        why = designs.file_states(row).missing["profile.svg"]
+        assert why.startswith(files.UNWRITTEN) and "ValueError: a writer's bug" in why
+        with pytest.raises(files.FileUnavailable, match="a writer's bug"):
+            designs.stored_file(s, row, "profile.svg")
+        assert designs.stored_file(s, row, "profile.csv")[0].content
