@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from service.api.errors import crash_body, log
+from service.api.errors import CRASH_DETAIL, log, send_problem
 
 
 class CrashesAsProblems:
@@ -38,8 +38,4 @@ class CrashesAsProblems:
             if started:
                 raise
             log.exception("unhandled error on %s %s", scope.get("method"), scope.get("path"))
-            body = crash_body(scope.get("path"))
-            await send({"type": "http.response.start", "status": 500,
-                        "headers": [(b"content-type", b"application/problem+json"),
-                                    (b"content-length", str(len(body)).encode())]})
-            await send({"type": "http.response.body", "body": body})
+            await send_problem(scope, receive, send, 500, CRASH_DETAIL)

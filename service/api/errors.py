@@ -17,6 +17,7 @@ from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
+from starlette.types import Receive, Scope, Send
 
 from service.errors import ApiError
 
@@ -137,9 +138,14 @@ async def _api_error(request: Request, exc: ApiError) -> JSONResponse:
 CRASH_DETAIL = "internal error; it has been logged"
 
 
-def crash_body(path: str | None) -> bytes:
-    """The 500's problem+json body (``service.api.crashes`` sends it without a Request)."""
-    return bytes(problem_response(500, CRASH_DETAIL, instance=path).body)
+async def send_problem(scope: Scope, receive: Receive, send: Send, status: int, detail: str,
+                       *, title: str | None = None, headers: dict[str, str] | None = None
+                       ) -> None:
+    """Answer from a pure ASGI middleware (no Request yet) with :func:`problem_response`,
+    its ``instance`` the request's path."""
+    response = problem_response(status, detail, title=title, instance=scope.get("path"),
+                                headers=headers)
+    await response(scope, receive, send)
 
 
 async def _crash(request: Request, exc: Exception) -> JSONResponse:

@@ -11,9 +11,9 @@ any port) or one the operator allowed (``EQUIPOISE_ALLOWED_HOSTS``) closes that 
 
 from __future__ import annotations
 
-import json
-
 from starlette.types import ASGIApp, Receive, Scope, Send
+
+from service.api.errors import send_problem
 
 LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "[::1]"})
 
@@ -43,14 +43,8 @@ class AllowedHosts:
         if name in self.allowed:
             await self.app(scope, receive, send)
             return
-        body = json.dumps({
-            "type": "about:blank", "title": "Misdirected Request", "status": 421,
-            "detail": f"this service answers only requests for a loopback host, not "
+        await send_problem(
+            scope, receive, send, 421,
+            f"this service answers only requests for a loopback host, not "
             f"{name or '(no Host)'!r}: it runs on loopback without API keys. Add the name "
-            "to EQUIPOISE_ALLOWED_HOSTS if it is yours.",
-            "instance": scope.get("path"),
-        }).encode()
-        await send({"type": "http.response.start", "status": 421,
-                    "headers": [(b"content-type", b"application/problem+json"),
-                                (b"content-length", str(len(body)).encode())]})
-        await send({"type": "http.response.body", "body": body})
+            "to EQUIPOISE_ALLOWED_HOSTS if it is yours.", title="Misdirected Request")

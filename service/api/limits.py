@@ -6,10 +6,10 @@ have no length), so an oversized body is never read whole into memory.
 
 from __future__ import annotations
 
-import json
-
 from fastapi import HTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from service.api.errors import send_problem
 
 
 class BodySizeLimit:
@@ -27,13 +27,7 @@ class BodySizeLimit:
             return
         length = dict(scope.get("headers") or []).get(b"content-length")
         if length is not None and length.isdigit() and int(length) > self.max_bytes:
-            body = json.dumps({"type": "about:blank", "title": "Content Too Large",
-                               "status": 413, "detail": self.detail,
-                               "instance": scope.get("path")}).encode()
-            await send({"type": "http.response.start", "status": 413,
-                        "headers": [(b"content-type", b"application/problem+json"),
-                                    (b"content-length", str(len(body)).encode())]})
-            await send({"type": "http.response.body", "body": body})
+            await send_problem(scope, receive, send, 413, self.detail, title="Content Too Large")
             return
         seen = 0
 

@@ -8,9 +8,9 @@ be able to tell a busy service from a dead one.
 
 from __future__ import annotations
 
-import json
-
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from service.api.errors import send_problem
 
 EXEMPT = frozenset({"/healthz", "/readyz"})
 
@@ -27,7 +27,11 @@ class LoadShedding:
             await self.app(scope, receive, send)
             return
         if self.in_flight >= self.max_in_flight:
-            await self._refuse(scope, send)
+            await send_problem(
+                scope, receive, send, 503,
+                f"the service is at its limit of {self.max_in_flight} requests in flight "
+                f"(EQUIPOISE_MAX_IN_FLIGHT); retry after {self.retry_after_s} s",
+                title="Service Unavailable", headers={"Retry-After": str(self.retry_after_s)})
             return
         # A request counts until its response is sent, not until the app returns: the
         # clean-up after a response (closing a session in a thread) must not make a
@@ -50,16 +54,3 @@ class LoadShedding:
             await self.app(scope, receive, counting_send)
         finally:
             release()
-
-    async def _refuse(self, scope: Scope, send: Send) -> None:
-        body = json.dumps({
-            "type": "about:blank", "title": "Service Unavailable", "status": 503,
-            "detail": f"the service is at its limit of {self.max_in_flight} requests in "
-            f"flight (EQUIPOISE_MAX_IN_FLIGHT); retry after {self.retry_after_s} s",
-            "instance": scope.get("path"),
-        }).encode()
-        await send({"type": "http.response.start", "status": 503,
-                    "headers": [(b"content-type", b"application/problem+json"),
-                                (b"retry-after", str(self.retry_after_s).encode()),
-                                (b"content-length", str(len(body)).encode())]})
-        await send({"type": "http.response.body", "body": body})
