@@ -31,7 +31,7 @@ from threadpoolctl import threadpool_limits
 
 from solvers.planar.arm import Arm, Pairs
 from solvers.planar.balance import BalanceSystem, levenberg_marquardt, pack, unpack
-from solvers.planar.limits import Box, exceeded, spans
+from solvers.planar.limits import Box, exceeded, fold_and_span, spans
 from solvers.planar.stiffness import Complex, Real
 
 EPS = 1e-9
@@ -189,17 +189,12 @@ class Problem:
 
 
 def _fold(arm: Arm, pairs: Pairs, A: Complex, B: Complex) -> Real:
-    r"""2 max(l) - sum(l) of each spring's chain l = (|A|, r_{u+1}, ..., |B|): the shortest
-    length over the workspace where positive (:func:`~solvers.planar.limits.length_range`
-    clips it at 0). Unclipped, so that a spring that folds to zero still has a gradient
+    """2 max(l) - sum(l) of each spring's chain (:func:`~solvers.planar.limits.fold_and_span`):
+    the shortest length over the workspace where positive (``length_range`` clips it at
+    0). Unclipped and smoothed, so that a spring that folds to zero still has a gradient
     towards the ends that stop it folding: clipped, SLSQP sees a flat constraint at 0 and
     never leaves it (a 5 cm ``length_min`` on a two-link arm went unmet)."""
-    out = np.zeros(len(pairs))
-    for j, (u, v) in enumerate(pairs):
-        chain = np.concatenate([[np.sqrt(abs(A[j]) ** 2 + EPS**2)], arm.r[u + 1 : v],
-                                [np.sqrt(abs(B[j]) ** 2 + EPS**2)]])
-        out[j] = 2 * float(np.max(chain)) - float(np.sum(chain))
-    return out
+    return fold_and_span(arm, pairs, A, B, smooth=EPS)[0]
 
 
 def _feasible_point(p: Problem, z0: Real) -> tuple[Real, float]:

@@ -92,14 +92,27 @@ def spans(arm: Arm, pairs: Pairs) -> Real:
     return np.array([float(np.sum(arm.r[u + 1 : v])) for u, v in pairs])
 
 
+def fold_and_span(arm: Arm, pairs: Pairs, A: Complex, B: Complex,
+                  smooth: float = 0.0) -> tuple[Real, Real]:
+    r"""(2 max(l) - sum(l), sum(l)) of each spring's chain l = (|A|, r_{u+1}, ..., |B|):
+    the chain's shortest span over the workspace (where positive; it folds to zero where
+    not) and its longest. ``smooth`` > 0 takes sqrt(|A|^2 + smooth^2) for |A|, |B|, so
+    that an end at its joint still has a gradient."""
+    fold, span = np.zeros(len(pairs)), np.zeros(len(pairs))
+    for j, (u, v) in enumerate(pairs):
+        a, b = abs(A[j]), abs(B[j])
+        if smooth:
+            a, b = np.sqrt(a**2 + smooth**2), np.sqrt(b**2 + smooth**2)
+        chain = np.concatenate([[a], arm.r[u + 1 : v], [b]])
+        span[j] = float(np.sum(chain))
+        fold[j] = 2 * float(np.max(chain)) - span[j]
+    return fold, span
+
+
 def length_range(arm: Arm, pairs: Pairs, A: Complex, B: Complex) -> tuple[Real, Real]:
     """Exact shortest and longest length of each spring over the workspace [m]."""
-    lo, hi = np.zeros(len(pairs)), np.zeros(len(pairs))
-    for j, (u, v) in enumerate(pairs):
-        chain = np.concatenate([[abs(A[j])], arm.r[u + 1 : v], [abs(B[j])]])
-        hi[j] = float(np.sum(chain))
-        lo[j] = max(0.0, 2 * float(np.max(chain)) - hi[j])
-    return lo, hi
+    fold, span = fold_and_span(arm, pairs, A, B)
+    return np.maximum(fold, 0.0), span
 
 
 def exceeded(
