@@ -198,6 +198,15 @@ def _extend(b: _Batch, row: _Row, u: int, n: int, N: int, rest: int, need_sup: i
     )
 
 
+def _room(n: int) -> list[int]:
+    """``room[u]``: the most springs rows u .. n - 1 can hold (row u has n - u places), so
+    that N* (eq. 19) is still reachable after row u - 1 only if used + room[u] >= N*."""
+    room = [0] * (n + 1)
+    for u in range(n - 1, 0, -1):
+        room[u] = room[u + 1] + (n - u)
+    return room
+
+
 def _complete(n: int, *, batch: int = BATCH, progress: Progress = no_progress) -> Iterator[_Batch]:
     """The admissible matrices (C1-C5, N* springs), batch by batch in search order.
 
@@ -206,9 +215,7 @@ def _complete(n: int, *, batch: int = BATCH, progress: Progress = no_progress) -
     N = minimum_springs(n)
     need_sup = superdiagonal_required(n)
     rows = _rows(n)
-    rest = [0] * (n + 1)
-    for u in range(n - 1, 0, -1):
-        rest[u] = rest[u + 1] + (n - u)
+    rest = _room(n)
     z = np.zeros(1, dtype=COUNTER)
     root = _Batch(z, z, np.zeros((1, n + 1), dtype=COUNTER),
                   np.zeros((1, n + 1), dtype=COUNTER), np.zeros(1, dtype=np.int64), z)

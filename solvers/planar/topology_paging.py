@@ -30,6 +30,7 @@ from solvers.planar.topology import (
     COUNTER,
     _Batch,
     _extend,
+    _room,
     _Row,
     _rows,
     minimum_springs,
@@ -90,9 +91,7 @@ def graph(n: int) -> Graph:
     N = minimum_springs(n)
     need_sup = superdiagonal_required(n)
     rows = _rows(n)
-    rest = [0] * (n + 2)
-    for u in range(n - 1, 0, -1):
-        rest[u] = rest[u + 1] + (n - u)
+    rest = _room(n)
     width = N * n + 1  # R <= N* n: each spring adds at most n (eq. 33)
     states = np.zeros((1, 2 + n + (n - 1)), dtype=COUNTER)
     into = np.zeros((1, width), dtype=np.int64)
