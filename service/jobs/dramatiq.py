@@ -43,7 +43,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.db import repo
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import limit_memory, run_design, settle_heap
+from service.jobs.run import run_design, settle_heap, start_worker_process
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -64,19 +64,15 @@ def make_broker(settings: Settings) -> RedisBroker:
 
 
 class _Preload(dramatiq.Middleware):
-    """Import every solver when a worker process boots, not on its first design; then
-    cap the process's memory (EQUIPOISE_WORKER_MEMORY_MB). The heap is settled then and
-    after each design (:func:`service.jobs.run.settle_heap`)."""
+    """A worker process's start (:func:`service.jobs.run.start_worker_process`: solvers
+    imported, heap settled, memory capped) when it boots, and its heap settled again after
+    each design (:func:`service.jobs.run.settle_heap`)."""
 
     def __init__(self, memory_mb: int = 0) -> None:
         self.memory_mb = memory_mb
 
     def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
-        from solvers.registry import registry
-
-        registry()
-        settle_heap()
-        limit_memory(self.memory_mb)
+        start_worker_process(self.memory_mb)
 
     def after_process_message(self, broker: dramatiq.Broker, message: MessageProxy,
                               *, result: Any = None,

@@ -29,7 +29,7 @@ from service.db import repo
 from service.db.base import utcnow
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import limit_memory, run_design, settle_heap
+from service.jobs.run import run_design, settle_heap, start_worker_process
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -44,11 +44,7 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
     """Body of one worker process (its engine and sessionmaker are made here, once)."""
     settings = Settings.model_validate_json(settings_json)
     factory = make_sessionmaker(make_engine(settings.database_url))
-    from solvers.registry import registry
-
-    registry()  # import every solver once, before the first design
-    settle_heap()
-    limit_memory(settings.worker_memory_mb)
+    start_worker_process(settings.worker_memory_mb)
     ready.set()
     name = f"{socket.gethostname()}:{os.getpid()}:{index}"
 

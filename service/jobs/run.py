@@ -32,7 +32,7 @@ from service.db import repo
 from service.db.base import utcnow
 from service.db.session import session_scope
 from solvers.errors import SolverInputError
-from solvers.registry import get_solver
+from solvers.registry import get_solver, registry
 from solvers.warnings import WarningLimits
 
 log = logging.getLogger("equipoise.jobs")
@@ -147,6 +147,15 @@ def settle_heap() -> None:
     """
     gc.collect()
     gc.freeze()
+
+
+def start_worker_process(memory_mb: int) -> None:
+    """A solver process's start, before its first design: import every solver (not on the
+    first design), settle the heap those imports made, then cap the address space
+    (``EQUIPOISE_WORKER_MEMORY_MB``, 0: none)."""
+    registry()
+    settle_heap()
+    limit_memory(memory_mb)
 
 
 def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
