@@ -95,8 +95,8 @@ def cmd_serve(args: argparse.Namespace) -> None:
                 keyed = auth.has_active_key(s)
     if not keyed:
         _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
-                 "reach it could read and delete every design. Create one with "
-                 "`equipoise keys create NAME`, or listen on 127.0.0.1.")
+             "reach it could read and delete every design. Create one with "
+             "`equipoise keys create NAME`, or listen on 127.0.0.1.")
     print(f"equipoise: serving on http://{settings.host}:{settings.port} "
           f"(database {settings.database_url.split('@')[-1]}, queue {settings.queue}, "
           f"{settings.workers} workers, auth {'on' if settings.auth_required else 'off'})",
