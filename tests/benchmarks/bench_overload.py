@@ -28,20 +28,11 @@ import httpx
 
 from tests.benchmarks.load import run_load
 from tests.benchmarks.report import report
-from tests.service.pg import pg_schema_url
+from tests.service.pg import database_url
 from tests.service.servers import Server
 from tests.service.team import PrivateRedis, Worker
 
 os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers")  # test_sleep
-
-
-@contextmanager
-def _database(postgres: bool, tmp: Path, n: int) -> Iterator[str]:
-    if postgres:
-        with pg_schema_url() as url:
-            yield url
-    else:
-        yield f"sqlite:///{tmp / f'load{n}.db'}"
 
 
 def _key(url: str) -> str:
@@ -132,7 +123,8 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
         for clients in args.clients:
             for keys in (False, True):
                 n += 1
-                with _database(args.postgres, Path(tmp), n) as url:
+                with database_url("postgresql" if args.postgres else "sqlite", Path(tmp),
+                                  f"load{n}") as url:
                     row = _run(url, Path(tmp), clients=clients, seconds=args.seconds, keys=keys,
                                dramatiq=args.dramatiq)
                 rows.append({**row, "database": "postgresql" if args.postgres else "sqlite",

@@ -9,6 +9,7 @@ import os
 import uuid
 from collections.abc import Iterator
 from contextlib import contextmanager
+from pathlib import Path
 
 import pytest
 from sqlalchemy import create_engine, text
@@ -46,3 +47,14 @@ def pg_schema_url() -> Iterator[str]:
         with admin.connect() as c:
             c.execute(text(f'DROP SCHEMA "{schema}" CASCADE'))
         admin.dispose()
+
+
+@contextmanager
+def database_url(kind: str, tmp: Path, name: str = "test") -> Iterator[str]:
+    """A fresh database of ``kind`` (``sqlite``: the file ``tmp/name.db``; ``postgresql``:
+    a private schema, dropped afterwards)."""
+    if kind == "sqlite":
+        yield f"sqlite:///{tmp / f'{name}.db'}"
+    else:
+        with pg_schema_url() as url:
+            yield url

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -16,25 +15,16 @@ from sqlalchemy import text
 from service.api.errors import DISCRIMINATORS
 from service.main import create_app
 from service.settings import Settings
-from tests.service.pg import pg_schema_url
+from tests.service.pg import database_url
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 SPRING = {"part_number": "A-1", "rate": 1150.0, "initial_tension": 14.71,
           "max_extension": 0.07521, "free_length": 0.1, "outer_diameter": 0.012, "mass": 0.038}
 
 
-@contextmanager
-def database(kind: str, tmp: Path) -> Iterator[str]:
-    if kind == "sqlite":
-        yield f"sqlite:///{tmp / 'bad.db'}"
-    else:
-        with pg_schema_url() as url:
-            yield url
-
-
 @pytest.fixture(params=["sqlite", "postgresql"])
 def any_client(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[TestClient]:
-    with database(request.param, tmp_path) as url:
+    with database_url(request.param, tmp_path, "bad") as url:
         settings = Settings(database_url=url, queue="inline", workers=2, lease_s=2.0,
                             max_body_bytes=200_000)
         with TestClient(create_app(settings), raise_server_exceptions=False) as c:
@@ -113,7 +103,7 @@ CORRUPTIONS = {
 def test_a_corrupt_row_is_left_out_of_lists_answered_409_and_still_deletable(
         kind: str, corruption: str, tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
     _, sql, listed_still = CORRUPTIONS[corruption]
-    with database(kind, tmp_path) as url:
+    with database_url(kind, tmp_path, "bad") as url:
         settings = Settings(database_url=url, queue="inline", workers=2, lease_s=2.0)
         app = create_app(settings)
         with TestClient(app, raise_server_exceptions=False) as c:

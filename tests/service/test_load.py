@@ -10,8 +10,6 @@ from __future__ import annotations
 import os
 import threading
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 
 import httpx
@@ -19,22 +17,13 @@ import pytest
 
 from tests.benchmarks.load import run_load
 from tests.benchmarks.report import report
-from tests.service.pg import pg_schema_url
+from tests.service.pg import database_url
 from tests.service.servers import all_designs, running_server
 
 pytestmark = pytest.mark.slow
 
 CLIENTS = int(os.environ.get("EQUIPOISE_LOAD_CLIENTS", "50"))
 SECONDS = float(os.environ.get("EQUIPOISE_LOAD_SECONDS", "30"))
-
-
-@contextmanager
-def _database(kind: str, tmp: Path) -> Iterator[str]:
-    if kind == "sqlite":
-        yield f"sqlite:///{tmp / 'load.db'}"
-    else:
-        with pg_schema_url() as url:
-            yield url
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
@@ -57,7 +46,7 @@ def test_fifty_clients_for_thirty_seconds(kind: str, tmp_path: Path) -> None:
             return c.get(f"/v1/designs/{design_id}")
         return c.get("/v1/designs", params={"limit": 20})
 
-    with _database(kind, tmp_path) as db, running_server(db, log=tmp_path / "s.log",
+    with database_url(kind, tmp_path, "load") as db, running_server(db, log=tmp_path / "s.log",
                                                          workers=2) as server:
         res = run_load(server.url, step, clients=CLIENTS, seconds=SECONDS)
         assert res.errors == 0, res.statuses

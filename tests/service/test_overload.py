@@ -8,9 +8,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
-from contextlib import contextmanager
 from pathlib import Path
 
 import httpx
@@ -18,22 +16,13 @@ import pytest
 
 from tests.benchmarks.load import run_load
 from tests.benchmarks.report import report
-from tests.service.pg import pg_schema_url
+from tests.service.pg import database_url
 from tests.service.servers import all_designs, running_server, wait_finished
 
 pytestmark = pytest.mark.slow
 
 OVERLOAD_CLIENTS = int(os.environ.get("EQUIPOISE_OVERLOAD_CLIENTS", "200"))
 OVERLOAD_SECONDS = float(os.environ.get("EQUIPOISE_OVERLOAD_SECONDS", "20"))
-
-
-@contextmanager
-def database(kind: str, tmp: Path) -> Iterator[str]:
-    if kind == "sqlite":
-        yield f"sqlite:///{tmp / 'overload.db'}"
-    else:
-        with pg_schema_url() as url:
-            yield url
 
 
 def create_key(database_url: str) -> str:
@@ -49,7 +38,7 @@ def test_fifty_simultaneous_authenticated_posts_are_all_answered(kind: str,
                                                                  tmp_path: Path) -> None:
     # Before the fix the key check held a pooled connection for the whole request while
     # the post opened another: past the pool's size every post waited 30 s, then 500.
-    with database(kind, tmp_path) as db:
+    with database_url(kind, tmp_path, "overload") as db:
         key = create_key(db)
         headers = {"Authorization": f"Bearer {key}"}
         with running_server(db, log=tmp_path / "s.log", workers=2, auth="true") as server:
