@@ -2,7 +2,7 @@
 
 A spring here has a free length ``L0`` and an initial tension ``F0``: its force is
 ``rate * (length - L0) + F0`` and it only pulls. The mechanisms follow the contract's
-frames (see the API contract, ``shared/contract/README.md``):
+frames (``docs/conventions.md``, the repo's copy of the API contract):
 
 - ``link``: one link on a pivot at the origin, x right, y up, gravity -y. The arm angle
   theta is measured from upright, positive clockwise; the link frame is fixed to the
