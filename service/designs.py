@@ -400,10 +400,13 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
             f"design {design.id} is {design.status}; files exist once it has succeeded"
         )
     if design.files is not None:
+        # The states before the row: each statement sees the latest commit, so a file the
+        # worker stores between the two is then found by the second, where in the other
+        # order it was neither stored nor still rendering, and answered 404.
+        states = file_states(design)
         row = repo.design_file(session, design.id, name)
         if row is not None:
             return files.File(row.content, row.media_type), row.etag
-        states = file_states(design)
         if name in states.rendering:
             raise FileRendering(f"{name} of design {design.id} is being rendered; "
                                 "ask again in a second")

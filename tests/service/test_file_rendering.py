@@ -204,3 +204,57 @@ def test_a_file_its_writer_fails_on_is_listed_missing_with_the_error(
         with pytest.raises(files.FileUnavailable, match="a writer's bug"):
             designs.stored_file(s, row, "profile.svg")
         assert designs.stored_file(s, row, "profile.csv")[0].content
+
+
+def test_a_file_stored_while_its_get_reads_is_never_a_404(
+        tmp_path: Path, gate: threading.Event, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A file GET reads the file's row and which files are stored in two statements; the
+    worker may commit the file between them (SQLite outside a write and PostgreSQL's read
+    committed give each statement the latest commit). It then answers "being rendered"
+    (asked again, it is served), never "has no file": a 404 for a file the design offers
+    was seen in full runs on a loaded machine (test_team, test_contract_example_lifecycle)."""
+    factory, design_id = _claimed_pulley(tmp_path)
+    worker = threading.Thread(target=run.run_design, args=(factory, design_id),
+                              kwargs={"worker": "w", "lease_s": 5})
+    worker.start()
+    deadline = time.monotonic() + 30
+    while True:  # succeeded, and writing the held STEP file
+        with factory() as s:
+            row = s.get(Design, design_id)
+            assert row is not None
+            if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering \
+                    == ["profile.step"]:
+                break
+        assert time.monotonic() < deadline
+        time.sleep(0.05)
+
+    def step_stored() -> bool:
+        with factory() as s:
+            return s.get(DesignFile, (design_id, "profile.step")) is not None
+
+    real = repo.design_file
+    raced: list[bool] = []
+
+    def then_the_worker_commits(session: Any, key: str, name: str) -> Any:
+        row = real(session, key, name)
+        if not raced:  # the worker stores the file right after this statement
+            raced.append(True)
+            gate.set()
+            until = time.monotonic() + 30
+            while not step_stored():
+                assert time.monotonic() < until
+                time.sleep(0.02)
+        return row
+
+    monkeypatch.setattr(repo, "design_file", then_the_worker_commits)
+    with factory() as s:
+        row = s.get(Design, design_id)
+        assert row is not None
+        with pytest.raises(designs.FileRendering):  # was FileUnavailable: "has no file"
+            designs.stored_file(s, row, "profile.step")
+    with factory() as s:
+        row = s.get(Design, design_id)
+        assert row is not None
+        assert designs.stored_file(s, row, "profile.step")[0].content.startswith(b"ISO-10303")
+    worker.join(timeout=30)
+    assert not worker.is_alive()
