@@ -26,7 +26,9 @@ ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
 UUID = re.compile(r"[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}")
 VOLATILE = ("created_at", "started_at", "finished_at", "timings", "lease_expires_at",
-            "etag")
+            "etag", "rendering", "progress")
+"""Keys dropped: times, and what a ``?wait`` answer says of files still being written
+(``links.rendering``, the stage), which depends on how fast the worker draws them."""
 
 
 def normalised(value: Any) -> Any:
