@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import importlib.metadata
 import json
 import os
 import sys
@@ -20,6 +19,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from schemas.designs import DesignStatus
+from solvers.versions import package_version
 
 
 def _settings(**overrides: Any) -> Any:
@@ -350,7 +350,7 @@ def parser() -> argparse.ArgumentParser:
         prog="equipoise",
         description="Design spring-based gravity balancers. Settings come from EQUIPOISE_* "
         "environment variables (EQUIPOISE_DATABASE_URL, EQUIPOISE_WORKERS, ...).")
-    p.add_argument("--version", action="version", version=f"%(prog)s {_version()}")
+    p.add_argument("--version", action="version", version=f"%(prog)s {package_version()}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     s = sub.add_parser("serve", help="start the service (default 127.0.0.1:8000, SQLite, "
@@ -392,13 +392,6 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser("migrate", help="migrate the database to the latest schema")
     s.set_defaults(func=cmd_migrate)
     return p
-
-
-def _version() -> str:
-    try:
-        return importlib.metadata.version("equipoise")
-    except importlib.metadata.PackageNotFoundError:  # run from a source tree, not installed
-        return "(not installed)"
 
 
 def main(argv: list[str] | None = None) -> None:

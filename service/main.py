@@ -39,6 +39,7 @@ from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
 from service.settings import Settings, get_settings
 from solvers.registry import registry
+from solvers.versions import package_version
 
 log = logging.getLogger("equipoise")
 
@@ -151,7 +152,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
 
     app = FastAPI(
         title="equipoise",
-        version="0.1.0",
+        version=package_version(),
         summary="Spring-based gravity balancing, designed and verified.",
         description="Post a mechanism to `/v1/designs`; fetch the design, its verification "
         "and CAD files. Units are SI; angles are degrees in fields ending `_deg`.",
