@@ -13,13 +13,14 @@ from __future__ import annotations
 import importlib
 import os
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cache
 from typing import Any
 
 from pydantic import BaseModel
 
 from solvers.progress import Progress
+from solvers.versions import family_version
 from solvers.warnings import WarningLimits
 
 FAMILIES: dict[str, tuple[str, ...]] = {
@@ -56,14 +57,16 @@ class Solver:
     it raises only :class:`solvers.errors.SolverInputError` (an input the schema could
     not judge) or on a bug. ``warnings(problem, result, limits)``, when given, lists the
     result's questionable numbers; :meth:`run` adds them to ``result.warnings``.
+    ``version`` left empty is filled by the registry with the family's
+    :func:`~solvers.versions.family_version`; a plugin may state its own.
     """
 
     type: str
     problem: ModelClass
     result: ModelClass
     solve: Callable[..., BaseModel]
-    version: str
     summary: str
+    version: str = ""
     sizes: Sizes | None = None
     warnings: Inspect | None = None
 
@@ -90,7 +93,8 @@ class Solver:
 def _family(name: str) -> dict[str, Solver]:
     """The ``SOLVERS`` of one package by type, imported on first use; a built-in family
     must solve exactly the types :data:`FAMILIES` declares for it."""
-    found = {s.type: s for s in importlib.import_module(name).SOLVERS}
+    found = {s.type: s if s.version else replace(s, version=family_version(name))
+             for s in importlib.import_module(name).SOLVERS}
     declared = FAMILIES.get(name)
     if declared is not None and set(found) != set(declared):
         raise RuntimeError(f"{name} registers {sorted(found)} but FAMILIES declares "

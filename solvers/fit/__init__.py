@@ -7,7 +7,7 @@ linear program in cvxpy, wrapped in a scipy search over attachment points.
 import numpy as np
 
 from schemas.fit import FitLink, SpringFitProblem, SpringFitResult
-from solvers.fit.spring_fit import REASONS, VERSION, solve_spring_fit
+from solvers.fit.spring_fit import REASONS, solve_spring_fit
 from solvers.registry import Solver
 from solvers.warnings import spring_fit_warnings
 
@@ -29,7 +29,6 @@ SOLVERS = [
         problem=SpringFitProblem,
         result=SpringFitResult,
         solve=solve_spring_fit,
-        version=VERSION,
         summary="Fit real springs (free length, initial tension, tension only, stroke) "
         "by a cvxpy linear program over sampled postures, with an outer attachment search.",
         sizes=_sizes,

@@ -51,8 +51,6 @@ from solvers.fit.workspace_lengths import Extremes, extremes
 from solvers.progress import Progress, no_progress
 from solvers.verify import residual_verification
 
-VERSION = "1.0.0"
-
 REASONS = {
     "infeasible": "cvxpy finds no springs within the bounds that meet the stroke, tension-only "
     "and free-length constraints (and the residual bound, if any) at every posture",

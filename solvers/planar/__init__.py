@@ -28,8 +28,6 @@ from solvers.planar.topology import solve_planar_topology
 from solvers.registry import Solver
 from solvers.warnings import planar_arm_warnings, planar_topology_warnings
 
-VERSION = "1.0.0"
-
 
 def _arm_sizes(problem: PlanarArmProblem) -> dict[str, tuple[str, int]]:
     return {"links": ("links", len(problem.links) + 1), "samples": ("samples", problem.samples)}
@@ -45,7 +43,6 @@ SOLVERS = [
         problem=PlanarTopologyProblem,
         result=PlanarTopologyResult,
         solve=solve_planar_topology,
-        version=VERSION,
         summary="Lin 2012: minimum spring count N* and admissible configurations ranked by R.",
         sizes=_topology_sizes,
         warnings=planar_topology_warnings,
@@ -55,7 +52,6 @@ SOLVERS = [
         problem=PlanarArmProblem,
         result=PlanarArmResult,
         solve=solve_planar_arm,
-        version=VERSION,
         summary="Lin 2012: spring attachments balancing a planar arm, or the verified search "
         "for the fewest springs that do.",
         sizes=_arm_sizes,

@@ -33,7 +33,6 @@ from solvers.warnings import five_bar_warnings, pulley_design_warnings, pulley_w
 
 __all__ = ["REASONS", "SOLVERS", "solve_five_bar", "solve_pulley", "solve_pulley_design"]
 
-VERSION = "1.0.0"
 
 def _profile_points(p: PulleyProblem | JointPulley, prefix: str = "") -> tuple[str, int]:
     """Points of the profile a request asks for: ``points``, or the paper's angle steps."""
@@ -63,16 +62,14 @@ def _design_sizes(problem: PulleyDesignProblem) -> dict[str, tuple[str, int]]:
 
 SOLVERS = [
     Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve_pulley,
-           version=VERSION,
            summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II).",
            sizes=_pulley_sizes, warnings=pulley_warnings),
     Solver(type="five_bar", problem=FiveBarProblem, result=FiveBarResult, solve=solve_five_bar,
-           version=VERSION,
            summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
                    "each optionally with its pulley (Endo 2010, eq. 8).",
            sizes=_five_bar_sizes, warnings=five_bar_warnings),
     Solver(type="pulley_design", problem=PulleyDesignProblem, result=PulleyDesignResult,
-           solve=solve_pulley_design, version=VERSION,
+           solve=solve_pulley_design,
            summary="Best spring, count, boundary state and anchor for a torque profile "
                    "(widest, smallest, least energy, most robust); convex best "
                    "approximation where no exact pulley exists.",

@@ -40,7 +40,6 @@ SOLVERS = [
         problem=SphericalChainProblem,
         result=SphericalChainResult,
         solve=solve_spherical_chain,
-        version="1.0.0",
         summary="Wang-Kong springs for a spherical chain: one spring per link from above O "
         "(or Appendix B lines), constant energies, verified over sampled postures.",
         sizes=_chain_sizes,
@@ -51,7 +50,6 @@ SOLVERS = [
         problem=MassSubstitutionProblem,
         result=MassSubstitutionResult,
         solve=solve_mass_substitution,
-        version="1.0.0",
         summary="Two point masses on the joint axes of an RR link with parallel, intersecting "
         "or skew axes (Wang-Kong eqs. 19-27), checked for mass and first moment.",
         warnings=mass_substitution_warnings,
@@ -61,7 +59,6 @@ SOLVERS = [
         problem=SphericalCompositionProblem,
         result=SphericalCompositionResult,
         solve=solve_spherical_composition,
-        version="1.0.0",
         summary="A mechanism reduced to spherical chain units by mass substitution "
         "(Bennett plano-spherical linkage, 3-RRS): augmented links and springs per unit.",
         sizes=_composition_sizes,

@@ -56,4 +56,5 @@ def solve(problem: SleepProblem, *, progress: Progress = no_progress) -> SleepRe
     )
 
 
-SOLVERS = [Solver("test_sleep", SleepProblem, SleepResult, solve, "0", "Sleep (tests only).")]
+SOLVERS = [Solver("test_sleep", SleepProblem, SleepResult, solve, "Sleep (tests only).",
+                  version="0")]

@@ -41,6 +41,7 @@ def test_solve_contract_example_writes_the_design_as_get_returns_it(
     assert "verification passed" in r.stderr
     via_api = client.post("/v1/designs?wait=60", json=contract_examples()[name]).json()
     assert set(design) == set(via_api)
+    assert design["solver_version"] == via_api["solver_version"]
     assert design["problem"] == via_api["problem"]
     assert set(design["result"]) == set(via_api["result"])
 

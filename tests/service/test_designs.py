@@ -163,7 +163,7 @@ def test_solvers_lists_every_registered_type_with_schema(client: TestClient) -> 
     assert types == set(registry())
     for s in body["data"]:
         assert s["problem_schema"]["properties"]["type"]["const"] == s["type"]
-        assert s["version"]
+        assert s["version"] == registry()[s["type"]].version
     assert body["limits"]["max_body_bytes"] == 200_000
 
 
@@ -198,6 +198,7 @@ def test_contract_example_lifecycle(client: TestClient, name: str) -> None:
     assert r.status_code == 201, r.text
     d = r.json()
     assert d["status"] == "succeeded", d["error"]
+    assert d["solver_version"] == registry()[example["problem"]["type"]].version
     result = d["result"]
     assert {"feasible", "reason", "verification"} <= set(result)
     for key in ("max_residual", "rms_residual", "relative_to", "passed"):
