@@ -20,6 +20,7 @@ import ast
 import hashlib
 import importlib.metadata
 import importlib.util
+import re
 from collections.abc import Iterator, Mapping
 from functools import cache
 from pathlib import Path
@@ -115,13 +116,23 @@ def _file(module: str, root: Path) -> Path | None:
 def _imports(module: str, is_package: bool, text: bytes) -> frozenset[str]:
     """Every module name the source ``text`` of ``module`` imports or passes to a call,
     and for ``from m import n`` also ``m.n`` (``n`` may be a submodule)."""
-    return frozenset(_named(module if is_package else module.rpartition(".")[0],
-                            ast.parse(text)))
+    tree = ast.parse(text)
+    package = module if is_package else module.rpartition(".")[0]
+    named = set(_imported(package, tree))
+    if _MODULE_STRING.search(text):  # only then can a call name a module (most files: no)
+        named.update(_called_with(tree))
+    return frozenset(named)
 
 
-def _named(package: str, tree: ast.Module) -> Iterator[str]:
-    """The module names of :func:`_imports`, relative imports resolved from ``package``."""
-    for node in ast.walk(tree):
+_MODULE_STRING = re.compile(rb"""["'](?:%s)\.""" % "|".join(FOLLOWED).encode())
+"""A string literal that may name a module of :data:`FOLLOWED`."""
+
+
+def _imported(package: str, tree: ast.AST) -> Iterator[str]:
+    """The modules of every import statement in ``tree``, relative ones resolved from
+    ``package``. Only statements are visited (an import is one): a third of the time of
+    :func:`ast.walk`, which visits every expression too."""
+    for node in ast.iter_child_nodes(tree):
         if isinstance(node, ast.Import):
             yield from (alias.name for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
@@ -131,7 +142,14 @@ def _named(package: str, tree: ast.Module) -> Iterator[str]:
                 base = f"{anchor}.{base}" if base else anchor
             yield base
             yield from (f"{base}.{alias.name}" for alias in node.names)
-        elif isinstance(node, ast.Call):
+        elif isinstance(node, (ast.stmt, ast.excepthandler, ast.match_case)):
+            yield from _imported(package, node)
+
+
+def _called_with(tree: ast.AST) -> Iterator[str]:
+    """Every dotted name passed as a string to a call in ``tree``."""
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Call):
             yield from (arg.value for arg in node.args if isinstance(arg, ast.Constant)
                         and isinstance(arg.value, str)
                         and all(part.isidentifier() for part in arg.value.split(".")))

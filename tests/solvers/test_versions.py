@@ -101,13 +101,14 @@ def test_an_uninstalled_checkout_says_so(tree: Path, monkeypatch: pytest.MonkeyP
         f"0+unknown.{digest(sources('solvers.pulley', root=tree))}")
 
 
-def test_relative_imports_are_followed(tmp_path: Path) -> None:
+def test_imports_in_functions_relative_or_named_to_a_call_are_followed(tmp_path: Path) -> None:
     family = tmp_path / "solvers" / "family"
     family.mkdir(parents=True)
-    (tmp_path / "solvers" / "__init__.py").write_text("")
-    (tmp_path / "solvers" / "shared.py").write_text("from .deeper import x\n")
-    (tmp_path / "solvers" / "deeper.py").write_text("x = 1\n")
-    (tmp_path / "solvers" / "unused.py").write_text("")
-    (family / "__init__.py").write_text("from .. import shared\n")
+    files = {"__init__.py": "", "unused.py": "", "deeper.py": "x = 1\n", "named.py": "",
+             "shared.py": "def f():\n    if True:\n        from .deeper import x\n",
+             "family/__init__.py": "import importlib\nfrom .. import shared\n"
+                                   "importlib.import_module('solvers.named')\n"}
+    for name, text in files.items():
+        (tmp_path / "solvers" / name).write_text(text)
     assert set(sources("solvers.family", root=tmp_path)) == {
-        "solvers", "solvers.family", "solvers.shared", "solvers.deeper"}
+        "solvers", "solvers.family", "solvers.shared", "solvers.deeper", "solvers.named"}
