@@ -7,7 +7,8 @@ linear program in cvxpy, wrapped in a scipy search over attachment points.
 import numpy as np
 
 from schemas.fit import FitLink, SpringFitProblem, SpringFitResult
-from solvers.fit.spring_fit import REASONS, VERSION, solve_spring_fit
+from solvers.fit.entry import solve_spring_fit
+from solvers.fit.spring_fit import REASONS, VERSION
 from solvers.registry import Solver
 from solvers.warnings import spring_fit_warnings
 

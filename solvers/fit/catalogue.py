@@ -44,7 +44,7 @@ from solvers.errors import SolverInputError
 from solvers.fit.build_sheet import fit_build
 from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures
-from solvers.fit.spring_fit import REASONS, solve_spring_fit, stats
+from solvers.fit.spring_fit import REASONS, fit_within_bounds, stats
 from solvers.fit.torques import TorqueMaps, torque_maps
 from solvers.lazy import lazy_module
 from solvers.progress import Progress, no_progress
@@ -320,8 +320,8 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
     assert problem.catalogue is not None
     rows = rows_of(problem.catalogue)
     label = problem.catalogue.name or "inline"
-    base = solve_spring_fit(problem.model_copy(update={"catalogue": None}),
-                            progress=lambda f, s: progress(0.45 * f, s))
+    base = fit_within_bounds(problem.model_copy(update={"catalogue": None}),
+                             progress=lambda f, s: progress(0.45 * f, s))
     used = [f for f in base.springs if f.used]
     if not base.springs or len(used) != len(base.springs):
         return base.model_copy(update={"catalogue": CatalogueChoice(
@@ -364,8 +364,8 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
     C = np.array([o.C[c] for o, c in zip(opts, chosen, strict=True)])
     at_choice = stats(check.residual(K, C), check.gravity)
     progress(0.5, "refining attachments")
-    refined = solve_spring_fit(_pinned(problem, base, opts, chosen),
-                               progress=lambda f, s: progress(0.5 + 0.5 * f, s))
+    refined = fit_within_bounds(_pinned(problem, base, opts, chosen),
+                                progress=lambda f, s: progress(0.5 + 0.5 * f, s))
     names = {i: (rows[int(opts[i].part[c])].part_number, int(opts[i].count[c]))
              for i, c in enumerate(chosen)}
     choice = CatalogueChoice(

@@ -1,6 +1,8 @@
-r"""``spring_fit``: real springs (free length, initial tension, tension only, stroke) by LP.
+r"""``spring_fit`` within the request's bounds: real springs (free length, initial tension,
+tension only, stroke) by LP. A request naming a catalogue goes to :mod:`solvers.fit.catalogue`,
+which fits through this first (:mod:`solvers.fit.entry` picks the route).
 
-The steps, each a small function below:
+The steps of :func:`fit_within_bounds`, each a small function below:
 
 1. the start: the request's attachments, or the zero-free-length design (closed form for
    a link and a spherical chain; least squares for a planar arm, ``search.start``);
@@ -20,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from schemas.common import Verification
 from schemas.fit import (
     Attachment,
     FitSpring,
@@ -29,6 +32,7 @@ from schemas.fit import (
     SpringFitProblem,
     SpringFitResult,
     TorquePath,
+    Workspace,
 )
 from solvers.fit import program
 from solvers.fit.attachment_search import SearchSetup, search_attachments
@@ -179,102 +183,61 @@ def _start(problem: SpringFitProblem, chain: Chain, lay: Layout, source: str
     return lay, source + ", moved to the exact zero-free-length balance (least squares)"
 
 
-def solve_spring_fit(
+@dataclass(frozen=True)
+class _Start:
+    """The columns at the start, and what the result reports of the fits before the final one
+    (steps 1-3)."""
+
+    layout: Layout
+    source: str  # where the start came from (``ideal_source``)
+    ideal: program.FitSolution
+    ideal_stats: ResidualStats | None
+    stats: ResidualStats | None  # the program at the start, over the check postures
+    status: str
+    search: SearchReport
+
+
+def fit_within_bounds(
     problem: SpringFitProblem, *, progress: Progress = no_progress
 ) -> SpringFitResult:
-    r"""Fit real springs to a mechanism by linear programming (cvxpy) and an outer search.
-
-    For fixed attachments the residual joint torque at posture s is linear in the rates
-    k, the preloads p = k L0 and the initial tensions F0 (:mod:`solvers.fit.torques`),
-
-    .. math:: \mathbf r_s = \mathbf G_s + \mathbf H_s \mathbf k
-              + \mathbf g_s (\mathbf F_0 - \mathbf p),
-
-    so the inner problem, min max_s |r_s| under the catalogue bounds, is an LP (an SOCP
-    for ``rms``); Powell's method moves the attachments around it. The start is the
-    zero-free-length design of [1]_ (planar arm, eqs. 15 and 17) or [2]_ (a link or a
-    spherical chain, eq. 12); with L0 = F0 = 0 forced the fit recovers those designs
-    (tests/solvers/fit/test_spring_fit.py).
+    """Springs with k, L0 and F0 within the request's bounds, by the steps of the module docstring.
 
     Parameters
     ----------
     problem : SpringFitProblem
-        Mechanism, springs with bounds (and attachments or candidates), workspace, objective.
+        Mechanism, springs with bounds (and attachments or candidates), workspace, objective;
+        ``catalogue`` is not read (:mod:`solvers.fit.catalogue` fits through this).
     progress : Progress, optional
         Called with (fraction, stage) during the outer search.
 
     Returns
     -------
     SpringFitResult
-        Springs (k [N/m], L0 [m], F0 [N], attachments), residuals over the fit and check
-        postures (N m and fractions of the unbalanced gravity torque), the ideal
-        zero-free-length residual, cvxpy's status, and the energy-based verification.
-
-    References
-    ----------
-    .. [1] P.-Y. Lin, W.-B. Shieh, D.-Z. Chen, "Design of Statically Balanced Planar
-       Articulated Manipulators With Spring Suspension", IEEE T-RO 28(1), 2012.
-    .. [2] J. Wang, X. Kong, "A geometric approach to the static balancing of mechanisms
-       constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
-       305-320.
+        As :func:`solvers.fit.entry.solve_spring_fit`, without ``catalogue``.
     """
-    if problem.catalogue is not None:
-        # Imported here: the catalogue driver calls this function for its own fits.
-        from solvers.fit.catalogue import fit_catalogue
-
-        return fit_catalogue(problem, progress=progress)
-    mech = problem.mechanism
-    g = problem.gravity
-    chain = chain_of(mech, g)
-    ws = problem.workspace
     progress(0.0, "start")
     idle = SearchReport(enabled=False, evaluations=0, start_objective=None, objective=None,
                         message="no start")
     if _no_gravity_torque(problem):
         return _no_spring_needed(problem, idle)
+    chain = chain_of(problem.mechanism, problem.gravity)
     try:
-        closed, source = closed_form(mech, problem.springs, g)
+        lay, source = _starting_layout(problem, chain)
     except NoIdealError as exc:
         return _empty(problem, "no_ideal", "not_solved", None, "none", idle, detail=str(exc))
-    if closed and len(closed) < len(problem.springs):
-        source += " for springs without attachments, request attachments for the others"
-    lay, source = _start(problem, chain, layout(problem, closed), source)
-    cols = lay.columns
-    q_fit, q_check = fit_postures(ws), check_postures(ws)
-    ends = [ends_of(mech, a) for a in lay.attachment]
-
-    ideal, _, ideal_check = _fit(chain, q_fit, q_check, ends, cols.zero_free_length(),
-                                 problem.model_copy(update={"objective": "minimax"}))
-    ideal_stats = None
-    if ideal.present and ideal.k is not None:
-        ideal_stats = stats(ideal_check.residual(ideal.k, ideal.preload), ideal_check.gravity)
-    sol, _, check = _fit(chain, q_fit, q_check, ends, cols, problem)
-    start_stats, start_status = None, sol.status
+    postures = fit_postures(problem.workspace), check_postures(problem.workspace)
+    ends = [ends_of(problem.mechanism, a) for a in lay.attachment]
+    ideal, ideal_stats = _ideal(problem, chain, postures, ends, lay.columns)
+    sol, _, check = _fit(chain, *postures, ends, lay.columns, problem)
+    start_stats = None
     if sol.present and sol.k is not None:
         start_stats = stats(check.residual(sol.k, sol.preload), check.gravity)
-
-    movable = [c for c in range(cols.m) if not cols.candidate[c]]
-    report = SearchReport(enabled=False, evaluations=0, start_objective=sol.value,
-                          objective=sol.value, message="search disabled")
-    if problem.search.enabled and movable:
-        setup = SearchSetup(
-            chain, halton(ws, problem.search.samples, seed=2), cols,
-            objective=problem.objective, residual_bound=problem.residual_bound,
-            selection_weight=problem.selection_weight, radius=problem.search.radius,
-            max_evaluations=problem.search.max_evaluations,
-            q_constraint=np.concatenate([q_fit, q_check]),
-        )
-        out = search_attachments(setup, ends, movable,
-                                 progress=lambda f, s: progress(0.05 + 0.85 * f, s))
-        report = SearchReport(enabled=True, evaluations=out.evaluations,
-                              start_objective=out.start, objective=out.best, message=out.message)
-        trial, _, _ = _fit(chain, q_fit, q_check, out.ends, cols, problem)
-        # The search samples fewer postures; keep its move only if the full fit agrees.
-        if trial.present and (not sol.present or (trial.value or 0) <= (sol.value or 0)):
-            sol, ends = trial, out.ends
+    start_status = sol.status
+    sol, ends, report = _search(problem, chain, postures, ends, lay.columns, sol, progress)
+    start = _Start(lay, source, ideal, ideal_stats, start_stats, start_status, report)
     progress(0.9, "final fit")
 
-    keep = list(range(cols.m))
+    keep, cols = list(range(lay.columns.m)), lay.columns
     if cols.candidate.any() and sol.present and sol.k is not None:
         keep = _selected(cols, sol.k)
         if not keep:
@@ -282,17 +245,105 @@ def solve_spring_fit(
                           start_status=start_status)
         cols = cols.subset(keep)
         ends = [ends[c] for c in keep]
-        sol, _, _ = _fit(chain, q_fit, q_check, ends, cols, problem)
+        sol, _, _ = _fit(chain, *postures, ends, cols, problem)
     if not sol.present or sol.k is None or sol.L0 is None or sol.F0 is None:
         return _empty(problem, _code(sol.status), sol.status, ideal_stats, source, report,
                       start_status=start_status)
+    result = _checked(problem, chain, postures, start, keep, cols, ends, sol)
+    progress(1.0, "done")
+    return result
 
+
+def _starting_layout(problem: SpringFitProblem, chain: Chain) -> tuple[Layout, str]:
+    """Step 1: the program's columns at the start, and where the start came from.
+
+    Raises :class:`NoIdealError` when no zero-free-length design exists to start from.
+    """
+    closed, source = closed_form(problem.mechanism, problem.springs, problem.gravity)
+    if closed and len(closed) < len(problem.springs):
+        source += " for springs without attachments, request attachments for the others"
+    return _start(problem, chain, layout(problem, closed), source)
+
+
+def _ideal(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
+           ends: list[Ends], cols: program.Columns
+           ) -> tuple[program.FitSolution, ResidualStats | None]:
+    """Step 2: zero-free-length springs (L0 = F0 = 0) at the start, minimax, for comparison."""
+    ideal, _, check = _fit(chain, *postures, ends, cols.zero_free_length(),
+                           problem.model_copy(update={"objective": "minimax"}))
+    if not ideal.present or ideal.k is None:
+        return ideal, None
+    return ideal, stats(check.residual(ideal.k, ideal.preload), check.gravity)
+
+
+def _search(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
+            ends: list[Ends], cols: program.Columns, sol: program.FitSolution,
+            progress: Progress) -> tuple[program.FitSolution, list[Ends], SearchReport]:
+    """Step 3: the outer search over the fixed attachments, its move kept if the full fit agrees."""
+    movable = [c for c in range(cols.m) if not cols.candidate[c]]
+    if not (problem.search.enabled and movable):
+        return sol, ends, SearchReport(enabled=False, evaluations=0, start_objective=sol.value,
+                                       objective=sol.value, message="search disabled")
+    setup = SearchSetup(
+        chain, halton(problem.workspace, problem.search.samples, seed=2), cols,
+        objective=problem.objective, residual_bound=problem.residual_bound,
+        selection_weight=problem.selection_weight, radius=problem.search.radius,
+        max_evaluations=problem.search.max_evaluations, q_constraint=np.concatenate(postures),
+    )
+    out = search_attachments(setup, ends, movable,
+                             progress=lambda f, s: progress(0.05 + 0.85 * f, s))
+    report = SearchReport(enabled=True, evaluations=out.evaluations,
+                          start_objective=out.start, objective=out.best, message=out.message)
+    trial, _, _ = _fit(chain, *postures, out.ends, cols, problem)
+    # The search samples fewer postures; keep its move only if the full fit agrees.
+    if trial.present and (not sol.present or (trial.value or 0) <= (sol.value or 0)):
+        return trial, out.ends, report
+    return sol, ends, report
+
+
+def _checked(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
+             start: _Start, keep: list[int], cols: program.Columns, ends: list[Ends],
+             sol: program.FitSolution) -> SpringFitResult:
+    """Step 5: the limits held between the samples too, the energy check, and the result."""
+    mech, lay = problem.mechanism, start.layout
     atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
     specs = [problem.springs[lay.spring[c]] for c in keep]
     sol, real, ext, between = _hold_between_samples(
-        problem, chain, (q_fit, q_check), ends, cols, atts, sol, specs)
+        problem, chain, postures, ends, cols, atts, sol, specs)
     assert sol.k is not None
+    q_fit, q_check = postures
     maps = torque_maps(chain, q_fit, ends)
+    residual, gravity, verification = _verification(problem, q_check, real)
+    fitted = _springs(mech, q_check, problem, lay, keep, real, ext)
+    path = _path(chain, problem.workspace, ends, sol,
+                 [ends_of(mech, a) for a in lay.attachment], start.ideal)
+    code = _outcome(verification.passed, between)
+    return SpringFitResult(
+        feasible=verification.passed,
+        code=code,
+        reason=None if code is None else REASONS[code],
+        verification=verification,
+        solver_status=sol.status,
+        objective=problem.objective,
+        objective_value=sol.value,
+        springs=fitted,
+        samples=stats(maps.residual(sol.k, sol.preload), maps.gravity),
+        check=stats(residual, gravity),
+        start=start.stats,
+        start_status=start.status,
+        ideal=start.ideal_stats,
+        ideal_source=start.source,
+        search=start.search,
+        path=path,
+        build=fit_build(problem, fitted),
+    )
+
+
+def _verification(problem: SpringFitProblem, q_check: Array, real: list[RealSpring]
+                  ) -> tuple[Array, Array, Verification]:
+    """The residual and gravity joint torques at the check postures by differences of the
+    total potential energy (not the fit's torque maps), and the verification block."""
+    mech, g = problem.mechanism, problem.gravity
     residual = torque_by_differences(mech, q_check, real, g)
     gravity = torque_by_differences(mech, q_check, real, g, with_springs=False)
     scale = float(np.abs(gravity).max()) or 1.0
@@ -304,30 +355,7 @@ def solve_spring_fit(
         "from the request's frames, not the fit's torque maps",
         energy=potential(mech, q_check, real, g),
     )
-    feasible = verification.passed
-    fitted = _springs(mech, q_check, problem, lay, keep, real, ext)
-    path = _path(chain, ws, ends, sol, [ends_of(mech, a) for a in lay.attachment], ideal)
-    progress(1.0, "done")
-    code = _outcome(feasible, between)
-    return SpringFitResult(
-        feasible=feasible,
-        code=code,
-        reason=None if code is None else REASONS[code],
-        verification=verification,
-        solver_status=sol.status,
-        objective=problem.objective,
-        objective_value=sol.value,
-        springs=fitted,
-        samples=stats(maps.residual(sol.k, sol.preload), maps.gravity),
-        check=stats(residual, gravity),
-        start=start_stats,
-        start_status=start_status,
-        ideal=ideal_stats,
-        ideal_source=source,
-        search=report,
-        path=path,
-        build=fit_build(problem, fitted),
-    )
+    return residual, gravity, verification
 
 
 def _no_gravity_torque(problem: SpringFitProblem) -> bool:
@@ -454,11 +482,9 @@ def _springs(mech: MechanismModel, q: Array, problem: SpringFitProblem, lay: Lay
     return sorted(out, key=lambda f: f.index)
 
 
-def _path(chain: Chain, ws: object, ends: list[Ends], sol: program.FitSolution,
+def _path(chain: Chain, ws: Workspace, ends: list[Ends], sol: program.FitSolution,
           start: list[Ends], ideal: program.FitSolution) -> TorquePath:
-    from schemas.fit import Workspace
-
-    assert isinstance(ws, Workspace) and sol.k is not None
+    assert sol.k is not None
     q = path_postures(ws)
     maps = torque_maps(chain, q, ends)
     ideal_res = None

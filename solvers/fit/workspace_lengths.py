@@ -5,7 +5,7 @@ at sampled postures; between them a spring can be shorter (issue 13: 1.38 mm bel
 while the minimum was reported as exactly L0). From the few samples where each spring is
 shortest (longest), a bounded local minimization (L-BFGS-B, the joint box as bounds) of
 :math:`\pm|d(q)|` finds the extreme the samples bracket; the postures found can be added
-to the fit's constraint set and the fit repeated (:func:`solvers.fit.spring_fit.solve_spring_fit`).
+to the fit's constraint set and the fit repeated (:func:`solvers.fit.spring_fit.fit_within_bounds`).
 """
 
 from __future__ import annotations
