@@ -12,7 +12,3 @@ class SolverInputError(ValueError):
     def __init__(self, message: str, *, field: str | None = None) -> None:
         super().__init__(message)
         self.field = field
-
-
-class SolverLimitError(SolverInputError):
-    """The request is valid but exceeds a size or work bound."""

@@ -10,12 +10,12 @@ from __future__ import annotations
 import numpy as np
 
 from schemas.planar import PlanarArmProblem, PlanarArmResult
+from solvers.planar.admissible import conditions
 from solvers.planar.arm import Arm, pairs_of
 from solvers.planar.arrangement import check_given, solve_arrangement
 from solvers.planar.build_sheet import planar_build
 from solvers.planar.report import no_spring_needed
 from solvers.planar.stiffness import gravity_blocks
-from solvers.planar.topology import conditions
 from solvers.planar.verified_search import search
 from solvers.progress import Progress, no_progress
 

@@ -20,7 +20,7 @@ same point positions, not the stiffness-matrix formulas, and it keeps its digits
 central differences of V lose them: with stiff springs V is large and nearly constant, so
 a difference of two values of V cancels most of its significant figures (issue 13: two
 1e6 N/m springs read 5.8e-6 N m by differences where they balance to 1e-10 N m).
-:func:`finite_difference_torques` keeps the difference route for the tests.
+The difference route is kept for the tests (``tests/helpers/planar.py``).
 
 Postures are processed in chunks of :data:`CHUNK`, so memory stays bounded whatever the
 sample count (issue 17: building all shifted postures at once took 1.9 GB at n = 10,
@@ -41,9 +41,6 @@ from solvers.planar.arm import Arm, Pairs
 from solvers.verify import residual_verification
 
 Real = NDArray[np.float64]
-
-STEP = 1e-5
-"""Finite-difference step [rad] of the reference route: truncation (h^2) against round-off."""
 
 CHUNK = 2048
 """Postures per chunk: (CHUNK, 45 springs, 2) doubles is 1.5 MB per array."""
@@ -157,18 +154,6 @@ def joint_torques(arm: Arm, springs: Springs, phi: Real) -> Real:
                 t += np.sum(_cross(on_u[:, moved_u] - pivot[:, None], kd[:, moved_u]), axis=1)
         tau[:, j] = t
     return tau
-
-
-def finite_difference_torques(arm: Arm, springs: Springs, phi: Real) -> Real:
-    """-dV/dphi by central differences of :func:`potential` (the reference for the tests)."""
-    S, J = phi.shape
-    out = np.empty((S, J))
-    for i in range(J):
-        up, down = phi.copy(), phi.copy()
-        up[:, i] += STEP
-        down[:, i] -= STEP
-        out[:, i] = -(potential(arm, springs, up) - potential(arm, springs, down)) / (2 * STEP)
-    return out
 
 
 @dataclass(frozen=True)

@@ -1,6 +1,6 @@
 r"""Pages of the ranked admissible matrices without listing them (Lin 2012, eqs. 19-33).
 
-:mod:`solvers.planar.topology` builds the matrices row by row and checks each condition
+:mod:`solvers.planar.admissible` fills the matrices row by row and checks each condition
 as soon as the rows it reads are complete. What a later row's checks read of the rows
 above it is small: the springs used so far, those on the superdiagonal (C5), and for
 each link w still to come in(w) and span(w) (C3, C4). Partial matrices that agree on
@@ -26,14 +26,14 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import sparse
 
-from solvers.planar.topology import (
+from solvers.planar.admissible import (
     COUNTER,
-    _Batch,
-    _extend,
-    _room,
-    _Row,
-    _rows,
+    Batch,
+    Row,
+    extend,
     minimum_springs,
+    room,
+    row_choices,
     superdiagonal_required,
 )
 
@@ -63,13 +63,13 @@ class Graph:
     counts: IntArray  # admissible matrices by R (index R)
 
 
-def _state(b: _Batch, u: int) -> NDArray[np.int16]:
+def _state(b: Batch, u: int) -> NDArray[np.int16]:
     """What rows after u read of a partial matrix: springs used, superdiagonal springs,
     span(u + 1) (C3 of row u + 1), and in(w), span(w) for w > u + 1 (C4 and later C3)."""
     return np.column_stack([b.used, b.sup, b.span[:, u + 1:], b.inn[:, u + 2:]])
 
 
-def _batch_of(states: NDArray[np.int16], u: int, n: int) -> _Batch:
+def _batch_of(states: NDArray[np.int16], u: int, n: int) -> Batch:
     """Partial matrices standing for ``states`` after row u (what rows after u read)."""
     S = len(states)
     span = np.zeros((S, n + 1), dtype=COUNTER)
@@ -78,20 +78,20 @@ def _batch_of(states: NDArray[np.int16], u: int, n: int) -> _Batch:
     span[:, u + 1:] = states[:, 2:2 + k]
     inn[:, u + 2:] = states[:, 2 + k:]
     z = np.zeros(S, dtype=np.int64)
-    return _Batch(states[:, 0].copy(), states[:, 1].copy(), inn, span, z, z.astype(COUNTER))
+    return Batch(states[:, 0].copy(), states[:, 1].copy(), inn, span, z, z.astype(COUNTER))
 
 
 @lru_cache(maxsize=8)
 def graph(n: int) -> Graph:
     """The layered graph of row states of the admissible matrices of n links (n >= 3).
 
-    Each layer is :func:`solvers.planar.topology._extend` applied once to every distinct
+    Each layer is :func:`solvers.planar.admissible.extend` applied once to every distinct
     state (C1-C5 checked by the same code as the listing), then the children merged.
     """
     N = minimum_springs(n)
     need_sup = superdiagonal_required(n)
-    rows = _rows(n)
-    rest = _room(n)
+    rows = row_choices(n)
+    rest = room(n)
     width = N * n + 1  # R <= N* n: each spring adds at most n (eq. 33)
     states = np.zeros((1, 2 + n + (n - 1)), dtype=COUNTER)
     into = np.zeros((1, width), dtype=np.int64)
@@ -103,9 +103,9 @@ def graph(n: int) -> Graph:
         # the mask field carries (parent index | choice index << 32): the extension's masks
         # name its edges
         parents.mask = np.arange(len(states), dtype=np.int64)
-        tagged = _Row(row.count, row.sup, row.inn, row.span,
-                      np.arange(len(row.mask), dtype=np.int64) << 32, row.R)
-        ext = _extend(parents, tagged, u, n, N, rest[u + 1], need_sup)
+        tagged = Row(row.count, row.sup, row.inn, row.span,
+                     np.arange(len(row.mask), dtype=np.int64) << 32, row.R)
+        ext = extend(parents, tagged, u, n, N, rest[u + 1], need_sup)
         parent = (ext.mask & ((1 << 32) - 1)).astype(np.intp)
         choice = (ext.mask >> 32).astype(np.intp)
         states, child = np.unique(_state(ext, u), axis=0, return_inverse=True)

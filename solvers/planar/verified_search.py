@@ -23,10 +23,11 @@ from schemas.planar import (
     PlanarFailure,
     PlanarSearch,
 )
+from solvers.planar.admissible import decode, minimum_springs
 from solvers.planar.arm import Arm, Pairs
 from solvers.planar.arrangement import solve_arrangement
 from solvers.planar.balance import BalanceSystem
-from solvers.planar.topology import decode, minimum_springs, ranked
+from solvers.planar.topology import ranked
 from solvers.progress import Progress, no_progress
 
 MAX_CANDIDATES = 20_000

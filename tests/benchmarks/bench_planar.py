@@ -37,9 +37,9 @@ import numpy as np
 import solvers.planar.report as planar_report
 from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
+from solvers.planar.admissible import minimum_springs
 from solvers.planar.arm import Arm
 from solvers.planar.check import (
-    STEP,
     Check,
     Springs,
     attachment_points,
@@ -47,15 +47,12 @@ from solvers.planar.check import (
     potential,
     sample_joints,
 )
-from solvers.planar.topology import (
-    enumerate_admissible,
-    minimum_springs,
-    naive_admissible,
-    naive_admissible_vectorized,
-)
+from solvers.planar.topology import complete
 from tests import contract
 from tests.benchmarks.report import best_of, report
 from tests.benchmarks.revisions import solver_tree
+from tests.helpers.planar import STEP
+from tests.helpers.topology import naive_admissible, naive_admissible_vectorized
 
 LINKS = [
     {"length": 0.127, "mass": 4.55, "com": 0.127},
@@ -77,6 +74,11 @@ def _timed(fn: Any) -> tuple[float, Any]:
     return time.perf_counter() - t0, out
 
 
+def _row_by_row(n: int) -> np.ndarray:
+    """The masks of every admissible matrix, listed row by row in search order."""
+    return np.concatenate([b.mask for b in complete(n)])
+
+
 def enumeration() -> None:
     """Row-by-row against the vectorized naive filter (the baseline), and the pure-Python one.
 
@@ -96,8 +98,8 @@ def enumeration() -> None:
                      "pure_python_over_vectorized": t / tv})
     for n in (6, 7, 8, 9):
         repeat = 5 if n <= 8 else 1
-        t = best_of(lambda n=n: enumerate_admissible(n), repeat=repeat)
-        masks, _ = enumerate_admissible(n)
+        t = best_of(lambda n=n: _row_by_row(n), repeat=repeat)
+        masks = _row_by_row(n)
         row: dict[str, Any] = {"case": f"row-by-row n={n}", "n": n, "N*": minimum_springs(n),
                                "matrices": int(masks.size), "seconds": t}
         if n in naive:

@@ -1,10 +1,19 @@
-"""Planar arm requests and the paper's tables (Lin 2012, Table II and Sec. VI.A)."""
+"""Planar arm requests, the paper's tables (Lin 2012, Table II and Sec. VI.A), and the
+check's joint torques by differences, the reference its analytic gradient is tested against."""
 
 from __future__ import annotations
 
 from typing import Any
 
+import numpy as np
+from numpy.typing import NDArray
+
+from solvers.planar.arm import Arm
+from solvers.planar.check import Springs, potential
 from tests import contract
+
+STEP = 1e-5
+"""Finite-difference step [rad] of the reference route: truncation (h^2) against round-off."""
 
 TABLE2_LINKS = [
     {"length": 0.127, "mass": 4.55, "com": 0.127},
@@ -36,3 +45,16 @@ def arm_request(**over: Any) -> dict[str, Any]:
     }
     req.update(over)
     return {k: v for k, v in req.items() if v is not None}
+
+
+def finite_difference_torques(arm: Arm, springs: Springs, phi: NDArray[np.float64]
+                              ) -> NDArray[np.float64]:
+    """-dV/dphi by central differences of :func:`solvers.planar.check.potential`."""
+    S, J = phi.shape
+    out = np.empty((S, J))
+    for i in range(J):
+        up, down = phi.copy(), phi.copy()
+        up[:, i] += STEP
+        down[:, i] -= STEP
+        out[:, i] = -(potential(arm, springs, up) - potential(arm, springs, down)) / (2 * STEP)
+    return out

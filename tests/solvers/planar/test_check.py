@@ -11,12 +11,12 @@ from solvers.planar.arm import Arm
 from solvers.planar.check import (
     CHUNK,
     Springs,
-    finite_difference_torques,
     joint_torques,
     potential,
     sample_joints,
     verify,
 )
+from tests.helpers.planar import finite_difference_torques
 
 LINKS = [
     {"length": 0.3, "mass": 0.4, "com": 0.15, "com_offset": 0.02},

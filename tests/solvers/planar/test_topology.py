@@ -9,18 +9,10 @@ from hypothesis import strategies as st
 
 from schemas.planar import PlanarTopologyProblem
 from solvers.planar import solve_planar_topology
+from solvers.planar.admissible import conditions, decode, encode, minimum_springs
 from solvers.planar.arm import robustness
-from solvers.planar.topology import (
-    conditions,
-    decode,
-    encode,
-    minimum_springs,
-    naive_admissible,
-    naive_admissible_vectorized,
-    ranked,
-    ranked_page,
-    robustness_counts,
-)
+from solvers.planar.topology import ranked, ranked_page, robustness_counts
+from tests.helpers.topology import naive_admissible, naive_admissible_vectorized
 
 TABLE1 = {
     2: [[(1, 2)]],

@@ -8,10 +8,10 @@ from hypothesis import strategies as st
 
 from schemas.planar import PlanarArmProblem
 from solvers.planar import solve_planar_arm
+from solvers.planar.admissible import minimum_springs
 from solvers.planar.arm import Arm
 from solvers.planar.arrangement import solve_arrangement
 from solvers.planar.stiffness import gravity_blocks
-from solvers.planar.topology import minimum_springs
 from tests.helpers.planar import example
 
 FIVE_LINKS = [
