@@ -45,8 +45,6 @@ MAX_SUBSTITUTIONS = 16
 MAX_POINTS = 8
 """Largest number of point masses one body may be replaced by."""
 
-Point3 = Annotated[list[float], Field(min_length=3, max_length=3, description="[x, y, z] [m].")]
-
 
 # --------------------------------------------------------------------------- requests
 

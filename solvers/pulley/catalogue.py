@@ -104,22 +104,3 @@ def candidates(springs: list[CatalogueSpring], max_parallel: int) -> Candidates:
     idx = np.tile(np.arange(m), max_parallel)
     n = np.repeat(counts, m).astype(float)
     return Candidates(idx, n, k[idx], f0[idx], xm[idx], l0[idx])
-
-
-def synthetic_catalogue(count: int, seed: int = 0) -> list[CatalogueSpring]:
-    """``count`` invented springs spread like a maker's range (for benchmarks and tests).
-
-    Outer diameter 4-30 mm, free length 3-15 OD, stroke 40-90 % of the free length,
-    rate ~ d^4 / (D^3 L0) (random wire), initial tension a few percent of the proof load.
-    """
-    rng = np.random.default_rng(seed)
-    od = rng.uniform(4e-3, 30e-3, count)
-    l0 = od * rng.uniform(3.0, 15.0, count)
-    xm = l0 * rng.uniform(0.4, 0.9, count)
-    rate = 10 ** rng.uniform(1.7, 3.8, count) * (12e-3 / od) ** 0.5 * (0.1 / l0) ** 0.5
-    f0 = rate * xm * rng.uniform(0.05, 0.4, count)
-    mass = 7800 * np.pi * (od / 2) ** 2 * l0 * 0.15
-    return [CatalogueSpring(part_number=f"SYN-{i:05d}", rate=float(rate[i]),
-                            initial_tension=float(f0[i]), max_extension=float(xm[i]),
-                            free_length=float(l0[i]), outer_diameter=float(od[i]),
-                            mass=float(mass[i]), example=True) for i in range(count)]

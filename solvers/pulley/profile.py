@@ -49,11 +49,6 @@ class TorqueProfile:
             out += s.antiderivative()(th) if nu < 0 else s(th, nu)
         return out
 
-    @property
-    def has_tables(self) -> bool:
-        """True when a term is tabulated (its domain is bounded)."""
-        return bool(self.splines)
-
 
 def torque_profile(spec: GravityTorque | TableTorque | SumTorque, gravity: float) -> TorqueProfile:
     """Build the profile of a request's ``torque`` (degrees converted to radians here, once)."""
@@ -71,8 +66,3 @@ def torque_profile(spec: GravityTorque | TableTorque | SumTorque, gravity: float
             splines.append(CubicSpline(th, np.asarray(t.torque, dtype=float)))
             lo, hi = max(lo, th[0]), min(hi, th[-1])
     return TorqueProfile(tuple(amps), tuple(phases), tuple(splines), (float(lo), float(hi)))
-
-
-def gravity_profile(coefficient: float, gravity: float) -> TorqueProfile:
-    """tau = coefficient * g * sin(theta): a five-bar joint's equivalent pendulum (eq. 8)."""
-    return TorqueProfile((coefficient * gravity,), (0.0,), (), (-np.inf, np.inf))

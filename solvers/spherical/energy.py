@@ -87,31 +87,6 @@ def spring_constants(model: PointModel) -> Array:
     return 0.5 * model.rates * (b2 + h2)
 
 
-def evaluate(model: PointModel, cos_t: Array, sin_t: Array) -> tuple[Array, Array]:
-    """V_i per link and squared spring lengths |B_i - H_i|^2, both shape (n, B).
-
-    ``cos_t``, ``sin_t`` have shape (n, B): one row per joint, B postures. V_i is the
-    weight of link i (and of the extra points it carries) times height, plus its
-    spring's energy.
-    """
-    n, B = cos_t.shape
-    V = np.empty((n, B))
-    L2 = np.empty((n, B))
-    extra = _extra_by_link(model)
-    const = spring_constants(model)
-    for i, R in enumerate(iter_frames(model.twists, cos_t, sin_t)):
-        v, l2 = link_energy(model, i, R, extra, lengths=True)
-        assert l2 is not None
-        V[i], L2[i] = v + const[i], l2
-    return V, L2
-
-
-def link_potentials(model: PointModel, thetas: Array) -> Array:
-    """V_i per link at postures ``thetas`` (N, n): shape (N, n)."""
-    th = np.asarray(thetas, dtype=float).T
-    return evaluate(model, np.cos(th), np.sin(th))[0].T
-
-
 def sample_postures(n: int, samples: int, seed: int) -> Array:
     """``samples`` postures with every theta_i uniform in [0, 2 pi): shape (samples, n)."""
     return np.random.default_rng(seed).uniform(0.0, 2.0 * np.pi, size=(samples, n))

@@ -101,11 +101,6 @@ def frames(twists: ArrayLike, thetas: ArrayLike) -> Array:
     return np.moveaxis(mats, -1, 0).reshape(*th.shape, 3, 3)
 
 
-def world_points(rotations: Array, local: ArrayLike) -> Array:
-    """Points ``local`` (n, 3), fixed in frames 1..n, in the base frame: shape (..., n, 3)."""
-    return np.einsum("...ijk,ik->...ij", rotations, np.asarray(local, dtype=float))
-
-
 def _angle(u: Array, v: Array) -> float:
     """Angle between two 3-vectors [rad], accurate near 0 and pi."""
     ux, uy, uz = (float(x) for x in u)

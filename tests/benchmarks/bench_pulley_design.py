@@ -36,11 +36,10 @@ from schemas.pulley import LinearSpring
 from schemas.pulley_design import PulleyDesignProblem
 from solvers.pulley import solve_pulley_design
 from solvers.pulley.approx import Spec, best_convex
-from solvers.pulley.catalogue import synthetic_catalogue
-from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
 from tests.benchmarks.report import best_of, report
 from tests.benchmarks.revisions import solver_tree
+from tests.helpers.pulley import gravity_profile, synthetic_catalogue
 
 ACM12_100 = {"type": "linear", "rate": 1150.0, "initial_tension": 14.71, "max_extension": 0.07521}
 PENDULUM = {"type": "gravity", "mass": 0.5, "length": 0.5}
@@ -54,11 +53,11 @@ def _timed(fn: Any) -> tuple[Any, float]:
 
 _ISSUE17_SCRIPT = """
 import hashlib, json, sys, time
-sys.path.insert(0, sys.argv[1])
+sys.path[:0] = [sys.argv[1], sys.argv[2]]  # the tree's solvers, this tree's tests
 import numpy as np
 from schemas.pulley_design import PulleyDesignProblem
 from solvers.pulley import solve_pulley_design
-from solvers.pulley.catalogue import synthetic_catalogue
+from tests.helpers.pulley import synthetic_catalogue
 out = {}
 pend = {"type": "gravity", "mass": 0.5, "length": 0.5}
 springs = [s.model_dump() for s in synthetic_catalogue(1300, seed=2010)]
@@ -97,7 +96,8 @@ is the least of its rounds, so that a load that comes and goes favours neither t
 def issue17(before_rev: str = "main") -> None:
     """The 1,300-spring cases and the near-limit designs, before (git revision
     ``before_rev``) and after (this tree), one run."""
-    trees = [("after", str(Path(__file__).resolve().parents[2]))]
+    root = str(Path(__file__).resolve().parents[2])
+    trees = [("after", root)]
     before = solver_tree(before_rev)
     if before is not None:
         trees.insert(0, (f"before ({before_rev})", before))
@@ -105,7 +105,7 @@ def issue17(before_rev: str = "main") -> None:
     for _ in range(ROUNDS):
         for label, tree in trees:
             runs[label].append(json.loads(subprocess.run(
-                [sys.executable, "-c", _ISSUE17_SCRIPT, tree],
+                [sys.executable, "-c", _ISSUE17_SCRIPT, tree, root],
                 capture_output=True, text=True, check=True).stdout))
     rows: list[dict[str, Any]] = []
     near: list[dict[str, Any]] = []

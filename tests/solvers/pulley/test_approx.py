@@ -12,9 +12,8 @@ from schemas.pulley import LinearSpring, PulleyProblem
 from schemas.pulley_design import PulleyDesignProblem
 from solvers.pulley import envelope, solve_pulley, solve_pulley_design
 from solvers.pulley.approx import Model, Outcome, Spec, best_convex, subproblem, to_schema
-from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
-from tests.helpers.pulley import SPRING, pulley_request
+from tests.helpers.pulley import SPRING, gravity_profile, pulley_request
 
 PROFILE = gravity_profile(0.5 * 0.5, 9.81)  # the paper's 0.5 kg at 0.5 m
 LAW = spring_law(LinearSpring.model_validate(SPRING))

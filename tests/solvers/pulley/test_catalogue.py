@@ -11,8 +11,8 @@ from pydantic import ValidationError
 from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
 from solvers.errors import SolverInputError
 from solvers.pulley import solve_pulley_design
-from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
-from tests.helpers.pulley import residual_with
+from solvers.pulley.catalogue import EXAMPLE_CSV, candidates
+from tests.helpers.pulley import residual_with, synthetic_catalogue
 
 HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
           "outer_diameter [mm],mass [g]")

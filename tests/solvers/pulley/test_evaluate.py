@@ -19,9 +19,8 @@ from solvers.pulley.evaluate import (
     run_bound,
     runs,
 )
-from solvers.pulley.profile import gravity_profile
 from solvers.pulley.spring import spring_law
-from tests.helpers.pulley import SPRING
+from tests.helpers.pulley import SPRING, gravity_profile
 
 
 def _setups(rows: Rows, space: Space, law_n: int) -> list[envelope.Setup]:

@@ -9,9 +9,8 @@ import solvers.pulley.design_search as ds
 from schemas.pulley import PulleyProblem
 from schemas.pulley_design import PulleyDesignProblem
 from solvers.pulley import envelope
-from solvers.pulley.catalogue import synthetic_catalogue
 from solvers.pulley.synthesis import setup_of
-from tests.helpers.pulley import pulley_request
+from tests.helpers.pulley import pulley_request, synthetic_catalogue
 
 
 def test_radius_without_trigonometry_is_the_points_distance() -> None:

@@ -16,7 +16,7 @@ from pydantic import ValidationError
 from schemas.spherical import MAX_LINKS, SphericalChainProblem, SphericalChainResult
 from solvers.geometry import rotation_about
 from solvers.spherical import chain, solve_spherical_chain
-from solvers.spherical.energy import link_potentials, sample_postures
+from solvers.spherical.energy import sample, sample_postures
 from solvers.spherical.kinematics import frames, height_range
 from tests import contract
 from tests.helpers import assert_verified
@@ -130,7 +130,7 @@ def test_wang_kong2019_eq7_tilted_link_without_spring_swings() -> None:
     designs = chain.design_chain(prob.links, [250.0], G)
     model = replace(chain.point_model(prob.links, [250.0], designs, G), rates=np.zeros(1))
     th = np.linspace(0, 2 * np.pi, 20001)[:, None]
-    V = link_potentials(model, th)[:, 0]
+    V = sample(model, th).link_energy[:, 0]
     swing = 2 * m * G * math.sin(alpha) * math.hypot(com[0], com[1])
     assert V.max() - V.min() == pytest.approx(swing, rel=1e-7)
     # The exact height range agrees: m g (z_max - z_min) is the same swing.
