@@ -5,11 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import solvers.pulley.design_search as ds
 from schemas.pulley import PulleyProblem
 from schemas.pulley_design import PulleyDesignProblem
-from solvers.pulley import envelope
+from solvers.pulley import branch_and_bound, envelope, grid, solve_pulley_design
 from solvers.pulley.catalogue import synthetic_catalogue
+from solvers.pulley.evaluate import Rows
+from solvers.pulley.scoring import Scored, score_rows
+from solvers.pulley.search import Search, SearchOptions
 from solvers.pulley.synthesis import setup_of
 from tests.helpers.pulley import pulley_request
 
@@ -33,9 +35,9 @@ def test_prescreen_of_a_required_range_changes_no_outcome(monkeypatch: pytest.Mo
         "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
         "catalogue": {"springs": springs}, "range_deg": [20.0, 90.0],
         "objective": "smallest_radius", "anchor": {"distance": [0.05, 0.4]}, "points": 400})
-    fast = ds.solve_pulley_design(problem)
-    monkeypatch.setattr(ds, "COARSE_ANGLES", 10**6)  # no pre-screen
-    slow = ds.solve_pulley_design(problem)
+    fast = solve_pulley_design(problem)
+    monkeypatch.setattr(grid, "COARSE_ANGLES", 10**6)  # no pre-screen
+    slow = solve_pulley_design(problem)
     assert fast.feasible == slow.feasible
     assert (fast.part_number, fast.springs_in_parallel) == (slow.part_number,
                                                            slow.springs_in_parallel)
@@ -61,20 +63,21 @@ def test_branch_and_bound_of_the_widest_range_is_the_exhaustive_search(
     most rows are left out."""
     problem = _widest([s.model_dump() for s in synthetic_catalogue(150, seed=3)], **over)
     scored: list[int] = []
-    real = ds.score_rows
 
-    def counting(search: ds.Search, rows: ds.Rows, *args: object, **kw: bool) -> ds.Scored:
+    def counting(search: Search, rows: Rows, *args: object, **kw: bool) -> Scored:
         if not kw["refine"]:
             scored.append(len(rows))
-        return real(search, rows, *args, **kw)  # type: ignore[arg-type]
+        return score_rows(search, rows, *args, **kw)  # type: ignore[arg-type]
 
-    monkeypatch.setattr(ds, "score_rows", counting)
-    slow = ds.solve_pulley_design(problem, settings=ds.Settings(prune=False))
+    # every caller that scores rows unrefined: the grid (every row) and branch and bound
+    for module in (grid, branch_and_bound):
+        monkeypatch.setattr(module, "score_rows", counting)
+    slow = solve_pulley_design(problem, options=SearchOptions(prune=False))
     every = sum(scored)
     scored.clear()
-    fast = ds.solve_pulley_design(problem)
+    fast = solve_pulley_design(problem)
     assert fast.feasible and fast.model_dump() == slow.model_dump()
-    assert sum(scored) < 0.5 * every
+    assert 0 < sum(scored) < 0.5 * every
 
 
 def test_branch_and_bound_of_one_spring_is_the_exhaustive_search() -> None:
@@ -85,6 +88,6 @@ def test_branch_and_bound_of_one_spring_is_the_exhaustive_search() -> None:
         "spring": {"type": "linear", "rate": 1150.0, "initial_tension": 14.71,
                    "max_extension": 0.07521},
         "within_deg": [0.0, 90.0], "anchor": {"distance": [0.1, 0.4]}, "points": 400})
-    fast = ds.solve_pulley_design(problem)
-    slow = ds.solve_pulley_design(problem, settings=ds.Settings(prune=False))
+    fast = solve_pulley_design(problem)
+    slow = solve_pulley_design(problem, options=SearchOptions(prune=False))
     assert fast.feasible and fast.model_dump() == slow.model_dump()
