@@ -21,22 +21,30 @@ References
 
 from __future__ import annotations
 
-import numpy as np
+from dataclasses import dataclass, replace
 
+import numpy as np
+from numpy.typing import NDArray
+
+from schemas.common import Verification
 from schemas.spherical import (
     AugmentedLink,
+    CompositionUnit,
     MassSubstitutionResult,
     PointsSubstitution,
     RRSubstitution,
     SphericalChainResult,
     SphericalCompositionProblem,
     SphericalCompositionResult,
+    SphericalLink,
 )
 from solvers.progress import Progress, no_progress
 from solvers.spherical import chain
-from solvers.spherical.energy import PointModel, sample, sample_postures
+from solvers.spherical.energy import sample, sample_postures
 from solvers.spherical.substitution import solve_points, solve_rr
 from solvers.verify import residual_verification
+
+Array = NDArray[np.float64]
 
 REASONS = {
     "ok": "Every substitution holds and every unit is balanced.",
@@ -114,6 +122,38 @@ def solve_spherical_composition(
     """
     subs = [solve_rr(s) if isinstance(s, RRSubstitution) else solve_points(s)
             for s in problem.substitutions]
+    failed = substitution_failure(problem, subs)
+    if failed is not None:
+        return failed
+    placed, ground = place_all(problem, subs)
+    augmented: list[AugmentedLink] = []
+    units: list[SphericalChainResult] = []
+    checks: list[UnitCheck] = []
+    for u, unit in enumerate(problem.units):
+        progress(u / len(problem.units), f"unit {u + 1}")
+        mine = [(li, m, pos) for (uu, li, m, pos) in placed if uu == u]
+        aug, aug_links = augment(u, unit.links, mine)
+        result, check = balance_unit(unit, aug_links, mine, problem.gravity,
+                                     problem.samples, problem.seed + u)
+        augmented += aug
+        units.append(result)
+        checks.append(check)
+    ver = composed_verification(units, checks, problem.samples)
+    code, reason = outcome(problem, units, ver.passed)
+    progress(1.0, "done")
+    return SphericalCompositionResult(
+        feasible=code == "ok", reason=reason, verification=ver, status=code,
+        code=None if code == "ok" else code,
+        substitutions=subs, augmented=augmented, units=units, ground_mass=ground,
+        energy=float(sum(ur.energy for ur in units)),
+    )
+
+
+def substitution_failure(
+    problem: SphericalCompositionProblem, subs: list[MassSubstitutionResult]
+) -> SphericalCompositionResult | None:
+    """The result of the first substitution (eqs. 19-30) that has no solution; None when
+    every one has."""
     for k, (s, r) in enumerate(zip(problem.substitutions, subs, strict=True)):
         if not r.feasible:
             which = f"{k + 1}" + (f" ({s.name})" if s.name else "")
@@ -122,75 +162,112 @@ def solve_spherical_composition(
                 substitutions=subs,
                 reason=REASONS["substitution_failed"].format(which=which, why=r.reason),
             )
+    return None
+
+
+def place_all(
+    problem: SphericalCompositionProblem, subs: list[MassSubstitutionResult]
+) -> tuple[list[Placed], float]:
+    """Every substitution's point masses where they go (:func:`place`), and the mass
+    given to the ground."""
     placed: list[Placed] = []
     ground = 0.0
     for s, r in zip(problem.substitutions, subs, strict=True):
         p, gm = place(s, r)
         placed += p
         ground += gm
-    g = problem.gravity
+    return placed, ground
+
+
+def augment(
+    u: int, links: list[SphericalLink], mine: list[tuple[int, float, list[float]]]
+) -> tuple[list[AugmentedLink], list[SphericalLink]]:
+    r"""Unit ``u``'s links with the point masses ``mine`` (link, :math:`m_{i1}`, position)
+    added, eqs. (22)-(23):
+
+    .. math:: m'_{i-1} = m_{i-1} + m_{i1}, \qquad
+              {}^{i-1}\mathbf{P}'_{i-1} = \frac{m_{i-1}\,{}^{i-1}\mathbf{P}_{i-1}
+              + m_{i1}\,{}^{i-1}\mathbf{P}_{i1}}{m_{i-1} + m_{i1}}
+
+    Returns the report of each augmented link and the links to balance.
+    """
     augmented: list[AugmentedLink] = []
-    units: list[SphericalChainResult] = []
-    torques, energies = [], []
-    bounds: list[float] = []
-    for u, unit in enumerate(problem.units):
-        progress(u / len(problem.units), f"unit {u + 1}")
-        mine = [(li, m, pos) for (uu, li, m, pos) in placed if uu == u]
-        aug_links = []
-        for i, lk in enumerate(unit.links):
-            extra = [(m, np.asarray(pos)) for (li, m, pos) in mine if li == i]
-            added = sum(m for m, _ in extra)
-            mass = lk.mass + added  # m_{i-1} + m_i1, the denominators of eqs. (22)-(23)
-            moment = lk.mass * np.asarray(lk.com) + sum((m * p for m, p in extra), np.zeros(3))
-            com = moment / mass  # eqs. (22)-(23)
-            augmented.append(AugmentedLink(unit=u + 1, link=i + 1, mass=mass,
-                                           com=[float(x) for x in com], added_mass=added))
-            aug_links.append(lk.model_copy(update={"mass": mass, "com": [float(x) for x in com]}))
-        rates = unit.stiffness()
-        designs = chain.design_chain(aug_links, rates, g)
-        # The check uses the links as given plus the point masses where they sit.
-        base = chain.point_model(unit.links, rates, designs, g)
-        model = PointModel(
-            twists=base.twists, masses=base.masses, coms=base.coms, rates=base.rates,
-            attachments=base.attachments, base_points=base.base_points, gravity=g,
-            extra_links=np.array([li for li, _, _ in mine], dtype=int),
-            extra_masses=np.array([m for _, m, _ in mine], dtype=float),
-            extra_points=np.array([pos for _, _, pos in mine], dtype=float).reshape(-1, 3),
-        )
-        thetas = sample_postures(len(unit.links), problem.samples, problem.seed + u)
-        got = sample(model, thetas)
-        units.append(chain.assemble(rates, designs, model, got,
-                                    chain.gravity_scale(model, thetas)))
-        bounds.append(chain.torque_scale(model))
-        torques.append(got.torque.ravel())
-        energies.append(got.link_varying.sum(-1))
-    total = np.sum(energies, axis=0)
-    # Residuals are fractions of the largest gravity joint torque of any unit (issue 13);
-    # the energy tolerance keeps the bound sum m g |P| of every unit, as the units' do.
+    aug_links: list[SphericalLink] = []
+    for i, lk in enumerate(links):
+        extra = [(m, np.asarray(pos)) for (li, m, pos) in mine if li == i]
+        added = sum(m for m, _ in extra)
+        mass = lk.mass + added  # m_{i-1} + m_i1, the denominators of eqs. (22)-(23)
+        moment = lk.mass * np.asarray(lk.com) + sum((m * p for m, p in extra), np.zeros(3))
+        com = moment / mass  # eqs. (22)-(23)
+        augmented.append(AugmentedLink(unit=u + 1, link=i + 1, mass=mass,
+                                       com=[float(x) for x in com], added_mass=added))
+        aug_links.append(lk.model_copy(update={"mass": mass, "com": [float(x) for x in com]}))
+    return augmented, aug_links
+
+
+@dataclass(frozen=True)
+class UnitCheck:
+    """What the composed verification keeps of one unit's sampled postures."""
+
+    torque: Array  # joint torques of every posture, flattened [N m]
+    energy: Array  # potential per posture, links and point masses [J]
+    bound: float  # sum m g |P| of the unit (:func:`.chain.torque_scale`) [N m]
+
+
+def balance_unit(
+    unit: CompositionUnit, aug_links: list[SphericalLink],
+    mine: list[tuple[int, float, list[float]]], g: float, samples: int, seed: int
+) -> tuple[SphericalChainResult, UnitCheck]:
+    """One unit balanced as a spherical chain with its augmented links (section 3 of [1]_),
+    and checked with the links as given plus the point masses ``mine`` where they sit
+    (not eqs. (22)-(23)), over ``samples`` random postures."""
+    rates = unit.stiffness()
+    designs = chain.design_chain(aug_links, rates, g)
+    model = replace(
+        chain.point_model(unit.links, rates, designs, g),
+        extra_links=np.array([li for li, _, _ in mine], dtype=int),
+        extra_masses=np.array([m for _, m, _ in mine], dtype=float),
+        extra_points=np.array([pos for _, _, pos in mine], dtype=float).reshape(-1, 3),
+    )
+    thetas = sample_postures(len(unit.links), samples, seed)
+    got = sample(model, thetas)
+    result = chain.assemble(rates, designs, model, got, chain.gravity_scale(model, thetas))
+    return result, UnitCheck(got.torque.ravel(), got.link_varying.sum(-1),
+                             chain.torque_scale(model))
+
+
+def composed_verification(
+    units: list[SphericalChainResult], checks: list[UnitCheck], samples: int
+) -> Verification:
+    """The mechanism's check: every unit's torques, and the summed potential flat.
+
+    Residuals are fractions of the largest gravity joint torque of any unit (issue 13);
+    the energy tolerance keeps the bound sum m g |P| of every unit, as the units' do.
+    """
+    total = np.sum([c.energy for c in checks], axis=0)
     scale = max(u.verification.scale for u in units if u.verification is not None)
     tol = max(u.verification.tolerance for u in units if u.verification is not None)
-    ver = residual_verification(
-        np.concatenate(torques), scale=scale,
+    return residual_verification(
+        np.concatenate([c.torque for c in checks]), scale=scale,
         relative_to="largest gravity joint torque of any unit over its sampled postures "
                     "(links and point masses)",
         method=("potential of the original links plus the substituted point masses, from "
                 "point positions over random postures of every unit; joint torques by "
                 "central differences"),
-        tolerance=tol, energy=total, energy_tolerance=tol * sum(bounds),
-    ).model_copy(update={"samples": problem.samples})
-    code, reason = "ok", None
+        tolerance=tol, energy=total, energy_tolerance=tol * sum(c.bound for c in checks),
+    ).model_copy(update={"samples": samples})
+
+
+def outcome(
+    problem: SphericalCompositionProblem, units: list[SphericalChainResult], verified: bool
+) -> tuple[str, str | None]:
+    """The code (a key of :data:`REASONS`) and sentence: the first unit that fails, else
+    the check."""
     for u, ur in enumerate(units):
         if not ur.feasible:
             name = problem.units[u].name
             which = f"{u + 1}" + (f" ({name})" if name else "")
-            code, reason = "unit_failed", REASONS["unit_failed"].format(which=which, why=ur.reason)
-            break
-    if code == "ok" and not ver.passed:
-        code, reason = "not_verified", REASONS["not_verified"]
-    progress(1.0, "done")
-    return SphericalCompositionResult(
-        feasible=code == "ok", reason=reason, verification=ver, status=code,
-        code=None if code == "ok" else code,
-        substitutions=subs, augmented=augmented, units=units, ground_mass=ground,
-        energy=float(sum(ur.energy for ur in units)),
-    )
+            return "unit_failed", REASONS["unit_failed"].format(which=which, why=ur.reason)
+    if not verified:
+        return "not_verified", REASONS["not_verified"]
+    return "ok", None
