@@ -165,13 +165,35 @@ def build(
     f = cp.Variable(m, name="f")
 
     r = G + H @ k + g @ (f - p)
-    # With k >= 0 each per-posture constraint is tightest at the shortest or the longest
-    # length, so the postures enter the constraints only through s_min and s_max.
-    # ``elastic`` relaxes these by a slack priced at ``elastic`` per metre-of-rate, so
-    # that an outer search sees how far from feasible an attachment is.
+    # ``elastic`` relaxes the length constraints by a slack priced at ``elastic`` per
+    # metre-of-rate, so that an outer search sees how far from feasible an attachment is.
     slack: cp.Variable | float = 0.0
     if elastic > 0:
         slack = cp.Variable(m, nonneg=True, name="slack")
+    cons = (length_constraints(columns, k, p, f, s_min, s_max, slack)
+            + rate_constraints(columns, K, k, f))
+    penalty = selection_term(columns, k, selection_weight)
+    if isinstance(slack, cp.Variable):
+        penalty = penalty + elastic * cp.sum(slack)
+    obj, fit_cons, solver = objective_of(objective, r, K, k, penalty, residual_bound)
+    prog = FitProgram(cp.Problem(obj, cons + fit_cons), k, p, f, K, G, H, g, s_min, s_max,
+                      solver)
+    prog.update(maps, lengths)
+    return prog
+
+
+def length_constraints(
+    columns: Columns, k: cp.Variable, p: cp.Variable, f: cp.Variable,
+    s_min: cp.Parameter, s_max: cp.Parameter, slack: cp.Variable | float,
+) -> list[cp.Constraint]:
+    r"""The spring-length constraints of every column (``slack`` > 0 relaxes them):
+
+    .. math:: k s - p \ge 0, \quad k s - p + F_0 \ge 0, \quad k s - p \le k\, x_{max},
+       \quad p \ge \rho\, k\, s, \quad L_{0,min} k \le p \le L_{0,max} k.
+
+    With k >= 0 each per-posture constraint is tightest at the shortest or the longest
+    length, so the postures enter only through ``s_min`` and ``s_max``.
+    """
     cons = [
         cp.multiply(s_min, k) - p + slack >= 0,  # stroke >= 0 everywhere
         cp.multiply(s_min, k) - p + f + slack >= 0,  # tension only everywhere
@@ -190,9 +212,23 @@ def build(
         sl = slack[idx] if isinstance(slack, cp.Variable) else 0.0
         longest = cp.multiply(s_max[idx], k[idx])
         cons.append(p[idx] + sl >= cp.multiply(columns.ratio[idx], longest))
+    return cons
+
+
+def rate_constraints(
+    columns: Columns, K: Array, k: cp.Variable, f: cp.Variable
+) -> list[cp.Constraint]:
+    r"""Bounds on the scaled rate :math:`\hat k` and tension :math:`\hat f` of every column.
+
+    A fixed spring's :math:`k` and :math:`F_0` lie in their boxes. A candidate column's
+    :math:`F_0` is in proportion to its rate, :math:`F_{0,min} \hat k / K \le \hat f \le
+    F_{0,max} \hat k / K`, and the candidates of one spring share its rate bound,
+    :math:`\sum \hat k \le 1`.
+    """
     is_cand = np.asarray(columns.candidate, dtype=bool)
     fixed = np.flatnonzero(~is_cand)
     cand = np.flatnonzero(is_cand)
+    cons: list[cp.Constraint] = []
     if fixed.size:
         Kf = K[fixed]
         cons += [k[fixed] >= columns.k_min[fixed] / Kf, k[fixed] <= columns.k_max[fixed] / Kf,
@@ -203,28 +239,38 @@ def build(
         for grp in columns.groups:
             # k_hat is k / k_max of the spring, so the group's rate bound is sum <= 1.
             cons.append(cp.sum(k[grp]) <= 1.0)
-    l1 = selection_weight * cp.sum(k[cand]) if cand.size else 0.0
-    if isinstance(slack, cp.Variable):
-        l1 = l1 + elastic * cp.sum(slack)
+    return cons
 
-    solver = cp.HIGHS
+
+def selection_term(columns: Columns, k: cp.Variable, weight: float) -> cp.Expression | float:
+    r"""The L1 term :math:`w \sum_{c \in \text{candidates}} \hat k_c` that picks few
+    candidate columns (0 when there are none)."""
+    cand = np.flatnonzero(np.asarray(columns.candidate, dtype=bool))
+    return weight * cp.sum(k[cand]) if cand.size else 0.0
+
+
+def objective_of(
+    objective: str, r: cp.Expression, K: Array, k: cp.Variable,
+    penalty: cp.Expression | float, residual_bound: float | None,
+) -> tuple[cp.Minimize, list[cp.Constraint], str]:
+    r"""The objective over the residual :math:`\mathbf r`, its constraints and the solver.
+
+    ``minimax``: :math:`\min t,\ -t \le \mathbf r \le t` (an LP, HiGHS); ``rms``:
+    :math:`\min \lVert \mathbf r \rVert_2 / \sqrt N` (an SOCP, Clarabel);
+    ``min_stiffness``: :math:`\min \sum K \hat k` subject to :math:`|\mathbf r| \le`
+    ``residual_bound`` (an LP, HiGHS). ``penalty`` is added to each.
+    """
     if objective == "minimax":
         t = cp.Variable(name="t")
-        cons += [r <= t, -r <= t]
-        obj = cp.Minimize(t + l1)
-    elif objective == "rms":
-        obj = cp.Minimize(cp.norm(r, 2) / np.sqrt(S * n) + l1)
-        solver = cp.CLARABEL
-    elif objective == "min_stiffness":
+        return cp.Minimize(t + penalty), [r <= t, -r <= t], cp.HIGHS
+    if objective == "rms":
+        return cp.Minimize(cp.norm(r, 2) / np.sqrt(r.size) + penalty), [], cp.CLARABEL
+    if objective == "min_stiffness":
         if residual_bound is None:
             raise ValueError("min_stiffness needs residual_bound")
-        cons += [r <= residual_bound, -r <= residual_bound]
-        obj = cp.Minimize(cp.sum(cp.multiply(K, k)) + l1)
-    else:
-        raise ValueError(f"unknown objective {objective!r}")
-    prog = FitProgram(cp.Problem(obj, cons), k, p, f, K, G, H, g, s_min, s_max, solver)
-    prog.update(maps, lengths)
-    return prog
+        return (cp.Minimize(cp.sum(cp.multiply(K, k)) + penalty),
+                [r <= residual_bound, -r <= residual_bound], cp.HIGHS)
+    raise ValueError(f"unknown objective {objective!r}")
 
 
 def solve(prog: FitProgram) -> FitSolution:
