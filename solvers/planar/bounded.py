@@ -121,8 +121,10 @@ class Bounded:
     objective: float
 
 
-class Problem:
-    """One arrangement's bounded problem: residual, objective, constraints in z."""
+class BoundedProgram:
+    """One arrangement's program in z = (log k of the free rates, x), inside the boxes: the
+    residual of phase 1 (bounded least squares), the objective and inequalities of phase 2
+    (SLSQP)."""
 
     def __init__(self, rb: RatedBalance, bounds: Box, objective: str, scale: float,
                  weight: float) -> None:
@@ -197,7 +199,7 @@ def _fold(arm: Arm, pairs: Pairs, A: Complex, B: Complex) -> Real:
     return fold_and_span(arm, pairs, A, B, smooth=EPS)[0]
 
 
-def _feasible_point(p: Problem, z0: Real) -> tuple[Real, float]:
+def _feasible_point(p: BoundedProgram, z0: Real) -> tuple[Real, float]:
     """Bounded least squares from z0; returns (z, max relative residual)."""
     lo, hi = p.lo.copy(), p.hi.copy()
     hi[p.flat] = lo[p.flat] + 1e-12  # least_squares needs lo < hi
@@ -223,10 +225,10 @@ def _independent_rows(J: Real) -> np.ndarray:
     return np.sort(piv[:rank])
 
 
-def _improve_max_force(p: Problem, z0: Real, rows: np.ndarray) -> Real:
+def _improve_max_force(p: BoundedProgram, z0: Real, rows: np.ndarray) -> Real:
     r"""SLSQP on the epigraph of the largest force: min t subject to F_j / (m g) <= t.
 
-    The exact largest force, where the smooth maximum (log-sum-exp, :meth:`Problem.cost`)
+    The exact largest force, where the smooth maximum (log-sum-exp, :meth:`BoundedProgram.cost`)
     overstates it by up to log(N) / 40 of the weight and blurs which forces tie at the
     optimum; with t a variable every F_j <= t is smooth. (On the n = 5 and 6 payload arms
     both reach the same optima, 3.16 and 8.32 times the weight, in about the same time.)
@@ -274,7 +276,7 @@ def _numeric_jacobian(fun: object, z: Real, step: float = 1e-7) -> Real:
     return out
 
 
-def _improve(p: Problem, z0: Real) -> Real:
+def _improve(p: BoundedProgram, z0: Real) -> Real:
     """SLSQP from a balancing point to the least objective on the solution set."""
     rows = _independent_rows(p.jacobian(z0))
     if rows.size == 0:
@@ -294,7 +296,7 @@ def _improve(p: Problem, z0: Real) -> Real:
     return p.clip(sol.x)
 
 
-def _polish(p: Problem, z: Real, tol: float) -> tuple[Real, Real, float]:
+def _polish(p: BoundedProgram, z: Real, tol: float) -> tuple[Real, Real, float]:
     """LM at the rates of z to the tolerance: returns (k, x, relative residual)."""
     k, x = p.v.split(z)
     system = p.rb.system(k)
@@ -302,7 +304,8 @@ def _polish(p: Problem, z: Real, tol: float) -> tuple[Real, Real, float]:
     return k, x, err
 
 
-def starts(p: Problem, x_ref: Real | None, count: int, rng: np.random.Generator) -> list[Real]:
+def starts(p: BoundedProgram, x_ref: Real | None, count: int, rng: np.random.Generator
+           ) -> list[Real]:
     """Where the phases start: the fixed-rate solution at the reference rate, then random."""
     out: list[Real] = []
     nf = int(p.v.free.sum())
@@ -367,8 +370,8 @@ def solve_bounded(
     """
     rb = RatedBalance.build(arm, pairs)
     weight = arm.g * float(np.sum(arm.m[2:]))
-    p = Problem(rb, bounds, "energy" if objective == "energy" else "max_force",
-                arm.gravity_scale(), weight)
+    p = BoundedProgram(rb, bounds, "energy" if objective == "energy" else "max_force",
+                       arm.gravity_scale(), weight)
     rng = np.random.default_rng(seed)
     # One BLAS thread: SLSQP's subproblems are a few dozen unknowns, and on a loaded machine
     # BLAS threads waiting for each other made them 5 to 10 times slower (n = 6 search:
@@ -377,7 +380,7 @@ def solve_bounded(
         return _best_of(p, arm, pairs, bounds, starts(p, x_ref, count, rng), tol)
 
 
-def _best_of(p: Problem, arm: Arm, pairs: Pairs, bounds: Box, zs: list[Real],
+def _best_of(p: BoundedProgram, arm: Arm, pairs: Pairs, bounds: Box, zs: list[Real],
              tol: float) -> Bounded:
     """The best design of the phases run from each start of ``zs``."""
     best: Bounded | None = None
@@ -401,7 +404,7 @@ def _best_of(p: Problem, arm: Arm, pairs: Pairs, bounds: Box, zs: list[Real],
     return best
 
 
-def _candidate(p: Problem, z: Real, err: float, *, ok: bool) -> Bounded:
+def _candidate(p: BoundedProgram, z: Real, err: float, *, ok: bool) -> Bounded:
     k, x = p.v.split(z)
     A, B = unpack(x)
     return Bounded(ok, k, A, B, err, p.cost(p.v.join(k, x))[0])

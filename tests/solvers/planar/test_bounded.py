@@ -304,7 +304,7 @@ def test_length_min_holds_over_the_workspace() -> None:
 def test_length_min_constraint_points_out_of_a_fold() -> None:
     # Where a spring folds to zero length its constraint must still say which way is out:
     # clipped at zero (as the exact shortest length is), SLSQP saw a flat constraint.
-    from solvers.planar.bounded import Problem, RatedBalance
+    from solvers.planar.bounded import BoundedProgram, RatedBalance
     from solvers.planar.limits import box, length_range
 
     links = _arm(4)
@@ -318,8 +318,8 @@ def test_length_min_constraint_points_out_of_a_fold() -> None:
     folded = int(np.argmin(length_range(arm, pairs, A, B)[0]))
     assert length_range(arm, pairs, A, B)[0][folded] == 0.0
     lim = problem.limits_or_default.model_copy(update={"length_min": 0.1})
-    p = Problem(RatedBalance.build(arm, pairs), box(arm, pairs, lim, None), "max_force",
-                arm.gravity_scale(), arm.g * float(np.sum(arm.m[2:])))
+    p = BoundedProgram(RatedBalance.build(arm, pairs), box(arm, pairs, lim, None), "max_force",
+                       arm.gravity_scale(), arm.g * float(np.sum(arm.m[2:])))
     z = p.v.join(k, np.concatenate([A.real, A.imag, B.real, B.imag]))
     g0 = p.inequalities(z)[folded]
     grad = [(p.inequalities(z + dz)[folded] - g0) / 1e-6
