@@ -21,6 +21,7 @@ from typing import Annotated, Literal
 from pydantic import Field, model_validator
 
 from schemas.build import BuildSheet
+from schemas.catalogues import Catalogue
 from schemas.common import (
     GRAVITY_DEFAULT,
     AngleDeg,
@@ -34,7 +35,6 @@ from schemas.common import (
     Vec3,
     field_error,
 )
-from schemas.pulley_design import Catalogue
 
 MAX_LINKS = 8
 MAX_SPRINGS = 12

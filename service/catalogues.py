@@ -16,9 +16,15 @@ from pydantic import BaseModel
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
-from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
+from schemas.catalogues import (
+    MAX_CATALOGUE,
+    CatalogueCreate,
+    CataloguePublic,
+    CatalogueSpring,
+    CatalogueSummary,
+)
 from schemas.fit import SpringFitProblem
-from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, PulleyDesignProblem
+from schemas.pulley_design import PulleyDesignProblem
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work

@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from schemas.catalogues import CatalogueSpring
 from schemas.fit import (
     CatalogueChoice,
     CatalogueOption,
@@ -39,8 +40,7 @@ from schemas.fit import (
     SpringFitProblem,
     SpringFitResult,
 )
-from schemas.pulley_design import Catalogue, CatalogueSpring, parse_catalogue_csv
-from solvers.errors import SolverInputError
+from solvers.catalogues import rows_of
 from solvers.fit.build_sheet import fit_build
 from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures
@@ -92,20 +92,6 @@ ADDED_POSTURES = 4
 MAX_ROUNDS = 30
 
 Index = NDArray[np.intp]
-
-
-def rows_of(catalogue: Catalogue) -> list[CatalogueSpring]:
-    """The rows of a request's catalogue: inline, CSV, or a shipped name."""
-    if catalogue.springs is not None:
-        return list(catalogue.springs)
-    if catalogue.csv is not None:
-        return parse_catalogue_csv(catalogue.csv)
-    assert catalogue.name is not None
-    if catalogue.name not in NAMED:
-        raise SolverInputError(
-            f"no shipped arm catalogue {catalogue.name!r} (shipped: {sorted(NAMED)}); stored "
-            "catalogues are resolved by the service", field="catalogue.name")
-    return parse_catalogue_csv(NAMED[catalogue.name])
 
 
 @dataclass(frozen=True)
@@ -318,7 +304,7 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
         the nearest rejected options with why (module docstring for the program).
     """
     assert problem.catalogue is not None
-    rows = rows_of(problem.catalogue)
+    rows = rows_of(problem.catalogue, NAMED)
     label = problem.catalogue.name or "inline"
     base = solve_spring_fit(problem.model_copy(update={"catalogue": None}),
                             progress=lambda f, s: progress(0.45 * f, s))

@@ -22,7 +22,7 @@ BOUND_ROUNDS = 2
 
 
 def score_bounded(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
-                   per: int) -> Scored:
+                  per: int) -> Scored:
     """Widest range: each candidate's best row (of ``per`` consecutive rows), exactly as
     :func:`solvers.pulley.scoring.score_rows` on every row would pick it, scoring fewer rows
     on every angle.

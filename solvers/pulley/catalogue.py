@@ -3,7 +3,7 @@ r"""Extension-spring catalogues: the shipped example, candidates (spring x count
 A catalogue row is a linear extension spring, :math:`F = k x + F_0` on
 :math:`0 \le x \le x_{max}`; ``n`` identical springs in parallel act as one with
 :math:`n k` and :math:`n F_0` and the same stroke. Catalogues arrive as
-:class:`schemas.pulley_design.CatalogueSpring` rows (the schema parses CSV with
+:class:`schemas.catalogues.CatalogueSpring` rows (the schema parses CSV with
 units in its header); this module never reads files: the shipped catalogue is
 the text below, parsed by the same parser as a request's CSV.
 """
@@ -15,9 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from schemas.catalogues import CatalogueSpring
 from schemas.pulley import LinearSpring
-from schemas.pulley_design import Catalogue, CatalogueSpring, parse_catalogue_csv
-from solvers.errors import SolverInputError
 
 Array = NDArray[np.float64]
 
@@ -43,20 +42,6 @@ EX-6-40,0.40,2.0,30.0,40,6,3,true,invented example
 
 NAMED: dict[str, str] = {"example": EXAMPLE_CSV}
 """Shipped catalogues by name (CSV text)."""
-
-
-def springs_of(catalogue: Catalogue) -> list[CatalogueSpring]:
-    """The rows of a request's catalogue (a shipped one by name, parsed CSV, or inline rows)."""
-    if catalogue.springs is not None:
-        return list(catalogue.springs)
-    if catalogue.name is not None:
-        if catalogue.name not in NAMED:
-            raise SolverInputError(
-                f"no shipped catalogue {catalogue.name!r} (shipped: {sorted(NAMED)}); stored "
-                "catalogues are resolved by the service", field="catalogue.name")
-        return parse_catalogue_csv(NAMED[catalogue.name])
-    assert catalogue.csv is not None
-    return parse_catalogue_csv(catalogue.csv)
 
 
 def single(spring: LinearSpring, free_length: float | None) -> CatalogueSpring:

@@ -98,14 +98,13 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
 def _no_exact_design(search: Search, grid: Grid, result: PulleyDesignResult,
                      progress: Progress) -> PulleyDesignResult:
     """No exact design: say why, and approximate where a range is required."""
-    problem, ranked = search.problem, result.candidates
+    problem, candidates = search.problem, result.candidates
     why = ("no spring and count meets the requirement exactly (see candidates)"
            if problem.catalogue is not None else
-           (ranked[0].reason if ranked and ranked[0].reason else
+           (candidates[0].reason if candidates and candidates[0].reason else
             "no exact design verified on the search grid"))
-    result = result.model_copy(update={"reason": why,
-                                       "variables": design_variables(problem, None, search.state,
-                                                               None)})
+    result = result.model_copy(update={
+        "reason": why, "variables": design_variables(problem, None, search.state, None)})
     if search.required is None or not problem.approximate:
         return result
     progress(0.8, "convex best approximation")

@@ -5,14 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from schemas.catalogues import CatalogueSpring
 from schemas.common import DesignWarning, Vec2
 from schemas.pulley import Boundary, LinearSpring, PulleyProblem, PulleyResult
-from schemas.pulley_design import (
-    CatalogueSpring,
-    DesignVariable,
-    PulleyDesignProblem,
-    PulleyDesignResult,
-)
+from schemas.pulley_design import DesignVariable, PulleyDesignProblem, PulleyDesignResult
 from solvers.geometry import unit
 from solvers.progress import Progress
 from solvers.pulley.evaluate import REASONS, clearance
@@ -52,7 +48,7 @@ def design_problem(problem: PulleyDesignProblem, spring: CatalogueSpring, n: int
 
 
 def exact_design(search: Search, best: Scored, result: PulleyDesignResult,
-                  progress: Progress) -> PulleyDesignResult | None:
+                 progress: Progress) -> PulleyDesignResult | None:
     """Exact design: the zoomed row designed by the envelope and verified by statics, with
     its robustness and trade-off; None when it fails to design."""
     if not np.isfinite(best.score[0]):
@@ -120,7 +116,9 @@ def _hardware_check(problem: PulleyDesignProblem, res: PulleyResult) -> str | No
 
 
 def design_variables(problem: PulleyDesignProblem, pp: PulleyProblem | None,
-               state: str, clearance_deg: float | None) -> list[DesignVariable]:
+                     state: str, clearance_deg: float | None) -> list[DesignVariable]:
+    """What each variable of the search is (given, matters or free) and why, with its value
+    in the design ``pp`` (None when there is none)."""
     b = pp.boundary if pp is not None else None
     rho = float(np.hypot(pp.anchor.x, pp.anchor.y)) if pp is not None else None
     beta = float(np.rad2deg(np.arctan2(pp.anchor.y, pp.anchor.x))) if pp is not None else None

@@ -76,4 +76,6 @@ def _reason(code: int, theta: float) -> str:
 
 
 def objective_value(objective: str, score: float) -> float:
+    """The objective as reported from a score: the widest range in degrees (its score is
+    minus the width in radians), else the score itself."""
     return float(np.rad2deg(-score)) if objective == "widest_range" else score

@@ -159,6 +159,7 @@ def score_rows(search: Search, rows: Rows, theta: Array, need: tuple[object, obj
 
 
 def take(s: Scored, i: IntArray) -> Scored:
+    """The rows ``i`` of ``s``."""
     r = s.rows
     rows = Rows(r.cand[i], r.rho[i], r.c[i], r.theta_b[i], r.x_b[i])
     return Scored(rows, *(getattr(s, f)[i] for f in (
@@ -167,6 +168,7 @@ def take(s: Scored, i: IntArray) -> Scored:
 
 
 def concat(parts: list[Scored]) -> Scored:
+    """The rows of ``parts``, in order."""
     rows = Rows(*(np.concatenate([getattr(p.rows, f) for p in parts])
                   for f in ("cand", "rho", "c", "theta_b", "x_b")))
     return Scored(rows, *(np.concatenate([getattr(p, f) for p in parts]) for f in (

@@ -11,9 +11,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from schemas.pulley_design import CatalogueSpring, PulleyDesignProblem
+from schemas.catalogues import CatalogueSpring
+from schemas.pulley_design import PulleyDesignProblem
+from solvers.catalogues import rows_of
 from solvers.errors import SolverInputError
-from solvers.pulley.catalogue import Candidates, candidates, single, springs_of
+from solvers.pulley.catalogue import NAMED, Candidates, candidates, single
 from solvers.pulley.evaluate import Hardware, Space
 from solvers.pulley.profile import torque_profile
 
@@ -81,7 +83,7 @@ def search_of(problem: PulleyDesignProblem, st: SearchOptions) -> Search:
         float(np.deg2rad(problem.range_deg[0])), float(np.deg2rad(problem.range_deg[1])))
     ref = required or window
     sigma = _sigma(float(prof(np.array(0.5 * (ref[0] + ref[1])))))
-    springs = (springs_of(problem.catalogue) if problem.catalogue is not None
+    springs = (rows_of(problem.catalogue, NAMED) if problem.catalogue is not None
                else [single(problem.spring, problem.spring_free_length)])  # type: ignore[arg-type]
     if problem.exclude_examples:
         springs = [s for s in springs if not s.example]

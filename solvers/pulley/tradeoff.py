@@ -65,7 +65,7 @@ def tradeoff(search: Search, cand: int, top: float) -> list[TradeoffRow]:
 
 
 def tradeoff_of_design(search: Search, cand: int, pp: PulleyProblem, res: PulleyResult
-                        ) -> list[TradeoffRow]:
+                       ) -> list[TradeoffRow]:
     """Trade-off: the search's table for the chosen spring, with the exact design as the row
     of its own size (the grid only approaches it)."""
     top = max(float(res.max_radius or 0.0), 1e-9)

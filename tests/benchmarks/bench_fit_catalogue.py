@@ -19,8 +19,8 @@ from typing import Any
 
 import numpy as np
 
+from schemas.catalogues import CatalogueSpring
 from schemas.fit import SpringFitProblem
-from schemas.pulley_design import CatalogueSpring
 from solvers.fit import solve_spring_fit
 from solvers.fit.catalogue import choose, options, picks
 from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures

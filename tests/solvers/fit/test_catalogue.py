@@ -13,8 +13,8 @@ from functools import cache
 import numpy as np
 import pytest
 
+from schemas.catalogues import parse_catalogue_csv
 from schemas.fit import SpringFitProblem, SpringFitResult
-from schemas.pulley_design import parse_catalogue_csv
 from solvers.fit import solve_spring_fit
 from solvers.fit.catalogue import ARM_EXAMPLE_CSV, choose, options
 from solvers.fit.energy import RealSpring, spring_lengths, torque_by_differences

@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 from pydantic import ValidationError
 
-from schemas.pulley_design import PulleyDesignProblem, parse_catalogue_csv
+from schemas.catalogues import parse_catalogue_csv
+from schemas.pulley_design import PulleyDesignProblem
 from solvers.errors import SolverInputError
 from solvers.pulley import solve_pulley_design
 from solvers.pulley.catalogue import EXAMPLE_CSV, candidates, synthetic_catalogue
