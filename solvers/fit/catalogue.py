@@ -285,6 +285,21 @@ def _pinned(problem: SpringFitProblem, fitted: SpringFitResult, opts: list[Optio
     return problem.model_copy(update={"springs": springs, "search": search, "catalogue": None})
 
 
+def _at_attachments(problem: SpringFitProblem, fitted: SpringFitResult
+                    ) -> tuple[TorqueMaps, TorqueMaps, list[tuple[float, float]]]:
+    """The torque maps at the fit and the check postures with the ``fitted`` attachments,
+    and each spring's length span over both (where an option must keep within its stroke)."""
+    mech = problem.mechanism
+    chain = chain_of(mech, problem.gravity)
+    ends = [ends_of(mech, f.attachment) for f in fitted.springs]
+    q_fit, q_check = fit_postures(problem.workspace), check_postures(problem.workspace)
+    maps = torque_maps(chain, q_fit, ends)
+    check = torque_maps(chain, q_check, ends)
+    lengths = np.concatenate([maps.lengths, check.lengths])
+    spans = [(float(lengths[:, i].min()), float(lengths[:, i].max())) for i in range(len(ends))]
+    return maps, check, spans
+
+
 def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
                   ) -> SpringFitResult:
     r"""Fit, choose catalogue parts by a MILP at the fitted attachments, refine around them.
@@ -315,14 +330,7 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
             status="not_solved", picks=[], chosen=None, refined=None,
             message="no fit within the request's bounds to choose parts for")})
     progress(0.45, "choosing parts")
-    mech = problem.mechanism
-    chain = chain_of(mech, problem.gravity)
-    ends = [ends_of(mech, f.attachment) for f in base.springs]
-    q_fit, q_check = fit_postures(problem.workspace), check_postures(problem.workspace)
-    maps = torque_maps(chain, q_fit, ends)
-    check = torque_maps(chain, q_check, ends)
-    lengths = np.concatenate([maps.lengths, check.lengths])
-    spans = [(float(lengths[:, i].min()), float(lengths[:, i].max())) for i in range(len(ends))]
+    maps, check, spans = _at_attachments(problem, base)
     opts = [options(rows, problem.max_springs_in_parallel, *sp) for sp in spans]
     base_K = np.array([f.rate for f in base.springs])
     base_C = np.array([f.initial_tension - f.rate * f.free_length for f in base.springs])
