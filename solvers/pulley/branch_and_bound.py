@@ -13,7 +13,6 @@ from solvers.pulley.search import Search
 Array = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
-
 BOUND_STEP = 8
 """Every this many angles of a row's grid (and its last) bound the row's widest run."""
 

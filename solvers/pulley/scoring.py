@@ -30,7 +30,6 @@ from solvers.pulley.search import Search
 Array = NDArray[np.float64]
 IntArray = NDArray[np.intp]
 
-
 REFINE_ROWS = 4
 """Rows of a zoom grid whose range ends are bisected."""
 
