@@ -29,6 +29,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from schemas.catalogues import CatalogueSpring
 from schemas.fit import (
     CatalogueChoice,
     CatalogueOption,
@@ -39,8 +40,7 @@ from schemas.fit import (
     SpringFitProblem,
     SpringFitResult,
 )
-from schemas.pulley_design import Catalogue, CatalogueSpring, parse_catalogue_csv
-from solvers.errors import SolverInputError
+from solvers.catalogues import rows_of
 from solvers.fit.build_sheet import fit_build
 from solvers.fit.kinematics import Array
 from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_postures
@@ -92,20 +92,6 @@ ADDED_POSTURES = 4
 MAX_ROUNDS = 30
 
 Index = NDArray[np.intp]
-
-
-def rows_of(catalogue: Catalogue) -> list[CatalogueSpring]:
-    """The rows of a request's catalogue: inline, CSV, or a shipped name."""
-    if catalogue.springs is not None:
-        return list(catalogue.springs)
-    if catalogue.csv is not None:
-        return parse_catalogue_csv(catalogue.csv)
-    assert catalogue.name is not None
-    if catalogue.name not in NAMED:
-        raise SolverInputError(
-            f"no shipped arm catalogue {catalogue.name!r} (shipped: {sorted(NAMED)}); stored "
-            "catalogues are resolved by the service", field="catalogue.name")
-    return parse_catalogue_csv(NAMED[catalogue.name])
 
 
 @dataclass(frozen=True)
@@ -299,6 +285,21 @@ def _pinned(problem: SpringFitProblem, fitted: SpringFitResult, opts: list[Optio
     return problem.model_copy(update={"springs": springs, "search": search, "catalogue": None})
 
 
+def _at_attachments(problem: SpringFitProblem, fitted: SpringFitResult
+                    ) -> tuple[TorqueMaps, TorqueMaps, list[tuple[float, float]]]:
+    """The torque maps at the fit and the check postures with the ``fitted`` attachments,
+    and each spring's length span over both (where an option must keep within its stroke)."""
+    mech = problem.mechanism
+    chain = chain_of(mech, problem.gravity)
+    ends = [ends_of(mech, f.attachment) for f in fitted.springs]
+    q_fit, q_check = fit_postures(problem.workspace), check_postures(problem.workspace)
+    maps = torque_maps(chain, q_fit, ends)
+    check = torque_maps(chain, q_check, ends)
+    lengths = np.concatenate([maps.lengths, check.lengths])
+    spans = [(float(lengths[:, i].min()), float(lengths[:, i].max())) for i in range(len(ends))]
+    return maps, check, spans
+
+
 def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
                   ) -> SpringFitResult:
     r"""Fit, choose catalogue parts by a MILP at the fitted attachments, refine around them.
@@ -318,7 +319,7 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
         the nearest rejected options with why (module docstring for the program).
     """
     assert problem.catalogue is not None
-    rows = rows_of(problem.catalogue)
+    rows = rows_of(problem.catalogue, NAMED)
     label = problem.catalogue.name or "inline"
     base = fit_within_bounds(problem.model_copy(update={"catalogue": None}),
                              progress=lambda f, s: progress(0.45 * f, s))
@@ -329,14 +330,7 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
             status="not_solved", picks=[], chosen=None, refined=None,
             message="no fit within the request's bounds to choose parts for")})
     progress(0.45, "choosing parts")
-    mech = problem.mechanism
-    chain = chain_of(mech, problem.gravity)
-    ends = [ends_of(mech, f.attachment) for f in base.springs]
-    q_fit, q_check = fit_postures(problem.workspace), check_postures(problem.workspace)
-    maps = torque_maps(chain, q_fit, ends)
-    check = torque_maps(chain, q_check, ends)
-    lengths = np.concatenate([maps.lengths, check.lengths])
-    spans = [(float(lengths[:, i].min()), float(lengths[:, i].max())) for i in range(len(ends))]
+    maps, check, spans = _at_attachments(problem, base)
     opts = [options(rows, problem.max_springs_in_parallel, *sp) for sp in spans]
     base_K = np.array([f.rate for f in base.springs])
     base_C = np.array([f.initial_tension - f.rate * f.free_length for f in base.springs])
