@@ -17,6 +17,17 @@ from pydantic_core import InitErrorDetails, PydanticCustomError
 GRAVITY_DEFAULT = 9.81
 """Standard gravity [m/s^2] used when a request does not give one."""
 
+DEFAULT_BEHIND_JOINT = 0.5
+"""Default tail of a planar link behind its proximal joint, a fraction of its length: the
+region ``planar_arm`` attaches in (``schemas.planar.PlanarLimits``) and the fit's planar arms
+start from, here because both families' warnings judge ends against it. Strictly
+between the joints, every term of an off-diagonal block (u, v), u >= 2, of Lin's eq. (17)
+has the same sign except the lateral k Im(A) Im(B) (solvers/planar/limits.py), so arms of
+three or more moving links balance there only with one stiff bracket-offset spring per
+inner block (n = 4: 5 springs at 5.8 times the weight; n = 5, 6: none found); a
+counter-lever of half the link (Table III itself puts b 0.71 r behind J34) makes them
+balance with fewer springs and lower forces (docs/conventions.md, "Buildable limits")."""
+
 
 class Model(BaseModel):
     """Base for all schemas: unknown fields, non-finite numbers and NUL characters are

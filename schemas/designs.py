@@ -20,6 +20,7 @@ from pydantic import BaseModel, Field, GetCoreSchemaHandler, create_model
 from pydantic_core import CoreSchema, core_schema
 
 from schemas.common import Model
+from schemas.display import Display
 
 
 class DesignStatus(StrEnum):
@@ -195,6 +196,8 @@ class SolverInfo(Model):
     files: list[str] = Field(description="Files a succeeded design of this type may offer.")
     problem_schema: dict[str, Any]
     result_schema: dict[str, Any]
+    display: Display = Field(description="What the page shows of a result: key numbers "
+                             "and tables, by result path.")
 
 
 class Limits(Model):

@@ -19,6 +19,7 @@ from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from schemas.build import BuildSheet
 from schemas.common import (
+    DEFAULT_BEHIND_JOINT,
     GRAVITY_DEFAULT,
     AngleDeg,
     Gravity,
@@ -126,15 +127,6 @@ class PlanarSpringSpec(Model):
 DEFAULT_BRACKET = 0.05
 """Largest lateral offset of an attachment from its link's line by default [m]: a bracket
 a few centimetres wide, what a clamp or an eye bolt on a tube reaches."""
-
-DEFAULT_BEHIND_JOINT = 0.5
-"""Default tail of a link behind its proximal joint, a fraction of its length. Strictly
-between the joints, every term of an off-diagonal block (u, v), u >= 2, of Lin's eq. (17)
-has the same sign except the lateral k Im(A) Im(B) (solvers/planar/limits.py), so arms of
-three or more moving links balance there only with one stiff bracket-offset spring per
-inner block (n = 4: 5 springs at 5.8 times the weight; n = 5, 6: none found); a
-counter-lever of half the link (Table III itself puts b 0.71 r behind J34) makes them
-balance with fewer springs and lower forces (docs/conventions.md, "Buildable limits")."""
 
 DEFAULT_RATE_MIN = 50.0
 """Softest rate chosen by default [N/m]: an eighth of the softest shipped catalogue spring

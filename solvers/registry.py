@@ -2,25 +2,31 @@
 
 A solver family registers itself by listing :class:`Solver` entries in a module-level
 ``SOLVERS`` of its package and naming the package, with the types it solves, in
-:data:`FAMILIES`. Nothing in the service changes when a problem type is added.
+:data:`FAMILIES`. Each entry carries what the family owns of its type: its outcome codes,
+its warnings, its shipped catalogues and what the page shows of its results. Nothing in
+the service changes when a problem type is added.
 
 A family is imported when one of its types is first asked for: ``equipoise solve`` on a
-spherical chain never pays for scipy.optimize, which only the fit and planar families use.
+spherical chain never pays for scipy.optimize, which only the fit and planar families use,
+and importing this module imports no family (not even its schemas).
+
+Operators add modules with ``SOLVERS`` lists of their own through :func:`register_plugins`
+(the service reads them from its settings); nothing here reads the environment.
 """
 
 from __future__ import annotations
 
 import importlib
-import os
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
 from functools import cache
 from typing import Any
 
 from pydantic import BaseModel
 
+from schemas.display import Display
 from solvers.progress import Progress
-from solvers.warnings import WarningLimits
+from solvers.warnings import WarningThresholds
 
 FAMILIES: dict[str, tuple[str, ...]] = {
     "solvers.pulley": ("pulley", "five_bar", "pulley_design"),
@@ -31,21 +37,22 @@ FAMILIES: dict[str, tuple[str, ...]] = {
 """Packages whose ``SOLVERS`` lists are registered, in this order, with the problem types
 each declares (checked against its ``SOLVERS`` when it is imported)."""
 
-PLUGINS_ENV = "EQUIPOISE_SOLVER_PLUGINS"
-"""Comma-separated extra modules with ``SOLVERS`` lists (set by the operator, e.g. for tests)."""
+_PLUGINS: list[str] = []
+"""Operators' modules with ``SOLVERS`` lists, in the order :func:`register_plugins` got them."""
 
 
 ModelClass = type[BaseModel]  # named here: inside Solver, `type` is a field
 
-LIMITS = ("links", "points", "samples", "enumeration")
+SIZE_LIMITS = ("links", "points", "samples", "enumeration")
 """The size measures a deployment can bound (``EQUIPOISE_MAX_LINKS`` and so on)."""
 
 Sizes = Callable[[Any], dict[str, tuple[str, int]]]
-Inspect = Callable[[Any, Any, WarningLimits], list[Any]]
-"""``warnings(problem, result, limits) -> [DesignWarning, ...]``: a pure inspection
-(:mod:`solvers.warnings`), run after the solve."""
-"""``sizes(problem) -> {limit: (field path, value)}`` for the limits of :data:`LIMITS`
+"""``sizes(problem) -> {limit: (field path, value)}`` for the limits of :data:`SIZE_LIMITS`
 that apply to a problem type: how big this request is, and which field makes it so."""
+Inspect = Callable[[Any, Any, WarningThresholds], list[Any]]
+"""``warnings(problem, result, thresholds) -> [DesignWarning, ...]``: a pure inspection
+(the family's ``warnings`` module, from the checks of :mod:`solvers.warnings`), run after
+the solve."""
 
 
 @dataclass(frozen=True)
@@ -54,8 +61,13 @@ class Solver:
 
     ``solve(problem, *, progress)`` must return ``result`` for every valid ``problem``;
     it raises only :class:`solvers.errors.SolverInputError` (an input the schema could
-    not judge) or on a bug. ``warnings(problem, result, limits)``, when given, lists the
-    result's questionable numbers; :meth:`run` adds them to ``result.warnings``.
+    not judge) or on a bug. ``warnings(problem, result, thresholds)``, when given, lists
+    the result's questionable numbers; :meth:`run` adds them to ``result.warnings``.
+
+    ``reasons`` are the outcome codes a result's ``code`` may hold, each with its sentence
+    (docs/conventions.md, "Outcome codes"); ``catalogues`` the spring catalogues the
+    family ships for this type, by name (CSV text), which a request may name and a
+    stored catalogue may not take; ``display`` what the page shows of a result.
     """
 
     type: str
@@ -66,21 +78,23 @@ class Solver:
     summary: str
     sizes: Sizes | None = None
     warnings: Inspect | None = None
+    reasons: Mapping[str, str] = field(default_factory=dict)
+    catalogues: Mapping[str, str] = field(default_factory=dict)
+    display: Display = field(default_factory=Display)
 
     def measure(self, problem: BaseModel) -> dict[str, tuple[str, int]]:
         """The request's sizes by limit name (empty when the type declares none)."""
         return {} if self.sizes is None else self.sizes(problem)
 
     def run(self, problem: BaseModel, *, progress: Progress | None = None,
-            limits: WarningLimits | None = None) -> BaseModel:
-        """Solve ``problem`` (reporting progress when a callback is given), then add the
-        warnings of :mod:`solvers.warnings` judged by ``limits`` (default thresholds when
-        None)."""
+            thresholds: WarningThresholds | None = None) -> BaseModel:
+        """Solve ``problem`` (reporting progress when a callback is given), then add its
+        warnings judged by ``thresholds`` (the defaults when None)."""
         result = self.solve(problem) if progress is None else self.solve(problem,
                                                                           progress=progress)
         if self.warnings is None:
             return result
-        found = self.warnings(problem, result, limits or WarningLimits())
+        found = self.warnings(problem, result, thresholds or WarningThresholds())
         if not found:
             return result
         return result.model_copy(update={"warnings": [*getattr(result, "warnings", []), *found]})
@@ -98,12 +112,20 @@ def _family(name: str) -> dict[str, Solver]:
     return found
 
 
+def register_plugins(names: Iterable[str]) -> None:
+    """Register the ``SOLVERS`` of each module ``names`` lists, after the built-in families
+    (the service's ``EQUIPOISE_SOLVER_PLUGINS``); a module registered before is skipped."""
+    added = [n for n in names if n not in _PLUGINS]
+    if added:
+        _PLUGINS.extend(added)
+        registry.cache_clear()
+
+
 @cache
 def registry() -> dict[str, Solver]:
     """Every registered solver by problem type (every family imported, once)."""
     found: dict[str, Solver] = {}
-    plugins = [m.strip() for m in os.environ.get(PLUGINS_ENV, "").split(",") if m.strip()]
-    for name in (*FAMILIES, *plugins):
+    for name in (*FAMILIES, *_PLUGINS):
         for solver in _family(name).values():
             if solver.type in found:
                 raise RuntimeError(f"problem type {solver.type!r} registered twice")
@@ -121,7 +143,7 @@ def get_solver(problem_type: str) -> Solver:
 
 
 def solve(problem: Any, *, progress: Progress | None = None,
-          limits: WarningLimits | None = None) -> BaseModel:
+          thresholds: WarningThresholds | None = None) -> BaseModel:
     """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do),
     with its warnings."""
-    return get_solver(problem.type).run(problem, progress=progress, limits=limits)
+    return get_solver(problem.type).run(problem, progress=progress, thresholds=thresholds)

@@ -12,10 +12,14 @@ settings.register_profile(
 settings.load_profile("equipoise")
 
 # The service tests use a sleeping solver to test queue behaviour; register it for the
-# whole session (and for servers the tests start, which inherit the environment).
+# whole session: in this process, as the service does from its settings, and for servers
+# the tests start, which inherit the environment.
 import os  # noqa: E402
 
+from solvers.registry import register_plugins  # noqa: E402
+
 os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers")
+register_plugins(os.environ["EQUIPOISE_SOLVER_PLUGINS"].split(","))
 
 # FastAPI's TestClient sends `Host: testserver`; a loopback service without keys answers
 # only loopback names (and EQUIPOISE_ALLOWED_HOSTS), so the suite allows that one.

@@ -6,10 +6,12 @@ linear program in cvxpy, wrapped in a scipy search over attachment points.
 
 import numpy as np
 
+from schemas.display import Display, KeyNumber
 from schemas.fit import FitLink, SpringFitProblem, SpringFitResult
+from solvers.fit import catalogue
 from solvers.fit.spring_fit import REASONS, VERSION, solve_spring_fit
+from solvers.fit.warnings import spring_fit_warnings
 from solvers.registry import Solver
-from solvers.warnings import spring_fit_warnings
 
 
 def _sizes(problem: SpringFitProblem) -> dict[str, tuple[str, int]]:
@@ -23,6 +25,16 @@ def _sizes(problem: SpringFitProblem) -> dict[str, tuple[str, int]]:
     return {"links": ("mechanism.links", links), "samples": largest}
 
 
+DISPLAY = Display(key_numbers=[
+    KeyNumber(path=["solver_status"], label="Linear program"),
+    KeyNumber(path=["objective"], label="Objective"),
+    KeyNumber(path=["check", "max_fraction"], label="Worst residual (check postures)",
+              percent=True),
+    KeyNumber(path=["check", "torque_reduction"], label="Gravity torque removed", percent=True),
+    KeyNumber(path=["check", "max_abs"], label="Worst residual torque"),
+    KeyNumber(path=["objective_value"], label="Objective value", unit=""),
+])
+
 SOLVERS = [
     Solver(
         type="spring_fit",
@@ -34,6 +46,9 @@ SOLVERS = [
         "by a cvxpy linear program over sampled postures, with an outer attachment search.",
         sizes=_sizes,
         warnings=spring_fit_warnings,
+        reasons=REASONS,
+        catalogues=catalogue.NAMED,
+        display=DISPLAY,
     )
 ]
 

@@ -17,16 +17,18 @@ arrangement), ``check`` (the independent verification).
 
 from __future__ import annotations
 
+from schemas.display import SPRINGS, Column, Display, KeyNumber, Table
 from schemas.planar import (
     PlanarArmProblem,
     PlanarArmResult,
     PlanarTopologyProblem,
     PlanarTopologyResult,
 )
+from solvers.planar import attachments, topology
 from solvers.planar.arm_design import solve_planar_arm
 from solvers.planar.topology import solve_planar_topology
+from solvers.planar.warnings import planar_arm_warnings, planar_topology_warnings
 from solvers.registry import Solver
-from solvers.warnings import planar_arm_warnings, planar_topology_warnings
 
 VERSION = "1.0.0"
 
@@ -39,6 +41,34 @@ def _topology_sizes(problem: PlanarTopologyProblem) -> dict[str, tuple[str, int]
     return {"links": ("links", problem.links), "enumeration": ("limit", problem.limit)}
 
 
+TOPOLOGY_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(path=["minimum_springs"], label="Minimum springs N*"),
+        KeyNumber(path=["total"], label="Admissible configurations"),
+        KeyNumber(path=["count"], label="Listed here"),
+        KeyNumber(path=["robustness_counts"], label="Configurations by robustness R"),
+        KeyNumber(path=["configurations", "*", "robustness"], label="Best robustness R",
+                  key="best_robustness", largest=True),
+    ],
+    tables=[Table(path=["configurations"], title="Configurations, ranked",
+                  id="configurations-table",
+                  columns=[Column(path=["rank"], from_one=True), Column(path=["robustness"]),
+                           Column(path=["springs"])])],
+)
+
+ARM_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(path=["energy"], label="Constant potential energy"),
+        KeyNumber(path=["pretensile_energy"], label="Pretensile energy"),
+        KeyNumber(path=["robustness"], label="Robustness R"),
+        KeyNumber(path=["free_parameters"], label="Free parameters"),
+        KeyNumber(path=["search", "minimum_springs_found"], label="Fewest springs that verify"),
+        KeyNumber(path=["search", "paper_minimum"], label="Paper's N*"),
+    ],
+    tables=[SPRINGS, Table(path=["exceeded"]),
+            Table(path=["search", "counts"], title="Verified search by spring count")],
+)
+
 SOLVERS = [
     Solver(
         type="planar_topology",
@@ -49,6 +79,8 @@ SOLVERS = [
         summary="Lin 2012: minimum spring count N* and admissible configurations ranked by R.",
         sizes=_topology_sizes,
         warnings=planar_topology_warnings,
+        reasons=topology.REASONS,
+        display=TOPOLOGY_DISPLAY,
     ),
     Solver(
         type="planar_arm",
@@ -60,6 +92,8 @@ SOLVERS = [
         "for the fewest springs that do.",
         sizes=_arm_sizes,
         warnings=planar_arm_warnings,
+        reasons=attachments.REASONS,
+        display=ARM_DISPLAY,
     ),
 ]
 

@@ -1,39 +1,30 @@
-"""Outcome codes (issue 16, item 3): every result's ``code`` is a key of its family's
-REASONS (null when feasible), and agrees with the older fields it sits beside:
+"""Outcome codes (issue 16, item 3): every result's ``code`` is a key of the REASONS its
+family declares on the type's ``Solver`` entry (null when feasible), and agrees with the
+older fields it sits beside:
 pulley's ``failure.condition``, spherical's ``status``; spring_fit's cvxpy status is
 ``solver_status``."""
 
 from __future__ import annotations
 
 import copy
+import inspect
 import json
 import re
+import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-from solvers.fit import REASONS as FIT
-from solvers.planar.attachments import REASONS as PLANAR
-from solvers.planar.topology import REASONS as TOPOLOGY
-from solvers.pulley.evaluate import REASONS as PULLEY_DESIGN
-from solvers.pulley.five_bar import REASONS as FIVE_BAR
-from solvers.pulley.synthesis import REASONS as PULLEY
-from solvers.registry import get_solver, registry
-from solvers.spherical.chain import REASONS as CHAIN
-from solvers.spherical.composition import REASONS as COMPOSITION
-from solvers.spherical.substitution import REASONS as SUBSTITUTION
+import solvers.warnings
+from solvers.registry import FAMILIES, get_solver
 from tests.helpers.fit import link_request
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 CODES: dict[str, dict[str, str]] = {
-    "pulley": PULLEY, "five_bar": FIVE_BAR, "pulley_design": PULLEY_DESIGN,
-    "planar_arm": PLANAR, "planar_topology": TOPOLOGY, "spring_fit": FIT,
-    "spherical_chain": CHAIN, "mass_substitution": SUBSTITUTION,
-    "spherical_composition": COMPOSITION,
-}
-"""Each registered type's documented codes."""
+    t: dict(get_solver(t).reasons) for types in FAMILIES.values() for t in types}
+"""Each built-in type's documented codes, as its family declares them."""
 
 
 def run(problem: dict[str, Any]) -> Any:
@@ -61,7 +52,6 @@ def assert_coded(result: Any, problem_type: str) -> None:
 
 
 def test_every_type_has_documented_codes() -> None:
-    assert set(CODES) <= set(registry())
     for problem_type, reasons in CODES.items():
         assert reasons and all(isinstance(v, str) and v for v in reasons.values()), problem_type
 
@@ -80,7 +70,7 @@ def test_pulley_failure_condition_is_the_code() -> None:
     p["range_deg"] = [10.0, 169.0]
     result = run(p)
     assert not result.feasible and result.failure is not None
-    assert result.code == result.failure.condition and result.code in PULLEY
+    assert result.code == result.failure.condition and result.code in CODES["pulley"]
     assert_coded(result, "pulley")
 
 
@@ -93,7 +83,7 @@ def test_five_bar_pulley_failure() -> None:
     p["pulleys"] = [spec, None]
     result = run(p)
     assert not result.feasible and result.code == "pulley_failed"
-    assert result.joints[0].pulley is not None and result.joints[0].pulley.code in PULLEY
+    assert result.joints[0].pulley is not None and result.joints[0].pulley.code in CODES["pulley"]
     assert_coded(result, "five_bar")
 
 
@@ -102,7 +92,7 @@ def test_planar_codes_are_the_reason_prefix() -> None:
     p = example("planar-arm-lin2012")
     p["springs"] = p["springs"][:1]
     result = run(p)
-    assert not result.feasible and result.code in PLANAR
+    assert not result.feasible and result.code in CODES["planar_arm"]
     assert result.reason is not None and result.reason.startswith(f"{result.code}:")
     assert_coded(result, "planar_arm")
 
@@ -163,7 +153,9 @@ def test_conventions_table_lists_every_code() -> None:
 
 
 def test_conventions_table_lists_every_warning() -> None:
-    import solvers.warnings as module
-
-    emitted = set(re.findall(r'_warn\("([a-z_]+)"', Path(module.__file__).read_text()))
+    """The documented list is every code the shared checks and the families' own emit."""
+    inspections = [get_solver(t).warnings for types in FAMILIES.values() for t in types]
+    modules = {solvers.warnings, *(sys.modules[f.__module__] for f in inspections if f)}
+    emitted = {code for m in modules
+               for code in re.findall(r'\bwarn\("([a-z_]+)"', inspect.getsource(m))}
     assert emitted == set(_table("Warning codes"))

@@ -1,6 +1,6 @@
-"""Result warnings (solvers/warnings.py): each code raised by a request that earns it, and
-absent from one that does not. Every request is solved by the registered solver
-(``Solver.run`` adds the warnings), so the inspected numbers are the solvers' own."""
+"""Result warnings (solvers/warnings.py and each family's): each code raised by a request
+that earns it, and absent from one that does not. Every request is solved by the registered
+solver (``Solver.run`` adds the warnings), so the inspected numbers are the solvers' own."""
 
 from __future__ import annotations
 
@@ -12,8 +12,11 @@ from typing import Any
 import pytest
 
 from schemas.pulley import PulleyResult
+from solvers.planar.arm import Arm
+from solvers.planar.warnings import gravity_torque
+from solvers.pulley.warnings import pulley_checks
 from solvers.registry import get_solver
-from solvers.warnings import WarningLimits, planar_gravity_torque, pulley_checks
+from solvers.warnings import WarningThresholds
 from tests.helpers.fit import link_request
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
@@ -24,9 +27,9 @@ def example(name: str) -> dict[str, Any]:
     return copy.deepcopy(json.loads((EXAMPLES / f"{name}.json").read_text())["problem"])
 
 
-def run(problem: dict[str, Any], limits: WarningLimits | None = None) -> Any:
+def run(problem: dict[str, Any], thresholds: WarningThresholds | None = None) -> Any:
     solver = get_solver(problem["type"])
-    return solver.run(solver.problem.model_validate(problem), limits=limits)
+    return solver.run(solver.problem.model_validate(problem), thresholds=thresholds)
 
 
 def codes(result: Any) -> set[str]:
@@ -50,7 +53,7 @@ def test_attachment_off_link_on_lin2012() -> None:
                        for w in off)
     spring = result.springs[1]
     assert spring.between == [2, 4] and -spring.point_on_v[0] == pytest.approx(off[0].value)
-    wide = run(example("planar-arm-lin2012"), WarningLimits(bracket_width=2.0))
+    wide = run(example("planar-arm-lin2012"), WarningThresholds(bracket_width=2.0))
     assert "attachment_off_link" not in codes(wide)
 
 
@@ -114,10 +117,11 @@ def test_pulley_larger_than_anchor() -> None:
     """The check compares the design's largest radius with |OP0|, both ways of the limit."""
     res = run(example("pulley-endo2010-ordinary"))
     assert isinstance(res, PulleyResult) and res.max_radius is not None
-    limits = WarningLimits()
-    near = pulley_checks(res, anchor=0.5 * res.max_radius, arm=None, cable=0.0, limits=limits)
+    thresholds = WarningThresholds()
+    near = pulley_checks(res, anchor=0.5 * res.max_radius, arm=None, cable=0.0,
+                         thresholds=thresholds)
     assert [w.code for w in near] == ["pulley_larger_than_anchor"]
-    far = pulley_checks(res, anchor=0.2, arm=None, cable=0.0, limits=limits)
+    far = pulley_checks(res, anchor=0.2, arm=None, cable=0.0, thresholds=thresholds)
     assert far == [] and res.max_radius < 0.2
 
 
@@ -138,7 +142,8 @@ def test_curvature_floor_is_the_cable_thickness_when_thicker() -> None:
     res = run(example("pulley-endo2010-ordinary"))
     assert res.min_radius_of_curvature is not None
     thick = 2 * res.min_radius_of_curvature
-    found = pulley_checks(res, anchor=1.0, arm=None, cable=thick, limits=WarningLimits())
+    found = pulley_checks(res, anchor=1.0, arm=None, cable=thick,
+                          thresholds=WarningThresholds())
     assert [w.code for w in found] == ["curvature_below_cable"] and found[0].limit == thick
 
 
@@ -153,13 +158,15 @@ def test_spring_not_needed_on_a_link_balanced_at_its_pivot() -> None:
 
 
 def test_planar_gravity_torque_is_zero_only_without_lever() -> None:
-    """The independent planar gravity torque behind ``spring_not_needed``."""
-    from schemas.planar import PlanarLink
+    """The planar gravity torque behind ``spring_not_needed`` (the family's statics)."""
+    from schemas.planar import PlanarArmProblem
 
-    pivoted = [PlanarLink(length=0.3, mass=1.0, com=0.0)]
-    assert planar_gravity_torque(pivoted, 0.0, 9.81) == 0.0
-    lever = [PlanarLink(length=0.3, mass=1.0, com=0.2)]
-    assert planar_gravity_torque(lever, 0.0, 9.81) == pytest.approx(9.81 * 0.2, rel=0.05)
+    def arm(com: float) -> Arm:
+        return Arm.from_problem(PlanarArmProblem(
+            type="planar_arm", links=[{"length": 0.3, "mass": 1.0, "com": com}]))
+
+    assert gravity_torque(arm(0.0)) == 0.0
+    assert gravity_torque(arm(0.2)) == pytest.approx(9.81 * 0.2, rel=0.05)
 
 
 def test_twists_given_in_radians() -> None:

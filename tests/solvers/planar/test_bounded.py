@@ -16,12 +16,13 @@ from schemas.planar import DEFAULT_RATE_MAX, DEFAULT_RATE_MIN, PlanarArmProblem,
 from solvers.planar import solve_planar_arm
 from solvers.planar.arm import Arm
 from solvers.planar.check import Springs, attachment_points, link_angles
-from solvers.warnings import WarningLimits, planar_arm_warnings
+from solvers.planar.warnings import planar_arm_warnings
+from solvers.warnings import WarningThresholds
 from tests import contract
 from tests.benchmarks.bench_planar import _arm
 from tests.helpers import assert_verified
 
-FORCE_MULTIPLE = WarningLimits().force_weight_ratio
+FORCE_MULTIPLE = WarningThresholds().force_weight_ratio
 """The issue's "default multiple": ``force_over_weight``'s default threshold (10)."""
 
 
@@ -73,7 +74,7 @@ def test_default_search_with_payload_is_buildable(n: int) -> None:
         peaks.append(peak)
     assert peaks == sorted(peaks)  # ranked by the objective, the largest force
     assert peaks[0] <= FORCE_MULTIPLE * _weight(problem)
-    codes = {w.code for w in planar_arm_warnings(problem, result, WarningLimits())}
+    codes = {w.code for w in planar_arm_warnings(problem, result, WarningThresholds())}
     assert not codes & {"force_over_weight", "attachment_off_link", "attachment_off_region"}
 
 
