@@ -17,17 +17,21 @@ from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
-from schemas.fit import SpringFitProblem
-from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, PulleyDesignProblem
+from schemas.pulley_design import MAX_CATALOGUE, Catalogue, CatalogueSpring
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work
 from service.errors import ApiError, QuotaExceeded
-from solvers.fit.catalogue import NAMED as ARM_NAMED
-from solvers.pulley.catalogue import NAMED as PULLEY_NAMED
+from solvers.registry import get_solver, registry
 
-NAMED = {**PULLEY_NAMED, **ARM_NAMED}
-"""Every shipped catalogue's name (none can be stored over)."""
+
+def shipped() -> set[str]:
+    """Every shipped catalogue's name, whatever type ships it (none can be stored over).
+
+    Asked of the registry when needed, not at import: the names are declared beside the
+    solvers that ship them (``Solver.catalogues``), which this module need not load.
+    """
+    return {name for s in registry().values() for name in s.catalogues}
 
 API = "/v1/catalogues"
 
@@ -49,7 +53,7 @@ class UnknownCatalogue(ApiError):
 
     def __init__(self, name: str) -> None:
         super().__init__(f"no catalogue named {name!r}: store one with PUT {API}/{name}, or "
-                         f"use a shipped one ({', '.join(sorted(NAMED))})")
+                         f"use a shipped one ({', '.join(sorted(shipped()))})")
 
 
 class CatalogueTooLarge(ApiError):
@@ -86,7 +90,7 @@ def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
     A new one past ``max_catalogues`` of the key's (0: no quota) is :class:`QuotaExceeded`;
     replacing one never is. More than ``max_rows`` rows is :class:`CatalogueTooLarge`.
     """
-    if name in NAMED:
+    if name in shipped():
         raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
     if len(body.springs or []) > max_rows:
         raise CatalogueTooLarge(len(body.springs or []), max_rows,
@@ -132,9 +136,9 @@ def resolve(session: Session, owner: str, problem: BaseModel,
     :class:`CatalogueTooLarge` for a catalogue of more than ``max_rows`` rows (inline, or
     stored before the limit was lowered): the stored problem holds every row.
     """
-    if not isinstance(problem, PulleyDesignProblem | SpringFitProblem) or problem.catalogue is None:
+    cat = getattr(problem, "catalogue", None)  # the types that take one have this field
+    if not isinstance(cat, Catalogue):
         return problem
-    cat = problem.catalogue
     if cat.springs is not None and len(cat.springs) > max_rows:
         raise CatalogueTooLarge(len(cat.springs), max_rows, "problem.catalogue."
                                 + ("csv" if cat.csv is not None else "springs"))
@@ -143,8 +147,8 @@ def resolve(session: Session, owner: str, problem: BaseModel,
         # and a catalogue holds exactly one of csv and springs.
         rows = cat.model_copy(update={"csv": None})
         return problem.model_copy(update={"catalogue": rows})
-    shipped = ARM_NAMED if isinstance(problem, SpringFitProblem) else PULLEY_NAMED
-    if cat.name is None or cat.springs is not None or cat.name in shipped:
+    if cat.name is None or cat.springs is not None or (
+            cat.name in get_solver(getattr(problem, "type", "")).catalogues):
         return problem
     row = _find(session, owner, cat.name)
     if row is None:

@@ -136,10 +136,10 @@ class _Bar:
 
 
 def solve_body(body: dict[str, Any], *, progress: Any = None,
-               limits: Any = None) -> dict[str, Any]:
+               thresholds: Any = None) -> dict[str, Any]:
     """Validate a ``POST /v1/designs`` body, solve it here, and shape it as the API would.
 
-    ``limits`` (a :class:`solvers.warnings.WarningLimits`) judges the warnings; default
+    ``thresholds`` (a :class:`solvers.warnings.WarningThresholds`) judges the warnings; default
     thresholds when None. Raises ``ValidationError`` for an invalid body. A solver crash
     is a ``failed`` design.
     """
@@ -162,7 +162,7 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
                      problem=parsed.problem.model_dump(mode="json"),
                      solver_version=solver.version, created_at=now, started_at=now)
     try:
-        result = solver.run(parsed.problem, progress=progress, limits=limits)
+        result = solver.run(parsed.problem, progress=progress, thresholds=thresholds)
         design.result = solver.result.model_validate(result).model_dump(mode="json")
         design.status, design.progress, design.stage = DesignStatus.SUCCEEDED, 1.0, "done"
     except SolverInputError as exc:
@@ -258,6 +258,8 @@ def _summary(design: dict[str, Any], seconds: float) -> str:
 
 
 def cmd_solve(args: argparse.Namespace) -> None:
+    from solvers.registry import register_plugins
+
     path = Path(args.file)
     try:
         body = json.loads(path.read_text() if args.file != "-" else sys.stdin.read())
@@ -269,7 +271,9 @@ def cmd_solve(args: argparse.Namespace) -> None:
     t0 = time.perf_counter()
     try:
         with _library_output(quiet=args.quiet):
-            out = solve_body(body, progress=bar, limits=_settings().warning_limits())
+            settings = _settings()
+            register_plugins(settings.solver_plugins)
+            out = solve_body(body, progress=bar, thresholds=settings.warning_thresholds())
     except ValidationError as exc:
         from service.api.errors import field_errors
 

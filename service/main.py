@@ -38,7 +38,7 @@ from service.db.migrate import upgrade
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
 from service.settings import Settings, get_settings
-from solvers.registry import registry
+from solvers.registry import register_plugins, registry
 
 log = logging.getLogger("equipoise")
 
@@ -136,6 +136,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     settings = settings or get_settings()
     engine = make_engine(settings.database_url)
     factory = make_sessionmaker(engine)
+    register_plugins(settings.solver_plugins)
     solvers = registry()
 
     @asynccontextmanager

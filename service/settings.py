@@ -14,9 +14,9 @@ from typing import Annotated, Literal
 from pydantic import Field, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
-from solvers.warnings import WarningLimits
+from solvers.warnings import WarningThresholds
 
-_WARN = WarningLimits()
+_WARN = WarningThresholds()
 
 
 def _default_workers() -> int:
@@ -115,8 +115,13 @@ class Settings(BaseSettings):
         default=None,
         description="Require API keys. Default: on unless the service listens on loopback.",
     )
+    solver_plugins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list,
+        description="Modules (comma-separated) with `SOLVERS` lists of their own, registered "
+        "after the built-in families (solvers.registry.register_plugins).",
+    )
 
-    # Thresholds of the result warnings (solvers.warnings.WarningLimits, same names).
+    # Thresholds of the result warnings (solvers.warnings.WarningThresholds, same names).
     warn_bracket_width: float = Field(default=_WARN.bracket_width, ge=0, description=(
         "Attachment across its link's line, or beyond its default region along it [m], "
         "before `attachment_off_link`."))
@@ -141,14 +146,14 @@ class Settings(BaseSettings):
     warn_gram_mass: float = Field(default=_WARN.gram_mass, gt=0, description=(
         "A mass above this [kg] on a sub-metre link looks like grams."))
 
-    def warning_limits(self) -> WarningLimits:
+    def warning_thresholds(self) -> WarningThresholds:
         """The warning thresholds, from the ``EQUIPOISE_WARN_*`` settings."""
-        return WarningLimits(**{f: getattr(self, f"warn_{f}")
-                                for f in WarningLimits.__dataclass_fields__})
+        return WarningThresholds(**{f: getattr(self, f"warn_{f}")
+                                    for f in WarningThresholds.__dataclass_fields__})
 
-    @field_validator("allowed_hosts", mode="before")
+    @field_validator("allowed_hosts", "solver_plugins", mode="before")
     @classmethod
-    def _split_hosts(cls, value: object) -> object:
+    def _split_names(cls, value: object) -> object:
         if isinstance(value, str):
             return [h.strip() for h in value.split(",") if h.strip()]
         return value
@@ -181,7 +186,7 @@ class Settings(BaseSettings):
         return self
 
     def limit(self, name: str) -> int:
-        """The bound on size measure ``name`` (see ``solvers.registry.LIMITS``)."""
+        """The bound on size measure ``name`` (see ``solvers.registry.SIZE_LIMITS``)."""
         return int(getattr(self, f"max_{name}"))
 
     @property

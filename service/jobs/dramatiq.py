@@ -28,7 +28,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Awaitable, Callable
+from collections.abc import Awaitable, Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 from urllib.parse import urlsplit, urlunsplit
@@ -68,11 +68,12 @@ class _Preload(dramatiq.Middleware):
     imported, heap settled, memory capped) when it boots, and its heap settled again after
     each design (:func:`service.jobs.run.settle_heap`)."""
 
-    def __init__(self, memory_mb: int = 0) -> None:
+    def __init__(self, memory_mb: int = 0, plugins: Sequence[str] = ()) -> None:
         self.memory_mb = memory_mb
+        self.plugins = plugins
 
     def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
-        start_worker_process(self.memory_mb)
+        start_worker_process(self.memory_mb, self.plugins)
 
     def after_process_message(self, broker: dramatiq.Broker, message: MessageProxy,
                               *, result: Any = None,
@@ -150,7 +151,7 @@ class DramatiqQueue:
             return
         try:
             run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s,
-                       limits=settings.warning_limits(),
+                       thresholds=settings.warning_thresholds(),
                        max_file_bytes=settings.max_file_bytes, interrupt=True,
                        time_limit_s=settings.time_limit_s, stored=self._publish)
         except TimeLimitExceeded:  # solving (the design fails) or rendering (no-op: it stays)
@@ -276,7 +277,7 @@ def boot_worker() -> None:
     raw = os.environ.get(SETTINGS_ENV)
     settings = Settings.model_validate_json(raw) if raw else Settings()
     queue = DramatiqQueue(settings, make_sessionmaker(make_engine(settings.database_url)))
-    queue.broker.add_middleware(_Preload(settings.worker_memory_mb))
+    queue.broker.add_middleware(_Preload(settings.worker_memory_mb, settings.solver_plugins))
     queue.broker.add_middleware(_Heartbeat(settings))
     dramatiq.set_broker(queue.broker)
 

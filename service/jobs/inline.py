@@ -54,7 +54,7 @@ class InlineQueue:
             if not claimed:
                 return
             run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s,
-                       limits=self.settings.warning_limits(),
+                       thresholds=self.settings.warning_thresholds(),
                        max_file_bytes=self.settings.max_file_bytes, interrupt=True,
                        time_limit_s=self.settings.time_limit_s, stored=self.waiters.notify)
         finally:

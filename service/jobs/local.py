@@ -44,7 +44,7 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
     """Body of one worker process (its engine and sessionmaker are made here, once)."""
     settings = Settings.model_validate_json(settings_json)
     factory = make_sessionmaker(make_engine(settings.database_url))
-    start_worker_process(settings.worker_memory_mb)
+    start_worker_process(settings.worker_memory_mb, settings.solver_plugins)
     ready.set()
     name = f"{socket.gethostname()}:{os.getpid()}:{index}"
 
@@ -75,7 +75,8 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
                 # `done` wakes the service's waiters: once when the result is stored,
                 # again as each file is, and at the end (below) whatever happened.
                 run_design(factory, design_id, worker=name, lease_s=settings.lease_s,
-                           limits=settings.warning_limits(), max_file_bytes=settings.max_file_bytes,
+                           thresholds=settings.warning_thresholds(),
+                           max_file_bytes=settings.max_file_bytes,
                            time_limit_s=settings.time_limit_s, stored=done.put)
             finally:
                 current.value = b""

@@ -17,7 +17,7 @@ import resource
 import threading
 import time
 import traceback
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import timedelta
@@ -32,8 +32,8 @@ from service.db import repo
 from service.db.base import utcnow
 from service.db.session import session_scope
 from solvers.errors import SolverInputError
-from solvers.registry import get_solver, registry
-from solvers.warnings import WarningLimits
+from solvers.registry import get_solver, register_plugins, registry
+from solvers.warnings import WarningThresholds
 
 log = logging.getLogger("equipoise.jobs")
 
@@ -149,10 +149,12 @@ def settle_heap() -> None:
     gc.freeze()
 
 
-def start_worker_process(memory_mb: int) -> None:
-    """A solver process's start, before its first design: import every solver (not on the
-    first design), settle the heap those imports made, then cap the address space
+def start_worker_process(memory_mb: int, plugins: Sequence[str] = ()) -> None:
+    """A solver process's start, before its first design: register the operator's solver
+    modules (``EQUIPOISE_SOLVER_PLUGINS``), import every solver (not on the first design),
+    settle the heap those imports made, then cap the address space
     (``EQUIPOISE_WORKER_MEMORY_MB``, 0: none)."""
+    register_plugins(plugins)
     registry()
     settle_heap()
     limit_memory(memory_mb)
@@ -160,11 +162,11 @@ def start_worker_process(memory_mb: int) -> None:
 
 def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
         factory: sessionmaker[Session], design_id: str, *, worker: str, lease_s: float,
-        limits: WarningLimits | None = None, max_file_bytes: int = 20_000_000,
+        thresholds: WarningThresholds | None = None, max_file_bytes: int = 20_000_000,
         interrupt: bool = False, time_limit_s: float = 120.0,
         stored: Callable[[str], None] | None = None) -> DesignStatus | None:
     """Solve a design that ``worker`` has claimed, store the outcome (with its warnings,
-    judged by ``limits``: the settings' ``EQUIPOISE_WARN_*``), then render its files.
+    judged by ``thresholds``: the settings' ``EQUIPOISE_WARN_*``), then render its files.
 
     ``stored(design_id)`` is called when the outcome is committed and again as each file
     is (the backend wakes ``?wait`` and file requests with it). Files are rendered until
@@ -186,7 +188,7 @@ def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
     # result takes time, and a lease that ran out meanwhile would hand a live worker's
     # design to another (and count a death that never happened).
     with _Heartbeat(factory, design_id, worker, lease_s, interrupt=interrupt) as beat:
-        out = _outcome(problem_type, problem_json, beat, design_id, limits)
+        out = _outcome(problem_type, problem_json, beat, design_id, thresholds)
         log.info("design %s %s in %.3f s", design_id, out.status, time.perf_counter() - t0)
         with session_scope(factory) as s:
             done = repo.finish_design(
@@ -232,7 +234,7 @@ def _render(factory: sessionmaker[Session], design_id: str, worker: str, problem
 
 
 def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
-             design_id: str, limits: WarningLimits | None) -> Outcome:
+             design_id: str, thresholds: WarningThresholds | None) -> Outcome:
     """Validate the stored problem, solve it, validate the result, list its files."""
     failed = DesignStatus.FAILED
     try:
@@ -247,7 +249,7 @@ def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
                        f"{_first_error(exc)}")
     try:
         with beat.interruptible():
-            outcome = solver.run(problem, progress=beat.progress, limits=limits)
+            outcome = solver.run(problem, progress=beat.progress, thresholds=thresholds)
         result = solver.result.model_validate(outcome)
         beat.progress(1.0, "storing the result")
         text = result.model_dump_json()

@@ -97,92 +97,89 @@ function pick(node) {
 
 const at = (obj, path) => path.reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), obj);
 
-// -- what matters, per problem type ------------------------------------------------------
-// Each entry: [path, label]; a path absent from the result is left out.
-const KEYS = {
-  pulley: [[["range_deg"], "Range reached"], [["requested_range_deg"], "Range asked"],
-    [["max_radius"], "Largest radius"], [["min_radius"], "Smallest radius"],
-    [["min_radius_of_curvature"], "Smallest radius of curvature"], [["energy_used"], "Spring energy used"],
-    [["energy_left"], "Energy left before full stroke"], [["springs_in_parallel"], "Springs in parallel"],
-    [["side"], "Cable side"], [["method"], "Method"]],
-  pulley_design: [[["part_number"], "Spring chosen (part number)"], [["springs_in_parallel"], "Springs in parallel"],
-    [["design", "range_deg"], "Range reached"], [["design", "max_radius"], "Largest radius"],
-    [["design", "min_radius_of_curvature"], "Smallest radius of curvature"],
-    [["design", "anchor"], "Spring anchor (x, y)"], [["design", "boundary", "extension"], "Boundary extension"],
-    [["design", "boundary", "theta_deg"], "at angle"], [["anchor_clearance_deg"], "Anchor clearance"],
-    [["peak_energy"], "Peak spring energy"], [["objective"], "Objective"]],
-  planar_topology: [[["minimum_springs"], "Minimum springs N*"], [["total"], "Admissible configurations"],
-    [["count"], "Listed here"], [["robustness_counts"], "Configurations by robustness R"]],
-  planar_arm: [[["energy"], "Constant potential energy"], [["pretensile_energy"], "Pretensile energy"],
-    [["robustness"], "Robustness R"], [["free_parameters"], "Free parameters"],
-    [["search", "minimum_springs_found"], "Fewest springs that verify"], [["search", "paper_minimum"], "Paper's N*"]],
-  spherical_chain: [[["energy"], "Constant potential energy"], [["max_joint_torque"], "Largest joint torque left"],
-    [["unsprung_links"], "Links needing no spring"], [["status"], "Status"]],
-  spherical_composition: [[["energy"], "Constant potential energy"], [["ground_mass"], "Mass given to the ground"],
-    [["status"], "Status"]],
-  mass_substitution: [[["t1"], "t1"], [["t2"], "t2"], [["mass_error"], "Mass error"],
-    [["moment_error"], "First-moment error"], [["status"], "Status"]],
-  spring_fit: [[["solver_status"], "Linear program"], [["objective"], "Objective"],
-    [["check", "max_fraction"], "Worst residual (check postures)"],
-    [["check", "torque_reduction"], "Gravity torque removed"], [["check", "max_abs"], "Worst residual torque"]],
-  five_bar: [],
-};
-const PERCENT = new Set(["check.max_fraction", "check.torque_reduction"]);
+// -- what matters, as the type's /v1/solvers entry declares it (its `display`) ------------
 const SKIP_SCALARS = new Set(["feasible", "reason", "code"]);
+// A type without an entry (its solver gone since): every scalar, and its springs.
+const FALLBACK = { key_numbers: null, tables: [{ path: ["springs"], title: "Springs", id: "springs-table", count: "Springs" }] };
 
-function keyNumbers(type, result, rs) {
+/** Every concrete path a path with `*` reaches in `obj`, items in order. */
+function expand(obj, path) {
+  const star = path.indexOf("*");
+  if (star < 0) return [path];
+  const list = at(obj, path.slice(0, star));
+  if (!Array.isArray(list)) return [];
+  return list.flatMap((_, i) => expand(obj, [...path.slice(0, star), i, ...path.slice(star + 1)]));
+}
+
+function tile(spec, path, n, result, rs) {
+  const v = at(result, path);
+  if (v === undefined) return null;
+  const label = spec.label.replace("{n}", String(n));
+  const key = spec.key || path.join(".");
+  const unit = spec.unit ?? rs.unit(path);
+  let shown;
+  if (spec.percent && typeof v === "number") shown = `${fmt(100 * v)} %`;
+  else if (v === null && spec.when_null !== null && spec.when_null !== undefined) shown = spec.when_null;
+  else if (v === null) return null;
+  else if (spec.unit_at) shown = `${fmt(v)} ${at(result, spec.unit_at) || ""}`.trim();
+  else if (spec.text) shown = spec.text.replace(/\{(\w+)\}/g, (_, f) => quantity(v[f], rs.unit([...path, f])));
+  else shown = quantity(v, unit, { range: /range/.test(String(path[path.length - 1])) });
+  return { label, shown, title: rs.describe(path), key };
+}
+
+function keyNumbers(display, result, rs) {
   const out = [];
-  const add = (path, label) => {
-    const v = at(result, path);
-    if (v === undefined) return;
-    const dotted = path.join(".");
-    let shown;
-    if (PERCENT.has(dotted) && typeof v === "number") shown = `${fmt(100 * v)} %`;
-    else if (dotted === "part_number" && v === null) shown = "the spring given";
-    else if (v === null) return;
-    else shown = quantity(v, rs.unit(path), { range: /range/.test(String(path[path.length - 1])) });
-    out.push({ label, shown, title: rs.describe(path), key: dotted });
-  };
-  if (KEYS[type]) {
-    for (const [path, label] of KEYS[type]) add(path, label);
-  } else {
-    // A type this page does not know: every top-level scalar, as the schema names it.
-    for (const [k, v] of Object.entries(result)) {
-      if (!SKIP_SCALARS.has(k) && (typeof v !== "object" || v === null)) add([k], humanize(k));
+  const specs = display.key_numbers ?? Object.entries(result)
+    .filter(([k, v]) => !SKIP_SCALARS.has(k) && (typeof v !== "object" || v === null))
+    .map(([k]) => ({ path: [k], label: humanize(k) }));
+  // Tiles over the items of one list are shown item by item: a joint, then its pulley.
+  for (let i = 0; i < specs.length;) {
+    const star = specs[i].path.indexOf("*");
+    const prefix = specs[i].path.slice(0, star).join(".");
+    let j = i + 1;
+    if (star >= 0 && !specs[i].largest) {
+      while (j < specs.length && !specs[j].largest && specs[j].path.indexOf("*") === star
+        && specs[j].path.slice(0, star).join(".") === prefix) j++;
     }
+    const group = specs.slice(i, j);
+    if (group[0].largest) {
+      const values = expand(result, group[0].path).map((p) => at(result, p)).filter((v) => typeof v === "number");
+      if (values.length) out.push({ label: group[0].label, shown: String(Math.max(...values)), key: group[0].key || group[0].path.join(".") });
+    } else if (star < 0) {
+      const t = tile(group[0], group[0].path, null, result, rs);
+      if (t) out.push(t);
+    } else {
+      const items = at(result, group[0].path.slice(0, star));
+      (Array.isArray(items) ? items : []).forEach((_, k) => {
+        for (const spec of group) {
+          const path = [...spec.path.slice(0, star), k, ...spec.path.slice(star + 1)];
+          const t = tile(spec, path, k + 1, result, rs);
+          if (t) out.push(t);
+        }
+      });
+    }
+    i = j;
   }
-  if (type === "pulley_design" && typeof result.objective_value === "number") {
-    out.push({ label: "Objective value", shown: `${fmt(result.objective_value)} ${result.objective_unit || ""}`.trim(), key: "objective_value" });
+  const counted = display.tables.find((t) => t.count && rowsOf(t, result).length);
+  if (counted) {
+    out.unshift({ label: counted.count, shown: String(rowsOf(counted, result).length), key: counted.path[counted.path.length - 1] });
   }
-  if (type === "spring_fit" && typeof result.objective_value === "number") {
-    out.push({ label: "Objective value", shown: fmt(result.objective_value), key: "objective_value" });
-  }
-  if (type === "five_bar") {
-    (result.joints || []).forEach((j, i) => {
-      out.push({ label: `Joint ${i + 1}`, key: `joints.${i}`,
-        shown: `${j.kind} pendulum, ${quantity(j.equivalent_mass, "kg")} at ${quantity(j.equivalent_length, "m")}` });
-      if (j.pulley && j.pulley.range_deg) {
-        out.push({ label: `Joint ${i + 1} pulley range`, shown: quantity(j.pulley.range_deg, "deg", { range: true }), key: `joints.${i}.range` });
-        out.push({ label: `Joint ${i + 1} pulley largest radius`, shown: quantity(j.pulley.max_radius, "m"), key: `joints.${i}.radius` });
-      }
-    });
-  }
-  if (type === "planar_topology" && Array.isArray(result.configurations) && result.configurations.length) {
-    const best = Math.max(...result.configurations.map((c) => c.robustness));
-    out.push({ label: "Best robustness R", shown: String(best), key: "best_robustness" });
-  }
-  const springs = springRows(type, result);
-  if (springs.length) out.unshift({ label: "Springs", shown: String(springs.length), key: "springs" });
   return out;
 }
 
 // -- tables ------------------------------------------------------------------------------
-/** The springs of a result, whatever its type: rows of plain objects. */
-function springRows(type, result) {
-  if (type === "spherical_composition") {
-    return (result.units || []).flatMap((u, i) => (u.springs || []).map((s) => ({ unit: i + 1, ...s })));
+/** The rows a declared table shows: through `*`, every item's, with the item's number. */
+function rowsOf(spec, result) {
+  const star = spec.path.indexOf("*");
+  if (star < 0) {
+    const rows = at(result, spec.path);
+    return Array.isArray(rows) ? rows : [];
   }
-  return Array.isArray(result.springs) ? result.springs : [];
+  const items = at(result, spec.path.slice(0, star));
+  return (Array.isArray(items) ? items : []).flatMap((item, i) => {
+    const rows = at(item, spec.path.slice(star + 1));
+    return (Array.isArray(rows) ? rows : []).map((r) => ({ [spec.index]: i + 1, ...r }));
+  });
 }
 
 /** A cell's text: scalars as they are, short vectors in brackets, long series as a range. */
@@ -222,15 +219,17 @@ function columnsOf(rows) {
   return cols.filter((p) => rows.some((r) => at(r, p) !== null && at(r, p) !== undefined));
 }
 
-function table(title, rows, rs, basePath, { limit = 30, id } = {}) {
-  const cols = columnsOf(rows);
+const isSeries = (v) => Array.isArray(v) && v.length > 3 && v.every((x) => typeof x === "number");
+
+function table(title, rows, rs, basePath, { limit = 30, id, columns } = {}) {
+  const cols = columns ? columns.filter((p) => rows.some((r) => at(r, p) !== null && at(r, p) !== undefined)) : columnsOf(rows);
   const head = cols.map((p) => {
     const unit = rs.unit([...basePath, 0, ...p]);
     const label = p.map((k) => humanize(k)).join(" ");
-    const isSeries = rows.some((r) => Array.isArray(at(r, p)) && at(r, p).length > 3);
+    const series = rows.some((r) => isSeries(at(r, p)));
     const shownUnit = unit === "m" ? "mm" : unit;
     return h("th", { scope: "col", title: rs.describe([...basePath, 0, ...p]) || undefined },
-      isSeries ? `${label} range` : label, shownUnit ? h("span", { class: "unit", text: ` [${shownUnit}]` }) : null);
+      series ? `${label} range` : label, shownUnit ? h("span", { class: "unit", text: ` [${shownUnit}]` }) : null);
   });
   const body = rows.slice(0, limit).map((r) => h("tr", {}, cols.map((p) => {
     const unit = rs.unit([...basePath, 0, ...p]);
@@ -246,26 +245,26 @@ function table(title, rows, rs, basePath, { limit = 30, id } = {}) {
     more);
 }
 
-function tables(type, result, rs) {
+function tables(display, result, rs) {
   const out = [];
-  const springs = springRows(type, result);
-  if (springs.length) {
-    const base = type === "spherical_composition" ? ["units", 0, "springs"] : ["springs"];
-    out.push(table("Springs", springs, rs, base, { id: "springs-table" }));
+  for (const spec of display.tables) {
+    let rows = rowsOf(spec, result);
+    if (!rows.length) continue;
+    const ordinals = (spec.columns || []).filter((c) => c.from_one).map((c) => c.path);
+    if (ordinals.length) {
+      rows = rows.map((r) => ordinals.reduce((o, p) => ({ ...o, [p[0]]: at(r, p) + 1 }), { ...r }));
+    }
+    const title = spec.title || humanize(spec.path[spec.path.length - 1]);
+    const base = spec.path.map((k) => (k === "*" ? 0 : k));
+    out.push(table(title, rows, rs, base, { id: spec.id || undefined, columns: spec.columns?.map((c) => c.path) }));
   }
-  if (type === "planar_topology" && Array.isArray(result.configurations)) {
-    const rows = result.configurations.map((c) => ({ rank: c.rank + 1, robustness: c.robustness,
-      springs: (c.springs || []).map((s) => s.join("–")).join(", ") }));
-    out.push(table("Configurations, ranked", rows, rs, ["configurations"], { id: "configurations-table" }));
-  }
+  // Then every other top-level list of objects, as it comes.
+  const declared = new Set(["warnings", ...display.tables.map((t) => t.path[0])]);
   for (const [k, v] of Object.entries(result)) {
-    if (k === "springs" || k === "warnings" || k === "configurations" || k === "units") continue;
+    if (declared.has(k)) continue;
     if (Array.isArray(v) && v.length && v.every((x) => x && typeof x === "object" && !Array.isArray(x))) {
       out.push(table(humanize(k), v, rs, [k]));
     }
-  }
-  if (result.search && Array.isArray(result.search.counts)) {
-    out.push(table("Verified search by spring count", result.search.counts, rs, ["search", "counts"]));
   }
   return out;
 }
@@ -398,14 +397,15 @@ export function renderDesign(container, design, solver) {
   ];
   if (r) {
     parts.push(warningsBox(r));
-    const keys = keyNumbers(design.type, r, rs);
+    const display = solver?.display || FALLBACK;
+    const keys = keyNumbers(display, r, rs);
     if (keys.length) {
       parts.push(h("dl", { class: "keys", id: "key-numbers" }, keys.map((k) => h("div", { class: "key", "data-key": k.key },
         h("dt", { text: k.label, title: k.title || undefined }), h("dd", { text: k.shown })))));
     }
     parts.push(h("p", { class: "verification " + (r.verification?.passed ? "good" : "bad"), id: "verification",
       text: verificationSentence(r.verification) }));
-    parts.push(...tables(design.type, r, rs));
+    parts.push(...tables(display, r, rs));
     parts.push(notes(r));
   }
   parts.push(filesSection(design));

@@ -6,6 +6,7 @@ from typing import Any
 
 from fastapi.testclient import TestClient
 
+from tests.helpers.imports import imported_by
 from tests.service.test_pulley_design_api import PROBLEM
 
 CSV = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
@@ -83,3 +84,10 @@ def test_inline_csv_catalogue_succeeds_in_the_service(client: TestClient) -> Non
     stored = design["problem"]["catalogue"]
     assert stored.get("csv") is None  # stored as rows, which re-validate
     assert [s["part_number"] for s in stored["springs"]] == ["ACM12-100", "STIFF-1"]
+
+
+def test_shipped_names_cost_no_solver_import() -> None:
+    """The shipped catalogues' names come from the registry when asked, so importing the
+    module loads neither the catalogue solvers nor scipy.optimize."""
+    loaded = imported_by("import service.catalogues")
+    assert not {"scipy.optimize", "solvers.fit.catalogue", "solvers.pulley.catalogue"} & loaded

@@ -15,7 +15,7 @@ from fastapi.testclient import TestClient
 from service import files
 from service.settings import Settings
 from solvers.registry import get_solver
-from solvers.warnings import WarningLimits
+from solvers.warnings import WarningThresholds
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "planar-arm-lin2012.json"
 
@@ -39,14 +39,14 @@ def test_cli_prints_the_warnings_and_the_settings_move_their_threshold() -> None
     assert "attachment_off_link" not in codes and "warning attachment_off_link" not in wide.stderr
 
 
-def test_settings_build_every_limit(monkeypatch: Any) -> None:
+def test_settings_build_every_threshold(monkeypatch: Any) -> None:
     monkeypatch.setenv("EQUIPOISE_WARN_RATE_MAX", "5000")
     monkeypatch.setenv("EQUIPOISE_WARN_GRAM_MASS", "20")
-    limits = Settings().warning_limits()
-    assert limits.rate_max == 5000.0 and limits.gram_mass == 20.0
-    defaults = WarningLimits()
-    assert limits.bracket_width == defaults.bracket_width
-    assert set(WarningLimits.__dataclass_fields__) == {
+    thresholds = Settings().warning_thresholds()
+    assert thresholds.rate_max == 5000.0 and thresholds.gram_mass == 20.0
+    defaults = WarningThresholds()
+    assert thresholds.bracket_width == defaults.bracket_width
+    assert set(WarningThresholds.__dataclass_fields__) == {
         name.removeprefix("warn_") for name in Settings.model_fields if name.startswith("warn_")}
 
 

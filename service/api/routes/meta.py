@@ -17,7 +17,7 @@ from service import files
 from service.api.deps import QueueDep, SettingsDep
 from service.api.routes.designs import problems
 from service.jobs.queue import JobQueue
-from solvers.registry import LIMITS, registry
+from solvers.registry import SIZE_LIMITS, registry
 
 router = APIRouter(tags=["meta"])
 
@@ -33,17 +33,19 @@ class Readiness(Model):
 
 @router.get("/v1/solvers", response_model=SolversPage, responses=problems(500))
 def list_solvers(settings: SettingsDep) -> SolversPage:
-    """Every problem type: its JSON schemas, version, files, and the service's limits."""
+    """Every problem type: its JSON schemas, version, files, what the page shows of its
+    results, and the service's limits."""
     data = [
         SolverInfo(type=s.type, version=s.version, summary=s.summary,
                    files=files.file_names(s.type),
                    problem_schema=s.problem.model_json_schema(),
-                   result_schema=s.result.model_json_schema(mode="serialization"))
+                   result_schema=s.result.model_json_schema(mode="serialization"),
+                   display=s.display)
         for s in registry().values()
     ]
     limits = Limits(max_body_bytes=settings.max_body_bytes, max_wait_s=settings.max_wait_s,
                     time_limit_s=settings.time_limit_s, page_size_max=settings.page_size_max,
-                    **{f"max_{name}": settings.limit(name) for name in LIMITS})
+                    **{f"max_{name}": settings.limit(name) for name in SIZE_LIMITS})
     return SolversPage(data=data, limits=limits)
 
 

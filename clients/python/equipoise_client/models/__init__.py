@@ -24,6 +24,7 @@ from .catalogue_public import CataloguePublic
 from .catalogue_spring import CatalogueSpring
 from .catalogue_summary import CatalogueSummary
 from .catalogues_page import CataloguesPage
+from .column import Column
 from .composition_unit import CompositionUnit
 from .design_create import DesignCreate
 from .design_five_bar import DesignFiveBar
@@ -53,6 +54,7 @@ from .design_variable import DesignVariable
 from .design_variable_role import DesignVariableRole
 from .design_warning import DesignWarning
 from .designs_page import DesignsPage
+from .display import Display
 from .example_info import ExampleInfo
 from .examples_page import ExamplesPage
 from .failure import Failure
@@ -78,6 +80,7 @@ from .interval import Interval
 from .joint_pulley import JointPulley
 from .joint_pulley_method import JointPulleyMethod
 from .joint_range import JointRange
+from .key_number import KeyNumber
 from .limits import Limits
 from .linear_spring import LinearSpring
 from .link_attachment import LinkAttachment
@@ -150,6 +153,7 @@ from .spring_fit_result import SpringFitResult
 from .spring_option import SpringOption
 from .substitution_point import SubstitutionPoint
 from .sum_torque import SumTorque
+from .table import Table
 from .table_spring import TableSpring
 from .table_torque import TableTorque
 from .timings import Timings
@@ -185,6 +189,7 @@ __all__ = (
     "CataloguesPage",
     "CatalogueSpring",
     "CatalogueSummary",
+    "Column",
     "CompositionUnit",
     "DesignCreate",
     "DesignFiveBar",
@@ -214,6 +219,7 @@ __all__ = (
     "DesignVariable",
     "DesignVariableRole",
     "DesignWarning",
+    "Display",
     "ExampleInfo",
     "ExamplesPage",
     "Failure",
@@ -239,6 +245,7 @@ __all__ = (
     "JointPulley",
     "JointPulleyMethod",
     "JointRange",
+    "KeyNumber",
     "Limits",
     "LinearSpring",
     "LinkAttachment",
@@ -311,6 +318,7 @@ __all__ = (
     "SpringOption",
     "SubstitutionPoint",
     "SumTorque",
+    "Table",
     "TableSpring",
     "TableTorque",
     "Timings",

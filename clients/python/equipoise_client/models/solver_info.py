@@ -11,6 +11,7 @@ from ..types import UNSET, Unset
 from typing import cast
 
 if TYPE_CHECKING:
+  from ..models.display import Display
   from ..models.solver_info_problem_schema import SolverInfoProblemSchema
   from ..models.solver_info_result_schema import SolverInfoResultSchema
 
@@ -26,6 +27,10 @@ T = TypeVar("T", bound="SolverInfo")
 class SolverInfo:
     """ 
         Attributes:
+            display (Display): The key numbers and tables of a problem type's results.
+
+                After ``tables``, every other top-level list of objects in the result is shown as a
+                table of its own (``warnings`` aside: they have their box).
             files (list[str]): Files a succeeded design of this type may offer.
             problem_schema (SolverInfoProblemSchema):
             result_schema (SolverInfoResultSchema):
@@ -34,6 +39,7 @@ class SolverInfo:
             version (str):
      """
 
+    display: Display
     files: list[str]
     problem_schema: SolverInfoProblemSchema
     result_schema: SolverInfoResultSchema
@@ -46,8 +52,11 @@ class SolverInfo:
 
 
     def to_dict(self) -> dict[str, Any]:
+        from ..models.display import Display # noqa: PLC0415
         from ..models.solver_info_problem_schema import SolverInfoProblemSchema # noqa: PLC0415
         from ..models.solver_info_result_schema import SolverInfoResultSchema # noqa: PLC0415
+        display = self.display.to_dict()
+
         files = self.files
 
 
@@ -66,6 +75,7 @@ class SolverInfo:
         field_dict: dict[str, Any] = {}
 
         field_dict.update({
+            "display": display,
             "files": files,
             "problem_schema": problem_schema,
             "result_schema": result_schema,
@@ -80,9 +90,15 @@ class SolverInfo:
 
     @classmethod
     def from_dict(cls: type[T], src_dict: Mapping[str, Any]) -> T:
+        from ..models.display import Display # noqa: PLC0415
         from ..models.solver_info_problem_schema import SolverInfoProblemSchema # noqa: PLC0415
         from ..models.solver_info_result_schema import SolverInfoResultSchema # noqa: PLC0415
         d = dict(src_dict)
+        display = Display.from_dict(d.pop("display"))
+
+
+
+
         files = cast(list[str], d.pop("files"))
 
 
@@ -103,6 +119,7 @@ class SolverInfo:
         version = d.pop("version")
 
         solver_info = cls(
+            display=display,
             files=files,
             problem_schema=problem_schema,
             result_schema=result_schema,

@@ -70,7 +70,8 @@ def sync_detailed(
 ) -> Response[ProblemDetail | SolversPage]:
     """ List Solvers
 
-     Every problem type: its JSON schemas, version, files, and the service's limits.
+     Every problem type: its JSON schemas, version, files, what the page shows of its
+    results, and the service's limits.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -98,7 +99,8 @@ def sync(
 ) -> ProblemDetail | SolversPage | None:
     """ List Solvers
 
-     Every problem type: its JSON schemas, version, files, and the service's limits.
+     Every problem type: its JSON schemas, version, files, what the page shows of its
+    results, and the service's limits.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -121,7 +123,8 @@ async def asyncio_detailed(
 ) -> Response[ProblemDetail | SolversPage]:
     """ List Solvers
 
-     Every problem type: its JSON schemas, version, files, and the service's limits.
+     Every problem type: its JSON schemas, version, files, what the page shows of its
+    results, and the service's limits.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -149,7 +152,8 @@ async def asyncio(
 ) -> ProblemDetail | SolversPage | None:
     """ List Solvers
 
-     Every problem type: its JSON schemas, version, files, and the service's limits.
+     Every problem type: its JSON schemas, version, files, what the page shows of its
+    results, and the service's limits.
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
