@@ -5,7 +5,7 @@ is package 0.1.0 (written once, in ``pyproject.toml``) with a family whose sourc
 ``3f2a9c0d41be``. A family's sources are its package's ``.py`` files and every module of
 ``solvers/`` and ``schemas/`` they import, followed to the end: imports anywhere in a file
 (inside functions too, relative ones resolved), and a module named as a call's argument
-(``importlib.import_module("solvers.planar")``: the ``fit`` family runs the planar solver).
+(``_foreign("planar_arm", "solvers.planar")``: the ``fit`` family runs the planar solver).
 An edit to any of these files gives the family a new version; an edit elsewhere does not.
 The closure errs towards more files, never fewer: a version that moves without need costs
 nothing, one that stays while the code moved would lie.

@@ -16,7 +16,6 @@ r"""Zero-free-length starting designs: closed forms, and a least-squares balance
 
 from __future__ import annotations
 
-import importlib
 from typing import Any
 
 import numpy as np
@@ -36,6 +35,7 @@ from solvers.errors import SolverInputError
 from solvers.fit.kinematics import Array, Chain
 from solvers.fit.mechanism import MechanismModel
 from solvers.fit.torques import Ends, torque_maps
+from solvers.registry import Solver, get_solver
 
 WANG_KONG = "zero-free-length closed form (Wang-Kong 2019: base point m g / k above O, at the com)"
 SPHERICAL_SOLVER = "the spherical_chain solver's zero-free-length design (Wang-Kong 2019)"
@@ -51,16 +51,22 @@ def nominal_rate(low: float, high: float) -> float:
     return float(np.sqrt(low * high)) if low > 0 else float(high)
 
 
-def _foreign(module: str, problem_type: str) -> Any:
-    """Another family's solver, or None when that family is not installed."""
+def _foreign(problem_type: str, family: str) -> Solver | None:
+    """Another family's solver, asked for through the registry (no family imports another),
+    or None when none of that type is registered.
+
+    ``family`` is the package that solves ``problem_type``: named here so that its code is
+    part of spring_fit's version (:mod:`solvers.versions` follows modules named to a call),
+    and checked, so the name cannot go stale.
+    """
     try:
-        mod = importlib.import_module(module)
-    except ImportError:
+        solver = get_solver(problem_type)
+    except KeyError:
         return None
-    for solver in getattr(mod, "SOLVERS", []):
-        if solver.type == problem_type:
-            return solver
-    return None
+    if not solver.solve.__module__.startswith(f"{family}."):
+        raise RuntimeError(f"{problem_type} is solved by {solver.solve.__module__}, not "
+                           f"{family}: name its family here")
+    return solver
 
 
 def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
@@ -102,7 +108,7 @@ def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
 
 def _planar(mech: FitPlanarArm, springs: list[FitSpring], gravity: float) -> dict[int, Attachment]:
     """Ask the planar_arm solver for the zero-free-length attachments of ``between`` pairs."""
-    solver = _foreign("solvers.planar", "planar_arm")
+    solver = _foreign("planar_arm", "solvers.planar")
     if solver is None:
         raise SolverInputError("planar springs need attachments (no planar_arm solver here)",
                                field="springs")
@@ -140,7 +146,7 @@ def _planar_springs(mech: FitPlanarArm, springs: list[FitSpring]) -> dict[str, A
 def _spherical(mech: FitSphericalChain, springs: list[FitSpring], links: dict[int, int],
                gravity: float) -> dict[int, Attachment] | None:
     """The spherical_chain solver's springs, when there and one spring per link is asked."""
-    solver = _foreign("solvers.spherical", "spherical_chain")
+    solver = _foreign("spherical_chain", "solvers.spherical")
     if solver is None or len(set(links.values())) != len(links):
         return None
     rates = [1.0] * len(mech.links)

@@ -57,7 +57,7 @@ def test_a_byte_in_a_family_changes_that_family_only(tree: Path, tmp_path: Path)
 
 def test_a_family_that_runs_another_changes_with_it(tree: Path, tmp_path: Path) -> None:
     # spring_fit starts from the planar solver's zero-free-length design (fit/ideal.py
-    # names it to importlib.import_module).
+    # asks the registry for it, naming its family to the call).
     before = _digests(tree)
     after = _digests(_edited(tree, tmp_path, "solvers/planar/balance.py"))
     assert {f for f in FAMILIES if after[f] != before[f]} == {"solvers.planar", "solvers.fit"}
