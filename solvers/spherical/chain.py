@@ -314,6 +314,15 @@ def torque_scale(model: PointModel) -> float:
     return max(model.gravity * s, 1e-12)
 
 
+def term_size(model: PointModel) -> float:
+    """sum m_i g |P_i| + sum k_i |H_i| |B_i| (+ extra points): a bound on the terms
+    m g P_z and k H . B of the posture-dependent energy [J]. Its round-off is eps times
+    this, however much the terms cancel (in a balanced link they cancel exactly)."""
+    springs = model.rates * np.linalg.norm(model.base_points, axis=1) \
+        * np.linalg.norm(model.attachments, axis=1)
+    return torque_scale(model) + float(np.sum(springs))
+
+
 def gravity_scale(model: PointModel, thetas: Array) -> float:
     """The largest |gravity joint torque| over the postures ``thetas`` [N m]: what every
     type's relative residual divides by (issue 13). The springs are removed and the same
@@ -340,10 +349,13 @@ def assemble(
     scale = scale or torque_scale(model)
     varying = got.link_varying.sum(-1)  # same spread as the total, without its constant
     # Round-off of the posture-dependent part bounds how flat it, and how small a
-    # central difference of it, can come out: both tolerances carry that floor.
-    v_max = float(np.max(np.abs(got.link_varying).sum(-1)))
+    # central difference of it, can come out: both tolerances carry that floor. It is
+    # eps times the size of the gravity and spring terms, not of their (cancelled) sum:
+    # on an axis a hair from vertical the gravity torque is ~1e-8 N m and the round-off
+    # of 1 J terms over the step (~1e-11 N m) is 0.1 % of it.
+    v_max = term_size(model)
     e_tol = TOLERANCE * torque_scale(model) + 64 * EPS * v_max  # an energy: the bound's scale
-    t_tol = TOLERANCE + 64 * EPS * v_max / (STEP * scale)
+    t_tol = max(TOLERANCE, 64 * EPS * v_max / (STEP * scale))
     ver = residual_verification(
         got.torque,
         scale=scale,

@@ -170,6 +170,43 @@ def test_vertical_axes_chain_needs_no_springs() -> None:
     assert res.unsprung_links == [1, 2, 3] and res.springs == []
 
 
+HAIR_M, HAIR_B = 1.5, 1 / 12
+"""A link for an axis a hair from vertical: its mass, and its centre of mass off the axis."""
+
+
+def hair_link(twist_deg: float, mass: float = HAIR_M) -> dict[str, Any]:
+    return {"twist_deg": twist_deg, "mass": mass, "com": [0.0, HAIR_B, HAIR_B]}
+
+
+@pytest.mark.parametrize("twist_deg", [1e-6, 1e-4, 1.0])
+def test_axis_a_hair_from_vertical_verifies(twist_deg: float) -> None:
+    """Eq. (12) balances a link on any axis. 1e-6 deg from vertical, gravity turns it with
+    ~2e-8 N m, and the check's central differences of its ~1 J gravity and spring terms
+    carry ~2e-11 N m of round-off (a tenth of a percent): the tolerance carries that floor."""
+    res = solve_spherical_chain(problem([hair_link(twist_deg)], rate=500.0))
+    assert_verified(res)
+    ver = res.verification
+    assert ver is not None
+    # The scale is the true gravity torque, m g b sin(alpha), b the distance off the axis.
+    tau = HAIR_M * G * HAIR_B * math.sin(math.radians(twist_deg))
+    assert ver.scale == pytest.approx(tau, rel=1e-2)
+    assert ver.max_residual_abs < 1e-10  # round-off: a few ulps of 1 J over the 1e-5 step
+
+
+def test_axis_a_hair_from_vertical_still_catches_a_wrong_spring() -> None:
+    """The round-off floor is no pass: a spring sized for 10 % too much mass fails."""
+    prob = problem([hair_link(1e-4)], rate=500.0)
+    heavy = problem([hair_link(1e-4, 1.1 * HAIR_M)], rate=500.0)
+    designs = chain.design_chain(heavy.links, [500.0], G)
+    model = chain.point_model(prob.links, [500.0], designs, G)
+    thetas = sample_postures(1, 1000, 0)
+    res = chain.assemble([500.0], designs, model, sample(model, thetas),
+                         chain.gravity_scale(model, thetas))
+    assert res.code == "not_verified" and res.verification is not None
+    assert res.verification.max_residual == pytest.approx(0.1, rel=1e-3)
+    assert res.verification.tolerance < 0.01
+
+
 def test_wang_kong2019_appendix_a13_pitch_roll_offset_base() -> None:
     """(A11)-(A13): horizontal first axis, H_1 = (0, -s, m g / k): V has 2 c s k^2 + s^2 k^2."""
     a, b, c, m, k, s_ = 0.1, 0.05, 0.2, 1.1, 300.0, 0.07
