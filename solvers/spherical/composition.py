@@ -168,7 +168,10 @@ def solve_spherical_composition(
     # Residuals are fractions of the largest gravity joint torque of any unit (issue 13);
     # the energy tolerance keeps the bound sum m g |P| of every unit, as the units' do.
     scale = max(u.verification.scale for u in units if u.verification is not None)
-    tol = max(u.verification.tolerance for u in units if u.verification is not None)
+    # A unit's tolerance is a fraction of its own scale (its round-off floor can be most of
+    # a tiny one): carried to the common scale, the largest unit's exactly.
+    tol = max(u.verification.tolerance * (u.verification.scale / scale)
+              for u in units if u.verification is not None)
     ver = residual_verification(
         np.concatenate(torques), scale=scale,
         relative_to="largest gravity joint torque of any unit over its sampled postures "

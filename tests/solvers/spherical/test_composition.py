@@ -170,6 +170,24 @@ unit_st = st.lists(
                            "com": vec_st}), min_size=1, max_size=4)
 
 
+def assert_rr_balanced(rr: dict[str, Any], m: float, u1: list[Any], u2: list[Any],
+                       first: dict[str, Any], second: dict[str, Any]
+                       ) -> SphericalCompositionResult:
+    """An RR link of mass m shared by link ``first`` of unit 1 and ``second`` of unit 2."""
+    body = {
+        "units": [{"rate": 300.0, "links": u1}, {"rate": 500.0, "links": u2}],
+        "substitutions": [{**rr, "kind": "rr", "mass": m, "first": {"unit": 1, **first},
+                           "second": {"unit": 2, **second}}],
+        "samples": 100,
+    }
+    res = compose(**body)
+    assert_verified(res)
+    total = sum(lk["mass"] for lk in u1 + u2) + m
+    assert sum(a.mass for a in res.augmented) + res.ground_mass == pytest.approx(total)
+    assert SphericalCompositionResult.model_validate_json(res.model_dump_json()) == res
+    return res
+
+
 @given(rr=rr_st, m=st.floats(0.1, 5), u1=unit_st, u2=unit_st, data=st.data())
 def test_random_rr_substitutions_balance_and_keep_mass(
     rr: dict[str, Any], m: float, u1: list[Any], u2: list[Any], data: st.DataObject
@@ -179,17 +197,25 @@ def test_random_rr_substitutions_balance_and_keep_mass(
     l2 = data.draw(st.integers(1, len(u2)))
     d1 = data.draw(vec_st.filter(lambda v: any(abs(x) > 1e-3 for x in v)))
     d2 = data.draw(vec_st.filter(lambda v: any(abs(x) > 1e-3 for x in v)))
-    body = {
-        "units": [{"rate": 300.0, "links": u1}, {"rate": 500.0, "links": u2}],
-        "substitutions": [{**rr, "kind": "rr", "mass": m,
-                           "first": {"unit": 1, "link": l1, "axis_point": data.draw(vec_st),
-                                     "axis_direction": d1},
-                           "second": {"unit": 2, "link": l2, "axis_point": data.draw(vec_st),
-                                      "axis_direction": d2}}],
-        "samples": 100,
-    }
-    res = compose(**body)
-    assert_verified(res)
-    total = sum(lk["mass"] for lk in u1 + u2) + m
-    assert sum(a.mass for a in res.augmented) + res.ground_mass == pytest.approx(total)
-    assert SphericalCompositionResult.model_validate_json(res.model_dump_json()) == res
+    first = {"link": l1, "axis_point": data.draw(vec_st), "axis_direction": d1}
+    second = {"link": l2, "axis_point": data.draw(vec_st), "axis_direction": d2}
+    assert_rr_balanced(rr, m, u1, u2, first, second)
+
+
+def test_rr_onto_an_axis_a_hair_from_vertical() -> None:
+    """The example hypothesis found: unit 2 turns on an axis 1e-6 deg from vertical, so its
+    gravity torque (2e-8 N m) was smaller than the check's round-off over the tolerance
+    (the floor measured the gravity and spring terms after they cancel); it verifies, and
+    that floor, a fraction of unit 2's tiny scale, does not loosen the whole's check."""
+    u1 = [{"twist_deg": 13.41889934933431, "mass": 2.5717327768622313,
+           "com": [0.06641974712828091, 0.4, 2.0184190725993997e-259]}]
+    u2 = [{"twist_deg": 1e-06, "mass": 1.0, "com": [0.0, 0.0, 0.0]}]
+    rr = {"axes": "parallel", "com": [0.0, 0.5, 0.0], "t0": 1.0, "t2": 0.0}
+    res = assert_rr_balanced(rr, 1.0, u1, u2,
+                             {"link": 1, "axis_point": [0.0, 0.0, 0.0],
+                              "axis_direction": [0.0, 0.0, 0.25]},
+                             {"link": 1, "axis_point": [0.0, 0.25, 0.25],
+                              "axis_direction": [0.0, 0.0, 0.25]})
+    hair = res.units[1].verification
+    assert hair is not None and hair.scale < 1e-7 and hair.tolerance > 0.1
+    assert res.verification is not None and res.verification.tolerance == chain.TOLERANCE
