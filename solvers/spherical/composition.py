@@ -246,7 +246,10 @@ def composed_verification(
     """
     total = np.sum([c.energy for c in checks], axis=0)
     scale = max(u.verification.scale for u in units if u.verification is not None)
-    tol = max(u.verification.tolerance for u in units if u.verification is not None)
+    # A unit's tolerance is a fraction of its own scale (its round-off floor can be most of
+    # a tiny one): carried to the common scale, the largest unit's exactly.
+    tol = max(u.verification.tolerance * (u.verification.scale / scale)
+              for u in units if u.verification is not None)
     return residual_verification(
         np.concatenate([c.torque for c in checks]), scale=scale,
         relative_to="largest gravity joint torque of any unit over its sampled postures "
