@@ -140,37 +140,26 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
     """Validate a ``POST /v1/designs`` body, solve it here, and shape it as the API would.
 
     ``limits`` (a :class:`solvers.warnings.WarningLimits`) judges the warnings; default
-    thresholds when None. Raises ``ValidationError`` for an invalid body. A solver crash
-    is a ``failed`` design.
+    thresholds when None. Raises ``ValidationError`` for an invalid body. A solver that
+    fails gives a ``failed`` design, its reason worded as a worker words it
+    (:mod:`service.solve`).
     """
-    from schemas.designs import build_design_create
+    from service import solve
     from service.representation import public
-    from solvers.errors import SolverInputError
-    from solvers.registry import get_solver, registry
+    from solvers.registry import get_solver
 
-    problem = body.get("problem") if isinstance(body, dict) else None
-    named = problem.get("type") if isinstance(problem, dict) else None
-    try:  # only the named type's family is imported: a cold start pays for one solver
-        schemas = [get_solver(named).problem] if isinstance(named, str) else None
-    except KeyError:
-        schemas = None
-    create = build_design_create(schemas or [s.problem for s in registry().values()])
-    parsed: Any = create.model_validate_json(json.dumps(body), strict=True)  # as the API does
+    parsed = solve.parse_request(body)
     solver = get_solver(parsed.problem.type)
     now = datetime.now(UTC)
     design = _Solved(id=str(uuid.uuid4()), name=parsed.name, type=solver.type,
                      problem=parsed.problem.model_dump(mode="json"),
                      solver_version=solver.version, created_at=now, started_at=now)
-    try:
-        result = solver.run(parsed.problem, progress=progress, limits=limits)
-        design.result = solver.result.model_validate(result).model_dump(mode="json")
-        design.status, design.progress, design.stage = DesignStatus.SUCCEEDED, 1.0, "done"
-    except SolverInputError as exc:
-        design.status = DesignStatus.FAILED
-        design.error = f"the solver could not use this input: {exc}"
-    except Exception as exc:
-        design.status = DesignStatus.FAILED
-        design.error = f"the solver crashed: {type(exc).__name__}: {exc}"
+    out = solve.outcome(solver, parsed.problem, design.problem, label=design.id,
+                        progress=progress, limits=limits)
+    design.status, design.error = out.status, out.error
+    if out.result is not None:
+        design.result = out.result.model_dump(mode="json")
+        design.files, design.progress, design.stage = out.files, 1.0, "done"
     design.finished_at = datetime.now(UTC)
     return public(design).model_dump(mode="json")
 

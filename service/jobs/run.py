@@ -1,6 +1,7 @@
-"""run_design: load, look up, solve, store, render. The one place solvers meet the database.
+"""claim_and_run, run_design: claim, load, solve, store, render. The one place solvers meet
+the database; the solve itself, and how its failures are worded, is :mod:`service.solve`.
 
-While the solver runs, a heartbeat thread renews the design's lease and records the
+While the solver runs, a lease thread renews the design's lease and records the
 latest progress, so a design is taken up again only if its worker really stopped.
 The result is stored (and the design ``succeeded``, waking ``?wait``) before its files
 are rendered: the worker then writes them one at a time, quick ones first and STEP last,
@@ -16,23 +17,21 @@ import logging
 import resource
 import threading
 import time
-import traceback
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager, nullcontext
 from dataclasses import dataclass, field
 from datetime import timedelta
-from typing import Any
 
-from pydantic import BaseModel, ValidationError
 from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import DesignStatus
-from service import files
+from service import files, solve
 from service.db import repo
 from service.db.base import utcnow
 from service.db.session import session_scope
-from solvers.errors import SolverInputError
-from solvers.registry import get_solver, registry
+from service.settings import Settings
+from service.solve import Outcome
+from solvers.registry import registry
 from solvers.warnings import WarningLimits
 
 log = logging.getLogger("equipoise.jobs")
@@ -43,8 +42,9 @@ class Abandoned(BaseException):  # not an error: the work is no longer wanted
 
 
 @dataclass
-class _Heartbeat:
-    """Renews the lease every ``period`` seconds and writes the latest progress."""
+class _Lease:
+    """A claimed design's lease, renewed every ``period`` seconds with the latest progress
+    while its worker solves it (and the design lost, when a renewal finds it is not ours)."""
 
     factory: sessionmaker[Session]
     design_id: str
@@ -85,7 +85,7 @@ class _Heartbeat:
     def progress(self, fraction: float, stage: str) -> None:
         self.fraction, self.stage = fraction, stage
 
-    def _beat(self) -> None:
+    def _renew(self) -> None:
         period = max(0.05, min(1.0, self.lease_s / 4))
         while not self._stop.wait(period):
             try:
@@ -100,29 +100,14 @@ class _Heartbeat:
             except Exception:  # a transient DB error must not kill the run
                 log.exception("lease renewal failed for %s", self.design_id)
 
-    def __enter__(self) -> _Heartbeat:
-        self._thread = threading.Thread(target=self._beat, name="heartbeat", daemon=True)
+    def __enter__(self) -> _Lease:
+        self._thread = threading.Thread(target=self._renew, name="lease", daemon=True)
         self._thread.start()
         return self
 
     def __exit__(self, *exc: object) -> None:
         self._stop.set()
         self._thread.join()
-
-
-@dataclass
-class Outcome:
-    """What a run stores: the status and, when it succeeded, the result as the JSON text
-    pydantic wrote, its ``feasible``, every file name of its type -> None (offered) or why
-    it lacks it, and the validated problem and result to render the files from."""
-
-    status: DesignStatus
-    error: str | None = None
-    result_json: str | None = None
-    feasible: bool | None = None
-    files: dict[str, str | None] = field(default_factory=dict)
-    problem: BaseModel | None = None
-    result: BaseModel | None = None
 
 
 def limit_memory(megabytes: int) -> None:
@@ -158,6 +143,31 @@ def start_worker_process(memory_mb: int) -> None:
     limit_memory(memory_mb)
 
 
+Running = Callable[[str], AbstractContextManager[None]]
+"""What a backend wraps a claimed design's run in (the local one records which design its
+process works on, for the supervisor)."""
+
+
+def claim_and_run(factory: sessionmaker[Session], design_id: str, *, worker: str,
+                  settings: Settings, stored: Callable[[str], None], interrupt: bool = False,
+                  running: Running = lambda _id: nullcontext()) -> bool:
+    """Claim a queued design for ``worker`` and run it (:func:`run_design` with the lease,
+    warning thresholds, file size and time limit of ``settings``), inside
+    ``running(design_id)``; every queue backend's worker does this.
+
+    Returns whether the design was claimed (False: it was not queued any more, or another
+    worker took it first, as a redelivered or duplicate message finds).
+    """
+    with session_scope(factory) as s:
+        if not repo.claim_design(s, design_id, worker=worker, lease_s=settings.lease_s):
+            return False
+    with running(design_id):
+        run_design(factory, design_id, worker=worker, lease_s=settings.lease_s,
+                   limits=settings.warning_limits(), max_file_bytes=settings.max_file_bytes,
+                   interrupt=interrupt, time_limit_s=settings.time_limit_s, stored=stored)
+    return True
+
+
 def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
         factory: sessionmaker[Session], design_id: str, *, worker: str, lease_s: float,
         limits: WarningLimits | None = None, max_file_bytes: int = 20_000_000,
@@ -182,11 +192,17 @@ def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
         started = design.started_at or utcnow()
 
     t0 = time.perf_counter()
-    # The heartbeat runs until the outcome is stored: serializing and writing a large
+    # The lease is renewed until the outcome is stored: serializing and writing a large
     # result takes time, and a lease that ran out meanwhile would hand a live worker's
     # design to another (and count a death that never happened).
-    with _Heartbeat(factory, design_id, worker, lease_s, interrupt=interrupt) as beat:
-        out = _outcome(problem_type, problem_json, beat, design_id, limits)
+    with _Lease(factory, design_id, worker, lease_s, interrupt=interrupt) as lease:
+        try:
+            out = solve.stored_outcome(problem_type, problem_json, label=design_id,
+                                       progress=lease.progress, limits=limits,
+                                       guard=lease.interruptible,
+                                       solved_stage="storing the result")
+        except Abandoned:
+            out = Outcome(DesignStatus.CANCELLED, "cancelled while it ran")
         log.info("design %s %s in %.3f s", design_id, out.status, time.perf_counter() - t0)
         with session_scope(factory) as s:
             done = repo.finish_design(
@@ -229,51 +245,3 @@ def _render(factory: sessionmaker[Session], design_id: str, worker: str, problem
         log.exception("rendering the files of %s failed", design_id)
     finally:
         log.info("design %s files in %.3f s", design_id, time.perf_counter() - t0)
-
-
-def _outcome(problem_type: str, problem_json: dict[str, Any], beat: _Heartbeat,
-             design_id: str, limits: WarningLimits | None) -> Outcome:
-    """Validate the stored problem, solve it, validate the result, list its files."""
-    failed = DesignStatus.FAILED
-    try:
-        solver = get_solver(problem_type)
-        problem = solver.problem.model_validate(problem_json)
-    except KeyError:
-        return Outcome(failed, f"no solver is registered for problem type {problem_type!r}")
-    except ValidationError as exc:
-        # It passed at POST, so the stored problem or this version's schema changed: not
-        # the solver's fault, and the reason says so.
-        return Outcome(failed, f"the stored problem does not validate any more: "
-                       f"{_first_error(exc)}")
-    try:
-        with beat.interruptible():
-            outcome = solver.run(problem, progress=beat.progress, limits=limits)
-        result = solver.result.model_validate(outcome)
-        beat.progress(1.0, "storing the result")
-        text = result.model_dump_json()
-        # model_dump: 0.6 ms where json.loads(text) takes 5.7 ms (a 2000-point pulley)
-        offered, missing = files.listing(problem_type, problem_json,
-                                         result.model_dump(mode="json"))
-    except Abandoned:
-        return Outcome(DesignStatus.CANCELLED, "cancelled while it ran")
-    except SolverInputError as exc:
-        where = f" (field {exc.field})" if exc.field else ""
-        return Outcome(failed, f"the solver could not use this input{where}: {exc}")
-    except ValidationError as exc:
-        log.error("invalid result for %s:\n%s", design_id, exc)
-        return Outcome(failed, f"the solver produced an invalid result: {_first_error(exc)}")
-    except MemoryError:
-        return Outcome(failed, "the solver ran out of memory: this design needs more than "
-                       "the worker's memory limit (EQUIPOISE_WORKER_MEMORY_MB)")
-    except Exception as exc:  # a bug: keep the service up and say what happened
-        log.error("solver crash on %s:\n%s", design_id, traceback.format_exc())
-        return Outcome(failed, f"the solver crashed: {type(exc).__name__}: {exc}")
-    feasible = getattr(result, "feasible", None)
-    listing: dict[str, str | None] = {n: None for n in offered} | dict(missing)
-    return Outcome(DesignStatus.SUCCEEDED, None, text,
-                   feasible if isinstance(feasible, bool) else None, listing, problem, result)
-
-
-def _first_error(exc: ValidationError) -> str:
-    err = exc.errors()[0]
-    return f"{'.'.join(str(p) for p in err['loc'])}: {err['msg']}"
