@@ -43,12 +43,12 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.db import repo
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import run_design, settle_heap, start_worker_process
+from service.jobs.run import claim_and_run, settle_heap, start_worker_process
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
 QUEUE_NAME = "equipoise"
-HEARTBEAT_KEY = "worker"
+LIVENESS_KEY = "worker"
 """Each worker process sets ``<namespace>:worker:<name>`` with a short expiry, again and
 again, while it consumes: /readyz is ready when at least one such key exists."""
 SETTINGS_ENV = "_EQUIPOISE_WORKER_SETTINGS"
@@ -80,29 +80,29 @@ class _Preload(dramatiq.Middleware):
         settle_heap()
 
 
-class _Heartbeat(dramatiq.Middleware):
-    """Tell the service this worker process is alive and consuming (see HEARTBEAT_KEY)."""
+class _Liveness(dramatiq.Middleware):
+    """Tell the service this worker process is alive and consuming (see LIVENESS_KEY)."""
 
     def __init__(self, settings: Settings) -> None:
         self.settings = settings
         self._stop = threading.Event()
 
     def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
-        threading.Thread(target=self._beat, args=(broker,), name="worker-heartbeat",
+        threading.Thread(target=self._keep_alive, args=(broker,), name="worker-liveness",
                          daemon=True).start()
 
     def before_worker_shutdown(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
         self._stop.set()
 
-    def _beat(self, broker: dramatiq.Broker) -> None:
-        key = f"{self.settings.redis_namespace}:{HEARTBEAT_KEY}:{socket.gethostname()}:" \
+    def _keep_alive(self, broker: dramatiq.Broker) -> None:
+        key = f"{self.settings.redis_namespace}:{LIVENESS_KEY}:{socket.gethostname()}:" \
               f"{os.getpid()}"
         ttl = max(3, int(self.settings.lease_s))
         while True:
             try:
                 broker.client.set(key, "1", ex=ttl)  # type: ignore[attr-defined]
             except Exception:  # Redis away: the key expires, and /readyz says so
-                log.debug("worker heartbeat failed")
+                log.debug("could not renew the liveness key")
             if self._stop.wait(ttl / 3):
                 with contextlib.suppress(Exception):
                     broker.client.delete(key)  # type: ignore[attr-defined]
@@ -144,15 +144,10 @@ class DramatiqQueue:
         """Claim, solve and store one design (a no-op if it is not queued any more)."""
         settings = self.settings
         name = f"{socket.gethostname()}:{os.getpid()}:{threading.get_ident()}"
-        with session_scope(self.factory) as s:
-            claimed = repo.claim_design(s, design_id, worker=name, lease_s=settings.lease_s)
-        if not claimed:
-            return
         try:
-            run_design(self.factory, design_id, worker=name, lease_s=settings.lease_s,
-                       limits=settings.warning_limits(),
-                       max_file_bytes=settings.max_file_bytes, interrupt=True,
-                       time_limit_s=settings.time_limit_s, stored=self._publish)
+            if not claim_and_run(self.factory, design_id, worker=name, settings=settings,
+                                 stored=self._publish, interrupt=True):
+                return
         except TimeLimitExceeded:  # solving (the design fails) or rendering (no-op: it stays)
             with session_scope(self.factory) as s:
                 repo.fail_running(s, design_id, error=f"time limit exceeded: still running "
@@ -217,16 +212,17 @@ class DramatiqQueue:
         return True
 
     def cancel(self, design_id: str) -> None:
-        # The worker's heartbeat sees the row cancelled and its result is discarded; a
+        # The worker's lease renewal sees the row cancelled and its result is discarded; a
         # thread in another machine's process cannot be killed from here.
         self.waiters.notify(design_id)
 
     def healthy(self) -> bool:
-        """Redis answers and some worker process beat within its heartbeat's lifetime."""
+        """Redis answers and some worker process's liveness key is set (each expires unless
+        its process renews it)."""
         try:
             self.broker.client.ping()
             self._redis_ok = True
-            pattern = f"{self.settings.redis_namespace}:{HEARTBEAT_KEY}:*"
+            pattern = f"{self.settings.redis_namespace}:{LIVENESS_KEY}:*"
             return next(iter(self.broker.client.scan_iter(match=pattern, count=1000)),
                         None) is not None
         except Exception:
@@ -277,7 +273,7 @@ def boot_worker() -> None:
     settings = Settings.model_validate_json(raw) if raw else Settings()
     queue = DramatiqQueue(settings, make_sessionmaker(make_engine(settings.database_url)))
     queue.broker.add_middleware(_Preload(settings.worker_memory_mb))
-    queue.broker.add_middleware(_Heartbeat(settings))
+    queue.broker.add_middleware(_Liveness(settings))
     dramatiq.set_broker(queue.broker)
 
 

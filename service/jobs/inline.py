@@ -16,7 +16,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.db import repo
 from service.db.session import session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import run_design
+from service.jobs.run import claim_and_run
 from service.settings import Settings
 
 
@@ -48,15 +48,8 @@ class InlineQueue:
 
     def _run(self, design_id: str) -> None:
         try:
-            with session_scope(self.factory) as s:
-                claimed = repo.claim_design(s, design_id, worker=self._name,
-                                            lease_s=self.settings.lease_s)
-            if not claimed:
-                return
-            run_design(self.factory, design_id, worker=self._name, lease_s=self.settings.lease_s,
-                       limits=self.settings.warning_limits(),
-                       max_file_bytes=self.settings.max_file_bytes, interrupt=True,
-                       time_limit_s=self.settings.time_limit_s, stored=self.waiters.notify)
+            claim_and_run(self.factory, design_id, worker=self._name, settings=self.settings,
+                          stored=self.waiters.notify, interrupt=True)
         finally:
             self.waiters.notify(design_id)
 

@@ -16,7 +16,8 @@ import queue as queue_mod
 import socket
 import threading
 import time
-from collections.abc import Awaitable, Callable
+from collections.abc import Awaitable, Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from datetime import timedelta
 from multiprocessing.process import BaseProcess
@@ -29,7 +30,7 @@ from service.db import repo
 from service.db.base import utcnow
 from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs.queue import Waiters
-from service.jobs.run import run_design, settle_heap, start_worker_process
+from service.jobs.run import claim_and_run, settle_heap, start_worker_process
 from service.settings import Settings
 
 log = logging.getLogger("equipoise.jobs")
@@ -57,6 +58,18 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
             time.sleep(0.5)
         os._exit(0)
 
+    @contextmanager
+    def running(design_id: str) -> Iterator[None]:
+        # `current` names the design the supervisor stops on a cancel or a time limit;
+        # `done` wakes the service's waiters: once when the result is stored, again as
+        # each file is, and at the end (here) whatever happened.
+        current.value = design_id.encode()
+        try:
+            yield
+        finally:
+            current.value = b""
+            done.put(design_id)
+
     threading.Thread(target=watch_parent, daemon=True).start()
     while not orphaned():
         try:
@@ -66,22 +79,10 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
         with factory() as s:
             candidates = ([hint] if hint else []) + repo.next_queued_ids(s, limit=4)
         for design_id in dict.fromkeys(candidates):
-            with session_scope(factory) as s:
-                claimed = repo.claim_design(s, design_id, worker=name, lease_s=settings.lease_s)
-            if not claimed:
-                continue
-            current.value = design_id.encode()
-            try:
-                # `done` wakes the service's waiters: once when the result is stored,
-                # again as each file is, and at the end (below) whatever happened.
-                run_design(factory, design_id, worker=name, lease_s=settings.lease_s,
-                           limits=settings.warning_limits(), max_file_bytes=settings.max_file_bytes,
-                           time_limit_s=settings.time_limit_s, stored=done.put)
-            finally:
-                current.value = b""
-                done.put(design_id)
-            settle_heap()
-            break
+            if claim_and_run(factory, design_id, worker=name, settings=settings,
+                             stored=done.put, running=running):
+                settle_heap()
+                break
 
 
 @dataclass
