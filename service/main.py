@@ -21,11 +21,11 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from schemas.designs import build_design_create, build_design_public
 from service.api import errors
+from service.api.body_size import BodySizeLimit
 from service.api.compression import CompressedBodies
 from service.api.crashes import CrashesAsProblems
 from service.api.errors import PROBLEM_JSON
 from service.api.hosts import LOOPBACK_NAMES, AllowedHosts
-from service.api.limits import BodySizeLimit
 from service.api.routes import catalogues as catalogues_routes
 from service.api.routes import designs as designs_routes
 from service.api.routes import docs as docs_routes
@@ -37,7 +37,7 @@ from service.api.shedding import LoadShedding
 from service.db.migrate import upgrade
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
-from service.settings import Settings, get_settings
+from service.settings import Settings
 from solvers.registry import registry
 
 log = logging.getLogger("equipoise")
@@ -133,7 +133,7 @@ def add_cors(app: FastAPI, origins: list[str]) -> None:
 
 def create_app(settings: Settings | None = None) -> FastAPI:
     """The FastAPI application for ``settings`` (default: from the environment)."""
-    settings = settings or get_settings()
+    settings = settings or Settings()
     engine = make_engine(settings.database_url)
     factory = make_sessionmaker(engine)
     solvers = registry()

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import ipaddress
 import os
-from functools import lru_cache
 from typing import Annotated, Literal
 
 from pydantic import Field, field_validator, model_validator
@@ -194,13 +193,3 @@ class Settings(BaseSettings):
         """Whether only loopback (and allowed) ``Host`` names are answered: on loopback
         with keys off, where DNS rebinding is the one way in from a browser."""
         return is_loopback(self.host) and not self.auth_required
-
-    @property
-    def is_sqlite(self) -> bool:
-        return self.database_url.startswith("sqlite")
-
-
-@lru_cache
-def get_settings() -> Settings:
-    """The process-wide settings (tests build their own and pass them to ``create_app``)."""
-    return Settings()

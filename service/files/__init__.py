@@ -112,12 +112,6 @@ def file_names(problem_type: str, problem: dict[str, Any] | None = None,
     return sorted(n for n, why in _verdicts(problem_type, problem, result).items() if why is None)
 
 
-def missing_files(problem_type: str, problem: dict[str, Any],
-                  result: dict[str, Any]) -> dict[str, str]:
-    """The files designs of this type can have that this one lacks, each with the reason."""
-    return listing(problem_type, problem, result)[1]
-
-
 def listing(problem_type: str, problem: dict[str, Any],
             result: dict[str, Any]) -> tuple[list[str], dict[str, str]]:
     """(the files this design offers, {file it lacks: why}), judged once."""

@@ -74,6 +74,14 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
     the longest ``?wait`` honoured (``EQUIPOISE_MAX_WAIT_S``), stated in the document.
     """
     router = APIRouter(prefix="/v1/designs", tags=["designs"])
+    _add_create(router, design_create, design_public, max_wait_s)
+    _add_reads(router, design_public)
+    return router
+
+
+def _add_create(router: APIRouter, design_create: type[Any], design_public: Any,
+                max_wait_s: float) -> None:
+    """``POST /v1/designs``: its body and answer are types built at run time (closures)."""
 
     @router.post("", status_code=202, response_model=design_public,
                  dependencies=[Depends(json_body)],
@@ -118,6 +126,10 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
                                        status_code=201 if done and wait else 202,
                                        headers=headers)
 
+
+def _add_reads(router: APIRouter, design_public: Any) -> None:
+    """List, GET and DELETE: each documents the typed design (built at run time)."""
+
     @router.get("", response_model=DesignsPage, responses=ERRORS)
     def list_designs(
         session: SessionDep,
@@ -160,5 +172,3 @@ def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
         queue.cancel(cancelled.id)
         return Response(designs.public_json(cancelled),
                         media_type="application/json")
-
-    return router
