@@ -23,7 +23,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, object_session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
-from schemas.designs import ACTIVE, DesignPublic, DesignStatus, DesignSummary
+from schemas.designs import ACTIVE, DesignStatus, DesignSummary
 from service import catalogues, files, representation
 from service.db import repo
 from service.db.models import Design
@@ -137,6 +137,17 @@ class Created:
     created: bool
 
 
+@dataclass(frozen=True)
+class Submitted:
+    """A posted design as it stands: its URL, whether it finished, its JSON (result
+    included), and whether this request created it (False: an Idempotency-Key replay)."""
+
+    location: str
+    finished: bool
+    body: str
+    created: bool
+
+
 def request_hash(body: dict[str, Any]) -> str:
     """A hash of the canonical JSON of a validated body (key order does not matter)."""
     canon = json.dumps(body, sort_keys=True, separators=(",", ":"))
@@ -155,9 +166,10 @@ def create(session: Session, *, owner: str, name: str, problem: BaseModel,
     problem_type: str = problem.type  # type: ignore[attr-defined]
     # The hash is of the problem as sent, so a replay still matches after a catalogue it
     # names has changed; the stored problem has the catalogue's rows as they are now.
-    digest = request_hash({"name": name, "problem": problem.model_dump(mode="json")})
-    problem_json = catalogues.resolve(session, owner, problem,
-                                      max_catalogue_rows).model_dump(mode="json")
+    sent = problem.model_dump(mode="json")
+    digest = request_hash({"name": name, "problem": sent})
+    resolved = catalogues.resolve(session, owner, problem, max_catalogue_rows)
+    problem_json = sent if resolved is problem else resolved.model_dump(mode="json")
     if idempotency_key is not None:
         earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
         if earlier is not None:
@@ -206,7 +218,7 @@ def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: Bas
 
 async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
                  problem: BaseModel, idempotency_key: str | None, wait: float,
-                 settings: Settings) -> tuple[DesignPublic, str, bool]:
+                 settings: Settings) -> Submitted:
     """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
 
     ``settings`` give the key's quota of designs (``max_designs_per_key``) and how many
@@ -214,9 +226,8 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
     past that a request is answered at once (202), as without ``wait``: waiting is a
     convenience, not work.
 
-    Returns the design as it stands (and as JSON text, result included) and whether it
-    was created (False: an Idempotency-Key replay). Database work runs in threads, off
-    the event loop.
+    Returns the design as it stands, shaped once (:func:`public_json`). Database work runs
+    in threads, off the event loop.
     """
     created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
                                       idempotency_key=idempotency_key, settings=settings)
@@ -239,13 +250,13 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
         finally:
             _holding -= 1
 
-    def load() -> tuple[DesignPublic, str]:
+    def load() -> Submitted:
         with factory() as session:
             design = get(session, design_id, owner)
-            return public(design), public_json(design)
+            return Submitted(f"{API}/{design.id}", design.status.finished, public_json(design),
+                             created.created)
 
-    shown, text = await run_in_threadpool(load)
-    return shown, text, created.created
+    return await run_in_threadpool(load)
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:
@@ -381,11 +392,6 @@ def file_states(design: Design) -> FileStates:
         return repo.stored_file_names(session, design.id) if session is not None else set()
 
     return representation.file_states(design, written)
-
-
-def public(design: Design) -> DesignPublic:
-    """:func:`service.representation.public`, with the files the worker has stored."""
-    return representation.public(design, file_states(design))
 
 
 def stored_file(session: Session, design: Design, name: str) -> tuple[files.File, str]:

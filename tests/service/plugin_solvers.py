@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import os
 import time
+from collections import Counter
 from typing import Literal
 
-from pydantic import Field
+from pydantic import Field, model_validator
 
 from schemas.common import Model, ResultBase
 from solvers.progress import Progress, no_progress
@@ -27,6 +28,15 @@ class SleepProblem(Model):
     outcome: Literal["ok", "crash", "infeasible", "exit"] = "ok"
     tag: str = Field(default="", max_length=100, description="Echoed back, to tell runs apart.")
     allocate_mb: int = Field(default=0, ge=0, le=100_000, description="Memory to take [MiB].")
+
+    @model_validator(mode="after")
+    def _count(self) -> SleepProblem:
+        VALIDATED[self.tag] += 1
+        return self
+
+
+VALIDATED: Counter[str] = Counter()
+"""How often a problem was validated, by its ``tag`` (in this process)."""
 
 
 class SleepResult(ResultBase):

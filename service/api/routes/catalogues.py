@@ -8,12 +8,15 @@ from fastapi import APIRouter, Depends, Path, Request, Response
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CataloguesPage
 from service import catalogues
+from service.api.bodies import documented, json_body, strict_body
 from service.api.deps import CurrentKey, SessionDep, SettingsDep
-from service.api.routes.designs import ERRORS, json_body, problems, strict_body
+from service.api.routes.designs import ERRORS, problems
 
 router = APIRouter(prefix="/v1/catalogues", tags=["catalogues"])
 Name = Annotated[str, Path(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
                            description="The name problems refer to (`catalogue.name`).")]
+
+CatalogueBody = documented(CatalogueCreate)
 
 
 async def strict_catalogue(request: Request) -> CatalogueCreate:
@@ -26,11 +29,12 @@ async def strict_catalogue(request: Request) -> CatalogueCreate:
             dependencies=[Depends(json_body)],
             responses={201: {"model": CataloguePublic, "description": "Created."}, **ERRORS,
                        **problems(403)})
-def put_catalogue(name: Name, body: CatalogueCreate, session: SessionDep, key: CurrentKey,
+def put_catalogue(name: Name, body: CatalogueBody,  # type: ignore[valid-type]
+                  session: SessionDep, key: CurrentKey,
                   strict: Annotated[CatalogueCreate, Depends(strict_catalogue)],
                   settings: SettingsDep) -> Response:
     """Store (201) or replace (200) a catalogue of this key; rows are checked like a request's."""
-    # `body` documents the request (FastAPI's lax validation); `strict` is what is stored.
+    # `body` documents the request; `strict`, validated before it, is what is stored.
     row, created = catalogues.put(session, owner=key, name=name, body=strict,
                                   max_catalogues=settings.max_catalogues_per_key,
                                   max_rows=settings.max_catalogue_rows)

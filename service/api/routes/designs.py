@@ -3,19 +3,15 @@
 # No `from __future__ import annotations` here: the body type is built at run time and
 # FastAPI must see the class itself, not its name.
 
-import json
 from typing import Annotated, Any
 
 from fastapi import APIRouter, Depends, Header, Query, Request, Response
-from fastapi.exceptions import RequestValidationError
-from pydantic import BaseModel, ValidationError
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignPublic, DesignsPage, DesignStatus, ProblemDetail
 from service import designs
-from service.api import compression
+from service.api import bodies, compression
 from service.api.deps import CurrentKey, OwnedDesign, QueueDep, SessionDep, SettingsDep
-from service.errors import ApiError
 
 ERROR_DESCRIPTIONS = {
     400: "Malformed request (the body is not JSON).",
@@ -41,30 +37,6 @@ ERRORS = problems(400, 401, 404, 413, 422, 500, 503)
 """The error responses of a route that reads the database with the caller's key."""
 DESIGN_ERRORS = problems(400, 401, 404, 409, 413, 422, 500, 503)
 """Those of a route that reads one whole design (409: its stored row cannot be read)."""
-class UnsupportedMediaType(ApiError):
-    """A body that is not JSON."""
-
-    status = 415
-
-
-def json_body(request: Request) -> None:
-    """415 for a body that is not JSON (a dependency: it runs before the body is parsed)."""
-    media = request.headers.get("content-type", "application/json").split(";")[0].strip()
-    if media != "application/json" and not media.endswith("+json"):
-        raise UnsupportedMediaType(f"the body must be application/json, not {media!r}")
-
-
-async def strict_body(request: Request, model: type[BaseModel]) -> Any:
-    """The body validated again, strictly: JSON ``false`` is not the number 0, nor ``"2"`` 2.
-
-    FastAPI validates the body in pydantic's lax mode (which also serves the docs); a
-    request that passes only by coercion is refused here with the same 422 shape.
-    """
-    raw = await request.body()
-    try:
-        return model.model_validate_json(raw, strict=True)
-    except ValidationError as exc:
-        raise RequestValidationError(exc.errors(), body=json.loads(raw)) from None
 
 
 def build_router(design_create: type[Any], design_public: Any = DesignPublic, *,
@@ -83,14 +55,16 @@ def _add_create(router: APIRouter, design_create: type[Any], design_public: Any,
                 max_wait_s: float) -> None:
     """``POST /v1/designs``: its body and answer are types built at run time (closures)."""
 
+    strict_create = bodies.strict(design_create)
+
     @router.post("", status_code=202, response_model=design_public,
-                 dependencies=[Depends(json_body)],
+                 dependencies=[Depends(bodies.json_body)],
                  responses={201: {"model": design_public,
                                   "description": "Finished within `wait`."},
                             202: {"description": "Accepted: queued (or running)."},
                             **ERRORS, **problems(403)})
     async def create_design(
-        body: design_create,  # type: ignore[valid-type]  # documents it; see strict_body
+        body: strict_create,  # type: ignore[valid-type]  # built at run time
         request: Request,
         key: CurrentKey,
         queue: QueueDep,
@@ -107,23 +81,23 @@ def _add_create(router: APIRouter, design_create: type[Any], design_public: Any,
                                    "design.")] = None,
     ) -> Response:
         """Store a design, queue it, and answer 202 (or 201 with the result, with `?wait`)."""
-        request_body = await strict_body(request, design_create)
-        designs.check_limits(request_body.problem, settings)
-        design, text, created = await designs.submit(
-            request.app.state.sessionmaker, queue, owner=key, name=request_body.name,
-            problem=request_body.problem, idempotency_key=idempotency_key,
+        posted = bodies.refuse_coerced(body)
+        designs.check_limits(posted.problem, settings)
+        submitted = await designs.submit(
+            request.app.state.sessionmaker, queue, owner=key, name=posted.name,
+            problem=posted.problem, idempotency_key=idempotency_key,
             wait=min(wait or 0.0, settings.max_wait_s), settings=settings)
-        done = design.status.finished
-        headers = {"Location": design.links.self}
-        if not done:
+        headers = {"Location": submitted.location}
+        if not submitted.finished:
             headers["Retry-After"] = "1"
-        if not created:
+        if not submitted.created:
             headers["Idempotent-Replayed"] = "true"
         # 201 answers `?wait` only: without it a design is accepted (202) even when it
         # happened to finish before this response was written.
         # compressed in a thread: gzip of a large result would hold up the event loop
-        return await run_in_threadpool(compression.json_response, request, text, key=None,
-                                       status_code=201 if done and wait else 202,
+        return await run_in_threadpool(compression.json_response, request, submitted.body,
+                                       key=None,
+                                       status_code=201 if submitted.finished and wait else 202,
                                        headers=headers)
 
 
