@@ -13,9 +13,9 @@ import secrets
 from collections.abc import Mapping
 from typing import ClassVar
 
-from sqlalchemy import select
 from sqlalchemy.orm import Session
 
+from service.db import repo
 from service.db.base import utcnow
 from service.db.models import ApiKey
 from service.db.session import unit_of_work
@@ -39,31 +39,19 @@ def create_key(session: Session, name: str) -> tuple[ApiKey, str]:
     """Store a new key and return it with its plain text (never stored, shown once)."""
     key_id = secrets.token_hex(6)
     plain = f"{PREFIX}{key_id}_{secrets.token_urlsafe(32)}"
-    row = ApiKey(id=key_id, name=name, secret_hash=hash_secret(plain), created_at=utcnow())
     with unit_of_work(session):
-        session.add(row)
+        row = repo.add_key(session, key_id=key_id, name=name, secret_hash=hash_secret(plain))
     return row, plain
 
 
 def revoke_key(session: Session, key_id: str) -> bool:
     """Revoke an active key; False if there is none of that id."""
     with unit_of_work(session):
-        row = session.get(ApiKey, key_id)
+        row = repo.get_key(session, key_id)
         if row is None or row.revoked_at is not None:
             return False
         row.revoked_at = utcnow()
     return True
-
-
-def list_keys(session: Session) -> list[ApiKey]:
-    """Every key, oldest first (revoked ones too)."""
-    return list(session.scalars(select(ApiKey).order_by(ApiKey.created_at)))
-
-
-def has_active_key(session: Session) -> bool:
-    """Whether some key is not revoked (anyone could use the service otherwise)."""
-    query = select(ApiKey.id).where(ApiKey.revoked_at.is_(None)).limit(1)
-    return session.scalar(query) is not None
 
 
 def authenticate(session: Session, authorization: str | None) -> str:
@@ -74,7 +62,7 @@ def authenticate(session: Session, authorization: str | None) -> str:
     token = token.strip()
     if scheme.lower() != "bearer" or not token.startswith(PREFIX) or len(token) > 200:
         raise InvalidKey("malformed Authorization header: expected 'Bearer eqp_...'")
-    row = session.scalar(select(ApiKey).where(ApiKey.secret_hash == hash_secret(token)))
+    row = repo.key_by_hash(session, hash_secret(token))
     if row is None:
         raise InvalidKey("unknown API key")
     if row.revoked_at is not None:

@@ -9,16 +9,15 @@ so the design stays reproducible when the catalogue later changes or goes.
 
 from __future__ import annotations
 
-import uuid
 from typing import Any
 
 from pydantic import BaseModel
-from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from schemas.catalogues import CatalogueCreate, CataloguePublic, CatalogueSummary
 from schemas.fit import SpringFitProblem
 from schemas.pulley_design import MAX_CATALOGUE, CatalogueSpring, PulleyDesignProblem
+from service.db import repo
 from service.db.base import utcnow
 from service.db.models import SpringCatalogue
 from service.db.session import unit_of_work
@@ -93,35 +92,32 @@ def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
                                 "csv" if body.csv is not None else "springs")
     rows = [s.model_dump(mode="json") for s in body.springs or []]
     with unit_of_work(session):
-        row = _find(session, owner, name)
+        row = repo.find_catalogue(session, owner, name)
         created = row is None
-        now = utcnow()
-        if row is None and max_catalogues and _count(session, owner) >= max_catalogues:
+        if (row is None and max_catalogues
+                and repo.count_catalogues(session, owner) >= max_catalogues):
             raise QuotaExceeded("catalogues", max_catalogues, "EQUIPOISE_MAX_CATALOGUES_PER_KEY")
         if row is None:
-            row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=rows,
-                                  created_at=now, updated_at=now)
-            session.add(row)
+            row = repo.add_catalogue(session, owner=owner, name=name, springs=rows)
         else:
-            row.springs, row.updated_at = rows, now
+            row.springs, row.updated_at = rows, utcnow()
     return row, created
 
 
 def get(session: Session, *, owner: str, name: str) -> SpringCatalogue:
-    row = _find(session, owner, name)
+    row = repo.find_catalogue(session, owner, name)
     if row is None:
         raise CatalogueNotFound(f"no catalogue {name!r}")
     return row
 
 
 def listing(session: Session, *, owner: str) -> list[SpringCatalogue]:
-    query = select(SpringCatalogue).where(SpringCatalogue.owner == owner)
-    return list(session.scalars(query.order_by(SpringCatalogue.name)))
+    return repo.list_catalogues(session, owner)
 
 
 def delete(session: Session, *, owner: str, name: str) -> None:
     with unit_of_work(session):
-        session.delete(get(session, owner=owner, name=name))
+        repo.delete_catalogue(session, get(session, owner=owner, name=name))
 
 
 def resolve(session: Session, owner: str, problem: BaseModel,
@@ -146,7 +142,7 @@ def resolve(session: Session, owner: str, problem: BaseModel,
     shipped = ARM_NAMED if isinstance(problem, SpringFitProblem) else PULLEY_NAMED
     if cat.name is None or cat.springs is not None or cat.name in shipped:
         return problem
-    row = _find(session, owner, cat.name)
+    row = repo.find_catalogue(session, owner, cat.name)
     if row is None:
         raise UnknownCatalogue(cat.name)
     if len(row.springs) > max_rows:
@@ -164,13 +160,3 @@ def public(row: SpringCatalogue) -> CataloguePublic:
     fields: dict[str, Any] = summary(row).model_dump()
     return CataloguePublic(**fields, springs=[CatalogueSpring.model_validate(s)
                                               for s in row.springs])
-
-
-def _count(session: Session, owner: str) -> int:
-    return int(session.scalar(select(func.count()).select_from(SpringCatalogue)
-                              .where(SpringCatalogue.owner == owner)) or 0)
-
-
-def _find(session: Session, owner: str, name: str) -> SpringCatalogue | None:
-    return session.scalar(select(SpringCatalogue).where(SpringCatalogue.owner == owner,
-                                                        SpringCatalogue.name == name))

@@ -61,38 +61,23 @@ def _database(url: str) -> Iterator[None]:
         _die(f"cannot use the database {_where(url)}: {reason}")
 
 
-def _check_writable(engine: Any) -> None:
-    """Write to the database and roll back, so a read-only one fails at start, not at the
-    first design (migrating a database already at head writes nothing).
-
-    A database not migrated yet is left alone: workers may start before ``serve`` (or
-    ``migrate``) has created its tables, and wait for them."""
-    from sqlalchemy import inspect, text
-
-    if not inspect(engine).has_table("alembic_version"):
-        return
-    with engine.connect() as c:
-        c.execute(text("UPDATE alembic_version SET version_num = version_num"))
-        c.rollback()
-
-
 # -- serve ------------------------------------------------------------------------------
 def cmd_serve(args: argparse.Namespace) -> None:
     import uvicorn
 
-    from service import auth
-    from service.db.migrate import upgrade
+    from service.db import repo
+    from service.db.migrate import check_writable, upgrade
     from service.main import create_app
 
     settings = _settings(host=args.host, port=args.port, workers=args.workers)
     app = create_app(settings)  # the process's one engine and sessionmaker are the app's
     with _database(settings.database_url):
         upgrade(app.state.engine)
-        _check_writable(app.state.engine)
+        check_writable(app.state.engine)
         keyed = True
-        if settings.auth_required:
+        if settings.auth_required:  # anyone could use the service otherwise
             with app.state.sessionmaker() as s:
-                keyed = auth.has_active_key(s)
+                keyed = repo.has_active_key(s)
     if not keyed:
         _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
              "reach it could read and delete every design. Create one with "
@@ -285,19 +270,21 @@ def cmd_solve(args: argparse.Namespace) -> None:
 
 # -- worker, keys, migrate --------------------------------------------------------------
 def cmd_worker(args: argparse.Namespace) -> None:
+    from service.db.migrate import check_writable
     from service.db.session import make_engine
     from service.jobs.dramatiq import run_workers
 
     settings = _settings(workers=args.processes)
     engine = make_engine(settings.database_url)
     with _database(settings.database_url):  # before any node starts (and restarts) on it
-        _check_writable(engine)
+        check_writable(engine)
     engine.dispose()
     run_workers(settings, processes=args.processes)
 
 
 def cmd_keys(args: argparse.Namespace) -> None:
     from service import auth
+    from service.db import repo
     from service.db.migrate import upgrade
     from service.db.session import make_engine, make_sessionmaker
 
@@ -316,7 +303,7 @@ def cmd_keys(args: argparse.Namespace) -> None:
                 _die(f"no active key {args.id!r}")
             print(f"equipoise: revoked {args.id}", file=sys.stderr)
         else:
-            for row in auth.list_keys(s):
+            for row in repo.list_keys(s):
                 state = "revoked" if row.revoked_at else "active"
                 print(f"{row.id}\t{state}\t{row.created_at:%Y-%m-%d %H:%M}\t{row.name}")
     engine.dispose()

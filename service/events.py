@@ -16,14 +16,12 @@ from collections.abc import AsyncIterator
 from dataclasses import asdict, dataclass
 from typing import Any
 
-from sqlalchemy import select
 from sqlalchemy.orm import Session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
 from schemas.designs import DesignStatus
 from service import representation
 from service.db import repo
-from service.db.models import Design
 from service.jobs.queue import JobQueue
 
 KEEPALIVE_S = 15.0
@@ -48,13 +46,11 @@ def snapshot(factory: sessionmaker[Session], design_id: str, owner: str) -> Snap
     Only these columns are read: the result can be hundreds of kilobytes.
     """
     with factory() as session:
-        row = session.execute(
-            select(Design.status, Design.progress, Design.stage)
-            .where(Design.id == design_id, Design.owner == owner)).one_or_none()
+        row = repo.progress_of(session, design_id, owner)
     if row is None:
         return None
     status, progress, stage = row
-    return Snapshot(design_id, DesignStatus(status), min(1.0, max(0.0, progress or 0.0)), stage)
+    return Snapshot(design_id, status, min(1.0, max(0.0, progress or 0.0)), stage)
 
 
 def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[str, Any] | None:

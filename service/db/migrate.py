@@ -1,4 +1,5 @@
-"""Run the Alembic migrations to head on a database URL (done on every start)."""
+"""Run the Alembic migrations to head on a database URL (done on every start), and check
+that the migrated database can be written."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ from pathlib import Path
 
 from alembic import command
 from alembic.config import Config
-from sqlalchemy import Engine
+from sqlalchemy import Engine, inspect, text
 
 import migrations
 
@@ -36,3 +37,16 @@ def downgrade(engine: Engine, revision: str = "base") -> None:
     with engine.begin() as conn:
         cfg.attributes["connection"] = conn
         command.downgrade(cfg, revision)
+
+
+def check_writable(engine: Engine) -> None:
+    """Write to the database and roll back, so a read-only one fails at start, not at the
+    first design (migrating a database already at head writes nothing).
+
+    A database not migrated yet is left alone: workers may start before ``serve`` (or
+    ``migrate``) has created its tables, and wait for them."""
+    if not inspect(engine).has_table("alembic_version"):
+        return
+    with engine.connect() as c:
+        c.execute(text("UPDATE alembic_version SET version_num = version_num"))
+        c.rollback()

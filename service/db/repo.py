@@ -1,4 +1,5 @@
-"""Every query the service makes on designs, as small functions over a Session.
+"""Every query the service makes, as small functions over a Session: designs and their
+files, API keys, stored catalogues, and the readiness probe's ``SELECT 1``.
 
 The transaction rule: these functions never commit (nor roll back). They execute
 their statements and flush, so a constraint fails where it is broken; the caller that
@@ -21,12 +22,12 @@ from collections.abc import Mapping
 from datetime import datetime, timedelta
 from typing import Any, NamedTuple
 
-from sqlalchemy import Result, Select, and_, delete, func, or_, select, update
+from sqlalchemy import Result, Select, and_, delete, func, or_, select, text, update
 from sqlalchemy.orm import Session, defer
 
 from schemas.designs import ACTIVE, FINISHED, RENDERING, DesignStatus
 from service.db.base import utcnow
-from service.db.models import Design, DesignFile
+from service.db.models import ApiKey, Design, DesignFile, SpringCatalogue
 from service.files import File
 
 QUEUED, RUNNING = DesignStatus.QUEUED, DesignStatus.RUNNING
@@ -430,6 +431,15 @@ def status_of(session: Session, design_id: str) -> DesignStatus | None:
     return session.scalar(select(Design.status).where(Design.id == design_id))
 
 
+def progress_of(session: Session, design_id: str,
+                owner: str) -> tuple[DesignStatus, float | None, str | None] | None:
+    """The owner's design's status, progress and stage, or None: only these columns are
+    read (the result can be hundreds of kilobytes)."""
+    row = session.execute(select(Design.status, Design.progress, Design.stage)
+                          .where(Design.id == design_id, Design.owner == owner)).one_or_none()
+    return None if row is None else (DesignStatus(row[0]), row[1], row[2])
+
+
 class RunState(NamedTuple):
     """What the supervisor needs of a design a worker runs."""
 
@@ -444,3 +454,70 @@ def run_states(session: Session, design_ids: list[str]) -> list[RunState]:
         select(Design.id, Design.status, Design.started_at).where(Design.id.in_(design_ids))
     )
     return [RunState(*row) for row in rows]
+
+
+# -- API keys ------------------------------------------------------------------------------
+def add_key(session: Session, *, key_id: str, name: str, secret_hash: str) -> ApiKey:
+    """Add a key and flush it."""
+    row = ApiKey(id=key_id, name=name, secret_hash=secret_hash, created_at=utcnow())
+    session.add(row)
+    session.flush()
+    return row
+
+
+def get_key(session: Session, key_id: str) -> ApiKey | None:
+    return session.get(ApiKey, key_id)
+
+
+def key_by_hash(session: Session, secret_hash: str) -> ApiKey | None:
+    return session.scalar(select(ApiKey).where(ApiKey.secret_hash == secret_hash))
+
+
+def list_keys(session: Session) -> list[ApiKey]:
+    """Every key, oldest first (revoked ones too)."""
+    return list(session.scalars(select(ApiKey).order_by(ApiKey.created_at)))
+
+
+def has_active_key(session: Session) -> bool:
+    """Whether some key is not revoked."""
+    query = select(ApiKey.id).where(ApiKey.revoked_at.is_(None)).limit(1)
+    return session.scalar(query) is not None
+
+
+# -- stored catalogues ---------------------------------------------------------------------
+def add_catalogue(session: Session, *, owner: str, name: str,
+                  springs: list[dict[str, Any]]) -> SpringCatalogue:
+    """Add ``owner``'s catalogue ``name`` and flush it."""
+    now = utcnow()
+    row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=springs,
+                          created_at=now, updated_at=now)
+    session.add(row)
+    session.flush()
+    return row
+
+
+def find_catalogue(session: Session, owner: str, name: str) -> SpringCatalogue | None:
+    return session.scalar(select(SpringCatalogue).where(SpringCatalogue.owner == owner,
+                                                        SpringCatalogue.name == name))
+
+
+def list_catalogues(session: Session, owner: str) -> list[SpringCatalogue]:
+    """``owner``'s catalogues, by name."""
+    query = select(SpringCatalogue).where(SpringCatalogue.owner == owner)
+    return list(session.scalars(query.order_by(SpringCatalogue.name)))
+
+
+def count_catalogues(session: Session, owner: str) -> int:
+    return int(session.scalar(select(func.count()).select_from(SpringCatalogue)
+                              .where(SpringCatalogue.owner == owner)) or 0)
+
+
+def delete_catalogue(session: Session, row: SpringCatalogue) -> None:
+    session.delete(row)
+    session.flush()
+
+
+# -- readiness -----------------------------------------------------------------------------
+def ping(session: Session) -> None:
+    """A round trip to the database (``SELECT 1``); raises when it cannot answer."""
+    session.execute(text("SELECT 1"))

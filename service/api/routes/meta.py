@@ -9,13 +9,13 @@ from importlib import resources
 from fastapi import APIRouter, Request
 from fastapi.responses import HTMLResponse, JSONResponse
 from pydantic import Field
-from sqlalchemy import text
 
 from schemas.common import Model
 from schemas.designs import Limits, SolverInfo, SolversPage
 from service import files
 from service.api.deps import QueueDep, SettingsDep
 from service.api.routes.designs import problems
+from service.db import repo
 from service.jobs.queue import JobQueue
 from solvers.registry import LIMITS, registry
 
@@ -62,7 +62,7 @@ def _probe(request: Request, queue: JobQueue) -> dict[str, str]:
     checks = {"database": "ok", "queue": "ok"}
     try:
         with request.app.state.sessionmaker() as session:
-            session.execute(text("SELECT 1"))
+            repo.ping(session)
     except Exception as exc:
         checks["database"] = f"error: {type(exc).__name__}"
     if not queue.healthy():
