@@ -54,7 +54,8 @@ def strictly(model: type[BaseModel], body: Any) -> Any:
 
 
 def parse_request(body: Any) -> Any:
-    """A ``POST /v1/designs`` body, validated as the API does (:func:`strictly`).
+    """A ``POST /v1/designs`` body, validated strictly (:func:`strictly`): the API accepts
+    exactly these bodies.
 
     Only the named type's family is imported (a cold ``equipoise solve`` pays for one
     solver); a body naming no registered type is validated against them all, to say so.
@@ -74,8 +75,8 @@ Guard = Callable[[], AbstractContextManager[None]]
 
 
 def stored_outcome(problem_type: str, problem_json: dict[str, Any], *, label: str,
-           progress: Progress | None = None, limits: WarningLimits | None = None,
-           guard: Guard = nullcontext, solved_stage: str | None = None) -> Outcome:
+                   progress: Progress | None = None, limits: WarningLimits | None = None,
+                   guard: Guard = nullcontext, solved_stage: str | None = None) -> Outcome:
     """:func:`outcome` for a problem as a design stores it, validated first (it passed at
     POST, so a failure here means the stored problem or this version's schema changed)."""
     failed = DesignStatus.FAILED

@@ -158,6 +158,7 @@ def test_solve_writes_every_file_the_design_has(tmp_path: Path, client: TestClie
 
 
 HEAVY = ("scipy.optimize", "scipy.interpolate", "cvxpy", "sqlalchemy", "matplotlib", "ezdxf",
+         "fastapi", "starlette", "uvicorn", "dramatiq",
          "solvers.fit", "solvers.planar", "solvers.pulley")
 
 
