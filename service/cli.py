@@ -61,38 +61,23 @@ def _database(url: str) -> Iterator[None]:
         _die(f"cannot use the database {_where(url)}: {reason}")
 
 
-def _check_writable(engine: Any) -> None:
-    """Write to the database and roll back, so a read-only one fails at start, not at the
-    first design (migrating a database already at head writes nothing).
-
-    A database not migrated yet is left alone: workers may start before ``serve`` (or
-    ``migrate``) has created its tables, and wait for them."""
-    from sqlalchemy import inspect, text
-
-    if not inspect(engine).has_table("alembic_version"):
-        return
-    with engine.connect() as c:
-        c.execute(text("UPDATE alembic_version SET version_num = version_num"))
-        c.rollback()
-
-
 # -- serve ------------------------------------------------------------------------------
 def cmd_serve(args: argparse.Namespace) -> None:
     import uvicorn
 
-    from service import auth
-    from service.db.migrate import upgrade
+    from service.db import repo
+    from service.db.migrate import check_writable, upgrade
     from service.main import create_app
 
     settings = _settings(host=args.host, port=args.port, workers=args.workers)
     app = create_app(settings)  # the process's one engine and sessionmaker are the app's
     with _database(settings.database_url):
         upgrade(app.state.engine)
-        _check_writable(app.state.engine)
+        check_writable(app.state.engine)
         keyed = True
-        if settings.auth_required:
+        if settings.auth_required:  # anyone could use the service otherwise
             with app.state.sessionmaker() as s:
-                keyed = auth.has_active_key(s)
+                keyed = repo.has_active_key(s)
     if not keyed:
         _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
              "reach it could read and delete every design. Create one with "
@@ -139,38 +124,27 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
                thresholds: Any = None) -> dict[str, Any]:
     """Validate a ``POST /v1/designs`` body, solve it here, and shape it as the API would.
 
-    ``thresholds`` (a :class:`solvers.warnings.WarningThresholds`) judges the warnings; default
-    thresholds when None. Raises ``ValidationError`` for an invalid body. A solver crash
-    is a ``failed`` design.
+    ``thresholds`` (a :class:`solvers.warnings.WarningThresholds`) judges the warnings;
+    default thresholds when None. Raises ``ValidationError`` for an invalid body. A solver
+    that fails gives a ``failed`` design, its reason worded as a worker words it
+    (:mod:`service.solve`).
     """
-    from schemas.designs import build_design_create
+    from service import solve
     from service.representation import public
-    from solvers.errors import SolverInputError
-    from solvers.registry import get_solver, registry
+    from solvers.registry import get_solver
 
-    problem = body.get("problem") if isinstance(body, dict) else None
-    named = problem.get("type") if isinstance(problem, dict) else None
-    try:  # only the named type's family is imported: a cold start pays for one solver
-        schemas = [get_solver(named).problem] if isinstance(named, str) else None
-    except KeyError:
-        schemas = None
-    create = build_design_create(schemas or [s.problem for s in registry().values()])
-    parsed: Any = create.model_validate_json(json.dumps(body), strict=True)  # as the API does
+    parsed = solve.parse_request(body)
     solver = get_solver(parsed.problem.type)
     now = datetime.now(UTC)
     design = _Solved(id=str(uuid.uuid4()), name=parsed.name, type=solver.type,
                      problem=parsed.problem.model_dump(mode="json"),
                      solver_version=solver.version, created_at=now, started_at=now)
-    try:
-        result = solver.run(parsed.problem, progress=progress, thresholds=thresholds)
-        design.result = solver.result.model_validate(result).model_dump(mode="json")
-        design.status, design.progress, design.stage = DesignStatus.SUCCEEDED, 1.0, "done"
-    except SolverInputError as exc:
-        design.status = DesignStatus.FAILED
-        design.error = f"the solver could not use this input: {exc}"
-    except Exception as exc:
-        design.status = DesignStatus.FAILED
-        design.error = f"the solver crashed: {type(exc).__name__}: {exc}"
+    out = solve.outcome(solver, parsed.problem, design.problem, label=design.id,
+                        progress=progress, thresholds=thresholds)
+    design.status, design.error = out.status, out.error
+    if out.result is not None:
+        design.result = out.result.model_dump(mode="json")
+        design.files, design.progress, design.stage = out.files, 1.0, "done"
     design.finished_at = datetime.now(UTC)
     return public(design).model_dump(mode="json")
 
@@ -300,19 +274,21 @@ def cmd_solve(args: argparse.Namespace) -> None:
 
 # -- worker, keys, migrate --------------------------------------------------------------
 def cmd_worker(args: argparse.Namespace) -> None:
+    from service.db.migrate import check_writable
     from service.db.session import make_engine
     from service.jobs.dramatiq import run_workers
 
     settings = _settings(workers=args.processes)
     engine = make_engine(settings.database_url)
     with _database(settings.database_url):  # before any node starts (and restarts) on it
-        _check_writable(engine)
+        check_writable(engine)
     engine.dispose()
     run_workers(settings, processes=args.processes)
 
 
 def cmd_keys(args: argparse.Namespace) -> None:
     from service import auth
+    from service.db import repo
     from service.db.migrate import upgrade
     from service.db.session import make_engine, make_sessionmaker
 
@@ -331,7 +307,7 @@ def cmd_keys(args: argparse.Namespace) -> None:
                 _die(f"no active key {args.id!r}")
             print(f"equipoise: revoked {args.id}", file=sys.stderr)
         else:
-            for row in auth.list_keys(s):
+            for row in repo.list_keys(s):
                 state = "revoked" if row.revoked_at else "active"
                 print(f"{row.id}\t{state}\t{row.created_at:%Y-%m-%d %H:%M}\t{row.name}")
     engine.dispose()
