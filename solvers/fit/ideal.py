@@ -121,7 +121,7 @@ def _planar(mech: FitPlanarArm, springs: list[FitSpring], gravity: float) -> dic
         # from, and its search moves around, attachments a builder can make.
         **_planar_springs(mech, springs),
     })
-    result = solver.solve(request)
+    result: Any = solver.solve(request)  # its family's result model, read by field
     if not result.feasible or len(result.springs) != len(springs):
         raise NoIdealError(result.reason or "the planar_arm solver found no design")
     out: dict[int, Attachment] = {}
@@ -157,7 +157,7 @@ def _spherical(mech: FitSphericalChain, springs: list[FitSpring], links: dict[in
         "links": [{"twist_deg": lk.twist_deg, "mass": lk.mass, "com": lk.com}
                   for lk in mech.links],
     })
-    result = solver.solve(request)
+    result: Any = solver.solve(request)  # its family's result model, read by field
     by_link = {sp.link: sp for sp in result.springs}
     if not result.feasible or any(link not in by_link for link in links.values()):
         return None
