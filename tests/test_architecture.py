@@ -12,12 +12,13 @@ ROOT = Path(__file__).resolve().parents[1]
 SERVICE = ROOT / "service"
 
 SOLVERS_BEYOND_THE_REGISTRY = {
-    "service/catalogues.py": {"solvers.fit.catalogue", "solvers.pulley.catalogue"},
+    "service/cli.py": {"solvers.versions"},
     "service/files/dxf.py": {"solvers.lazy"},
     "service/files/links.py": {"solvers.lazy"},
     "service/files/pulley.py": {"solvers.pulley", "solvers.pulley.synthesis"},
     "service/files/spherical.py": {"solvers.spherical.kinematics"},
     "service/jobs/run.py": {"solvers.warnings"},
+    "service/main.py": {"solvers.versions"},
     "service/settings.py": {"solvers.warnings"},
     "service/solve.py": {"solvers.errors", "solvers.progress", "solvers.warnings"},
 }

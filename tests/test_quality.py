@@ -51,18 +51,17 @@ BUILD123D = "build123d (OpenCascade) takes seconds to import and is an optional 
 LAZY_IMPORTS: dict[tuple[str, str, str], str] = {
     ("solvers/fit/mechanism.py", "halton", "scipy.stats"):
         "scipy.stats costs a third of a second to import; only a search samples with it",
-    ("service/cli.py", "solve_body", "schemas.designs"):
-        "schemas.designs is loaded at the top already (no cost): kept with the solve's imports",
     ("service/cli.py", "cmd_solve", "service.api.errors"): CLI + " (FastAPI, for a bad body)",
     **{("service/cli.py", function, module): CLI
        for function, modules in {
            "_settings": "service.settings", "_where": "sqlalchemy.engine",
-           "_database": "sqlalchemy.exc", "_check_writable": "sqlalchemy",
-           "cmd_serve": "uvicorn service service.db.migrate service.main",
-           "solve_body": "service.representation solvers.errors solvers.registry",
+           "_database": "sqlalchemy.exc",
+           "cmd_serve": "uvicorn service.db service.db.migrate service.main",
+           "solve_body": "service service.representation solvers.registry",
            "write_files": "service service.settings solvers.registry",
-           "cmd_worker": "service.db.session service.jobs.dramatiq",
-           "cmd_keys": "service service.db.migrate service.db.session",
+           "cmd_solve": "solvers.registry",
+           "cmd_worker": "service.db.migrate service.db.session service.jobs.dramatiq",
+           "cmd_keys": "service service.db service.db.migrate service.db.session",
            "cmd_migrate": "service.db.migrate service.db.session",
        }.items() for module in modules.split()},
     ("service/main.py", "make_queue", "service.jobs.inline"): QUEUE,
