@@ -22,7 +22,7 @@ from pydantic import BaseModel, ValidationError
 from schemas.designs import DesignStatus, build_design_create
 from service import files
 from solvers.errors import SolverInputError
-from solvers.progress import Progress
+from solvers.progress import ProgressCallback
 from solvers.registry import Solver, get_solver, registry
 from solvers.warnings import WarningThresholds
 
@@ -75,7 +75,7 @@ Guard = Callable[[], AbstractContextManager[None]]
 
 
 def stored_outcome(problem_type: str, problem_json: dict[str, Any], *, label: str,
-                   progress: Progress | None = None, thresholds: WarningThresholds | None = None,
+                   progress: ProgressCallback | None = None, thresholds: WarningThresholds | None = None,
                    guard: Guard = nullcontext, solved_stage: str | None = None) -> Outcome:
     """:func:`outcome` for a problem as a design stores it, validated first (it passed at
     POST, so a failure here means the stored problem or this version's schema changed)."""
@@ -94,7 +94,7 @@ def stored_outcome(problem_type: str, problem_json: dict[str, Any], *, label: st
 
 
 def outcome(solver: Solver, problem: BaseModel, problem_json: dict[str, Any], *, label: str,
-           progress: Progress | None = None, thresholds: WarningThresholds | None = None,
+           progress: ProgressCallback | None = None, thresholds: WarningThresholds | None = None,
            guard: Guard = nullcontext, solved_stage: str | None = None) -> Outcome:
     """Solve a validated problem (``problem_json`` its JSON) with its warnings, judged by
     ``thresholds`` (the defaults when None), validate the result and list its files.

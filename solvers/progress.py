@@ -2,7 +2,7 @@
 
 from collections.abc import Callable
 
-Progress = Callable[[float, str], None]
+ProgressCallback = Callable[[float, str], None]
 """``progress(fraction, stage)``: fraction in [0, 1] of the work done, and a short stage label."""
 
 

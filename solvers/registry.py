@@ -25,7 +25,7 @@ from typing import Any
 from pydantic import BaseModel
 
 from schemas.display import Display
-from solvers.progress import Progress
+from solvers.progress import ProgressCallback
 from solvers.versions import family_version
 from solvers.warnings import WarningThresholds
 
@@ -89,7 +89,7 @@ class Solver:
         """The request's sizes by limit name (empty when the type declares none)."""
         return {} if self.sizes is None else self.sizes(problem)
 
-    def run(self, problem: BaseModel, *, progress: Progress | None = None,
+    def run(self, problem: BaseModel, *, progress: ProgressCallback | None = None,
             thresholds: WarningThresholds | None = None) -> BaseModel:
         """Solve ``problem`` (reporting progress when a callback is given), then add its
         warnings judged by ``thresholds`` (the defaults when None)."""
@@ -146,7 +146,7 @@ def get_solver(problem_type: str) -> Solver:
     return registry()[problem_type]
 
 
-def solve(problem: Any, *, progress: Progress | None = None,
+def solve(problem: Any, *, progress: ProgressCallback | None = None,
           thresholds: WarningThresholds | None = None) -> BaseModel:
     """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do),
     with its warnings."""

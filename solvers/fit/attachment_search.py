@@ -16,7 +16,7 @@ from solvers.fit import program
 from solvers.fit.ideal import pack, unpack
 from solvers.fit.kinematics import Array, Chain
 from solvers.fit.torques import Ends, TorqueMaps, lengths_at, torque_maps
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 
 PENALTY = 1e12
 """Objective given to attachments whose program has no solution (keeps Powell away)."""
@@ -60,7 +60,7 @@ def search_attachments(
     ends: list[Ends],
     movable: list[int],
     *,
-    progress: Progress = no_progress,
+    progress: ProgressCallback = no_progress,
 ) -> SearchOutcome:
     """Powell search over the coordinates of ``ends[i]`` for i in ``movable``."""
     chain, q = setup.chain, setup.q

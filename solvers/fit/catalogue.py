@@ -47,7 +47,7 @@ from solvers.fit.mechanism import chain_of, check_postures, ends_of, fit_posture
 from solvers.fit.spring_fit import REASONS, fit_within_bounds, stats
 from solvers.fit.torques import TorqueMaps, torque_maps
 from solvers.lazy import lazy_module
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 
 if TYPE_CHECKING:
     import cvxpy as cp
@@ -300,7 +300,7 @@ def _at_attachments(problem: SpringFitProblem, fitted: SpringFitResult
     return maps, check, spans
 
 
-def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
+def fit_catalogue(problem: SpringFitProblem, *, progress: ProgressCallback = no_progress
                   ) -> SpringFitResult:
     r"""Fit, choose catalogue parts by a MILP at the fitted attachments, refine around them.
 
@@ -308,7 +308,7 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: Progress = no_progress
     ----------
     problem : SpringFitProblem
         A ``spring_fit`` request with ``catalogue`` (and ``max_springs_in_parallel``).
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called with (fraction, stage).
 
     Returns

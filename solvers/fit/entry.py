@@ -11,11 +11,11 @@ from __future__ import annotations
 from schemas.fit import SpringFitProblem, SpringFitResult
 from solvers.fit.catalogue import fit_catalogue
 from solvers.fit.spring_fit import fit_within_bounds
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 
 
 def solve_spring_fit(
-    problem: SpringFitProblem, *, progress: Progress = no_progress
+    problem: SpringFitProblem, *, progress: ProgressCallback = no_progress
 ) -> SpringFitResult:
     r"""Fit real springs to a mechanism by linear programming (cvxpy) and an outer search.
 
@@ -36,7 +36,7 @@ def solve_spring_fit(
     ----------
     problem : SpringFitProblem
         Mechanism, springs with bounds (and attachments or candidates), workspace, objective.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called with (fraction, stage) during the outer search.
 
     Returns

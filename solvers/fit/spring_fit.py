@@ -52,7 +52,7 @@ from solvers.fit.mechanism import (
 )
 from solvers.fit.torques import Ends, TorqueMaps, torque_maps
 from solvers.fit.workspace_lengths import Extremes, extremes
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.verify import residual_verification
 
 REASONS = {
@@ -196,7 +196,7 @@ class _Start:
 
 
 def fit_within_bounds(
-    problem: SpringFitProblem, *, progress: Progress = no_progress
+    problem: SpringFitProblem, *, progress: ProgressCallback = no_progress
 ) -> SpringFitResult:
     """Springs with k, L0 and F0 within the request's bounds, by the steps of the module docstring.
 
@@ -205,7 +205,7 @@ def fit_within_bounds(
     problem : SpringFitProblem
         Mechanism, springs with bounds (and attachments or candidates), workspace, objective;
         ``catalogue`` is not read (:mod:`solvers.fit.catalogue` fits through this).
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called with (fraction, stage) during the outer search.
 
     Returns
@@ -276,7 +276,7 @@ def _ideal(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array
 
 def _search(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
             ends: list[Ends], cols: program.Columns, sol: program.FitSolution,
-            progress: Progress) -> tuple[program.FitSolution, list[Ends], SearchReport]:
+            progress: ProgressCallback) -> tuple[program.FitSolution, list[Ends], SearchReport]:
     """Step 3: the outer search over the fixed attachments, its move kept if the full fit agrees."""
     movable = [c for c in range(cols.m) if not cols.candidate[c]]
     if not (problem.search.enabled and movable):

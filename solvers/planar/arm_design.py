@@ -17,7 +17,7 @@ from solvers.planar.build_sheet import planar_build
 from solvers.planar.report import no_spring_needed
 from solvers.planar.stiffness import gravity_blocks
 from solvers.planar.verified_search import search
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 
 
 def solve_requested(arm: Arm, problem: PlanarArmProblem) -> PlanarArmResult:
@@ -41,7 +41,7 @@ def solve_requested(arm: Arm, problem: PlanarArmProblem) -> PlanarArmResult:
 
 
 def solve_planar_arm(
-    problem: PlanarArmProblem, *, progress: Progress = no_progress
+    problem: PlanarArmProblem, *, progress: ProgressCallback = no_progress
 ) -> PlanarArmResult:
     r"""Attachment points zeroing every off-diagonal stiffness block, or the verified search.
 

@@ -38,7 +38,7 @@ from solvers.planar.admissible import (
     row_choices,
     superdiagonal_required,
 )
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.verify import residual_verification
 
 BATCH = 200_000
@@ -53,7 +53,7 @@ LISTED_UP_TO = 9
 """Largest n whose admissible matrices are listed (n = 10 has of the order of 1e9)."""
 
 
-def complete(n: int, *, batch: int = BATCH, progress: Progress = no_progress) -> Iterator[Batch]:
+def complete(n: int, *, batch: int = BATCH, progress: ProgressCallback = no_progress) -> Iterator[Batch]:
     """The admissible matrices (C1-C5, N* springs), batch by batch in search order.
 
     Depth first over rows, so that at most ``batch`` partial matrices per row are held.
@@ -152,7 +152,7 @@ def ranked_page(n: int, offset: int, limit: int) -> tuple[NDArray[np.int64], NDA
 
 
 def solve_planar_topology(
-    problem: PlanarTopologyProblem, *, progress: Progress = no_progress
+    problem: PlanarTopologyProblem, *, progress: ProgressCallback = no_progress
 ) -> PlanarTopologyResult:
     r"""N* and a page of the configuration matrices satisfying C1-C5, ranked by R.
 

@@ -28,7 +28,7 @@ from solvers.planar.arm import Arm, Pairs
 from solvers.planar.arrangement import solve_arrangement
 from solvers.planar.balance import BalanceSystem
 from solvers.planar.topology import ranked
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 
 MAX_CANDIDATES = 20_000
 """Most arrangements solved in one search (n = 6 up to N* needs 4,096)."""
@@ -87,7 +87,7 @@ class _Findings:
     arm: Arm
     problem: PlanarArmProblem
     paper: set[Pairs]
-    progress: Progress
+    progress: ProgressCallback
     total: int
     done: int = 0
     counts: list[PlanarCountTried] = field(default_factory=list)
@@ -174,7 +174,7 @@ def _paper_admissible(f: _Findings, Nstar: int) -> None:
 
 
 def search(
-    arm: Arm, problem: PlanarArmProblem, *, progress: Progress = no_progress
+    arm: Arm, problem: PlanarArmProblem, *, progress: ProgressCallback = no_progress
 ) -> PlanarArmResult:
     """Run the verified search; the result's ``search`` block holds the findings.
 

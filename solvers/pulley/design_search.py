@@ -30,7 +30,7 @@ import numpy as np
 
 from schemas.pulley import LinearSpring
 from schemas.pulley_design import Approximation, PulleyDesignProblem, PulleyDesignResult
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.pulley import approx
 from solvers.pulley.evaluate import clearance
 from solvers.pulley.exact_design import design_variables, exact_design
@@ -42,7 +42,7 @@ from solvers.pulley.spring import spring_law
 from solvers.pulley.zoom import compact_anchor, zoomed
 
 
-def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no_progress,
+def solve_pulley_design(problem: PulleyDesignProblem, *, progress: ProgressCallback = no_progress,
                         options: SearchOptions | None = None) -> PulleyDesignResult:
     r"""Search spring, count, boundary state and anchor distance; design and verify the best.
 
@@ -60,7 +60,7 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
     ----------
     problem : PulleyDesignProblem
         Torque, required range (or none: the widest), spring or catalogue, hardware limits.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called with the fraction done and the stage (screening, grid search, refining, ...).
     options : SearchOptions, optional
         Grid sizes of the search; default :class:`SearchOptions`.
@@ -96,7 +96,7 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: Progress = no
 
 
 def _no_exact_design(search: Search, grid: Grid, result: PulleyDesignResult,
-                     progress: Progress) -> PulleyDesignResult:
+                     progress: ProgressCallback) -> PulleyDesignResult:
     """No exact design: say why, and approximate where a range is required."""
     problem, candidates = search.problem, result.candidates
     why = ("no spring and count meets the requirement exactly (see candidates)"

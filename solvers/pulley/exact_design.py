@@ -10,7 +10,7 @@ from schemas.common import DesignWarning, Vec2
 from schemas.pulley import Boundary, LinearSpring, PulleyProblem, PulleyResult
 from schemas.pulley_design import DesignVariable, PulleyDesignProblem, PulleyDesignResult
 from solvers.geometry import unit
-from solvers.progress import Progress
+from solvers.progress import ProgressCallback
 from solvers.pulley.evaluate import REASONS, clearance
 from solvers.pulley.profile import torque_profile
 from solvers.pulley.ranking import objective_value
@@ -48,7 +48,7 @@ def design_problem(problem: PulleyDesignProblem, spring: CatalogueSpring, n: int
 
 
 def exact_design(search: Search, best: Scored, result: PulleyDesignResult,
-                 progress: Progress) -> PulleyDesignResult | None:
+                 progress: ProgressCallback) -> PulleyDesignResult | None:
     """Exact design: the zoomed row designed by the envelope and verified by statics, with
     its robustness and trade-off; None when it fails to design."""
     if not np.isfinite(best.score[0]):

@@ -31,7 +31,7 @@ from schemas.pulley import (
     GravityTorque,
     PulleyProblem,
 )
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.pulley.synthesis import solve_pulley
 from solvers.verify import residual_verification
 
@@ -86,7 +86,7 @@ def gradient_check(masses: Array, c: Array, coeff: Array, g: float, samples: int
     return tau - grad, scale
 
 
-def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress) -> FiveBarResult:
+def solve_five_bar(problem: FiveBarProblem, *, progress: ProgressCallback = no_progress) -> FiveBarResult:
     r"""One equivalent pendulum per joint of a point-mass linkage, each with its pulley.
 
     Summing eq. (3) of [1]_ over the point masses :math:`p_i = \sum_j c_{ij} e_j` gives
@@ -103,7 +103,7 @@ def solve_five_bar(problem: FiveBarProblem, *, progress: Progress = no_progress)
     problem : FiveBarProblem
         The paper's six masses and lengths (Fig. 7) or general point masses, and an
         optional pulley per joint.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called with the fraction done and the stage (one per joint pulley).
 
     Returns

@@ -12,7 +12,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.pulley.branch_and_bound import score_bounded
 from solvers.pulley.catalogue import Candidates
 from solvers.pulley.evaluate import Rows, Space
@@ -50,7 +50,7 @@ class Grid:
     scored: Scored | None  # the best of them per survivor; None when none survives
 
 
-def screen_and_grid(search: Search, progress: Progress) -> Grid:
+def screen_and_grid(search: Search, progress: ProgressCallback) -> Grid:
     """Screening in closed form, then the grid search of the survivors in each spring state."""
     st = search.options
     code = screen(search.space, search.cands, search.state)
@@ -76,7 +76,7 @@ def screen_and_grid(search: Search, progress: Progress) -> Grid:
     return Grid(code, alive, grid_st, states, per_state, scored)
 
 
-def grid_search(search: Search, sel: IntArray, state: str, st: SearchOptions, progress: Progress,
+def grid_search(search: Search, sel: IntArray, state: str, st: SearchOptions, progress: ProgressCallback,
                 frac: tuple[float, float]) -> Scored:
     """The best row on grid ``st`` of every selected candidate (one row per candidate)."""
     space, cands, rho_range = search.space, search.cands, search.rho_range

@@ -15,7 +15,7 @@ from numpy.typing import NDArray
 
 from schemas.common import Vec2, Verification
 from schemas.pulley import Boundary, Failure, PulleyProblem, PulleyResult, PulleySamples
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.pulley import envelope, polygon, statics
 from solvers.pulley.profile import torque_profile
 from solvers.pulley.spring import spring_law
@@ -186,7 +186,7 @@ def _domain(setup: envelope.Setup) -> tuple[float, float]:
     return max(lo, setup.theta_b - np.pi), min(hi, setup.theta_b + np.pi)
 
 
-def solve_envelope(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+def solve_envelope(problem: PulleyProblem, *, progress: ProgressCallback = no_progress) -> PulleyResult:
     """The exact method: valid interval, envelope on ``points`` angles, statics verification."""
     setup = setup_of(problem)
     a, b = np.deg2rad(problem.range_deg)
@@ -231,7 +231,7 @@ def solve_envelope(problem: PulleyProblem, *, progress: Progress = no_progress) 
                          float(np.min(p.rho_c))))
 
 
-def solve_endo2010(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+def solve_endo2010(problem: PulleyProblem, *, progress: ProgressCallback = no_progress) -> PulleyResult:
     """The paper's polygon (Sec. II.B, steps 1-10), marching both ways from the boundary."""
     setup = setup_of(problem)
     a, b = (float(v) for v in np.deg2rad(problem.range_deg))
@@ -315,7 +315,7 @@ def _with_envelope(problem: PulleyProblem, text: str) -> str:
 _METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
 
 
-def solve_pulley(problem: PulleyProblem, *, progress: Progress = no_progress) -> PulleyResult:
+def solve_pulley(problem: PulleyProblem, *, progress: ProgressCallback = no_progress) -> PulleyResult:
     r"""The non-circular pulley that balances a torque profile with a spring.
 
     Dispatches on ``problem.method`` as ``scipy.optimize.minimize`` does: ``"envelope"``
@@ -333,7 +333,7 @@ def solve_pulley(problem: PulleyProblem, *, progress: Progress = no_progress) ->
     ----------
     problem : PulleyProblem
         Torque profile, range [deg], spring, anchor P0 [m], boundary state and method.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called with the fraction done and the stage.
 
     Returns

@@ -50,7 +50,7 @@ from schemas.spherical import (
     SpringOption,
 )
 from solvers.geometry import rotate, rotation_about
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.spherical.build_sheet import spherical_build
 from solvers.spherical.energy import STEP, PointModel, Sampled, sample, sample_postures
 from solvers.spherical.kinematics import frames, height_range
@@ -420,7 +420,7 @@ def assemble(
 
 
 def solve_spherical_chain(
-    problem: SphericalChainProblem, *, progress: Progress = no_progress
+    problem: SphericalChainProblem, *, progress: ProgressCallback = no_progress
 ) -> SphericalChainResult:
     r"""One spring per link balancing a spherical chain in every posture (section 3.1 of [1]_).
 
@@ -441,7 +441,7 @@ def solve_spherical_chain(
         Links (twist [deg] as a right-handed rotation about x by +twist, mass [kg],
         centre of mass in the link frame [m], optional Appendix B spring option),
         ``rate`` or ``rates`` [N/m], gravity [m/s^2], ``samples`` and ``seed``.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called at the start of the design and of the verification.
 
     Returns

@@ -38,7 +38,7 @@ from schemas.spherical import (
     SphericalCompositionResult,
     SphericalLink,
 )
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.spherical import chain
 from solvers.spherical.energy import sample, sample_postures
 from solvers.spherical.substitution import solve_points, solve_rr
@@ -84,7 +84,7 @@ def place(
 
 
 def solve_spherical_composition(
-    problem: SphericalCompositionProblem, *, progress: Progress = no_progress
+    problem: SphericalCompositionProblem, *, progress: ProgressCallback = no_progress
 ) -> SphericalCompositionResult:
     r"""Balance a mechanism of spherical chain units by mass substitution (section 4 of [1]_).
 
@@ -104,7 +104,7 @@ def solve_spherical_composition(
         ``units`` (spherical chains with their own links' masses), ``substitutions``
         (RR links or bodies at points, each point given to a link of a unit or the
         ground, with its position there), ``gravity``, ``samples``, ``seed``.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Called once per unit.
 
     Returns

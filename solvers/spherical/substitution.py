@@ -40,7 +40,7 @@ from schemas.spherical import (
     PointsSubstitution,
     RRSubstitution,
 )
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.verify import residual_verification
 
 Array = NDArray[np.float64]
@@ -219,7 +219,7 @@ def solve_points(body: PointsSubstitution) -> MassSubstitutionResult:
 
 
 def solve_mass_substitution(
-    problem: MassSubstitutionProblem, *, progress: Progress = no_progress
+    problem: MassSubstitutionProblem, *, progress: ProgressCallback = no_progress
 ) -> MassSubstitutionResult:
     r"""Two point masses that replace an RR link (eqs. 19-27 of [1]_).
 
@@ -237,7 +237,7 @@ def solve_mass_substitution(
     problem : MassSubstitutionProblem
         ``axes`` (parallel, intersecting, skew), ``mass`` [kg], ``com`` [m] in the link
         frame, ``angle_deg`` (alpha), ``t0`` and ``t2`` [m] as the case needs.
-    progress : Progress, optional
+    progress : ProgressCallback, optional
         Unused (the work is instant); kept for the common signature.
 
     Returns

@@ -17,7 +17,7 @@ from typing import Literal
 from pydantic import Field, model_validator
 
 from schemas.common import Model, ResultBase
-from solvers.progress import Progress, no_progress
+from solvers.progress import ProgressCallback, no_progress
 from solvers.registry import Solver
 from solvers.verify import residual_verification
 
@@ -45,7 +45,7 @@ class SleepResult(ResultBase):
     started: float
 
 
-def solve(problem: SleepProblem, *, progress: Progress = no_progress) -> SleepResult:
+def solve(problem: SleepProblem, *, progress: ProgressCallback = no_progress) -> SleepResult:
     started = time.time()
     hog = bytearray(problem.allocate_mb * 1024 * 1024)  # MemoryError past RLIMIT_AS
     steps = max(1, int(problem.seconds / 0.05))
