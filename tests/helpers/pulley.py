@@ -9,7 +9,8 @@ from typing import Any
 import numpy as np
 
 from schemas.pulley import LinearSpring
-from schemas.pulley_design import CatalogueSpring, PulleyDesignResult
+from schemas.catalogues import CatalogueSpring
+from schemas.pulley_design import PulleyDesignResult
 from solvers.pulley import statics
 from solvers.pulley.profile import TorqueProfile
 from solvers.pulley.spring import spring_law
