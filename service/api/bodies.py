@@ -74,6 +74,9 @@ async def strict_body(request: Request, model: type[BaseModel]) -> Any:
     errors it therefore never shows): a request that passes only by coercion is refused
     with the same 422 shape."""
     raw = await request.body()
+    if not raw.strip():  # as FastAPI answers a POST without a body (json.loads fails on it)
+        raise RequestValidationError([{"type": "missing", "loc": ("body",),
+                                       "msg": "Field required", "input": None}])
     try:
         return model.model_validate_json(raw, strict=True)
     except ValidationError as exc:

@@ -91,3 +91,13 @@ def test_shipped_names_cost_no_solver_import() -> None:
     module loads neither the catalogue solvers nor scipy.optimize."""
     loaded = imported_by("import service.catalogues")
     assert not {"scipy.optimize", "solvers.fit.catalogue", "solvers.pulley.catalogue"} & loaded
+
+
+def test_an_empty_json_body_is_a_422_as_for_a_design(client: TestClient) -> None:
+    """An empty body sent as JSON was a 500 (the strict parser's fallback read it with
+    json.loads); it is answered as ``POST /v1/designs`` answers one, and nothing is stored."""
+    for path, send in (("/v1/catalogues/empty", client.put), ("/v1/designs", client.post)):
+        r = send(path, content=b"", headers={"Content-Type": "application/json"})
+        assert r.status_code == 422, r.text
+        assert [e["field"] for e in r.json()["errors"]] == ["(body)"]
+    assert client.get("/v1/catalogues/empty").status_code == 404
