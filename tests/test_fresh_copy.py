@@ -18,7 +18,7 @@ import pytest
 
 from tests.contract import ROOT
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.subprocess]
 
 
 def _committed_files() -> list[str]:

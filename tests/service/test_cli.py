@@ -13,6 +13,7 @@ from fastapi.testclient import TestClient
 from solvers.registry import registry
 from tests.helpers.service import CONTRACT, contract_examples
 
+pytestmark = pytest.mark.subprocess
 
 def equipoise(*args: str, stdin: str | None = None, timeout: float = 120
               ) -> subprocess.CompletedProcess[str]:

@@ -18,7 +18,7 @@ import pytest
 from service.openapi_client import CLIENT_DIR, generate
 from tests.service.servers import Server, running_server
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.server, pytest.mark.subprocess]
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "examples" / "client_sample.py"

@@ -18,6 +18,7 @@ from service.main import create_app
 from service.settings import Settings
 from tests.service.servers import free_port
 
+pytestmark = pytest.mark.server
 
 @pytest.fixture
 def crashing_server(tmp_path: Path) -> Iterator[str]:

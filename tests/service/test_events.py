@@ -19,7 +19,7 @@ from service.main import create_app
 from service.settings import Settings
 from tests.service.servers import Server, running_server
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.server]
 
 
 def read_events(response: httpx.Response) -> list[tuple[str, dict[str, Any]]]:

@@ -13,13 +13,11 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-import schemathesis
 from hypothesis import HealthCheck, given, settings
-from schemathesis import checks
 
 from tests.service.servers import Server
 
-pytestmark = pytest.mark.slow
+pytestmark = [pytest.mark.slow, pytest.mark.server]
 
 EXAMPLES_PER_OPERATION = int(os.environ.get("EQUIPOISE_FUZZ_EXAMPLES", "300"))
 
@@ -38,6 +36,9 @@ def live_url() -> Iterator[str]:
 
 
 def test_api_conforms_to_its_schema(live_url: str) -> None:
+    import schemathesis  # here, not at collection: it takes a second or more
+    from schemathesis import checks
+
     schema = schemathesis.openapi.from_url(f"{live_url}/openapi.json")
     operations = [result.ok() for result in schema.get_all_operations()]
     assert len(operations) >= 8, [op.label for op in operations]

@@ -20,7 +20,8 @@ from tests.benchmarks.report import report
 from tests.service.pg import database_url
 from tests.service.servers import all_designs, running_server
 
-pytestmark = pytest.mark.slow
+# xdist_group("load"): on one worker with the other load and kill -9 tests, one at a time.
+pytestmark = [pytest.mark.slow, pytest.mark.server, pytest.mark.xdist_group("load")]
 
 CLIENTS = int(os.environ.get("EQUIPOISE_LOAD_CLIENTS", "50"))
 SECONDS = float(os.environ.get("EQUIPOISE_LOAD_SECONDS", "30"))

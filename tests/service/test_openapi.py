@@ -10,7 +10,6 @@ from typing import Any
 
 import pytest
 from fastapi.testclient import TestClient
-from openapi_spec_validator import validate
 
 from solvers.registry import registry
 from tests.helpers.service import make_design
@@ -50,6 +49,8 @@ def _operations(doc: dict[str, Any]) -> list[tuple[str, str, dict[str, Any]]]:
 
 
 def test_the_document_is_valid_openapi(doc: dict[str, Any]) -> None:
+    from openapi_spec_validator import validate  # here: a quarter second at collection
+
     validate(doc)
     assert doc["openapi"].startswith("3.1")
 

@@ -19,7 +19,8 @@ from tests.benchmarks.report import report
 from tests.service.pg import database_url
 from tests.service.servers import all_designs, running_server, wait_finished
 
-pytestmark = pytest.mark.slow
+# xdist_group("load"): on one worker with the other load and kill -9 tests, one at a time.
+pytestmark = [pytest.mark.slow, pytest.mark.server, pytest.mark.xdist_group("load")]
 
 OVERLOAD_CLIENTS = int(os.environ.get("EQUIPOISE_OVERLOAD_CLIENTS", "200"))
 OVERLOAD_SECONDS = float(os.environ.get("EQUIPOISE_OVERLOAD_SECONDS", "20"))

@@ -13,7 +13,8 @@ import pytest
 
 from tests.service.servers import Server, all_designs, running_server, wait_finished
 
-pytestmark = pytest.mark.slow
+# xdist_group("load"): on one worker with the other load and kill -9 tests, one at a time.
+pytestmark = [pytest.mark.slow, pytest.mark.server, pytest.mark.xdist_group("load")]
 
 
 def test_kill_9_while_running_then_restart_finishes_all_ten(tmp_path: Path) -> None:

@@ -23,7 +23,9 @@ from tests.service.pg import pg_schema_url
 from tests.service.servers import Server, wait_finished
 from tests.service.team import PrivateRedis, Worker
 
-pytestmark = [pytest.mark.slow, pytest.mark.postgres, pytest.mark.redis]
+# xdist_group("load"): on one worker with the other load and kill -9 tests, one at a time.
+pytestmark = [pytest.mark.slow, pytest.mark.server, pytest.mark.postgres, pytest.mark.redis,
+              pytest.mark.xdist_group("load")]
 
 
 @dataclass

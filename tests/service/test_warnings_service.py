@@ -10,6 +10,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import pytest
 from fastapi.testclient import TestClient
 
 from service import files
@@ -26,6 +27,7 @@ def solve_cli(env: dict[str, str]) -> subprocess.CompletedProcess[str]:
                           env={**os.environ, **env})
 
 
+@pytest.mark.subprocess
 def test_cli_prints_the_warnings_and_the_settings_move_their_threshold() -> None:
     r = solve_cli({})
     assert r.returncode == 0, r.stderr

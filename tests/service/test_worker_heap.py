@@ -10,7 +10,11 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 from tests.contract import EXAMPLES, ROOT
+
+pytestmark = [pytest.mark.slow, pytest.mark.subprocess]
 
 _SCRIPT = """
 import gc, json, sys

@@ -27,10 +27,17 @@ from service.files.pulley import plate
 from solvers.pulley import solve_pulley
 from tests.helpers.pulley import example
 
-if os.environ.get("CI") == "true":
-    import build123d as bd  # CI installs the cad extra: a missing one fails here
-else:
-    bd = pytest.importorskip("build123d", reason="the cad extra is not installed")
+pytestmark = pytest.mark.cad
+
+
+@pytest.fixture(scope="module", autouse=True)
+def bd() -> Any:
+    """build123d, imported here rather than at collection (it takes seconds)."""
+    if os.environ.get("CI") == "true":
+        import build123d  # CI installs the cad extra: a missing one fails here
+
+        return build123d
+    return pytest.importorskip("build123d", reason="the cad extra is not installed")
 
 VARIANTS: dict[str, dict[str, Any]] = {
     "inverted": {},
@@ -40,8 +47,8 @@ VARIANTS: dict[str, dict[str, Any]] = {
 
 
 @pytest.fixture(scope="module", params=sorted(VARIANTS))
-def opened(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
-           ) -> dict[str, Any]:
+def opened(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory,
+           bd: Any) -> dict[str, Any]:
     problem = PulleyProblem.model_validate(example("pulley-endo2010-inverted")
                                            | VARIANTS[request.param])
     result = solve_pulley(problem)
@@ -101,7 +108,7 @@ def test_bounding_box(opened: dict[str, Any]) -> None:
         (0.0, opened["problem"].part.thickness * 1e3), abs=1e-6) == (box.min.Z, box.max.Z)
 
 
-def test_bore_diameter(opened: dict[str, Any]) -> None:
+def test_bore_diameter(opened: dict[str, Any], bd: Any) -> None:
     bore = next(e for e in opened["dxf"].modelspace() if e.dxf.layer == "BORE")
     cylinders = [f for f in opened["shape"].faces() if f.geom_type == bd.GeomType.CYLINDER
                  and abs(f.radius - bore.dxf.radius) < 1e-9]
@@ -124,7 +131,7 @@ def test_volume_is_the_outline_times_the_thickness_minus_groove_and_holes(
     assert opened["shape"].volume == pytest.approx(want, rel=2e-5)
 
 
-def test_pitch_curve_lies_in_the_groove(opened: dict[str, Any]) -> None:
+def test_pitch_curve_lies_in_the_groove(opened: dict[str, Any], bd: Any) -> None:
     """In the mid-plane the cable's centre line is in empty space; above and below it, in
     the flanges, is material: the pitch curve runs inside the groove."""
     solid = opened["shape"].solids()[0]

@@ -14,7 +14,7 @@ import pytest
 from tests.helpers.page import Browsing
 from tests.service.servers import Server
 
-pytestmark = [pytest.mark.slow, pytest.mark.browser]
+pytestmark = [pytest.mark.slow, pytest.mark.browser, pytest.mark.server]
 
 
 @pytest.mark.parametrize("path", ["/docs", "/redoc"])

@@ -20,7 +20,7 @@ from tests import contract
 from tests.helpers.page import Browsing, shots_dir
 from tests.service.servers import Server
 
-pytestmark = [pytest.mark.slow, pytest.mark.browser]
+pytestmark = [pytest.mark.slow, pytest.mark.browser, pytest.mark.server]
 
 EXAMPLES = {
     name.removesuffix(".json"): body

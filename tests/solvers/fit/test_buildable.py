@@ -44,7 +44,7 @@ def _on_link(problem: SpringFitProblem, att: PlanarAttachment) -> None:
         assert abs(y) <= 0.05 + radius + 1e-9, (att, y)
 
 
-@pytest.mark.parametrize("search", [False, True])
+@pytest.mark.parametrize("search", [False, pytest.param(True, marks=pytest.mark.slow)])
 def test_planar_start_is_on_the_links_and_round_trips(search: bool) -> None:
     req = _between(lin_request(search=search))
     problem = SpringFitProblem.model_validate(req)

@@ -32,6 +32,7 @@ def lin_with_catalogue() -> tuple[SpringFitProblem, SpringFitResult]:
     return problem, solve_spring_fit(problem)
 
 
+@pytest.mark.slow
 def test_lin_arm_gets_part_numbers_and_a_verified_torque_reduction() -> None:
     problem, result = lin_with_catalogue()
     rows = {r.part_number: r for r in parse_catalogue_csv(ARM_EXAMPLE_CSV)}

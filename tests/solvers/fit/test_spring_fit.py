@@ -27,7 +27,7 @@ def fit(request: dict[str, Any]) -> tuple[SpringFitProblem, SpringFitResult]:
     return problem, solve_spring_fit(problem)
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="module")  # a solve of seconds: the tests using it are marked slow
 def lin_real() -> tuple[SpringFitProblem, SpringFitResult]:
     return fit(lin_request())
 
@@ -85,6 +85,7 @@ def test_lin2012_table3_exact_zero_free_length(lin: Factory) -> None:
     assert res.verification is not None and res.verification.passed
 
 
+@pytest.mark.slow
 def test_lin2012_real_springs_torque_reduction(
     lin_real: tuple[SpringFitProblem, SpringFitResult],
 ) -> None:
@@ -114,6 +115,7 @@ def test_lin2012_real_springs_torque_reduction(
             assert res.code == "length_between_samples"
 
 
+@pytest.mark.slow
 def test_tension_only_and_stroke_at_every_check_posture(
     lin_real: tuple[SpringFitProblem, SpringFitResult],
 ) -> None:
@@ -207,6 +209,7 @@ def test_search_reports_progress_and_never_worsens(one_link: Factory) -> None:
     assert res.check.max_abs <= res.start.max_abs * 1.05
 
 
+@pytest.mark.slow
 def test_round_trip(lin_real: tuple[SpringFitProblem, SpringFitResult]) -> None:
     problem, res = lin_real
     assert SpringFitProblem.model_validate_json(problem.model_dump_json()) == problem

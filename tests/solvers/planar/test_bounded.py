@@ -55,7 +55,8 @@ def _peak_force(problem: PlanarArmProblem, s: Any) -> float:
     return float(s.rate * (from_distal + sum(r[u + 1 : v]) + np.hypot(*s.point_on_v)))
 
 
-@pytest.mark.parametrize("n", [4, 5, pytest.param(6, marks=pytest.mark.slow)])
+@pytest.mark.parametrize("n", [4, pytest.param(5, marks=pytest.mark.slow),
+                               pytest.param(6, marks=pytest.mark.slow)])
 def test_default_search_with_payload_is_buildable(n: int) -> None:
     # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given: the
     # answer balances, sits in the default regions and pulls at most the default multiple
@@ -77,6 +78,7 @@ def test_default_search_with_payload_is_buildable(n: int) -> None:
     assert not codes & {"force_over_weight", "attachment_off_link", "attachment_off_region"}
 
 
+@pytest.mark.slow
 def test_ten_newton_per_metre_spring_is_never_a_121_m_attachment() -> None:
     req = contract.example("planar-arm-lin2012.json")["problem"]
     req["springs"][2]["rate"] = 10.0
@@ -247,6 +249,7 @@ def test_energy_objective_stores_less_energy() -> None:
     assert peak["force"] < peak["energy"]
 
 
+@pytest.mark.slow
 def test_springs_objective_uses_fewest_springs() -> None:
     # The 4-DOF payload arm: the default (least peak force) takes a fifth spring to lower
     # the peak; `springs` keeps the fewest that balance, both verified independently.
@@ -284,6 +287,7 @@ def _sampled_lengths(problem: PlanarArmProblem, result: PlanarArmResult,
     return np.stack(out, axis=1)
 
 
+@pytest.mark.slow
 def test_length_min_holds_over_the_workspace() -> None:
     # The 3-DOF payload arm: its default design lets the ground spring to link 4 fold to
     # nothing; with length_min 0.1 m every spring stays longer everywhere, as sampled.

@@ -58,7 +58,7 @@ def test_lin2012_table1_robustness_19_19_19_18() -> None:
     assert decode(5, int(masks[0])) == tuple(sorted(TABLE1[5][3]))  # Fig. 3(g) first
 
 
-@pytest.mark.parametrize("n", [6, 7])
+@pytest.mark.parametrize("n", [6, pytest.param(7, marks=pytest.mark.slow)])
 def test_enumeration_matches_naive_filter(n: int) -> None:
     masks, R = ranked(n)
     naive = {encode(n, c) for c in naive_admissible(n)}

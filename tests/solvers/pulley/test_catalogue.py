@@ -157,6 +157,7 @@ def test_no_spring_meets_the_range() -> None:
     assert all(not c.feasible and c.reason and c.condition for c in res.candidates)
 
 
+@pytest.mark.slow
 def test_most_robust_spring_beats_the_widest_choice() -> None:
     """From the catalogue, the robust choice under +-10 % rate has the smaller residual."""
     robust = solve_pulley_design(PulleyDesignProblem.model_validate(catalogue_request(

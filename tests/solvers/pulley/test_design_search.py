@@ -268,6 +268,7 @@ def test_spring_body_on_cable_line() -> None:
     assert np.all(free >= 0.1 + np.array(d.samples.extension) - 1e-6)
 
 
+@pytest.mark.slow
 @settings(max_examples=8, deadline=None)
 @given(mass=st.floats(0.2, 2.0), length=st.floats(0.2, 0.8),
        distance=st.floats(0.1, 0.4))

@@ -52,6 +52,7 @@ def _widest(springs: list[dict[str, object]], **over: object) -> PulleyDesignPro
         "anchor": {"distance": [0.05, 0.4]}, "points": 400, **over})
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("over", [{}, {"range_deg": [30.0, 80.0]}, {"hub_radius": 0.004},
                                   {"spring_state": "full_stroke", "within_deg": [0.0, 120.0]}])
 def test_branch_and_bound_of_the_widest_range_is_the_exhaustive_search(
