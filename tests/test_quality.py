@@ -1,27 +1,10 @@
-"""ruff and mypy are clean on the whole tree (run here so CI enforces them)."""
+"""The tree's structure (ruff, ruff format, mypy and lint-imports are steps of .ci/run)."""
 
 from __future__ import annotations
 
-import subprocess
-import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def _run(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", *args], cwd=ROOT, capture_output=True,
-                          text=True, timeout=600)
-
-
-def test_ruff_is_clean() -> None:
-    r = _run("ruff", "check", ".")
-    assert r.returncode == 0, r.stdout + r.stderr
-
-
-def test_mypy_is_clean() -> None:
-    r = _run("mypy", "schemas", "solvers", "service", "migrations")
-    assert r.returncode == 0, r.stdout + r.stderr
 
 
 def test_solvers_stay_pure() -> None:
