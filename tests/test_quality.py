@@ -1,5 +1,6 @@
-"""ruff and mypy are clean on the whole tree, the import contracts hold, and every
-function-local import is one the list below gives a reason for (run here so CI enforces them)."""
+"""The tree's structure: the import contracts hold, and every function-local import is one
+the list below gives a reason for (ruff, ruff format, mypy and lint-imports are also steps of
+.ci/run)."""
 
 from __future__ import annotations
 
@@ -11,21 +12,6 @@ from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def _run(*args: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", *args], cwd=ROOT, capture_output=True,
-                          text=True, timeout=600)
-
-
-def test_ruff_is_clean() -> None:
-    r = _run("ruff", "check", ".")
-    assert r.returncode == 0, r.stdout + r.stderr
-
-
-def test_mypy_is_clean() -> None:
-    r = _run("mypy", "schemas", "solvers", "service", "migrations")
-    assert r.returncode == 0, r.stdout + r.stderr
 
 
 def test_import_contracts_hold() -> None:
