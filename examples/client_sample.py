@@ -1,6 +1,6 @@
 """Design a pulley through the generated client: post, follow its events, read, download.
 
-    pip install clients/python && python examples/client_sample.py http://127.0.0.1:8000
+pip install clients/python && python examples/client_sample.py http://127.0.0.1:8000
 """
 
 from __future__ import annotations
@@ -32,8 +32,10 @@ def main(base_url: str, out: Path) -> None:
     if not isinstance(design, DesignPulley) or not isinstance(design.result, PulleyResult):
         raise SystemExit(f"no pulley result: {design}")
     result = design.result  # typed fields, not a dict
-    print(f"{design.status}: feasible={result.feasible}, {len(result.pitch_curve)} points, "
-          f"largest radius {result.max_radius} m")
+    print(
+        f"{design.status}: feasible={result.feasible}, {len(result.pitch_curve)} points, "
+        f"largest radius {result.max_radius} m"
+    )
     dxf = get_design_file.sync_detailed(design.id, "profile.dxf", client=client)
     out.write_bytes(dxf.content)
     print(f"wrote {out} ({len(dxf.content)} bytes, {dxf.headers['content-type']})")

@@ -118,7 +118,8 @@ class SphericalBuildSpring(Model):
     base_world_mm: list[float] = Field(description="Fixed end in the base frame [mm].")
     attachment_local_mm: list[float] = Field(description="Moving end in frame `link` [mm].")
     attachment_world_mm: list[float] = Field(
-        description="Moving end in the base frame at the stated posture [mm].")
+        description="Moving end in the base frame at the stated posture [mm]."
+    )
     length_mm: list[float] = Field(description="[min, max] length over the workspace [mm].")
     force: list[float] = Field(description="[min, max] force, rate x length [N].")
     zero_free_length: ZeroFreeLength

@@ -73,8 +73,10 @@ def _columns(header: list[str]) -> tuple[dict[str, tuple[int, float]], int | Non
             continue
         units = COLUMNS[name]
         if units and unit not in units:
-            raise ValueError(f"column {name!r} needs its unit in the header, one of "
-                             f"{sorted(units)} (e.g. '{name} [{next(iter(units))}]')")
+            raise ValueError(
+                f"column {name!r} needs its unit in the header, one of "
+                f"{sorted(units)} (e.g. '{name} [{next(iter(units))}]')"
+            )
         cols[name] = (i, units.get(unit, 1.0))
     missing = [c for c in COLUMNS if c not in cols]
     if missing:
@@ -82,8 +84,9 @@ def _columns(header: list[str]) -> tuple[dict[str, tuple[int, float]], int | Non
     return cols, example_col
 
 
-def _spring(row: list[str], r: int, cols: dict[str, tuple[int, float]],
-            example_col: int | None) -> CatalogueSpring:
+def _spring(
+    row: list[str], r: int, cols: dict[str, tuple[int, float]], example_col: int | None
+) -> CatalogueSpring:
     """Row ``r`` (1-based, the header is row 1) as a spring in SI units."""
     values: dict[str, object] = {}
     for name, (i, factor) in cols.items():
@@ -113,9 +116,11 @@ def _csv_rows(text: str) -> Iterator[list[str]]:
         except csv.Error as exc:
             line = reader.line_num
             if "field limit" in str(exc):
-                raise ValueError(f"row {line}: a cell is longer than the "
-                                 f"{csv.field_size_limit()} characters a CSV cell may "
-                                 "hold") from None
+                raise ValueError(
+                    f"row {line}: a cell is longer than the "
+                    f"{csv.field_size_limit()} characters a CSV cell may "
+                    "hold"
+                ) from None
             raise ValueError(f"row {line}: not valid CSV: {exc}") from None
         yield row
 
@@ -132,8 +137,11 @@ def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
     except StopIteration:
         raise ValueError("the catalogue is empty") from None
     cols, example_col = _columns(header)
-    springs = [_spring(row, r, cols, example_col) for r, row in enumerate(rows, start=2)
-               if any(c.strip() for c in row)]
+    springs = [
+        _spring(row, r, cols, example_col)
+        for r, row in enumerate(rows, start=2)
+        if any(c.strip() for c in row)
+    ]
     if not springs:
         raise ValueError("the catalogue has no rows")
     if len(springs) > MAX_CATALOGUE:
@@ -141,23 +149,33 @@ def parse_catalogue_csv(text: str) -> list[CatalogueSpring]:
     return springs
 
 
-CatalogueCsv = Annotated[str, Field(
-    max_length=5_000_000,
-    description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension [N], "
-                "max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
-                "mass [kg|g], optional example.")]
-CatalogueRows = Annotated[list[CatalogueSpring], Field(
-    min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units.")]
+CatalogueCsv = Annotated[
+    str,
+    Field(
+        max_length=5_000_000,
+        description="CSV text; header columns part_number, rate [N/m|N/mm], initial_tension [N], "
+        "max_extension [m|mm], free_length [m|mm], outer_diameter [m|mm], "
+        "mass [kg|g], optional example.",
+    ),
+]
+CatalogueRows = Annotated[
+    list[CatalogueSpring],
+    Field(min_length=1, max_length=MAX_CATALOGUE, description="Rows, SI units."),
+]
 
 
 class Catalogue(Model):
     """A spring catalogue: exactly one of ``name`` (shipped), ``csv`` (text) or ``springs``."""
 
     name: str | None = Field(
-        default=None, min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
+        default=None,
+        min_length=1,
+        max_length=100,
+        pattern=r"^[A-Za-z0-9_.-]+$",
         description="'example' (shipped: the paper's springs and invented ones marked as "
-                    "examples), or a catalogue stored with PUT /v1/catalogues/{name}; the "
-                    "service then fills in `springs` with its rows when it stores the design.")
+        "examples), or a catalogue stored with PUT /v1/catalogues/{name}; the "
+        "service then fills in `springs` with its rows when it stores the design.",
+    )
     csv: CatalogueCsv | None = None
     springs: CatalogueRows | None = None
 
@@ -175,17 +193,18 @@ class Catalogue(Model):
         # the rows it stood for when the design was made.
         if len(given) != 1 and given != ["name", "springs"]:
             # located at the second source given (or at name when none is)
-            raise field_error((given[1],) if given else ("name",),
-                              "both" if given else "missing",
-                              "give exactly one of catalogue.name, catalogue.csv, "
-                              "catalogue.springs", None)
+            raise field_error(
+                (given[1],) if given else ("name",),
+                "both" if given else "missing",
+                "give exactly one of catalogue.name, catalogue.csv, catalogue.springs",
+                None,
+            )
         if self.csv is not None:
             self.springs = parse_catalogue_csv(self.csv)
         return self
 
 
 # --------------------------------------------------------------------------- stored
-
 
 
 class CatalogueCreate(Model):

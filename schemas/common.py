@@ -44,9 +44,13 @@ class Model(BaseModel):
         for name in _text_fields(type(self)):
             where = nul_location(getattr(self, name))
             if where is not None:
-                raise field_error((name, *where), "nul_character",
-                                  "text must not contain the NUL character (U+0000)", None,
-                                  title=type(self).__name__)
+                raise field_error(
+                    (name, *where),
+                    "nul_character",
+                    "text must not contain the NUL character (U+0000)",
+                    None,
+                    title=type(self).__name__,
+                )
         return self
 
 
@@ -68,8 +72,9 @@ def _holds_text(annotation: Any) -> bool:
         return True
     if isinstance(annotation, type):
         # a model checks its fields itself; an enum's or a number's values are fixed
-        return not issubclass(annotation, BaseModel | Enum | int | float | bool | bytes) \
-            and issubclass(annotation, str | list | tuple | dict)
+        return not issubclass(
+            annotation, BaseModel | Enum | int | float | bool | bytes
+        ) and issubclass(annotation, str | list | tuple | dict)
     if get_origin(annotation) is Literal:
         return False
     return any(_holds_text(a) for a in get_args(annotation) if not isinstance(a, FieldInfo))

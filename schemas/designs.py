@@ -42,13 +42,13 @@ class DesignStatus(StrEnum):
         return self not in ACTIVE
 
     @classmethod
-    def __get_pydantic_core_schema__(cls, source: Any, handler: GetCoreSchemaHandler
-                                     ) -> CoreSchema:
+    def __get_pydantic_core_schema__(cls, source: Any, handler: GetCoreSchemaHandler) -> CoreSchema:
         # Validated as the Literal of its values that it replaced, then made a member: the
         # wire stays as it was (the JSON schema inline, not a $ref, and a bad value is a
         # `literal_error`), while Python code gets the enum.
         return core_schema.no_info_after_validator_function(
-            cls, core_schema.literal_schema([s.value for s in cls]))
+            cls, core_schema.literal_schema([s.value for s in cls])
+        )
 
 
 ACTIVE = (DesignStatus.QUEUED, DesignStatus.RUNNING)
@@ -100,15 +100,20 @@ def build_design_public(types: Sequence[tuple[str, type[BaseModel], type[BaseMod
     for name, problem, result in types:
         literal: Any = Literal[name]
         optional_result: Any = Union[result, None]  # noqa: UP007  (built at run time)
-        members.append(create_model(
-            f"Design{_camel(name)}",
-            __base__=DesignPublic,
-            __doc__=f"A `{name}` design: its problem as stored and, once `succeeded`, its result.",
-            type=(literal, Field(description="The problem type.")),
-            problem=(problem, Field(description="The problem as sent (after defaults).")),
-            result=(optional_result, Field(
-                default=None, description="The solver's result once `succeeded`.")),
-        ))
+        members.append(
+            create_model(
+                f"Design{_camel(name)}",
+                __base__=DesignPublic,
+                __doc__=f"A `{name}` design: its problem as stored and, once `succeeded`, "
+                "its result.",
+                type=(literal, Field(description="The problem type.")),
+                problem=(problem, Field(description="The problem as sent (after defaults).")),
+                result=(
+                    optional_result,
+                    Field(default=None, description="The solver's result once `succeeded`."),
+                ),
+            )
+        )
     if len(members) == 1:
         return members[0]
     return Annotated[Union[tuple(members)], Field(discriminator="type")]  # noqa: UP007
@@ -196,8 +201,9 @@ class SolverInfo(Model):
     files: list[str] = Field(description="Files a succeeded design of this type may offer.")
     problem_schema: dict[str, Any]
     result_schema: dict[str, Any]
-    display: Display = Field(description="What the page shows of a result: key numbers "
-                             "and tables, by result path.")
+    display: Display = Field(
+        description="What the page shows of a result: key numbers and tables, by result path."
+    )
 
 
 class Limits(Model):
@@ -221,12 +227,16 @@ class SolversPage(Model):
 class FieldError(BaseModel):
     """One failing field of a refused request."""
 
-    field: str = Field(description="Dotted path in the request (`problem.spring.rate`); "
-                       "`query.wait`, `header.Idempotency-Key` outside the body.")
+    field: str = Field(
+        description="Dotted path in the request (`problem.spring.rate`); "
+        "`query.wait`, `header.Idempotency-Key` outside the body."
+    )
     pointer: str = Field(description="The same path as a JSON pointer (`/problem/spring/rate`).")
     message: str = Field(description="What is wrong, readable.")
-    kind: str = Field(description="pydantic's error type (`greater_than`, `missing`, ...) or "
-                      "the service's (`limit_exceeded`, `idempotency_conflict`, `cursor`).")
+    kind: str = Field(
+        description="pydantic's error type (`greater_than`, `missing`, ...) or "
+        "the service's (`limit_exceeded`, `idempotency_conflict`, `cursor`)."
+    )
 
 
 class ProblemDetail(BaseModel):
@@ -237,5 +247,6 @@ class ProblemDetail(BaseModel):
     status: int = Field(description="The HTTP status.")
     detail: str | None = Field(default=None, description="This occurrence, readable.")
     instance: str | None = Field(default=None, description="The request path.")
-    errors: list[FieldError] | None = Field(default=None,
-                                            description="One entry per failing field (422).")
+    errors: list[FieldError] | None = Field(
+        default=None, description="One entry per failing field (422)."
+    )

@@ -23,21 +23,28 @@ class KeyNumber(Model):
     path: ResultPath = Field(description="Where in the result; `*` shows one tile per item.")
     label: str = Field(description="The tile's label; `{n}` is the item's 1-based index.")
     key: str | None = Field(
-        default=None, description="The tile's `data-key`; default: the path, dotted, items "
-        "by their 0-based index.")
+        default=None,
+        description="The tile's `data-key`; default: the path, dotted, items "
+        "by their 0-based index.",
+    )
     unit: str | None = Field(
-        default=None, description="Unit shown; default: the result schema's for the path; "
-        "empty: none.")
+        default=None,
+        description="Unit shown; default: the result schema's for the path; empty: none.",
+    )
     unit_at: ResultPath | None = Field(
-        default=None, description="A result path holding the unit, shown as the result "
-        "states it (no mm).")
+        default=None,
+        description="A result path holding the unit, shown as the result states it (no mm).",
+    )
     percent: bool = Field(default=False, description="A fraction shown as a percentage.")
     when_null: str | None = Field(default=None, description="What a null value shows.")
     text: str | None = Field(
-        default=None, description="A sentence of the item's fields, each `{field}` shown "
-        "with its unit, in place of the value.")
+        default=None,
+        description="A sentence of the item's fields, each `{field}` shown "
+        "with its unit, in place of the value.",
+    )
     largest: bool = Field(
-        default=False, description="One tile: the largest value over the `*` items.")
+        default=False, description="One tile: the largest value over the `*` items."
+    )
 
 
 class Column(Model):
@@ -52,14 +59,17 @@ class Table(Model):
 
     path: ResultPath = Field(
         description="Where the rows are; through `*`, the rows of every item, each "
-        "prefixed with the item's 1-based index under `index`.")
+        "prefixed with the item's 1-based index under `index`."
+    )
     title: str | None = Field(default=None, description="Default: the path's last key.")
     id: str | None = Field(default=None, description="The table's element id on the page.")
     index: str | None = Field(default=None, description="Column naming a `*` path's item.")
     columns: list[Column] | None = Field(
-        default=None, description="Default: every column of scalars or number lists.")
+        default=None, description="Default: every column of scalars or number lists."
+    )
     count: str | None = Field(
-        default=None, description="Label of a first key number counting the rows.")
+        default=None, description="Label of a first key number counting the rows."
+    )
 
 
 SPRINGS = Table(path=["springs"], title="Springs", id="springs-table", count="Springs")
@@ -74,5 +84,6 @@ class Display(Model):
     """
 
     key_numbers: list[KeyNumber] | None = Field(
-        default=None, description="Default: every top-level scalar of the result.")
+        default=None, description="Default: every top-level scalar of the result."
+    )
     tables: list[Table] = Field(default_factory=lambda: [SPRINGS])

@@ -92,7 +92,9 @@ class FitPlanarLink(Model):
     mass: PositiveMass = Field(description="m_u [kg], > 0.")
     com: NonNegativeLength = Field(description="s_u: centre of mass along q_u from J(u-1,u) [m].")
     com_offset: float = Field(
-        default=0.0, ge=-1e3, le=1e3,
+        default=0.0,
+        ge=-1e3,
+        le=1e3,
         description="Centre of mass across the link, to the left of q_u [m] (as planar_arm).",
     )
 
@@ -254,8 +256,9 @@ class JointRange(Model):
     @model_validator(mode="after")
     def _ordered(self) -> JointRange:
         if self.min_deg > self.max_deg:
-            raise field_error(("min_deg",), "bounds_cross", "min_deg is above max_deg",
-                              self.min_deg)
+            raise field_error(
+                ("min_deg",), "bounds_cross", "min_deg is above max_deg", self.min_deg
+            )
         return self
 
 
@@ -359,12 +362,17 @@ class SpringFitProblem(Model):
         "such as 'arm_example', CSV with units in the header, inline rows, or a stored "
         "catalogue's name): the springs are first fitted within their bounds, then, with "
         "the attachments fixed, a part and a count per spring are chosen by a mixed-integer "
-        "program, then the attachments are refined around the chosen parts.")
+        "program, then the attachments are refined around the chosen parts.",
+    )
     max_springs_in_parallel: int = Field(
-        default=3, ge=1, le=8,
-        description="Identical parts that may act together as one spring [-], 1-8.")
+        default=3,
+        ge=1,
+        le=8,
+        description="Identical parts that may act together as one spring [-], 1-8.",
+    )
     refine: bool = Field(
-        default=True, description="Move the attachments around the chosen parts (outer search).")
+        default=True, description="Move the attachments around the chosen parts (outer search)."
+    )
 
     @model_validator(mode="after")
     def _consistent(self) -> SpringFitProblem:
@@ -372,7 +380,9 @@ class SpringFitProblem(Model):
         n = _joint_count(mech)
         if len(self.workspace.joints) != n:
             raise field_error(
-                ("workspace", "joints"), "joint_count", f"the mechanism has {n} joints",
+                ("workspace", "joints"),
+                "joint_count",
+                f"the mechanism has {n} joints",
                 len(self.workspace.joints),
             )
         if self.objective == "min_stiffness" and self.residual_bound is None:
@@ -398,8 +408,9 @@ def _check_spring(mech: _Mechanism, spring: FitSpring, loc: _Loc, *, mixed: bool
     """
     n = _joint_count(mech)
     if spring.between is not None and not isinstance(mech, FitPlanarArm):
-        raise field_error((*loc, "between"), "not_planar", "`between` is for planar arms",
-                          spring.between)
+        raise field_error(
+            (*loc, "between"), "not_planar", "`between` is for planar arms", spring.between
+        )
     if spring.attachment is not None:
         _check_attachment(mech, spring.attachment, (*loc, "attachment"))
     elif spring.candidates is not None:
@@ -414,14 +425,16 @@ def _check_spring(mech: _Mechanism, spring: FitSpring, loc: _Loc, *, mixed: bool
 def _check_between(between: list[int] | None, n: int, loc: _Loc, *, mixed: bool) -> None:
     """A planar spring without attachments names its links for the planar_arm start."""
     if between is None:
-        raise field_error(loc, "missing",
-                          "a planar spring needs an attachment, candidates or `between`", None)
+        raise field_error(
+            loc, "missing", "a planar spring needs an attachment, candidates or `between`", None
+        )
     u, v = between
     if not 1 <= u < v <= n + 1:
         raise field_error(loc, "off_link", f"need 1 <= u < v <= {n + 1}", between)
     if mixed:
-        raise field_error(loc, "mixed", "the planar_arm start needs every spring by `between`",
-                          None)
+        raise field_error(
+            loc, "mixed", "the planar_arm start needs every spring by `between`", None
+        )
 
 
 def _segment_distance(p: tuple[float, float], length: float) -> float:
@@ -470,16 +483,18 @@ def _check_planar_attachment(mech: FitPlanarArm, att: Attachment, loc: _Loc) -> 
 
 def _check_spherical_attachment(mech: FitSphericalChain, att: Attachment, loc: _Loc) -> None:
     if not isinstance(att, SphericalAttachment):
-        raise field_error(loc, "wrong_kind",
-                          "a spherical spring has link, base_point, attachment", None)
+        raise field_error(
+            loc, "wrong_kind", "a spherical spring has link, base_point, attachment", None
+        )
     n = len(mech.links)
     if att.link > n:
         raise field_error((*loc, "link"), "off_link", f"there are {n} links", att.link)
     body = mech.links[att.link - 1]
     reach = body.reach if body.reach is not None else 2 * math.hypot(*body.com) + 0.05
     if math.hypot(*att.attachment) > reach:
-        raise field_error((*loc, "attachment"), "off_link",
-                          f"farther than {reach:.3g} m from O", att.attachment)
+        raise field_error(
+            (*loc, "attachment"), "off_link", f"farther than {reach:.3g} m from O", att.attachment
+        )
 
 
 # --------------------------------------------------------------------------- result
@@ -562,13 +577,17 @@ class SpringFitResult(ResultBase):
 
     # --- catalogue springs (issue 14)
     catalogue: CatalogueChoice | None = Field(
-        default=None, description="The parts chosen from the request's catalogue, the "
-        "residual they leave, and why the nearest rejected parts fail.")
+        default=None,
+        description="The parts chosen from the request's catalogue, the "
+        "residual they leave, and why the nearest rejected parts fail.",
+    )
 
     # --- the builder's sheet (issue 14), planar arms only
     build: BuildSheet | None = Field(
-        default=None, description="Planar arms: holes to drill (link-local and world mm at "
-        "the workspace's middle posture), spring length and force ranges.")
+        default=None,
+        description="Planar arms: holes to drill (link-local and world mm at "
+        "the workspace's middle posture), spring length and force ranges.",
+    )
 
 
 # --------------------------------------------------------------------------- catalogue choice
@@ -586,13 +605,17 @@ class CatalogueOption(Model):
     max_extension: float = Field(description="x_max [m].")
     fits: bool = Field(description="Whether it keeps within [0, x_max] over the postures.")
     condition: str | None = Field(
-        default=None, description="Why it was not chosen: 'slack' (shorter than L0 somewhere), "
+        default=None,
+        description="Why it was not chosen: 'slack' (shorter than L0 somewhere), "
         "'stroke' (stretched past x_max), 'residual' (fits, but leaves more torque), null when "
-        "chosen.")
+        "chosen.",
+    )
     reason: str | None = None
     worst_residual: float | None = Field(
-        default=None, description="Worst residual joint torque with it in place of this spring "
-        "and the other springs as chosen [N m].")
+        default=None,
+        description="Worst residual joint torque with it in place of this spring "
+        "and the other springs as chosen [N m].",
+    )
 
 
 class CataloguePick(Model):
@@ -601,7 +624,8 @@ class CataloguePick(Model):
     spring: int = Field(description="Index of the spring in the request (0-based).")
     chosen: CatalogueOption | None = Field(description="Null when no part fits.")
     rejected: list[CatalogueOption] = Field(
-        description="The nearest rejected options (least worst residual first) and why.")
+        description="The nearest rejected options (least worst residual first) and why."
+    )
 
 
 class CatalogueChoice(Model):
@@ -615,7 +639,9 @@ class CatalogueChoice(Model):
     status: str = Field(description="Its status.")
     picks: list[CataloguePick]
     chosen: ResidualStats | None = Field(
-        description="Residual of the chosen parts at the fit's attachments (check set).")
+        description="Residual of the chosen parts at the fit's attachments (check set)."
+    )
     refined: ResidualStats | None = Field(
-        description="Residual after the attachments were refined (check set), if done.")
+        description="Residual after the attachments were refined (check set), if done."
+    )
     message: str

@@ -86,7 +86,9 @@ class PlanarSpringSpec(Model):
         "(rate_min..rate_max) together with the attachments.",
     )
     rate_range: list[PositiveRate] | None = Field(
-        default=None, min_length=2, max_length=2,
+        default=None,
+        min_length=2,
+        max_length=2,
         description="[min, max] of this spring's chosen rate [N/m]; default the limits'.",
     )
     a: NonNegativeLength | None = Field(
@@ -109,19 +111,27 @@ class PlanarSpringSpec(Model):
         if any(given) and not all(given):
             raise ValueError("give all of a, alpha_deg, b, beta_deg or none of them")
         if self.rate_range is not None and self.rate_range[0] > self.rate_range[1]:
-            raise field_error(("rate_range",), "rate_range", "rate_range must be [min, max]",
-                              self.rate_range, title="PlanarSpringSpec")
+            raise field_error(
+                ("rate_range",),
+                "rate_range",
+                "rate_range must be [min, max]",
+                self.rate_range,
+                title="PlanarSpringSpec",
+            )
         if all(given) and self.rate is None:
-            raise field_error(("rate",), "rate_required",
-                              "a spring whose attachments are given needs its rate", None,
-                              title="PlanarSpringSpec")
+            raise field_error(
+                ("rate",),
+                "rate_required",
+                "a spring whose attachments are given needs its rate",
+                None,
+                title="PlanarSpringSpec",
+            )
         return self
 
     @property
     def attached(self) -> bool:
         """True when the request fixes the attachment points (analysis only)."""
         return self.a is not None
-
 
 
 DEFAULT_BRACKET = 0.05
@@ -157,8 +167,13 @@ class AttachmentRegion(Model):
         for name in ("along", "across"):
             lo, hi = getattr(self, name)
             if lo > hi:
-                raise field_error((name,), "region_order", f"{name} must be [min, max]",
-                                  [lo, hi], title="AttachmentRegion")
+                raise field_error(
+                    (name,),
+                    "region_order",
+                    f"{name} must be [min, max]",
+                    [lo, hi],
+                    title="AttachmentRegion",
+                )
         return self
 
 
@@ -178,7 +193,9 @@ class PlanarLimits(Model):
         default=DEFAULT_BRACKET, description="Default lateral offset allowed on a link [m]."
     )
     behind_joint: float = Field(
-        default=DEFAULT_BEHIND_JOINT, ge=0, le=10,
+        default=DEFAULT_BEHIND_JOINT,
+        ge=0,
+        le=10,
         description="Default tail behind a link's proximal joint, a fraction of its length.",
     )
     ground_reach: PositiveLength | None = Field(
@@ -201,12 +218,18 @@ class PlanarLimits(Model):
     @model_validator(mode="after")
     def _rates(self) -> PlanarLimits:
         if self.rate_min > self.rate_max:
-            raise field_error(("rate_max",), "rate_range", "rate_max must be >= rate_min",
-                              self.rate_max, title="PlanarLimits")
+            raise field_error(
+                ("rate_max",),
+                "rate_range",
+                "rate_max must be >= rate_min",
+                self.rate_max,
+                title="PlanarLimits",
+            )
         seen = [r.link for r in self.regions]
         if len(seen) != len(set(seen)):
-            raise field_error(("regions",), "region_twice", "one region per link", seen,
-                              title="PlanarLimits")
+            raise field_error(
+                ("regions",), "region_twice", "one region per link", seen, title="PlanarLimits"
+            )
         return self
 
 
@@ -323,8 +346,9 @@ class PlanarArmProblem(Model):
                 if x not in (0, 1):
                     raise ValueError("entries must be 0 or 1")
                 if j <= i and x:
-                    raise ValueError("must be strictly upper triangular (no entry on or below "
-                                     "the diagonal)")
+                    raise ValueError(
+                        "must be strictly upper triangular (no entry on or below the diagonal)"
+                    )
         if not any(any(r) for r in m):
             raise ValueError("has no spring")
         return m
@@ -459,8 +483,8 @@ class PlanarArmResult(ResultBase):
         default=None, description="Dimension of the solution set at the design returned."
     )
     objective: float | None = Field(
-        default=None, description="The limits' objective at this design (N or J), when rates "
-        "were chosen."
+        default=None,
+        description="The limits' objective at this design (N or J), when rates were chosen.",
     )
     exceeded: list[PlanarLimitExceeded] = Field(
         default_factory=list,
@@ -470,8 +494,10 @@ class PlanarArmResult(ResultBase):
 
     # --- the builder's sheet (issue 14): holes per link, spring ranges, realisations
     build: BuildSheet | None = Field(
-        default=None, description="Holes to drill (link-local and world mm at a stated "
-        "posture), spring length and force ranges, zero-free-length realisations.")
+        default=None,
+        description="Holes to drill (link-local and world mm at a stated "
+        "posture), spring length and force ranges, zero-free-length realisations.",
+    )
 
 
 class PlanarSearch(Model):

@@ -78,11 +78,13 @@ class TableTorque(Model):
 
     type: Literal["table"]
     theta_deg: list[Annotated[float, Field(ge=-3600, le=3600)]] = Field(
-        min_length=4, max_length=MAX_TABLE,
+        min_length=4,
+        max_length=MAX_TABLE,
         description="Arm angles [deg], strictly increasing, 4 to 2000 rows.",
     )
     torque: list[Annotated[float, Field(ge=-1e6, le=1e6)]] = Field(
-        min_length=4, max_length=MAX_TABLE,
+        min_length=4,
+        max_length=MAX_TABLE,
         description="Desired torque at each angle [N m] (positive turns the arm clockwise).",
     )
 
@@ -128,7 +130,8 @@ class TableSpring(Model):
 
     type: Literal["table"]
     extension: list[Annotated[float, Field(ge=0, le=1e3)]] = Field(
-        min_length=4, max_length=MAX_TABLE,
+        min_length=4,
+        max_length=MAX_TABLE,
         description="Extensions [m], >= 0, strictly increasing; the last is the largest allowed.",
     )
     force: list[Annotated[float, Field(gt=0, le=1e7)]] = Field(
@@ -221,7 +224,9 @@ class _PulleySettings(Model):
         description="'envelope' (exact, default) or 'endo2010' (the paper's polygon, Sec. II.B).",
     )
     points: int = Field(
-        default=2000, ge=8, le=MAX_POINTS,
+        default=2000,
+        ge=8,
+        le=MAX_POINTS,
         description="Pitch-curve points for 'envelope' [-], 8 to 100000.",
     )
     step_deg: float = Field(
@@ -234,7 +239,9 @@ class _PulleySettings(Model):
         default=0.0, description="Cable or belt thickness [m], >= 0; the surface is offset by half."
     )
     tolerance: float = Field(
-        default=1e-3, gt=0, le=1,
+        default=1e-3,
+        gt=0,
+        le=1,
         description="Largest verified residual torque accepted, as a fraction of max |tau| [-].",
     )
     part: PulleyPart = Field(
@@ -329,7 +336,10 @@ class FiveBarProblem(Model):
     )
     lengths: FiveBarLengths | None = None
     point_masses: list[PointMass] | None = Field(
-        default=None, min_length=1, max_length=256, validate_default=True,
+        default=None,
+        min_length=1,
+        max_length=256,
+        validate_default=True,
         description="General linkage: point masses as combinations of the joints' unit vectors.",
     )
     equivalent_length: PositiveLength | None = Field(
@@ -343,9 +353,7 @@ class FiveBarProblem(Model):
 
     @field_validator("point_masses")
     @classmethod
-    def _one_model(
-        cls, v: list[PointMass] | None, info: ValidationInfo
-    ) -> list[PointMass] | None:
+    def _one_model(cls, v: list[PointMass] | None, info: ValidationInfo) -> list[PointMass] | None:
         paper = info.data.get("masses") is not None or info.data.get("lengths") is not None
         if v is None:
             if info.data.get("masses") is None or info.data.get("lengths") is None:

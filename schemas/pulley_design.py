@@ -52,13 +52,19 @@ class AnchorLimits(Model):
     """Where the spring's fixed point may go: a distance band and a band of directions."""
 
     distance: list[PositiveLength] = Field(
-        default=[0.05, 0.4], min_length=2, max_length=2,
-        description="[min, max] anchor distance |OP0| [m], 0 < min <= max.")
+        default=[0.05, 0.4],
+        min_length=2,
+        max_length=2,
+        description="[min, max] anchor distance |OP0| [m], 0 < min <= max.",
+    )
     direction_deg: list[float] = Field(
-        default=[-90.0, -90.0], min_length=2, max_length=2,
+        default=[-90.0, -90.0],
+        min_length=2,
+        max_length=2,
         description="[from, to] allowed polar angles of the anchor from +x, counter-clockwise "
-                    "[deg], in [-360, 360]; from <= to. Only moves the profile (used for "
-                    "clearance from the arm).")
+        "[deg], in [-360, 360]; from <= to. Only moves the profile (used for "
+        "clearance from the arm).",
+    )
 
     @field_validator("distance")
     @classmethod
@@ -90,55 +96,82 @@ class PulleyDesignProblem(Model):
     objective: Objective = Field(
         default="widest_range",
         description="'widest_range', 'smallest_radius' (for range_deg), 'least_energy' (least "
-                    "peak stored energy, for range_deg), 'most_robust' (least worst residual "
-                    "under rate_tolerance and tension_tolerance, for range_deg).")
+        "peak stored energy, for range_deg), 'most_robust' (least worst residual "
+        "under rate_tolerance and tension_tolerance, for range_deg).",
+    )
     range_deg: RangeDeg | None = Field(
-        default=None, description="Required range [deg]; null: as wide as possible.")
+        default=None, description="Required range [deg]; null: as wide as possible."
+    )
     within_deg: list[float] | None = Field(
-        default=None, min_length=2, max_length=2,
+        default=None,
+        min_length=2,
+        max_length=2,
         description="[from, to] the design range must lie in [deg]; default the torque's "
-                    "half-turn (gravity) or its table's domain.")
+        "half-turn (gravity) or its table's domain.",
+    )
     spring: LinearSpring | None = None
     spring_free_length: PositiveLength | None = Field(
-        default=None, description="Free length of ``spring`` [m]; needed for spring_on_cable.")
+        default=None, description="Free length of ``spring`` [m]; needed for spring_on_cable."
+    )
     catalogue: Catalogue | None = None
     exclude_examples: bool = Field(
-        default=False, description="Leave out the catalogue's invented springs (``example: "
-                                   "true``): choose only among real parts.")
+        default=False,
+        description="Leave out the catalogue's invented springs (``example: "
+        "true``): choose only among real parts.",
+    )
     spring_state: Literal["search", "free_length", "full_stroke"] = Field(
         default="search",
         description="The boundary state: 'search' (found by the optimizer), 'free_length' "
-                    "(x = 0 at the range's low-energy end, as the paper's inverted pendulum) "
-                    "or 'full_stroke' (x = x_max at its high-energy end).")
+        "(x = 0 at the range's low-energy end, as the paper's inverted pendulum) "
+        "or 'full_stroke' (x = x_max at its high-energy end).",
+    )
     max_springs_in_parallel: int = Field(
-        default=1, ge=1, le=8, description="Identical springs that may act together [-], 1-8.")
+        default=1, ge=1, le=8, description="Identical springs that may act together [-], 1-8."
+    )
     hub_radius: NonNegativeLength = Field(
-        default=0.0, description="Smallest usable moment arm (hub, shaft, cable clearance) [m].")
+        default=0.0, description="Smallest usable moment arm (hub, shaft, cable clearance) [m]."
+    )
     max_radius: PositiveLength | None = Field(
-        default=None, description="Largest pulley (pitch) radius allowed [m]; null: no limit.")
+        default=None, description="Largest pulley (pitch) radius allowed [m]; null: no limit."
+    )
     anchor: AnchorLimits = Field(default_factory=AnchorLimits)
     spring_on_cable: bool = Field(
-        default=False, description="The spring body (free length plus extension) must fit on "
-                                   "the free cable line between anchor and tangent point.")
+        default=False,
+        description="The spring body (free length plus extension) must fit on "
+        "the free cable line between anchor and tangent point.",
+    )
     cable_thickness: NonNegativeLength = Field(
-        default=0.0, description="Cable or belt thickness [m]; the surface is offset by half.")
+        default=0.0, description="Cable or belt thickness [m]; the surface is offset by half."
+    )
     rate_tolerance: float | None = Field(
-        default=None, ge=0, le=0.9,
-        description="Relative tolerance of the spring rate, e.g. 0.1 for +-10 % [-].")
+        default=None,
+        ge=0,
+        le=0.9,
+        description="Relative tolerance of the spring rate, e.g. 0.1 for +-10 % [-].",
+    )
     tension_tolerance: float | None = Field(
-        default=None, ge=0, le=0.9,
+        default=None,
+        ge=0,
+        le=0.9,
         description="Relative tolerance of the initial tension [-]; default 0 when "
-                    "rate_tolerance is given.")
+        "rate_tolerance is given.",
+    )
     approximate: bool = Field(
-        default=True, description="Where no exact profile meets range_deg, find the convex "
-                                  "profile with the least worst residual torque.")
+        default=True,
+        description="Where no exact profile meets range_deg, find the convex "
+        "profile with the least worst residual torque.",
+    )
     approximation_points: int = Field(
-        default=200, ge=16, le=2000, description="Support-function grid of the approximation.")
+        default=200, ge=16, le=2000, description="Support-function grid of the approximation."
+    )
     points: int = Field(default=2000, ge=8, le=100_000, description="Pitch points of the design.")
     tradeoff_rows: int = Field(default=12, ge=2, le=50, description="Rows of the trade-off table.")
     tolerance: float = Field(
-        default=1e-3, gt=0, le=1,
-        description="Largest verified residual accepted, as a fraction of max |tau| [-].")
+        default=1e-3,
+        gt=0,
+        le=1,
+        description="Largest verified residual accepted, as a fraction of max |tau| [-].",
+    )
 
     @field_validator("within_deg")
     @classmethod
@@ -152,35 +185,57 @@ class PulleyDesignProblem(Model):
     @model_validator(mode="after")
     def _consistent(self) -> Self:
         if self.spring is None and self.catalogue is None:
-            raise field_error(("spring",), "missing", "give exactly one of spring and catalogue",
-                              None)
+            raise field_error(
+                ("spring",), "missing", "give exactly one of spring and catalogue", None
+            )
         if self.spring is not None and self.catalogue is not None:
-            raise field_error(("catalogue",), "both", "give exactly one of spring and catalogue",
-                              None)
+            raise field_error(
+                ("catalogue",), "both", "give exactly one of spring and catalogue", None
+            )
         if self.objective in OBJECTIVE_NEEDS_RANGE and self.range_deg is None:
-            raise field_error(("range_deg",), "missing",
-                              f"objective {self.objective!r} needs range_deg (the required range)",
-                              None)
+            raise field_error(
+                ("range_deg",),
+                "missing",
+                f"objective {self.objective!r} needs range_deg (the required range)",
+                None,
+            )
         if self.objective == "most_robust" and self.rate_tolerance is None:
-            raise field_error(("rate_tolerance",), "missing",
-                              "objective 'most_robust' needs rate_tolerance (and optionally "
-                              "tension_tolerance)", None)
+            raise field_error(
+                ("rate_tolerance",),
+                "missing",
+                "objective 'most_robust' needs rate_tolerance (and optionally tension_tolerance)",
+                None,
+            )
         if self.spring_on_cable and self.spring is not None and self.spring_free_length is None:
-            raise field_error(("spring_free_length",), "missing",
-                              "spring_on_cable needs spring_free_length for spring", None)
+            raise field_error(
+                ("spring_free_length",),
+                "missing",
+                "spring_on_cable needs spring_free_length for spring",
+                None,
+            )
         window = self.window_deg()
         if self.range_deg is not None and not (
-                window[0] <= self.range_deg[0] and self.range_deg[1] <= window[1]):
-            raise field_error(("range_deg",), "outside",
-                              f"range_deg must lie within within_deg {window}", self.range_deg)
+            window[0] <= self.range_deg[0] and self.range_deg[1] <= window[1]
+        ):
+            raise field_error(
+                ("range_deg",),
+                "outside",
+                f"range_deg must lie within within_deg {window}",
+                self.range_deg,
+            )
         if isinstance(self.torque, GravityTorque):
             try:
-                half_turn_check(window if self.within_deg is None else
-                                [window[0] + 1e-9, window[1] - 1e-9], self.torque.phase_deg)
+                half_turn_check(
+                    window if self.within_deg is None else [window[0] + 1e-9, window[1] - 1e-9],
+                    self.torque.phase_deg,
+                )
             except ValueError as exc:  # the default window always lies in one half-turn
-                raise field_error(("within_deg",), "half_turn",
-                                  str(exc).replace("range_deg", "within_deg", 1),
-                                  self.within_deg) from None
+                raise field_error(
+                    ("within_deg",),
+                    "half_turn",
+                    str(exc).replace("range_deg", "within_deg", 1),
+                    self.within_deg,
+                ) from None
         return self
 
     def window_deg(self) -> list[float]:
@@ -206,7 +261,8 @@ class DesignVariable(Model):
     name: str = Field(description="The quantity.")
     role: Literal["matters", "free", "given"] = Field(
         description="'matters': changes the compensated range and was searched; 'free': only "
-                    "moves the profile (used for clearance); 'given': fixed by the request.")
+        "moves the profile (used for clearance); 'given': fixed by the request."
+    )
     value: float | str | None = Field(default=None, description="Its value in the design.")
     unit: str | None = Field(default=None, description="Unit of value.")
     why: str = Field(description="Why, from the synthesis' equations.")
@@ -232,13 +288,15 @@ class Candidate(Model):
     reason: str | None = Field(default=None, description="Why not, with the angle.")
     condition: str | None = Field(default=None, description="Short code of the failure.")
     objective_value: float | None = Field(
-        default=None, description="Its value of the objective (see objective_unit).")
+        default=None, description="Its value of the objective (see objective_unit)."
+    )
     range_deg: list[float] | None = Field(default=None, description="Range reached [deg].")
     anchor_distance: float | None = Field(default=None, description="[m]")
     largest_radius: float | None = Field(default=None, description="[m]")
     peak_energy: float | None = Field(default=None, description="Peak stored energy [J].")
     worst_residual: float | None = Field(
-        default=None, description="Worst residual under the tolerances [N m] (first-order).")
+        default=None, description="Worst residual under the tolerances [N m] (first-order)."
+    )
 
 
 class Robustness(Model):
@@ -271,9 +329,11 @@ class Approximation(Model):
     residual_abs: float = Field(description="Worst residual by the statics simulation [N m].")
     residual: float = Field(description="The same as a fraction of the peak torque.")
     stroke_excess: float = Field(
-        description="How far the extension leaves [0, x_max] (soft constraint; 0 when met) [m].")
+        description="How far the extension leaves [0, x_max] (soft constraint; 0 when met) [m]."
+    )
     range_shortfall_deg: float = Field(
-        description="How much of the requested range the profile fails to cover [deg].")
+        description="How much of the requested range the profile fails to cover [deg]."
+    )
     iterations: int = Field(description="SCP subproblems solved.")
     history: list[float] = Field(description="Model worst residual after each accepted step.")
     exact_feasible: bool = Field(description="Whether an exact profile exists for this setup.")
@@ -288,32 +348,44 @@ class PulleyDesignResult(ResultBase):
 
     objective: Objective
     objective_value: float | None = Field(
-        default=None, description="The design's objective: range [deg], largest radius [m], "
-                                  "peak energy [J] or worst residual [N m].")
+        default=None,
+        description="The design's objective: range [deg], largest radius [m], "
+        "peak energy [J] or worst residual [N m].",
+    )
     objective_unit: str | None = Field(default=None, description="Unit of objective_value.")
     design: PulleyResult | None = Field(default=None, description="The best design, verified.")
     design_problem: PulleyProblem | None = Field(
-        default=None, description="The `pulley` request that reproduces the design.")
+        default=None, description="The `pulley` request that reproduces the design."
+    )
     part_number: str | None = Field(default=None, description="Catalogue spring chosen.")
     example_choice: bool = Field(
-        default=False, description="True when the chosen catalogue spring is an invented "
-                                   "example, not a part that can be bought (a warning "
-                                   "`example_part` says so too; `exclude_examples` avoids it).")
+        default=False,
+        description="True when the chosen catalogue spring is an invented "
+        "example, not a part that can be bought (a warning "
+        "`example_part` says so too; `exclude_examples` avoids it).",
+    )
     springs_in_parallel: int | None = Field(default=None, description="Springs chosen [-].")
     anchor_direction_deg: float | None = Field(
-        default=None, description="Polar angle of the anchor chosen for clearance [deg].")
+        default=None, description="Polar angle of the anchor chosen for clearance [deg]."
+    )
     anchor_clearance_deg: float | None = Field(
-        default=None, description="Smallest angle between the anchor direction and the arm.")
+        default=None, description="Smallest angle between the anchor direction and the arm."
+    )
     min_moment_arm: float | None = Field(default=None, description="[m]")
     peak_energy: float | None = Field(default=None, description="Peak stored energy [J].")
     variables: list[DesignVariable] = Field(
-        default_factory=list, description="Which quantities matter and which are free.")
+        default_factory=list, description="Which quantities matter and which are free."
+    )
     tradeoff: list[TradeoffRow] = Field(
-        default_factory=list, description="Widest range per cap on the largest radius.")
+        default_factory=list, description="Widest range per cap on the largest radius."
+    )
     candidates: list[Candidate] = Field(
-        default_factory=list, description="Every spring and count, ranked; rejected ones say why.")
+        default_factory=list, description="Every spring and count, ranked; rejected ones say why."
+    )
     robustness: Robustness | None = Field(
-        default=None, description="The design under the tolerances (when given).")
+        default=None, description="The design under the tolerances (when given)."
+    )
     approximation: Approximation | None = Field(
-        default=None, description="Convex best approximation where no exact design exists.")
+        default=None, description="Convex best approximation where no exact design exists."
+    )
     notes: list[str] = Field(default_factory=list, description="Assumptions and warnings.")

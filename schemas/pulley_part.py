@@ -26,23 +26,31 @@ class PulleyPart(Model):
     """
 
     bore_diameter: float | None = Field(
-        default=None, gt=0, le=1.0,
+        default=None,
+        gt=0,
+        le=1.0,
         description="Shaft bore [m], > 0; default the largest of 8, 6, 5, 4, 3, 2 mm whose hub "
         "clears the cable.",
     )
     hub_wall: float = Field(
-        default=0.002, gt=0, le=1.0,
+        default=0.002,
+        gt=0,
+        le=1.0,
         description="Material kept around the bore by the plate's closing contour [m], > 0.",
     )
     thickness: float = Field(
         default=0.006, gt=0, le=1.0, description="Plate thickness for the STEP solid [m], > 0."
     )
     fix_hole_diameter: float = Field(
-        default=0.002, gt=0, le=0.1,
+        default=0.002,
+        gt=0,
+        le=0.1,
         description="Diameter of the hole (or width of the slot) that fixes the cable's end [m].",
     )
     fix_slot_length: float = Field(
-        default=0.0, ge=0, le=0.5,
+        default=0.0,
+        ge=0,
+        le=0.5,
         description="0 for a round fixing hole; > 0: a slot this long (centre to centre) along "
         "the curve, to adjust the cable [m].",
     )

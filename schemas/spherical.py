@@ -169,7 +169,9 @@ class SphericalLimits(Model):
         default=None, description="Largest |H_i| [m]; default 2 max |P_i| + 0.05."
     )
     base_height_min: float = Field(
-        default=0.005, ge=0, le=1e3,
+        default=0.005,
+        ge=0,
+        le=1e3,
         description="Least height of a base point above O [m] (a spring end needs room); "
         "default 5 mm.",
     )
@@ -186,8 +188,13 @@ class SphericalLimits(Model):
     @model_validator(mode="after")
     def _range(self) -> SphericalLimits:
         if self.rate_min > self.rate_max:
-            raise field_error(("rate_max",), "rate_range", "rate_max must be >= rate_min",
-                              self.rate_max, title="SphericalLimits")
+            raise field_error(
+                ("rate_max",),
+                "rate_range",
+                "rate_max must be >= rate_min",
+                self.rate_max,
+                title="SphericalLimits",
+            )
         return self
 
 
@@ -203,8 +210,8 @@ class SphericalChainProblem(_ChainBody):
 
     type: Literal["spherical_chain"]
     limits: SphericalLimits | None = Field(
-        default=None, description="Buildable limits; default SphericalLimits() when rates "
-        "are chosen."
+        default=None,
+        description="Buildable limits; default SphericalLimits() when rates are chosen.",
     )
     gravity: Gravity = GRAVITY_DEFAULT
     posture_deg: list[AngleDeg] | None = Field(
@@ -395,7 +402,8 @@ class SphericalCompositionProblem(Model):
             return v
         for k, sub in enumerate(v):
             receivers: list[AxisReceiver | PointReceiver] = (
-                [sub.first, sub.second] if isinstance(sub, RRSubstitution)
+                [sub.first, sub.second]
+                if isinstance(sub, RRSubstitution)
                 else [p.to for p in sub.points]
             )
             for r in receivers:
@@ -406,9 +414,7 @@ class SphericalCompositionProblem(Model):
                 if r.unit > len(units):
                     raise ValueError(f"substitution {k + 1}: there is no unit {r.unit}")
                 if r.link > len(units[r.unit - 1].links):
-                    raise ValueError(
-                        f"substitution {k + 1}: unit {r.unit} has no link {r.link}"
-                    )
+                    raise ValueError(f"substitution {k + 1}: unit {r.unit} has no link {r.link}")
         return v
 
 
@@ -474,8 +480,10 @@ class SphericalChainResult(ResultBase):
 
     # --- the builder's sheet (issue 14)
     build: SphericalBuildSheet | None = Field(
-        default=None, description="Each spring's ends in mm (link frame, and the base frame at "
-        "a stated posture), length and force ranges, and how to make it real.")
+        default=None,
+        description="Each spring's ends in mm (link frame, and the base frame at "
+        "a stated posture), length and force ranges, and how to make it real.",
+    )
 
 
 class PointMass(Model):
@@ -491,9 +499,7 @@ class MassSubstitutionResult(ResultBase):
     t1: float | None = Field(default=None, description="t1 [m].")
     t2: float | None = Field(default=None, description="t2 [m].")
     mass_error: float | None = Field(default=None, description="|sum m_k - m| [kg].")
-    moment_error: float | None = Field(
-        default=None, description="|sum m_k p_k - m P| [kg m]."
-    )
+    moment_error: float | None = Field(default=None, description="|sum m_k p_k - m P| [kg m].")
 
 
 class AugmentedLink(Model):

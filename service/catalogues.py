@@ -38,6 +38,7 @@ def shipped() -> set[str]:
     """
     return {name for s in registry().values() for name in s.catalogues}
 
+
 API = "/v1/catalogues"
 
 
@@ -57,8 +58,10 @@ class UnknownCatalogue(ApiError):
     pointer = "/problem/catalogue/name"
 
     def __init__(self, name: str) -> None:
-        super().__init__(f"no catalogue named {name!r}: store one with PUT {API}/{name}, or "
-                         f"use a shipped one ({', '.join(sorted(shipped()))})")
+        super().__init__(
+            f"no catalogue named {name!r}: store one with PUT {API}/{name}, or "
+            f"use a shipped one ({', '.join(sorted(shipped()))})"
+        )
 
 
 class CatalogueTooLarge(ApiError):
@@ -73,8 +76,10 @@ class CatalogueTooLarge(ApiError):
     kind = "limit_exceeded"
 
     def __init__(self, count: int, limit: int, field: str) -> None:
-        super().__init__(f"{count} catalogue rows exceed this service's limit of {limit} "
-                         "(EQUIPOISE_MAX_CATALOGUE_ROWS)")
+        super().__init__(
+            f"{count} catalogue rows exceed this service's limit of {limit} "
+            "(EQUIPOISE_MAX_CATALOGUE_ROWS)"
+        )
         self.field = field  # type: ignore[misc]  # where the rows were given
         self.pointer = "/" + field.replace(".", "/")  # type: ignore[misc]
 
@@ -88,8 +93,15 @@ class ReservedName(ApiError):
     field = "path.name"
 
 
-def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
-        max_catalogues: int = 0, max_rows: int = MAX_CATALOGUE) -> tuple[SpringCatalogue, bool]:
+def put(
+    session: Session,
+    *,
+    owner: str,
+    name: str,
+    body: CatalogueCreate,
+    max_catalogues: int = 0,
+    max_rows: int = MAX_CATALOGUE,
+) -> tuple[SpringCatalogue, bool]:
     """Store or replace the key's catalogue ``name``; returns it and whether it is new.
 
     A new one past ``max_catalogues`` of the key's (0: no quota) is :class:`QuotaExceeded`;
@@ -98,14 +110,18 @@ def put(session: Session, *, owner: str, name: str, body: CatalogueCreate,
     if name in shipped():
         raise ReservedName(f"{name!r} is a shipped catalogue; choose another name")
     if len(body.springs or []) > max_rows:
-        raise CatalogueTooLarge(len(body.springs or []), max_rows,
-                                "csv" if body.csv is not None else "springs")
+        raise CatalogueTooLarge(
+            len(body.springs or []), max_rows, "csv" if body.csv is not None else "springs"
+        )
     rows = [s.model_dump(mode="json") for s in body.springs or []]
     with unit_of_work(session):
         row = repo.find_catalogue(session, owner, name)
         created = row is None
-        if (row is None and max_catalogues
-                and repo.count_catalogues(session, owner) >= max_catalogues):
+        if (
+            row is None
+            and max_catalogues
+            and repo.count_catalogues(session, owner) >= max_catalogues
+        ):
             raise QuotaExceeded("catalogues", max_catalogues, "EQUIPOISE_MAX_CATALOGUES_PER_KEY")
         if row is None:
             row = repo.add_catalogue(session, owner=owner, name=name, springs=rows)
@@ -130,8 +146,9 @@ def delete(session: Session, *, owner: str, name: str) -> None:
         repo.delete_catalogue(session, get(session, owner=owner, name=name))
 
 
-def resolve(session: Session, owner: str, problem: BaseModel,
-            max_rows: int = MAX_CATALOGUE) -> BaseModel:
+def resolve(
+    session: Session, owner: str, problem: BaseModel, max_rows: int = MAX_CATALOGUE
+) -> BaseModel:
     """The problem with a stored catalogue's rows filled in, or inline CSV as its parsed rows
     (unchanged if nothing to do).
 
@@ -142,15 +159,21 @@ def resolve(session: Session, owner: str, problem: BaseModel,
     if not isinstance(cat, Catalogue):
         return problem
     if cat.springs is not None and len(cat.springs) > max_rows:
-        raise CatalogueTooLarge(len(cat.springs), max_rows, "problem.catalogue."
-                                + ("csv" if cat.csv is not None else "springs"))
+        raise CatalogueTooLarge(
+            len(cat.springs),
+            max_rows,
+            "problem.catalogue." + ("csv" if cat.csv is not None else "springs"),
+        )
     if cat.csv is not None:
         # Parsed rows replace the text: the stored problem must re-validate in the worker,
         # and a catalogue holds exactly one of csv and springs.
         rows = cat.model_copy(update={"csv": None})
         return problem.model_copy(update={"catalogue": rows})
-    if cat.name is None or cat.springs is not None or (
-            cat.name in get_solver(getattr(problem, "type", "")).catalogues):
+    if (
+        cat.name is None
+        or cat.springs is not None
+        or (cat.name in get_solver(getattr(problem, "type", "")).catalogues)
+    ):
         return problem
     row = repo.find_catalogue(session, owner, cat.name)
     if row is None:
@@ -162,11 +185,17 @@ def resolve(session: Session, owner: str, problem: BaseModel,
 
 
 def summary(row: SpringCatalogue) -> CatalogueSummary:
-    return CatalogueSummary(name=row.name, count=len(row.springs), created_at=row.created_at,
-                            updated_at=row.updated_at, self_url=f"{API}/{row.name}")
+    return CatalogueSummary(
+        name=row.name,
+        count=len(row.springs),
+        created_at=row.created_at,
+        updated_at=row.updated_at,
+        self_url=f"{API}/{row.name}",
+    )
 
 
 def public(row: SpringCatalogue) -> CataloguePublic:
     fields: dict[str, Any] = summary(row).model_dump()
-    return CataloguePublic(**fields, springs=[CatalogueSpring.model_validate(s)
-                                              for s in row.springs])
+    return CataloguePublic(
+        **fields, springs=[CatalogueSpring.model_validate(s) for s in row.springs]
+    )

@@ -79,15 +79,24 @@ def cmd_serve(args: argparse.Namespace) -> None:
             with app.state.sessionmaker() as s:
                 keyed = repo.has_active_key(s)
     if not keyed:
-        _die(f"refusing to listen on {settings.host} without API keys: anyone who can "
-             "reach it could read and delete every design. Create one with "
-             "`equipoise keys create NAME`, or listen on 127.0.0.1.")
-    print(f"equipoise: serving on http://{settings.host}:{settings.port} "
-          f"(database {settings.database_url.split('@')[-1]}, queue {settings.queue}, "
-          f"{settings.workers} workers, auth {'on' if settings.auth_required else 'off'})",
-          file=sys.stderr)
-    uvicorn.run(app, host=settings.host, port=settings.port, log_level=args.log_level,
-                timeout_graceful_shutdown=5)
+        _die(
+            f"refusing to listen on {settings.host} without API keys: anyone who can "
+            "reach it could read and delete every design. Create one with "
+            "`equipoise keys create NAME`, or listen on 127.0.0.1."
+        )
+    print(
+        f"equipoise: serving on http://{settings.host}:{settings.port} "
+        f"(database {settings.database_url.split('@')[-1]}, queue {settings.queue}, "
+        f"{settings.workers} workers, auth {'on' if settings.auth_required else 'off'})",
+        file=sys.stderr,
+    )
+    uvicorn.run(
+        app,
+        host=settings.host,
+        port=settings.port,
+        log_level=args.log_level,
+        timeout_graceful_shutdown=5,
+    )
 
 
 # -- solve ------------------------------------------------------------------------------
@@ -110,8 +119,9 @@ class _Bar:
             return
         width = 30
         full = round(width * max(0.0, min(1.0, self.fraction)))
-        sys.stderr.write(f"\r[{'#' * full}{'.' * (width - full)}] {self.fraction:4.0%} "
-                         f"{self.stage[:40]:<40}")
+        sys.stderr.write(
+            f"\r[{'#' * full}{'.' * (width - full)}] {self.fraction:4.0%} {self.stage[:40]:<40}"
+        )
         sys.stderr.flush()
         self._drawn = True
 
@@ -120,8 +130,9 @@ class _Bar:
             sys.stderr.write("\n")
 
 
-def solve_body(body: dict[str, Any], *, progress: Any = None,
-               thresholds: Any = None) -> dict[str, Any]:
+def solve_body(
+    body: dict[str, Any], *, progress: Any = None, thresholds: Any = None
+) -> dict[str, Any]:
     """Validate a ``POST /v1/designs`` body, solve it here, and shape it as the API would.
 
     ``thresholds`` (a :class:`solvers.warnings.WarningThresholds`) judges the warnings;
@@ -136,11 +147,23 @@ def solve_body(body: dict[str, Any], *, progress: Any = None,
     parsed = solve.parse_request(body)
     solver = get_solver(parsed.problem.type)
     now = datetime.now(UTC)
-    design = _Solved(id=str(uuid.uuid4()), name=parsed.name, type=solver.type,
-                     problem=parsed.problem.model_dump(mode="json"),
-                     solver_version=solver.version, created_at=now, started_at=now)
-    out = solve.outcome(solver, parsed.problem, design.problem, label=design.id,
-                        progress=progress, thresholds=thresholds)
+    design = _Solved(
+        id=str(uuid.uuid4()),
+        name=parsed.name,
+        type=solver.type,
+        problem=parsed.problem.model_dump(mode="json"),
+        solver_version=solver.version,
+        created_at=now,
+        started_at=now,
+    )
+    out = solve.outcome(
+        solver,
+        parsed.problem,
+        design.problem,
+        label=design.id,
+        progress=progress,
+        thresholds=thresholds,
+    )
     design.status, design.error = out.status, out.error
     if out.result is not None:
         design.result = out.result.model_dump(mode="json")
@@ -184,8 +207,14 @@ def write_files(design: dict[str, Any], directory: Path) -> list[str]:
     solver = get_solver(design["type"])
     problem = solver.problem.model_validate(design["problem"])
     result = solver.result.model_validate(design["result"])
-    rendered = files.render_all(design["type"], problem, result, design["problem"],
-                                design["result"], max_bytes=Settings().max_file_bytes)
+    rendered = files.render_all(
+        design["type"],
+        problem,
+        result,
+        design["problem"],
+        design["result"],
+        max_bytes=Settings().max_file_bytes,
+    )
     directory.mkdir(parents=True, exist_ok=True)
     for name, file in rendered.items():
         (directory / name).write_bytes(file.content)
@@ -217,8 +246,11 @@ def _library_output(*, quiet: bool) -> Iterator[None]:
 def _summary(design: dict[str, Any], seconds: float) -> str:
     """The one line ``equipoise solve`` prints on stderr about a succeeded design."""
     res = design["result"] or {}
-    feasible = "feasible" if res.get("feasible") else (
-        f"infeasible ({res.get('code')}): {res.get('reason')}")
+    feasible = (
+        "feasible"
+        if res.get("feasible")
+        else (f"infeasible ({res.get('code')}): {res.get('reason')}")
+    )
     ver = res.get("verification")
     if not ver:
         checked = "not verified: no design"
@@ -265,8 +297,11 @@ def cmd_solve(args: argparse.Namespace) -> None:
         _die(f"design failed: {out['error']}", code=1)
     if args.files:
         written = write_files(out, Path(args.files))
-        print(f"equipoise: wrote {len(written)} file(s) to {args.files}"
-              + (f": {', '.join(written)}" if written else ""), file=sys.stderr)
+        print(
+            f"equipoise: wrote {len(written)} file(s) to {args.files}"
+            + (f": {', '.join(written)}" if written else ""),
+            file=sys.stderr,
+        )
     print(_summary(out, time.perf_counter() - t0), file=sys.stderr)
     for w in (out["result"] or {}).get("warnings") or []:
         print(f"equipoise: warning {w['code']}: {w['message']}", file=sys.stderr)
@@ -300,8 +335,10 @@ def cmd_keys(args: argparse.Namespace) -> None:
         if args.keys_command == "create":
             row, plain = auth.create_key(s, args.name)
             print(plain)
-            print(f"equipoise: created key {row.id} ({row.name}); it is shown only now",
-                  file=sys.stderr)
+            print(
+                f"equipoise: created key {row.id} ({row.name}); it is shown only now",
+                file=sys.stderr,
+            )
         elif args.keys_command == "revoke":
             if not auth.revoke_key(s, args.id):
                 _die(f"no active key {args.id!r}")
@@ -329,31 +366,45 @@ def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="equipoise",
         description="Design spring-based gravity balancers. Settings come from EQUIPOISE_* "
-        "environment variables (EQUIPOISE_DATABASE_URL, EQUIPOISE_WORKERS, ...).")
+        "environment variables (EQUIPOISE_DATABASE_URL, EQUIPOISE_WORKERS, ...).",
+    )
     p.add_argument("--version", action="version", version=f"%(prog)s {package_version()}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    s = sub.add_parser("serve", help="start the service (default 127.0.0.1:8000, SQLite, "
-                       "local workers)")
+    s = sub.add_parser(
+        "serve", help="start the service (default 127.0.0.1:8000, SQLite, local workers)"
+    )
     s.add_argument("--host", help="address to listen on (default 127.0.0.1)")
     s.add_argument("--port", type=int, help="port (default 8000)")
     s.add_argument("--workers", type=int, help="solver processes (default: CPUs, at most 4)")
-    s.add_argument("--log-level", default="info",
-                   choices=["critical", "error", "warning", "info", "debug"])
+    s.add_argument(
+        "--log-level", default="info", choices=["critical", "error", "warning", "info", "debug"]
+    )
     s.set_defaults(func=cmd_serve)
 
-    s = sub.add_parser("solve", help="solve one design request without a server",
-                       description="Take the body of a POST /v1/designs (as in the contract's "
-                       "examples) and print or write the finished design as GET returns it. "
-                       "Exit 0 when it succeeded (feasible or not), 1 if the solver failed, "
-                       "2 if the request is invalid.")
+    s = sub.add_parser(
+        "solve",
+        help="solve one design request without a server",
+        description="Take the body of a POST /v1/designs (as in the contract's "
+        "examples) and print or write the finished design as GET returns it. "
+        "Exit 0 when it succeeded (feasible or not), 1 if the solver failed, "
+        "2 if the request is invalid.",
+    )
     s.add_argument("file", help="request JSON file, or - for standard input")
     s.add_argument("-o", "--output", help="write the design here instead of standard output")
-    s.add_argument("-q", "--quiet", action="store_true",
-                   help="no progress bar, and nothing the numerical libraries print")
+    s.add_argument(
+        "-q",
+        "--quiet",
+        action="store_true",
+        help="no progress bar, and nothing the numerical libraries print",
+    )
     s.add_argument("--progress", action="store_true", help="progress bar even when not a terminal")
-    s.add_argument("--files", metavar="DIR", help="also write every file the design has "
-                   "(SVG, DXF, CSV, ...) into DIR, as the service would serve them")
+    s.add_argument(
+        "--files",
+        metavar="DIR",
+        help="also write every file the design has "
+        "(SVG, DXF, CSV, ...) into DIR, as the service would serve them",
+    )
     s.set_defaults(func=cmd_solve)
 
     s = sub.add_parser("worker", help="start Dramatiq solver workers (EQUIPOISE_QUEUE=dramatiq)")

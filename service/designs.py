@@ -56,9 +56,11 @@ class CorruptDesign(ApiError):
     title = "Stored design unreadable"
 
     def __init__(self, design_id: str, exc: BaseException) -> None:
-        super().__init__(f"design {design_id} is stored in a form this service cannot read "
-                         f"({type(exc).__name__}: {str(exc)[:200]}); DELETE "
-                         f"{API}/{design_id} removes it")
+        super().__init__(
+            f"design {design_id} is stored in a form this service cannot read "
+            f"({type(exc).__name__}: {str(exc)[:200]}); DELETE "
+            f"{API}/{design_id} removes it"
+        )
 
 
 class FileRendering(ApiError):
@@ -118,11 +120,15 @@ def check_limits(problem: BaseModel, settings: Settings) -> None:
     for limit, (field, value) in get_solver(problem.type).measure(problem).items():  # type: ignore[attr-defined]
         bound = settings.limit(limit)
         if value > bound:
-            errors.append({
-                "field": f"problem.{field}", "pointer": "/problem/" + field.replace(".", "/"),
-                "message": f"{value} {limit} exceed this service's limit of {bound} "
-                f"(EQUIPOISE_MAX_{limit.upper()})", "kind": LimitExceeded.kind,
-            })
+            errors.append(
+                {
+                    "field": f"problem.{field}",
+                    "pointer": "/problem/" + field.replace(".", "/"),
+                    "message": f"{value} {limit} exceed this service's limit of {bound} "
+                    f"(EQUIPOISE_MAX_{limit.upper()})",
+                    "kind": LimitExceeded.kind,
+                }
+            )
     if errors:
         raise LimitExceeded(errors)
 
@@ -154,9 +160,16 @@ def request_hash(body: dict[str, Any]) -> str:
     return hashlib.sha256(canon.encode()).hexdigest()
 
 
-def create(session: Session, *, owner: str, name: str, problem: BaseModel,
-           idempotency_key: str | None, max_designs: int = 0,
-           max_catalogue_rows: int = catalogues.MAX_CATALOGUE) -> Created:
+def create(
+    session: Session,
+    *,
+    owner: str,
+    name: str,
+    problem: BaseModel,
+    idempotency_key: str | None,
+    max_designs: int = 0,
+    max_catalogue_rows: int = catalogues.MAX_CATALOGUE,
+) -> Created:
     """Add a queued design to the session, or find the one an Idempotency-Key made.
 
     :class:`QuotaExceeded` when ``owner`` already holds ``max_designs`` designs (0: no
@@ -177,8 +190,13 @@ def create(session: Session, *, owner: str, name: str, problem: BaseModel,
     if max_designs and repo.count_designs(session, owner) >= max_designs:
         raise QuotaExceeded("designs", max_designs, "EQUIPOISE_MAX_DESIGNS_PER_KEY")
     design = repo.create_design(
-        session, owner=owner, name=name, problem_type=problem_type, problem=problem_json,
-        solver_version=get_solver(problem_type).version, idempotency_key=idempotency_key,
+        session,
+        owner=owner,
+        name=name,
+        problem_type=problem_type,
+        problem=problem_json,
+        solver_version=get_solver(problem_type).version,
+        idempotency_key=idempotency_key,
         request_hash=digest,
     )
     return Created(design, True)
@@ -193,17 +211,35 @@ def _replay(earlier: Design, digest: str) -> Created:
     return Created(earlier, False)
 
 
-def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: BaseModel,
-          idempotency_key: str | None, settings: Settings | None = None) -> Created:
+def store(
+    factory: sessionmaker[Session],
+    *,
+    owner: str,
+    name: str,
+    problem: BaseModel,
+    idempotency_key: str | None,
+    settings: Settings | None = None,
+) -> Created:
     """:func:`create` as one unit of work, committed before this returns (with the quota
     and the catalogue row limit of ``settings``, none without)."""
-    limits = {} if settings is None else {
-        "max_designs": settings.max_designs_per_key,
-        "max_catalogue_rows": settings.max_catalogue_rows}
+    limits = (
+        {}
+        if settings is None
+        else {
+            "max_designs": settings.max_designs_per_key,
+            "max_catalogue_rows": settings.max_catalogue_rows,
+        }
+    )
     try:
         with session_scope(factory) as session:
-            return create(session, owner=owner, name=name, problem=problem,
-                          idempotency_key=idempotency_key, **limits)
+            return create(
+                session,
+                owner=owner,
+                name=name,
+                problem=problem,
+                idempotency_key=idempotency_key,
+                **limits,
+            )
     except IntegrityError:
         if idempotency_key is None:
             raise
@@ -212,13 +248,22 @@ def store(factory: sessionmaker[Session], *, owner: str, name: str, problem: Bas
             earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
         if earlier is None:
             raise
-        return _replay(earlier, request_hash({"name": name,
-                                              "problem": problem.model_dump(mode="json")}))
+        return _replay(
+            earlier, request_hash({"name": name, "problem": problem.model_dump(mode="json")})
+        )
 
 
-async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str, name: str,
-                 problem: BaseModel, idempotency_key: str | None, wait: float,
-                 settings: Settings) -> Submitted:
+async def submit(
+    factory: sessionmaker[Session],
+    queue: JobQueue,
+    *,
+    owner: str,
+    name: str,
+    problem: BaseModel,
+    idempotency_key: str | None,
+    wait: float,
+    settings: Settings,
+) -> Submitted:
     """Store a design (commit), then queue it; wait up to ``wait`` s for it to finish.
 
     ``settings`` give the key's quota of designs (``max_designs_per_key``) and how many
@@ -229,8 +274,15 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
     Returns the design as it stands, shaped once (:func:`public_json`). Database work runs
     in threads, off the event loop.
     """
-    created = await run_in_threadpool(store, factory, owner=owner, name=name, problem=problem,
-                                      idempotency_key=idempotency_key, settings=settings)
+    created = await run_in_threadpool(
+        store,
+        factory,
+        owner=owner,
+        name=name,
+        problem=problem,
+        idempotency_key=idempotency_key,
+        settings=settings,
+    )
     design_id = created.design.id
     if created.created:
         queue.enqueue(design_id)
@@ -253,8 +305,9 @@ async def submit(factory: sessionmaker[Session], queue: JobQueue, *, owner: str,
     def load() -> Submitted:
         with factory() as session:
             design = get(session, design_id, owner)
-            return Submitted(f"{API}/{design.id}", design.status.finished, public_json(design),
-                             created.created)
+            return Submitted(
+                f"{API}/{design.id}", design.status.finished, public_json(design), created.created
+            )
 
     return await run_in_threadpool(load)
 
@@ -302,28 +355,43 @@ def decode_cursor(cursor: str) -> tuple[datetime, str]:
         raise CursorError("cursor is not one this service returned") from exc
 
 
-def listing(session: Session, *, owner: str, limit: int, cursor: str | None = None,
-            problem_type: str | None = None, status: DesignStatus | None = None,
-            ) -> tuple[list[Design], str | None]:
+def listing(
+    session: Session,
+    *,
+    owner: str,
+    limit: int,
+    cursor: str | None = None,
+    problem_type: str | None = None,
+    status: DesignStatus | None = None,
+) -> tuple[list[Design], str | None]:
     """A page of the owner's designs, newest first, and the cursor of the next page."""
     if problem_type is not None and "\x00" in problem_type:
         raise TypeFilterError("type must not contain the NUL character (U+0000)")
     after = decode_cursor(cursor) if cursor is not None else None
-    page = partial(repo.list_designs, session, owner=owner, limit=limit + 1, after=after,
-                   problem_type=problem_type, status=status)
+    page = partial(
+        repo.list_designs,
+        session,
+        owner=owner,
+        limit=limit + 1,
+        after=after,
+        problem_type=problem_type,
+        status=status,
+    )
     try:
         rows = page()
         more = len(rows) > limit
         rows = rows[:limit]
     except UNREADABLE:
         session.expunge_all()
-        rows, more = _readable_page(partial(repo.list_design_ids, *page.args, **page.keywords),
-                                    session, limit)
+        rows, more = _readable_page(
+            partial(repo.list_design_ids, *page.args, **page.keywords), session, limit
+        )
     return rows, encode_cursor(rows[-1]) if more and rows else None
 
 
-def _readable_page(ids_from: Callable[..., list[str]], session: Session, limit: int
-                   ) -> tuple[list[Design], bool]:
+def _readable_page(
+    ids_from: Callable[..., list[str]], session: Session, limit: int
+) -> tuple[list[Design], bool]:
     """A page of ``limit`` readable rows (and whether more follow), loaded one by one.
 
     A row that cannot be loaded fails the whole page's query, so the page is read again
@@ -346,8 +414,9 @@ def _readable_summary_row(session: Session, design_id: str) -> Design | None:
         return repo.summary_row(session, design_id)
     except UNREADABLE as exc:
         session.expunge_all()
-        log.warning("design %s left out of a list: its stored row cannot be read: %r",
-                    design_id, exc)
+        log.warning(
+            "design %s left out of a list: its stored row cannot be read: %r", design_id, exc
+        )
         return None
 
 
@@ -358,8 +427,9 @@ def summaries(rows: list[Design]) -> list[DesignSummary]:
         try:
             out.append(representation.summary(design, file_states(design)))
         except UNREADABLE as exc:
-            log.warning("design %s left out of a list: its stored row cannot be read: %r",
-                        design.id, exc)
+            log.warning(
+                "design %s left out of a list: its stored row cannot be read: %r", design.id, exc
+            )
     return out
 
 
@@ -414,16 +484,19 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
         if row is not None:
             return files.File(row.content, row.media_type), row.etag
         if name in states.rendering:
-            raise FileRendering(f"{name} of design {design.id} is being rendered; "
-                                "ask again in a second")
+            raise FileRendering(
+                f"{name} of design {design.id} is being rendered; ask again in a second"
+            )
         why = states.missing.get(name)
-        raise files.FileUnavailable(f"design {design.id} has no file {name!r}"
-                                    + (f": {why}" if why else ""))
+        raise files.FileUnavailable(
+            f"design {design.id} has no file {name!r}" + (f": {why}" if why else "")
+        )
     try:
         solver = get_solver(design.type)
     except KeyError:
-        raise files.FileUnavailable(f"no solver is registered for type {design.type!r}, "
-                                    "so its files cannot be drawn") from None
+        raise files.FileUnavailable(
+            f"no solver is registered for type {design.type!r}, so its files cannot be drawn"
+        ) from None
     try:
         problem = solver.problem.model_validate(design.problem)
         result = solver.result.model_validate(stored_result(design))
@@ -432,19 +505,28 @@ def stored_file(session: Session, design: Design, name: str) -> tuple[files.File
         raise files.FileUnavailable(
             f"design {design.id}'s stored problem or result no longer validates against "
             f"the {design.type} solver ({type(exc).__name__}), so its files cannot be "
-            "drawn") from None
+            "drawn"
+        ) from None
     file = files.render(design.type, name, problem, result)
     return file, hashlib.sha256(file.content).hexdigest()[:32]
 
 
-async def written_file(factory: sessionmaker[Session], queue: JobQueue, *, design_id: str,
-                       owner: str, name: str, wait: float) -> tuple[files.File, str]:
+async def written_file(
+    factory: sessionmaker[Session],
+    queue: JobQueue,
+    *,
+    design_id: str,
+    owner: str,
+    name: str,
+    wait: float,
+) -> tuple[files.File, str]:
     """:func:`stored_file`, waiting up to ``wait`` s for a file its worker is writing
     (woken as the worker stores each file, as ``?wait`` is), then :class:`FileRendering`.
 
     A client that downloads the files straight after ``POST ?wait`` thus gets them, STEP
     included, without handling a 503; reads run in threads, the wait is an asyncio wait.
     """
+
     def read() -> tuple[files.File, str]:
         with factory() as session:
             return stored_file(session, get(session, design_id, owner), name)

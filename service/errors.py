@@ -43,8 +43,9 @@ class ApiError(Exception):
         """The answer's ``errors`` member, or None for an answer without one."""
         if self.kind is None:
             return None
-        return [{"field": self.field, "pointer": self.pointer, "message": str(self),
-                 "kind": self.kind}]
+        return [
+            {"field": self.field, "pointer": self.pointer, "message": str(self), "kind": self.kind}
+        ]
 
 
 class QuotaExceeded(ApiError):
@@ -55,6 +56,8 @@ class QuotaExceeded(ApiError):
     kind = "quota"
 
     def __init__(self, what: str, quota: int, setting: str) -> None:
-        super().__init__(f"this key already holds {quota} {what}, its quota ({setting}); "
-                         f"delete some to store more")
+        super().__init__(
+            f"this key already holds {quota} {what}, its quota ({setting}); "
+            f"delete some to store more"
+        )
         self.field = setting  # type: ignore[misc]  # the quota is what the error names

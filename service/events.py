@@ -61,9 +61,14 @@ def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[st
             return None
         # read once per stream, at its end: parsing the stored result here is cheap enough
         result = representation.stored_result(design) or {}
-        return {"id": design.id, "status": str(design.status), "error": design.error,
-                "feasible": result.get("feasible"), "code": result.get("code"),
-                "href": f"/v1/designs/{design.id}"}
+        return {
+            "id": design.id,
+            "status": str(design.status),
+            "error": design.error,
+            "feasible": result.get("feasible"),
+            "code": result.get("code"),
+            "href": f"/v1/designs/{design.id}",
+        }
 
 
 def sse(event: str, data: dict[str, Any], event_id: int) -> str:
@@ -71,8 +76,14 @@ def sse(event: str, data: dict[str, Any], event_id: int) -> str:
     return f"id: {event_id}\nevent: {event}\ndata: {json.dumps(data, separators=(',', ':'))}\n\n"
 
 
-async def stream(factory: sessionmaker[Session], queue: JobQueue, design_id: str, owner: str,
-                 *, keepalive_s: float = KEEPALIVE_S) -> AsyncIterator[str]:
+async def stream(
+    factory: sessionmaker[Session],
+    queue: JobQueue,
+    design_id: str,
+    owner: str,
+    *,
+    keepalive_s: float = KEEPALIVE_S,
+) -> AsyncIterator[str]:
     """The event stream of one design, ending after its final ``status`` event."""
     yield f"retry: {RETRY_MS}\n\n"
     sent: Snapshot | None = None
@@ -96,7 +107,17 @@ async def stream(factory: sessionmaker[Session], queue: JobQueue, design_id: str
     end = await run_in_threadpool(final, factory, design_id, owner)
     n += 1
     if end is None:
-        yield sse("status", {"id": design_id, "status": "deleted", "error": None,
-                             "feasible": None, "code": None, "href": None}, n)
+        yield sse(
+            "status",
+            {
+                "id": design_id,
+                "status": "deleted",
+                "error": None,
+                "feasible": None,
+                "code": None,
+                "href": None,
+            },
+            n,
+        )
     else:
         yield sse("status", end, n)

@@ -61,8 +61,13 @@ def make_queue(settings: Settings, factory: sessionmaker[Session]) -> JobQueue:
 
 # Request headers a browser client sends beyond the CORS-safelisted ones; `Authorization`
 # must be named, since the Fetch standard never lets `*` cover it.
-CORS_REQUEST_HEADERS = ["Authorization", "Content-Type", "Idempotency-Key", "Last-Event-ID",
-                        "Accept"]
+CORS_REQUEST_HEADERS = [
+    "Authorization",
+    "Content-Type",
+    "Idempotency-Key",
+    "Last-Event-ID",
+    "Accept",
+]
 CORS_EXPOSED_HEADERS = ["Location", "Retry-After", "Idempotent-Replayed", "Content-Disposition"]
 
 
@@ -104,12 +109,21 @@ def unique_titles(document: dict[str, Any]) -> dict[str, Any]:
 
 def install_openapi(app: FastAPI) -> None:
     """``app.openapi()`` with :func:`problem_json_errors` and :func:`unique_titles`, built once."""
+
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
-            app.openapi_schema = unique_titles(problem_json_errors(get_openapi(
-                title=app.title, version=app.version, summary=app.summary,
-                description=app.description, routes=app.routes,
-                separate_input_output_schemas=app.separate_input_output_schemas)))
+            app.openapi_schema = unique_titles(
+                problem_json_errors(
+                    get_openapi(
+                        title=app.title,
+                        version=app.version,
+                        summary=app.summary,
+                        description=app.description,
+                        routes=app.routes,
+                        separate_input_output_schemas=app.separate_input_output_schemas,
+                    )
+                )
+            )
         return app.openapi_schema
 
     app.openapi = openapi  # type: ignore[method-assign]
@@ -127,9 +141,14 @@ def add_cors(app: FastAPI, origins: list[str]) -> None:
         return
     any_origin = origins == ["*"]
     app.add_middleware(
-        CORSMiddleware, allow_origins=origins, allow_credentials=not any_origin,
+        CORSMiddleware,
+        allow_origins=origins,
+        allow_credentials=not any_origin,
         allow_methods=["GET", "HEAD", "POST", "PUT", "DELETE"],
-        allow_headers=CORS_REQUEST_HEADERS, expose_headers=CORS_EXPOSED_HEADERS, max_age=600)
+        allow_headers=CORS_REQUEST_HEADERS,
+        expose_headers=CORS_EXPOSED_HEADERS,
+        max_age=600,
+    )
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -171,10 +190,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.sessionmaker = factory
     app.state.compressed = CompressedBodies()
     design_create = build_design_create([s.problem for s in solvers.values()])
-    design_public = build_design_public([(s.type, s.problem, s.result)
-                                         for s in solvers.values()])
-    app.include_router(designs_routes.build_router(design_create, design_public,
-                                                  max_wait_s=settings.max_wait_s))
+    design_public = build_design_public([(s.type, s.problem, s.result) for s in solvers.values()])
+    app.include_router(
+        designs_routes.build_router(design_create, design_public, max_wait_s=settings.max_wait_s)
+    )
     app.include_router(events_routes.router)
     app.include_router(files_routes.router)
     app.include_router(catalogues_routes.router)
@@ -192,8 +211,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(GZipMiddleware, minimum_size=4096, compresslevel=5)
     app.add_middleware(LoadShedding, max_in_flight=settings.max_in_flight)
     if settings.checks_host:
-        app.add_middleware(AllowedHosts,
-                           allowed=LOOPBACK_NAMES | frozenset(settings.allowed_hosts))
+        app.add_middleware(AllowedHosts, allowed=LOOPBACK_NAMES | frozenset(settings.allowed_hosts))
     # Added last, so outermost: a preflight is answered before any other middleware, and
     # error responses (413s and shed 503s included) carry the CORS headers a browser needs.
     add_cors(app, settings.cors_origins)

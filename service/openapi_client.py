@@ -32,34 +32,58 @@ def document() -> str:
     """
     env = {k: v for k, v in os.environ.items() if k != "EQUIPOISE_SOLVER_PLUGINS"}
     env["PYTHONPATH"] = os.pathsep.join([str(ROOT), env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
-    code = ("import json; from service.main import create_app; "
-            "from service.settings import Settings; "
-            "app = create_app(Settings(database_url='sqlite://', queue='inline')); "
-            "print(json.dumps(app.openapi(), sort_keys=True, indent=1))")
-    out = subprocess.run([sys.executable, "-c", code], env=env, check=True,
-                         capture_output=True, text=True)
+    code = (
+        "import json; from service.main import create_app; "
+        "from service.settings import Settings; "
+        "app = create_app(Settings(database_url='sqlite://', queue='inline')); "
+        "print(json.dumps(app.openapi(), sort_keys=True, indent=1))"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, check=True, capture_output=True, text=True
+    )
     return out.stdout
 
 
 def generate(output: Path) -> Path:
     """Write the client package (pyproject.toml, ``equipoise_client/``) to ``output``."""
-    exe = shutil.which("openapi-python-client", path=os.pathsep.join(
-        [str(Path(sys.executable).parent), os.environ.get("PATH", "")]))
+    exe = shutil.which(
+        "openapi-python-client",
+        path=os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")]),
+    )
     if exe is None:
         raise SystemExit("openapi-python-client is not installed (pip install -e '.[test]')")
     with tempfile.TemporaryDirectory() as tmp:
         spec = Path(tmp) / "openapi.json"
         spec.write_text(document())
-        subprocess.run([exe, "generate", "--path", str(spec), "--config", str(CONFIG),
-                        "--meta", "poetry", "--output-path", str(output), "--overwrite"],
-                       check=True, capture_output=True, text=True)
+        subprocess.run(
+            [
+                exe,
+                "generate",
+                "--path",
+                str(spec),
+                "--config",
+                str(CONFIG),
+                "--meta",
+                "poetry",
+                "--output-path",
+                str(output),
+                "--overwrite",
+            ],
+            check=True,
+            capture_output=True,
+            text=True,
+        )
     return output
 
 
 def main(argv: list[str] | None = None) -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--output", type=Path, default=CLIENT_DIR,
-                    help="where to write the package (default: clients/python)")
+    ap.add_argument(
+        "--output",
+        type=Path,
+        default=CLIENT_DIR,
+        help="where to write the package (default: clients/python)",
+    )
     args = ap.parse_args(argv)
     print(generate(args.output))
 

@@ -81,8 +81,10 @@ def stored_result(design: StoredDesign) -> dict[str, Any] | None:
     return design.result
 
 
-NOT_WRITTEN = ("it was not written within the design's time limit (EQUIPOISE_TIME_LIMIT_S), "
-               "or its worker stopped first")
+NOT_WRITTEN = (
+    "it was not written within the design's time limit (EQUIPOISE_TIME_LIMIT_S), "
+    "or its worker stopped first"
+)
 
 
 @dataclass(frozen=True)
@@ -95,8 +97,7 @@ class FileStates:
     missing: dict[str, str]
 
 
-def file_states(design: StoredDesign,
-                written: Callable[[], set[str]] = set) -> FileStates:
+def file_states(design: StoredDesign, written: Callable[[], set[str]] = set) -> FileStates:
     """The design's files as its row stands; ``written()`` names those already stored
     (asked only while the worker is writing them).
 
@@ -122,14 +123,21 @@ def file_states(design: StoredDesign,
     deadline = design.lease_expires_at
     if deadline is not None and deadline > datetime.now(UTC):
         return FileStates(names, pending, missing)
-    return FileStates([n for n in names if n in stored], [],
-                      dict(sorted((missing | dict.fromkeys(pending, NOT_WRITTEN)).items())))
+    return FileStates(
+        [n for n in names if n in stored],
+        [],
+        dict(sorted((missing | dict.fromkeys(pending, NOT_WRITTEN)).items())),
+    )
 
 
 def _links(design: StoredDesign, states: FileStates) -> DesignLinks:
     base = f"{API}/{design.id}"
-    return DesignLinks(self=base, files={n: f"{base}/files/{n}" for n in states.offered},
-                       rendering=states.rendering, unavailable=states.missing)
+    return DesignLinks(
+        self=base,
+        files={n: f"{base}/files/{n}" for n in states.offered},
+        rendering=states.rendering,
+        unavailable=states.missing,
+    )
 
 
 def _progress(design: StoredDesign) -> Progress:
@@ -146,11 +154,20 @@ def public(design: StoredDesign, states: FileStates | None = None) -> DesignPubl
         if design.finished_at is not None:
             run = (design.finished_at - design.started_at).total_seconds()
     return DesignPublic(
-        id=design.id, name=design.name, type=design.type, status=design.status,
-        problem=design.problem, result=None if design.result_json is not None else design.result,
-        error=design.error, progress=_progress(design), solver_version=design.solver_version,
-        attempts=design.attempts, created_at=design.created_at, started_at=design.started_at,
-        finished_at=design.finished_at, timings=Timings(queued_s=queued, run_s=run),
+        id=design.id,
+        name=design.name,
+        type=design.type,
+        status=design.status,
+        problem=design.problem,
+        result=None if design.result_json is not None else design.result,
+        error=design.error,
+        progress=_progress(design),
+        solver_version=design.solver_version,
+        attempts=design.attempts,
+        created_at=design.created_at,
+        started_at=design.started_at,
+        finished_at=design.finished_at,
+        timings=Timings(queued_s=queued, run_s=run),
         links=_links(design, states or file_states(design)),
     )
 
@@ -171,8 +188,14 @@ def summary(design: StoredDesign, states: FileStates | None = None) -> DesignSum
         legacy = design.result  # rows before migration 0004 (loads this one column)
         feasible = legacy.get("feasible") if isinstance(legacy, dict) else None
     return DesignSummary(
-        id=design.id, name=design.name, type=design.type, status=design.status,
-        feasible=feasible, error=design.error, progress=_progress(design),
-        created_at=design.created_at, finished_at=design.finished_at,
+        id=design.id,
+        name=design.name,
+        type=design.type,
+        status=design.status,
+        feasible=feasible,
+        error=design.error,
+        progress=_progress(design),
+        created_at=design.created_at,
+        finished_at=design.finished_at,
         links=_links(design, states or file_states(design)),
     )

@@ -35,8 +35,9 @@ def is_loopback(host: str) -> bool:
 class Settings(BaseSettings):
     """Everything an operator can set. Defaults give a working single-machine service."""
 
-    model_config = SettingsConfigDict(env_prefix="EQUIPOISE_", env_ignore_empty=True,
-                                      extra="ignore")
+    model_config = SettingsConfigDict(
+        env_prefix="EQUIPOISE_", env_ignore_empty=True, extra="ignore"
+    )
 
     database_url: str = Field(
         default="sqlite:///./equipoise.db",
@@ -48,54 +49,101 @@ class Settings(BaseSettings):
         "dramatiq: a Redis broker and `equipoise worker` processes.",
     )
     redis_url: str = Field(default="redis://127.0.0.1:6379/0", description="Dramatiq broker.")
-    redis_namespace: str = Field(default="equipoise", min_length=1, max_length=100,
-                                 description="Key prefix in Redis, so deployments can share one.")
-    workers: int = Field(default_factory=_default_workers, ge=1, le=64,
-                         description="Solver processes of the local queue.")
-    time_limit_s: float = Field(default=120.0, gt=0, le=86400,
-                                description="A design still running after this is failed.")
-    lease_s: float = Field(default=10.0, gt=0.5, le=3600,
-                           description="A running design whose worker stops renewing its lease "
-                           "for this long is taken up again.")
-    max_attempts: int = Field(default=3, ge=1, le=100,
-                              description="Worker deaths on one design before it is failed.")
-    poll_interval_s: float = Field(default=0.5, gt=0, le=60,
-                                   description="How often idle workers look for queued designs.")
-    resend_after_s: float = Field(default=30.0, gt=0, le=86400,
-                                  description="dramatiq: re-send a design still queued this "
-                                  "long after its message (Redis may have lost it).")
+    redis_namespace: str = Field(
+        default="equipoise",
+        min_length=1,
+        max_length=100,
+        description="Key prefix in Redis, so deployments can share one.",
+    )
+    workers: int = Field(
+        default_factory=_default_workers,
+        ge=1,
+        le=64,
+        description="Solver processes of the local queue.",
+    )
+    time_limit_s: float = Field(
+        default=120.0, gt=0, le=86400, description="A design still running after this is failed."
+    )
+    lease_s: float = Field(
+        default=10.0,
+        gt=0.5,
+        le=3600,
+        description="A running design whose worker stops renewing its lease "
+        "for this long is taken up again.",
+    )
+    max_attempts: int = Field(
+        default=3, ge=1, le=100, description="Worker deaths on one design before it is failed."
+    )
+    poll_interval_s: float = Field(
+        default=0.5, gt=0, le=60, description="How often idle workers look for queued designs."
+    )
+    resend_after_s: float = Field(
+        default=30.0,
+        gt=0,
+        le=86400,
+        description="dramatiq: re-send a design still queued this "
+        "long after its message (Redis may have lost it).",
+    )
     max_links: int = Field(default=32, ge=1, description="Largest chain or arm (links).")
-    max_points: int = Field(default=100_000, ge=1,
-                            description="Largest profile (pitch-curve points or angle steps).")
-    max_samples: int = Field(default=20_000, ge=1,
-                             description="Most postures a verification or fit may sample.")
-    max_enumeration: int = Field(default=10_000, ge=1,
-                                 description="Most configurations listed in one result page.")
+    max_points: int = Field(
+        default=100_000, ge=1, description="Largest profile (pitch-curve points or angle steps)."
+    )
+    max_samples: int = Field(
+        default=20_000, ge=1, description="Most postures a verification or fit may sample."
+    )
+    max_enumeration: int = Field(
+        default=10_000, ge=1, description="Most configurations listed in one result page."
+    )
     max_catalogue_rows: int = Field(
-        default=5000, ge=1, le=20_000,
+        default=5000,
+        ge=1,
+        le=20_000,
         description="Most rows of a catalogue (stored with PUT, or inline in a problem): "
         "each design using one stores its rows (about 175 bytes each), to stay "
-        "reproducible, so this bounds what one design stores.")
+        "reproducible, so this bounds what one design stores.",
+    )
     max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
     max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
-    file_wait_s: float = Field(default=10.0, ge=0, le=600,
-                               description="How long a GET of a file its worker is still "
-                               "writing waits for it before answering 503 with Retry-After.")
+    file_wait_s: float = Field(
+        default=10.0,
+        ge=0,
+        le=600,
+        description="How long a GET of a file its worker is still "
+        "writing waits for it before answering 503 with Retry-After.",
+    )
     page_size_max: int = Field(default=100, ge=1, le=1000)
-    max_file_bytes: int = Field(default=20_000_000, ge=1024,
-                                description="Largest file a worker stores for a design.")
-    worker_memory_mb: int = Field(default=0, ge=0, description="Address-space limit of each "
-                                  "solver process (RLIMIT_AS) [MiB]; 0: none.")
-    max_in_flight: int = Field(default=64, ge=1, le=10_000,
-                               description="Requests handled at once; more get 503 with "
-                               "Retry-After (health checks are never counted).")
-    max_waiting: int = Field(default=16, ge=0, le=10_000,
-                             description="`?wait` requests held at once; more are answered "
-                             "202 at once, as without `?wait`.")
-    max_designs_per_key: int = Field(default=0, ge=0, description="Designs one key may hold "
-                                     "(any status); a POST past it is a 403. 0: no quota.")
-    max_catalogues_per_key: int = Field(default=0, ge=0, description="Catalogues one key may "
-                                        "hold; a new one past it is a 403. 0: no quota.")
+    max_file_bytes: int = Field(
+        default=20_000_000, ge=1024, description="Largest file a worker stores for a design."
+    )
+    worker_memory_mb: int = Field(
+        default=0,
+        ge=0,
+        description="Address-space limit of each solver process (RLIMIT_AS) [MiB]; 0: none.",
+    )
+    max_in_flight: int = Field(
+        default=64,
+        ge=1,
+        le=10_000,
+        description="Requests handled at once; more get 503 with "
+        "Retry-After (health checks are never counted).",
+    )
+    max_waiting: int = Field(
+        default=16,
+        ge=0,
+        le=10_000,
+        description="`?wait` requests held at once; more are answered "
+        "202 at once, as without `?wait`.",
+    )
+    max_designs_per_key: int = Field(
+        default=0,
+        ge=0,
+        description="Designs one key may hold (any status); a POST past it is a 403. 0: no quota.",
+    )
+    max_catalogues_per_key: int = Field(
+        default=0,
+        ge=0,
+        description="Catalogues one key may hold; a new one past it is a 403. 0: no quota.",
+    )
     host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
     port: int = Field(default=8000, ge=1, le=65535)
     cors_origins: Annotated[list[str], NoDecode] = Field(
@@ -121,34 +169,70 @@ class Settings(BaseSettings):
     )
 
     # Thresholds of the result warnings (solvers.warnings.WarningThresholds, same names).
-    warn_bracket_width: float = Field(default=_WARN.bracket_width, ge=0, description=(
-        "Attachment across its link's line, or beyond its default region along it [m], "
-        "before `attachment_off_link`."))
-    warn_ground_reach: float = Field(default=_WARN.ground_reach, gt=0, description=(
-        "Ground end's distance from the base, in arm reaches, before `attachment_off_region`."))
-    warn_force_weight_ratio: float = Field(default=_WARN.force_weight_ratio, gt=0, description=(
-        "Peak spring force in multiples of the weight before `force_over_weight`."))
-    warn_min_spring_length: float = Field(default=_WARN.min_spring_length, ge=0, description=(
-        "Shortest spring length [m] before `spring_too_short`."))
-    warn_rate_min: float = Field(default=_WARN.rate_min, ge=0, description=(
-        "Lowest catalogue rate [N/m] (`rate_outside_catalogue`)."))
-    warn_rate_max: float = Field(default=_WARN.rate_max, gt=0, description=(
-        "Highest catalogue rate [N/m] (`rate_outside_catalogue`)."))
-    warn_min_curvature_radius: float = Field(default=_WARN.min_curvature_radius, ge=0,
-                                             description=(
-        "Smallest pitch radius of curvature [m], or the cable thickness if larger "
-        "(`curvature_below_cable`)."))
-    warn_min_moment_arm: float = Field(default=_WARN.min_moment_arm, ge=0, description=(
-        "Closest the cable may pass to the pivot [m] (`cable_near_pivot`)."))
-    warn_radian_span_deg: float = Field(default=_WARN.radian_span_deg, ge=0, description=(
-        "Degree ranges within +-2 pi narrower than this [deg] look like radians."))
-    warn_gram_mass: float = Field(default=_WARN.gram_mass, gt=0, description=(
-        "A mass above this [kg] on a sub-metre link looks like grams."))
+    warn_bracket_width: float = Field(
+        default=_WARN.bracket_width,
+        ge=0,
+        description=(
+            "Attachment across its link's line, or beyond its default region along it [m], "
+            "before `attachment_off_link`."
+        ),
+    )
+    warn_ground_reach: float = Field(
+        default=_WARN.ground_reach,
+        gt=0,
+        description=(
+            "Ground end's distance from the base, in arm reaches, before `attachment_off_region`."
+        ),
+    )
+    warn_force_weight_ratio: float = Field(
+        default=_WARN.force_weight_ratio,
+        gt=0,
+        description=("Peak spring force in multiples of the weight before `force_over_weight`."),
+    )
+    warn_min_spring_length: float = Field(
+        default=_WARN.min_spring_length,
+        ge=0,
+        description=("Shortest spring length [m] before `spring_too_short`."),
+    )
+    warn_rate_min: float = Field(
+        default=_WARN.rate_min,
+        ge=0,
+        description=("Lowest catalogue rate [N/m] (`rate_outside_catalogue`)."),
+    )
+    warn_rate_max: float = Field(
+        default=_WARN.rate_max,
+        gt=0,
+        description=("Highest catalogue rate [N/m] (`rate_outside_catalogue`)."),
+    )
+    warn_min_curvature_radius: float = Field(
+        default=_WARN.min_curvature_radius,
+        ge=0,
+        description=(
+            "Smallest pitch radius of curvature [m], or the cable thickness if larger "
+            "(`curvature_below_cable`)."
+        ),
+    )
+    warn_min_moment_arm: float = Field(
+        default=_WARN.min_moment_arm,
+        ge=0,
+        description=("Closest the cable may pass to the pivot [m] (`cable_near_pivot`)."),
+    )
+    warn_radian_span_deg: float = Field(
+        default=_WARN.radian_span_deg,
+        ge=0,
+        description=("Degree ranges within +-2 pi narrower than this [deg] look like radians."),
+    )
+    warn_gram_mass: float = Field(
+        default=_WARN.gram_mass,
+        gt=0,
+        description=("A mass above this [kg] on a sub-metre link looks like grams."),
+    )
 
     def warning_thresholds(self) -> WarningThresholds:
         """The warning thresholds, from the ``EQUIPOISE_WARN_*`` settings."""
-        return WarningThresholds(**{f: getattr(self, f"warn_{f}")
-                                    for f in WarningThresholds.__dataclass_fields__})
+        return WarningThresholds(
+            **{f: getattr(self, f"warn_{f}") for f in WarningThresholds.__dataclass_fields__}
+        )
 
     @field_validator("allowed_hosts", "solver_plugins", mode="before")
     @classmethod

@@ -66,17 +66,23 @@ def parse_request(body: Any) -> Any:
         schemas = [get_solver(named).problem] if isinstance(named, str) else None
     except KeyError:
         schemas = None
-    return strictly(build_design_create(schemas or [s.problem for s in registry().values()]),
-                    body)
+    return strictly(build_design_create(schemas or [s.problem for s in registry().values()]), body)
 
 
 Guard = Callable[[], AbstractContextManager[None]]
 """What the solver runs inside (a worker's: losing the design interrupts it)."""
 
 
-def stored_outcome(problem_type: str, problem_json: dict[str, Any], *, label: str,
-                   progress: ProgressCallback | None = None, thresholds: WarningThresholds | None = None,
-                   guard: Guard = nullcontext, solved_stage: str | None = None) -> Outcome:
+def stored_outcome(
+    problem_type: str,
+    problem_json: dict[str, Any],
+    *,
+    label: str,
+    progress: ProgressCallback | None = None,
+    thresholds: WarningThresholds | None = None,
+    guard: Guard = nullcontext,
+    solved_stage: str | None = None,
+) -> Outcome:
     """:func:`outcome` for a problem as a design stores it, validated first (it passed at
     POST, so a failure here means the stored problem or this version's schema changed)."""
     failed = DesignStatus.FAILED
@@ -87,15 +93,32 @@ def stored_outcome(problem_type: str, problem_json: dict[str, Any], *, label: st
         return Outcome(failed, f"no solver is registered for problem type {problem_type!r}")
     except ValidationError as exc:
         # Not the solver's fault, and the reason says so.
-        return Outcome(failed, f"the stored problem does not validate any more: "
-                       f"{_first_error(exc)}")
-    return outcome(solver, problem, problem_json, label=label, progress=progress,
-                   thresholds=thresholds, guard=guard, solved_stage=solved_stage)
+        return Outcome(
+            failed, f"the stored problem does not validate any more: {_first_error(exc)}"
+        )
+    return outcome(
+        solver,
+        problem,
+        problem_json,
+        label=label,
+        progress=progress,
+        thresholds=thresholds,
+        guard=guard,
+        solved_stage=solved_stage,
+    )
 
 
-def outcome(solver: Solver, problem: BaseModel, problem_json: dict[str, Any], *, label: str,
-           progress: ProgressCallback | None = None, thresholds: WarningThresholds | None = None,
-           guard: Guard = nullcontext, solved_stage: str | None = None) -> Outcome:
+def outcome(
+    solver: Solver,
+    problem: BaseModel,
+    problem_json: dict[str, Any],
+    *,
+    label: str,
+    progress: ProgressCallback | None = None,
+    thresholds: WarningThresholds | None = None,
+    guard: Guard = nullcontext,
+    solved_stage: str | None = None,
+) -> Outcome:
     """Solve a validated problem (``problem_json`` its JSON) with its warnings, judged by
     ``thresholds`` (the defaults when None), validate the result and list its files.
 
@@ -114,8 +137,7 @@ def outcome(solver: Solver, problem: BaseModel, problem_json: dict[str, Any], *,
             progress(1.0, solved_stage)
         text = result.model_dump_json()
         # model_dump: 0.6 ms where json.loads(text) takes 5.7 ms (a 2000-point pulley)
-        offered, missing = files.listing(solver.type, problem_json,
-                                         result.model_dump(mode="json"))
+        offered, missing = files.listing(solver.type, problem_json, result.model_dump(mode="json"))
     except SolverInputError as exc:
         where = f" (field {exc.field})" if exc.field else ""
         return Outcome(failed, f"the solver could not use this input{where}: {exc}")
@@ -123,15 +145,25 @@ def outcome(solver: Solver, problem: BaseModel, problem_json: dict[str, Any], *,
         log.error("invalid result for %s:\n%s", label, exc)
         return Outcome(failed, f"the solver produced an invalid result: {_first_error(exc)}")
     except MemoryError:
-        return Outcome(failed, "the solver ran out of memory: this design needs more than "
-                       "the worker's memory limit (EQUIPOISE_WORKER_MEMORY_MB)")
+        return Outcome(
+            failed,
+            "the solver ran out of memory: this design needs more than "
+            "the worker's memory limit (EQUIPOISE_WORKER_MEMORY_MB)",
+        )
     except Exception as exc:  # a bug: keep the service up and say what happened
         log.error("solver crash on %s:\n%s", label, traceback.format_exc())
         return Outcome(failed, f"the solver crashed: {type(exc).__name__}: {exc}")
     feasible = getattr(result, "feasible", None)
     listing: dict[str, str | None] = {n: None for n in offered} | dict(missing)
-    return Outcome(DesignStatus.SUCCEEDED, None, text,
-                   feasible if isinstance(feasible, bool) else None, listing, problem, result)
+    return Outcome(
+        DesignStatus.SUCCEEDED,
+        None,
+        text,
+        feasible if isinstance(feasible, bool) else None,
+        listing,
+        problem,
+        result,
+    )
 
 
 def _first_error(exc: ValidationError) -> str:

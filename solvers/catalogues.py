@@ -22,5 +22,7 @@ def rows_of(catalogue: Catalogue, shipped: Mapping[str, str]) -> list[CatalogueS
     if catalogue.name not in shipped:
         raise SolverInputError(
             f"no shipped catalogue {catalogue.name!r} (shipped: {sorted(shipped)}); stored "
-            "catalogues are resolved by the service", field="catalogue.name")
+            "catalogues are resolved by the service",
+            field="catalogue.name",
+        )
     return parse_catalogue_csv(shipped[catalogue.name])

@@ -90,8 +90,9 @@ def local_ends(arm: ArmGeometry, sp: ArmSpring) -> tuple[complex, complex]:
 def absolute_angles(arm: ArmGeometry, joint_rad: Array) -> Array:
     """Absolute angles (S, n) of links 1..n from joint angles of links 2..n (S, n-1)."""
     g = np.radians(arm.ground_angle_deg)
-    return np.concatenate([np.full((joint_rad.shape[0], 1), g),
-                           g + np.cumsum(joint_rad, axis=1)], axis=1)
+    return np.concatenate(
+        [np.full((joint_rad.shape[0], 1), g), g + np.cumsum(joint_rad, axis=1)], axis=1
+    )
 
 
 def spring_lengths(arm: ArmGeometry, springs: list[ArmSpring], theta: Array) -> Array:
@@ -117,21 +118,33 @@ def zero_free_length(rate: float, s_min: float, s_max: float) -> ZeroFreeLength:
     anchor = body + s_max + CLEARANCE
     cable_len = anchor - body  # L_c = D - L0 + F0 / k with F0 = 0
     cable = CableRealisation(
-        free_length_mm=1e3 * body, initial_tension=0.0, cable_length_mm=1e3 * cable_len,
+        free_length_mm=1e3 * body,
+        initial_tension=0.0,
+        cable_length_mm=1e3 * cable_len,
         anchor_distance_mm=1e3 * anchor,
-        spring_length_mm=[1e3 * (s_min + body), 1e3 * (s_max + body)])
+        spring_length_mm=[1e3 * (s_min + body), 1e3 * (s_max + body)],
+    )
     fits = s_min >= MIN_BODY
     if fits:
-        advice = (f"use an extension spring of free length {1e3 * s_min:.1f} mm or less with "
-                  f"initial tension = rate x free length ({rate * s_min:.1f} N at "
-                  f"{1e3 * s_min:.1f} mm); the brackets never come closer than that")
+        advice = (
+            f"use an extension spring of free length {1e3 * s_min:.1f} mm or less with "
+            f"initial tension = rate x free length ({rate * s_min:.1f} N at "
+            f"{1e3 * s_min:.1f} mm); the brackets never come closer than that"
+        )
     else:
-        advice = (f"the design's length falls to {1e3 * s_min:.2f} mm, so two brackets would "
-                  f"collide: run the spring behind a cable over a pulley at the end on link u "
-                  f"(cable {1e3 * cable_len:.1f} mm, spring hook {1e3 * anchor:.1f} mm from "
-                  "the pulley along the link)")
-    return ZeroFreeLength(preloaded_fits=fits, free_length_mm=1e3 * s_min,
-                          initial_tension=rate * s_min, cable=cable, advice=advice)
+        advice = (
+            f"the design's length falls to {1e3 * s_min:.2f} mm, so two brackets would "
+            f"collide: run the spring behind a cable over a pulley at the end on link u "
+            f"(cable {1e3 * cable_len:.1f} mm, spring hook {1e3 * anchor:.1f} mm from "
+            "the pulley along the link)"
+        )
+    return ZeroFreeLength(
+        preloaded_fits=fits,
+        free_length_mm=1e3 * s_min,
+        initial_tension=rate * s_min,
+        cable=cable,
+        advice=advice,
+    )
 
 
 def _links(arm: ArmGeometry, springs: list[ArmSpring], theta: Array) -> list[BuildLink]:
@@ -143,17 +156,35 @@ def _links(arm: ArmGeometry, springs: list[ArmSpring], theta: Array) -> list[Bui
     for j, sp in enumerate(springs):
         for end, link, local in zip(("u", "v"), sp.between, local_ends(arm, sp), strict=True):
             w = 1e3 * (J[link - 1] + local * q[link - 1])
-            holes[link].append(BuildHole(spring=j, end=end, link=link,
-                                         along_mm=1e3 * local.real, lateral_mm=1e3 * local.imag,
-                                         world_mm=[float(w.real), float(w.imag)]))
-    return [BuildLink(link=u, length_mm=0.0 if u == 1 else 1e3 * arm.lengths[u - 2],
-                      origin_world_mm=[float(1e3 * J[u - 1].real), float(1e3 * J[u - 1].imag)],
-                      angle_deg=float(np.degrees(theta[u - 1])), holes=holes[u])
-            for u in range(1, n + 1)]
+            holes[link].append(
+                BuildHole(
+                    spring=j,
+                    end=end,
+                    link=link,
+                    along_mm=1e3 * local.real,
+                    lateral_mm=1e3 * local.imag,
+                    world_mm=[float(w.real), float(w.imag)],
+                )
+            )
+    return [
+        BuildLink(
+            link=u,
+            length_mm=0.0 if u == 1 else 1e3 * arm.lengths[u - 2],
+            origin_world_mm=[float(1e3 * J[u - 1].real), float(1e3 * J[u - 1].imag)],
+            angle_deg=float(np.degrees(theta[u - 1])),
+            holes=holes[u],
+        )
+        for u in range(1, n + 1)
+    ]
 
 
-def build_sheet(arm: ArmGeometry, springs: list[ArmSpring], posture: BuildPosture,
-                workspace: Array, workspace_text: str) -> BuildSheet:
+def build_sheet(
+    arm: ArmGeometry,
+    springs: list[ArmSpring],
+    posture: BuildPosture,
+    workspace: Array,
+    workspace_text: str,
+) -> BuildSheet:
     """The builder's sheet: holes per link at ``posture``, spring ranges over ``workspace``.
 
     Parameters
@@ -185,20 +216,32 @@ def build_sheet(arm: ArmGeometry, springs: list[ArmSpring], posture: BuildPostur
         zfl = None
         if sp.free_length == 0.0 and sp.initial_tension == 0.0:
             zfl = zero_free_length(sp.rate, float(sj.min()), float(sj.max()))
-        out.append(BuildSpring(
-            spring=j, between=list(sp.between), rate=sp.rate,
-            free_length_mm=1e3 * sp.free_length, initial_tension=sp.initial_tension,
-            length_mm=[float(1e3 * sj.min()), float(1e3 * sj.max())],
-            force=[float(force.min()), float(force.max())], zero_free_length=zfl,
-            part_number=sp.part_number, count=sp.count))
-    return BuildSheet(posture=posture, workspace=workspace_text, postures=int(workspace.shape[0]),
-                      links=_links(arm, springs, theta), springs=out)
+        out.append(
+            BuildSpring(
+                spring=j,
+                between=list(sp.between),
+                rate=sp.rate,
+                free_length_mm=1e3 * sp.free_length,
+                initial_tension=sp.initial_tension,
+                length_mm=[float(1e3 * sj.min()), float(1e3 * sj.max())],
+                force=[float(force.min()), float(force.max())],
+                zero_free_length=zfl,
+                part_number=sp.part_number,
+                count=sp.count,
+            )
+        )
+    return BuildSheet(
+        posture=posture,
+        workspace=workspace_text,
+        postures=int(workspace.shape[0]),
+        links=_links(arm, springs, theta),
+        springs=out,
+    )
 
 
 def posture_of(arm: ArmGeometry, link_angles_deg: list[float], source: str) -> BuildPosture:
     """A posture from absolute angles of links 2..n [deg] (the ground's is prepended)."""
     full = [arm.ground_angle_deg, *link_angles_deg]
     # each joint's angle from the link before, folded into (-180, 180]
-    joints = [float(180.0 - (180.0 - (b - a)) % 360.0)
-              for a, b in pairwise(full)]
+    joints = [float(180.0 - (180.0 - (b - a)) % 360.0) for a, b in pairwise(full)]
     return BuildPosture(link_angles_deg=[float(x) for x in full], joint_deg=joints, source=source)

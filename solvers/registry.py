@@ -89,12 +89,16 @@ class Solver:
         """The request's sizes by limit name (empty when the type declares none)."""
         return {} if self.sizes is None else self.sizes(problem)
 
-    def run(self, problem: BaseModel, *, progress: ProgressCallback | None = None,
-            thresholds: WarningThresholds | None = None) -> BaseModel:
+    def run(
+        self,
+        problem: BaseModel,
+        *,
+        progress: ProgressCallback | None = None,
+        thresholds: WarningThresholds | None = None,
+    ) -> BaseModel:
         """Solve ``problem`` (reporting progress when a callback is given), then add its
         warnings judged by ``thresholds`` (the defaults when None)."""
-        result = self.solve(problem) if progress is None else self.solve(problem,
-                                                                          progress=progress)
+        result = self.solve(problem) if progress is None else self.solve(problem, progress=progress)
         if self.warnings is None:
             return result
         found = self.warnings(problem, result, thresholds or WarningThresholds())
@@ -107,12 +111,15 @@ class Solver:
 def _family(name: str) -> dict[str, Solver]:
     """The ``SOLVERS`` of one package by type, imported on first use; a built-in family
     must solve exactly the types :data:`FAMILIES` declares for it."""
-    found = {s.type: s if s.version else replace(s, version=family_version(name))
-             for s in importlib.import_module(name).SOLVERS}
+    found = {
+        s.type: s if s.version else replace(s, version=family_version(name))
+        for s in importlib.import_module(name).SOLVERS
+    }
     declared = FAMILIES.get(name)
     if declared is not None and set(found) != set(declared):
-        raise RuntimeError(f"{name} registers {sorted(found)} but FAMILIES declares "
-                           f"{sorted(declared)}")
+        raise RuntimeError(
+            f"{name} registers {sorted(found)} but FAMILIES declares {sorted(declared)}"
+        )
     return found
 
 
@@ -146,8 +153,12 @@ def get_solver(problem_type: str) -> Solver:
     return registry()[problem_type]
 
 
-def solve(problem: Any, *, progress: ProgressCallback | None = None,
-          thresholds: WarningThresholds | None = None) -> BaseModel:
+def solve(
+    problem: Any,
+    *,
+    progress: ProgressCallback | None = None,
+    thresholds: WarningThresholds | None = None,
+) -> BaseModel:
     """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do),
     with its warnings."""
     return get_solver(problem.type).run(problem, progress=progress, thresholds=thresholds)

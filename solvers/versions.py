@@ -108,8 +108,7 @@ def _module_name(relative: Path) -> str:
 def _file(module: str, root: Path) -> Path | None:
     """The file that defines ``module`` under ``root`` (a package's ``__init__.py``)."""
     base = root.joinpath(*module.split("."))
-    return next((p for p in (base / "__init__.py", base.with_suffix(".py")) if p.is_file()),
-                None)
+    return next((p for p in (base / "__init__.py", base.with_suffix(".py")) if p.is_file()), None)
 
 
 @cache  # by text: the families share most of their modules (schemas, solvers.warnings)
@@ -150,6 +149,10 @@ def _called_with(tree: ast.AST) -> Iterator[str]:
     """Every dotted name passed as a string to a call in ``tree``."""
     for node in ast.walk(tree):
         if isinstance(node, ast.Call):
-            yield from (arg.value for arg in node.args if isinstance(arg, ast.Constant)
-                        and isinstance(arg.value, str)
-                        and all(part.isidentifier() for part in arg.value.split(".")))
+            yield from (
+                arg.value
+                for arg in node.args
+                if isinstance(arg, ast.Constant)
+                and isinstance(arg.value, str)
+                and all(part.isidentifier() for part in arg.value.split("."))
+            )

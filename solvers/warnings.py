@@ -83,8 +83,9 @@ UNFORCED = 1e-9
 """Gravity joint torque below this fraction of m g L counts as none."""
 
 
-def warn(code: str, message: str, value: float | None = None,
-         limit: float | None = None) -> DesignWarning:
+def warn(
+    code: str, message: str, value: float | None = None, limit: float | None = None
+) -> DesignWarning:
     """One warning: ``code`` (docs/conventions.md), a sentence, and the number against its bound."""
     return DesignWarning(code=code, message=message, value=value, limit=limit)
 
@@ -92,18 +93,26 @@ def warn(code: str, message: str, value: float | None = None,
 # --------------------------------------------------------------------------- shared checks
 
 
-def on_segment(where: str, x: float, y: float, length: float,
-               thresholds: WarningThresholds) -> Warnings:
+def on_segment(
+    where: str, x: float, y: float, length: float, thresholds: WarningThresholds
+) -> Warnings:
     """``attachment_off_link`` when (x, y) in a link frame (x along the link from its proximal
     joint) lies beyond a joint or across the link by more than a bracket's reach."""
     reach = thresholds.bracket_width
     beyond = max(-x, x - length, 0.0)
     if beyond > reach:
-        return [warn("attachment_off_link", f"{where} is {beyond:.4g} m beyond the joints of "
-                     f"its {length:.4g} m link", beyond, reach)]
+        return [
+            warn(
+                "attachment_off_link",
+                f"{where} is {beyond:.4g} m beyond the joints of its {length:.4g} m link",
+                beyond,
+                reach,
+            )
+        ]
     if abs(y) > reach:
-        return [warn("attachment_off_link", f"{where} is {abs(y):.4g} m across its link",
-                     abs(y), reach)]
+        return [
+            warn("attachment_off_link", f"{where} is {abs(y):.4g} m across its link", abs(y), reach)
+        ]
     return []
 
 
@@ -124,8 +133,15 @@ def default_region(length: float, thresholds: WarningThresholds) -> Region:
     return -DEFAULT_BEHIND_JOINT * length - reach, length + reach, -reach, reach
 
 
-def in_link_region(where: str, x: float, y: float, length: float, region: Region,
-                   slack: float = 0.0, code: str = "attachment_off_link") -> Warnings:
+def in_link_region(
+    where: str,
+    x: float,
+    y: float,
+    length: float,
+    region: Region,
+    slack: float = 0.0,
+    code: str = "attachment_off_link",
+) -> Warnings:
     """``attachment_off_link`` when (x, y) in a link frame (x along the link from its proximal
     joint) lies outside ``region`` by more than ``slack`` (round-off of a stated region);
     ``code`` ``attachment_off_region`` for the ground's stated region (frame at J12).
@@ -135,23 +151,37 @@ def in_link_region(where: str, x: float, y: float, length: float, region: Region
     (y against across_hi) or right (-y against -across_lo).
     """
     lo, hi, clo, chi = region
-    found = [(lo - x, -x, -lo, f"{-x:.4g} m behind the proximal joint"),
-             (x - hi, x, hi, f"{x:.4g} m along"),
-             (y - chi, y, chi, f"{y:.4g} m to the left"),
-             (clo - y, -y, -clo, f"{-y:.4g} m to the right")]
+    found = [
+        (lo - x, -x, -lo, f"{-x:.4g} m behind the proximal joint"),
+        (x - hi, x, hi, f"{x:.4g} m along"),
+        (y - chi, y, chi, f"{y:.4g} m to the left"),
+        (clo - y, -y, -clo, f"{-y:.4g} m to the right"),
+    ]
     gap, value, bound, text = max(found, key=lambda f: f[0])
     if gap <= slack:
         return []
-    return [warn(code, f"{where} is {text} of its {length:.4g} m link, "
-                 f"{gap:.4g} m outside its region", value, bound + slack)]
+    return [
+        warn(
+            code,
+            f"{where} is {text} of its {length:.4g} m link, {gap:.4g} m outside its region",
+            value,
+            bound + slack,
+        )
+    ]
 
 
 def in_region(where: str, distance: float, reach: float, thresholds: WarningThresholds) -> Warnings:
     """``attachment_off_region`` when a fixed end is further from the base than allowed."""
     limit = thresholds.ground_reach * reach
     if distance > limit:
-        return [warn("attachment_off_region", f"{where} is {distance:.4g} m from the base, "
-                     f"beyond {limit:.4g} m", distance, limit)]
+        return [
+            warn(
+                "attachment_off_region",
+                f"{where} is {distance:.4g} m from the base, beyond {limit:.4g} m",
+                distance,
+                limit,
+            )
+        ]
     return []
 
 
@@ -159,33 +189,59 @@ def peak_force(where: str, force: float, weight: float, thresholds: WarningThres
     """``force_over_weight`` when a spring's peak force exceeds the ratio times the weight."""
     limit = thresholds.force_weight_ratio * weight
     if weight > 0 and force > limit:
-        return [warn("force_over_weight", f"{where} pulls {force:.4g} N, more than "
-                     f"{thresholds.force_weight_ratio:g} times the weight ({weight:.4g} N)",
-                     force, limit)]
+        return [
+            warn(
+                "force_over_weight",
+                f"{where} pulls {force:.4g} N, more than "
+                f"{thresholds.force_weight_ratio:g} times the weight ({weight:.4g} N)",
+                force,
+                limit,
+            )
+        ]
     return []
 
 
 def shortest(where: str, length: float, thresholds: WarningThresholds) -> Warnings:
     """``spring_too_short`` when a spring gets shorter than brackets allow."""
     if length < thresholds.min_spring_length:
-        return [warn("spring_too_short", f"{where} shortens to {length:.4g} m: its brackets "
-                     "collide unless it runs on a cable", length, thresholds.min_spring_length)]
+        return [
+            warn(
+                "spring_too_short",
+                f"{where} shortens to {length:.4g} m: its brackets "
+                "collide unless it runs on a cable",
+                length,
+                thresholds.min_spring_length,
+            )
+        ]
     return []
 
 
 def catalogue_rate(where: str, rate: float, thresholds: WarningThresholds) -> Warnings:
     """``rate_outside_catalogue`` for a rate outside [rate_min, rate_max]."""
     if rate < thresholds.rate_min:
-        return [warn("rate_outside_catalogue", f"{where}: rate {rate:.4g} N/m is below "
-                     "catalogue extension springs", rate, thresholds.rate_min)]
+        return [
+            warn(
+                "rate_outside_catalogue",
+                f"{where}: rate {rate:.4g} N/m is below catalogue extension springs",
+                rate,
+                thresholds.rate_min,
+            )
+        ]
     if rate > thresholds.rate_max:
-        return [warn("rate_outside_catalogue", f"{where}: rate {rate:.4g} N/m is above "
-                     "catalogue extension springs", rate, thresholds.rate_max)]
+        return [
+            warn(
+                "rate_outside_catalogue",
+                f"{where}: rate {rate:.4g} N/m is above catalogue extension springs",
+                rate,
+                thresholds.rate_max,
+            )
+        ]
     return []
 
 
-def degree_ranges(where: str, ranges: Sequence[tuple[float, float]],
-                  thresholds: WarningThresholds) -> Warnings:
+def degree_ranges(
+    where: str, ranges: Sequence[tuple[float, float]], thresholds: WarningThresholds
+) -> Warnings:
     """``angles_look_like_radians`` when every degree range lies within +-2 pi and is narrower
     than ``radian_span_deg`` while not empty: (0, 1.57) was meant as 0-90 deg."""
     spans = [abs(b - a) for a, b in ranges]
@@ -193,9 +249,15 @@ def degree_ranges(where: str, ranges: Sequence[tuple[float, float]],
         return []
     small = all(abs(v) <= 2 * math.pi for r in ranges for v in r)
     if small and max(spans) < thresholds.radian_span_deg:
-        return [warn("angles_look_like_radians", f"{where} span at most {max(spans):.4g} deg, "
-                     "all within +-2 pi: were radians given where degrees are expected?",
-                     max(spans), thresholds.radian_span_deg)]
+        return [
+            warn(
+                "angles_look_like_radians",
+                f"{where} span at most {max(spans):.4g} deg, "
+                "all within +-2 pi: were radians given where degrees are expected?",
+                max(spans),
+                thresholds.radian_span_deg,
+            )
+        ]
     return []
 
 
@@ -204,26 +266,46 @@ def degree_values(where: str, values: Sequence[float], thresholds: WarningThresh
     and none a whole degree, as 1.5708 for 90 deg is."""
     nonzero = [v for v in values if v != 0]
     if nonzero and all(abs(v) <= 2 * math.pi and v != round(v) for v in nonzero):
-        return [warn("angles_look_like_radians", f"{where} are all within +-2 pi and not whole "
-                     "degrees: were radians given where degrees are expected?",
-                     max(abs(v) for v in nonzero), 2 * math.pi)]
+        return [
+            warn(
+                "angles_look_like_radians",
+                f"{where} are all within +-2 pi and not whole "
+                "degrees: were radians given where degrees are expected?",
+                max(abs(v) for v in nonzero),
+                2 * math.pi,
+            )
+        ]
     return []
 
 
-def masses(where: str, pairs: Iterable[tuple[float, float]],
-           thresholds: WarningThresholds) -> Warnings:
+def masses(
+    where: str, pairs: Iterable[tuple[float, float]], thresholds: WarningThresholds
+) -> Warnings:
     """``mass_looks_like_grams`` for a (mass, size) with mass > gram_mass and size < 1 m."""
     for i, (m, size) in enumerate(pairs):
         if m > thresholds.gram_mass and size < SUB_METRE:
-            return [warn("mass_looks_like_grams", f"{where} {i + 1}: {m:.4g} kg on a "
-                         f"{size:.4g} m link: were grams given as kilograms?", m,
-                         thresholds.gram_mass)]
+            return [
+                warn(
+                    "mass_looks_like_grams",
+                    f"{where} {i + 1}: {m:.4g} kg on a "
+                    f"{size:.4g} m link: were grams given as kilograms?",
+                    m,
+                    thresholds.gram_mass,
+                )
+            ]
     return []
 
 
 def unforced(springs: int, torque: float, scale: float) -> Warnings:
     """``spring_not_needed`` when springs act on a mechanism gravity does not turn."""
     if springs and torque <= UNFORCED * scale:
-        return [warn("spring_not_needed", f"gravity exerts {torque:.3g} N m on every joint: "
-                     f"the {springs} spring(s) are not needed", torque, UNFORCED * scale)]
+        return [
+            warn(
+                "spring_not_needed",
+                f"gravity exerts {torque:.3g} N m on every joint: "
+                f"the {springs} spring(s) are not needed",
+                torque,
+                UNFORCED * scale,
+            )
+        ]
     return []

@@ -25,8 +25,16 @@ from typing import Any
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
 UUID = re.compile(r"[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}")
-VOLATILE = ("created_at", "started_at", "finished_at", "timings", "lease_expires_at",
-            "etag", "rendering", "progress")
+VOLATILE = (
+    "created_at",
+    "started_at",
+    "finished_at",
+    "timings",
+    "lease_expires_at",
+    "etag",
+    "rendering",
+    "progress",
+)
 """Keys dropped: times, and what a ``?wait`` answer says of files still being written
 (``links.rendering``, the stage), which depends on how fast the worker draws them."""
 
@@ -71,34 +79,49 @@ def _bad_requests() -> dict[str, Callable[[Any], Any]]:
     return {
         "empty_object": lambda c: c.post(post, json={}),
         "only_the_problem": lambda c: c.post(post, json=pulley["problem"]),
-        "unknown_type": lambda c: c.post(post, json={"name": "x",
-                                                     "problem": {"type": "nope"}}),
-        "bool_for_number": lambda c: c.post(post, json=edited(
-            lambda b: b["problem"]["spring"].update(rate=False))),
-        "unknown_field": lambda c: c.post(post, json=edited(
-            lambda b: b["problem"].update(colour="red"))),
-        "negative_rate": lambda c: c.post(post, json=edited(
-            lambda b: b["problem"]["spring"].update(rate=-1.0))),
-        "nan": lambda c: c.post(post, content=json.dumps(edited(
-            lambda b: b["problem"]["spring"].update(rate=float("nan")))),
-            headers={"Content-Type": "application/json"}),
+        "unknown_type": lambda c: c.post(post, json={"name": "x", "problem": {"type": "nope"}}),
+        "bool_for_number": lambda c: c.post(
+            post, json=edited(lambda b: b["problem"]["spring"].update(rate=False))
+        ),
+        "unknown_field": lambda c: c.post(
+            post, json=edited(lambda b: b["problem"].update(colour="red"))
+        ),
+        "negative_rate": lambda c: c.post(
+            post, json=edited(lambda b: b["problem"]["spring"].update(rate=-1.0))
+        ),
+        "nan": lambda c: c.post(
+            post,
+            content=json.dumps(edited(lambda b: b["problem"]["spring"].update(rate=float("nan")))),
+            headers={"Content-Type": "application/json"},
+        ),
         "nul_in_name": lambda c: c.post(post, json=edited(lambda b: b.update(name="a\x00b"))),
-        "not_json": lambda c: c.post(post, content=b"{not json",
-                                     headers={"Content-Type": "application/json"}),
-        "too_large": lambda c: c.post(post, content=b" " * 300_000,
-                                      headers={"Content-Type": "application/json"}),
+        "not_json": lambda c: c.post(
+            post, content=b"{not json", headers={"Content-Type": "application/json"}
+        ),
+        "too_large": lambda c: c.post(
+            post, content=b" " * 300_000, headers={"Content-Type": "application/json"}
+        ),
         "unknown_design": lambda c: c.get(f"{post}/00000000-0000-0000-0000-000000000000"),
         "unknown_file": lambda c: c.get(
-            f"{post}/00000000-0000-0000-0000-000000000000/files/profile.svg"),
+            f"{post}/00000000-0000-0000-0000-000000000000/files/profile.svg"
+        ),
         "delete_unknown": lambda c: c.delete(f"{post}/00000000-0000-0000-0000-000000000000"),
         "bad_list_status": lambda c: c.get(post, params={"status": "sleeping"}),
         "bad_cursor": lambda c: c.get(post, params={"cursor": "garbage"}),
         "unknown_catalogue": lambda c: c.get("/v1/catalogues/nothing-here"),
-        "bad_catalogue_csv": lambda c: c.put("/v1/catalogues/bad", content=b"a,b\n1,2\n",
-                                             headers={"Content-Type": "text/csv"}),
-        "design_names_missing_catalogue": lambda c: c.post(post, json={
-            "name": "x", "problem": {**_example("pulley-design-endo2010.json")["problem"],
-                                     "catalogue": {"name": "nothing-here"}}}),
+        "bad_catalogue_csv": lambda c: c.put(
+            "/v1/catalogues/bad", content=b"a,b\n1,2\n", headers={"Content-Type": "text/csv"}
+        ),
+        "design_names_missing_catalogue": lambda c: c.post(
+            post,
+            json={
+                "name": "x",
+                "problem": {
+                    **_example("pulley-design-endo2010.json")["problem"],
+                    "catalogue": {"name": "nothing-here"},
+                },
+            },
+        ),
     }
 
 
@@ -109,8 +132,12 @@ def api_cases(out: Path) -> None:
     from service.settings import Settings
 
     with tempfile.TemporaryDirectory() as tmp:
-        settings = Settings(database_url=f"sqlite:///{tmp}/snapshot.db", queue="inline",
-                            workers=1, max_body_bytes=200_000)
+        settings = Settings(
+            database_url=f"sqlite:///{tmp}/snapshot.db",
+            queue="inline",
+            workers=1,
+            max_body_bytes=200_000,
+        )
         with TestClient(create_app(settings), base_url="http://127.0.0.1") as client:
             for name, call in _bad_requests().items():
                 _write(out / "api" / f"{name}.json", _answer(call(client)))

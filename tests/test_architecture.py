@@ -25,12 +25,35 @@ SOLVERS_BEYOND_THE_REGISTRY = {
 """Module -> the solvers modules it imports other than ``solvers.registry``, as the doc
 lists them (a writer drawing a family's geometry, the warning thresholds, ...)."""
 
-SQL = {"select", "insert", "update", "delete", "func", "text", "and_", "or_", "inspect",
-       "exists", "Select", "Result"}
+SQL = {
+    "select",
+    "insert",
+    "update",
+    "delete",
+    "func",
+    "text",
+    "and_",
+    "or_",
+    "inspect",
+    "exists",
+    "Select",
+    "Result",
+}
 """sqlalchemy names that build or run statements."""
-SPEAKS_SQL = {"service/db/repo.py": {"Result", "Select", "and_", "delete", "func", "or_",
-                                     "select", "text", "update"},
-              "service/db/migrate.py": {"inspect", "text"}}
+SPEAKS_SQL = {
+    "service/db/repo.py": {
+        "Result",
+        "Select",
+        "and_",
+        "delete",
+        "func",
+        "or_",
+        "select",
+        "text",
+        "update",
+    },
+    "service/db/migrate.py": {"inspect", "text"},
+}
 """repo.py holds every query; migrate.py touches only Alembic's own table."""
 QUERIES = {"execute", "scalar", "scalars", "get", "add", "delete", "merge", "query"}
 """Session methods that query or write."""
@@ -58,8 +81,11 @@ def _sessions(tree: ast.Module) -> set[str]:
         if isinstance(node, ast.With):
             for item in node.items:
                 made = item.context_expr
-                if (isinstance(made, ast.Call) and isinstance(item.optional_vars, ast.Name)
-                        and any(w in ast.unparse(made.func) for w in ("session", "factory"))):
+                if (
+                    isinstance(made, ast.Call)
+                    and isinstance(item.optional_vars, ast.Name)
+                    and any(w in ast.unparse(made.func) for w in ("session", "factory"))
+                ):
                     names.add(item.optional_vars.id)
     return names
 
@@ -83,9 +109,14 @@ def test_repo_holds_every_query() -> None:
         if name == "service/db/repo.py":
             continue
         sessions = _sessions(tree)
-        calls += [f"{name}:{node.lineno}" for node in ast.walk(tree)
-                  if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute)
-                  and isinstance(node.func.value, ast.Name)
-                  and node.func.value.id in sessions and node.func.attr in QUERIES]
+        calls += [
+            f"{name}:{node.lineno}"
+            for node in ast.walk(tree)
+            if isinstance(node, ast.Call)
+            and isinstance(node.func, ast.Attribute)
+            and isinstance(node.func.value, ast.Name)
+            and node.func.value.id in sessions
+            and node.func.attr in QUERIES
+        ]
     assert sql == SPEAKS_SQL
     assert calls == []

@@ -42,8 +42,14 @@ def copy(tmp_path_factory: pytest.TempPathFactory) -> Path:
 def _pytest(copy: Path, *args: str) -> subprocess.CompletedProcess[str]:
     env = {**os.environ, "PYTHONPATH": str(copy)}
     env.pop("EQUIPOISE_CONTRACT_EXAMPLES", None)
-    return subprocess.run([sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *args],
-                          cwd=copy, env=env, capture_output=True, text=True, timeout=600)
+    return subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", *args],
+        cwd=copy,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
 
 
 def test_nothing_beside_the_copy(copy: Path) -> None:
@@ -57,13 +63,19 @@ def test_whole_suite_collects_in_a_lone_copy(copy: Path) -> None:
 
 
 def test_example_tests_pass_in_a_lone_copy(copy: Path) -> None:
-    r = _pytest(copy, "tests/test_examples.py", "tests/solvers/test_docstrings.py",
-                "-k", "not shared")
+    r = _pytest(
+        copy, "tests/test_examples.py", "tests/solvers/test_docstrings.py", "-k", "not shared"
+    )
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-2000:]
     # The copy's own modules were imported, not the installed tree's.
-    probe = subprocess.run([sys.executable, "-c", "import tests.contract as c; print(c.ROOT)"],
-                           cwd=copy, env={**os.environ, "PYTHONPATH": str(copy)},
-                           capture_output=True, text=True, check=True)
+    probe = subprocess.run(
+        [sys.executable, "-c", "import tests.contract as c; print(c.ROOT)"],
+        cwd=copy,
+        env={**os.environ, "PYTHONPATH": str(copy)},
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     assert Path(probe.stdout.strip()) == copy
 
 
@@ -71,6 +83,12 @@ def test_readme_python_snippets_run_in_a_lone_copy(copy: Path) -> None:
     snippets = re.findall(r"```python\n(.*?)```", (copy / "README.md").read_text(), re.S)
     assert snippets, "the README has no python snippet"
     for code in snippets:
-        r = subprocess.run([sys.executable, "-c", code], cwd=copy, capture_output=True, text=True,
-                           env={**os.environ, "PYTHONPATH": str(copy)}, timeout=120)
+        r = subprocess.run(
+            [sys.executable, "-c", code],
+            cwd=copy,
+            capture_output=True,
+            text=True,
+            env={**os.environ, "PYTHONPATH": str(copy)},
+            timeout=120,
+        )
         assert r.returncode == 0, code + r.stderr[-2000:]

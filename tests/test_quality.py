@@ -21,11 +21,19 @@ def test_import_contracts_hold() -> None:
     package; the four solver families import nothing of each other; no two modules (or
     subpackages) of one package import each other, directly or round a loop. About a second.
     """
-    env = {**os.environ, "PYTHONPATH": os.pathsep.join(
-        [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])])}
+    env = {
+        **os.environ,
+        "PYTHONPATH": os.pathsep.join([str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]),
+    }
     lint_imports = Path(sys.executable).with_name("lint-imports")
-    r = subprocess.run([str(lint_imports), "--no-cache"], cwd=ROOT, env=env,
-                       capture_output=True, text=True, timeout=120)
+    r = subprocess.run(
+        [str(lint_imports), "--no-cache"],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert r.returncode == 0, r.stdout + r.stderr
 
 
@@ -35,31 +43,44 @@ MATPLOTLIB = "matplotlib takes about half a second to import; only drawing a fil
 BUILD123D = "build123d (OpenCascade) takes seconds to import and is an optional extra (cad)"
 
 LAZY_IMPORTS: dict[tuple[str, str, str], str] = {
-    ("solvers/fit/mechanism.py", "halton", "scipy.stats"):
-        "scipy.stats costs a third of a second to import; only a search samples with it",
+    (
+        "solvers/fit/mechanism.py",
+        "halton",
+        "scipy.stats",
+    ): "scipy.stats costs a third of a second to import; only a search samples with it",
     ("service/cli.py", "cmd_solve", "service.api.errors"): CLI + " (FastAPI, for a bad body)",
-    **{("service/cli.py", function, module): CLI
-       for function, modules in {
-           "_settings": "service.settings", "_where": "sqlalchemy.engine",
-           "_database": "sqlalchemy.exc",
-           "cmd_serve": "uvicorn service.db service.db.migrate service.main",
-           "solve_body": "service service.representation solvers.registry",
-           "write_files": "service service.settings solvers.registry",
-           "cmd_solve": "solvers.registry",
-           "cmd_worker": "service.db.migrate service.db.session service.jobs.dramatiq",
-           "cmd_keys": "service service.db service.db.migrate service.db.session",
-           "cmd_migrate": "service.db.migrate service.db.session",
-       }.items() for module in modules.split()},
+    **{
+        ("service/cli.py", function, module): CLI
+        for function, modules in {
+            "_settings": "service.settings",
+            "_where": "sqlalchemy.engine",
+            "_database": "sqlalchemy.exc",
+            "cmd_serve": "uvicorn service.db service.db.migrate service.main",
+            "solve_body": "service service.representation solvers.registry",
+            "write_files": "service service.settings solvers.registry",
+            "cmd_solve": "solvers.registry",
+            "cmd_worker": "service.db.migrate service.db.session service.jobs.dramatiq",
+            "cmd_keys": "service service.db service.db.migrate service.db.session",
+            "cmd_migrate": "service.db.migrate service.db.session",
+        }.items()
+        for module in modules.split()
+    },
     ("service/main.py", "make_queue", "service.jobs.inline"): QUEUE,
     ("service/main.py", "make_queue", "service.jobs.dramatiq"): QUEUE,
     ("service/main.py", "make_queue", "service.jobs.local"): QUEUE,
     ("service/files/plate.py", "Plate.contains", "matplotlib.path"): MATPLOTLIB,
     ("service/files/plate.py", "plate_of", "matplotlib.path"): MATPLOTLIB,
     ("service/files/plot.py", "figure", "matplotlib.figure"): MATPLOTLIB,
-    ("service/files/pulley.py", "torque_svg", "solvers.pulley"):
-        "listing a design's files loads no solver; drawing this one re-runs its statics",
-    ("service/files/pulley.py", "torque_svg", "solvers.pulley.synthesis"):
-        "listing a design's files loads no solver; drawing this one re-runs its statics",
+    (
+        "service/files/pulley.py",
+        "torque_svg",
+        "solvers.pulley",
+    ): "listing a design's files loads no solver; drawing this one re-runs its statics",
+    (
+        "service/files/pulley.py",
+        "torque_svg",
+        "solvers.pulley.synthesis",
+    ): "listing a design's files loads no solver; drawing this one re-runs its statics",
     ("service/files/step.py", "plate_solid", "build123d"): BUILD123D,
     ("service/files/step.py", "plate_step", "build123d"): BUILD123D,
 }
@@ -98,6 +119,8 @@ def test_function_local_imports_are_listed() -> None:
     }
     unlisted = sorted(found - LAZY_IMPORTS.keys())
     stale = sorted(LAZY_IMPORTS.keys() - found)
-    assert not unlisted, "function-local imports without a reason in LAZY_IMPORTS " \
+    assert not unlisted, (
+        "function-local imports without a reason in LAZY_IMPORTS "
         "(import at the top, or list it with why):\n" + "\n".join(map(str, unlisted))
+    )
     assert not stale, "LAZY_IMPORTS entries with no such import:\n" + "\n".join(map(str, stale))

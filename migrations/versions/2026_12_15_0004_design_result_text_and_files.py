@@ -37,8 +37,12 @@ def upgrade() -> None:
         sa.Column("media_type", sa.String(length=100), nullable=False),
         sa.Column("etag", sa.String(length=64), nullable=False),
         sa.Column("content", sa.LargeBinary(), nullable=False),
-        sa.ForeignKeyConstraint(["design_id"], ["design.id"], ondelete="CASCADE",
-                                name=op.f("design_file_design_id_fkey")),
+        sa.ForeignKeyConstraint(
+            ["design_id"],
+            ["design.id"],
+            ondelete="CASCADE",
+            name=op.f("design_file_design_id_fkey"),
+        ),
         sa.PrimaryKeyConstraint("design_id", "name", name=op.f("design_file_pkey")),
     )
 

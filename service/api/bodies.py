@@ -49,6 +49,7 @@ def strict(model: type[BaseModel]) -> Any:
     arrives as :class:`Coerced`, for :func:`refuse_coerced` in the route, so every answer
     is the one two validations (lax, then strict in the route) gave.
     """
+
     def validate(value: Any, lax: ValidatorFunctionWrapHandler) -> Any:
         if isinstance(value, bytes):  # not parsed (no Content-Type): lax mode refuses it
             return lax(value)
@@ -75,8 +76,9 @@ async def strict_body(request: Request, model: type[BaseModel]) -> Any:
     with the same 422 shape."""
     raw = await request.body()
     if not raw.strip():  # as FastAPI answers a POST without a body (json.loads fails on it)
-        raise RequestValidationError([{"type": "missing", "loc": ("body",),
-                                       "msg": "Field required", "input": None}])
+        raise RequestValidationError(
+            [{"type": "missing", "loc": ("body",), "msg": "Field required", "input": None}]
+        )
     try:
         return model.model_validate_json(raw, strict=True)
     except ValidationError as exc:
@@ -86,6 +88,7 @@ async def strict_body(request: Request, model: type[BaseModel]) -> Any:
 def documented(model: type[BaseModel]) -> Any:
     """``model`` as a route's body type that documents the body and leaves its validation
     to a dependency (:func:`strict_body`): the value passes through as parsed."""
+
     def unvalidated(value: Any, _lax: ValidatorFunctionWrapHandler) -> Any:
         return value
 

@@ -56,16 +56,25 @@ def accepts_gzip(request: Request) -> bool:
     return "gzip" in request.headers.get("accept-encoding", "")
 
 
-def json_response(request: Request, text: str, *, key: Hashable | None,
-                  status_code: int = 200, headers: Mapping[str, str] | None = None) -> Response:
+def json_response(
+    request: Request,
+    text: str,
+    *,
+    key: Hashable | None,
+    status_code: int = 200,
+    headers: Mapping[str, str] | None = None,
+) -> Response:
     """A JSON response of ``text``, gzipped when the client accepts it and it is large:
     once per ``key`` (a finished design's, which never changes), else at level 1."""
     body = text.encode()
     out = dict(headers or {})
     if len(body) >= MINIMUM_SIZE and accepts_gzip(request):
         cache: CompressedBodies = request.app.state.compressed
-        body = (cache.gzipped(key, body) if key is not None
-                else gzip.compress(body, LEVEL_EACH, mtime=0))
+        body = (
+            cache.gzipped(key, body)
+            if key is not None
+            else gzip.compress(body, LEVEL_EACH, mtime=0)
+        )
         # the middleware adds Vary to the large bodies it sends as they are, not to these
         out |= {"Content-Encoding": "gzip", "Vary": "Accept-Encoding"}
     return Response(body, status_code=status_code, headers=out, media_type="application/json")

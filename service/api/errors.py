@@ -25,9 +25,15 @@ PROBLEM_JSON = "application/problem+json"
 log = logging.getLogger("equipoise.api")
 
 
-def problem_response(status: int, detail: str | None = None, *, title: str | None = None,
-                     instance: str | None = None, errors: list[dict[str, Any]] | None = None,
-                     headers: dict[str, str] | None = None) -> JSONResponse:
+def problem_response(
+    status: int,
+    detail: str | None = None,
+    *,
+    title: str | None = None,
+    instance: str | None = None,
+    errors: list[dict[str, Any]] | None = None,
+    headers: dict[str, str] | None = None,
+) -> JSONResponse:
     body: dict[str, Any] = {
         "type": "about:blank",
         "title": title or HTTPStatus(status).phrase,
@@ -81,12 +87,14 @@ def field_errors(raw: Sequence[Any], body: Any) -> list[dict[str, Any]]:
             prefix = [] if loc[0] == "body" else [str(loc[0])]
             loc = loc[1:]
         path = prefix + _clean_loc(loc, body if not prefix else None)
-        out.append({
-            "field": ".".join(path) or "(body)",
-            "pointer": "/" + "/".join(path),
-            "message": err.get("msg", "invalid"),
-            "kind": err.get("type", "invalid"),
-        })
+        out.append(
+            {
+                "field": ".".join(path) or "(body)",
+                "pointer": "/" + "/".join(path),
+                "message": err.get("msg", "invalid"),
+                "kind": err.get("type", "invalid"),
+            }
+        )
     return out
 
 
@@ -99,22 +107,35 @@ def _allowed_methods(request: Request) -> list[str]:
     Each method is tried against the routes, so included routers (which FastAPI keeps as
     nested route groups without a ``methods`` of their own) answer for their routes.
     """
-    return sorted(m for m in METHODS
-                  if any(route.matches({**request.scope, "method": m})[0] == Match.FULL
-                         for route in request.app.router.routes))
+    return sorted(
+        m
+        for m in METHODS
+        if any(
+            route.matches({**request.scope, "method": m})[0] == Match.FULL
+            for route in request.app.router.routes
+        )
+    )
 
 
 async def _validation(request: Request, exc: RequestValidationError) -> JSONResponse:
     raw = exc.errors()
     if any(e.get("type") == "json_invalid" for e in raw):
-        return problem_response(400, "the body is not valid JSON: "
-                                + str(raw[0].get("ctx", {}).get("error", raw[0]["msg"])),
-                                title="Malformed JSON", instance=request.url.path)
+        return problem_response(
+            400,
+            "the body is not valid JSON: " + str(raw[0].get("ctx", {}).get("error", raw[0]["msg"])),
+            title="Malformed JSON",
+            instance=request.url.path,
+        )
     errors = field_errors(raw, exc.body)
     listed = "; ".join(f"{e['field']}: {e['message']}" for e in errors[:5])
     more = f" (and {len(errors) - 5} more)" if len(errors) > 5 else ""
-    return problem_response(422, f"{len(errors)} invalid field(s): {listed}{more}",
-                            title="Invalid request", instance=request.url.path, errors=errors)
+    return problem_response(
+        422,
+        f"{len(errors)} invalid field(s): {listed}{more}",
+        title="Invalid request",
+        instance=request.url.path,
+        errors=errors,
+    )
 
 
 async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
@@ -124,27 +145,42 @@ async def _http(request: Request, exc: StarletteHTTPException) -> JSONResponse:
     headers = getattr(exc, "headers", None)
     if exc.status_code == 405:
         allowed = _allowed_methods(request)
-        detail = (f"{request.method} is not allowed on {request.url.path}; "
-                  f"it allows {', '.join(allowed)}")
+        detail = (
+            f"{request.method} is not allowed on {request.url.path}; it allows {', '.join(allowed)}"
+        )
         headers = {**(headers or {}), "Allow": ", ".join(allowed)}
     return problem_response(exc.status_code, detail, instance=request.url.path, headers=headers)
 
 
 async def _api_error(request: Request, exc: ApiError) -> JSONResponse:
-    return problem_response(exc.status, str(exc), title=exc.title, instance=request.url.path,
-                            errors=exc.errors, headers=dict(exc.headers) or None)
+    return problem_response(
+        exc.status,
+        str(exc),
+        title=exc.title,
+        instance=request.url.path,
+        errors=exc.errors,
+        headers=dict(exc.headers) or None,
+    )
 
 
 CRASH_DETAIL = "internal error; it has been logged"
 
 
-async def send_problem(scope: Scope, receive: Receive, send: Send, status: int, detail: str,
-                       *, title: str | None = None, headers: dict[str, str] | None = None
-                       ) -> None:
+async def send_problem(
+    scope: Scope,
+    receive: Receive,
+    send: Send,
+    status: int,
+    detail: str,
+    *,
+    title: str | None = None,
+    headers: dict[str, str] | None = None,
+) -> None:
     """Answer from a pure ASGI middleware (no Request yet) with :func:`problem_response`,
     its ``instance`` the request's path."""
-    response = problem_response(status, detail, title=title, instance=scope.get("path"),
-                                headers=headers)
+    response = problem_response(
+        status, detail, title=title, instance=scope.get("path"), headers=headers
+    )
     await response(scope, receive, send)
 
 

@@ -44,7 +44,12 @@ class AllowedHosts:
             await self.app(scope, receive, send)
             return
         await send_problem(
-            scope, receive, send, 421,
+            scope,
+            receive,
+            send,
+            421,
             f"this service answers only requests for a loopback host, not "
             f"{name or '(no Host)'!r}: it runs on loopback without API keys. Add the name "
-            "to EQUIPOISE_ALLOWED_HOSTS if it is yours.", title="Misdirected Request")
+            "to EQUIPOISE_ALLOWED_HOSTS if it is yours.",
+            title="Misdirected Request",
+        )

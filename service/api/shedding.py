@@ -28,10 +28,15 @@ class LoadShedding:
             return
         if self.in_flight >= self.max_in_flight:
             await send_problem(
-                scope, receive, send, 503,
+                scope,
+                receive,
+                send,
+                503,
                 f"the service is at its limit of {self.max_in_flight} requests in flight "
                 f"(EQUIPOISE_MAX_IN_FLIGHT); retry after {self.retry_after_s} s",
-                title="Service Unavailable", headers={"Retry-After": str(self.retry_after_s)})
+                title="Service Unavailable",
+                headers={"Retry-After": str(self.retry_after_s)},
+            )
             return
         # A request counts until its response is sent, not until the app returns: the
         # clean-up after a response (closing a session in a thread) must not make a

@@ -60,19 +60,28 @@ class Design(Base):
     # A VARCHAR holding the values (not the names), checked by STATUS_CHECK above; rows
     # load as DesignStatus members.
     status: Mapped[DesignStatus] = mapped_column(
-        Enum(DesignStatus, native_enum=False, create_constraint=False, length=16,
-             values_callable=lambda enum: [s.value for s in enum]),
+        Enum(
+            DesignStatus,
+            native_enum=False,
+            create_constraint=False,
+            length=16,
+            values_callable=lambda enum: [s.value for s in enum],
+        ),
         default=DesignStatus.QUEUED,
     )
     problem: Mapped[dict[str, Any]] = mapped_column(JSONType)
     result: Mapped[dict[str, Any] | None] = mapped_column(
-        JSONType, nullable=True, doc="Rows before migration 0004 only: see result_json.")
+        JSONType, nullable=True, doc="Rows before migration 0004 only: see result_json."
+    )
     result_json: Mapped[str | None] = mapped_column(
-        Text, nullable=True, doc="The result as the JSON text pydantic wrote, served as is.")
+        Text, nullable=True, doc="The result as the JSON text pydantic wrote, served as is."
+    )
     feasible: Mapped[bool | None] = mapped_column(Boolean, nullable=True)
     files: Mapped[dict[str, str | None] | None] = mapped_column(
-        JSONType, nullable=True,
-        doc="File name -> None when rendered and stored as it succeeded, or why it has none.")
+        JSONType,
+        nullable=True,
+        doc="File name -> None when rendered and stored as it succeeded, or why it has none.",
+    )
     error: Mapped[str | None] = mapped_column(Text, nullable=True)
     progress: Mapped[float] = mapped_column(Float, default=0.0)
     stage: Mapped[str | None] = mapped_column(String(200), nullable=True)
@@ -97,7 +106,8 @@ class DesignFile(Base):
     __tablename__ = "design_file"
 
     design_id: Mapped[str] = mapped_column(
-        String(36), ForeignKey("design.id", ondelete="CASCADE"), primary_key=True)
+        String(36), ForeignKey("design.id", ondelete="CASCADE"), primary_key=True
+    )
     name: Mapped[str] = mapped_column(String(100), primary_key=True)
     media_type: Mapped[str] = mapped_column(String(100))
     etag: Mapped[str] = mapped_column(String(64))

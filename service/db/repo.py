@@ -76,8 +76,9 @@ def create_design(
 
 def count_designs(session: Session, owner: str) -> int:
     """How many designs ``owner`` holds, in any status."""
-    return int(session.scalar(select(func.count()).select_from(Design)
-                              .where(Design.owner == owner)) or 0)
+    return int(
+        session.scalar(select(func.count()).select_from(Design).where(Design.owner == owner)) or 0
+    )
 
 
 def find_by_idempotency_key(session: Session, *, owner: str, key: str) -> Design | None:
@@ -107,8 +108,15 @@ def held_design(session: Session, design_id: str, *, worker: str) -> Design | No
 _SUMMARY_ONLY = (defer(Design.problem), defer(Design.result), defer(Design.result_json))
 
 
-def _page(query: Select[Any], *, owner: str, limit: int, after: tuple[datetime, str] | None,
-          problem_type: str | None, status: DesignStatus | None) -> Select[Any]:
+def _page(
+    query: Select[Any],
+    *,
+    owner: str,
+    limit: int,
+    after: tuple[datetime, str] | None,
+    problem_type: str | None,
+    status: DesignStatus | None,
+) -> Select[Any]:
     """``query`` narrowed to a page of the owner's designs, newest first."""
     query = query.where(Design.owner == owner)
     if problem_type is not None:
@@ -137,8 +145,14 @@ def list_designs(
 ) -> list[Design]:
     """Up to ``limit`` of the owner's designs, newest first, older than ``after``
     (a ``(created_at, id)`` pair: the last design of the previous page)."""
-    query = _page(select(Design).options(*_SUMMARY_ONLY), owner=owner, limit=limit,
-                  after=after, problem_type=problem_type, status=status)
+    query = _page(
+        select(Design).options(*_SUMMARY_ONLY),
+        owner=owner,
+        limit=limit,
+        after=after,
+        problem_type=problem_type,
+        status=status,
+    )
     return list(session.scalars(query))
 
 
@@ -154,8 +168,14 @@ def list_design_ids(  # list_designs' filters, and where to start
 ) -> list[str]:
     """The ids :func:`list_designs` would return (from the ``offset``-th on), read without
     any column a corrupt row could fail to load."""
-    query = _page(select(Design.id), owner=owner, limit=limit, after=after,
-                  problem_type=problem_type, status=status)
+    query = _page(
+        select(Design.id),
+        owner=owner,
+        limit=limit,
+        after=after,
+        problem_type=problem_type,
+        status=status,
+    )
     return list(session.scalars(query.offset(offset)))
 
 
@@ -196,8 +216,7 @@ def due_for_sending(session: Session, *, resend_after_s: float, limit: int = 500
     stale = utcnow() - timedelta(seconds=resend_after_s)
     query = (
         select(Design.id)
-        .where(Design.status == QUEUED,
-               or_(Design.sent_at.is_(None), Design.sent_at < stale))
+        .where(Design.status == QUEUED, or_(Design.sent_at.is_(None), Design.sent_at < stale))
         .order_by(Design.created_at, Design.id)
         .limit(limit)
     )
@@ -286,8 +305,11 @@ def finish_design(  # noqa: PLR0913  # the outcome's fields, all keyword-only
     """
     assert status.finished
     succeeded = status == DesignStatus.SUCCEEDED
-    rendering = (succeeded and render_until is not None
-                 and any(why is None for why in (files or {}).values()))
+    rendering = (
+        succeeded
+        and render_until is not None
+        and any(why is None for why in (files or {}).values())
+    )
     done = session.execute(
         update(Design)
         .where(Design.id == design_id, Design.status == RUNNING, Design.worker == worker)
@@ -307,34 +329,46 @@ def finish_design(  # noqa: PLR0913  # the outcome's fields, all keyword-only
 
 
 def _rendering_by(design_id: str, worker: str) -> Any:
-    return and_(Design.id == design_id, Design.status == DesignStatus.SUCCEEDED,
-                Design.stage == RENDERING, Design.worker == worker,
-                Design.lease_expires_at > utcnow())
+    return and_(
+        Design.id == design_id,
+        Design.status == DesignStatus.SUCCEEDED,
+        Design.stage == RENDERING,
+        Design.worker == worker,
+        Design.lease_expires_at > utcnow(),
+    )
 
 
-def store_file(session: Session, design_id: str, *, worker: str, name: str,
-               file: File) -> bool:
+def store_file(session: Session, design_id: str, *, worker: str, name: str, file: File) -> bool:
     """Store one rendered file of a design ``worker`` is rendering; False (nothing stored)
     once the design was deleted or its rendering time ran out."""
     # The update locks the row (PostgreSQL; SQLite locks the database), so a DELETE of the
     # design cannot slip in between the check and the insert.
-    touched = session.execute(update(Design).where(_rendering_by(design_id, worker))
-                              .values(stage=RENDERING))
+    touched = session.execute(
+        update(Design).where(_rendering_by(design_id, worker)).values(stage=RENDERING)
+    )
     if _changed(touched) != 1:
         return False
-    session.add(DesignFile(design_id=design_id, name=name, media_type=file.media_type,
-                           etag=hashlib.sha256(file.content).hexdigest()[:32],
-                           content=file.content))
+    session.add(
+        DesignFile(
+            design_id=design_id,
+            name=name,
+            media_type=file.media_type,
+            etag=hashlib.sha256(file.content).hexdigest()[:32],
+            content=file.content,
+        )
+    )
     session.flush()
     return True
 
 
-def end_rendering(session: Session, design_id: str, *, worker: str,
-                  files: Mapping[str, str | None]) -> bool:
+def end_rendering(
+    session: Session, design_id: str, *, worker: str, files: Mapping[str, str | None]
+) -> bool:
     """The files are written: store why the design lacks those that were not (``files``
     as in :func:`finish_design`, now final) and move it to the stage ``done``."""
     done = session.execute(
-        update(Design).where(_rendering_by(design_id, worker))
+        update(Design)
+        .where(_rendering_by(design_id, worker))
         .values(files=dict(sorted(files.items())), stage="done", lease_expires_at=None)
     )
     return _changed(done) == 1
@@ -342,8 +376,7 @@ def end_rendering(session: Session, design_id: str, *, worker: str,
 
 def stored_file_names(session: Session, design_id: str) -> set[str]:
     """The names of the files stored for a design (read while it is rendering)."""
-    return set(session.scalars(select(DesignFile.name)
-                               .where(DesignFile.design_id == design_id)))
+    return set(session.scalars(select(DesignFile.name).where(DesignFile.design_id == design_id)))
 
 
 def design_file(session: Session, design_id: str, name: str) -> DesignFile | None:
@@ -356,8 +389,13 @@ def fail_running(session: Session, design_id: str, *, error: str) -> bool:
     done = session.execute(
         update(Design)
         .where(Design.id == design_id, Design.status == RUNNING)
-        .values(status=DesignStatus.FAILED, error=error, finished_at=utcnow(),
-                lease_expires_at=None, stage=DesignStatus.FAILED.value)
+        .values(
+            status=DesignStatus.FAILED,
+            error=error,
+            finished_at=utcnow(),
+            lease_expires_at=None,
+            stage=DesignStatus.FAILED.value,
+        )
     )
     return _changed(done) == 1
 
@@ -378,20 +416,33 @@ def requeue_expired(session: Session, *, max_attempts: int) -> tuple[list[str], 
     requeued: list[str] = []
     failed: list[str] = []
     for design_id, attempts in stale:
-        still_stale = update(Design).where(Design.id == design_id, Design.status == RUNNING,
-                                           Design.lease_expires_at < now)
+        still_stale = update(Design).where(
+            Design.id == design_id, Design.status == RUNNING, Design.lease_expires_at < now
+        )
         if attempts >= max_attempts:
-            done = session.execute(still_stale.values(
-                status=DesignStatus.FAILED, finished_at=now, lease_expires_at=None,
-                stage=DesignStatus.FAILED.value,
-                error=f"the worker running this design died {attempts} times; "
-                "it is not tried again"))
+            done = session.execute(
+                still_stale.values(
+                    status=DesignStatus.FAILED,
+                    finished_at=now,
+                    lease_expires_at=None,
+                    stage=DesignStatus.FAILED.value,
+                    error=f"the worker running this design died {attempts} times; "
+                    "it is not tried again",
+                )
+            )
             if _changed(done):
                 failed.append(design_id)
         else:
-            done = session.execute(still_stale.values(
-                status=QUEUED, worker=None, lease_expires_at=None, stage="requeued",
-                progress=0.0, sent_at=None))
+            done = session.execute(
+                still_stale.values(
+                    status=QUEUED,
+                    worker=None,
+                    lease_expires_at=None,
+                    stage="requeued",
+                    progress=0.0,
+                    sent_at=None,
+                )
+            )
             if _changed(done):
                 requeued.append(design_id)
     return requeued, failed
@@ -402,8 +453,15 @@ def release(session: Session, *, workers: list[str]) -> int:
     done = session.execute(
         update(Design)
         .where(Design.status == RUNNING, Design.worker.in_(workers))
-        .values(status=QUEUED, worker=None, lease_expires_at=None, stage="requeued",
-                progress=0.0, attempts=Design.attempts - 1, sent_at=None)
+        .values(
+            status=QUEUED,
+            worker=None,
+            lease_expires_at=None,
+            stage="requeued",
+            progress=0.0,
+            attempts=Design.attempts - 1,
+            sent_at=None,
+        )
     )
     return _changed(done)
 
@@ -413,8 +471,13 @@ def cancel_design(session: Session, design_id: str) -> bool:
     done = session.execute(
         update(Design)
         .where(Design.id == design_id, Design.status.in_(ACTIVE))
-        .values(status=DesignStatus.CANCELLED, cancel_requested=True, finished_at=utcnow(),
-                lease_expires_at=None, stage=DesignStatus.CANCELLED.value)
+        .values(
+            status=DesignStatus.CANCELLED,
+            cancel_requested=True,
+            finished_at=utcnow(),
+            lease_expires_at=None,
+            stage=DesignStatus.CANCELLED.value,
+        )
     )
     return _changed(done) == 1
 
@@ -431,12 +494,16 @@ def status_of(session: Session, design_id: str) -> DesignStatus | None:
     return session.scalar(select(Design.status).where(Design.id == design_id))
 
 
-def progress_of(session: Session, design_id: str,
-                owner: str) -> tuple[DesignStatus, float | None, str | None] | None:
+def progress_of(
+    session: Session, design_id: str, owner: str
+) -> tuple[DesignStatus, float | None, str | None] | None:
     """The owner's design's status, progress and stage, or None: only these columns are
     read (the result can be hundreds of kilobytes)."""
-    row = session.execute(select(Design.status, Design.progress, Design.stage)
-                          .where(Design.id == design_id, Design.owner == owner)).one_or_none()
+    row = session.execute(
+        select(Design.status, Design.progress, Design.stage).where(
+            Design.id == design_id, Design.owner == owner
+        )
+    ).one_or_none()
     return None if row is None else (DesignStatus(row[0]), row[1], row[2])
 
 
@@ -485,20 +552,28 @@ def has_active_key(session: Session) -> bool:
 
 
 # -- stored catalogues ---------------------------------------------------------------------
-def add_catalogue(session: Session, *, owner: str, name: str,
-                  springs: list[dict[str, Any]]) -> SpringCatalogue:
+def add_catalogue(
+    session: Session, *, owner: str, name: str, springs: list[dict[str, Any]]
+) -> SpringCatalogue:
     """Add ``owner``'s catalogue ``name`` and flush it."""
     now = utcnow()
-    row = SpringCatalogue(id=str(uuid.uuid4()), owner=owner, name=name, springs=springs,
-                          created_at=now, updated_at=now)
+    row = SpringCatalogue(
+        id=str(uuid.uuid4()),
+        owner=owner,
+        name=name,
+        springs=springs,
+        created_at=now,
+        updated_at=now,
+    )
     session.add(row)
     session.flush()
     return row
 
 
 def find_catalogue(session: Session, owner: str, name: str) -> SpringCatalogue | None:
-    return session.scalar(select(SpringCatalogue).where(SpringCatalogue.owner == owner,
-                                                        SpringCatalogue.name == name))
+    return session.scalar(
+        select(SpringCatalogue).where(SpringCatalogue.owner == owner, SpringCatalogue.name == name)
+    )
 
 
 def list_catalogues(session: Session, owner: str) -> list[SpringCatalogue]:
@@ -508,8 +583,12 @@ def list_catalogues(session: Session, owner: str) -> list[SpringCatalogue]:
 
 
 def count_catalogues(session: Session, owner: str) -> int:
-    return int(session.scalar(select(func.count()).select_from(SpringCatalogue)
-                              .where(SpringCatalogue.owner == owner)) or 0)
+    return int(
+        session.scalar(
+            select(func.count()).select_from(SpringCatalogue).where(SpringCatalogue.owner == owner)
+        )
+        or 0
+    )
 
 
 def delete_catalogue(session: Session, row: SpringCatalogue) -> None:

@@ -92,33 +92,38 @@ def renderers() -> dict[str, dict[str, Renderer]]:
     return found
 
 
-def _verdicts(problem_type: str, problem: dict[str, Any] | None,
-              result: dict[str, Any] | None) -> dict[str, str | None]:
+def _verdicts(
+    problem_type: str, problem: dict[str, Any] | None, result: dict[str, Any] | None
+) -> dict[str, str | None]:
     """Every file name of ``problem_type`` -> None (offered) or why this design lacks it."""
     out: dict[str, str | None] = {}
     for module in _modules():
         names = module.FILES.get(problem_type, {})
         check = getattr(module, "AVAILABLE", {}).get(problem_type)
-        missing = check(problem, result) if check and problem is not None and result is not None \
-            else {}
+        missing = (
+            check(problem, result) if check and problem is not None and result is not None else {}
+        )
         for name in names:
             out[name] = missing.get(name)
     return out
 
 
-def file_names(problem_type: str, problem: dict[str, Any] | None = None,
-               result: dict[str, Any] | None = None) -> list[str]:
+def file_names(
+    problem_type: str, problem: dict[str, Any] | None = None, result: dict[str, Any] | None = None
+) -> list[str]:
     """The file names a design of ``problem_type`` offers (given its JSON: this design's)."""
     return sorted(n for n, why in _verdicts(problem_type, problem, result).items() if why is None)
 
 
-def listing(problem_type: str, problem: dict[str, Any],
-            result: dict[str, Any]) -> tuple[list[str], dict[str, str]]:
+def listing(
+    problem_type: str, problem: dict[str, Any], result: dict[str, Any]
+) -> tuple[list[str], dict[str, str]]:
     """(the files this design offers, {file it lacks: why}), judged once."""
     verdicts = sorted(_verdicts(problem_type, problem, result).items())
-    return ([n for n, why in verdicts if why is None],
-            {n: why for n, why in verdicts
-             if why is not None and not isinstance(why, NotApplicable)})
+    return (
+        [n for n, why in verdicts if why is None],
+        {n: why for n, why in verdicts if why is not None and not isinstance(why, NotApplicable)},
+    )
 
 
 def render(problem_type: str, name: str, problem: BaseModel, result: BaseModel) -> File:
@@ -143,8 +148,15 @@ def with_warnings(file: File, warnings: list[Any]) -> File:
     text = f"warnings: {codes}".replace("&", "&amp;").replace("<", "&lt;").encode()
     found = _VIEWBOX.search(file.content)
     y = float(found.group(1)) - 3 if found else 12.0
-    note = (b'<desc>' + text + b'</desc><text x="4" y="' + f"{y:g}".encode()
-            + b'" font-size="8" fill="#a40">' + text + b"</text>")
+    note = (
+        b"<desc>"
+        + text
+        + b'</desc><text x="4" y="'
+        + f"{y:g}".encode()
+        + b'" font-size="8" fill="#a40">'
+        + text
+        + b"</text>"
+    )
     content = file.content.replace(b"</svg>", note + b"</svg>", 1)
     return File(content, file.media_type)
 
@@ -159,8 +171,9 @@ def render_order(names: Iterable[str]) -> list[str]:
     return sorted(names, key=lambda n: (n.endswith(SLOW_SUFFIXES), n))
 
 
-def render_one(problem_type: str, name: str, problem: BaseModel, result: BaseModel, *,
-               max_bytes: int) -> File | str:
+def render_one(
+    problem_type: str, name: str, problem: BaseModel, result: BaseModel, *, max_bytes: int
+) -> File | str:
     """File ``name`` of a succeeded design, or why it could not be stored.
 
     A file its writer cannot draw for this design (:class:`FileUnavailable`), or that
@@ -175,10 +188,17 @@ def render_one(problem_type: str, name: str, problem: BaseModel, result: BaseMod
         log.exception("could not render %s of a %s design", name, problem_type)
         return f"{UNWRITTEN}: {type(exc).__name__}: {exc}"[:500]
     if len(file.content) > max_bytes:
-        log.warning("%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: "
-                    "left out", name, problem_type, len(file.content), max_bytes)
-        return f"it is larger than this service's limit of {max_bytes} bytes " \
-               "(EQUIPOISE_MAX_FILE_BYTES)"
+        log.warning(
+            "%s of a %s design is %d bytes, over EQUIPOISE_MAX_FILE_BYTES=%d: left out",
+            name,
+            problem_type,
+            len(file.content),
+            max_bytes,
+        )
+        return (
+            f"it is larger than this service's limit of {max_bytes} bytes "
+            "(EQUIPOISE_MAX_FILE_BYTES)"
+        )
     return file
 
 
@@ -187,9 +207,15 @@ UNWRITTEN = "it could not be written (see the service's log)"
 follows, so that a client sees what went wrong)."""
 
 
-def render_all(problem_type: str, problem: BaseModel, result: BaseModel,
-               problem_json: dict[str, Any], result_json: dict[str, Any], *,
-               max_bytes: int) -> dict[str, File]:
+def render_all(
+    problem_type: str,
+    problem: BaseModel,
+    result: BaseModel,
+    problem_json: dict[str, Any],
+    result_json: dict[str, Any],
+    *,
+    max_bytes: int,
+) -> dict[str, File]:
     """Every file a succeeded design has, rendered at once (``equipoise solve --files``;
     the workers store each with :func:`render_one` as it is written)."""
     out: dict[str, File] = {}

@@ -73,10 +73,16 @@ def _slot(msp: ezdxf.layouts.Modelspace, plate: Plate) -> None:
     msp.add_arc(tuple(a), fix.radius, ang + 90.0, ang + 270.0, dxfattribs=attribs)
 
 
-def _note(msp: ezdxf.layouts.Modelspace, text: str, at: tuple[float, float], height: float,
-          layer: str = "REFERENCE") -> None:
+def _note(
+    msp: ezdxf.layouts.Modelspace,
+    text: str,
+    at: tuple[float, float],
+    height: float,
+    layer: str = "REFERENCE",
+) -> None:
     msp.add_text(text, height=height, dxfattribs={"layer": layer}).set_placement(
-        at, align=ezdxf.enums.TextEntityAlignment.LEFT)
+        at, align=ezdxf.enums.TextEntityAlignment.LEFT
+    )
 
 
 def plate_dxf(plate: Plate, notes: Sequence[str] = ()) -> File:
@@ -91,8 +97,13 @@ def plate_dxf(plate: Plate, notes: Sequence[str] = ()) -> File:
     _spline(msp, plate.surface, "OUTLINE")
     for piece in plate.closure:
         if isinstance(piece, Arc):
-            msp.add_arc((0.0, 0.0), piece.radius, piece.start_deg, piece.end_deg,
-                        dxfattribs={"layer": "OUTLINE"})
+            msp.add_arc(
+                (0.0, 0.0),
+                piece.radius,
+                piece.start_deg,
+                piece.end_deg,
+                dxfattribs={"layer": "OUTLINE"},
+            )
         else:
             msp.add_line(piece.start, piece.end, dxfattribs={"layer": "OUTLINE"})
     outline = plate.polygon()

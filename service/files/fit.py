@@ -31,19 +31,32 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     for j, ax in enumerate(axes):
         ax.plot(s, gravity[:, j], color="0.5", lw=1.5, label="gravity (unbalanced)")
         worst = float(np.abs(residual[:, j]).max())
-        ax.plot(s, residual[:, j], color="tab:red", lw=1.8,
-                label=f"residual, fitted springs (max {worst:.3g} N m)")
+        ax.plot(
+            s,
+            residual[:, j],
+            color="tab:red",
+            lw=1.8,
+            label=f"residual, fitted springs (max {worst:.3g} N m)",
+        )
         if ideal is not None:
-            ax.plot(s, ideal[:, j], color="tab:blue", lw=1.0, ls="--",
-                    label="residual, zero-free-length ideal")
+            ax.plot(
+                s,
+                ideal[:, j],
+                color="tab:blue",
+                lw=1.0,
+                ls="--",
+                label="residual, zero-free-length ideal",
+            )
         ax.axhline(0.0, color="k", lw=0.5)
         ax.set_ylabel(f"joint {j + 1} torque [N m]")
         ax.grid(True, alpha=0.3)
     first, last = path.joint_deg[0], path.joint_deg[-1]
     axes[-1].set_xlabel(
         "path through the workspace: "
-        + ", ".join(f"q{j + 1} {a:.0f} to {b:.0f} deg" for j, (a, b) in
-                    enumerate(zip(first, last, strict=True)))
+        + ", ".join(
+            f"q{j + 1} {a:.0f} to {b:.0f} deg"
+            for j, (a, b) in enumerate(zip(first, last, strict=True))
+        )
     )
     for ax in axes:
         ax.legend(loc="best", fontsize="small")

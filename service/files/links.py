@@ -40,18 +40,24 @@ def _drawing(link: BuildLink, posture: list[float]) -> bytes:
     msp = doc.modelspace()
     msp.add_circle((0.0, 0.0), radius=JOINT_RADIUS_MM, dxfattribs={"layer": "JOINTS"})
     if link.length_mm > 0:
-        msp.add_circle((link.length_mm, 0.0), radius=JOINT_RADIUS_MM,
-                       dxfattribs={"layer": "JOINTS"})
+        msp.add_circle(
+            (link.length_mm, 0.0), radius=JOINT_RADIUS_MM, dxfattribs={"layer": "JOINTS"}
+        )
         msp.add_line((0.0, 0.0), (link.length_mm, 0.0), dxfattribs={"layer": "JOINTS"})
     for h in link.holes:
-        msp.add_circle((h.along_mm, h.lateral_mm), radius=HOLE_RADIUS_MM,
-                       dxfattribs={"layer": "HOLES"})
-        msp.add_text(f"spring {h.spring} ({h.end})", height=3.0,
-                     dxfattribs={"layer": "LABELS", "insert": (h.along_mm + 4.0,
-                                                               h.lateral_mm + 4.0)})
+        msp.add_circle(
+            (h.along_mm, h.lateral_mm), radius=HOLE_RADIUS_MM, dxfattribs={"layer": "HOLES"}
+        )
+        msp.add_text(
+            f"spring {h.spring} ({h.end})",
+            height=3.0,
+            dxfattribs={"layer": "LABELS", "insert": (h.along_mm + 4.0, h.lateral_mm + 4.0)},
+        )
     ox, oy = link.origin_world_mm
-    note = (f"link {link.link}: proximal joint at world ({ox:.3f}, {oy:.3f}) mm, q at "
-            f"{link.angle_deg:.4f} deg, posture (deg) {', '.join(f'{a:.4f}' for a in posture)}")
+    note = (
+        f"link {link.link}: proximal joint at world ({ox:.3f}, {oy:.3f}) mm, q at "
+        f"{link.angle_deg:.4f} deg, posture (deg) {', '.join(f'{a:.4f}' for a in posture)}"
+    )
     msp.add_text(note, height=3.0, dxfattribs={"layer": "NOTES", "insert": (0.0, -15.0)})
     buf = io.StringIO()
     doc.write(buf)
@@ -82,14 +88,17 @@ def _link_count(problem: dict[str, Any]) -> int:
 
 def _missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
     mine = [f"link-{n}.dxf" for n in range(1, MAX_LINK_FILES + 1)]
-    real = set(mine[:_link_count(problem)])
+    real = set(mine[: _link_count(problem)])
     if has_build(problem, result):
         real &= {f"link-{lk['link']}.dxf" for lk in result["build"].get("links", [])}
         lacking = ""
     else:
         lacking = "the design has no springs to build (no build sheet)"
-    return {name: lacking if name in real else NotApplicable("the arm has no such link")
-            for name in mine if name not in real or lacking}
+    return {
+        name: lacking if name in real else NotApplicable("the arm has no such link")
+        for name in mine
+        if name not in real or lacking
+    }
 
 
 _LINKS = {f"link-{n}.dxf": _renderer(n) for n in range(1, MAX_LINK_FILES + 1)}

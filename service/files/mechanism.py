@@ -50,32 +50,46 @@ from service.files.mjcf import Body, Fixed, Mechanism, Site, Spring, quat_x, qua
 
 NAME = "mechanism.xml"
 
-POINT_MASSES = ("Masses: each link is a point mass at its centre of mass, as in the design; "
-                "its diaginertia is m (1 mm)^2 per axis, a tiny stated value that only keeps "
-                "the mass matrix positive definite. Give the real inertias to simulate motion "
-                "faithfully; the static torques do not depend on them.")
-ZERO_FREE_LENGTH = ("Springs: zero-free-length springs (force = rate * length) as spatial "
-                    "tendons, stiffness = rate [N/m], springlength 0. Tension-only is exact: a "
-                    "tendon of positive length always pulls.")
-PASSIVE = ("No damping, no joint limits, no actuators: a balanced design stays where it is "
-           "put; mj_inverse at rest gives the torque still needed to hold a posture (the "
-           "design's residual).")
+POINT_MASSES = (
+    "Masses: each link is a point mass at its centre of mass, as in the design; "
+    "its diaginertia is m (1 mm)^2 per axis, a tiny stated value that only keeps "
+    "the mass matrix positive definite. Give the real inertias to simulate motion "
+    "faithfully; the static torques do not depend on them."
+)
+ZERO_FREE_LENGTH = (
+    "Springs: zero-free-length springs (force = rate * length) as spatial "
+    "tendons, stiffness = rate [N/m], springlength 0. Tension-only is exact: a "
+    "tendon of positive length always pulls."
+)
+PASSIVE = (
+    "No damping, no joint limits, no actuators: a balanced design stays where it is "
+    "put; mj_inverse at rest gives the torque still needed to hold a posture (the "
+    "design's residual)."
+)
 
 
-def _planar_chain(ground_deg: float, links: list[tuple[float, float, float, float]],
-                  sites: dict[int, list[Site]]) -> Body:
+def _planar_chain(
+    ground_deg: float, links: list[tuple[float, float, float, float]], sites: dict[int, list[Site]]
+) -> Body:
     """Nested bodies link2..linkn from (length, mass, com, com_offset) of links 2..n."""
     bodies: list[Body] = []
     for u, (length, mass, com, offset) in enumerate(links, start=2):
         first = u == 2
         prev = links[u - 3][0] if not first else 0.0
-        bodies.append(Body(
-            name=f"link{u}", pos=(prev, 0.0, 0.0),
-            quat=quat_z(math.radians(ground_deg)) if first else (1.0, 0.0, 0.0, 0.0),
-            joint=f"joint{u}", axis=(0.0, 0.0, 1.0), mass=mass, com=(com, offset, 0.0),
-            comment=f"link {u}: origin at J{u - 1}{u}, x along q{u}; joint{u} = angle from "
-                    f"q{u - 1} to q{u}, counter-clockwise [rad]; length {length!r} m",
-            sites=sites.get(u, [])))
+        bodies.append(
+            Body(
+                name=f"link{u}",
+                pos=(prev, 0.0, 0.0),
+                quat=quat_z(math.radians(ground_deg)) if first else (1.0, 0.0, 0.0, 0.0),
+                joint=f"joint{u}",
+                axis=(0.0, 0.0, 1.0),
+                mass=mass,
+                com=(com, offset, 0.0),
+                comment=f"link {u}: origin at J{u - 1}{u}, x along q{u}; joint{u} = angle from "
+                f"q{u - 1} to q{u}, counter-clockwise [rad]; length {length!r} m",
+                sites=sites.get(u, []),
+            )
+        )
     for parent, child in itertools.pairwise(bodies):
         parent.children.append(child)
     return bodies[0]
@@ -99,38 +113,65 @@ def planar_mechanism(problem: PlanarArmProblem, result: PlanarArmResult) -> Mech
         u, v = s.between
         a, b = f"s{j}_on_link{u}", f"s{j}_on_link{v}"
         if u == 1:
-            world.append(Site(a, _ground_point(problem.ground_angle_deg,
-                                               np.array(s.point_on_u))))
+            world.append(Site(a, _ground_point(problem.ground_angle_deg, np.array(s.point_on_u))))
         else:
             sites.setdefault(u, []).append(Site(a, vec3(s.point_on_u)))
         sites.setdefault(v, []).append(Site(b, vec3(s.point_on_v)))
-        springs.append(Spring(f"spring{j}", a, b, s.rate, (0.0,),
-                              comment=f"S{u}{v}: a = {s.a!r} m, alpha = {s.alpha_deg!r} deg, "
-                                      f"b = {s.b!r} m, beta = {s.beta_deg!r} deg"))
+        springs.append(
+            Spring(
+                f"spring{j}",
+                a,
+                b,
+                s.rate,
+                (0.0,),
+                comment=f"S{u}{v}: a = {s.a!r} m, alpha = {s.alpha_deg!r} deg, "
+                f"b = {s.b!r} m, beta = {s.beta_deg!r} deg",
+            )
+        )
     links = [(lk.length, lk.mass, lk.com, lk.com_offset) for lk in problem.links]
-    notes = [f"equipoise planar_arm: {len(problem.links) + 1} links (link 1 the ground, at "
-             f"{problem.ground_angle_deg!r} deg from +x), {len(springs)} springs",
-             POINT_MASSES, ZERO_FREE_LENGTH, PASSIVE]
-    return Mechanism("planar_arm", (0.0, -problem.gravity, 0.0), notes, world,
-                     [_planar_chain(problem.ground_angle_deg, links, sites)], springs)
+    notes = [
+        f"equipoise planar_arm: {len(problem.links) + 1} links (link 1 the ground, at "
+        f"{problem.ground_angle_deg!r} deg from +x), {len(springs)} springs",
+        POINT_MASSES,
+        ZERO_FREE_LENGTH,
+        PASSIVE,
+    ]
+    return Mechanism(
+        "planar_arm",
+        (0.0, -problem.gravity, 0.0),
+        notes,
+        world,
+        [_planar_chain(problem.ground_angle_deg, links, sites)],
+        springs,
+    )
 
 
-def _spherical_chain(prefix: str, links: list[tuple[float, float, Any]],
-                     sites: dict[int, list[Site]]) -> Body:
+def _spherical_chain(
+    prefix: str, links: list[tuple[float, float, Any]], sites: dict[int, list[Site]]
+) -> Body:
     """Nested bodies from (twist [deg], mass, com) of links 1..n."""
-    bodies = [Body(name=f"{prefix}link{i}", pos=(0.0, 0.0, 0.0),
-                   quat=quat_x(math.radians(twist)), joint=f"{prefix}joint{i}",
-                   axis=(0.0, 0.0, 1.0), mass=mass, com=vec3(com),
-                   comment=f"link {i}: frame {i} = frame {i - 1} R_x({twist!r} deg) R_z(theta_{i})",
-                   sites=sites.get(i, []))
-              for i, (twist, mass, com) in enumerate(links, start=1)]
+    bodies = [
+        Body(
+            name=f"{prefix}link{i}",
+            pos=(0.0, 0.0, 0.0),
+            quat=quat_x(math.radians(twist)),
+            joint=f"{prefix}joint{i}",
+            axis=(0.0, 0.0, 1.0),
+            mass=mass,
+            com=vec3(com),
+            comment=f"link {i}: frame {i} = frame {i - 1} R_x({twist!r} deg) R_z(theta_{i})",
+            sites=sites.get(i, []),
+        )
+        for i, (twist, mass, com) in enumerate(links, start=1)
+    ]
     for parent, child in itertools.pairwise(bodies):
         parent.children.append(child)
     return bodies[0]
 
 
-def _wang_kong_springs(prefix: str, result: SphericalChainResult
-                       ) -> tuple[list[Site], dict[int, list[Site]], list[Spring]]:
+def _wang_kong_springs(
+    prefix: str, result: SphericalChainResult
+) -> tuple[list[Site], dict[int, list[Site]], list[Spring]]:
     world: list[Site] = []
     sites: dict[int, list[Site]] = {}
     springs = []
@@ -138,28 +179,45 @@ def _wang_kong_springs(prefix: str, result: SphericalChainResult
         a, b = f"{prefix}H{s.link}", f"{prefix}B{s.link}"
         world.append(Site(a, vec3(s.base_point)))
         sites.setdefault(s.link, []).append(Site(b, vec3(s.attachment)))
-        springs.append(Spring(f"{prefix}spring{s.link}", a, b, s.rate, (0.0,),
-                              comment=f"link {s.link}: base point H, attachment B in frame "
-                                      f"{s.link}"))
+        springs.append(
+            Spring(
+                f"{prefix}spring{s.link}",
+                a,
+                b,
+                s.rate,
+                (0.0,),
+                comment=f"link {s.link}: base point H, attachment B in frame {s.link}",
+            )
+        )
     return world, sites, springs
 
 
-def spherical_mechanism(problem: SphericalChainProblem, result: SphericalChainResult
-                        ) -> Mechanism:
+def spherical_mechanism(problem: SphericalChainProblem, result: SphericalChainResult) -> Mechanism:
     """The spherical chain with its Wang-Kong springs."""
     if not result.links:
         raise FileUnavailable("this design has no chain")
     world, sites, springs = _wang_kong_springs("", result)
     links = [(lk.twist_deg, lk.mass, lk.com) for lk in problem.links]
-    notes = [f"equipoise spherical_chain: {len(links)} links, axes through O, "
-             f"{len(springs)} springs (unsprung links: {result.unsprung_links})",
-             POINT_MASSES, ZERO_FREE_LENGTH, PASSIVE]
-    return Mechanism("spherical_chain", (0.0, 0.0, -problem.gravity), notes, world,
-                     [_spherical_chain("", links, sites)], springs)
+    notes = [
+        f"equipoise spherical_chain: {len(links)} links, axes through O, "
+        f"{len(springs)} springs (unsprung links: {result.unsprung_links})",
+        POINT_MASSES,
+        ZERO_FREE_LENGTH,
+        PASSIVE,
+    ]
+    return Mechanism(
+        "spherical_chain",
+        (0.0, 0.0, -problem.gravity),
+        notes,
+        world,
+        [_spherical_chain("", links, sites)],
+        springs,
+    )
 
 
-def composition_mechanism(problem: SphericalCompositionProblem,
-                          result: SphericalCompositionResult) -> Mechanism:
+def composition_mechanism(
+    problem: SphericalCompositionProblem, result: SphericalCompositionResult
+) -> Mechanism:
     """Each augmented unit as its own spherical chain, side by side along x."""
     if not result.units:
         raise FileUnavailable("no unit was balanced (a substitution failed)")
@@ -171,32 +229,42 @@ def composition_mechanism(problem: SphericalCompositionProblem,
         aug = sorted((a for a in result.augmented if a.unit == u), key=lambda a: a.link)
         world, sites, unit_springs = _wang_kong_springs(prefix, res)
         links = [(lk.twist_deg, a.mass, a.com) for lk, a in zip(unit.links, aug, strict=True)]
-        base = Fixed(f"unit{u}", (4 * reach * (u - 1), 0.0, 0.0),
-                     comment=f"unit {u} ({unit.name or 'unnamed'}): its base frame, O at its "
-                             "origin; links carry the substituted point masses (eqs. 22-23)",
-                     sites=world, children=[_spherical_chain(prefix, links, sites)])
+        base = Fixed(
+            f"unit{u}",
+            (4 * reach * (u - 1), 0.0, 0.0),
+            comment=f"unit {u} ({unit.name or 'unnamed'}): its base frame, O at its "
+            "origin; links carry the substituted point masses (eqs. 22-23)",
+            sites=world,
+            children=[_spherical_chain(prefix, links, sites)],
+        )
         bodies.append(base)
         springs += unit_springs
-    notes = [f"equipoise spherical_composition: {len(bodies)} spherical chain units after mass "
-             "substitution (Wang and Kong 2019, section 4). The substituted bodies are not "
-             "bodies here: their masses ride on the links that take them, as in the paper's "
-             "reduction, and the loop is not closed. The units stand side by side along x "
-             "(where their O points really are is not part of the request; gravity is the "
-             "same everywhere, so it changes no torque).",
-             POINT_MASSES, ZERO_FREE_LENGTH, PASSIVE]
-    return Mechanism("spherical_composition", (0.0, 0.0, -problem.gravity), notes, [], bodies,
-                     springs)
+    notes = [
+        f"equipoise spherical_composition: {len(bodies)} spherical chain units after mass "
+        "substitution (Wang and Kong 2019, section 4). The substituted bodies are not "
+        "bodies here: their masses ride on the links that take them, as in the paper's "
+        "reduction, and the loop is not closed. The units stand side by side along x "
+        "(where their O points really are is not part of the request; gravity is the "
+        "same everywhere, so it changes no torque).",
+        POINT_MASSES,
+        ZERO_FREE_LENGTH,
+        PASSIVE,
+    ]
+    return Mechanism(
+        "spherical_composition", (0.0, 0.0, -problem.gravity), notes, [], bodies, springs
+    )
 
 
-def _springlength(k: float, L0: float, F0: float) -> tuple[tuple[float] | tuple[float, float],
-                                                            str]:
+def _springlength(k: float, L0: float, F0: float) -> tuple[tuple[float] | tuple[float, float], str]:
     """MuJoCo's springlength for F = k (d - L0) + F0 pulling only, and how it is modelled."""
     rest = L0 - F0 / k  # the length at which the linear law's force is zero
     if rest <= 0:
-        return (rest,), (f"L0' = L0 - F0/k = {rest!r} m <= 0: it pulls at every length, a "
-                         "single springlength")
-    return (0.0, rest), (f"L0' = L0 - F0/k = {rest!r} m: dead band [0, L0'] (slack below L0', "
-                         "never pushing)")
+        return (rest,), (
+            f"L0' = L0 - F0/k = {rest!r} m <= 0: it pulls at every length, a single springlength"
+        )
+    return (0.0, rest), (
+        f"L0' = L0 - F0/k = {rest!r} m: dead band [0, L0'] (slack below L0', never pushing)"
+    )
 
 
 def _fit_sites(mech: Any, att: Any, j: int) -> tuple[tuple[int, Site], tuple[int, Site]]:
@@ -205,10 +273,12 @@ def _fit_sites(mech: Any, att: Any, j: int) -> tuple[tuple[int, Site], tuple[int
         return ((0, Site(f"s{j}_base", vec3(att.base))), (1, Site(f"s{j}_link", vec3(att.point))))
     if isinstance(att, PlanarAttachment):
         u, v = att.between
-        a = att.a * np.array([math.cos(math.radians(att.alpha_deg)),
-                              math.sin(math.radians(att.alpha_deg))])
-        b = att.b * np.array([math.cos(math.radians(att.beta_deg)),
-                              math.sin(math.radians(att.beta_deg))])
+        a = att.a * np.array(
+            [math.cos(math.radians(att.alpha_deg)), math.sin(math.radians(att.alpha_deg))]
+        )
+        b = att.b * np.array(
+            [math.cos(math.radians(att.beta_deg)), math.sin(math.radians(att.beta_deg))]
+        )
         if u == 1:
             end_u = (0, Site(f"s{j}_on_link1", _ground_point(mech.ground_angle_deg, a)))
         else:
@@ -216,19 +286,29 @@ def _fit_sites(mech: Any, att: Any, j: int) -> tuple[tuple[int, Site], tuple[int
             end_u = (u, Site(f"s{j}_on_link{u}", vec3(a + np.array([length, 0.0]))))
         return end_u, (v, Site(f"s{j}_on_link{v}", vec3(b)))
     assert isinstance(att, SphericalAttachment)
-    return ((0, Site(f"s{j}_base", vec3(att.base_point))),
-            (att.link, Site(f"s{j}_on_link{att.link}", vec3(att.attachment))))
+    return (
+        (0, Site(f"s{j}_base", vec3(att.base_point))),
+        (att.link, Site(f"s{j}_on_link{att.link}", vec3(att.attachment))),
+    )
 
 
-def _fit_bodies(problem: SpringFitProblem, sites: dict[int, list[Site]]) -> tuple[Body, tuple[
-        float, float, float]]:
+def _fit_bodies(
+    problem: SpringFitProblem, sites: dict[int, list[Site]]
+) -> tuple[Body, tuple[float, float, float]]:
     mech, g = problem.mechanism, problem.gravity
     if isinstance(mech, FitLink):
-        return Body("link1", (0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0), "joint1", (0.0, 0.0, -1.0),
-                    mech.mass, (0.0, mech.com, 0.0),
-                    comment="the link: frame = base frame at theta = 0 (link along +y); joint1 "
-                            "= theta, clockwise positive (axis -z)",
-                    sites=sites.get(1, [])), (0.0, -g, 0.0)
+        return Body(
+            "link1",
+            (0.0, 0.0, 0.0),
+            (1.0, 0.0, 0.0, 0.0),
+            "joint1",
+            (0.0, 0.0, -1.0),
+            mech.mass,
+            (0.0, mech.com, 0.0),
+            comment="the link: frame = base frame at theta = 0 (link along +y); joint1 "
+            "= theta, clockwise positive (axis -z)",
+            sites=sites.get(1, []),
+        ), (0.0, -g, 0.0)
     if isinstance(mech, FitPlanarArm):
         # Bodies are numbered by the arm's link numbers (2..n); the fit's joint j moves link j+1.
         arm = [(lk.length, lk.mass, lk.com, 0.0) for lk in mech.links]
@@ -250,31 +330,43 @@ def fit_mechanism(problem: SpringFitProblem, result: SpringFitResult) -> Mechani
         for number, site in ends:
             (world if number == 0 else sites.setdefault(number, [])).append(site)
         length, how = _springlength(s.rate, s.free_length, s.initial_tension)
-        springs.append(Spring(f"spring{j}", ends[0][1].name, ends[1][1].name, s.rate, length,
-                              comment=f"spring {s.index + 1} of the request: k = {s.rate!r} N/m, "
-                                      f"L0 = {s.free_length!r} m, F0 = {s.initial_tension!r} N; "
-                                      f"{how}; length over the workspace {s.length} m"))
+        springs.append(
+            Spring(
+                f"spring{j}",
+                ends[0][1].name,
+                ends[1][1].name,
+                s.rate,
+                length,
+                comment=f"spring {s.index + 1} of the request: k = {s.rate!r} N/m, "
+                f"L0 = {s.free_length!r} m, F0 = {s.initial_tension!r} N; "
+                f"{how}; length over the workspace {s.length} m",
+            )
+        )
     body, gravity = _fit_bodies(problem, sites)
-    ranges = ", ".join(f"joint {i + 1}: {j.min_deg!r} to {j.max_deg!r} deg"
-                       for i, j in enumerate(problem.workspace.joints))
-    notes = [f"equipoise spring_fit ({problem.mechanism.kind}): {len(springs)} real springs "
-             f"fitted over the workspace ({ranges}); the fit holds there only",
-             POINT_MASSES,
-             "Springs: real extension springs, F = k (d - L0) + F0 = k (d - L0') for a length "
-             "d >= L0, with L0' = L0 - F0/k, as spatial tendons: stiffness = k, springlength = "
-             "L0'. Tension-only: MuJoCo's tendon spring is linear both ways, so where L0' > 0 "
-             "springlength is the dead band '0 L0'': no force for lengths in [0, L0'] (the "
-             "spring goes slack, it never pushes). The fit keeps every spring stretched past "
-             "L0 over the workspace, where this is exact; between L0' and L0 a real spring's "
-             "coils close, which no tendon models.",
-             PASSIVE]
-    return Mechanism(f"spring_fit_{problem.mechanism.kind}", gravity, notes, world, [body],
-                     springs)
+    ranges = ", ".join(
+        f"joint {i + 1}: {j.min_deg!r} to {j.max_deg!r} deg"
+        for i, j in enumerate(problem.workspace.joints)
+    )
+    notes = [
+        f"equipoise spring_fit ({problem.mechanism.kind}): {len(springs)} real springs "
+        f"fitted over the workspace ({ranges}); the fit holds there only",
+        POINT_MASSES,
+        "Springs: real extension springs, F = k (d - L0) + F0 = k (d - L0') for a length "
+        "d >= L0, with L0' = L0 - F0/k, as spatial tendons: stiffness = k, springlength = "
+        "L0'. Tension-only: MuJoCo's tendon spring is linear both ways, so where L0' > 0 "
+        "springlength is the dead band '0 L0'': no force for lengths in [0, L0'] (the "
+        "spring goes slack, it never pushes). The fit keeps every spring stretched past "
+        "L0 over the workspace, where this is exact; between L0' and L0 a real spring's "
+        "coils close, which no tendon models.",
+        PASSIVE,
+    ]
+    return Mechanism(f"spring_fit_{problem.mechanism.kind}", gravity, notes, world, [body], springs)
 
 
 def _writer(build: Any) -> Renderer:
     def render(problem: BaseModel, result: BaseModel) -> File:
         return File(to_mjcf(build(problem, result)), MEDIA_TYPES[".xml"])
+
     render.__doc__ = f"mechanism.xml from :func:`{build.__name__}`."
     return render
 
@@ -290,6 +382,7 @@ FILES: dict[str, dict[str, Renderer]] = {
 def _lacks(key: str, why: str) -> Available:
     def check(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
         return {} if result.get(key) else {NAME: why}
+
     return check
 
 

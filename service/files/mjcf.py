@@ -107,13 +107,34 @@ def _body_xml(parent: ET.Element, body: Body | Fixed) -> None:
         parent.append(ET.Comment(f" {body.comment} "))
     el = ET.SubElement(parent, "body", name=body.name, pos=_num(body.pos), quat=_num(body.quat))
     if isinstance(body, Body):
-        ET.SubElement(el, "joint", name=body.joint, type="hinge", axis=_num(body.axis),
-                      pos="0 0 0", damping="0")
+        ET.SubElement(
+            el,
+            "joint",
+            name=body.joint,
+            type="hinge",
+            axis=_num(body.axis),
+            pos="0 0 0",
+            damping="0",
+        )
         inertia = body.mass * POINT_INERTIA_RADIUS**2
-        ET.SubElement(el, "inertial", pos=_num(body.com), mass=repr(float(body.mass)),
-                      diaginertia=_num((inertia,) * 3))
-        ET.SubElement(el, "geom", type="sphere", size="0.01", pos=_num(body.com),
-                      contype="0", conaffinity="0", mass="0", rgba="0.2 0.4 0.8 1")
+        ET.SubElement(
+            el,
+            "inertial",
+            pos=_num(body.com),
+            mass=repr(float(body.mass)),
+            diaginertia=_num((inertia,) * 3),
+        )
+        ET.SubElement(
+            el,
+            "geom",
+            type="sphere",
+            size="0.01",
+            pos=_num(body.com),
+            contype="0",
+            conaffinity="0",
+            mass="0",
+            rgba="0.2 0.4 0.8 1",
+        )
     for site in body.sites:
         ET.SubElement(el, "site", name=site.name, pos=_num(site.pos), size="0.004")
     for child in body.children:
@@ -126,8 +147,9 @@ def to_mjcf(mech: Mechanism) -> bytes:
     for note in mech.notes:
         root.append(ET.Comment(f" {note} "))
     ET.SubElement(root, "compiler", angle="radian", inertiafromgeom="false", autolimits="true")
-    ET.SubElement(root, "option", gravity=_num(mech.gravity), timestep=repr(mech.timestep),
-                  integrator="RK4")
+    ET.SubElement(
+        root, "option", gravity=_num(mech.gravity), timestep=repr(mech.timestep), integrator="RK4"
+    )
     world = ET.SubElement(root, "worldbody")
     ET.SubElement(world, "light", pos="0 0 3", dir="0 0 -1")
     for site in mech.world_sites:
@@ -139,8 +161,15 @@ def to_mjcf(mech: Mechanism) -> bytes:
         for s in mech.springs:
             if s.comment:
                 tendons.append(ET.Comment(f" {s.comment} "))
-            sp = ET.SubElement(tendons, "spatial", name=s.name, stiffness=repr(float(s.stiffness)),
-                               springlength=_num(s.springlength), damping="0", width="0.002")
+            sp = ET.SubElement(
+                tendons,
+                "spatial",
+                name=s.name,
+                stiffness=repr(float(s.stiffness)),
+                springlength=_num(s.springlength),
+                damping="0",
+                width="0.002",
+            )
             ET.SubElement(sp, "site", site=s.site1)
             ET.SubElement(sp, "site", site=s.site2)
     ET.indent(root)

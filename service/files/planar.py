@@ -51,8 +51,14 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
     scale = float(r.sum())
     ground_len = 0.25 * scale
     g_end = ground_len * q[0]
-    ax.plot([-g_end[0] * 0.3, g_end[0]], [-g_end[1] * 0.3, g_end[1]], color="0.4", lw=6,
-            solid_capstyle="butt", label="link 1 (ground)")
+    ax.plot(
+        [-g_end[0] * 0.3, g_end[0]],
+        [-g_end[1] * 0.3, g_end[1]],
+        color="0.4",
+        lw=6,
+        solid_capstyle="butt",
+        label="link 1 (ground)",
+    )
     for u in range(2, n + 1):
         a, b = joints[u - 2], joints[u - 1]
         ax.plot([a[0], b[0]], [a[1], b[1]], color="k", lw=4, solid_capstyle="round")
@@ -73,10 +79,21 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
         for link, end in ((u, pu), (v, pv)):
             seg = ground if link == 1 else np.array([joints[link - 2], joints[link - 1]])
             foot = _foot(seg, end)  # the bracket from the link to the spring's end
-            ax.plot([foot[0], end[0]], [foot[1], end[1]], color=col, lw=2.2, alpha=0.45,
-                    solid_capstyle="round")
-        ax.plot(zz[:, 0], zz[:, 1], color=col, lw=1.2,
-                label=f"spring {j + 1}: S{u}{v}, k = {s.rate:g} N/m")
+            ax.plot(
+                [foot[0], end[0]],
+                [foot[1], end[1]],
+                color=col,
+                lw=2.2,
+                alpha=0.45,
+                solid_capstyle="round",
+            )
+        ax.plot(
+            zz[:, 0],
+            zz[:, 1],
+            color=col,
+            lw=1.2,
+            label=f"spring {j + 1}: S{u}{v}, k = {s.rate:g} N/m",
+        )
         ax.plot([pu[0], pv[0]], [pu[1], pv[1]], "o", color=col, ms=4, mec="k", mew=0.5)
     ax.set_aspect("equal")
     ax.set_xlabel("x [m]")
@@ -86,12 +103,14 @@ def springs_svg(problem: BaseModel, result: BaseModel) -> File:
     fig.legend(handles, labels, fontsize=7, loc="outside lower center", ncol=min(len(labels), 4))
     ax.grid(True, lw=0.3)
     lam = np.array(result.configuration or [[0] * n for _ in range(n)])
-    mx.imshow(np.where(np.triu(np.ones((n, n)), 1) > 0, lam, np.nan), cmap="Greys", vmin=0,
-              vmax=1.6)
+    mx.imshow(
+        np.where(np.triu(np.ones((n, n)), 1) > 0, lam, np.nan), cmap="Greys", vmin=0, vmax=1.6
+    )
     for i in range(n):
         for j in range(i + 1, n):
-            mx.text(j, i, str(int(lam[i, j])), ha="center", va="center",
-                    color="w" if lam[i, j] else "k")
+            mx.text(
+                j, i, str(int(lam[i, j])), ha="center", va="center", color="w" if lam[i, j] else "k"
+            )
     mx.set_xticks(range(n), [str(i + 1) for i in range(n)])
     mx.set_yticks(range(n), [str(i + 1) for i in range(n)])
     verdict = "verified" if result.feasible else "NOT balanced"

@@ -58,8 +58,10 @@ class Arc:
 
     def point(self, deg: float) -> tuple[float, float]:
         a = math.radians(deg)
-        return (self.centre[0] + self.radius * math.cos(a),
-                self.centre[1] + self.radius * math.sin(a))
+        return (
+            self.centre[0] + self.radius * math.cos(a),
+            self.centre[1] + self.radius * math.sin(a),
+        )
 
 
 @dataclass(frozen=True)
@@ -129,8 +131,11 @@ def _ccw(points: Array) -> bool:
     return float(np.sum(points[:-1, 0] * points[1:, 1] - points[:-1, 1] * points[1:, 0])) > 0
 
 
-def hub_clearance(surface_m: Sequence[Sequence[float]], moment_arm_m: Sequence[float] = (),
-                  cable_thickness_m: float = 0.0) -> float:
+def hub_clearance(
+    surface_m: Sequence[Sequence[float]],
+    moment_arm_m: Sequence[float] = (),
+    cable_thickness_m: float = 0.0,
+) -> float:
     """Smallest distance [mm] from O to a cable line or a tangent (edge) line of the surface.
 
     Every cable line of the range is tangent to the curve (its distance from O is the
@@ -159,14 +164,16 @@ def choose_bore(part: PulleyPart, clearance_mm: float) -> tuple[float, bool]:
                 f"a {bore:.3g} mm bore needs a hub of radius {bore / 2 + part.hub_wall * 1e3:.3g}"
                 f" mm, but the cable passes {clearance_mm:.3g} mm from the pivot; the largest "
                 f"bore that fits with a {part.hub_wall * 1e3:.3g} mm hub wall is "
-                f"{max(2 * room, 0):.3g} mm")
+                f"{max(2 * room, 0):.3g} mm"
+            )
         return bore, False
     for bore in STANDARD_BORES_MM:
         if bore / 2 <= room:
             return bore, True
     raise PlateError(
         f"the cable passes {clearance_mm:.3g} mm from the pivot: no bore of 2 mm or more fits "
-        f"with a {part.hub_wall * 1e3:.3g} mm hub wall (give a smaller part.hub_wall)")
+        f"with a {part.hub_wall * 1e3:.3g} mm hub wall (give a smaller part.hub_wall)"
+    )
 
 
 def _closure(surface: Array, hub: float) -> tuple[Line | Arc, ...]:
@@ -183,13 +190,21 @@ def _closure(surface: Array, hub: float) -> tuple[Line | Arc, ...]:
         return (Line(tuple(last), tuple(first)),)
     start = math.degrees(float(turn[-1]) + b_last)
     arc = Arc(hub, start, start + math.degrees(sweep))
-    return (Line(tuple(last), arc.point(arc.start_deg)),
-            arc,
-            Line(arc.point(arc.end_deg), tuple(first)))
+    return (
+        Line(tuple(last), arc.point(arc.start_deg)),
+        arc,
+        Line(arc.point(arc.end_deg), tuple(first)),
+    )
 
 
-def _fix(plate_outline: Path, surface: Array, pitch: Array, fixed_first: bool, part: PulleyPart,
-         bore: float) -> Fix:
+def _fix(
+    plate_outline: Path,
+    surface: Array,
+    pitch: Array,
+    fixed_first: bool,
+    part: PulleyPart,
+    bore: float,
+) -> Fix:
     """The fixing hole nearest the cable's fixed end that lies wholly inside the plate."""
     r = part.fix_hole_diameter * 1e3 / 2
     half = part.fix_slot_length * 1e3 / 2
@@ -209,15 +224,24 @@ def _fix(plate_outline: Path, surface: Array, pitch: Array, fixed_first: bool, p
             slot = (tuple(centre - half * t), tuple(centre + half * t))
         fix = Fix(tuple(pitch[0 if fixed_first else -1]), tuple(centre), r, slot)
         grown = fix.outline(grow=edge)
-        if (plate_outline.contains_points(grown).all()
-                and float(np.hypot(*fix.outline().T).min()) >= bore / 2 + edge):
+        if (
+            plate_outline.contains_points(grown).all()
+            and float(np.hypot(*fix.outline().T).min()) >= bore / 2 + edge
+        ):
             return fix
     raise PlateError("the cable's fixing hole does not fit inside the plate")
 
 
-def plate_of(*, surface_m: Sequence[Sequence[float]], pitch_m: Sequence[Sequence[float]],
-             moment_arm_m: Sequence[float], cable_ccw: bool, part: PulleyPart,
-             cable_thickness_m: float, anchor_m: tuple[float, float]) -> Plate:
+def plate_of(
+    *,
+    surface_m: Sequence[Sequence[float]],
+    pitch_m: Sequence[Sequence[float]],
+    moment_arm_m: Sequence[float],
+    cable_ccw: bool,
+    part: PulleyPart,
+    cable_thickness_m: float,
+    anchor_m: tuple[float, float],
+) -> Plate:
     """The plate of a pulley result (its curves in metres) and the request's ``part``."""
     surface = np.asarray(surface_m, dtype=float) * 1e3
     pitch = np.asarray(pitch_m, dtype=float) * 1e3
@@ -230,14 +254,35 @@ def plate_of(*, surface_m: Sequence[Sequence[float]], pitch_m: Sequence[Sequence
     bore, chosen = choose_bore(part, clearance)
     hub = bore / 2 + part.hub_wall * 1e3
     closure = _closure(surface, hub)
-    plate = Plate(surface, pitch, closure, bore / 2, chosen, hub, clearance,
-                  Fix((0.0, 0.0), (0.0, 0.0), 0.0, None), part.thickness * 1e3,
-                  cable_thickness_m * 1e3, (anchor_m[0] * 1e3, anchor_m[1] * 1e3))
+    plate = Plate(
+        surface,
+        pitch,
+        closure,
+        bore / 2,
+        chosen,
+        hub,
+        clearance,
+        Fix((0.0, 0.0), (0.0, 0.0), 0.0, None),
+        part.thickness * 1e3,
+        cable_thickness_m * 1e3,
+        (anchor_m[0] * 1e3, anchor_m[1] * 1e3),
+    )
     from matplotlib.path import Path
 
     fix = _fix(Path(plate.polygon(0.25)), surface, pitch, fixed_first, part, bore)
-    return Plate(surface, pitch, closure, bore / 2, chosen, hub, clearance, fix,
-                 part.thickness * 1e3, cable_thickness_m * 1e3, plate.anchor)
+    return Plate(
+        surface,
+        pitch,
+        closure,
+        bore / 2,
+        chosen,
+        hub,
+        clearance,
+        fix,
+        part.thickness * 1e3,
+        cable_thickness_m * 1e3,
+        plate.anchor,
+    )
 
 
 def groove(plate: Plate) -> tuple[float, float]:
@@ -282,8 +327,17 @@ def rim(plate: Plate, d: float) -> tuple[Array, tuple[Line | Arc, ...]]:
         if isinstance(piece, Arc):
             pieces.append(Arc(piece.radius + d, piece.start_deg, piece.end_deg, piece.centre))
             end = np.array(piece.point(piece.end_deg))
-            ends.append((end, np.array([-math.sin(math.radians(piece.end_deg)),
-                                        math.cos(math.radians(piece.end_deg))])))
+            ends.append(
+                (
+                    end,
+                    np.array(
+                        [
+                            -math.sin(math.radians(piece.end_deg)),
+                            math.cos(math.radians(piece.end_deg)),
+                        ]
+                    ),
+                )
+            )
             continue
         a, b = np.array(piece.start), np.array(piece.end)
         u = (b - a) / np.hypot(*(b - a))

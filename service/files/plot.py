@@ -29,8 +29,7 @@ def svg(fig: Figure) -> File:
     return File(buf.getvalue(), SVG)
 
 
-def zigzag(p: np.ndarray, q: np.ndarray, *, turns: int = 8, width: float = 0.012
-           ) -> np.ndarray:
+def zigzag(p: np.ndarray, q: np.ndarray, *, turns: int = 8, width: float = 0.012) -> np.ndarray:
     """A spring drawn from ``p`` to ``q`` (2-D): straight ends, ``turns`` zigzags between."""
     d = q - p
     length = float(np.hypot(*d))

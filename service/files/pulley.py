@@ -70,8 +70,12 @@ def profile_svg(problem: BaseModel, result: BaseModel) -> File:
     if p is not None:
         outline = p.polygon()
         ax.fill(outline[:, 0], outline[:, 1], color="0.92", zorder=0)
-        ax.plot(*np.vstack([outline, outline[:1]]).T, color="0.3", lw=0.8,
-                label=f"plate outline, bore {2 * p.bore_radius:g} mm")
+        ax.plot(
+            *np.vstack([outline, outline[:1]]).T,
+            color="0.3",
+            lw=0.8,
+            label=f"plate outline, bore {2 * p.bore_radius:g} mm",
+        )
         t = np.linspace(0, 2 * np.pi, 90)
         ax.plot(p.bore_radius * np.cos(t), p.bore_radius * np.sin(t), color="0.3", lw=0.8)
         hole = p.fix.outline()
@@ -81,10 +85,17 @@ def profile_svg(problem: BaseModel, result: BaseModel) -> File:
     ax.plot(surf[:, 0], surf[:, 1], lw=1.0, ls="--", color="C1", label="surface curve")
     ax.plot([0], [0], "k+", ms=10, label="pivot O")
     reach = float(np.abs(np.vstack([pitch, [[0.0, 0.0]]])).max())
-    ax.annotate("", xy=(0, 0.5 * reach), xytext=(0, 0),
-                arrowprops={"arrowstyle": "->", "color": "0.5"})
-    ax.annotate("arm, theta = 0", (0, 0.5 * reach), xytext=(3, 0), textcoords="offset points",
-                fontsize=7, color="0.4")
+    ax.annotate(
+        "", xy=(0, 0.5 * reach), xytext=(0, 0), arrowprops={"arrowstyle": "->", "color": "0.5"}
+    )
+    ax.annotate(
+        "arm, theta = 0",
+        (0, 0.5 * reach),
+        xytext=(3, 0),
+        textcoords="offset points",
+        fontsize=7,
+        color="0.4",
+    )
     lo, hi = np.vstack([pitch, [[0.0, 0.0]]]).min(0), np.vstack([pitch, [[0.0, 0.0]]]).max(0)
     pad = 0.12 * float((hi - lo).max()) + 2.0
     ax.set_xlim(lo[0] - pad, hi[0] + pad)
@@ -94,8 +105,9 @@ def profile_svg(problem: BaseModel, result: BaseModel) -> File:
     ax.legend(fontsize=7, loc="best")
     over.plot(pitch[:, 0], pitch[:, 1], lw=1.5, color="C0")
     for t_pt, a_pt in _cable_lines(res):
-        over.plot([t_pt[0] * 1e3, a_pt[0] * 1e3], [t_pt[1] * 1e3, a_pt[1] * 1e3], color="0.6",
-                  lw=0.7)
+        over.plot(
+            [t_pt[0] * 1e3, a_pt[0] * 1e3], [t_pt[1] * 1e3, a_pt[1] * 1e3], color="0.6", lw=0.7
+        )
         over.plot(a_pt[0] * 1e3, a_pt[1] * 1e3, "v", color="0.4", ms=4)
     over.plot([0], [0], "k+", ms=8)
     over.plot([res.anchor.x * 1e3], [res.anchor.y * 1e3], "rv", label="anchor P0 (theta = 0)")
@@ -114,7 +126,8 @@ def _plate_of_json(problem: dict[str, Any], result: dict[str, Any]) -> Plate:
         cable_ccw=result.get("cable_torque") != "clockwise",
         part=PulleyPart.model_validate(problem.get("part") or {}),
         cable_thickness_m=float(problem.get("cable_thickness") or 0.0),
-        anchor_m=(result["anchor"]["x"], result["anchor"]["y"]))
+        anchor_m=(result["anchor"]["x"], result["anchor"]["y"]),
+    )
 
 
 def plate(problem: BaseModel, result: BaseModel) -> Plate:
@@ -122,11 +135,15 @@ def plate(problem: BaseModel, result: BaseModel) -> Plate:
     res = _pulley(result)
     assert isinstance(problem, PulleyProblem)
     try:
-        return plate_of(surface_m=res.surface_curve or res.pitch_curve, pitch_m=res.pitch_curve,
-                        moment_arm_m=res.samples.moment_arm,
-                        cable_ccw=res.cable_torque != "clockwise", part=problem.part,
-                        cable_thickness_m=problem.cable_thickness,
-                        anchor_m=(res.anchor.x, res.anchor.y))
+        return plate_of(
+            surface_m=res.surface_curve or res.pitch_curve,
+            pitch_m=res.pitch_curve,
+            moment_arm_m=res.samples.moment_arm,
+            cable_ccw=res.cable_torque != "clockwise",
+            part=problem.part,
+            cable_thickness_m=problem.cable_thickness,
+            anchor_m=(res.anchor.x, res.anchor.y),
+        )
     except PlateError as exc:
         raise FileUnavailable(f"no plate: {exc}") from exc
 
@@ -136,8 +153,10 @@ def plate_notes(problem: PulleyProblem, plate: Plate) -> list[str]:
     bore = f"BORE {2 * plate.bore_radius:g} mm"
     if plate.bore_chosen:
         bore += f" (chosen: the cable passes {plate.clearance:.3g} mm from the pivot)"
-    notes = [bore, f"PLATE {plate.thickness:g} mm thick, units mm, pulley frame (= base frame "
-             "at theta = 0)"]
+    notes = [
+        bore,
+        f"PLATE {plate.thickness:g} mm thick, units mm, pulley frame (= base frame at theta = 0)",
+    ]
     if problem.cable_thickness > 0:
         notes.append(f"OUTLINE = surface curve for a {plate.cable:g} mm cable; PITCH = its centre")
     else:
@@ -170,8 +189,12 @@ def profile_csv(problem: BaseModel, result: BaseModel) -> File:
     pts = np.array(res.pitch_curve) * 1e3
     n = len(pts)
     theta = np.array(s.theta_deg)
-    cols = [np.array(s.moment_arm) * 1e3, np.array(s.force), np.array(s.extension) * 1e3,
-            np.array(s.torque)]
+    cols = [
+        np.array(s.moment_arm) * 1e3,
+        np.array(s.force),
+        np.array(s.extension) * 1e3,
+        np.array(s.torque),
+    ]
     if len(theta) != n:  # endo2010: vertex C_i is used between theta_{i-1} and theta_i
         theta = theta[1:]
         cols = [c[1:] for c in cols]
@@ -201,8 +224,14 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     # them a polygon's torque ripples vertex to vertex, which drawn densely fills a band.
     th = np.deg2rad(np.array(res.samples.theta_deg))
     mid = 0.5 * (th[1:] + th[:-1])
-    spring_t, _ = statics.spring_torque(np.array(res.pitch_curve), setup.anchor, mid, setup.sigma,
-                                        (setup.theta_b, setup.x_b), setup.spring.force)
+    spring_t, _ = statics.spring_torque(
+        np.array(res.pitch_curve),
+        setup.anchor,
+        mid,
+        setup.sigma,
+        (setup.theta_b, setup.x_b),
+        setup.spring.force,
+    )
     tau = setup.profile(mid)
     deg = np.rad2deg(mid)
     fig = figure(7.0, 5.0)
@@ -220,8 +249,9 @@ def torque_svg(problem: BaseModel, result: BaseModel) -> File:
     bottom.set_xlabel("theta [deg]")
     v = res.verification
     if v is not None:
-        top.set_title(f"max residual {v.max_residual:.2e} of max |tau| "
-                      f"({'passed' if v.passed else 'failed'})")
+        top.set_title(
+            f"max residual {v.max_residual:.2e} of max |tau| ({'passed' if v.passed else 'failed'})"
+        )
     return svg(fig)
 
 
@@ -245,26 +275,35 @@ def _joint_renderer(j: int, name: str) -> Renderer:
         pulley = joint.pulley
         assert spec is not None and pulley is not None
         sub: dict[str, Any] = spec.model_dump()
-        sub.update(type="pulley", gravity=problem.gravity,
-                   torque={"type": "gravity", "mass": joint.equivalent_mass,
-                           "length": joint.equivalent_length,
-                           "phase_deg": 0.0 if joint.coefficient > 0 else 180.0})
+        sub.update(
+            type="pulley",
+            gravity=problem.gravity,
+            torque={
+                "type": "gravity",
+                "mass": joint.equivalent_mass,
+                "length": joint.equivalent_length,
+                "phase_deg": 0.0 if joint.coefficient > 0 else 180.0,
+            },
+        )
         return PULLEY_FILES[name](PulleyProblem.model_validate(sub), pulley)
+
     return render
 
 
 FILES: dict[str, dict[str, Renderer]] = {
     "pulley": PULLEY_FILES,
-    "five_bar": {f"joint{j + 1}-{name}": _joint_renderer(j, name)
-                 for j in range(2) for name in PULLEY_FILES},
+    "five_bar": {
+        f"joint{j + 1}-{name}": _joint_renderer(j, name) for j in range(2) for name in PULLEY_FILES
+    },
 }
 
 
 def pulley_missing(problem: dict[str, Any], result: dict[str, Any]) -> dict[str, str]:
     """The pulley files a design (as JSON) lacks, and why."""
     if not result.get("pitch_curve"):
-        return dict.fromkeys(PULLEY_FILES, "this design has no pulley profile (infeasible at "
-                             "its boundary)")
+        return dict.fromkeys(
+            PULLEY_FILES, "this design has no pulley profile (infeasible at its boundary)"
+        )
     try:
         p = _plate_of_json(problem, result)
     except PlateError as exc:
@@ -280,8 +319,11 @@ def _five_bar_available(problem: dict[str, Any], result: dict[str, Any]) -> dict
         joints = result.get("joints") or []
         pulley = (joints[j].get("pulley") if j < len(joints) else None) or {}
         spec = specs[j] if j < len(specs) else None
-        lacking = (pulley_missing(spec, pulley) if pulley.get("pitch_curve") and spec
-                   else dict.fromkeys(PULLEY_FILES, f"joint {j + 1} has no pulley"))
+        lacking = (
+            pulley_missing(spec, pulley)
+            if pulley.get("pitch_curve") and spec
+            else dict.fromkeys(PULLEY_FILES, f"joint {j + 1} has no pulley")
+        )
         missing.update({f"joint{j + 1}-{name}": why for name, why in lacking.items()})
     return missing
 

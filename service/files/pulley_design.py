@@ -37,24 +37,39 @@ def tradeoff_svg(problem: BaseModel, result: BaseModel) -> File:
     width = np.array([r.width_deg for r in rows])
     spring = res.part_number or "the spring"
     count = res.springs_in_parallel or 1
-    ax.step(cap, width, where="post", color="C0",
-            label=f"curve: widest range {spring} x {count} reaches with its largest radius "
-                  "under the cap (search grid, any boundary state and anchor)")
+    ax.step(
+        cap,
+        width,
+        where="post",
+        color="C0",
+        label=f"curve: widest range {spring} x {count} reaches with its largest radius "
+        "under the cap (search grid, any boundary state and anchor)",
+    )
     ax.plot(cap, width, "o", color="C0", ms=4)
     if res.design is not None and res.design.designed_range_deg and res.design.max_radius:
         d = res.design.designed_range_deg
-        ax.plot([res.design.max_radius * 1e3], [d[1] - d[0]], "r*", ms=12,
-                label=f"star: the chosen design, exact: its range and its own largest radius "
-                      f"(objective {res.objective}; below the curve when the objective is "
-                      "not the widest range)")
+        ax.plot(
+            [res.design.max_radius * 1e3],
+            [d[1] - d[0]],
+            "r*",
+            ms=12,
+            label=f"star: the chosen design, exact: its range and its own largest radius "
+            f"(objective {res.objective}; below the curve when the objective is "
+            "not the widest range)",
+        )
     ax.set_xlabel("largest pulley radius allowed (cap) [mm]")
     ax.set_ylabel("compensated range [deg]")
     ax.set_title("range against the cap on the largest pulley radius")
     ax.grid(True, lw=0.3)
     # the labels are sentences: under the plot, not over the curve
     handles, labels = ax.get_legend_handles_labels()
-    fig.legend(handles, [textwrap.fill(t, 90) for t in labels], loc="outside lower center",
-               fontsize=7, frameon=False)
+    fig.legend(
+        handles,
+        [textwrap.fill(t, 90) for t in labels],
+        loc="outside lower center",
+        fontsize=7,
+        frameon=False,
+    )
     return svg(fig)
 
 
@@ -64,13 +79,16 @@ def _design_renderer(name: str) -> Renderer:
         if res.design is None or res.design_problem is None:
             raise FileUnavailable("this design has no exact pulley profile")
         return PULLEY_FILES[name](res.design_problem, res.design)
+
     render.__doc__ = f"The chosen design's {name} (see :mod:`service.files.pulley`)."
     return render
 
 
 FILES: dict[str, dict[str, Renderer]] = {
-    "pulley_design": {"tradeoff.svg": tradeoff_svg,
-                      **{name: _design_renderer(name) for name in PULLEY_FILES}},
+    "pulley_design": {
+        "tradeoff.svg": tradeoff_svg,
+        **{name: _design_renderer(name) for name in PULLEY_FILES},
+    },
 }
 
 

@@ -55,8 +55,14 @@ def _draw_chain(
             axis = R[i] @ np.array([0.0, 0.0, 1.0]) * 1.2 * size
             ax.plot([-axis[h], axis[h]], [-axis[2], axis[2]], ls="--", lw=0.7, color=f"C{i % 10}")
             c = coms[i]
-            ax.plot([0.0, c[h]], [0.0, c[2]], lw=3, color=f"C{i % 10}", solid_capstyle="round",
-                    label=f"link {i + 1}" + (" (no spring)" if i + 1 in unsprung else ""))
+            ax.plot(
+                [0.0, c[h]],
+                [0.0, c[2]],
+                lw=3,
+                color=f"C{i % 10}",
+                solid_capstyle="round",
+                label=f"link {i + 1}" + (" (no spring)" if i + 1 in unsprung else ""),
+            )
             ax.plot(c[h], c[2], "o", color=f"C{i % 10}", ms=6, mec="k", mew=0.6)
         for s in result.springs:
             i = s.link - 1
@@ -65,8 +71,13 @@ def _draw_chain(
             zz = zigzag(np.array([H[h], H[2]]), np.array([B[h], B[2]]), turns=7, width=width)
             ax.plot(zz[:, 0], zz[:, 1], lw=1.0, color="k" if s.admissible else "red")
             ax.plot(H[h], H[2], "^", color="k", ms=7)
-            ax.annotate(f"H{s.link}", (H[h], H[2]), textcoords="offset points",
-                        xytext=(6, 9 * s.link - 12), fontsize=7)
+            ax.annotate(
+                f"H{s.link}",
+                (H[h], H[2]),
+                textcoords="offset points",
+                xytext=(6, 9 * s.link - 12),
+                fontsize=7,
+            )
         ax.plot(0.0, 0.0, "ks", ms=5)
         ax.annotate("O", (0.0, 0.0), textcoords="offset points", xytext=(-10, -10), fontsize=8)
         ax.set_aspect("equal", adjustable="datalim")
@@ -101,8 +112,10 @@ def composition_svg(problem: BaseModel, result: BaseModel) -> File:
     grid = fig.subplots(n, 2, squeeze=False)
     for u, (unit, res) in enumerate(zip(problem.units, result.units, strict=True)):
         aug = [a for a in result.augmented if a.unit == u + 1]
-        links = [lk.model_copy(update={"mass": a.mass, "com": a.com})
-                 for lk, a in zip(unit.links, aug, strict=True)]
+        links = [
+            lk.model_copy(update={"mass": a.mass, "com": a.com})
+            for lk, a in zip(unit.links, aug, strict=True)
+        ]
         _draw_chain(list(grid[u]), links, res, [0.0] * len(links), unit.name or f"unit {u + 1}")
     return svg(fig)
 
@@ -115,10 +128,16 @@ def points_svg(problem: BaseModel, result: BaseModel) -> File:
     if not result.points:
         raise FileUnavailable("this link has no substitution to draw (see the result's reason)")
     alpha = np.radians(problem.angle_deg or 0.0)
-    foot = {"parallel": [0.0, problem.t0 or 0.0, 0.0], "intersecting": [0.0, 0.0, 0.0],
-            "skew": [problem.t0 or 0.0, 0.0, 0.0]}[problem.axes]
-    direction = np.array([0.0, 0.0, 1.0]) if problem.axes == "parallel" else np.array(
-        [0.0, np.sin(alpha), np.cos(alpha)])
+    foot = {
+        "parallel": [0.0, problem.t0 or 0.0, 0.0],
+        "intersecting": [0.0, 0.0, 0.0],
+        "skew": [problem.t0 or 0.0, 0.0, 0.0],
+    }[problem.axes]
+    direction = (
+        np.array([0.0, 0.0, 1.0])
+        if problem.axes == "parallel"
+        else np.array([0.0, np.sin(alpha), np.cos(alpha)])
+    )
     pts = np.array([p.position for p in result.points])
     com = np.array(problem.com)
     size = max(float(np.abs(np.vstack([pts, com[None]])).max()), 1e-3) * 1.3
@@ -130,8 +149,15 @@ def points_svg(problem: BaseModel, result: BaseModel) -> File:
         ax.plot([a[h], b[h]], [a[2], b[2]], "--", color="C1", lw=0.8, label="R_i+1")
         ax.plot(com[h], com[2], "kx", ms=9, label=f"centre of mass ({problem.mass:.4g} kg)")
         for k, (p, pm) in enumerate(zip(pts, result.points, strict=True)):
-            ax.scatter([p[h]], [p[2]], s=60 + 240 * pm.mass / problem.mass, color=f"C{k}",
-                       edgecolor="k", zorder=3, label=f"m_i{k + 1} = {pm.mass:.4g} kg")
+            ax.scatter(
+                [p[h]],
+                [p[2]],
+                s=60 + 240 * pm.mass / problem.mass,
+                color=f"C{k}",
+                edgecolor="k",
+                zorder=3,
+                label=f"m_i{k + 1} = {pm.mass:.4g} kg",
+            )
         ax.plot(pts[:, h], pts[:, 2], ":", color="0.5", lw=0.8)
         ax.set_aspect("equal", adjustable="datalim")
         ax.set_xlabel(f"{name}_i [m]")

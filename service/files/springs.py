@@ -17,14 +17,34 @@ from schemas.build import BuildHole, BuildSheet, SphericalBuildSheet
 from service.files import MEDIA_TYPES, File, FileUnavailable, Renderer
 
 HEADER = [
-    "spring", "u", "v", "part_number", "count", "rate [N/mm]", "free_length [mm]",
-    "initial_tension [N]", "length_min [mm]", "length_max [mm]", "force_min [N]",
+    "spring",
+    "u",
+    "v",
+    "part_number",
+    "count",
+    "rate [N/mm]",
+    "free_length [mm]",
+    "initial_tension [N]",
+    "length_min [mm]",
+    "length_max [mm]",
+    "force_min [N]",
     "force_max [N]",
-    "u_along [mm]", "u_lateral [mm]", "u_world_x [mm]", "u_world_y [mm]",
-    "v_along [mm]", "v_lateral [mm]", "v_world_x [mm]", "v_world_y [mm]",
-    "zfl_preloaded_fits", "zfl_free_length [mm]", "zfl_initial_tension [N]",
-    "cable_spring_free_length [mm]", "cable_length [mm]", "cable_anchor_distance [mm]",
-    "advice", "posture_link_angles_deg",
+    "u_along [mm]",
+    "u_lateral [mm]",
+    "u_world_x [mm]",
+    "u_world_y [mm]",
+    "v_along [mm]",
+    "v_lateral [mm]",
+    "v_world_x [mm]",
+    "v_world_y [mm]",
+    "zfl_preloaded_fits",
+    "zfl_free_length [mm]",
+    "zfl_initial_tension [N]",
+    "cable_spring_free_length [mm]",
+    "cable_length [mm]",
+    "cable_anchor_distance [mm]",
+    "advice",
+    "posture_link_angles_deg",
 ]
 
 
@@ -54,29 +74,69 @@ def springs_csv(problem: BaseModel, result: BaseModel) -> File:
     for sp in sheet.springs:
         hu, hv = _hole(sheet, sp.spring, "u"), _hole(sheet, sp.spring, "v")
         z = sp.zero_free_length
-        row = [sp.spring, sp.between[0], sp.between[1], sp.part_number or "",
-               "" if sp.count is None else sp.count, _f(sp.rate / 1e3), _f(sp.free_length_mm),
-               _f(sp.initial_tension), _f(sp.length_mm[0]), _f(sp.length_mm[1]),
-               _f(sp.force[0]), _f(sp.force[1]),
-               _f(hu.along_mm), _f(hu.lateral_mm), _f(hu.world_mm[0]), _f(hu.world_mm[1]),
-               _f(hv.along_mm), _f(hv.lateral_mm), _f(hv.world_mm[0]), _f(hv.world_mm[1])]
+        row = [
+            sp.spring,
+            sp.between[0],
+            sp.between[1],
+            sp.part_number or "",
+            "" if sp.count is None else sp.count,
+            _f(sp.rate / 1e3),
+            _f(sp.free_length_mm),
+            _f(sp.initial_tension),
+            _f(sp.length_mm[0]),
+            _f(sp.length_mm[1]),
+            _f(sp.force[0]),
+            _f(sp.force[1]),
+            _f(hu.along_mm),
+            _f(hu.lateral_mm),
+            _f(hu.world_mm[0]),
+            _f(hu.world_mm[1]),
+            _f(hv.along_mm),
+            _f(hv.lateral_mm),
+            _f(hv.world_mm[0]),
+            _f(hv.world_mm[1]),
+        ]
         if z is None:
             row += ["", "", "", "", "", "", ""]
         else:
-            row += [str(z.preloaded_fits).lower(), _f(z.free_length_mm), _f(z.initial_tension),
-                    _f(z.cable.free_length_mm), _f(z.cable.cable_length_mm),
-                    _f(z.cable.anchor_distance_mm), z.advice]
+            row += [
+                str(z.preloaded_fits).lower(),
+                _f(z.free_length_mm),
+                _f(z.initial_tension),
+                _f(z.cable.free_length_mm),
+                _f(z.cable.cable_length_mm),
+                _f(z.cable.anchor_distance_mm),
+                z.advice,
+            ]
         out.writerow([*row, posture])
     return File(buf.getvalue().encode(), MEDIA_TYPES[".csv"])
 
 
 SPHERICAL_HEADER = [
-    "spring", "link", "rate [N/mm]", "length_min [mm]", "length_max [mm]", "force_min [N]",
-    "force_max [N]", "base_x [mm]", "base_y [mm]", "base_z [mm]", "local_x [mm]",
-    "local_y [mm]", "local_z [mm]", "world_x [mm]", "world_y [mm]", "world_z [mm]",
-    "zfl_preloaded_fits", "zfl_free_length [mm]", "zfl_initial_tension [N]",
-    "cable_spring_free_length [mm]", "cable_length [mm]", "cable_anchor_distance [mm]",
-    "advice", "posture_deg",
+    "spring",
+    "link",
+    "rate [N/mm]",
+    "length_min [mm]",
+    "length_max [mm]",
+    "force_min [N]",
+    "force_max [N]",
+    "base_x [mm]",
+    "base_y [mm]",
+    "base_z [mm]",
+    "local_x [mm]",
+    "local_y [mm]",
+    "local_z [mm]",
+    "world_x [mm]",
+    "world_y [mm]",
+    "world_z [mm]",
+    "zfl_preloaded_fits",
+    "zfl_free_length [mm]",
+    "zfl_initial_tension [N]",
+    "cable_spring_free_length [mm]",
+    "cable_length [mm]",
+    "cable_anchor_distance [mm]",
+    "advice",
+    "posture_deg",
 ]
 
 
@@ -91,13 +151,28 @@ def spherical_springs_csv(problem: BaseModel, result: BaseModel) -> File:
     posture = ";".join(f"{a:.6f}" for a in sheet.posture_deg)
     for sp in sheet.springs:
         z = sp.zero_free_length
-        out.writerow([sp.spring, sp.link, _f(sp.rate / 1e3), _f(sp.length_mm[0]),
-                      _f(sp.length_mm[1]), _f(sp.force[0]), _f(sp.force[1]),
-                      *map(_f, sp.base_world_mm), *map(_f, sp.attachment_local_mm),
-                      *map(_f, sp.attachment_world_mm), str(z.preloaded_fits).lower(),
-                      _f(z.free_length_mm), _f(z.initial_tension), _f(z.cable.free_length_mm),
-                      _f(z.cable.cable_length_mm), _f(z.cable.anchor_distance_mm), z.advice,
-                      posture])
+        out.writerow(
+            [
+                sp.spring,
+                sp.link,
+                _f(sp.rate / 1e3),
+                _f(sp.length_mm[0]),
+                _f(sp.length_mm[1]),
+                _f(sp.force[0]),
+                _f(sp.force[1]),
+                *map(_f, sp.base_world_mm),
+                *map(_f, sp.attachment_local_mm),
+                *map(_f, sp.attachment_world_mm),
+                str(z.preloaded_fits).lower(),
+                _f(z.free_length_mm),
+                _f(z.initial_tension),
+                _f(z.cable.free_length_mm),
+                _f(z.cable.cable_length_mm),
+                _f(z.cable.anchor_distance_mm),
+                z.advice,
+                posture,
+            ]
+        )
     return File(buf.getvalue().encode(), MEDIA_TYPES[".csv"])
 
 

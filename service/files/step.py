@@ -33,8 +33,10 @@ FLANGE_MIN_MM = 0.5
 """Thinnest flange beside the groove [mm]."""
 
 
-MISSING = ("profile.step needs the optional cad extra: pip install 'equipoise[cad]' "
-           "(build123d cannot be imported)")
+MISSING = (
+    "profile.step needs the optional cad extra: pip install 'equipoise[cad]' "
+    "(build123d cannot be imported)"
+)
 
 
 @cache
@@ -58,22 +60,26 @@ def unavailable(plate: Plate) -> str | None:
         return missing
     width, _ = groove(plate)
     if plate.thickness - width < 2 * FLANGE_MIN_MM:
-        return (f"the {plate.thickness:g} mm plate is too thin for a {width:.3g} mm cable groove "
-                f"with {FLANGE_MIN_MM:g} mm flanges: give a thicker part.thickness")
+        return (
+            f"the {plate.thickness:g} mm plate is too thin for a {width:.3g} mm cable groove "
+            f"with {FLANGE_MIN_MM:g} mm flanges: give a thicker part.thickness"
+        )
     return None
 
 
 def _face(bd: Any, curve: np.ndarray, closure: tuple[Line | Arc, ...]) -> Any:
-    idx = np.unique(np.linspace(0, len(curve) - 1, min(SPLINE_POINTS, len(curve)))
-                    .round().astype(int))
+    idx = np.unique(
+        np.linspace(0, len(curve) - 1, min(SPLINE_POINTS, len(curve))).round().astype(int)
+    )
     edges = [bd.Edge.make_spline([bd.Vector(float(x), float(y), 0.0) for x, y in curve[idx]])]
     for piece in closure:
         if isinstance(piece, Arc):
             plane = bd.Plane.XY.move(bd.Location((*piece.centre, 0.0)))
             edges.append(bd.Edge.make_circle(piece.radius, plane, piece.start_deg, piece.end_deg))
         else:
-            edges.append(bd.Edge.make_line(bd.Vector(*piece.start, 0.0),
-                                           bd.Vector(*piece.end, 0.0)))
+            edges.append(
+                bd.Edge.make_line(bd.Vector(*piece.start, 0.0), bd.Vector(*piece.end, 0.0))
+            )
     return bd.Face(bd.Wire(edges))
 
 
@@ -85,9 +91,11 @@ def plate_solid(plate: Plate) -> Any:
     flange = (plate.thickness - width) / 2
     inner = _face(bd, plate.surface, plate.closure)
     outer = _face(bd, *rim(plate, depth))
-    body = (bd.extrude(outer, flange)
-            + bd.Pos(0, 0, flange) * bd.extrude(inner, width)
-            + bd.Pos(0, 0, flange + width) * bd.extrude(outer, flange))
+    body = (
+        bd.extrude(outer, flange)
+        + bd.Pos(0, 0, flange) * bd.extrude(inner, width)
+        + bd.Pos(0, 0, flange + width) * bd.extrude(outer, flange)
+    )
     tall = 3 * plate.thickness
     holes = bd.Cylinder(plate.bore_radius, tall)
     fix = plate.fix

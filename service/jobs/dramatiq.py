@@ -58,9 +58,14 @@ SETTINGS_ENV = "_EQUIPOISE_WORKER_SETTINGS"
 def make_broker(settings: Settings) -> RedisBroker:
     # Frequent maintenance so that a dead worker's unacknowledged messages come back
     # within seconds rather than after thousands of commands.
-    return RedisBroker(url=settings.redis_url, namespace=settings.redis_namespace,
-                       heartbeat_timeout=int(settings.lease_s * 3000),
-                       maintenance_chance=100_000, socket_timeout=5, socket_connect_timeout=5)
+    return RedisBroker(
+        url=settings.redis_url,
+        namespace=settings.redis_namespace,
+        heartbeat_timeout=int(settings.lease_s * 3000),
+        maintenance_chance=100_000,
+        socket_timeout=5,
+        socket_connect_timeout=5,
+    )
 
 
 class _Preload(dramatiq.Middleware):
@@ -75,9 +80,14 @@ class _Preload(dramatiq.Middleware):
     def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
         start_worker_process(self.memory_mb, self.plugins)
 
-    def after_process_message(self, broker: dramatiq.Broker, message: MessageProxy,
-                              *, result: Any = None,
-                              exception: BaseException | None = None) -> None:
+    def after_process_message(
+        self,
+        broker: dramatiq.Broker,
+        message: MessageProxy,
+        *,
+        result: Any = None,
+        exception: BaseException | None = None,
+    ) -> None:
         settle_heap()
 
 
@@ -89,15 +99,15 @@ class _Liveness(dramatiq.Middleware):
         self._stop = threading.Event()
 
     def after_worker_boot(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
-        threading.Thread(target=self._keep_alive, args=(broker,), name="worker-liveness",
-                         daemon=True).start()
+        threading.Thread(
+            target=self._keep_alive, args=(broker,), name="worker-liveness", daemon=True
+        ).start()
 
     def before_worker_shutdown(self, broker: dramatiq.Broker, worker: dramatiq.Worker) -> None:
         self._stop.set()
 
     def _keep_alive(self, broker: dramatiq.Broker) -> None:
-        key = f"{self.settings.redis_namespace}:{LIVENESS_KEY}:{socket.gethostname()}:" \
-              f"{os.getpid()}"
+        key = f"{self.settings.redis_namespace}:{LIVENESS_KEY}:{socket.gethostname()}:{os.getpid()}"
         ttl = max(3, int(self.settings.lease_s))
         while True:
             try:
@@ -128,9 +138,14 @@ class DramatiqQueue:
         self.done_channel = f"{settings.redis_namespace}:done"
         """Workers publish a design's id here when they finish it, to wake `?wait` requests."""
         self.solve_design = dramatiq.actor(
-            actor_name="solve_design", broker=self.broker, queue_name=QUEUE_NAME,
-            max_retries=10, min_backoff=500, max_backoff=30_000,
-            retry_when=_retry_infrastructure, time_limit=int(settings.time_limit_s * 1000),
+            actor_name="solve_design",
+            broker=self.broker,
+            queue_name=QUEUE_NAME,
+            max_retries=10,
+            min_backoff=500,
+            max_backoff=30_000,
+            retry_when=_retry_infrastructure,
+            time_limit=int(settings.time_limit_s * 1000),
         )(self._solve)
         self.waiters = Waiters(poll_s=0.5)
         self._stop = threading.Event()
@@ -146,13 +161,23 @@ class DramatiqQueue:
         settings = self.settings
         name = f"{socket.gethostname()}:{os.getpid()}:{threading.get_ident()}"
         try:
-            if not claim_and_run(self.factory, design_id, worker=name, settings=settings,
-                                 stored=self._publish, interrupt=True):
+            if not claim_and_run(
+                self.factory,
+                design_id,
+                worker=name,
+                settings=settings,
+                stored=self._publish,
+                interrupt=True,
+            ):
                 return
         except TimeLimitExceeded:  # solving (the design fails) or rendering (no-op: it stays)
             with session_scope(self.factory) as s:
-                repo.fail_running(s, design_id, error=f"time limit exceeded: still running "
-                                  f"after {settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)")
+                repo.fail_running(
+                    s,
+                    design_id,
+                    error=f"time limit exceeded: still running "
+                    f"after {settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)",
+                )
         self._publish(design_id)
 
     def _publish(self, design_id: str) -> None:
@@ -195,8 +220,9 @@ class DramatiqQueue:
     def _enqueue_now(self, design_id: str) -> None:
         if self._send([design_id]):
             return
-        log.warning("broker unreachable; design %s stays queued and is sent when it is back",
-                    design_id)
+        log.warning(
+            "broker unreachable; design %s stays queued and is sent when it is back", design_id
+        )
 
     def _send(self, design_ids: list[str]) -> bool:
         try:
@@ -224,8 +250,10 @@ class DramatiqQueue:
             self.broker.client.ping()
             self._redis_ok = True
             pattern = f"{self.settings.redis_namespace}:{LIVENESS_KEY}:*"
-            return next(iter(self.broker.client.scan_iter(match=pattern, count=1000)),
-                        None) is not None
+            return (
+                next(iter(self.broker.client.scan_iter(match=pattern, count=1000)), None)
+                is not None
+            )
         except Exception:
             self._redis_ok = False
         return False
@@ -239,11 +267,14 @@ class DramatiqQueue:
             return False
         base = f"{self.settings.redis_namespace}:{QUEUE_NAME}"
         client = self.broker.client
-        return bool(client.hexists(f"{base}.msgs", message_id)
-                    or client.hexists(f"{base}.DQ.msgs", message_id))
+        return bool(
+            client.hexists(f"{base}.msgs", message_id)
+            or client.hexists(f"{base}.DQ.msgs", message_id)
+        )
 
-    async def wait(self, design_id: str, timeout: float,
-                   finished: Callable[[], Awaitable[bool]]) -> None:
+    async def wait(
+        self, design_id: str, timeout: float, finished: Callable[[], Awaitable[bool]]
+    ) -> None:
         await self.waiters.wait(design_id, timeout, finished)
 
     def _reap(self) -> None:
@@ -290,8 +321,20 @@ def redact(url: str) -> str:
 def _spawn_node() -> subprocess.Popen[bytes]:
     """One Dramatiq node of one worker process (Dramatiq stops a whole node when one of
     its processes dies, so each node has one, and :func:`run_workers` restarts it)."""
-    return subprocess.Popen([sys.executable, "-m", "dramatiq", f"{__name__}:boot_worker",
-                             "--processes", "1", "--threads", "1", "--queues", QUEUE_NAME])
+    return subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "dramatiq",
+            f"{__name__}:boot_worker",
+            "--processes",
+            "1",
+            "--threads",
+            "1",
+            "--queues",
+            QUEUE_NAME,
+        ]
+    )
 
 
 def run_workers(settings: Settings, *, processes: int) -> None:
@@ -302,8 +345,11 @@ def run_workers(settings: Settings, *, processes: int) -> None:
     (after a short back-off if it keeps dying at once). SIGTERM or SIGINT stops them all:
     Dramatiq lets the running designs finish first.
     """
-    print(f"equipoise: {processes} worker process(es) on {redact(settings.redis_url)}, "
-          f"database {redact(settings.database_url).split('@')[-1]}", file=sys.stderr)
+    print(
+        f"equipoise: {processes} worker process(es) on {redact(settings.redis_url)}, "
+        f"database {redact(settings.database_url).split('@')[-1]}",
+        file=sys.stderr,
+    )
     os.environ[SETTINGS_ENV] = settings.model_dump_json()
     stopping = threading.Event()
 
@@ -324,8 +370,11 @@ def run_workers(settings: Settings, *, processes: int) -> None:
             # broken deployment (Redis refusing) does not spin.
             quick = time.monotonic() - started[i] < 5
             backoff[i] = min(30.0, backoff[i] * 2 or 1.0) if quick else 0.0
-            print(f"equipoise: worker node {node.pid} exited ({code}); restarting"
-                  + (f" in {backoff[i]:g} s" if backoff[i] else ""), file=sys.stderr)
+            print(
+                f"equipoise: worker node {node.pid} exited ({code}); restarting"
+                + (f" in {backoff[i]:g} s" if backoff[i] else ""),
+                file=sys.stderr,
+            )
             if stopping.wait(backoff[i]):
                 break
             nodes[i], started[i] = _spawn_node(), time.monotonic()

@@ -48,8 +48,14 @@ class InlineQueue:
 
     def _run(self, design_id: str) -> None:
         try:
-            claim_and_run(self.factory, design_id, worker=self._name, settings=self.settings,
-                          stored=self.waiters.notify, interrupt=True)
+            claim_and_run(
+                self.factory,
+                design_id,
+                worker=self._name,
+                settings=self.settings,
+                stored=self.waiters.notify,
+                interrupt=True,
+            )
         finally:
             self.waiters.notify(design_id)
 
@@ -59,6 +65,7 @@ class InlineQueue:
     def healthy(self) -> bool:
         return self._pool is not None
 
-    async def wait(self, design_id: str, timeout: float,
-                   finished: Callable[[], Awaitable[bool]]) -> None:
+    async def wait(
+        self, design_id: str, timeout: float, finished: Callable[[], Awaitable[bool]]
+    ) -> None:
         await self.waiters.wait(design_id, timeout, finished)

@@ -40,8 +40,9 @@ _GRACE = timedelta(seconds=5)
 """How long past the time limit a worker may take to finish storing the file it writes."""
 
 
-def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current: Any,
-                 ready: Any, parent_pid: int) -> None:
+def _worker_main(
+    settings_json: str, index: int, hints: Any, done: Any, current: Any, ready: Any, parent_pid: int
+) -> None:
     """Body of one worker process (its engine and sessionmaker are made here, once)."""
     settings = Settings.model_validate_json(settings_json)
     factory = make_sessionmaker(make_engine(settings.database_url))
@@ -79,8 +80,9 @@ def _worker_main(settings_json: str, index: int, hints: Any, done: Any, current:
         with factory() as s:
             candidates = ([hint] if hint else []) + repo.next_queued_ids(s, limit=4)
         for design_id in dict.fromkeys(candidates):
-            if claim_and_run(factory, design_id, worker=name, settings=settings,
-                             stored=done.put, running=running):
+            if claim_and_run(
+                factory, design_id, worker=name, settings=settings, stored=done.put, running=running
+            ):
                 settle_heap()
                 break
 
@@ -112,11 +114,13 @@ class LocalQueue:
         with session_scope(self.factory) as s:
             requeued, failed = repo.requeue_expired(s, max_attempts=self.settings.max_attempts)
         if requeued or failed:
-            log.warning("recovered %d designs, failed %d after repeated worker deaths",
-                        len(requeued), len(failed))
+            log.warning(
+                "recovered %d designs, failed %d after repeated worker deaths",
+                len(requeued),
+                len(failed),
+            )
         self._slots = [self._spawn(i) for i in range(self.settings.workers)]
-        self._supervisor = threading.Thread(target=self._supervise, name="supervisor",
-                                            daemon=True)
+        self._supervisor = threading.Thread(target=self._supervise, name="supervisor", daemon=True)
         self._supervisor.start()
 
     def stop(self) -> None:
@@ -151,11 +155,11 @@ class LocalQueue:
         """
         if not self._ever_ready:
             self._ever_ready = any(sl.ready.is_set() for sl in self._slots)
-        return (self._ever_ready and self._supervisor is not None
-                and self._supervisor.is_alive())
+        return self._ever_ready and self._supervisor is not None and self._supervisor.is_alive()
 
-    async def wait(self, design_id: str, timeout: float,
-                   finished: Callable[[], Awaitable[bool]]) -> None:
+    async def wait(
+        self, design_id: str, timeout: float, finished: Callable[[], Awaitable[bool]]
+    ) -> None:
         await self.waiters.wait(design_id, timeout, finished)
 
     # -- supervision --------------------------------------------------------------------
@@ -164,8 +168,15 @@ class LocalQueue:
         ready = _CTX.Event()
         process = _CTX.Process(
             target=_worker_main,
-            args=(self.settings.model_dump_json(), index, self._hints, self._done, current,
-                  ready, os.getpid()),
+            args=(
+                self.settings.model_dump_json(),
+                index,
+                self._hints,
+                self._done,
+                current,
+                ready,
+                os.getpid(),
+            ),
             name=f"equipoise-worker-{index}",
             daemon=True,
         )
@@ -199,7 +210,8 @@ class LocalQueue:
                     last_requeue = time.monotonic()
                     with session_scope(self.factory) as s:
                         requeued, failed = repo.requeue_expired(
-                            s, max_attempts=self.settings.max_attempts)
+                            s, max_attempts=self.settings.max_attempts
+                        )
                     for design_id in requeued:
                         self.enqueue(design_id)
                     for design_id in failed:
@@ -250,7 +262,8 @@ class LocalQueue:
             elif started_at is not None and utcnow() - started_at > limit:
                 with session_scope(self.factory) as s:
                     repo.fail_running(
-                        s, design_id,
+                        s,
+                        design_id,
                         error=f"time limit exceeded: still running after "
                         f"{self.settings.time_limit_s:g} s (EQUIPOISE_TIME_LIMIT_S)",
                     )

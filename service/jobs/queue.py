@@ -36,8 +36,9 @@ class JobQueue(Protocol):
     def healthy(self) -> bool:
         """True when the queue can take work (for /readyz)."""
 
-    async def wait(self, design_id: str, timeout: float,
-                   finished: Callable[[], Awaitable[bool]]) -> None:
+    async def wait(
+        self, design_id: str, timeout: float, finished: Callable[[], Awaitable[bool]]
+    ) -> None:
         """Return when the design finished or ``timeout`` passed."""
 
 
@@ -61,8 +62,9 @@ class Waiters:
         for loop, event in waiting:
             loop.call_soon_threadsafe(event.set)
 
-    async def wait(self, design_id: str, timeout: float,
-                   finished: Callable[[], Awaitable[bool]]) -> None:
+    async def wait(
+        self, design_id: str, timeout: float, finished: Callable[[], Awaitable[bool]]
+    ) -> None:
         event = asyncio.Event()
         entry = (asyncio.get_running_loop(), event)
         with self._lock:

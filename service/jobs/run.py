@@ -79,8 +79,9 @@ class _Lease:
         # limit stops an actor.
         with self._lock:
             if self.interrupt and self._solving:
-                ctypes.pythonapi.PyThreadState_SetAsyncExc(ctypes.c_ulong(self._target),
-                                                           ctypes.py_object(Abandoned))
+                ctypes.pythonapi.PyThreadState_SetAsyncExc(
+                    ctypes.c_ulong(self._target), ctypes.py_object(Abandoned)
+                )
 
     def progress(self, fraction: float, stage: str) -> None:
         self.fraction, self.stage = fraction, stage
@@ -90,9 +91,14 @@ class _Lease:
         while not self._stop.wait(period):
             try:
                 with session_scope(self.factory) as s:
-                    mine = repo.renew_lease(s, self.design_id, worker=self.worker,
-                                            lease_s=self.lease_s, progress=self.fraction,
-                                            stage=self.stage)
+                    mine = repo.renew_lease(
+                        s,
+                        self.design_id,
+                        worker=self.worker,
+                        lease_s=self.lease_s,
+                        progress=self.fraction,
+                        stage=self.stage,
+                    )
                 if not mine:
                     self.lost.set()  # cancelled or taken over: our result will not be stored
                     self._interrupt()
@@ -150,9 +156,16 @@ Running = Callable[[str], AbstractContextManager[None]]
 process works on, for the supervisor)."""
 
 
-def claim_and_run(factory: sessionmaker[Session], design_id: str, *, worker: str,
-                  settings: Settings, stored: Callable[[str], None], interrupt: bool = False,
-                  running: Running = lambda _id: nullcontext()) -> bool:
+def claim_and_run(
+    factory: sessionmaker[Session],
+    design_id: str,
+    *,
+    worker: str,
+    settings: Settings,
+    stored: Callable[[str], None],
+    interrupt: bool = False,
+    running: Running = lambda _id: nullcontext(),
+) -> bool:
     """Claim a queued design for ``worker`` and run it (:func:`run_design` with the lease,
     warning thresholds, file size and time limit of ``settings``), inside
     ``running(design_id)``; every queue backend's worker does this.
@@ -164,17 +177,32 @@ def claim_and_run(factory: sessionmaker[Session], design_id: str, *, worker: str
         if not repo.claim_design(s, design_id, worker=worker, lease_s=settings.lease_s):
             return False
     with running(design_id):
-        run_design(factory, design_id, worker=worker, lease_s=settings.lease_s,
-                   thresholds=settings.warning_thresholds(), max_file_bytes=settings.max_file_bytes,
-                   interrupt=interrupt, time_limit_s=settings.time_limit_s, stored=stored)
+        run_design(
+            factory,
+            design_id,
+            worker=worker,
+            lease_s=settings.lease_s,
+            thresholds=settings.warning_thresholds(),
+            max_file_bytes=settings.max_file_bytes,
+            interrupt=interrupt,
+            time_limit_s=settings.time_limit_s,
+            stored=stored,
+        )
     return True
 
 
 def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
-        factory: sessionmaker[Session], design_id: str, *, worker: str, lease_s: float,
-        thresholds: WarningThresholds | None = None, max_file_bytes: int = 20_000_000,
-        interrupt: bool = False, time_limit_s: float = 120.0,
-        stored: Callable[[str], None] | None = None) -> DesignStatus | None:
+    factory: sessionmaker[Session],
+    design_id: str,
+    *,
+    worker: str,
+    lease_s: float,
+    thresholds: WarningThresholds | None = None,
+    max_file_bytes: int = 20_000_000,
+    interrupt: bool = False,
+    time_limit_s: float = 120.0,
+    stored: Callable[[str], None] | None = None,
+) -> DesignStatus | None:
     """Solve a design that ``worker`` has claimed, store the outcome (with its warnings,
     judged by ``thresholds``: the settings' ``EQUIPOISE_WARN_*``), then render its files.
 
@@ -199,18 +227,30 @@ def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
     # design to another (and count a death that never happened).
     with _Lease(factory, design_id, worker, lease_s, interrupt=interrupt) as lease:
         try:
-            out = solve.stored_outcome(problem_type, problem_json, label=design_id,
-                                       progress=lease.progress, thresholds=thresholds,
-                                       guard=lease.interruptible,
-                                       solved_stage="storing the result")
+            out = solve.stored_outcome(
+                problem_type,
+                problem_json,
+                label=design_id,
+                progress=lease.progress,
+                thresholds=thresholds,
+                guard=lease.interruptible,
+                solved_stage="storing the result",
+            )
         except Abandoned:
             out = Outcome(DesignStatus.CANCELLED, "cancelled while it ran")
         log.info("design %s %s in %.3f s", design_id, out.status, time.perf_counter() - t0)
         with session_scope(factory) as s:
             done = repo.finish_design(
-                s, design_id, worker=worker, status=out.status, result_json=out.result_json,
-                feasible=out.feasible, files=out.files, error=out.error,
-                render_until=started + timedelta(seconds=time_limit_s))
+                s,
+                design_id,
+                worker=worker,
+                status=out.status,
+                result_json=out.result_json,
+                feasible=out.feasible,
+                files=out.files,
+                error=out.error,
+                render_until=started + timedelta(seconds=time_limit_s),
+            )
     if not done:
         return None
     notify = stored or (lambda _id: None)
@@ -220,8 +260,15 @@ def run_design(  # noqa: PLR0913  # the worker's settings, all keyword-only
     return out.status
 
 
-def _render(factory: sessionmaker[Session], design_id: str, worker: str, problem_type: str,
-            out: Outcome, max_bytes: int, notify: Callable[[str], None]) -> None:
+def _render(
+    factory: sessionmaker[Session],
+    design_id: str,
+    worker: str,
+    problem_type: str,
+    out: Outcome,
+    max_bytes: int,
+    notify: Callable[[str], None],
+) -> None:
     """Write the offered files one by one, each committed as it is written; then store why
     the design lacks any that could not be. Stops when the design is deleted or its time
     is up (readers then say the rest were not written in time)."""
@@ -230,8 +277,9 @@ def _render(factory: sessionmaker[Session], design_id: str, worker: str, problem
     t0 = time.perf_counter()
     try:
         for name in files.render_order(n for n, why in listing.items() if why is None):
-            file = files.render_one(problem_type, name, out.problem, out.result,
-                                    max_bytes=max_bytes)
+            file = files.render_one(
+                problem_type, name, out.problem, out.result, max_bytes=max_bytes
+            )
             if isinstance(file, str):
                 listing[name] = file
                 continue

@@ -19,22 +19,32 @@ def _sizes(problem: SpringFitProblem) -> dict[str, tuple[str, int]]:
     mech = problem.mechanism
     links = 1 if isinstance(mech, FitLink) else len(mech.links)
     ws = problem.workspace
-    fitted = ("workspace.grid", int(np.prod(ws.grid))) if ws.grid else (
-        "workspace.samples", ws.samples)
-    largest = max([fitted, ("workspace.check_samples", ws.check_samples),
-                   ("search.samples", problem.search.samples)], key=lambda fv: fv[1])
+    fitted = (
+        ("workspace.grid", int(np.prod(ws.grid))) if ws.grid else ("workspace.samples", ws.samples)
+    )
+    largest = max(
+        [
+            fitted,
+            ("workspace.check_samples", ws.check_samples),
+            ("search.samples", problem.search.samples),
+        ],
+        key=lambda fv: fv[1],
+    )
     return {"links": ("mechanism.links", links), "samples": largest}
 
 
-DISPLAY = Display(key_numbers=[
-    KeyNumber(path=["solver_status"], label="Linear program"),
-    KeyNumber(path=["objective"], label="Objective"),
-    KeyNumber(path=["check", "max_fraction"], label="Worst residual (check postures)",
-              percent=True),
-    KeyNumber(path=["check", "torque_reduction"], label="Gravity torque removed", percent=True),
-    KeyNumber(path=["check", "max_abs"], label="Worst residual torque"),
-    KeyNumber(path=["objective_value"], label="Objective value", unit=""),
-])
+DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(path=["solver_status"], label="Linear program"),
+        KeyNumber(path=["objective"], label="Objective"),
+        KeyNumber(
+            path=["check", "max_fraction"], label="Worst residual (check postures)", percent=True
+        ),
+        KeyNumber(path=["check", "torque_reduction"], label="Gravity torque removed", percent=True),
+        KeyNumber(path=["check", "max_abs"], label="Worst residual torque"),
+        KeyNumber(path=["objective_value"], label="Objective value", unit=""),
+    ]
+)
 
 SOLVERS = [
     Solver(

@@ -72,10 +72,15 @@ def search_attachments(
 
     # Infeasible attachments get a finite, graded price, so Powell can walk out of them.
     price = 1e6 * max(float(np.abs(maps.gravity).max()), 1.0)
-    prog = program.build(maps, setup.columns, objective=setup.objective,
-                         residual_bound=setup.residual_bound,
-                         selection_weight=setup.selection_weight, elastic=price,
-                         constraint_lengths=lengths(ends, maps))
+    prog = program.build(
+        maps,
+        setup.columns,
+        objective=setup.objective,
+        residual_bound=setup.residual_bound,
+        selection_weight=setup.selection_weight,
+        elastic=price,
+        constraint_lengths=lengths(ends, maps),
+    )
     x0 = pack([ends[i] for i in movable])
     count = 0
     reported = -1
@@ -103,8 +108,13 @@ def search_attachments(
     if not movable or setup.max_evaluations <= 1:
         return SearchOutcome(ends, _finite(start), _finite(start), count, "nothing to move")
     bounds = list(zip(x0 - setup.radius, x0 + setup.radius, strict=True))
-    res = minimize(value, x0, method="Powell", bounds=bounds,
-                   options={"maxfev": setup.max_evaluations - 1, "xtol": 1e-5, "ftol": 1e-7})
+    res = minimize(
+        value,
+        x0,
+        method="Powell",
+        bounds=bounds,
+        options={"maxfev": setup.max_evaluations - 1, "xtol": 1e-5, "ftol": 1e-7},
+    )
     out = list(ends)
     for i, e in zip(movable, unpack([ends[i] for i in movable], best[1]), strict=True):
         out[i] = e

@@ -112,8 +112,7 @@ class Options:
         return np.array([c is None for c in self.condition])
 
 
-def options(rows: list[CatalogueSpring], max_parallel: int, s_min: float, s_max: float
-            ) -> Options:
+def options(rows: list[CatalogueSpring], max_parallel: int, s_min: float, s_max: float) -> Options:
     """Each part with 1..``max_parallel`` copies, judged on lengths [s_min, s_max] [m]."""
     k = np.array([r.rate for r in rows])
     f0 = np.array([r.initial_tension for r in rows])
@@ -129,8 +128,16 @@ def options(rows: list[CatalogueSpring], max_parallel: int, s_min: float, s_max:
             cond.append("stroke")
         else:
             cond.append(None)
-    return Options(part, n, n * k[part], n * (f0[part] - k[part] * L0[part]), L0[part],
-                   xm[part], n * f0[part], cond)
+    return Options(
+        part,
+        n,
+        n * k[part],
+        n * (f0[part] - k[part] * L0[part]),
+        L0[part],
+        xm[part],
+        n * f0[part],
+        cond,
+    )
 
 
 def _milp(maps: TorqueMaps, opts: list[Options], scale: float) -> tuple[list[int], float, str]:
@@ -199,29 +206,55 @@ def _worst(maps: TorqueMaps, K: Array, C: Array) -> float:
     return float(np.abs(maps.residual(K, C)).max())
 
 
-def _option(rows: list[CatalogueSpring], o: Options, c: int, worst: float,
-            condition: str | None, reason: str | None) -> CatalogueOption:
+def _option(
+    rows: list[CatalogueSpring],
+    o: Options,
+    c: int,
+    worst: float,
+    condition: str | None,
+    reason: str | None,
+) -> CatalogueOption:
     r = rows[int(o.part[c])]
-    return CatalogueOption(part_number=r.part_number, count=int(o.count[c]), example=r.example,
-                           rate=float(o.K[c]), free_length=float(o.L0[c]),
-                           initial_tension=float(o.F0[c]), max_extension=float(o.x_max[c]),
-                           fits=o.condition[c] is None, condition=condition, reason=reason,
-                           worst_residual=worst)
+    return CatalogueOption(
+        part_number=r.part_number,
+        count=int(o.count[c]),
+        example=r.example,
+        rate=float(o.K[c]),
+        free_length=float(o.L0[c]),
+        initial_tension=float(o.F0[c]),
+        max_extension=float(o.x_max[c]),
+        fits=o.condition[c] is None,
+        condition=condition,
+        reason=reason,
+        worst_residual=worst,
+    )
 
 
-def _why(rows: list[CatalogueSpring], o: Options, c: int, span: tuple[float, float],
-         worst: float, best: float | None) -> tuple[str, str]:
+def _why(
+    rows: list[CatalogueSpring],
+    o: Options,
+    c: int,
+    span: tuple[float, float],
+    worst: float,
+    best: float | None,
+) -> tuple[str, str]:
     name = f"{rows[int(o.part[c])].part_number} x{int(o.count[c])}"
     if o.condition[c] == "slack":
-        return "slack", (f"{name}: its free length {1e3 * o.L0[c]:.1f} mm is longer than the "
-                         f"shortest spring length {1e3 * span[0]:.1f} mm (it would be "
-                         "coil-bound or slack there)")
+        return "slack", (
+            f"{name}: its free length {1e3 * o.L0[c]:.1f} mm is longer than the "
+            f"shortest spring length {1e3 * span[0]:.1f} mm (it would be "
+            "coil-bound or slack there)"
+        )
     if o.condition[c] == "stroke":
-        return "stroke", (f"{name}: needs {1e3 * (span[1] - o.L0[c]):.1f} mm of extension, "
-                          f"it allows {1e3 * o.x_max[c]:.1f} mm")
+        return "stroke", (
+            f"{name}: needs {1e3 * (span[1] - o.L0[c]):.1f} mm of extension, "
+            f"it allows {1e3 * o.x_max[c]:.1f} mm"
+        )
     if best is not None and worst <= best * (1 + 1e-9) + 1e-9:
-        return "residual", (f"{name}: as good as the part chosen (the same k and preload) but "
-                            f"{int(o.count[c])} parts")
+        return "residual", (
+            f"{name}: as good as the part chosen (the same k and preload) but "
+            f"{int(o.count[c])} parts"
+        )
     against = "" if best is None else f" against {best:.4g} N m with the part chosen"
     return "residual", f"{name}: fits its stroke but leaves {worst:.4g} N m{against}"
 
@@ -237,9 +270,15 @@ def _per_part(o: Options, order: list[int]) -> list[int]:
     return out
 
 
-def picks(rows: list[CatalogueSpring], maps: TorqueMaps, opts: list[Options],
-          chosen: list[int], base_K: Array, base_C: Array,
-          spans: list[tuple[float, float]]) -> list[CataloguePick]:
+def picks(
+    rows: list[CatalogueSpring],
+    maps: TorqueMaps,
+    opts: list[Options],
+    chosen: list[int],
+    base_K: Array,
+    base_C: Array,
+    spans: list[tuple[float, float]],
+) -> list[CataloguePick]:
     """Per spring: the chosen option and the nearest rejected ones, each with why."""
     K, C = base_K.copy(), base_C.copy()
     for i, c in enumerate(chosen):
@@ -248,15 +287,20 @@ def picks(rows: list[CatalogueSpring], maps: TorqueMaps, opts: list[Options],
     out = []
     for i, o in enumerate(opts):
         # each option's worst residual with the other springs as chosen (or as fitted)
-        rest = maps.residual(np.where(np.arange(K.size) == i, 0.0, K),
-                             np.where(np.arange(K.size) == i, 0.0, C)).ravel()
-        worst = np.abs(rest[:, None] + maps.k_map[:, :, i].reshape(-1, 1) * o.K
-                       + maps.c_map[:, :, i].reshape(-1, 1) * o.C).max(axis=0)
+        rest = maps.residual(
+            np.where(np.arange(K.size) == i, 0.0, K), np.where(np.arange(K.size) == i, 0.0, C)
+        ).ravel()
+        worst = np.abs(
+            rest[:, None]
+            + maps.k_map[:, :, i].reshape(-1, 1) * o.K
+            + maps.c_map[:, :, i].reshape(-1, 1) * o.C
+        ).max(axis=0)
         mine = chosen[i] if chosen else None
         # one entry per part (at its best count), nearest first, and the nearest misfits
-        order = _per_part(o, [int(c) for c in np.argsort(worst)
-                              if mine is None or o.part[c] != o.part[mine]])
-        misfits = [c for c in order if o.condition[c] is not None][:NEAREST - 1]
+        order = _per_part(
+            o, [int(c) for c in np.argsort(worst) if mine is None or o.part[c] != o.part[mine]]
+        )
+        misfits = [c for c in order if o.condition[c] is not None][: NEAREST - 1]
         near = order[:NEAREST] + [c for c in misfits if c not in order[:NEAREST]]
         rejected = []
         for c in near:
@@ -267,26 +311,34 @@ def picks(rows: list[CatalogueSpring], maps: TorqueMaps, opts: list[Options],
     return out
 
 
-def _pinned(problem: SpringFitProblem, fitted: SpringFitResult, opts: list[Options],
-            chosen: list[int]) -> SpringFitProblem:
+def _pinned(
+    problem: SpringFitProblem, fitted: SpringFitResult, opts: list[Options], chosen: list[int]
+) -> SpringFitProblem:
     """The request with each spring's k, L0, F0 pinned to its part's, at the fit's attachments."""
     springs = []
     for f, o, c in zip(fitted.springs, opts, chosen, strict=True):
-        springs.append(FitSpring(
-            attachment=f.attachment,
-            rate=Interval(min=float(o.K[c]), max=float(o.K[c])),
-            free_length=Interval(min=float(o.L0[c]), max=float(o.L0[c])),
-            initial_tension=Interval(min=float(o.F0[c]), max=float(o.F0[c])),
-            max_extension=float(o.x_max[c])))
-    search = SearchOptions(enabled=problem.refine, start="request",
-                           radius=min(problem.search.radius, 0.05),
-                           max_evaluations=problem.search.max_evaluations,
-                           samples=problem.search.samples)
+        springs.append(
+            FitSpring(
+                attachment=f.attachment,
+                rate=Interval(min=float(o.K[c]), max=float(o.K[c])),
+                free_length=Interval(min=float(o.L0[c]), max=float(o.L0[c])),
+                initial_tension=Interval(min=float(o.F0[c]), max=float(o.F0[c])),
+                max_extension=float(o.x_max[c]),
+            )
+        )
+    search = SearchOptions(
+        enabled=problem.refine,
+        start="request",
+        radius=min(problem.search.radius, 0.05),
+        max_evaluations=problem.search.max_evaluations,
+        samples=problem.search.samples,
+    )
     return problem.model_copy(update={"springs": springs, "search": search, "catalogue": None})
 
 
-def _at_attachments(problem: SpringFitProblem, fitted: SpringFitResult
-                    ) -> tuple[TorqueMaps, TorqueMaps, list[tuple[float, float]]]:
+def _at_attachments(
+    problem: SpringFitProblem, fitted: SpringFitResult
+) -> tuple[TorqueMaps, TorqueMaps, list[tuple[float, float]]]:
     """The torque maps at the fit and the check postures with the ``fitted`` attachments,
     and each spring's length span over both (where an option must keep within its stroke)."""
     mech = problem.mechanism
@@ -300,8 +352,9 @@ def _at_attachments(problem: SpringFitProblem, fitted: SpringFitResult
     return maps, check, spans
 
 
-def fit_catalogue(problem: SpringFitProblem, *, progress: ProgressCallback = no_progress
-                  ) -> SpringFitResult:
+def fit_catalogue(
+    problem: SpringFitProblem, *, progress: ProgressCallback = no_progress
+) -> SpringFitResult:
     r"""Fit, choose catalogue parts by a MILP at the fitted attachments, refine around them.
 
     Parameters
@@ -321,14 +374,27 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: ProgressCallback = no_
     assert problem.catalogue is not None
     rows = rows_of(problem.catalogue, NAMED)
     label = problem.catalogue.name or "inline"
-    base = fit_within_bounds(problem.model_copy(update={"catalogue": None}),
-                             progress=lambda f, s: progress(0.45 * f, s))
+    base = fit_within_bounds(
+        problem.model_copy(update={"catalogue": None}), progress=lambda f, s: progress(0.45 * f, s)
+    )
     used = [f for f in base.springs if f.used]
     if not base.springs or len(used) != len(base.springs):
-        return base.model_copy(update={"catalogue": CatalogueChoice(
-            catalogue=label, parts=len(rows), options=0, fitting=0, solver="none",
-            status="not_solved", picks=[], chosen=None, refined=None,
-            message="no fit within the request's bounds to choose parts for")})
+        return base.model_copy(
+            update={
+                "catalogue": CatalogueChoice(
+                    catalogue=label,
+                    parts=len(rows),
+                    options=0,
+                    fitting=0,
+                    solver="none",
+                    status="not_solved",
+                    picks=[],
+                    chosen=None,
+                    refined=None,
+                    message="no fit within the request's bounds to choose parts for",
+                )
+            }
+        )
     progress(0.45, "choosing parts")
     maps, check, spans = _at_attachments(problem, base)
     opts = [options(rows, problem.max_springs_in_parallel, *sp) for sp in spans]
@@ -339,40 +405,81 @@ def fit_catalogue(problem: SpringFitProblem, *, progress: ProgressCallback = no_
     if any(not o.fits.any() for o in opts):
         bad = [i for i, o in enumerate(opts) if not o.fits.any()]
         choice = CatalogueChoice(
-            catalogue=label, parts=len(rows), options=total, fitting=fitting, solver="none",
-            status="not_solved", picks=picks(rows, maps, opts, [], base_K, base_C, spans),
-            chosen=None, refined=None,
-            message=f"no part keeps within its stroke for spring(s) {bad}")
-        return base.model_copy(update={
-            "feasible": False, "code": "no_part",
-            "reason": f"{REASONS['no_part']}: spring(s) {bad}", "catalogue": choice})
+            catalogue=label,
+            parts=len(rows),
+            options=total,
+            fitting=fitting,
+            solver="none",
+            status="not_solved",
+            picks=picks(rows, maps, opts, [], base_K, base_C, spans),
+            chosen=None,
+            refined=None,
+            message=f"no part keeps within its stroke for spring(s) {bad}",
+        )
+        return base.model_copy(
+            update={
+                "feasible": False,
+                "code": "no_part",
+                "reason": f"{REASONS['no_part']}: spring(s) {bad}",
+                "catalogue": choice,
+            }
+        )
     chosen, status = choose(maps, opts)
     if not chosen:
         choice = CatalogueChoice(
-            catalogue=label, parts=len(rows), options=total, fitting=fitting,
-            solver="cvxpy HIGHS (MILP)", status=status, picks=[], chosen=None, refined=None,
-            message="the MILP found no choice")
-        return base.model_copy(update={"feasible": False, "code": "milp_failed",
-                                       "reason": REASONS["milp_failed"], "catalogue": choice})
+            catalogue=label,
+            parts=len(rows),
+            options=total,
+            fitting=fitting,
+            solver="cvxpy HIGHS (MILP)",
+            status=status,
+            picks=[],
+            chosen=None,
+            refined=None,
+            message="the MILP found no choice",
+        )
+        return base.model_copy(
+            update={
+                "feasible": False,
+                "code": "milp_failed",
+                "reason": REASONS["milp_failed"],
+                "catalogue": choice,
+            }
+        )
     K = np.array([o.K[c] for o, c in zip(opts, chosen, strict=True)])
     C = np.array([o.C[c] for o, c in zip(opts, chosen, strict=True)])
     at_choice = stats(check.residual(K, C), check.gravity)
     progress(0.5, "refining attachments")
-    refined = fit_within_bounds(_pinned(problem, base, opts, chosen),
-                                progress=lambda f, s: progress(0.5 + 0.5 * f, s))
-    names = {i: (rows[int(opts[i].part[c])].part_number, int(opts[i].count[c]))
-             for i, c in enumerate(chosen)}
+    refined = fit_within_bounds(
+        _pinned(problem, base, opts, chosen), progress=lambda f, s: progress(0.5 + 0.5 * f, s)
+    )
+    names = {
+        i: (rows[int(opts[i].part[c])].part_number, int(opts[i].count[c]))
+        for i, c in enumerate(chosen)
+    }
     choice = CatalogueChoice(
-        catalogue=label, parts=len(rows), options=total, fitting=fitting,
-        solver="cvxpy HIGHS (MILP)", status=status,
-        picks=picks(rows, maps, opts, chosen, base_K, base_C, spans), chosen=at_choice,
+        catalogue=label,
+        parts=len(rows),
+        options=total,
+        fitting=fitting,
+        solver="cvxpy HIGHS (MILP)",
+        status=status,
+        picks=picks(rows, maps, opts, chosen, base_K, base_C, spans),
+        chosen=at_choice,
         refined=refined.check if problem.refine else None,
         message=f"parts chosen at the fit's attachments leave {at_choice.max_abs:.4g} N m "
         f"({at_choice.max_fraction:.3%} of the largest gravity torque)"
-        + ("" if refined.check is None or not problem.refine else
-           f"; after refining the attachments {refined.check.max_abs:.4g} N m "
-           f"({refined.check.max_fraction:.3%})"))
-    return refined.model_copy(update={
-        "catalogue": choice,
-        "ideal_source": base.ideal_source + "; then catalogue parts at the fitted attachments",
-        "build": fit_build(problem, refined.springs, names)})
+        + (
+            ""
+            if refined.check is None or not problem.refine
+            else f"; after refining the attachments {refined.check.max_abs:.4g} N m "
+            f"({refined.check.max_fraction:.3%})"
+        ),
+    )
+    return refined.model_copy(
+        update={
+            "catalogue": choice,
+            "ideal_source": base.ideal_source + "; then catalogue parts at the fitted attachments",
+            "build": fit_build(problem, refined.springs, names),
+        }
+    )

@@ -61,8 +61,9 @@ def _planar_points(mech: FitPlanarArm, q: Array) -> tuple[list[Complex], list[Co
     return joints, direction
 
 
-def _positions(mech: MechanismModel, q: Array, springs: list[RealSpring]
-               ) -> tuple[Array, list[tuple[Array, Array]]]:
+def _positions(
+    mech: MechanismModel, q: Array, springs: list[RealSpring]
+) -> tuple[Array, list[tuple[Array, Array]]]:
     """Heights of the centres of mass (S, n) and spring end points per spring (S, dim)."""
     S = q.shape[0]
     ends: list[tuple[Array, Array]] = []
@@ -78,9 +79,16 @@ def _positions(mech: MechanismModel, q: Array, springs: list[RealSpring]
     if isinstance(mech, FitPlanarArm):
         joints, direction = _planar_points(mech, q)
         # com along q_u and com_offset to its left: (com + i offset) q_u in complex form.
-        heights = np.stack([np.imag(joints[u + 1] + (mech.links[u].com + 1j * mech.links[u]
-                                                     .com_offset) * direction[u + 1])
-                            for u in range(len(mech.links))], 1)
+        heights = np.stack(
+            [
+                np.imag(
+                    joints[u + 1]
+                    + (mech.links[u].com + 1j * mech.links[u].com_offset) * direction[u + 1]
+                )
+                for u in range(len(mech.links))
+            ],
+            1,
+        )
         for sp in springs:
             att = sp.attachment
             assert isinstance(att, PlanarAttachment)
@@ -101,25 +109,39 @@ def _positions(mech: MechanismModel, q: Array, springs: list[RealSpring]
         step = Rotation.from_euler("XZ", angles)  # intrinsic: R_x(twist) then R_z(theta)
         current = current * step
         frames.append(current)
-    heights = np.stack([fr.apply(lk.com)[:, 2]
-                        for fr, lk in zip(frames, mech.links, strict=True)], 1)
+    heights = np.stack(
+        [fr.apply(lk.com)[:, 2] for fr, lk in zip(frames, mech.links, strict=True)], 1
+    )
     for sp in springs:
         att = sp.attachment
         assert isinstance(att, SphericalAttachment)
-        ends.append((np.broadcast_to(np.array(att.base_point), (S, 3)),
-                     frames[att.link - 1].apply(att.attachment)))
+        ends.append(
+            (
+                np.broadcast_to(np.array(att.base_point), (S, 3)),
+                frames[att.link - 1].apply(att.attachment),
+            )
+        )
     return heights, ends
 
 
 def spring_lengths(mech: MechanismModel, q: Array, springs: list[RealSpring]) -> Array:
     """|d| (S, m) of every spring at postures ``q`` [rad]."""
     _, ends = _positions(mech, q, springs)
-    return np.stack([np.linalg.norm(b - a, axis=1) for a, b in ends], 1) if ends else np.zeros(
-        (q.shape[0], 0))
+    return (
+        np.stack([np.linalg.norm(b - a, axis=1) for a, b in ends], 1)
+        if ends
+        else np.zeros((q.shape[0], 0))
+    )
 
 
-def potential(mech: MechanismModel, q: Array, springs: list[RealSpring], gravity: float,
-              *, with_springs: bool = True) -> Array:
+def potential(
+    mech: MechanismModel,
+    q: Array,
+    springs: list[RealSpring],
+    gravity: float,
+    *,
+    with_springs: bool = True,
+) -> Array:
     """Total potential energy U (S,) [J]: gravity from point heights plus spring energies."""
     heights, _ = _positions(mech, q, springs)
     masses = np.array([mech.mass] if isinstance(mech, FitLink) else [lk.mass for lk in mech.links])
@@ -133,8 +155,15 @@ def potential(mech: MechanismModel, q: Array, springs: list[RealSpring], gravity
     return U
 
 
-def torque_by_differences(mech: MechanismModel, q: Array, springs: list[RealSpring],
-                          gravity: float, *, with_springs: bool = True, h: float = 1e-5) -> Array:
+def torque_by_differences(
+    mech: MechanismModel,
+    q: Array,
+    springs: list[RealSpring],
+    gravity: float,
+    *,
+    with_springs: bool = True,
+    h: float = 1e-5,
+) -> Array:
     """dU/dq (S, n) [N m] by central differences of :func:`potential` (error O(h^2))."""
     out = np.empty_like(q)
     for j in range(q.shape[1]):

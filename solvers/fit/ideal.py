@@ -64,13 +64,16 @@ def _foreign(problem_type: str, family: str) -> Solver | None:
     except KeyError:
         return None
     if not solver.solve.__module__.startswith(f"{family}."):
-        raise RuntimeError(f"{problem_type} is solved by {solver.solve.__module__}, not "
-                           f"{family}: name its family here")
+        raise RuntimeError(
+            f"{problem_type} is solved by {solver.solve.__module__}, not "
+            f"{family}: name its family here"
+        )
     return solver
 
 
-def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
-                ) -> tuple[dict[int, Attachment], str]:
+def closed_form(
+    mech: MechanismModel, springs: list[FitSpring], gravity: float
+) -> tuple[dict[int, Attachment], str]:
     """Attachments for the springs that have none, and where they come from.
 
     Raises :class:`NoIdealError` when the planar or spherical solver finds none.
@@ -101,8 +104,11 @@ def closed_form(mech: MechanismModel, springs: list[FitSpring], gravity: float
         share = lk.mass / sum(1 for v in links.values() if v == link)
         k = nominal_rate(springs[i].rate.min, springs[i].rate.max)
         # Wang-Kong 2019, eq. (12): H_i = (0, 0, m_i g / k), at the centre of mass.
-        out[i] = SphericalAttachment(link=link, base_point=[0.0, 0.0, share * gravity / k],
-                                     attachment=[float(x) for x in lk.com])
+        out[i] = SphericalAttachment(
+            link=link,
+            base_point=[0.0, 0.0, share * gravity / k],
+            attachment=[float(x) for x in lk.com],
+        )
     return out, WANG_KONG
 
 
@@ -110,41 +116,61 @@ def _planar(mech: FitPlanarArm, springs: list[FitSpring], gravity: float) -> dic
     """Ask the planar_arm solver for the zero-free-length attachments of ``between`` pairs."""
     solver = _foreign("planar_arm", "solvers.planar")
     if solver is None:
-        raise SolverInputError("planar springs need attachments (no planar_arm solver here)",
-                               field="springs")
-    request = solver.problem.model_validate({
-        "type": "planar_arm", "gravity": gravity, "ground_angle_deg": mech.ground_angle_deg,
-        "links": [{"length": lk.length, "mass": lk.mass, "com": lk.com,
-                   "com_offset": lk.com_offset} for lk in mech.links],
-        # Rates left to the solver, within the springs' common rate range: the bounded
-        # design keeps every attachment in its link's region (issue 13), so the fit starts
-        # from, and its search moves around, attachments a builder can make.
-        **_planar_springs(mech, springs),
-    })
+        raise SolverInputError(
+            "planar springs need attachments (no planar_arm solver here)", field="springs"
+        )
+    request = solver.problem.model_validate(
+        {
+            "type": "planar_arm",
+            "gravity": gravity,
+            "ground_angle_deg": mech.ground_angle_deg,
+            "links": [
+                {"length": lk.length, "mass": lk.mass, "com": lk.com, "com_offset": lk.com_offset}
+                for lk in mech.links
+            ],
+            # Rates left to the solver, within the springs' common rate range: the bounded
+            # design keeps every attachment in its link's region (issue 13), so the fit starts
+            # from, and its search moves around, attachments a builder can make.
+            **_planar_springs(mech, springs),
+        }
+    )
     result: Any = solver.solve(request)  # its family's result model, read by field
     if not result.feasible or len(result.springs) != len(springs):
         raise NoIdealError(result.reason or "the planar_arm solver found no design")
     out: dict[int, Attachment] = {}
     for i, (want, got) in enumerate(zip(springs, result.springs, strict=True)):
         assert list(got.between) == list(want.between or [])
-        out[i] = PlanarAttachment(between=list(got.between), a=got.a, alpha_deg=got.alpha_deg,
-                                  b=got.b, beta_deg=got.beta_deg)
+        out[i] = PlanarAttachment(
+            between=list(got.between),
+            a=got.a,
+            alpha_deg=got.alpha_deg,
+            b=got.b,
+            beta_deg=got.beta_deg,
+        )
     return out
 
 
 def _planar_springs(mech: FitPlanarArm, springs: list[FitSpring]) -> dict[str, Any]:
     """The planar_arm request's springs (and limits) for the start ``mech`` asks."""
     if mech.start_limits == "none":
-        return {"springs": [{"between": s.between, "rate": nominal_rate(s.rate.min, s.rate.max)}
-                            for s in springs]}
+        return {
+            "springs": [
+                {"between": s.between, "rate": nominal_rate(s.rate.min, s.rate.max)}
+                for s in springs
+            ]
+        }
     # Each spring's rate chosen within its own bounds (a zero lower bound: 1e-3 N/m).
-    return {"springs": [{"between": s.between,
-                         "rate_range": [max(s.rate.min, 1e-3), max(s.rate.max, 1e-3)]}
-                        for s in springs]}
+    return {
+        "springs": [
+            {"between": s.between, "rate_range": [max(s.rate.min, 1e-3), max(s.rate.max, 1e-3)]}
+            for s in springs
+        ]
+    }
 
 
-def _spherical(mech: FitSphericalChain, springs: list[FitSpring], links: dict[int, int],
-               gravity: float) -> dict[int, Attachment] | None:
+def _spherical(
+    mech: FitSphericalChain, springs: list[FitSpring], links: dict[int, int], gravity: float
+) -> dict[int, Attachment] | None:
     """The spherical_chain solver's springs, when there and one spring per link is asked."""
     solver = _foreign("spherical_chain", "solvers.spherical")
     if solver is None or len(set(links.values())) != len(links):
@@ -152,18 +178,28 @@ def _spherical(mech: FitSphericalChain, springs: list[FitSpring], links: dict[in
     rates = [1.0] * len(mech.links)
     for i, link in links.items():
         rates[link - 1] = nominal_rate(springs[i].rate.min, springs[i].rate.max)
-    request = solver.problem.model_validate({
-        "type": "spherical_chain", "gravity": gravity, "rates": rates,
-        "links": [{"twist_deg": lk.twist_deg, "mass": lk.mass, "com": lk.com}
-                  for lk in mech.links],
-    })
+    request = solver.problem.model_validate(
+        {
+            "type": "spherical_chain",
+            "gravity": gravity,
+            "rates": rates,
+            "links": [
+                {"twist_deg": lk.twist_deg, "mass": lk.mass, "com": lk.com} for lk in mech.links
+            ],
+        }
+    )
     result: Any = solver.solve(request)  # its family's result model, read by field
     by_link = {sp.link: sp for sp in result.springs}
     if not result.feasible or any(link not in by_link for link in links.values()):
         return None
-    return {i: SphericalAttachment(link=link, base_point=list(by_link[link].base_point),
-                                   attachment=list(by_link[link].attachment))
-            for i, link in links.items()}
+    return {
+        i: SphericalAttachment(
+            link=link,
+            base_point=list(by_link[link].base_point),
+            attachment=list(by_link[link].attachment),
+        )
+        for i, link in links.items()
+    }
 
 
 def pack(ends: list[Ends]) -> Array:
@@ -176,13 +212,16 @@ def unpack(template: list[Ends], x: Array) -> list[Ends]:
     out, at = [], 0
     for e in template:
         dim = e.local_p.size
-        out.append(Ends(e.link_p, x[at:at + dim].copy(), e.link_q, x[at + dim:at + 2 * dim].copy()))
+        out.append(
+            Ends(e.link_p, x[at : at + dim].copy(), e.link_q, x[at + dim : at + 2 * dim].copy())
+        )
         at += 2 * dim
     return out
 
 
-def balance_zero_free_length(chain: Chain, ends: list[Ends], k: Array, q: Array
-                             ) -> tuple[list[Ends], float]:
+def balance_zero_free_length(
+    chain: Chain, ends: list[Ends], k: Array, q: Array
+) -> tuple[list[Ends], float]:
     """Move ``ends`` so that zero-free-length springs of rates ``k`` balance ``chain``.
 
     Least squares (scipy, trust region) on the residual joint torques at postures ``q``,

@@ -29,8 +29,15 @@ def chain_of(mech: MechanismModel, gravity: float) -> Chain:
     """The internal chain of a request's mechanism."""
     if isinstance(mech, FitLink):
         # theta from upright, clockwise: the link's direction is psi = pi/2 - theta.
-        return Chain("planar", np.array([mech.mass]), np.array([[mech.com, 0.0]]), gravity,
-                     lengths=np.array([mech.length]), psi1=np.pi / 2, sign=-1.0)
+        return Chain(
+            "planar",
+            np.array([mech.mass]),
+            np.array([[mech.com, 0.0]]),
+            gravity,
+            lengths=np.array([mech.length]),
+            psi1=np.pi / 2,
+            sign=-1.0,
+        )
     if isinstance(mech, FitPlanarArm):
         return Chain(
             "planar",
@@ -67,16 +74,18 @@ def ends_of(mech: MechanismModel, att: Attachment) -> Ends:
         else:
             p = np.array([mech.links[u - 2].length, 0.0]) + a  # from the distal joint
         return Ends(u - 1, p, v - 1, _polar(att.b, att.beta_deg))
-    return Ends(0, np.array(att.base_point, dtype=float), att.link,
-                np.array(att.attachment, dtype=float))
+    return Ends(
+        0, np.array(att.base_point, dtype=float), att.link, np.array(att.attachment, dtype=float)
+    )
 
 
 def attachment_of(mech: MechanismModel, like: Attachment, ends: Ends) -> Attachment:
     """The request-form attachment of internal ``ends`` (inverse of :func:`ends_of`)."""
     lp, lq = (np.asarray(x, dtype=float) for x in (ends.local_p, ends.local_q))
     if isinstance(like, LinkAttachment):
-        return LinkAttachment(base=[float(lp[0]), float(lp[1])],
-                              point=[float(-lq[1]), float(lq[0])])
+        return LinkAttachment(
+            base=[float(lp[0]), float(lp[1])], point=[float(-lq[1]), float(lq[0])]
+        )
     if isinstance(like, PlanarAttachment):
         assert isinstance(mech, FitPlanarArm)
         u, v = like.between
@@ -86,12 +95,15 @@ def attachment_of(mech: MechanismModel, like: Attachment, ends: Ends) -> Attachm
             a = lp - np.array([mech.links[u - 2].length, 0.0])
         return PlanarAttachment(
             between=[u, v],
-            a=float(np.hypot(*a)), alpha_deg=float(np.degrees(np.arctan2(a[1], a[0]))),
-            b=float(np.hypot(*lq)), beta_deg=float(np.degrees(np.arctan2(lq[1], lq[0]))),
+            a=float(np.hypot(*a)),
+            alpha_deg=float(np.degrees(np.arctan2(a[1], a[0]))),
+            b=float(np.hypot(*lq)),
+            beta_deg=float(np.degrees(np.arctan2(lq[1], lq[0]))),
         )
     assert isinstance(like, SphericalAttachment)
-    return SphericalAttachment(link=like.link, base_point=[float(x) for x in lp],
-                               attachment=[float(x) for x in lq])
+    return SphericalAttachment(
+        link=like.link, base_point=[float(x) for x in lp], attachment=[float(x) for x in lq]
+    )
 
 
 def joint_bounds(ws: Workspace) -> tuple[Array, Array]:

@@ -59,15 +59,34 @@ class Columns:
     def zero_free_length(self) -> Columns:
         """The same columns with L0 = F0 = 0 forced (ideal springs; no stroke limit)."""
         z = np.zeros(self.m)
-        return Columns(self.k_min, self.k_max, z, z, z, z, np.full(self.m, np.inf), z,
-                       self.candidate, self.groups)
+        return Columns(
+            self.k_min,
+            self.k_max,
+            z,
+            z,
+            z,
+            z,
+            np.full(self.m, np.inf),
+            z,
+            self.candidate,
+            self.groups,
+        )
 
     def subset(self, keep: list[int]) -> Columns:
         """Only the columns ``keep``, each a fixed spring (after a selection)."""
         idx = np.asarray(keep, dtype=int)
-        return Columns(self.k_min[idx], self.k_max[idx], self.L0_min[idx], self.L0_max[idx],
-                       self.F0_min[idx], self.F0_max[idx], self.x_max[idx], self.ratio[idx],
-                       np.zeros(idx.size, dtype=bool), [])
+        return Columns(
+            self.k_min[idx],
+            self.k_max[idx],
+            self.L0_min[idx],
+            self.L0_max[idx],
+            self.F0_min[idx],
+            self.F0_max[idx],
+            self.x_max[idx],
+            self.ratio[idx],
+            np.zeros(idx.size, dtype=bool),
+            [],
+        )
 
 
 @dataclass
@@ -170,21 +189,26 @@ def build(
     slack: cp.Variable | float = 0.0
     if elastic > 0:
         slack = cp.Variable(m, nonneg=True, name="slack")
-    cons = (length_constraints(columns, k, p, f, s_min, s_max, slack)
-            + rate_constraints(columns, K, k, f))
+    cons = length_constraints(columns, k, p, f, s_min, s_max, slack) + rate_constraints(
+        columns, K, k, f
+    )
     penalty = selection_term(columns, k, selection_weight)
     if isinstance(slack, cp.Variable):
         penalty = penalty + elastic * cp.sum(slack)
     obj, fit_cons, solver = objective_of(objective, r, K, k, penalty, residual_bound)
-    prog = FitProgram(cp.Problem(obj, cons + fit_cons), k, p, f, K, G, H, g, s_min, s_max,
-                      solver)
+    prog = FitProgram(cp.Problem(obj, cons + fit_cons), k, p, f, K, G, H, g, s_min, s_max, solver)
     prog.update(maps, lengths)
     return prog
 
 
 def length_constraints(
-    columns: Columns, k: cp.Variable, p: cp.Variable, f: cp.Variable,
-    s_min: cp.Parameter, s_max: cp.Parameter, slack: cp.Variable | float,
+    columns: Columns,
+    k: cp.Variable,
+    p: cp.Variable,
+    f: cp.Variable,
+    s_min: cp.Parameter,
+    s_max: cp.Parameter,
+    slack: cp.Variable | float,
 ) -> list[cp.Constraint]:
     r"""The spring-length constraints of every column (``slack`` > 0 relaxes them):
 
@@ -204,8 +228,9 @@ def length_constraints(
     if stroke.any():
         idx = np.flatnonzero(stroke)
         sl = slack[idx] if isinstance(slack, cp.Variable) else 0.0
-        cons.append(cp.multiply(s_max[idx], k[idx]) - p[idx]
-                    <= cp.multiply(columns.x_max[idx], k[idx]) + sl)
+        cons.append(
+            cp.multiply(s_max[idx], k[idx]) - p[idx] <= cp.multiply(columns.x_max[idx], k[idx]) + sl
+        )
     ratio = columns.ratio > 0
     if ratio.any():
         idx = np.flatnonzero(ratio)
@@ -231,11 +256,17 @@ def rate_constraints(
     cons: list[cp.Constraint] = []
     if fixed.size:
         Kf = K[fixed]
-        cons += [k[fixed] >= columns.k_min[fixed] / Kf, k[fixed] <= columns.k_max[fixed] / Kf,
-                 f[fixed] >= columns.F0_min[fixed] / Kf, f[fixed] <= columns.F0_max[fixed] / Kf]
+        cons += [
+            k[fixed] >= columns.k_min[fixed] / Kf,
+            k[fixed] <= columns.k_max[fixed] / Kf,
+            f[fixed] >= columns.F0_min[fixed] / Kf,
+            f[fixed] <= columns.F0_max[fixed] / Kf,
+        ]
     if cand.size:
-        cons += [f[cand] >= cp.multiply(columns.F0_min[cand] / K[cand], k[cand]),
-                 f[cand] <= cp.multiply(columns.F0_max[cand] / K[cand], k[cand])]
+        cons += [
+            f[cand] >= cp.multiply(columns.F0_min[cand] / K[cand], k[cand]),
+            f[cand] <= cp.multiply(columns.F0_max[cand] / K[cand], k[cand]),
+        ]
         for grp in columns.groups:
             # k_hat is k / k_max of the spring, so the group's rate bound is sum <= 1.
             cons.append(cp.sum(k[grp]) <= 1.0)
@@ -250,8 +281,12 @@ def selection_term(columns: Columns, k: cp.Variable, weight: float) -> cp.Expres
 
 
 def objective_of(
-    objective: str, r: cp.Expression, K: Array, k: cp.Variable,
-    penalty: cp.Expression | float, residual_bound: float | None,
+    objective: str,
+    r: cp.Expression,
+    K: Array,
+    k: cp.Variable,
+    penalty: cp.Expression | float,
+    residual_bound: float | None,
 ) -> tuple[cp.Minimize, list[cp.Constraint], str]:
     r"""The objective over the residual :math:`\mathbf r`, its constraints and the solver.
 
@@ -268,8 +303,11 @@ def objective_of(
     if objective == "min_stiffness":
         if residual_bound is None:
             raise ValueError("min_stiffness needs residual_bound")
-        return (cp.Minimize(cp.sum(cp.multiply(K, k)) + penalty),
-                [r <= residual_bound, -r <= residual_bound], cp.HIGHS)
+        return (
+            cp.Minimize(cp.sum(cp.multiply(K, k)) + penalty),
+            [r <= residual_bound, -r <= residual_bound],
+            cp.HIGHS,
+        )
     raise ValueError(f"unknown objective {objective!r}")
 
 

@@ -120,10 +120,19 @@ def layout(problem: SpringFitProblem, start: dict[int, Attachment]) -> Layout:
             spring.append(i)
             cand.append(c)
             atts.append(att)
-            rows.append((sp.rate.min, sp.rate.max, sp.free_length.min, sp.free_length.max,
-                         sp.initial_tension.min, sp.initial_tension.max,
-                         np.inf if sp.max_extension is None else sp.max_extension,
-                         sp.min_free_length_ratio, float(c is not None)))
+            rows.append(
+                (
+                    sp.rate.min,
+                    sp.rate.max,
+                    sp.free_length.min,
+                    sp.free_length.max,
+                    sp.initial_tension.min,
+                    sp.initial_tension.max,
+                    np.inf if sp.max_extension is None else sp.max_extension,
+                    sp.min_free_length_ratio,
+                    float(c is not None),
+                )
+            )
     a = np.array(rows, dtype=float).T
     cols = program.Columns(a[0], a[1], a[2], a[3], a[4], a[5], a[6], a[7], a[8] > 0, groups)
     return Layout(spring, cand, atts, cols)
@@ -137,10 +146,17 @@ def stats(residual: Array, gravity: Array) -> ResidualStats:
     fmax = rmax / gmax if gmax > 0 else (0.0 if rmax == 0 else float("inf"))
     frms = rrms / grms if grms > 0 else (0.0 if rrms == 0 else float("inf"))
     big = 1e300
-    return ResidualStats(postures=int(residual.shape[0]), max_abs=rmax, rms_abs=rrms,
-                         gravity_max=gmax, gravity_rms=grms, max_fraction=min(fmax, big),
-                         rms_fraction=min(frms, big), torque_reduction=max(1 - fmax, -big),
-                         rms_torque_reduction=max(1 - frms, -big))
+    return ResidualStats(
+        postures=int(residual.shape[0]),
+        max_abs=rmax,
+        rms_abs=rrms,
+        gravity_max=gmax,
+        gravity_rms=grms,
+        max_fraction=min(fmax, big),
+        rms_fraction=min(frms, big),
+        torque_reduction=max(1 - fmax, -big),
+        rms_torque_reduction=max(1 - frms, -big),
+    )
 
 
 def _code(status: str) -> str:
@@ -149,20 +165,29 @@ def _code(status: str) -> str:
     return "solver_error"
 
 
-def _fit(chain: Chain, q: Array, q_check: Array, ends: list[Ends], columns: program.Columns,
-         problem: SpringFitProblem) -> tuple[program.FitSolution, TorqueMaps, TorqueMaps]:
+def _fit(
+    chain: Chain,
+    q: Array,
+    q_check: Array,
+    ends: list[Ends],
+    columns: program.Columns,
+    problem: SpringFitProblem,
+) -> tuple[program.FitSolution, TorqueMaps, TorqueMaps]:
     """The program on ``q`` with its constraints imposed on ``q`` and ``q_check`` too."""
     maps = torque_maps(chain, q, ends)
     check = torque_maps(chain, q_check, ends)
-    prog = program.build(maps, columns, objective=problem.objective,
-                         residual_bound=problem.residual_bound,
-                         selection_weight=problem.selection_weight,
-                         constraint_lengths=np.concatenate([maps.lengths, check.lengths]))
+    prog = program.build(
+        maps,
+        columns,
+        objective=problem.objective,
+        residual_bound=problem.residual_bound,
+        selection_weight=problem.selection_weight,
+        constraint_lengths=np.concatenate([maps.lengths, check.lengths]),
+    )
     return program.solve(prog), maps, check
 
 
-def _start(problem: SpringFitProblem, chain: Chain, lay: Layout, source: str
-           ) -> tuple[Layout, str]:
+def _start(problem: SpringFitProblem, chain: Chain, lay: Layout, source: str) -> tuple[Layout, str]:
     """Optionally move fixed attachments to the exact zero-free-length balance."""
     if problem.search.start != "zero_free_length" or lay.columns.candidate.any():
         return lay, source
@@ -214,8 +239,9 @@ def fit_within_bounds(
         As :func:`solvers.fit.entry.solve_spring_fit`, without ``catalogue``.
     """
     progress(0.0, "start")
-    idle = SearchReport(enabled=False, evaluations=0, start_objective=None, objective=None,
-                        message="no start")
+    idle = SearchReport(
+        enabled=False, evaluations=0, start_objective=None, objective=None, message="no start"
+    )
     if _no_gravity_torque(problem):
         return _no_spring_needed(problem, idle)
     chain = chain_of(problem.mechanism, problem.gravity)
@@ -239,14 +265,28 @@ def fit_within_bounds(
     if cols.candidate.any() and sol.present and sol.k is not None:
         keep = _selected(cols, sol.k)
         if not keep:
-            return _empty(problem, "no_springs", sol.status, ideal_stats, source, report,
-                          start_status=start_status)
+            return _empty(
+                problem,
+                "no_springs",
+                sol.status,
+                ideal_stats,
+                source,
+                report,
+                start_status=start_status,
+            )
         cols = cols.subset(keep)
         ends = [ends[c] for c in keep]
         sol, _, _ = _fit(chain, *postures, ends, cols, problem)
     if not sol.present or sol.k is None or sol.L0 is None or sol.F0 is None:
-        return _empty(problem, _code(sol.status), sol.status, ideal_stats, source, report,
-                      start_status=start_status)
+        return _empty(
+            problem,
+            _code(sol.status),
+            sol.status,
+            ideal_stats,
+            source,
+            report,
+            start_status=start_status,
+        )
     result = _checked(problem, chain, postures, start, keep, cols, ends, sol)
     progress(1.0, "done")
     return result
@@ -263,35 +303,70 @@ def _starting_layout(problem: SpringFitProblem, chain: Chain) -> tuple[Layout, s
     return _start(problem, chain, layout(problem, closed), source)
 
 
-def _ideal(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
-           ends: list[Ends], cols: program.Columns
-           ) -> tuple[program.FitSolution, ResidualStats | None]:
+def _ideal(
+    problem: SpringFitProblem,
+    chain: Chain,
+    postures: tuple[Array, Array],
+    ends: list[Ends],
+    cols: program.Columns,
+) -> tuple[program.FitSolution, ResidualStats | None]:
     """Step 2: zero-free-length springs (L0 = F0 = 0) at the start, minimax, for comparison."""
-    ideal, _, check = _fit(chain, *postures, ends, cols.zero_free_length(),
-                           problem.model_copy(update={"objective": "minimax"}))
+    ideal, _, check = _fit(
+        chain,
+        *postures,
+        ends,
+        cols.zero_free_length(),
+        problem.model_copy(update={"objective": "minimax"}),
+    )
     if not ideal.present or ideal.k is None:
         return ideal, None
     return ideal, stats(check.residual(ideal.k, ideal.preload), check.gravity)
 
 
-def _search(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
-            ends: list[Ends], cols: program.Columns, sol: program.FitSolution,
-            progress: ProgressCallback) -> tuple[program.FitSolution, list[Ends], SearchReport]:
+def _search(
+    problem: SpringFitProblem,
+    chain: Chain,
+    postures: tuple[Array, Array],
+    ends: list[Ends],
+    cols: program.Columns,
+    sol: program.FitSolution,
+    progress: ProgressCallback,
+) -> tuple[program.FitSolution, list[Ends], SearchReport]:
     """Step 3: the outer search over the fixed attachments, its move kept if the full fit agrees."""
     movable = [c for c in range(cols.m) if not cols.candidate[c]]
     if not (problem.search.enabled and movable):
-        return sol, ends, SearchReport(enabled=False, evaluations=0, start_objective=sol.value,
-                                       objective=sol.value, message="search disabled")
+        return (
+            sol,
+            ends,
+            SearchReport(
+                enabled=False,
+                evaluations=0,
+                start_objective=sol.value,
+                objective=sol.value,
+                message="search disabled",
+            ),
+        )
     setup = SearchSetup(
-        chain, halton(problem.workspace, problem.search.samples, seed=2), cols,
-        objective=problem.objective, residual_bound=problem.residual_bound,
-        selection_weight=problem.selection_weight, radius=problem.search.radius,
-        max_evaluations=problem.search.max_evaluations, q_constraint=np.concatenate(postures),
+        chain,
+        halton(problem.workspace, problem.search.samples, seed=2),
+        cols,
+        objective=problem.objective,
+        residual_bound=problem.residual_bound,
+        selection_weight=problem.selection_weight,
+        radius=problem.search.radius,
+        max_evaluations=problem.search.max_evaluations,
+        q_constraint=np.concatenate(postures),
     )
-    out = search_attachments(setup, ends, movable,
-                             progress=lambda f, s: progress(0.05 + 0.85 * f, s))
-    report = SearchReport(enabled=True, evaluations=out.evaluations,
-                          start_objective=out.start, objective=out.best, message=out.message)
+    out = search_attachments(
+        setup, ends, movable, progress=lambda f, s: progress(0.05 + 0.85 * f, s)
+    )
+    report = SearchReport(
+        enabled=True,
+        evaluations=out.evaluations,
+        start_objective=out.start,
+        objective=out.best,
+        message=out.message,
+    )
     trial, _, _ = _fit(chain, *postures, out.ends, cols, problem)
     # The search samples fewer postures; keep its move only if the full fit agrees.
     if trial.present and (not sol.present or (trial.value or 0) <= (sol.value or 0)):
@@ -299,22 +374,31 @@ def _search(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Arra
     return sol, ends, report
 
 
-def _checked(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array],
-             start: _Start, keep: list[int], cols: program.Columns, ends: list[Ends],
-             sol: program.FitSolution) -> SpringFitResult:
+def _checked(
+    problem: SpringFitProblem,
+    chain: Chain,
+    postures: tuple[Array, Array],
+    start: _Start,
+    keep: list[int],
+    cols: program.Columns,
+    ends: list[Ends],
+    sol: program.FitSolution,
+) -> SpringFitResult:
     """Step 5: the limits held between the samples too, the energy check, and the result."""
     mech, lay = problem.mechanism, start.layout
     atts = [attachment_of(mech, lay.attachment[c], e) for c, e in zip(keep, ends, strict=True)]
     specs = [problem.springs[lay.spring[c]] for c in keep]
     sol, real, ext, between = _hold_between_samples(
-        problem, chain, postures, ends, cols, atts, sol, specs)
+        problem, chain, postures, ends, cols, atts, sol, specs
+    )
     assert sol.k is not None
     q_fit, q_check = postures
     maps = torque_maps(chain, q_fit, ends)
     residual, gravity, verification = _verification(problem, q_check, real)
     fitted = _springs(mech, q_check, problem, lay, keep, real, ext)
-    path = _path(chain, problem.workspace, ends, sol,
-                 [ends_of(mech, a) for a in lay.attachment], start.ideal)
+    path = _path(
+        chain, problem.workspace, ends, sol, [ends_of(mech, a) for a in lay.attachment], start.ideal
+    )
     code = _outcome(verification.passed, between)
     return SpringFitResult(
         feasible=verification.passed,
@@ -337,8 +421,9 @@ def _checked(problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Arr
     )
 
 
-def _verification(problem: SpringFitProblem, q_check: Array, real: list[RealSpring]
-                  ) -> tuple[Array, Array, Verification]:
+def _verification(
+    problem: SpringFitProblem, q_check: Array, real: list[RealSpring]
+) -> tuple[Array, Array, Verification]:
     """The residual and gravity joint torques at the check postures by differences of the
     total potential energy (not the fit's torque maps), and the verification block."""
     mech, g = problem.mechanism, problem.gravity
@@ -346,7 +431,9 @@ def _verification(problem: SpringFitProblem, q_check: Array, real: list[RealSpri
     gravity = torque_by_differences(mech, q_check, real, g, with_springs=False)
     scale = float(np.abs(gravity).max()) or 1.0
     verification = residual_verification(
-        residual, scale=scale, tolerance=problem.tolerance,
+        residual,
+        scale=scale,
+        tolerance=problem.tolerance,
         relative_to="largest unbalanced gravity joint torque over the check postures",
         method="central differences (h = 1e-5 rad) of the total potential energy (gravity of "
         "the centres of mass + k/2 (s - L0)^2 + F0 (s - L0) per spring) at the check postures, "
@@ -361,8 +448,9 @@ def _no_gravity_torque(problem: SpringFitProblem) -> bool:
     q = check_postures(problem.workspace)
     tau = torque_by_differences(problem.mechanism, q, [], problem.gravity, with_springs=False)
     chain = chain_of(problem.mechanism, problem.gravity)
-    size = problem.gravity * float(np.sum(chain.masses)) * max(1.0, float(np.max(np.abs(
-        chain.coms))))
+    size = (
+        problem.gravity * float(np.sum(chain.masses)) * max(1.0, float(np.max(np.abs(chain.coms))))
+    )
     return float(np.abs(tau).max()) <= NO_TORQUE * size * 1e3
 
 
@@ -371,21 +459,45 @@ def _no_spring_needed(problem: SpringFitProblem, idle: SearchReport) -> SpringFi
     q = check_postures(problem.workspace)
     tau = torque_by_differences(problem.mechanism, q, [], problem.gravity, with_springs=False)
     verification = residual_verification(
-        tau, scale=1.0, tolerance=problem.tolerance,
+        tau,
+        scale=1.0,
+        tolerance=problem.tolerance,
         relative_to="1 N m (gravity has no torque to divide by)",
         method="central differences (h = 1e-5 rad) of the gravity potential energy at the "
         "check postures, no spring",
         energy=potential(problem.mechanism, q, [], problem.gravity, with_springs=False),
     )
     zero = [0.0, 0.0]
-    springs = [FittedSpring(index=i, used=False, rate=0.0, free_length=0.0, initial_tension=0.0,
-                            attachment=sp.attachment, length=zero, extension=zero, force=zero)
-               for i, sp in enumerate(problem.springs) if sp.attachment is not None]
+    springs = [
+        FittedSpring(
+            index=i,
+            used=False,
+            rate=0.0,
+            free_length=0.0,
+            initial_tension=0.0,
+            attachment=sp.attachment,
+            length=zero,
+            extension=zero,
+            force=zero,
+        )
+        for i, sp in enumerate(problem.springs)
+        if sp.attachment is not None
+    ]
     return SpringFitResult(
-        feasible=True, code="no_spring_needed", reason=REASONS["no_spring_needed"],
-        verification=verification, solver_status="not_solved", objective=problem.objective,
-        objective_value=0.0, springs=springs, samples=None, check=stats(tau, tau),
-        start=None, ideal=None, ideal_source="none", search=idle,
+        feasible=True,
+        code="no_spring_needed",
+        reason=REASONS["no_spring_needed"],
+        verification=verification,
+        solver_status="not_solved",
+        objective=problem.objective,
+        objective_value=0.0,
+        springs=springs,
+        samples=None,
+        check=stats(tau, tau),
+        start=None,
+        ideal=None,
+        ideal_source="none",
+        search=idle,
     )
 
 
@@ -407,8 +519,13 @@ def _outcome(feasible: bool, between: bool) -> str | None:
 
 
 def _hold_between_samples(
-    problem: SpringFitProblem, chain: Chain, postures: tuple[Array, Array], ends: list[Ends],
-    cols: program.Columns, atts: list[Attachment], sol: program.FitSolution,
+    problem: SpringFitProblem,
+    chain: Chain,
+    postures: tuple[Array, Array],
+    ends: list[Ends],
+    cols: program.Columns,
+    atts: list[Attachment],
+    sol: program.FitSolution,
     specs: list[FitSpring],
 ) -> tuple[program.FitSolution, list[RealSpring], Extremes, bool]:
     """Tension only, the stroke and the free-length ratio at the true extremes too.
@@ -435,12 +552,13 @@ def _hold_between_samples(
 
 def _real(atts: list[Attachment], sol: program.FitSolution) -> list[RealSpring]:
     assert sol.k is not None and sol.L0 is not None and sol.F0 is not None
-    return [RealSpring(a, float(k), float(L0), float(F0))
-            for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)]
+    return [
+        RealSpring(a, float(k), float(L0), float(F0))
+        for a, k, L0, F0 in zip(atts, sol.k, sol.L0, sol.F0, strict=True)
+    ]
 
 
-def _between_samples_fail(real: list[RealSpring], ext: Extremes,
-                          specs: list[FitSpring]) -> bool:
+def _between_samples_fail(real: list[RealSpring], ext: Extremes, specs: list[FitSpring]) -> bool:
     """True when a true extreme breaks tension only, the stroke or the free-length ratio."""
     for j, (sp, spec) in enumerate(zip(real, specs, strict=True)):
         slack = BETWEEN_SAMPLES_SLACK + 1e-3 * sp.free_length
@@ -449,13 +567,21 @@ def _between_samples_fail(real: list[RealSpring], ext: Extremes,
         if sp.free_length < spec.min_free_length_ratio * ext.longest[j] - slack:
             return True
         if spec.max_extension is not None and (
-                ext.longest[j] - sp.free_length > spec.max_extension + slack):
+            ext.longest[j] - sp.free_length > spec.max_extension + slack
+        ):
             return True
     return False
 
 
-def _springs(mech: MechanismModel, q: Array, problem: SpringFitProblem, lay: Layout,
-             keep: list[int], real: list[RealSpring], ext: Extremes) -> list[FittedSpring]:
+def _springs(
+    mech: MechanismModel,
+    q: Array,
+    problem: SpringFitProblem,
+    lay: Layout,
+    keep: list[int],
+    real: list[RealSpring],
+    ext: Extremes,
+) -> list[FittedSpring]:
     s = spring_lengths(mech, q, real)
     # The reported range is the workspace's (refined between samples), not the samples'.
     s = np.vstack([s, ext.shortest[None], ext.longest[None]])
@@ -463,43 +589,89 @@ def _springs(mech: MechanismModel, q: Array, problem: SpringFitProblem, lay: Lay
     for j, (c, sp) in enumerate(zip(keep, real, strict=True)):
         x = s[:, j] - sp.free_length
         force = sp.rate * x + sp.initial_tension
-        out.append(FittedSpring(
-            index=lay.spring[c], used=True, candidate=lay.candidate[c], rate=sp.rate,
-            free_length=sp.free_length, initial_tension=sp.initial_tension,
-            attachment=sp.attachment, length=[float(s[:, j].min()), float(s[:, j].max())],
-            extension=[float(x.min()), float(x.max())],
-            force=[float(force.min()), float(force.max())],
-        ))
+        out.append(
+            FittedSpring(
+                index=lay.spring[c],
+                used=True,
+                candidate=lay.candidate[c],
+                rate=sp.rate,
+                free_length=sp.free_length,
+                initial_tension=sp.initial_tension,
+                attachment=sp.attachment,
+                length=[float(s[:, j].min()), float(s[:, j].max())],
+                extension=[float(x.min()), float(x.max())],
+                force=[float(force.min()), float(force.max())],
+            )
+        )
     used = {f.index for f in out}
     for i in range(len(problem.springs)):
         if i not in used:
             first = lay.spring.index(i)
-            out.append(FittedSpring(index=i, used=False, rate=0.0, free_length=0.0,
-                                    initial_tension=0.0, attachment=lay.attachment[first],
-                                    length=[0.0, 0.0], extension=[0.0, 0.0], force=[0.0, 0.0]))
+            out.append(
+                FittedSpring(
+                    index=i,
+                    used=False,
+                    rate=0.0,
+                    free_length=0.0,
+                    initial_tension=0.0,
+                    attachment=lay.attachment[first],
+                    length=[0.0, 0.0],
+                    extension=[0.0, 0.0],
+                    force=[0.0, 0.0],
+                )
+            )
     return sorted(out, key=lambda f: f.index)
 
 
-def _path(chain: Chain, ws: Workspace, ends: list[Ends], sol: program.FitSolution,
-          start: list[Ends], ideal: program.FitSolution) -> TorquePath:
+def _path(
+    chain: Chain,
+    ws: Workspace,
+    ends: list[Ends],
+    sol: program.FitSolution,
+    start: list[Ends],
+    ideal: program.FitSolution,
+) -> TorquePath:
     assert sol.k is not None
     q = path_postures(ws)
     maps = torque_maps(chain, q, ends)
     ideal_res = None
     if ideal.present and ideal.k is not None and len(start) == ideal.k.size:
         ideal_res = torque_maps(chain, q, start).residual(ideal.k, ideal.preload).tolist()
-    return TorquePath(joint_deg=np.degrees(q).tolist(), gravity=maps.gravity.tolist(),
-                      residual=maps.residual(sol.k, sol.preload).tolist(),
-                      ideal_residual=ideal_res)
+    return TorquePath(
+        joint_deg=np.degrees(q).tolist(),
+        gravity=maps.gravity.tolist(),
+        residual=maps.residual(sol.k, sol.preload).tolist(),
+        ideal_residual=ideal_res,
+    )
 
 
-def _empty(problem: SpringFitProblem, code: str, status: str, ideal: ResidualStats | None,
-           source: str, report: SearchReport, *, detail: str | None = None,
-           start_status: str = "") -> SpringFitResult:
+def _empty(
+    problem: SpringFitProblem,
+    code: str,
+    status: str,
+    ideal: ResidualStats | None,
+    source: str,
+    report: SearchReport,
+    *,
+    detail: str | None = None,
+    start_status: str = "",
+) -> SpringFitResult:
     """A result without springs: cvxpy found no design (or the selection dropped all)."""
     why = f"{REASONS[code]}: {detail}" if detail else f"{REASONS[code]} (cvxpy status: {status})"
-    return SpringFitResult(feasible=False, reason=why, code=code,
-                           verification=None, solver_status=status, objective=problem.objective,
-                           objective_value=None, springs=[], samples=None, check=None,
-                           start=None, start_status=start_status, ideal=ideal,
-                           ideal_source=source, search=report)
+    return SpringFitResult(
+        feasible=False,
+        reason=why,
+        code=code,
+        verification=None,
+        solver_status=status,
+        objective=problem.objective,
+        objective_value=None,
+        springs=[],
+        samples=None,
+        check=None,
+        start=None,
+        start_status=start_status,
+        ideal=ideal,
+        ideal_source=source,
+        search=report,
+    )

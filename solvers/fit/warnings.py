@@ -40,25 +40,33 @@ from solvers.warnings import (
 def _fit_attachment(att: Any, mech: Any, where: str, thresholds: WarningThresholds) -> Warnings:
     """Attachment checks of one fitted spring, by mechanism kind."""
     if isinstance(att, LinkAttachment) and isinstance(mech, FitLink):
-        return (on_segment(f"{where}'s moving end", att.point[0], att.point[1], mech.length,
-                           thresholds)
-                + in_region(f"{where}'s fixed end", math.hypot(*att.base), mech.length, thresholds))
+        return on_segment(
+            f"{where}'s moving end", att.point[0], att.point[1], mech.length, thresholds
+        ) + in_region(f"{where}'s fixed end", math.hypot(*att.base), mech.length, thresholds)
     if isinstance(att, PlanarAttachment) and isinstance(mech, FitPlanarArm):
         u, v = att.between
         lengths = [link.length for link in mech.links]
-        au = (att.a * math.cos(math.radians(att.alpha_deg)),
-              att.a * math.sin(math.radians(att.alpha_deg)))
-        bv = (att.b * math.cos(math.radians(att.beta_deg)),
-              att.b * math.sin(math.radians(att.beta_deg)))
+        au = (
+            att.a * math.cos(math.radians(att.alpha_deg)),
+            att.a * math.sin(math.radians(att.alpha_deg)),
+        )
+        bv = (
+            att.b * math.cos(math.radians(att.beta_deg)),
+            att.b * math.sin(math.radians(att.beta_deg)),
+        )
         # The fit starts from planar_arm's default regions (tails included): judged so.
         ru = lengths[u - 2] if u > 1 else 0.0
-        out = (in_region(f"{where}'s ground end", math.hypot(*au), sum(lengths), thresholds)
-               if u == 1 else
-               in_link_region(f"{where}'s end on link {u}", ru + au[0], au[1], ru,
-                              default_region(ru, thresholds)))
+        out = (
+            in_region(f"{where}'s ground end", math.hypot(*au), sum(lengths), thresholds)
+            if u == 1
+            else in_link_region(
+                f"{where}'s end on link {u}", ru + au[0], au[1], ru, default_region(ru, thresholds)
+            )
+        )
         rv = lengths[v - 2]
-        return out + in_link_region(f"{where}'s end on link {v}", *bv, rv,
-                                    default_region(rv, thresholds))
+        return out + in_link_region(
+            f"{where}'s end on link {v}", *bv, rv, default_region(rv, thresholds)
+        )
     return []
 
 
@@ -72,8 +80,9 @@ def _fit_links(mech: Any) -> list[tuple[float, float]]:
     return [(link.mass, link.reach or size) for link in mech.links]
 
 
-def spring_fit_warnings(problem: SpringFitProblem, result: SpringFitResult,
-                        thresholds: WarningThresholds) -> Warnings:
+def spring_fit_warnings(
+    problem: SpringFitProblem, result: SpringFitResult, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``spring_fit`` result: its used springs, the workspace and masses."""
     mech = problem.mechanism
     links = _fit_links(mech)
@@ -92,7 +101,10 @@ def spring_fit_warnings(problem: SpringFitProblem, result: SpringFitResult,
         # not needed, as planar_arm's requested rates are.
         asked = len(problem.springs) if result.code == "no_spring_needed" else 0
         out += unforced(len(used) or asked, result.check.gravity_max, scale)
-    out += degree_ranges("workspace joint ranges",
-                         [(j.min_deg, j.max_deg) for j in problem.workspace.joints], thresholds)
+    out += degree_ranges(
+        "workspace joint ranges",
+        [(j.min_deg, j.max_deg) for j in problem.workspace.joints],
+        thresholds,
+    )
     out += masses("link", links, thresholds)
     return out

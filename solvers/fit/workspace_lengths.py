@@ -34,8 +34,7 @@ class Extremes:
     at_longest: Array
 
 
-def extremes(mech: MechanismModel, ws: Workspace, springs: list[RealSpring],
-             q: Array) -> Extremes:
+def extremes(mech: MechanismModel, ws: Workspace, springs: list[RealSpring], q: Array) -> Extremes:
     """The extremes of every spring's length over the box, refined from samples ``q``."""
     box = [(np.radians(j.min_deg), np.radians(j.max_deg)) for j in ws.joints]
     s = spring_lengths(mech, q, springs)
@@ -44,13 +43,15 @@ def extremes(mech: MechanismModel, ws: Workspace, springs: list[RealSpring],
     q_lo, q_hi = q[s.argmin(axis=0)], q[s.argmax(axis=0)]
     for j in range(m):
         for sign in (1.0, -1.0):
+
             def length(x: Array, j: int = j, sign: float = sign) -> float:
                 return sign * float(spring_lengths(mech, x[None], [springs[j]])[0, 0])
 
             order = np.argsort(sign * s[:, j])[:FROM_WORST]
             for i in order:
-                sol = minimize(length, q[i], method="L-BFGS-B", bounds=box,
-                               options={"maxiter": 100})
+                sol = minimize(
+                    length, q[i], method="L-BFGS-B", bounds=box, options={"maxiter": 100}
+                )
                 val = sign * float(sol.fun)
                 if sign > 0 and val < lo[j]:
                     lo[j], q_lo[j] = val, sol.x

@@ -45,13 +45,25 @@ TOPOLOGY_DISPLAY = Display(
         KeyNumber(path=["total"], label="Admissible configurations"),
         KeyNumber(path=["count"], label="Listed here"),
         KeyNumber(path=["robustness_counts"], label="Configurations by robustness R"),
-        KeyNumber(path=["configurations", "*", "robustness"], label="Best robustness R",
-                  key="best_robustness", largest=True),
+        KeyNumber(
+            path=["configurations", "*", "robustness"],
+            label="Best robustness R",
+            key="best_robustness",
+            largest=True,
+        ),
     ],
-    tables=[Table(path=["configurations"], title="Configurations, ranked",
-                  id="configurations-table",
-                  columns=[Column(path=["rank"], from_one=True), Column(path=["robustness"]),
-                           Column(path=["springs"])])],
+    tables=[
+        Table(
+            path=["configurations"],
+            title="Configurations, ranked",
+            id="configurations-table",
+            columns=[
+                Column(path=["rank"], from_one=True),
+                Column(path=["robustness"]),
+                Column(path=["springs"]),
+            ],
+        )
+    ],
 )
 
 ARM_DISPLAY = Display(
@@ -63,8 +75,11 @@ ARM_DISPLAY = Display(
         KeyNumber(path=["search", "minimum_springs_found"], label="Fewest springs that verify"),
         KeyNumber(path=["search", "paper_minimum"], label="Paper's N*"),
     ],
-    tables=[SPRINGS, Table(path=["exceeded"]),
-            Table(path=["search", "counts"], title="Verified search by spring count")],
+    tables=[
+        SPRINGS,
+        Table(path=["exceeded"]),
+        Table(path=["search", "counts"], title="Verified search by spring count"),
+    ],
 )
 
 SOLVERS = [

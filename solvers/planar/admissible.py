@@ -164,9 +164,10 @@ def extend(b: Batch, row: Row, u: int, n: int, N: int, rest: int, need_sup: int)
     # C3 and C4 are halved: 2 out + span >= n - u is eq. (20)'s 4 out + 2 span >= 2(n - u).
     ok &= 2 * row.count[None, :] + b.span[:, u, None] >= n - u  # Lin 2012, C3, row u final
     w = u + 1  # Lin 2012, C4, column u + 1 final
-    ok &= 2 * (b.inn[:, w, None] + row.inn[None, :, w]) + b.span[:, w, None] + row.span[
-        None, :, w
-    ] >= w - 1
+    ok &= (
+        2 * (b.inn[:, w, None] + row.inn[None, :, w]) + b.span[:, w, None] + row.span[None, :, w]
+        >= w - 1
+    )
     si, oi = np.nonzero(ok)
     return Batch(
         used=used[si, oi],

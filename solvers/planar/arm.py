@@ -85,6 +85,4 @@ def matrix(n: int, pairs: Pairs) -> list[list[int]]:
 
 def pairs_of(lam: list[list[int]]) -> Pairs:
     r"""The spring positions of a configuration matrix :math:`\Lambda`."""
-    return tuple(
-        (i + 1, j + 1) for i, row in enumerate(lam) for j, x in enumerate(row) if x
-    )
+    return tuple((i + 1, j + 1) for i, row in enumerate(lam) for j, x in enumerate(row) if x)

@@ -43,22 +43,33 @@ def solve_bounded_arrangement(
 ) -> tuple[PlanarArmResult, Attachments]:
     """Rates (where ``fixed`` is NaN) and attachments inside the limits, verified."""
     limits = problem.limits_or_default
-    ranges = ([s.rate_range for s in problem.springs] if problem.springs is not None
-              else None)
+    ranges = [s.rate_range for s in problem.springs] if problem.springs is not None else None
     bounds = box(arm, pairs, limits, fixed, ranges)
     k0 = reference_rates(arm, fixed, limits.rate_min, limits.rate_max)
     k0 = np.clip(k0, bounds.k_lo, bounds.k_hi)
     rb = RatedBalance.build(arm, pairs)
     if quick and deficient(rb):
         # The search's screen: no rates and attachments can meet every block (generic).
-        why = Attachments.failure(("structural", "fewer independent unknowns (rates included) "
-                                   "reach a set of blocks than the equations they must meet"),
-                                  len(pairs))
+        why = Attachments.failure(
+            (
+                "structural",
+                "fewer independent unknowns (rates included) "
+                "reach a set of blocks than the equations they must meet",
+            ),
+            len(pairs),
+        )
         return infeasible(arm, pairs, why), why
     att = solve_attachments(arm, pairs, k0, seed=problem.seed, starts=2, screen=False)
     x_ref = pack(att.A, att.B) if att.code == "solved" else None
-    found = solve_bounded(arm, pairs, bounds, objective=limits.objective, x_ref=x_ref,
-                          count=BOUNDED_STARTS, seed=problem.seed)
+    found = solve_bounded(
+        arm,
+        pairs,
+        bounds,
+        objective=limits.objective,
+        x_ref=x_ref,
+        count=BOUNDED_STARTS,
+        seed=problem.seed,
+    )
     if found.ok:
         result = report(arm, problem, pairs, found.k, found.A, found.B)
         return result.model_copy(update={"objective": found.objective * _unit(arm, limits)}), att
@@ -69,10 +80,14 @@ def solve_bounded_arrangement(
     near = report(arm, problem, pairs, k0, att.A, att.B, free=att.free_parameters)
     code = binding(over) if over else "no_solution"
     worst = ", ".join(f"{e.limit} of spring {e.spring} by {e.excess:.4g}" for e in over[:4])
-    reason = (f"{code}: no balancing design found inside the limits; the nearest found "
-              f"leaves {worst}" if over else f"no_solution: {REASONS['no_solution']}")
-    return near.model_copy(update={"feasible": False, "code": code, "reason": reason,
-                                   "exceeded": over}), att
+    reason = (
+        f"{code}: no balancing design found inside the limits; the nearest found leaves {worst}"
+        if over
+        else f"no_solution: {REASONS['no_solution']}"
+    )
+    return near.model_copy(
+        update={"feasible": False, "code": code, "reason": reason, "exceeded": over}
+    ), att
 
 
 def _unit(arm: Arm, limits: object) -> float:
@@ -91,7 +106,13 @@ def solve_arrangement(
         return solve_bounded_arrangement(arm, problem, pairs, k, quick=quick)
     limit = problem.attachment_limit or REACH_MULTIPLE * float(np.sum(arm.r))
     att = solve_attachments(
-        arm, pairs, k, limit=limit, seed=problem.seed, starts=2 if quick else 8, screen=False,
+        arm,
+        pairs,
+        k,
+        limit=limit,
+        seed=problem.seed,
+        starts=2 if quick else 8,
+        screen=False,
     )
     if att.code != "solved":
         return infeasible(arm, pairs, att), att

@@ -147,7 +147,12 @@ def start_scales(arm: Arm, system: BalanceSystem, k: Real) -> tuple[float, float
 
 
 def schedule(
-    bases: tuple[float, float], d: int, N: int, *, starts: int, rng: np.random.Generator,
+    bases: tuple[float, float],
+    d: int,
+    N: int,
+    *,
+    starts: int,
+    rng: np.random.Generator,
     tally: Tally,
 ) -> Iterator[Start]:
     """The starts, in order; each is drawn from ``rng`` when it is due.
@@ -199,9 +204,7 @@ def run_start(
     return x, err
 
 
-def disproof(
-    system: BalanceSystem, *, scale: float, tol: float, screen: bool
-) -> Proof | None:
+def disproof(system: BalanceSystem, *, scale: float, tol: float, screen: bool) -> Proof | None:
     """Why no attachments can exist, or None: the exact test, then the structural one."""
     why = system.inconsistency(scale=scale, tol=tol)
     if why is None and screen:
@@ -264,19 +267,29 @@ def solve_attachments(
     if not tally.found:
         # The count said one start more than were run; kept so that reasons stay as they were.
         return Attachments.failure(
-            ("no_solution", f"none of {tally.tried + 1} starts reached a solution; the best "
-             f"leaves {tally.best:.3g} of the largest gravity torque, with attachments up to "
-             f"{tally.reach:.3g} m"),
-            N, residual=tally.best,
+            (
+                "no_solution",
+                f"none of {tally.tried + 1} starts reached a solution; the best "
+                f"leaves {tally.best:.3g} of the largest gravity torque, with attachments up to "
+                f"{tally.reach:.3g} m",
+            ),
+            N,
+            residual=tally.best,
         )
     free = tally.free or 0
-    chosen, need = least_energy_member(system, tally.found, k, free=free, limit=limit,
-                                       scale=scale, tol=tol)
+    chosen, need = least_energy_member(
+        system, tally.found, k, free=free, limit=limit, scale=scale, tol=tol
+    )
     if chosen is None:
         return Attachments.failure(
-            ("out_of_bounds", f"every solution found has an attachment beyond {limit} m "
-             f"(the least needs {need:.4g} m)"),
-            N, residual=tally.best, free=free,
+            (
+                "out_of_bounds",
+                f"every solution found has an attachment beyond {limit} m "
+                f"(the least needs {need:.4g} m)",
+            ),
+            N,
+            residual=tally.best,
+            free=free,
         )
     err = float(np.max(np.abs(system.residual(chosen)))) / scale
     A, B = unpack(chosen)

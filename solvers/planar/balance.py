@@ -142,8 +142,10 @@ class BalanceSystem:
         live = np.abs(self.C) > 0
         for i, (u, v) in enumerate(self.blocks):
             if live[i] and not touch[i].any():
-                return ("unloaded_gap",
-                        f"block K{u}{v} carries load but no spring attachment reaches it")
+                return (
+                    "unloaded_gap",
+                    f"block K{u}{v} carries load but no spring attachment reaches it",
+                )
         needs = touch.any(axis=1) | live
         rows = np.flatnonzero(needs)
         if rows.size == 0:
@@ -190,9 +192,10 @@ class Reduction:
         _, sv, Vt = np.linalg.svd(L)
         rank = int(np.sum(sv > sv[0] * 1e-10))
         rhs = -system.C[lin]
-        zp = np.linalg.lstsq(L, rhs.real, rcond=None)[0] + 1j * np.linalg.lstsq(
-            L, rhs.imag, rcond=None
-        )[0]
+        zp = (
+            np.linalg.lstsq(L, rhs.real, rcond=None)[0]
+            + 1j * np.linalg.lstsq(L, rhs.imag, rcond=None)[0]
+        )
         return cls(zp, Vt[rank:].T, np.flatnonzero(~lin))
 
     def bilinear(self, system: BalanceSystem, y: Complex) -> tuple[Complex, Complex]:
@@ -213,7 +216,12 @@ class Reduction:
 
 
 def reduced_newton(
-    system: BalanceSystem, red: Reduction, y0: Complex, *, scale: float, tol: float,
+    system: BalanceSystem,
+    red: Reduction,
+    y0: Complex,
+    *,
+    scale: float,
+    tol: float,
     max_iter: int = 60,
 ) -> tuple[Real, float]:
     """Damped complex Newton on the bilinear blocks; returns (x, max |residual| / scale)."""

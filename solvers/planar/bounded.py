@@ -126,8 +126,9 @@ class BoundedProgram:
     residual of phase 1 (bounded least squares), the objective and inequalities of phase 2
     (SLSQP)."""
 
-    def __init__(self, rb: RatedBalance, bounds: Box, objective: str, scale: float,
-                 weight: float) -> None:
+    def __init__(
+        self, rb: RatedBalance, bounds: Box, objective: str, scale: float, weight: float
+    ) -> None:
         self.rb, self.bounds, self.objective = rb, bounds, objective
         self.scale, self.weight = scale, weight
         free = bounds.k_hi > bounds.k_lo
@@ -185,8 +186,10 @@ class BoundedProgram:
             out.append(1.0 - F / self.bounds.force_max)
         if self.bounds.length_min is not None:
             A, B = unpack(x)
-            out.append((_fold(self.rb.arm, self.rb.pairs, A, B) - self.bounds.length_min)
-                       / max(self.bounds.length_min, 1e-3))
+            out.append(
+                (_fold(self.rb.arm, self.rb.pairs, A, B) - self.bounds.length_min)
+                / max(self.bounds.length_min, 1e-3)
+            )
         return np.concatenate(out) if out else np.zeros(0)
 
 
@@ -207,8 +210,17 @@ def _feasible_point(p: BoundedProgram, z0: Real) -> tuple[Real, float]:
     try:
         # Loose tolerances: this phase only has to land near the solution set (the LM
         # polish reaches 1e-10); a start that is not there in 60 evaluations rarely gets there.
-        sol = least_squares(p.residual, z0, jac=p.jacobian, bounds=(lo, hi), method="trf",
-                            xtol=1e-10, ftol=1e-10, gtol=1e-10, max_nfev=60)
+        sol = least_squares(
+            p.residual,
+            z0,
+            jac=p.jacobian,
+            bounds=(lo, hi),
+            method="trf",
+            xtol=1e-10,
+            ftol=1e-10,
+            gtol=1e-10,
+            max_nfev=60,
+        )
         z = np.clip(sol.x, p.lo, p.hi)
     except (ValueError, np.linalg.LinAlgError):
         return z0, float("inf")
@@ -250,16 +262,26 @@ def _improve_max_force(p: BoundedProgram, z0: Real, rows: np.ndarray) -> Real:
 
     F0, _, _ = force(z0)
     w0 = np.concatenate([z0, [float(np.max(F0)) / p.weight]])
-    cons = [{"type": "eq", "fun": lambda w: p.residual(w[:nz])[rows],
-             "jac": lambda w: np.hstack([p.jacobian(w[:nz])[rows],
-                                         np.zeros((rows.size, 1))])},
-            {"type": "ineq", "fun": ineq, "jac": ineq_jac}]
+    cons = [
+        {
+            "type": "eq",
+            "fun": lambda w: p.residual(w[:nz])[rows],
+            "jac": lambda w: np.hstack([p.jacobian(w[:nz])[rows], np.zeros((rows.size, 1))]),
+        },
+        {"type": "ineq", "fun": ineq, "jac": ineq_jac},
+    ]
     grad = np.zeros(nz + 1)
     grad[-1] = 1.0
     try:
-        sol = minimize(lambda w: w[-1], w0, jac=lambda w: grad, method="SLSQP",
-                       bounds=[*zip(p.lo, p.hi, strict=True), (0.0, None)], constraints=cons,
-                       options={"maxiter": 200, "ftol": 1e-10})
+        sol = minimize(
+            lambda w: w[-1],
+            w0,
+            jac=lambda w: grad,
+            method="SLSQP",
+            bounds=[*zip(p.lo, p.hi, strict=True), (0.0, None)],
+            constraints=cons,
+            options={"maxiter": 200, "ftol": 1e-10},
+        )
     except (ValueError, np.linalg.LinAlgError):
         return z0
     return p.clip(sol.x[:nz])
@@ -283,14 +305,21 @@ def _improve(p: BoundedProgram, z0: Real) -> Real:
         return z0
     if p.objective == "max_force":
         return _improve_max_force(p, z0, rows)
-    cons = [{"type": "eq", "fun": lambda z: p.residual(z)[rows],
-             "jac": lambda z: p.jacobian(z)[rows]}]
+    cons = [
+        {"type": "eq", "fun": lambda z: p.residual(z)[rows], "jac": lambda z: p.jacobian(z)[rows]}
+    ]
     if p.bounds.force_max is not None or p.bounds.length_min is not None:
         cons.append({"type": "ineq", "fun": p.inequalities})
     try:
-        sol = minimize(lambda z: p.cost(z)[0], z0, jac=lambda z: p.cost(z)[1], method="SLSQP",
-                       bounds=list(zip(p.lo, p.hi, strict=True)), constraints=cons,
-                       options={"maxiter": 200, "ftol": 1e-10})
+        sol = minimize(
+            lambda z: p.cost(z)[0],
+            z0,
+            jac=lambda z: p.cost(z)[1],
+            method="SLSQP",
+            bounds=list(zip(p.lo, p.hi, strict=True)),
+            constraints=cons,
+            options={"maxiter": 200, "ftol": 1e-10},
+        )
     except (ValueError, np.linalg.LinAlgError):
         return z0
     return p.clip(sol.x)
@@ -304,8 +333,9 @@ def _polish(p: BoundedProgram, z: Real, tol: float) -> tuple[Real, Real, float]:
     return k, x, err
 
 
-def starts(p: BoundedProgram, x_ref: Real | None, count: int, rng: np.random.Generator
-           ) -> list[Real]:
+def starts(
+    p: BoundedProgram, x_ref: Real | None, count: int, rng: np.random.Generator
+) -> list[Real]:
     """Where the phases start: the fixed-rate solution at the reference rate, then random."""
     out: list[Real] = []
     nf = int(p.v.free.sum())
@@ -341,8 +371,15 @@ def deficient(rb: RatedBalance) -> bool:
 
 
 def solve_bounded(
-    arm: Arm, pairs: Pairs, bounds: Box, *, objective: str, x_ref: Real | None = None,
-    count: int = 4, tol: float = 1e-10, seed: int = 0,
+    arm: Arm,
+    pairs: Pairs,
+    bounds: Box,
+    *,
+    objective: str,
+    x_ref: Real | None = None,
+    count: int = 4,
+    tol: float = 1e-10,
+    seed: int = 0,
 ) -> Bounded:
     """The least-objective balancing design inside ``bounds``, from ``count`` starts.
 
@@ -370,8 +407,9 @@ def solve_bounded(
     """
     rb = RatedBalance.build(arm, pairs)
     weight = arm.g * float(np.sum(arm.m[2:]))
-    p = BoundedProgram(rb, bounds, "energy" if objective == "energy" else "max_force",
-                       arm.gravity_scale(), weight)
+    p = BoundedProgram(
+        rb, bounds, "energy" if objective == "energy" else "max_force", arm.gravity_scale(), weight
+    )
     rng = np.random.default_rng(seed)
     # One BLAS thread: SLSQP's subproblems are a few dozen unknowns, and on a loaded machine
     # BLAS threads waiting for each other made them 5 to 10 times slower (n = 6 search:
@@ -380,8 +418,9 @@ def solve_bounded(
         return _best_of(p, arm, pairs, bounds, starts(p, x_ref, count, rng), tol)
 
 
-def _best_of(p: BoundedProgram, arm: Arm, pairs: Pairs, bounds: Box, zs: list[Real],
-             tol: float) -> Bounded:
+def _best_of(
+    p: BoundedProgram, arm: Arm, pairs: Pairs, bounds: Box, zs: list[Real], tol: float
+) -> Bounded:
     """The best design of the phases run from each start of ``zs``."""
     best: Bounded | None = None
     for z0 in zs:

@@ -31,18 +31,34 @@ def planar_build(problem: PlanarArmProblem, result: PlanarArmResult) -> BuildShe
     if not result.springs:
         return None
     arm = ArmGeometry(problem.ground_angle_deg, tuple(lk.length for lk in problem.links))
-    springs = [ArmSpring((s.between[0], s.between[1]), s.a, s.alpha_deg, s.b, s.beta_deg, s.rate)
-               for s in result.springs]
+    springs = [
+        ArmSpring((s.between[0], s.between[1]), s.a, s.alpha_deg, s.b, s.beta_deg, s.rate)
+        for s in result.springs
+    ]
     angles, source = default_posture(problem)
     phi = sample_joints(problem.n, problem.samples, problem.seed)
     theta = absolute_angles(arm, np.asarray(phi))
-    sheet = build_sheet(arm, springs, posture_of(arm, angles, source), theta,
-                        f"{problem.samples} random postures, every joint over the full turn "
-                        f"(seed {problem.seed}), widened to the exact extremes over the "
-                        "workspace")
+    sheet = build_sheet(
+        arm,
+        springs,
+        posture_of(arm, angles, source),
+        theta,
+        f"{problem.samples} random postures, every joint over the full turn "
+        f"(seed {problem.seed}), widened to the exact extremes over the "
+        "workspace",
+    )
     # The solver's ranges are exact over the whole workspace (solvers/planar/report.py),
     # the samples' only a little inside them: the builder gets the exact ones.
-    return sheet.model_copy(update={"springs": [
-        sp.model_copy(update={"length_mm": [1e3 * s.length_min, 1e3 * s.length_max],
-                              "force": [s.rate * s.length_min, s.rate * s.length_max]})
-        for sp, s in zip(sheet.springs, result.springs, strict=True)]})
+    return sheet.model_copy(
+        update={
+            "springs": [
+                sp.model_copy(
+                    update={
+                        "length_mm": [1e3 * s.length_min, 1e3 * s.length_max],
+                        "force": [s.rate * s.length_min, s.rate * s.length_max],
+                    }
+                )
+                for sp, s in zip(sheet.springs, result.springs, strict=True)
+            ]
+        }
+    )

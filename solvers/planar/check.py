@@ -83,8 +83,7 @@ def chain_points(arm: Arm, theta: Real) -> tuple[Real, Real, Real]:
     return q, proximal, distal
 
 
-def _ends(arm: Arm, springs: Springs, q: Real, proximal: Real, distal: Real
-          ) -> tuple[Real, Real]:
+def _ends(arm: Arm, springs: Springs, q: Real, proximal: Real, distal: Real) -> tuple[Real, Real]:
     u = np.array([p[0] for p in springs.pairs])
     v = np.array([p[1] for p in springs.pairs])
     on_u = distal[:, u] + springs.a[None, :, None] * rotate(q[:, u], springs.alpha[None, :])
@@ -172,9 +171,7 @@ def _chunks(phi: Real) -> Iterator[Real]:
         yield phi[start : start + CHUNK]
 
 
-def verify(
-    arm: Arm, springs: Springs, *, samples: int, seed: int, tolerance: float
-) -> Check:
+def verify(arm: Arm, springs: Springs, *, samples: int, seed: int, tolerance: float) -> Check:
     """Energy spread and largest joint torque over ``samples`` random postures, chunked."""
     phi = sample_joints(arm.n, samples, seed)
     torques = np.empty_like(phi)

@@ -71,8 +71,7 @@ def bounded_least_energy(
     keep = np.sort(piv[:r])
     cons: list[dict[str, object]] = []
     if r:
-        cons.append({"type": "eq", "fun": lambda y: eq(y)[keep],
-                     "jac": lambda y: eq_jac(y)[keep]})
+        cons.append({"type": "eq", "fun": lambda y: eq(y)[keep], "jac": lambda y: eq_jac(y)[keep]})
     if limit is not None:
         Zc = red.Z.astype(complex)
 
@@ -86,8 +85,9 @@ def bounded_least_energy(
             return -2 * np.hstack([g.real, -g.imag]) / limit**2
 
         cons.append({"type": "ineq", "fun": room, "jac": room_jac})
-    res = minimize(fun, y0, jac=jac, constraints=cons, method="SLSQP",
-                   options={"maxiter": 500, "ftol": 1e-12})
+    res = minimize(
+        fun, y0, jac=jac, constraints=cons, method="SLSQP", options={"maxiter": 500, "ftol": 1e-12}
+    )
     x = red.point(res.x[:d] + 1j * res.x[d:])
     # Polish back onto the solution set: SLSQP meets constraints only to its own tolerance.
     x, err = levenberg_marquardt(system, x, scale=scale, tol=tol * 1e-3, max_iter=50)
@@ -161,8 +161,14 @@ def within(x: Real, limit: float | None) -> bool:
 
 
 def least_energy_member(
-    system: BalanceSystem, found: list[Real], k: Real, *, free: int, limit: float | None,
-    scale: float, tol: float,
+    system: BalanceSystem,
+    found: list[Real],
+    k: Real,
+    *,
+    free: int,
+    limit: float | None,
+    scale: float,
+    tol: float,
 ) -> tuple[Real | None, float]:
     """The solution of least pretensile energy within ``limit``, from the solutions found.
 

@@ -61,8 +61,13 @@ def region(arm: Arm, limits: PlanarLimits, link: int) -> tuple[float, float, flo
     return -limits.behind_joint * length, length, -w, w
 
 
-def box(arm: Arm, pairs: Pairs, limits: PlanarLimits, fixed: Real | None,
-        ranges: list[list[float] | None] | None = None) -> Box:
+def box(
+    arm: Arm,
+    pairs: Pairs,
+    limits: PlanarLimits,
+    fixed: Real | None,
+    ranges: list[list[float] | None] | None = None,
+) -> Box:
     """The bounds of every unknown; ``fixed`` holds the stated rates (NaN where chosen),
     ``ranges`` each spring's own [min, max] rate (None: the limits')."""
     N = len(pairs)
@@ -92,8 +97,9 @@ def spans(arm: Arm, pairs: Pairs) -> Real:
     return np.array([float(np.sum(arm.r[u + 1 : v])) for u, v in pairs])
 
 
-def fold_and_span(arm: Arm, pairs: Pairs, A: Complex, B: Complex,
-                  smooth: float = 0.0) -> tuple[Real, Real]:
+def fold_and_span(
+    arm: Arm, pairs: Pairs, A: Complex, B: Complex, smooth: float = 0.0
+) -> tuple[Real, Real]:
     r"""(2 max(l) - sum(l), sum(l)) of each spring's chain l = (|A|, r_{u+1}, ..., |B|):
     the chain's shortest span over the workspace (where positive; it folds to zero where
     not) and its longest. ``smooth`` > 0 takes sqrt(|A|^2 + smooth^2) for |A|, |B|, so
@@ -131,30 +137,63 @@ def exceeded(
             if far > tol:
                 shift = arm.r[u] if end == 0 and u > 1 else 0.0
                 where = float(np.hypot(x[idx[0]] + shift, x[idx[1]]))
-                out.append(PlanarLimitExceeded(limit="region", spring=[u, v], link=link,
-                                               value=where, bound=where - far, excess=far))
-        for name, val, bound, sign in (("rate_min", k[j], bounds.k_lo[j], -1.0),
-                                       ("rate_max", k[j], bounds.k_hi[j], 1.0)):
+                out.append(
+                    PlanarLimitExceeded(
+                        limit="region",
+                        spring=[u, v],
+                        link=link,
+                        value=where,
+                        bound=where - far,
+                        excess=far,
+                    )
+                )
+        for name, val, bound, sign in (
+            ("rate_min", k[j], bounds.k_lo[j], -1.0),
+            ("rate_max", k[j], bounds.k_hi[j], 1.0),
+        ):
             if sign * (val - bound) > SLACK * bound:
-                out.append(PlanarLimitExceeded(limit=name, spring=[u, v], value=float(val),
-                                               bound=float(bound),
-                                               excess=float(abs(val - bound))))
+                out.append(
+                    PlanarLimitExceeded(
+                        limit=name,
+                        spring=[u, v],
+                        value=float(val),
+                        bound=float(bound),
+                        excess=float(abs(val - bound)),
+                    )
+                )
     lmin, lmax = length_range(arm, pairs, A, B)
     for j, (u, v) in enumerate(pairs):
         force = float(k[j] * lmax[j])
         if bounds.force_max is not None and force > bounds.force_max * (1 + SLACK):
-            out.append(PlanarLimitExceeded(limit="force_max", spring=[u, v], value=force,
-                                           bound=bounds.force_max,
-                                           excess=force - bounds.force_max))
+            out.append(
+                PlanarLimitExceeded(
+                    limit="force_max",
+                    spring=[u, v],
+                    value=force,
+                    bound=bounds.force_max,
+                    excess=force - bounds.force_max,
+                )
+            )
         if bounds.length_min is not None and lmin[j] < bounds.length_min - tol:
-            out.append(PlanarLimitExceeded(limit="length_min", spring=[u, v],
-                                           value=float(lmin[j]), bound=bounds.length_min,
-                                           excess=bounds.length_min - float(lmin[j])))
+            out.append(
+                PlanarLimitExceeded(
+                    limit="length_min",
+                    spring=[u, v],
+                    value=float(lmin[j]),
+                    bound=bounds.length_min,
+                    excess=bounds.length_min - float(lmin[j]),
+                )
+            )
     return out
 
 
 def binding(found: list[PlanarLimitExceeded]) -> str:
     """The code naming the limit the nearest design leaves most (relative to the bound)."""
     worst = max(found, key=lambda e: e.excess / max(abs(e.bound), 1e-12))
-    return {"region": "limit_attachment", "rate_min": "limit_rate", "rate_max": "limit_rate",
-            "force_max": "limit_force", "length_min": "limit_length"}[worst.limit]
+    return {
+        "region": "limit_attachment",
+        "rate_min": "limit_rate",
+        "rate_max": "limit_rate",
+        "force_max": "limit_force",
+        "length_min": "limit_length",
+    }[worst.limit]

@@ -45,8 +45,9 @@ def report(
     K = block_matrix(arm, pairs, k, A, B)  # eq. (11)
     ped = pretensile_energy(arm, pairs, k, A, B)  # eq. (31)
     springs = Springs(pairs, k, np.abs(A), np.angle(A), np.abs(B), np.angle(B))
-    check = verify(arm, springs, samples=problem.samples, seed=problem.seed,
-                   tolerance=problem.tolerance)
+    check = verify(
+        arm, springs, samples=problem.samples, seed=problem.seed, tolerance=problem.tolerance
+    )
     ver = check.verification.model_copy(update={"samples": problem.samples})
     # The workspace extremes are exact (every joint turns fully), so between the samples
     # no spring is shorter or longer than reported.
@@ -112,8 +113,9 @@ def no_spring_needed(arm: Arm, problem: PlanarArmProblem) -> PlanarArmResult:
     # The check is run on a spring of zero rate at J12 (it measures spring lengths, so it
     # needs one): its energy is zero, what is checked is gravity alone.
     none = Springs(((1, 2),), np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1), np.zeros(1))
-    check = verify(arm, none, samples=problem.samples, seed=problem.seed,
-                   tolerance=problem.tolerance)
+    check = verify(
+        arm, none, samples=problem.samples, seed=problem.seed, tolerance=problem.tolerance
+    )
     return PlanarArmResult(
         feasible=check.verification.passed,
         code="no_spring_needed",

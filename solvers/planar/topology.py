@@ -53,7 +53,9 @@ LISTED_UP_TO = 9
 """Largest n whose admissible matrices are listed (n = 10 has of the order of 1e9)."""
 
 
-def complete(n: int, *, batch: int = BATCH, progress: ProgressCallback = no_progress) -> Iterator[Batch]:
+def complete(
+    n: int, *, batch: int = BATCH, progress: ProgressCallback = no_progress
+) -> Iterator[Batch]:
     """The admissible matrices (C1-C5, N* springs), batch by batch in search order.
 
     Depth first over rows, so that at most ``batch`` partial matrices per row are held.
@@ -63,8 +65,14 @@ def complete(n: int, *, batch: int = BATCH, progress: ProgressCallback = no_prog
     rows = row_choices(n)
     rest = room(n)
     z = np.zeros(1, dtype=COUNTER)
-    root = Batch(z, z, np.zeros((1, n + 1), dtype=COUNTER),
-                 np.zeros((1, n + 1), dtype=COUNTER), np.zeros(1, dtype=np.int64), z)
+    root = Batch(
+        z,
+        z,
+        np.zeros((1, n + 1), dtype=COUNTER),
+        np.zeros((1, n + 1), dtype=COUNTER),
+        np.zeros(1, dtype=np.int64),
+        z,
+    )
     first = extend(root, rows[1], 1, n, N, rest[2], need_sup)
 
     def walk(b: Batch, u: int) -> Iterator[Batch]:

@@ -66,7 +66,7 @@ class Graph:
 def _state(b: Batch, u: int) -> NDArray[np.int16]:
     """What rows after u read of a partial matrix: springs used, superdiagonal springs,
     span(u + 1) (C3 of row u + 1), and in(w), span(w) for w > u + 1 (C4 and later C3)."""
-    return np.column_stack([b.used, b.sup, b.span[:, u + 1:], b.inn[:, u + 2:]])
+    return np.column_stack([b.used, b.sup, b.span[:, u + 1 :], b.inn[:, u + 2 :]])
 
 
 def _batch_of(states: NDArray[np.int16], u: int, n: int) -> Batch:
@@ -75,8 +75,8 @@ def _batch_of(states: NDArray[np.int16], u: int, n: int) -> Batch:
     span = np.zeros((S, n + 1), dtype=COUNTER)
     inn = np.zeros((S, n + 1), dtype=COUNTER)
     k = n - u  # columns u + 1 .. n
-    span[:, u + 1:] = states[:, 2:2 + k]
-    inn[:, u + 2:] = states[:, 2 + k:]
+    span[:, u + 1 :] = states[:, 2 : 2 + k]
+    inn[:, u + 2 :] = states[:, 2 + k :]
     z = np.zeros(S, dtype=np.int64)
     return Batch(states[:, 0].copy(), states[:, 1].copy(), inn, span, z, z.astype(COUNTER))
 
@@ -103,8 +103,14 @@ def graph(n: int) -> Graph:
         # the mask field carries (parent index | choice index << 32): the extension's masks
         # name its edges
         parents.mask = np.arange(len(states), dtype=np.int64)
-        tagged = Row(row.count, row.sup, row.inn, row.span,
-                     np.arange(len(row.mask), dtype=np.int64) << 32, row.R)
+        tagged = Row(
+            row.count,
+            row.sup,
+            row.inn,
+            row.span,
+            np.arange(len(row.mask), dtype=np.int64) << 32,
+            row.R,
+        )
         ext = extend(parents, tagged, u, n, N, rest[u + 1], need_sup)
         parent = (ext.mask & ((1 << 32) - 1)).astype(np.intp)
         choice = (ext.mask >> 32).astype(np.intp)
@@ -117,16 +123,19 @@ def graph(n: int) -> Graph:
     return Graph(n, tuple(layers), accept, into[accept].sum(0))
 
 
-def _push(into: IntArray, parent: NDArray[np.intp], child: NDArray[np.intp], shift: IntArray,
-          size: int) -> IntArray:
+def _push(
+    into: IntArray, parent: NDArray[np.intp], child: NDArray[np.intp], shift: IntArray, size: int
+) -> IntArray:
     """Paths into the children by R: each edge carries its parent's counts, R moved up by
     the choice's R (one sparse product per distinct R of a choice)."""
     out = np.zeros((size, into.shape[1]), dtype=np.int64)
     width = into.shape[1]
     for b in np.unique(shift).tolist():
         sel = shift == b
-        m = sparse.csr_matrix((np.ones(int(sel.sum()), dtype=np.int64),
-                               (child[sel], parent[sel])), shape=(size, len(into)))
+        m = sparse.csr_matrix(
+            (np.ones(int(sel.sum()), dtype=np.int64), (child[sel], parent[sel])),
+            shape=(size, len(into)),
+        )
         out[:, b:] += m @ into[:, : width - b]
     return out
 
@@ -172,8 +181,9 @@ def _into(g: Graph, u: int) -> IntArray:
     return g.layers[u - 1].into
 
 
-def _walk(g: Graph, u: int, allowed: NDArray[np.bool_], budget: int, skip: int,
-          suffix: int) -> Iterator[int]:
+def _walk(
+    g: Graph, u: int, allowed: NDArray[np.bool_], budget: int, skip: int, suffix: int
+) -> Iterator[int]:
     """Masks, ascending, of the paths from the root to a state ``allowed`` after row u whose
     rows 1..u add R = ``budget``, each OR-ed with ``suffix`` (rows after u); the first
     ``skip`` of them left out."""
@@ -200,6 +210,5 @@ def _walk(g: Graph, u: int, allowed: NDArray[np.bool_], budget: int, skip: int,
             continue
         up = np.zeros(len(prev), dtype=bool)
         up[layer.parent[e[layer.choice[e] == c]]] = True
-        yield from _walk(g, u - 1, up, budget - int(layer.R[c]), skip,
-                         suffix | int(layer.mask[c]))
+        yield from _walk(g, u - 1, up, budget - int(layer.R[c]), skip, suffix | int(layer.mask[c]))
         skip = 0

@@ -50,8 +50,7 @@ def _rank_key(r: PlanarArmResult) -> tuple[int, int, float]:
 def _objective_key(r: PlanarArmResult) -> tuple[float, int, int]:
     """Bounded search with ``max_force`` or ``energy``: the objective first, then as
     :func:`_rank_key` (fewer springs, then the robustness index R, eq. 33)."""
-    return (r.objective if r.objective is not None else np.inf, len(r.springs),
-            r.robustness or 0)
+    return (r.objective if r.objective is not None else np.inf, len(r.springs), r.robustness or 0)
 
 
 AUGMENT_PARENTS = 2
@@ -106,8 +105,11 @@ class _Findings:
         if result.feasible:
             self.verified.append(result)
         elif pairs in self.paper:
-            self.failing.append(PlanarFailure(springs=[list(p) for p in pairs],
-                                              reason=result.reason or "not balanced"))
+            self.failing.append(
+                PlanarFailure(
+                    springs=[list(p) for p in pairs], reason=result.reason or "not balanced"
+                )
+            )
         return result.feasible
 
     def solve_count(self, count: int, pool: list[Pairs]) -> int:
@@ -131,8 +133,9 @@ class _Findings:
             here += self.solve(pairs, quick=quick)
             self.done += 1
             if self.done % 16 == 0:
-                self.progress(min(0.99, self.done / self.total),
-                              f"solving {count}-spring arrangements")
+                self.progress(
+                    min(0.99, self.done / self.total), f"solving {count}-spring arrangements"
+                )
         self.counts.append(PlanarCountTried(springs=count, candidates=len(pool), verified=here))
         return here
 
@@ -169,8 +172,13 @@ def _paper_admissible(f: _Findings, Nstar: int) -> None:
     """Solve the paper's matrices (N* springs, C1-C5) when the count search stopped short."""
     for pairs in sorted(f.paper):
         f.solve(pairs, quick=False)
-    f.counts.append(PlanarCountTried(springs=Nstar, candidates=len(f.paper),
-                                     verified=sum(len(r.springs) == Nstar for r in f.verified)))
+    f.counts.append(
+        PlanarCountTried(
+            springs=Nstar,
+            candidates=len(f.paper),
+            verified=sum(len(r.springs) == Nstar for r in f.verified),
+        )
+    )
 
 
 def search(

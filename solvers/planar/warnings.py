@@ -43,8 +43,9 @@ def gravity_torque(arm: Arm, postures: int = POSTURES, seed: int = 0) -> float:
     return float(np.max(np.abs(joint_torques(arm, UNSPRUNG, phi)), initial=0.0))
 
 
-def _ends(problem: PlanarArmProblem, result: PlanarArmResult, arm: Arm,
-          thresholds: WarningThresholds) -> Warnings:
+def _ends(
+    problem: PlanarArmProblem, result: PlanarArmResult, arm: Arm, thresholds: WarningThresholds
+) -> Warnings:
     """Attachment warnings of a ``planar_arm`` result against the region in effect.
 
     Stated ``limits``: their regions exactly (the solver's own boxes, to round-off). Else
@@ -63,8 +64,7 @@ def _ends(problem: PlanarArmProblem, result: PlanarArmResult, arm: Arm,
             if stated is not None:
                 code = "attachment_off_region" if link == 1 else "attachment_off_link"
                 length = reach if link == 1 else links[link - 2].length
-                out += in_link_region(where, x, y, length, region(arm, stated, link), slack,
-                                      code)
+                out += in_link_region(where, x, y, length, region(arm, stated, link), slack, code)
             elif link == 1:
                 out += in_region(where, math.hypot(x, y), reach, thresholds)
             else:
@@ -73,8 +73,9 @@ def _ends(problem: PlanarArmProblem, result: PlanarArmResult, arm: Arm,
     return out
 
 
-def planar_arm_warnings(problem: PlanarArmProblem, result: PlanarArmResult,
-                        thresholds: WarningThresholds) -> Warnings:
+def planar_arm_warnings(
+    problem: PlanarArmProblem, result: PlanarArmResult, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``planar_arm`` result (its springs; inputs when there are none)."""
     links = problem.links
     arm = Arm.from_problem(problem)
@@ -87,7 +88,8 @@ def planar_arm_warnings(problem: PlanarArmProblem, result: PlanarArmResult,
         out += catalogue_rate(name, s.rate, thresholds)
     # A spring's rate may be left to the solver (None: chosen within the limits, issue 13).
     rates = [s.rate for s in problem.springs or [] if s.rate is not None] + (
-        [problem.rate] if problem.rate else [])
+        [problem.rate] if problem.rate else []
+    )
     if not result.springs:
         for r in rates:
             out += catalogue_rate("requested spring", r, thresholds)
@@ -97,7 +99,6 @@ def planar_arm_warnings(problem: PlanarArmProblem, result: PlanarArmResult,
     return out
 
 
-def planar_topology_warnings(problem: Any, result: Any,
-                             thresholds: WarningThresholds) -> Warnings:
+def planar_topology_warnings(problem: Any, result: Any, thresholds: WarningThresholds) -> Warnings:
     """``planar_topology`` has no numbers to question (only counts): never a warning."""
     return []

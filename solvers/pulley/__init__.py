@@ -51,8 +51,11 @@ def _pulley_sizes(problem: PulleyProblem) -> dict[str, tuple[str, int]]:
 def _five_bar_sizes(problem: FiveBarProblem) -> dict[str, tuple[str, int]]:
     # The work and the result grow with every pulley's profile: the bound is on their
     # sum (16 pulleys of 100,000 points each once passed a 100,000-point limit).
-    joints = [_profile_points(p, f"pulleys.{i}.") for i, p in enumerate(problem.pulleys or [])
-              if p is not None]
+    joints = [
+        _profile_points(p, f"pulleys.{i}.")
+        for i, p in enumerate(problem.pulleys or [])
+        if p is not None
+    ]
     if not joints:
         return {}
     return {"points": ("pulleys", sum(n for _, n in joints))}
@@ -62,58 +65,90 @@ def _design_sizes(problem: PulleyDesignProblem) -> dict[str, tuple[str, int]]:
     return {"points": ("points", problem.points)}
 
 
-PULLEY_DISPLAY = Display(key_numbers=[
-    KeyNumber(path=["range_deg"], label="Range reached"),
-    KeyNumber(path=["requested_range_deg"], label="Range asked"),
-    KeyNumber(path=["max_radius"], label="Largest radius"),
-    KeyNumber(path=["min_radius"], label="Smallest radius"),
-    KeyNumber(path=["min_radius_of_curvature"], label="Smallest radius of curvature"),
-    KeyNumber(path=["energy_used"], label="Spring energy used"),
-    KeyNumber(path=["energy_left"], label="Energy left before full stroke"),
-    KeyNumber(path=["springs_in_parallel"], label="Springs in parallel"),
-    KeyNumber(path=["side"], label="Cable side"),
-    KeyNumber(path=["method"], label="Method"),
-])
+PULLEY_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(path=["range_deg"], label="Range reached"),
+        KeyNumber(path=["requested_range_deg"], label="Range asked"),
+        KeyNumber(path=["max_radius"], label="Largest radius"),
+        KeyNumber(path=["min_radius"], label="Smallest radius"),
+        KeyNumber(path=["min_radius_of_curvature"], label="Smallest radius of curvature"),
+        KeyNumber(path=["energy_used"], label="Spring energy used"),
+        KeyNumber(path=["energy_left"], label="Energy left before full stroke"),
+        KeyNumber(path=["springs_in_parallel"], label="Springs in parallel"),
+        KeyNumber(path=["side"], label="Cable side"),
+        KeyNumber(path=["method"], label="Method"),
+    ]
+)
 
-FIVE_BAR_DISPLAY = Display(key_numbers=[
-    KeyNumber(path=["joints", "*"], label="Joint {n}",
-              text="{kind} pendulum, {equivalent_mass} at {equivalent_length}"),
-    KeyNumber(path=["joints", "*", "pulley", "range_deg"], label="Joint {n} pulley range"),
-    KeyNumber(path=["joints", "*", "pulley", "max_radius"],
-              label="Joint {n} pulley largest radius"),
-])
+FIVE_BAR_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(
+            path=["joints", "*"],
+            label="Joint {n}",
+            text="{kind} pendulum, {equivalent_mass} at {equivalent_length}",
+        ),
+        KeyNumber(path=["joints", "*", "pulley", "range_deg"], label="Joint {n} pulley range"),
+        KeyNumber(
+            path=["joints", "*", "pulley", "max_radius"], label="Joint {n} pulley largest radius"
+        ),
+    ]
+)
 
-DESIGN_DISPLAY = Display(key_numbers=[
-    KeyNumber(path=["part_number"], label="Spring chosen (part number)",
-              when_null="the spring given"),
-    KeyNumber(path=["springs_in_parallel"], label="Springs in parallel"),
-    KeyNumber(path=["design", "range_deg"], label="Range reached"),
-    KeyNumber(path=["design", "max_radius"], label="Largest radius"),
-    KeyNumber(path=["design", "min_radius_of_curvature"], label="Smallest radius of curvature"),
-    KeyNumber(path=["design", "anchor"], label="Spring anchor (x, y)"),
-    KeyNumber(path=["design", "boundary", "extension"], label="Boundary extension"),
-    KeyNumber(path=["design", "boundary", "theta_deg"], label="at angle"),
-    KeyNumber(path=["anchor_clearance_deg"], label="Anchor clearance"),
-    KeyNumber(path=["peak_energy"], label="Peak spring energy"),
-    KeyNumber(path=["objective"], label="Objective"),
-    KeyNumber(path=["objective_value"], label="Objective value", unit_at=["objective_unit"]),
-])
+DESIGN_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(
+            path=["part_number"], label="Spring chosen (part number)", when_null="the spring given"
+        ),
+        KeyNumber(path=["springs_in_parallel"], label="Springs in parallel"),
+        KeyNumber(path=["design", "range_deg"], label="Range reached"),
+        KeyNumber(path=["design", "max_radius"], label="Largest radius"),
+        KeyNumber(path=["design", "min_radius_of_curvature"], label="Smallest radius of curvature"),
+        KeyNumber(path=["design", "anchor"], label="Spring anchor (x, y)"),
+        KeyNumber(path=["design", "boundary", "extension"], label="Boundary extension"),
+        KeyNumber(path=["design", "boundary", "theta_deg"], label="at angle"),
+        KeyNumber(path=["anchor_clearance_deg"], label="Anchor clearance"),
+        KeyNumber(path=["peak_energy"], label="Peak spring energy"),
+        KeyNumber(path=["objective"], label="Objective"),
+        KeyNumber(path=["objective_value"], label="Objective value", unit_at=["objective_unit"]),
+    ]
+)
 
 SOLVERS = [
-    Solver(type="pulley", problem=PulleyProblem, result=PulleyResult, solve=solve_pulley,
-           summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II).",
-           sizes=_pulley_sizes, warnings=pulley_warnings, reasons=REASONS,
-           display=PULLEY_DISPLAY),
-    Solver(type="five_bar", problem=FiveBarProblem, result=FiveBarResult, solve=solve_five_bar,
-           summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
-                   "each optionally with its pulley (Endo 2010, eq. 8).",
-           sizes=_five_bar_sizes, warnings=five_bar_warnings, reasons=five_bar.REASONS,
-           display=FIVE_BAR_DISPLAY),
-    Solver(type="pulley_design", problem=PulleyDesignProblem, result=PulleyDesignResult,
-           solve=solve_pulley_design,
-           summary="Best spring, count, boundary state and anchor for a torque profile "
-                   "(widest, smallest, least energy, most robust); convex best "
-                   "approximation where no exact pulley exists.",
-           sizes=_design_sizes, warnings=pulley_design_warnings, reasons=evaluate.REASONS,
-           catalogues=catalogue.NAMED, display=DESIGN_DISPLAY),
+    Solver(
+        type="pulley",
+        problem=PulleyProblem,
+        result=PulleyResult,
+        solve=solve_pulley,
+        summary="Non-circular pulley and spring for a torque profile (Endo 2010, Sec. II).",
+        sizes=_pulley_sizes,
+        warnings=pulley_warnings,
+        reasons=REASONS,
+        display=PULLEY_DISPLAY,
+    ),
+    Solver(
+        type="five_bar",
+        problem=FiveBarProblem,
+        result=FiveBarResult,
+        solve=solve_five_bar,
+        summary="Five-bar (or point-mass linkage) decomposed into one pendulum per joint, "
+        "each optionally with its pulley (Endo 2010, eq. 8).",
+        sizes=_five_bar_sizes,
+        warnings=five_bar_warnings,
+        reasons=five_bar.REASONS,
+        display=FIVE_BAR_DISPLAY,
+    ),
+    Solver(
+        type="pulley_design",
+        problem=PulleyDesignProblem,
+        result=PulleyDesignResult,
+        solve=solve_pulley_design,
+        summary="Best spring, count, boundary state and anchor for a torque profile "
+        "(widest, smallest, least energy, most robust); convex best "
+        "approximation where no exact pulley exists.",
+        sizes=_design_sizes,
+        warnings=pulley_design_warnings,
+        reasons=evaluate.REASONS,
+        catalogues=catalogue.NAMED,
+        display=DESIGN_DISPLAY,
+    ),
 ]

@@ -82,8 +82,16 @@ class Model:
         tau, tau1 = self.profile(theta), self.profile(theta, 1)
         R = F * h - self.sigma * tau  # eq. (2)'s residual
         G = Fx * h
-        return {"theta": theta, "x": x, "F": F, "R": R, "S": S,
-                "P1": G, "P2": F + tau1 / S - G * h / S, "hS": h / S}
+        return {
+            "theta": theta,
+            "x": x,
+            "F": F,
+            "R": R,
+            "S": S,
+            "P1": G,
+            "P2": F + tau1 / S - G * h / S,
+            "hS": h / S,
+        }
 
 
 @dataclass(frozen=True)
@@ -184,27 +192,31 @@ def _projection(h0: Array, dphi: float, spec: Spec) -> Array:
     N = len(h0)
     h = cp.Variable(N)
     d2 = _second_difference(N) / dphi**2
-    cons = [d2 @ h + h[1:-1] >= spec.half_thickness, h >= spec.hub,
-            h <= spec.rho * (1 - 1e-3)]
+    cons = [d2 @ h + h[1:-1] >= spec.half_thickness, h >= spec.hub, h <= spec.rho * (1 - 1e-3)]
     if spec.max_radius is not None:
-        cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
-                    <= spec.max_radius)
+        cons.append(
+            cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
+            <= spec.max_radius
+        )
     with warnings.catch_warnings():  # an inaccurate projection is only a starting point
         warnings.simplefilter("ignore", UserWarning)
-        cp.Problem(cp.Minimize(cp.sum_squares(h - h0) / max(float(np.max(h0)) ** 2, 1e-30)),
-                   cons).solve(solver=cp.CLARABEL)
+        cp.Problem(
+            cp.Minimize(cp.sum_squares(h - h0) / max(float(np.max(h0)) ** 2, 1e-30)), cons
+        ).solve(solver=cp.CLARABEL)
     if h.value is None:
         raise ValueError("no convex profile meets the hub, anchor and radius limits")
     return np.asarray(h.value, dtype=float)
 
 
 def _second_difference(N: int) -> sp.csr_matrix:
-    return sp.diags([np.ones(N - 2), -2 * np.ones(N - 2), np.ones(N - 2)], [0, 1, 2],
-                    shape=(N - 2, N)).tocsr()
+    return sp.diags(
+        [np.ones(N - 2), -2 * np.ones(N - 2), np.ones(N - 2)], [0, 1, 2], shape=(N - 2, N)
+    ).tocsr()
 
 
-def subproblem(N: int, dphi: float, spec: Spec
-               ) -> tuple[cp.Problem, dict[str, cp.Parameter], cp.Variable, cp.Variable]:
+def subproblem(
+    N: int, dphi: float, spec: Spec
+) -> tuple[cp.Problem, dict[str, cp.Parameter], cp.Variable, cp.Variable]:
     """The convex subproblem as one DPP problem; returns (problem, parameters, dh, dC)."""
     sigma, rho, x_max = spec.sigma, spec.rho, spec.law.x_max
     P = {k: cp.Parameter(N) for k in ("R0", "P1", "P2", "x0", "hS", "h0", "S0")}
@@ -223,25 +235,37 @@ def subproblem(N: int, dphi: float, spec: Spec
     x = P["x0"] + dx
     a, b = spec.rng
     cons = [
-        dQ[0] == 0, dQ[1:] == dQ[:-1] + 0.5 * dphi * (dh[1:] + dh[:-1]),
+        dQ[0] == 0,
+        dQ[1:] == dQ[:-1] + 0.5 * dphi * (dh[1:] + dh[:-1]),
         cp.abs(P["R0"] + dR) <= t,
         d2 @ h + h[1:-1] >= spec.half_thickness,  # convexity: h + h'' >= t_c / 2
-        h >= spec.hub, h <= rho * (1 - 1e-3),
+        h >= spec.hub,
+        h <= rho * (1 - 1e-3),
         sigma * (h[1:] - h[:-1]) / dphi <= 0.98 * P["S0"][:-1],  # theta increases with phi
-        x >= -over, x <= x_max + over,
+        x >= -over,
+        x <= x_max + over,
         P["th_a"] + P["m_a"] * dh[0] <= a + short[0],
         P["th_b"] + P["m_b"] * dh[N - 1] >= b - short[1],
-        cp.abs(dh) <= P["delta"], cp.abs(dC) <= P["deltaC"],
+        cp.abs(dh) <= P["delta"],
+        cp.abs(dC) <= P["deltaC"],
     ]
     if spec.max_radius is not None:
-        cons.append(cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
-                    <= spec.max_radius)
+        cons.append(
+            cp.norm(cp.vstack([h[1:-1], (h[2:] - h[:-2]) / (2 * dphi)]), 2, axis=0)
+            <= spec.max_radius
+        )
     objective = t + P["weight"] * (cp.sum(short) + over / rho)
     return cp.Problem(cp.Minimize(objective), cons), P, dh, dC
 
 
-def best_convex(spec: Spec, *, points: int = 200, tolerance: float = 1e-3,
-                max_iterations: int = 60, exact_feasible: bool = False) -> Outcome:
+def best_convex(
+    spec: Spec,
+    *,
+    points: int = 200,
+    tolerance: float = 1e-3,
+    max_iterations: int = 60,
+    exact_feasible: bool = False,
+) -> Outcome:
     """Sequential convex programming for the convex profile of least worst residual.
 
     Parameters
@@ -284,8 +308,11 @@ def _start(spec: Spec, points: int) -> tuple[Model, Array, float]:
     s0 = m.state(h, 0.0)
     C = C0 - float(s0["x"][N // 2])  # x at mid-range from the initial boundary state
     x0 = s0["x"] + C
-    C += float(np.clip(0.0, -x0.min(), law.x_max - x0.max())) if np.ptp(x0) <= law.x_max \
-        else -float(x0.min())  # into the stroke where it fits
+    C += (
+        float(np.clip(0.0, -x0.min(), law.x_max - x0.max()))
+        if np.ptp(x0) <= law.x_max
+        else -float(x0.min())
+    )  # into the stroke where it fits
     return m, h, C
 
 
@@ -347,8 +374,7 @@ def _scp(spec: Spec, m: Model, h: Array, C: float, max_iterations: int) -> _Iter
     return _Iterate(h, C, s, history, it)
 
 
-def _finish(spec: Spec, m: Model, it: _Iterate, tolerance: float, exact_feasible: bool
-            ) -> Outcome:
+def _finish(spec: Spec, m: Model, it: _Iterate, tolerance: float, exact_feasible: bool) -> Outcome:
     """Pitch points, and the statics check over the requested range."""
     h, s = it.h, it.s
     hp = np.gradient(h, m.dphi, edge_order=2)
@@ -361,39 +387,73 @@ def _finish(spec: Spec, m: Model, it: _Iterate, tolerance: float, exact_feasible
     t = np.linspace(max(a, s["theta"][0]), min(b, s["theta"][-1]), 4 * len(h) + 1)
     mid_t = 0.5 * (t[1:] + t[:-1])
     j = len(h) // 2
-    torque, _ = statics.spring_torque(pts, anchor, mid_t, m.sigma,
-                                      (float(s["theta"][j]), float(s["x"][j])), m.law.force)
+    torque, _ = statics.spring_torque(
+        pts, anchor, mid_t, m.sigma, (float(s["theta"][j]), float(s["x"][j])), m.law.force
+    )
     tau = m.profile(mid_t)
     peak = float(np.max(np.abs(m.profile(np.linspace(a, b, 721)))))
     ver = residual_verification(
-        torque - tau, scale=peak, relative_to="max |tau| over the requested range",
+        torque - tau,
+        scale=peak,
+        relative_to="max |tau| over the requested range",
         method="statics simulation of the approximating polygon (tangent from the anchor, "
-               "wrapped plus free cable length, torque = tangent point x force)",
-        tolerance=tolerance)
-    return Outcome(m.phi, h, it.C, th, s["x"], pts, n, it.history[-1], ver.max_residual_abs,
-                   peak, it.iterations, it.history, m.rho, m.beta0, spec.rng, m.law.n, ver,
-                   spec.half_thickness, exact_feasible, s["theta"], m.law.x_max)
+        "wrapped plus free cable length, torque = tangent point x force)",
+        tolerance=tolerance,
+    )
+    return Outcome(
+        m.phi,
+        h,
+        it.C,
+        th,
+        s["x"],
+        pts,
+        n,
+        it.history[-1],
+        ver.max_residual_abs,
+        peak,
+        it.iterations,
+        it.history,
+        m.rho,
+        m.beta0,
+        spec.rng,
+        m.law.n,
+        ver,
+        spec.half_thickness,
+        exact_feasible,
+        s["theta"],
+        m.law.x_max,
+    )
 
 
 def to_schema(o: Outcome, *, part_number: str | None = None) -> Approximation:
     """The outcome as the result's ``approximation`` block."""
     rc = o.h[1:-1] + np.diff(o.h, 2) / float(o.phi[1] - o.phi[0]) ** 2
     excess = max(-float(o.x.min()), float(o.x.max()) - o.x_max, 0.0)
-    short = max(float(o.theta_raw[0]) - o.rng[0], 0.0) + max(o.rng[1] - float(o.theta_raw[-1]),
-                                                             0.0)
+    short = max(float(o.theta_raw[0]) - o.rng[0], 0.0) + max(o.rng[1] - float(o.theta_raw[-1]), 0.0)
     radius = np.hypot(o.points[:, 0], o.points[:, 1])
     surface = o.points - o.half_thickness * o.normals
     ax, ay = (o.rho * unit(o.beta0)).tolist()
     return Approximation(
         range_deg=[float(v) for v in np.rad2deg(o.rng)],
         anchor={"x": ax, "y": ay},
-        springs_in_parallel=o.n, part_number=part_number,
-        support_function=o.h.tolist(), phi_deg=np.rad2deg(o.phi).tolist(),
-        theta_deg=np.rad2deg(o.theta).tolist(), pitch_curve=o.points.tolist(),
-        surface_curve=surface.tolist(), extension=o.x.tolist(),
-        min_moment_arm=float(o.h.min()), max_radius=float(radius.max()),
-        min_radius_of_curvature=float(rc.min()), model_residual_abs=o.model_residual,
-        stroke_excess=excess, range_shortfall_deg=float(np.rad2deg(short)),
-        residual_abs=o.residual, residual=o.residual / o.peak, iterations=o.iterations,
-        history=o.history, exact_feasible=o.exact_feasible,
-        verification=o.verification)
+        springs_in_parallel=o.n,
+        part_number=part_number,
+        support_function=o.h.tolist(),
+        phi_deg=np.rad2deg(o.phi).tolist(),
+        theta_deg=np.rad2deg(o.theta).tolist(),
+        pitch_curve=o.points.tolist(),
+        surface_curve=surface.tolist(),
+        extension=o.x.tolist(),
+        min_moment_arm=float(o.h.min()),
+        max_radius=float(radius.max()),
+        min_radius_of_curvature=float(rc.min()),
+        model_residual_abs=o.model_residual,
+        stroke_excess=excess,
+        range_shortfall_deg=float(np.rad2deg(short)),
+        residual_abs=o.residual,
+        residual=o.residual / o.peak,
+        iterations=o.iterations,
+        history=o.history,
+        exact_feasible=o.exact_feasible,
+        verification=o.verification,
+    )

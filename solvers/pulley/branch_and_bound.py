@@ -20,8 +20,9 @@ BOUND_ROUNDS = 2
 """Rounds of one row per candidate (the most promising) before the rest that may win."""
 
 
-def score_bounded(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
-                  per: int) -> Scored:
+def score_bounded(
+    search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None, per: int
+) -> Scored:
     """Widest range: each candidate's best row (of ``per`` consecutive rows), exactly as
     :func:`solvers.pulley.scoring.score_rows` on every row would pick it, scoring fewer rows
     on every angle.
@@ -55,8 +56,9 @@ def score_bounded(search: Search, rows: Rows, theta: Array, need: tuple[object, 
     for rnd in range(BOUND_ROUNDS + 1):
         bt, bv, bj = (a[:, None] for a in _best_key(tier, val))
         col = np.arange(per)[None, :]
-        left = (tier < 0) & ((up_tier > bt) | ((up_tier == bt) & (
-            (up_val > bv) | ((up_val == bv) & (col < bj)))))
+        left = (tier < 0) & (
+            (up_tier > bt) | ((up_tier == bt) & ((up_val > bv) | ((up_val == bv) & (col < bj))))
+        )
         if rnd < BOUND_ROUNDS:  # the most promising row of each candidate that has one
             t, _, j = _best_key(np.where(left, up_tier, -1), np.where(left, up_val, -np.inf))
             g = np.nonzero(t >= 0)[0]
@@ -89,8 +91,9 @@ def _best_key(tier: NDArray[np.intp], val: Array) -> tuple[NDArray[np.intp], Arr
     return bt, bv, bj
 
 
-def _score_of(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
-              idx: IntArray) -> Scored:
+def _score_of(
+    search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None, idx: IntArray
+) -> Scored:
     """Rows ``idx`` scored on every angle of their grid."""
     sub = Rows(rows.cand[idx], rows.rho[idx], rows.c[idx], rows.theta_b[idx], rows.x_b[idx])
     return score_rows(search, sub, theta if theta.ndim == 1 else theta[idx], need, refine=False)

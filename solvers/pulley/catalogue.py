@@ -46,11 +46,15 @@ NAMED: dict[str, str] = {"example": EXAMPLE_CSV}
 
 def single(spring: LinearSpring, free_length: float | None) -> CatalogueSpring:
     """A request's single spring as a one-row catalogue."""
-    return CatalogueSpring(part_number="spring", rate=spring.rate,
-                           initial_tension=spring.initial_tension,
-                           max_extension=spring.max_extension,
-                           free_length=free_length if free_length is not None else 1e-9,
-                           outer_diameter=1e-3, mass=0.0)
+    return CatalogueSpring(
+        part_number="spring",
+        rate=spring.rate,
+        initial_tension=spring.initial_tension,
+        max_extension=spring.max_extension,
+        free_length=free_length if free_length is not None else 1e-9,
+        outer_diameter=1e-3,
+        mass=0.0,
+    )
 
 
 @dataclass(frozen=True)
@@ -74,8 +78,14 @@ class Candidates:
 
     def take(self, sel: NDArray[np.intp]) -> Candidates:
         """The candidates at ``sel``."""
-        return Candidates(self.index[sel], self.n[sel], self.rate[sel], self.tension[sel],
-                          self.x_max[sel], self.free_length[sel])
+        return Candidates(
+            self.index[sel],
+            self.n[sel],
+            self.rate[sel],
+            self.tension[sel],
+            self.x_max[sel],
+            self.free_length[sel],
+        )
 
 
 def candidates(springs: list[CatalogueSpring], max_parallel: int) -> Candidates:

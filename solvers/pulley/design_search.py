@@ -42,8 +42,12 @@ from solvers.pulley.spring import spring_law
 from solvers.pulley.zoom import compact_anchor, zoomed
 
 
-def solve_pulley_design(problem: PulleyDesignProblem, *, progress: ProgressCallback = no_progress,
-                        options: SearchOptions | None = None) -> PulleyDesignResult:
+def solve_pulley_design(
+    problem: PulleyDesignProblem,
+    *,
+    progress: ProgressCallback = no_progress,
+    options: SearchOptions | None = None,
+) -> PulleyDesignResult:
     r"""Search spring, count, boundary state and anchor distance; design and verify the best.
 
     The paper tuned these parameters by hand (Sec. II.C of [1]_). Here every (spring,
@@ -95,29 +99,44 @@ def solve_pulley_design(problem: PulleyDesignProblem, *, progress: ProgressCallb
     return _coded(problem, result)
 
 
-def _no_exact_design(search: Search, grid: Grid, result: PulleyDesignResult,
-                     progress: ProgressCallback) -> PulleyDesignResult:
+def _no_exact_design(
+    search: Search, grid: Grid, result: PulleyDesignResult, progress: ProgressCallback
+) -> PulleyDesignResult:
     """No exact design: say why, and approximate where a range is required."""
     problem, candidates = search.problem, result.candidates
-    why = ("no spring and count meets the requirement exactly (see candidates)"
-           if problem.catalogue is not None else
-           (candidates[0].reason if candidates and candidates[0].reason else
-            "no exact design verified on the search grid"))
-    result = result.model_copy(update={
-        "reason": why, "variables": design_variables(problem, None, search.state, None)})
+    why = (
+        "no spring and count meets the requirement exactly (see candidates)"
+        if problem.catalogue is not None
+        else (
+            candidates[0].reason
+            if candidates and candidates[0].reason
+            else "no exact design verified on the search grid"
+        )
+    )
+    result = result.model_copy(
+        update={"reason": why, "variables": design_variables(problem, None, search.state, None)}
+    )
     if search.required is None or not problem.approximate:
         return result
     progress(0.8, "convex best approximation")
     app = _approximation(search, search.required, grid.scored)
-    return result.model_copy(update={
-        "approximation": app, "verification": app.verification,
-        "springs_in_parallel": app.springs_in_parallel,
-        "notes": [*result.notes, "no exact profile meets range_deg; the approximation is the "
-                                 "convex profile with the least worst residual torque"]})
+    return result.model_copy(
+        update={
+            "approximation": app,
+            "verification": app.verification,
+            "springs_in_parallel": app.springs_in_parallel,
+            "notes": [
+                *result.notes,
+                "no exact profile meets range_deg; the approximation is the "
+                "convex profile with the least worst residual torque",
+            ],
+        }
+    )
 
 
-def _approximation(search: Search, required: tuple[float, float], scored: Scored | None
-                   ) -> Approximation:
+def _approximation(
+    search: Search, required: tuple[float, float], scored: Scored | None
+) -> Approximation:
     """Approximation: the convex best profile for the candidate that came closest."""
     problem, cands = search.problem, search.cands
     closest = _nearest(scored) if scored is not None else None
@@ -126,16 +145,33 @@ def _approximation(search: Search, required: tuple[float, float], scored: Scored
     else:
         i_near, rho = int(np.argmax(cands.energy_max)), search.rho_range[1]
     spring = search.springs[int(cands.index[i_near])]
-    beta, _ = clearance(required, (problem.anchor.direction_deg[0],
-                                   problem.anchor.direction_deg[1]))
-    law = spring_law(LinearSpring(type="linear", rate=spring.rate,
-                                  initial_tension=spring.initial_tension,
-                                  max_extension=spring.max_extension), int(cands.n[i_near]))
+    beta, _ = clearance(
+        required, (problem.anchor.direction_deg[0], problem.anchor.direction_deg[1])
+    )
+    law = spring_law(
+        LinearSpring(
+            type="linear",
+            rate=spring.rate,
+            initial_tension=spring.initial_tension,
+            max_extension=spring.max_extension,
+        ),
+        int(cands.n[i_near]),
+    )
     ap = approx.best_convex(
-        approx.Spec(search.space.profile, law, rho=rho, beta0=float(np.deg2rad(beta)),
-                    sigma=search.space.sigma, rng=required, hub=problem.hub_radius,
-                    max_radius=problem.max_radius, half_thickness=0.5 * problem.cable_thickness),
-        points=problem.approximation_points, tolerance=problem.tolerance)
+        approx.Spec(
+            search.space.profile,
+            law,
+            rho=rho,
+            beta0=float(np.deg2rad(beta)),
+            sigma=search.space.sigma,
+            rng=required,
+            hub=problem.hub_radius,
+            max_radius=problem.max_radius,
+            half_thickness=0.5 * problem.cable_thickness,
+        ),
+        points=problem.approximation_points,
+        tolerance=problem.tolerance,
+    )
     return approx.to_schema(ap, part_number=spring.part_number if problem.catalogue else None)
 
 
@@ -154,7 +190,8 @@ def _coded(problem: PulleyDesignProblem, result: PulleyDesignResult) -> PulleyDe
         code = None
     elif result.design is not None:
         low = result.min_moment_arm is not None and (
-            result.min_moment_arm < problem.hub_radius * (1 - 1e-9))
+            result.min_moment_arm < problem.hub_radius * (1 - 1e-9)
+        )
         code = "hub" if low else "max_radius"
     else:
         code = "no_exact_design"

@@ -160,8 +160,9 @@ BISECTIONS = 40
 """Halvings of each end's last bracket (1.5e-5 deg / 2^40: to round-off)."""
 
 
-def _bisect_ends(setup: Setup, brackets: list[tuple[float, float]], has: list[bool]
-                 ) -> list[tuple[float, float]]:
+def _bisect_ends(
+    setup: Setup, brackets: list[tuple[float, float]], has: list[bool]
+) -> list[tuple[float, float]]:
     """Each (last valid, first invalid) bracket narrowed to where validity is lost.
 
     The root of the failing margin, found by bisection on validity (both ends in one
@@ -196,8 +197,9 @@ def valid_interval(
     a, b = domain
     n_lo = max(int(np.ceil((setup.theta_b - a) / spacing)), 1)
     n_hi = max(int(np.ceil((b - setup.theta_b) / spacing)), 1)
-    grid = np.concatenate([np.linspace(a, setup.theta_b, n_lo + 1),
-                           np.linspace(setup.theta_b, b, n_hi + 1)[1:]])
+    grid = np.concatenate(
+        [np.linspace(a, setup.theta_b, n_lo + 1), np.linspace(setup.theta_b, b, n_hi + 1)[1:]]
+    )
     ok, first = _valid(setup, grid)
     ib = n_lo
     if not ok[ib]:
@@ -219,7 +221,7 @@ def valid_interval(
         sok, sfirst = _valid(setup, sub)
         new = []
         for side, (g, f) in enumerate(brackets):
-            part, first_part = sok[33 * side: 33 * side + 33], sfirst[33 * side: 33 * side + 33]
+            part, first_part = sok[33 * side : 33 * side + 33], sfirst[33 * side : 33 * side + 33]
             k = int(np.argmin(part)) if has[side] else 1
             new.append((g + (f - g) * t[k - 1], g + (f - g) * t[k]))
             codes[side] = int(first_part[k])

@@ -44,11 +44,11 @@ REASONS: dict[str, str] = {
     "hub": "the moment arm tau / F falls below the hub radius",
     "max_radius": "the pitch curve would exceed the largest pulley radius",
     "anchor_clear": "the pulley would reach the anchor's distance |OP0| and sweep through the "
-                    "spring's fixed point",
+    "spring's fixed point",
     "spring_fit": "the spring body (free length plus extension) does not fit on the free "
-                  "cable line between the anchor and the pulley",
+    "cable line between the anchor and the pulley",
     "stroke_energy": "the work of the torque over the range exceeds the energy of the full "
-                     "stroke, n (k x_max^2 / 2 + F0 x_max)",
+    "stroke, n (k x_max^2 / 2 + F0 x_max)",
     "none": "no boundary state and anchor distance on the search grid meets every condition",
     "no_exact_design": "no spring and count meets the requirement exactly (see candidates)",
 }
@@ -180,8 +180,9 @@ class Evaluation:
 def law_of(cands: Candidates, rows: Rows) -> BatchLaw:
     """The batch spring law of ``rows``."""
     i = rows.cand
-    return BatchLaw(cands.n[i, None], cands.rate[i, None], cands.tension[i, None],
-                    cands.x_max[i, None])
+    return BatchLaw(
+        cands.n[i, None], cands.rate[i, None], cands.tension[i, None], cands.x_max[i, None]
+    )
 
 
 def place_boundary(space: Space, cands: Candidates, rows: Rows) -> Rows:
@@ -209,8 +210,15 @@ def place_boundary(space: Space, cands: Candidates, rows: Rows) -> Rows:
 def evaluate(space: Space, cands: Candidates, rows: Rows, theta: Array) -> Evaluation:
     """Every condition of every row on ``theta`` [rad] (1-D grid or (K, N) per row)."""
     law = law_of(cands, rows)
-    setup = BatchSetup(space.profile, law, rows.rho[:, None], rows.theta_b[:, None],
-                       rows.x_b[:, None], space.sigma, space.hardware.half_thickness)
+    setup = BatchSetup(
+        space.profile,
+        law,
+        rows.rho[:, None],
+        rows.theta_b[:, None],
+        rows.x_b[:, None],
+        space.sigma,
+        space.hardware.half_thickness,
+    )
     th = theta[None, :] if theta.ndim == 1 else theta
     # BatchSetup has every attribute pitch() and margins() read, with array values.
     hw = space.hardware
@@ -233,12 +241,14 @@ def evaluate(space: Space, cands: Candidates, rows: Rows, theta: Array) -> Evalu
     anybad = bad.any(0)
     code = np.where(anybad, bad.argmax(0), -1)
     ok: BoolArray = np.logical_not(anybad)
-    return Evaluation(np.broadcast_to(th, shape), ok, code, radius, p.x, r,
-                      np.broadcast_to(p.tau, shape))
+    return Evaluation(
+        np.broadcast_to(th, shape), ok, code, radius, p.x, r, np.broadcast_to(p.tau, shape)
+    )
 
 
-def runs(ok: BoolArray, need: tuple[NDArray[np.intp] | int, NDArray[np.intp] | int] | None = None
-         ) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp]]:
+def runs(
+    ok: BoolArray, need: tuple[NDArray[np.intp] | int, NDArray[np.intp] | int] | None = None
+) -> tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp]]:
     """Longest run of True per row: (start, end inclusive, length); length 0 for none.
 
     With ``need`` = (i, j) (per row or for all), the run must contain columns i..j.
@@ -261,8 +271,9 @@ def runs(ok: BoolArray, need: tuple[NDArray[np.intp] | int, NDArray[np.intp] | i
     return end - length + 1, end, length
 
 
-def run_bound(ok_sub: BoolArray, cols: NDArray[np.intp], theta: Array,
-              need: int | None = None) -> Array:
+def run_bound(
+    ok_sub: BoolArray, cols: NDArray[np.intp], theta: Array, need: int | None = None
+) -> Array:
     """An upper bound on the width [rad] of each row's longest valid run, from some columns.
 
     ``ok_sub`` (K, M) is the validity at the grid columns ``cols`` (sorted, within the N
@@ -289,17 +300,25 @@ def run_bound(ok_sub: BoolArray, cols: NDArray[np.intp], theta: Array,
         # the gap before the first invalid column, then the one after each invalid column
         next_bad = np.minimum.accumulate(bad_at[:, ::-1], axis=1)[:, ::-1]
         after = np.concatenate([next_bad[:, 1:], np.full((K, 1), N)], 1)
-        lo = np.concatenate([np.zeros((K, 1), dtype=np.intp),
-                             np.broadcast_to(cols + 1, (K, len(cols)))], 1)
+        lo = np.concatenate(
+            [np.zeros((K, 1), dtype=np.intp), np.broadcast_to(cols + 1, (K, len(cols)))], 1
+        )
         hi = np.concatenate([next_bad[:, :1], after], 1) - 1
         use = np.concatenate([np.ones((K, 1), dtype=bool), bad], 1) & (hi >= lo)
     width = th[k, np.clip(hi, 0, N - 1)] - th[k, np.clip(lo, 0, N - 1)]
     return np.asarray(np.where(use, width, -np.inf).max(1), dtype=float)
 
 
-def refine_ends(space: Space, cands: Candidates, rows: Rows, theta: Array,
-                start: NDArray[np.intp], end: NDArray[np.intp], rounds: int = 4,
-                split: int = 16) -> tuple[Array, Array, NDArray[np.intp], NDArray[np.intp]]:
+def refine_ends(
+    space: Space,
+    cands: Candidates,
+    rows: Rows,
+    theta: Array,
+    start: NDArray[np.intp],
+    end: NDArray[np.intp],
+    rounds: int = 4,
+    split: int = 16,
+) -> tuple[Array, Array, NDArray[np.intp], NDArray[np.intp]]:
     """Narrow each row's run ends between the last valid and first invalid grid angles.
 
     Each round evaluates ``split`` angles inside every bracket (both ends of all rows in
@@ -324,10 +343,14 @@ def refine_ends(space: Space, cands: Candidates, rows: Rows, theta: Array,
         code = ev.code.reshape(K, 2, split)
         # first failing sub-point going from good toward bad
         first = np.where(ok.all(2), split, np.argmin(ok, axis=2))
-        new_good = np.where(first > 0, np.take_along_axis(
-            pts, np.maximum(first - 1, 0)[..., None], 2)[..., 0], good)
-        new_bad = np.where(first < split, np.take_along_axis(
-            pts, np.minimum(first, split - 1)[..., None], 2)[..., 0], bad)
+        new_good = np.where(
+            first > 0, np.take_along_axis(pts, np.maximum(first - 1, 0)[..., None], 2)[..., 0], good
+        )
+        new_bad = np.where(
+            first < split,
+            np.take_along_axis(pts, np.minimum(first, split - 1)[..., None], 2)[..., 0],
+            bad,
+        )
         fail_code = np.take_along_axis(code, np.minimum(first, split - 1)[..., None], 2)[..., 0]
         codes = np.where(has & (first < split), fail_code, codes)
         good = np.where(has, new_good, good)
@@ -335,8 +358,14 @@ def refine_ends(space: Space, cands: Candidates, rows: Rows, theta: Array,
     return good[:, 0], good[:, 1], codes[:, 0], codes[:, 1]
 
 
-def worst_tolerance_residual(ev: Evaluation, cands: Candidates, rows: Rows, in_range: BoolArray,
-                             rate_tol: float, tension_tol: float) -> Array:
+def worst_tolerance_residual(
+    ev: Evaluation,
+    cands: Candidates,
+    rows: Rows,
+    in_range: BoolArray,
+    rate_tol: float,
+    tension_tol: float,
+) -> Array:
     r"""First-order worst residual [N m] when k and F0 are off by their tolerances.
 
     The pulley fixes the extension x(theta) (the cable is inextensible), so a spring
@@ -353,8 +382,9 @@ def worst_tolerance_residual(ev: Evaluation, cands: Candidates, rows: Rows, in_r
     return np.max(np.where(in_range, w, 0.0), axis=1)
 
 
-def clearance(range_rad: tuple[float, float], directions_deg: tuple[float, float]
-              ) -> tuple[float, float]:
+def clearance(
+    range_rad: tuple[float, float], directions_deg: tuple[float, float]
+) -> tuple[float, float]:
     """The allowed anchor direction farthest from the arm over the range, and that angle [deg].
 
     The arm points at polar angle 90 deg - theta; the spring's anchor should stay away

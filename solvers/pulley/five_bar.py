@@ -43,17 +43,23 @@ REASONS: dict[str, str] = {
 }
 """Outcome code -> sentence (the result's ``code``; null when feasible)."""
 
+
 def paper_combinations(L: FiveBarLengths) -> Array:
     """c_ij of the six point masses of Fig. 7 (rows m1..m6, columns joints 1, 2) [m]."""
-    return np.array([[L.l1, 0.0], [0.0, L.l2], [L.l3, L.lb], [L.la, L.l4],
-                     [L.la, -L.l5], [L.la, -L.la]])
+    return np.array(
+        [[L.l1, 0.0], [0.0, L.l2], [L.l3, L.lb], [L.la, L.l4], [L.la, -L.l5], [L.la, -L.la]]
+    )
 
 
 def eq8(masses: Array, L: FiveBarLengths) -> Array:
     """Eq. (8): the coefficients of g sin(theta_1) and g sin(theta_2) [kg m]."""
     m1, m2, m3, m4, m5, m6 = masses
-    return np.array([m1 * L.l1 + m3 * L.l3 + (m4 + m5 + m6) * L.la,  # eq. (8)
-                     m2 * L.l2 + m3 * L.lb + m4 * L.l4 - m5 * L.l5 - m6 * L.la])
+    return np.array(
+        [
+            m1 * L.l1 + m3 * L.l3 + (m4 + m5 + m6) * L.la,  # eq. (8)
+            m2 * L.l2 + m3 * L.lb + m4 * L.l4 - m5 * L.l5 - m6 * L.la,
+        ]
+    )
 
 
 def positions(c: Array, theta: Array) -> Array:
@@ -68,8 +74,9 @@ def potential(masses: Array, c: Array, theta: Array, g: float) -> Array:
     return g * np.einsum("i,...i->...", masses, positions(c, theta)[..., 1])
 
 
-def gradient_check(masses: Array, c: Array, coeff: Array, g: float, samples: int = 64,
-                   seed: int = 0) -> tuple[Array, float]:
+def gradient_check(
+    masses: Array, c: Array, coeff: Array, g: float, samples: int = 64, seed: int = 0
+) -> tuple[Array, float]:
     """Residual of tau_j = coeff_j g sin(theta_j) against -dV/dtheta_j by central differences."""
     rng = np.random.default_rng(seed)
     J = c.shape[1]
@@ -79,14 +86,17 @@ def gradient_check(masses: Array, c: Array, coeff: Array, g: float, samples: int
     for j in range(J):
         d = np.zeros(J)
         d[j] = step
-        grad[:, j] = -(potential(masses, c, theta + d, g)
-                       - potential(masses, c, theta - d, g)) / (2 * step)
+        grad[:, j] = -(potential(masses, c, theta + d, g) - potential(masses, c, theta - d, g)) / (
+            2 * step
+        )
     tau = coeff[None, :] * g * np.sin(theta)  # eq. (8)
     scale = float(np.max(np.abs(grad))) or 1.0
     return tau - grad, scale
 
 
-def solve_five_bar(problem: FiveBarProblem, *, progress: ProgressCallback = no_progress) -> FiveBarResult:
+def solve_five_bar(
+    problem: FiveBarProblem, *, progress: ProgressCallback = no_progress
+) -> FiveBarResult:
     r"""One equivalent pendulum per joint of a point-mass linkage, each with its pulley.
 
     Summing eq. (3) of [1]_ over the point masses :math:`p_i = \sum_j c_{ij} e_j` gives
@@ -132,9 +142,13 @@ def solve_five_bar(problem: FiveBarProblem, *, progress: ProgressCallback = no_p
     g = problem.gravity
     residual, scale = gradient_check(masses, c, coeff, g)
     ver = residual_verification(
-        residual, scale=scale, relative_to="max |dV/dtheta| over the samples",
+        residual,
+        scale=scale,
+        relative_to="max |dV/dtheta| over the samples",
         method="central differences of the point-mass potential g sum m_i y_i at 64 random "
-               "postures, against coefficient * g * sin(theta_j)", tolerance=1e-6)
+        "postures, against coefficient * g * sin(theta_j)",
+        tolerance=1e-6,
+    )
     joints = []
     reasons = []
     for j, cj in enumerate(coeff):
@@ -145,21 +159,43 @@ def solve_five_bar(problem: FiveBarProblem, *, progress: ProgressCallback = no_p
             progress(j / len(coeff), f"pulley for joint {j + 1}")
             sub = PulleyProblem(
                 type="pulley",
-                torque=GravityTorque(type="gravity", mass=abs(cj) / length, length=length,
-                                     phase_deg=0.0 if cj > 0 else 180.0),
-                range_deg=spec.range_deg, spring=spec.spring, anchor=spec.anchor,
-                boundary=spec.boundary, gravity=g,
-                **spec.model_dump(include={"method", "points", "step_deg", "springs_in_parallel",
-                                           "cable_thickness", "tolerance"}))
+                torque=GravityTorque(
+                    type="gravity",
+                    mass=abs(cj) / length,
+                    length=length,
+                    phase_deg=0.0 if cj > 0 else 180.0,
+                ),
+                range_deg=spec.range_deg,
+                spring=spec.spring,
+                anchor=spec.anchor,
+                boundary=spec.boundary,
+                gravity=g,
+                **spec.model_dump(
+                    include={
+                        "method",
+                        "points",
+                        "step_deg",
+                        "springs_in_parallel",
+                        "cable_thickness",
+                        "tolerance",
+                    }
+                ),
+            )
             pulley = solve_pulley(sub)
             if not pulley.feasible:
                 reasons.append(f"joint {j + 1}: {pulley.reason}")
-        joints.append(FiveBarJoint(coefficient=float(cj),
-                                   kind="inverted" if cj >= 0 else "ordinary",
-                                   equivalent_mass=float(abs(cj) / length),
-                                   equivalent_length=float(length), pulley=pulley))
+        joints.append(
+            FiveBarJoint(
+                coefficient=float(cj),
+                kind="inverted" if cj >= 0 else "ordinary",
+                equivalent_mass=float(abs(cj) / length),
+                equivalent_length=float(length),
+                pulley=pulley,
+            )
+        )
     feasible = ver.passed and not reasons
     reason = "; ".join(reasons) or (None if ver.passed else REASONS["not_verified"])
     code = None if feasible else ("pulley_failed" if reasons else "not_verified")
-    return FiveBarResult(feasible=feasible, code=code, reason=reason, verification=ver,
-                         joints=joints)
+    return FiveBarResult(
+        feasible=feasible, code=code, reason=reason, verification=ver, joints=joints
+    )

@@ -56,17 +56,24 @@ def screen_and_grid(search: Search, progress: ProgressCallback) -> Grid:
     code = screen(search.space, search.cands, search.state)
     alive = np.nonzero(code < 0)[0]
     # a large catalogue is ranked on a coarser grid; the best rows are refined finely
-    grid_st = st if len(alive) <= COARSE_ABOVE else replace(
-        st, c_points=10, rho_points=4, spacing_deg=2 * st.spacing_deg)
+    grid_st = (
+        st
+        if len(alive) <= COARSE_ABOVE
+        else replace(st, c_points=10, rho_points=4, spacing_deg=2 * st.spacing_deg)
+    )
     # the widest range often ends where the spring is slack or at full stroke: try those too
-    states = (("search", "free_length", "full_stroke")
-              if search.state == "search" and search.widest and len(alive) else (search.state,))
+    states = (
+        ("search", "free_length", "full_stroke")
+        if search.state == "search" and search.widest and len(alive)
+        else (search.state,)
+    )
     scored: Scored | None = None
     per_state: list[Scored] = []
     for q, st_name in enumerate(states):
         f0, f1 = 0.05 + 0.65 * q / len(states), 0.05 + 0.65 * (q + 1) / len(states)
-        s_q = grid_search(search, alive, st_name, grid_st, progress,
-                          (f0, f1)) if len(alive) else None
+        s_q = (
+            grid_search(search, alive, st_name, grid_st, progress, (f0, f1)) if len(alive) else None
+        )
         if s_q is None:
             continue
         if grid_st is not st:  # near misses of the coarse grid get the fine one
@@ -76,8 +83,14 @@ def screen_and_grid(search: Search, progress: ProgressCallback) -> Grid:
     return Grid(code, alive, grid_st, states, per_state, scored)
 
 
-def grid_search(search: Search, sel: IntArray, state: str, st: SearchOptions, progress: ProgressCallback,
-                frac: tuple[float, float]) -> Scored:
+def grid_search(
+    search: Search,
+    sel: IntArray,
+    state: str,
+    st: SearchOptions,
+    progress: ProgressCallback,
+    frac: tuple[float, float],
+) -> Scored:
     """The best row on grid ``st`` of every selected candidate (one row per candidate)."""
     space, cands, rho_range = search.space, search.cands, search.rho_range
     C = grid_size(space, state, len(sel), st)
@@ -89,7 +102,7 @@ def grid_search(search: Search, sel: IntArray, state: str, st: SearchOptions, pr
     chunk = max(CHUNK_ROWS // per, 1)
     best: list[Scored] = []
     for i0 in range(0, len(sel), chunk):
-        part = sel[i0:i0 + chunk]
+        part = sel[i0 : i0 + chunk]
         cand = np.repeat(part, per)
         param = parameter_grid(space, cands, part, state, C).ravel()
         rho = np.broadcast_to(rhos, (len(part), C, R)).ravel()
@@ -100,8 +113,9 @@ def grid_search(search: Search, sel: IntArray, state: str, st: SearchOptions, pr
         if space.required is not None and n_theta > 3 * COARSE_ANGLES:
             # a required range is met only where every grid angle is: a row that fails on
             # a subset of those angles fails on all of them, and keeps the subset's score
-            coarse = theta[np.unique(np.linspace(0, n_theta - 1, COARSE_ANGLES).round()
-                                     .astype(int))]
+            coarse = theta[
+                np.unique(np.linspace(0, n_theta - 1, COARSE_ANGLES).round().astype(int))
+            ]
             pre = score_rows(search, rows, coarse, (0, len(coarse) - 1), refine=False)
             pre.param = param
             full = np.isfinite(pre.score)
@@ -115,13 +129,20 @@ def grid_search(search: Search, sel: IntArray, state: str, st: SearchOptions, pr
         share = s.valid_share.reshape(len(part), per)
         pick = np.where(np.isfinite(key).any(1), np.argmin(key, 1), np.argmax(share, 1))
         best.append(take(s, np.arange(len(part)) * per + pick))
-        progress(frac[0] + (frac[1] - frac[0]) * min(i0 + chunk, len(sel)) / len(sel),
-                 "grid search")
+        progress(
+            frac[0] + (frac[1] - frac[0]) * min(i0 + chunk, len(sel)) / len(sel), "grid search"
+        )
     return concat(best)
 
 
-def _score_some(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
-                full: NDArray[np.bool_], pre: Scored | None) -> Scored:
+def _score_some(
+    search: Search,
+    rows: Rows,
+    theta: Array,
+    need: tuple[object, object] | None,
+    full: NDArray[np.bool_],
+    pre: Scored | None,
+) -> Scored:
     """The rows marked ``full`` scored on ``theta``; the others keep their pre-screen ``pre``."""
     if pre is None:
         return score_rows(search, rows, theta, need, refine=False)
@@ -167,8 +188,9 @@ def parameter_grid(space: Space, cands: Candidates, part: IntArray, state: str, 
     return np.broadcast_to(np.linspace(w0, w1, C + 2)[1:-1], (len(part), C)).copy()
 
 
-def _near_misses_refined(search: Search, alive: IntArray, state: str, s_q: Scored,
-                         frac: float) -> Scored:
+def _near_misses_refined(
+    search: Search, alive: IntArray, state: str, s_q: Scored, frac: float
+) -> Scored:
     """Survivors valid on most of a coarse row, searched again on the fine grid if better."""
     near = np.nonzero(~np.isfinite(s_q.score) & (s_q.valid_share >= NEAR_MISS))[0]
     if not len(near):

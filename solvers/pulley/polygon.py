@@ -49,9 +49,14 @@ class March:
     stop_theta: float | None
 
 
-def _torque_gap(force: Callable[[float], float], p: tuple[float, float],
-                u: tuple[float, float], q: tuple[float, float], tau_i: float, x_prev: float
-                ) -> Callable[[float], float]:
+def _torque_gap(
+    force: Callable[[float], float],
+    p: tuple[float, float],
+    u: tuple[float, float],
+    q: tuple[float, float],
+    tau_i: float,
+    x_prev: float,
+) -> Callable[[float], float]:
     """Steps 6-7 as a function of alpha = p + s u on the previous line: F(x_alpha) r_alpha - tau.
 
     ``q`` is the anchor P_i, ``x_prev`` the extension at the previous vertex.
@@ -89,8 +94,15 @@ def march(setup: Setup, theta_end: float, step: float) -> March:
     r0 = float(taus[0]) / f0  # step 3, eq. (2)
     xs, fs, rs, verts = [x_prev], [f0], [r0], []
     if abs(r0) >= rho:
-        return March(thetas[:1], np.array(xs), np.array(fs), np.array(rs), np.zeros((0, 2)),
-                     "radius", float(thetas[0]))
+        return March(
+            thetas[:1],
+            np.array(xs),
+            np.array(fs),
+            np.array(rs),
+            np.zeros((0, 2)),
+            "radius",
+            float(thetas[0]),
+        )
     # step 5: the anchor P_i in the pulley frame, turned by +theta_i; every step at once
     anchors = rotate(setup.anchor, thetas).tolist()
     # step 4: l_0 through P(theta_0), tangent to the circle of radius |r_0|
@@ -130,13 +142,20 @@ def march(setup: Setup, theta_end: float, step: float) -> March:
         px, py, x_prev, s_prev = qx, qy, x_a, d
         ux, uy = (ax - qx) / d, (ay - qy) / d
     m = len(verts)
-    return March(thetas[: m + 1], np.array(xs), np.array(fs), np.array(rs),
-                 np.array(verts, dtype=float).reshape(-1, 2), stop,
-                 None if stop is None else float(thetas[m]))
+    return March(
+        thetas[: m + 1],
+        np.array(xs),
+        np.array(fs),
+        np.array(rs),
+        np.array(verts, dtype=float).reshape(-1, 2),
+        stop,
+        None if stop is None else float(thetas[m]),
+    )
 
 
-def _bracket_root(fn: Callable[[float], float], s0: float, forward: float, *, both: bool,
-                  scale: float) -> float | None:
+def _bracket_root(
+    fn: Callable[[float], float], s0: float, forward: float, *, both: bool, scale: float
+) -> float | None:
     """Root of fn(s) nearest to s0 on the forward side (or on either side when ``both``)."""
     g0 = fn(s0)
     if g0 == 0:

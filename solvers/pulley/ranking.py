@@ -13,8 +13,7 @@ from solvers.pulley.synthesis import REASONS as PULLEY_REASONS
 
 ALL_REASONS = {**PULLEY_REASONS, **REASONS}
 
-UNITS = {"widest_range": "deg", "smallest_radius": "m", "least_energy": "J",
-         "most_robust": "N m"}
+UNITS = {"widest_range": "deg", "smallest_radius": "m", "least_energy": "J", "most_robust": "N m"}
 
 
 NOTES = (
@@ -34,9 +33,13 @@ def ranked(search: Search, grid: Grid) -> PulleyDesignResult:
         entries += [_graded(search, grid.scored, j, grid.alive[j]) for j in range(len(grid.alive))]
     entries.sort(key=lambda e: (e[0], e[1].part_number, e[1].springs_in_parallel))
     objective = search.objective
-    return PulleyDesignResult(feasible=False, objective=objective,
-                              objective_unit=UNITS[objective], candidates=[e[1] for e in entries],
-                              notes=list(NOTES))
+    return PulleyDesignResult(
+        feasible=False,
+        objective=objective,
+        objective_unit=UNITS[objective],
+        candidates=[e[1] for e in entries],
+        notes=list(NOTES),
+    )
 
 
 def _screened_out(search: Search, grid: Grid, i: np.intp) -> Candidate:
@@ -44,9 +47,13 @@ def _screened_out(search: Search, grid: Grid, i: np.intp) -> Candidate:
     s = search.springs[search.cands.index[i]]
     code = CODES[grid.code[i]]
     return Candidate(
-        part_number=s.part_number, springs_in_parallel=int(search.cands.n[i]), example=s.example,
-        feasible=False, condition=code,
-        reason=ALL_REASONS[code] + " (for every boundary state; closed form)")
+        part_number=s.part_number,
+        springs_in_parallel=int(search.cands.n[i]),
+        example=s.example,
+        feasible=False,
+        condition=code,
+        reason=ALL_REASONS[code] + " (for every boundary state; closed form)",
+    )
 
 
 def _graded(search: Search, scored: Scored, j: int, i: np.intp) -> tuple[float, Candidate]:
@@ -54,20 +61,29 @@ def _graded(search: Search, scored: Scored, j: int, i: np.intp) -> tuple[float, 
     s = search.springs[search.cands.index[i]]
     ok = bool(np.isfinite(scored.score[j]))
     tols = search.tols
-    return (float(scored.score[j]), Candidate(
-        part_number=s.part_number, springs_in_parallel=int(search.cands.n[i]),
-        example=s.example, feasible=ok,
-        condition=None if ok else CODES[scored.fail[j]],
-        reason=None if ok else _reason(int(scored.fail[j]), float(scored.fail_theta[j])),
-        objective_value=objective_value(search.objective, float(scored.score[j])) if ok
-        else None,
-        range_deg=None if not ok else [float(np.rad2deg(scored.lo[j])),
-                                        float(np.rad2deg(scored.hi[j]))],
-        anchor_distance=float(scored.rows.rho[j]) if ok else None,
-        largest_radius=float(scored.largest_radius[j]) if ok else None,
-        peak_energy=float(scored.peak_energy[j]) if ok else None,
-        worst_residual=float(scored.worst_residual[j]) if ok and tols[0] + tols[1] > 0
-        else None))
+    return (
+        float(scored.score[j]),
+        Candidate(
+            part_number=s.part_number,
+            springs_in_parallel=int(search.cands.n[i]),
+            example=s.example,
+            feasible=ok,
+            condition=None if ok else CODES[scored.fail[j]],
+            reason=None if ok else _reason(int(scored.fail[j]), float(scored.fail_theta[j])),
+            objective_value=objective_value(search.objective, float(scored.score[j]))
+            if ok
+            else None,
+            range_deg=None
+            if not ok
+            else [float(np.rad2deg(scored.lo[j])), float(np.rad2deg(scored.hi[j]))],
+            anchor_distance=float(scored.rows.rho[j]) if ok else None,
+            largest_radius=float(scored.largest_radius[j]) if ok else None,
+            peak_energy=float(scored.peak_energy[j]) if ok else None,
+            worst_residual=float(scored.worst_residual[j])
+            if ok and tols[0] + tols[1] > 0
+            else None,
+        ),
+    )
 
 
 def _reason(code: int, theta: float) -> str:

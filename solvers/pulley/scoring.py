@@ -58,16 +58,27 @@ def low_end_is_start(space: Space) -> bool:
     return space.sigma > 0
 
 
-def make_rows(space: Space, cands: Candidates, cand: IntArray, param: Array, rho: Array,
-              state: str, n_theta: int) -> tuple[Rows, Array, tuple[object, object] | None]:
+def make_rows(
+    space: Space,
+    cands: Candidates,
+    cand: IntArray,
+    param: Array,
+    rho: Array,
+    state: str,
+    n_theta: int,
+) -> tuple[Rows, Array, tuple[object, object] | None]:
     """Rows for (candidate, parameter, rho), their angle grid(s), and the columns they need.
 
     ``state`` 'search': ``param`` is c. 'free_length' / 'full_stroke': ``param`` is the
     angle where x = 0 (low-energy end) or x = x_max (high-energy end); with no required
     range each row gets its own grid from that angle, and the run must start there.
     """
-    law = BatchLaw(cands.n[cand, None], cands.rate[cand, None], cands.tension[cand, None],
-                   cands.x_max[cand, None])
+    law = BatchLaw(
+        cands.n[cand, None],
+        cands.rate[cand, None],
+        cands.tension[cand, None],
+        cands.x_max[cand, None],
+    )
     w0, w1 = space.required if space.required is not None else space.window
     if state == "search":
         c = param
@@ -97,8 +108,9 @@ def make_rows(space: Space, cands: Candidates, cand: IntArray, param: Array, rho
     return rows, theta, need
 
 
-def score_rows(search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None,
-               *, refine: bool) -> Scored:
+def score_rows(
+    search: Search, rows: Rows, theta: Array, need: tuple[object, object] | None, *, refine: bool
+) -> Scored:
     """Evaluate rows on ``theta`` and score them for the search's objective."""
     space, cands, objective, tols = search.space, search.cands, search.objective, search.tols
     ev = evaluate(space, cands, rows, theta)
@@ -113,8 +125,11 @@ def score_rows(search: Search, rows: Rows, theta: Array, need: tuple[object, obj
     else:
         start, end, length = runs(ev.ok, need)  # type: ignore[arg-type]
         good = length > 1
-        in_range = (np.arange(th.shape[1])[None, :] >= start[:, None]) & (
-            np.arange(th.shape[1])[None, :] <= end[:, None]) & good[:, None]
+        in_range = (
+            (np.arange(th.shape[1])[None, :] >= start[:, None])
+            & (np.arange(th.shape[1])[None, :] <= end[:, None])
+            & good[:, None]
+        )
     lo, hi = th[k, start], th[k, end]
     code_lo = np.full(K, -1)
     code_hi = np.full(K, -1)
@@ -153,23 +168,74 @@ def score_rows(search: Search, rows: Rows, theta: Array, need: tuple[object, obj
     counts = np.bincount(flat.ravel(), minlength=K * nc + 1)[: K * nc].reshape(K, nc)
     fail = np.where(good, -1, np.argmax(counts, 1))
     first = np.argmax(bad & (ev.code == fail[:, None]), 1)
-    return Scored(rows, score, lo, hi, code_lo, code_hi, fail, th[k, first],
-                  ev.ok.mean(1), largest, peak, worst, np.zeros(K))
+    return Scored(
+        rows,
+        score,
+        lo,
+        hi,
+        code_lo,
+        code_hi,
+        fail,
+        th[k, first],
+        ev.ok.mean(1),
+        largest,
+        peak,
+        worst,
+        np.zeros(K),
+    )
 
 
 def take(s: Scored, i: IntArray) -> Scored:
     """The rows ``i`` of ``s``."""
     r = s.rows
     rows = Rows(r.cand[i], r.rho[i], r.c[i], r.theta_b[i], r.x_b[i])
-    return Scored(rows, *(getattr(s, f)[i] for f in (
-        "score", "lo", "hi", "code_lo", "code_hi", "fail", "fail_theta", "valid_share",
-        "largest_radius", "peak_energy", "worst_residual", "param")))
+    return Scored(
+        rows,
+        *(
+            getattr(s, f)[i]
+            for f in (
+                "score",
+                "lo",
+                "hi",
+                "code_lo",
+                "code_hi",
+                "fail",
+                "fail_theta",
+                "valid_share",
+                "largest_radius",
+                "peak_energy",
+                "worst_residual",
+                "param",
+            )
+        ),
+    )
 
 
 def concat(parts: list[Scored]) -> Scored:
     """The rows of ``parts``, in order."""
-    rows = Rows(*(np.concatenate([getattr(p.rows, f) for p in parts])
-                  for f in ("cand", "rho", "c", "theta_b", "x_b")))
-    return Scored(rows, *(np.concatenate([getattr(p, f) for p in parts]) for f in (
-        "score", "lo", "hi", "code_lo", "code_hi", "fail", "fail_theta", "valid_share",
-        "largest_radius", "peak_energy", "worst_residual", "param")))
+    rows = Rows(
+        *(
+            np.concatenate([getattr(p.rows, f) for p in parts])
+            for f in ("cand", "rho", "c", "theta_b", "x_b")
+        )
+    )
+    return Scored(
+        rows,
+        *(
+            np.concatenate([getattr(p, f) for p in parts])
+            for f in (
+                "score",
+                "lo",
+                "hi",
+                "code_lo",
+                "code_hi",
+                "fail",
+                "fail_theta",
+                "valid_share",
+                "largest_radius",
+                "peak_energy",
+                "worst_residual",
+                "param",
+            )
+        ),
+    )

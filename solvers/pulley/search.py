@@ -79,24 +79,45 @@ def search_of(problem: PulleyDesignProblem, st: SearchOptions) -> Search:
     prof = torque_profile(problem.torque, problem.gravity)
     w_deg = problem.window_deg()
     window = (float(np.deg2rad(w_deg[0])), float(np.deg2rad(w_deg[1])))
-    required = None if problem.range_deg is None else (
-        float(np.deg2rad(problem.range_deg[0])), float(np.deg2rad(problem.range_deg[1])))
+    required = (
+        None
+        if problem.range_deg is None
+        else (float(np.deg2rad(problem.range_deg[0])), float(np.deg2rad(problem.range_deg[1])))
+    )
     ref = required or window
     sigma = _sigma(float(prof(np.array(0.5 * (ref[0] + ref[1])))))
-    springs = (rows_of(problem.catalogue, NAMED) if problem.catalogue is not None
-               else [single(problem.spring, problem.spring_free_length)])  # type: ignore[arg-type]
+    if problem.catalogue is not None:
+        springs = rows_of(problem.catalogue, NAMED)
+    else:
+        assert problem.spring is not None  # the schema asks for a spring or a catalogue
+        springs = [single(problem.spring, problem.spring_free_length)]
     if problem.exclude_examples:
         springs = [s for s in springs if not s.example]
         if not springs:
-            raise SolverInputError("every spring of the catalogue is an invented example; "
-                                   "exclude_examples leaves none", field="exclude_examples")
+            raise SolverInputError(
+                "every spring of the catalogue is an invented example; "
+                "exclude_examples leaves none",
+                field="exclude_examples",
+            )
     cands = candidates(springs, problem.max_springs_in_parallel)
-    hw = Hardware(problem.hub_radius, problem.max_radius or np.inf, problem.spring_on_cable,
-                  0.5 * problem.cable_thickness)
+    hw = Hardware(
+        problem.hub_radius,
+        problem.max_radius or np.inf,
+        problem.spring_on_cable,
+        0.5 * problem.cable_thickness,
+    )
     widest = problem.objective == "widest_range"
-    space = Space(prof, sigma, (window[0], window[1]), hw,
-                  None if widest else required, required if widest else None)
-    tols = (problem.rate_tolerance or 0.0,
-            problem.tension_tolerance if problem.tension_tolerance is not None else 0.0)
+    space = Space(
+        prof,
+        sigma,
+        (window[0], window[1]),
+        hw,
+        None if widest else required,
+        required if widest else None,
+    )
+    tols = (
+        problem.rate_tolerance or 0.0,
+        problem.tension_tolerance if problem.tension_tolerance is not None else 0.0,
+    )
     rho_range = (problem.anchor.distance[0], problem.anchor.distance[1])
     return Search(problem, space, springs, cands, required, tols, rho_range, st)

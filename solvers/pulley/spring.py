@@ -87,17 +87,25 @@ class SpringLaw:
 def spring_law(spec: LinearSpring | TableSpring, n: int = 1) -> SpringLaw:
     """Build the law of a request's ``spring`` for ``n`` identical springs in parallel."""
     if isinstance(spec, LinearSpring):
-        return SpringLaw(n=n, x_min=0.0, x_max=spec.max_extension, rate=spec.rate,
-                         tension=spec.initial_tension)
+        return SpringLaw(
+            n=n, x_min=0.0, x_max=spec.max_extension, rate=spec.rate, tension=spec.initial_tension
+        )
     xs = np.asarray(spec.extension, dtype=float)
     s = CubicSpline(xs, np.asarray(spec.force, dtype=float))
     fine = np.linspace(xs[0], xs[-1], 64 * len(xs))
     if np.any(s(fine) <= 0):
-        raise SolverInputError("the spline of the force table must stay positive",
-                               field="spring.force")
+        raise SolverInputError(
+            "the spline of the force table must stay positive", field="spring.force"
+        )
     en = s.antiderivative()
     shift = float(en(xs[0]))
     energy = PPoly(en.c.copy(), en.x)
     energy.c[-1] -= shift  # E(x_min) = 0; the constant term of each piece shifts
-    return SpringLaw(n=n, x_min=float(xs[0]), x_max=float(xs[-1]), spline=s, _energy=energy,
-                     _grid=(energy(fine), fine))
+    return SpringLaw(
+        n=n,
+        x_min=float(xs[0]),
+        x_max=float(xs[-1]),
+        spline=s,
+        _energy=energy,
+        _grid=(energy(fine), fine),
+    )

@@ -25,16 +25,16 @@ Array = NDArray[np.float64]
 
 REASONS: dict[str, str] = {
     "torque_sign": "the torque changes sign: beyond this angle the cable would have to run on "
-                   "the other side of the pulley",
+    "the other side of the pulley",
     "slack": "the spring would have to be shorter than its free length (x < 0, or below the "
-             "table's first extension)",
+    "table's first extension)",
     "overstretched": "the spring would have to stretch beyond its maximum extension",
     "radius": "the moment arm tau / F reaches the anchor's distance |OP0|: no tangent line "
-              "from the anchor",
+    "from the anchor",
     "anchor_inside": "the anchor no longer lies beyond the tangent point (the normal angle stops "
-                     "increasing): the cable would have to pass through the pulley",
+    "increasing): the cable would have to pass through the pulley",
     "not_convex": "the pitch curve is not convex (radius of curvature <= 0, or below half the "
-                  "cable thickness, where the surface curve would cusp)",
+    "cable thickness, where the surface curve would cusp)",
     "no_root": "no vertex satisfies F r = tau on the previous tangent line (Endo 2010, step 7)",
     "not_verified": "the design does not verify within the tolerance (see verification)",
 }
@@ -49,7 +49,6 @@ def outcome_code(feasible: bool, failure: Failure | None, verified: bool) -> str
     if feasible:
         return None
     return "not_verified" if verified else "no_root"
-
 
 
 STEPS: dict[str, str] = {
@@ -73,30 +72,40 @@ def setup_of(problem: PulleyProblem) -> envelope.Setup:
         mid = float(np.deg2rad(np.mean(problem.range_deg)))
         tau_b = float(prof(np.array(th_b + 1e-6 * np.sign(mid - th_b))))
     sigma = 1.0 if tau_b >= 0 else -1.0
-    return envelope.Setup(prof, law, np.array([problem.anchor.x, problem.anchor.y]), th_b,
-                          problem.boundary.extension, sigma, 0.5 * problem.cable_thickness)
+    return envelope.Setup(
+        prof,
+        law,
+        np.array([problem.anchor.x, problem.anchor.y]),
+        th_b,
+        problem.boundary.extension,
+        sigma,
+        0.5 * problem.cable_thickness,
+    )
 
 
 def _reason(code: str, theta: float) -> str:
     return f"{REASONS[code]} (at theta = {np.rad2deg(theta):.4g} deg)"
 
 
-def verify(setup: envelope.Setup, vertices: Array, theta: Array, tolerance: float
-           ) -> Verification:
+def verify(setup: envelope.Setup, vertices: Array, theta: Array, tolerance: float) -> Verification:
     """Statics simulation at the midpoints of the design angles ``theta`` [rad]."""
     mid = 0.5 * (theta[1:] + theta[:-1])
     # eq. (2): the simulated cable torque F_s r against tau
-    spring_t, _ = statics.spring_torque(vertices, setup.anchor, mid, setup.sigma,
-                                        (setup.theta_b, setup.x_b), setup.spring.force)
+    spring_t, _ = statics.spring_torque(
+        vertices, setup.anchor, mid, setup.sigma, (setup.theta_b, setup.x_b), setup.spring.force
+    )
     tau = setup.profile(mid)
     scale = float(np.max(np.abs(setup.profile(theta))))
     return residual_verification(
-        spring_t - tau, scale=scale, relative_to="max |tau| over the designed range",
+        spring_t - tau,
+        scale=scale,
+        relative_to="max |tau| over the designed range",
         method="statics simulation: the polygonal pitch curve turned with the arm, the cable "
-               "wrapped from its fixed end and tangent from the anchor, extension from its "
-               "length, torque = (tangent point) x (spring force), at the midpoints between "
-               "the design angles",
-        tolerance=tolerance)
+        "wrapped from its fixed end and tangent from the anchor, extension from its "
+        "length, torque = (tangent point) x (spring force), at the midpoints between "
+        "the design angles",
+        tolerance=tolerance,
+    )
 
 
 def _curvature_radius_of_polygon(v: Array) -> float | None:
@@ -145,25 +154,34 @@ class Outcome:
     notes: tuple[str, ...] = ()
 
 
-def _result(problem: PulleyProblem, setup: envelope.Setup, outcome: Outcome,
-            curve: Curve | None = None) -> PulleyResult:
+def _result(
+    problem: PulleyProblem, setup: envelope.Setup, outcome: Outcome, curve: Curve | None = None
+) -> PulleyResult:
     law = setup.spring
     left = setup.sigma > 0
     result = PulleyResult(
-        feasible=outcome.feasible, reason=outcome.reason, verification=outcome.verification,
+        feasible=outcome.feasible,
+        reason=outcome.reason,
+        verification=outcome.verification,
         code=outcome_code(outcome.feasible, outcome.failure, outcome.verification is not None),
-        method=problem.method, range_deg=outcome.valid,
-        requested_range_deg=list(problem.range_deg), designed_range_deg=outcome.designed,
+        method=problem.method,
+        range_deg=outcome.valid,
+        requested_range_deg=list(problem.range_deg),
+        designed_range_deg=outcome.designed,
         anchor=Vec2(x=problem.anchor.x, y=problem.anchor.y),
-        boundary=Boundary(theta_deg=problem.boundary.theta_deg,
-                          extension=problem.boundary.extension),
+        boundary=Boundary(
+            theta_deg=problem.boundary.theta_deg, extension=problem.boundary.extension
+        ),
         side="left" if left else "right",
         cable_torque="counter-clockwise" if left else "clockwise",
-        pitch_curve=[], surface_curve=[],
+        pitch_curve=[],
+        surface_curve=[],
         samples=PulleySamples(theta_deg=[], extension=[], moment_arm=[], force=[], torque=[]),
         min_radius_of_curvature=None if curve is None else curve.min_rho_c,
-        springs_in_parallel=problem.springs_in_parallel, failure=outcome.failure,
-        notes=list(outcome.notes))
+        springs_in_parallel=problem.springs_in_parallel,
+        failure=outcome.failure,
+        notes=list(outcome.notes),
+    )
     if curve is None or len(curve.points) == 0:
         return result
     pts, x = curve.points, curve.x
@@ -172,13 +190,23 @@ def _result(problem: PulleyProblem, setup: envelope.Setup, outcome: Outcome,
     e = law.energy(np.array([np.min(x), np.max(x)]))
     # The arrays are float64 made here: attach them without re-validating 10^4 numbers.
     samples = PulleySamples.model_construct(
-        theta_deg=np.rad2deg(curve.theta).tolist(), extension=x.tolist(),
-        moment_arm=np.abs(curve.r).tolist(), force=curve.force.tolist(),
-        torque=curve.tau.tolist())
-    return result.model_copy(update={
-        "pitch_curve": pts.tolist(), "surface_curve": surface.tolist(), "samples": samples,
-        "max_radius": float(radius.max()), "min_radius": float(radius.min()),
-        "energy_used": float(e[1] - e[0]), "energy_left": float(law.energy_max - e[1])})
+        theta_deg=np.rad2deg(curve.theta).tolist(),
+        extension=x.tolist(),
+        moment_arm=np.abs(curve.r).tolist(),
+        force=curve.force.tolist(),
+        torque=curve.tau.tolist(),
+    )
+    return result.model_copy(
+        update={
+            "pitch_curve": pts.tolist(),
+            "surface_curve": surface.tolist(),
+            "samples": samples,
+            "max_radius": float(radius.max()),
+            "min_radius": float(radius.min()),
+            "energy_used": float(e[1] - e[0]),
+            "energy_left": float(law.energy_max - e[1]),
+        }
+    )
 
 
 def _domain(setup: envelope.Setup) -> tuple[float, float]:
@@ -186,7 +214,9 @@ def _domain(setup: envelope.Setup) -> tuple[float, float]:
     return max(lo, setup.theta_b - np.pi), min(hi, setup.theta_b + np.pi)
 
 
-def solve_envelope(problem: PulleyProblem, *, progress: ProgressCallback = no_progress) -> PulleyResult:
+def solve_envelope(
+    problem: PulleyProblem, *, progress: ProgressCallback = no_progress
+) -> PulleyResult:
     """The exact method: valid interval, envelope on ``points`` angles, statics verification."""
     setup = setup_of(problem)
     a, b = np.deg2rad(problem.range_deg)
@@ -200,9 +230,17 @@ def solve_envelope(problem: PulleyProblem, *, progress: ProgressCallback = no_pr
         fails.append(("end", fail_hi))
     if lo > hi:
         code, th = fail_lo or ("radius", setup.theta_b)
-        return _result(problem, setup, Outcome(
-            feasible=False, reason=_reason(code, th), valid=None, designed=None,
-            failure=Failure(condition=code, theta_deg=np.rad2deg(th), side="start")))
+        return _result(
+            problem,
+            setup,
+            Outcome(
+                feasible=False,
+                reason=_reason(code, th),
+                valid=None,
+                designed=None,
+                failure=Failure(condition=code, theta_deg=np.rad2deg(th), side="start"),
+            ),
+        )
     valid = [float(np.rad2deg(lo)), float(np.rad2deg(hi))]
     d0, d1 = max(a, lo), min(b, hi)
     progress(0.2, "envelope")
@@ -224,14 +262,19 @@ def solve_envelope(problem: PulleyProblem, *, progress: ProgressCallback = no_pr
     feasible = failure is None and ver.passed
     if failure is None and not ver.passed:
         reason = "the design does not verify within the tolerance (see verification)"
-    return _result(problem, setup,
-                   Outcome(feasible, reason, valid, [float(np.rad2deg(d0)), float(np.rad2deg(d1))],
-                           failure, ver),
-                   Curve(theta, p.x, p.force, p.r, p.tau, p.points, p.normal,
-                         float(np.min(p.rho_c))))
+    return _result(
+        problem,
+        setup,
+        Outcome(
+            feasible, reason, valid, [float(np.rad2deg(d0)), float(np.rad2deg(d1))], failure, ver
+        ),
+        Curve(theta, p.x, p.force, p.r, p.tau, p.points, p.normal, float(np.min(p.rho_c))),
+    )
 
 
-def solve_endo2010(problem: PulleyProblem, *, progress: ProgressCallback = no_progress) -> PulleyResult:
+def solve_endo2010(
+    problem: PulleyProblem, *, progress: ProgressCallback = no_progress
+) -> PulleyResult:
     """The paper's polygon (Sec. II.B, steps 1-10), marching both ways from the boundary."""
     setup = setup_of(problem)
     a, b = (float(v) for v in np.deg2rad(problem.range_deg))
@@ -257,8 +300,11 @@ def solve_endo2010(problem: PulleyProblem, *, progress: ProgressCallback = no_pr
     verts = np.concatenate(parts_v) if parts_v else np.zeros((0, 2))
     failure = None
     reason = None
-    fails = [(side, m) for side, m in (("start", down), ("end", up))
-             if m is not None and m.stop is not None]
+    fails = [
+        (side, m)
+        for side, m in (("start", down), ("end", up))
+        if m is not None and m.stop is not None
+    ]
     if fails:
         side, m = min(fails, key=lambda f: abs((f[1].stop_theta or 0.0) - th_b))
         assert m.stop is not None and m.stop_theta is not None
@@ -266,24 +312,48 @@ def solve_endo2010(problem: PulleyProblem, *, progress: ProgressCallback = no_pr
         reason = _endo_stop(problem, m.stop, m.stop_theta, len(m.vertices))
     valid = [float(np.rad2deg(theta[0])), float(np.rad2deg(theta[-1]))]
     if len(verts) < 2:
-        return _result(problem, setup, Outcome(False, reason or REASONS["no_root"], valid, None,
-                                               failure))
+        return _result(
+            problem, setup, Outcome(False, reason or REASONS["no_root"], valid, None, failure)
+        )
     progress(0.6, "statics verification")
     ver = verify(setup, verts, theta, problem.tolerance)
     if failure is None and not ver.passed:
-        reason = _with_envelope(problem, (
-            f"the polygon of {problem.step_deg:g} deg steps does not verify within the "
-            f"tolerance (largest residual {ver.max_residual:.3g} of max |tau|, allowed "
-            f"{ver.tolerance:.3g}): its error is second order in the step, so a smaller "
-            "step_deg helps"))
+        reason = _with_envelope(
+            problem,
+            (
+                f"the polygon of {problem.step_deg:g} deg steps does not verify within the "
+                f"tolerance (largest residual {ver.max_residual:.3g} of max |tau|, allowed "
+                f"{ver.tolerance:.3g}): its error is second order in the step, so a smaller "
+                "step_deg helps"
+            ),
+        )
     tau = setup.profile(theta)
     return _result(
-        problem, setup,
-        Outcome(failure is None and ver.passed, reason, valid, valid, failure, ver,
-                notes=("endo2010: the pitch curve is the polygon C_1..C_n (Sec. II.B); "
-                       "samples are at the design angles, one more than the vertices",)),
-        Curve(theta, x, force, r, tau, verts, _polygon_normals(verts, setup.sigma),
-              _curvature_radius_of_polygon(verts)))
+        problem,
+        setup,
+        Outcome(
+            failure is None and ver.passed,
+            reason,
+            valid,
+            valid,
+            failure,
+            ver,
+            notes=(
+                "endo2010: the pitch curve is the polygon C_1..C_n (Sec. II.B); "
+                "samples are at the design angles, one more than the vertices",
+            ),
+        ),
+        Curve(
+            theta,
+            x,
+            force,
+            r,
+            tau,
+            verts,
+            _polygon_normals(verts, setup.sigma),
+            _curvature_radius_of_polygon(verts),
+        ),
+    )
 
 
 def _endo_stop(problem: PulleyProblem, code: str, theta: float, done: int) -> str:
@@ -292,10 +362,14 @@ def _endo_stop(problem: PulleyProblem, code: str, theta: float, done: int) -> st
     The paper's march has no way past a step without a root; the envelope method solves
     the same request exactly, so its verdict on the same request is given alongside.
     """
-    where = ("at its first angle step" if done == 0 else
-             f"after {done} angle step{'s' if done > 1 else ''}")
-    return _with_envelope(problem, f"endo2010 stopped {where}, at "
-                          f"{STEPS.get(code, 'step 7')}: {_reason(code, theta)}")
+    where = (
+        "at its first angle step"
+        if done == 0
+        else f"after {done} angle step{'s' if done > 1 else ''}"
+    )
+    return _with_envelope(
+        problem, f"endo2010 stopped {where}, at {STEPS.get(code, 'step 7')}: {_reason(code, theta)}"
+    )
 
 
 def _with_envelope(problem: PulleyProblem, text: str) -> str:
@@ -303,19 +377,27 @@ def _with_envelope(problem: PulleyProblem, text: str) -> str:
     exact = solve_envelope(problem.model_copy(update={"method": "envelope"}))
     if exact.feasible:
         lo, hi = problem.range_deg
-        return (text + f"; method: envelope, which solves the same problem exactly, designs "
-                f"and verifies this request over [{lo:g}, {hi:g}] deg: use it")
-    valid = ("no valid interval" if exact.range_deg is None else
-             f"the request valid only over [{exact.range_deg[0]:.4g}, "
-             f"{exact.range_deg[1]:.4g}] deg")
-    return (text + f"; method: envelope, which solves the same problem exactly, finds "
-            f"{valid}, so no method designs all of it ({exact.reason})")
+        return (
+            text + f"; method: envelope, which solves the same problem exactly, designs "
+            f"and verifies this request over [{lo:g}, {hi:g}] deg: use it"
+        )
+    valid = (
+        "no valid interval"
+        if exact.range_deg is None
+        else f"the request valid only over [{exact.range_deg[0]:.4g}, {exact.range_deg[1]:.4g}] deg"
+    )
+    return (
+        text + f"; method: envelope, which solves the same problem exactly, finds "
+        f"{valid}, so no method designs all of it ({exact.reason})"
+    )
 
 
 _METHODS = {"envelope": solve_envelope, "endo2010": solve_endo2010}
 
 
-def solve_pulley(problem: PulleyProblem, *, progress: ProgressCallback = no_progress) -> PulleyResult:
+def solve_pulley(
+    problem: PulleyProblem, *, progress: ProgressCallback = no_progress
+) -> PulleyResult:
     r"""The non-circular pulley that balances a torque profile with a spring.
 
     Dispatches on ``problem.method`` as ``scipy.optimize.minimize`` does: ``"envelope"``

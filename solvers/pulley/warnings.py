@@ -38,8 +38,15 @@ def _gravity_terms(torque: Any) -> list[Any]:
     return []
 
 
-def pulley_checks(result: PulleyResult, *, anchor: float, arm: float | None,
-                  cable: float, thresholds: WarningThresholds, prefix: str = "") -> Warnings:
+def pulley_checks(
+    result: PulleyResult,
+    *,
+    anchor: float,
+    arm: float | None,
+    cable: float,
+    thresholds: WarningThresholds,
+    prefix: str = "",
+) -> Warnings:
     """Warnings of one designed pulley: its size, curvature and moment arm.
 
     ``anchor`` is |OP0| [m], ``arm`` the longest arm of the torque's gravity terms (None
@@ -48,20 +55,45 @@ def pulley_checks(result: PulleyResult, *, anchor: float, arm: float | None,
     out: Warnings = []
     big = result.max_radius
     if big is not None and arm is not None and big > arm:
-        out.append(warn("pulley_larger_than_arm", f"{prefix}the pulley's radius {big:.4g} m "
-                        f"exceeds the arm's length {arm:.4g} m", big, arm))
+        out.append(
+            warn(
+                "pulley_larger_than_arm",
+                f"{prefix}the pulley's radius {big:.4g} m exceeds the arm's length {arm:.4g} m",
+                big,
+                arm,
+            )
+        )
     if big is not None and big > anchor:
-        out.append(warn("pulley_larger_than_anchor", f"{prefix}the pulley's radius {big:.4g} "
-                        f"m exceeds the anchor's distance {anchor:.4g} m", big, anchor))
+        out.append(
+            warn(
+                "pulley_larger_than_anchor",
+                f"{prefix}the pulley's radius {big:.4g} "
+                f"m exceeds the anchor's distance {anchor:.4g} m",
+                big,
+                anchor,
+            )
+        )
     rho = result.min_radius_of_curvature
     floor = max(cable, thresholds.min_curvature_radius)
     if rho is not None and result.pitch_curve and rho < floor:
-        out.append(warn("curvature_below_cable", f"{prefix}the pitch curve bends to a radius "
-                        f"of {rho:.4g} m, below {floor:.4g} m", rho, floor))
+        out.append(
+            warn(
+                "curvature_below_cable",
+                f"{prefix}the pitch curve bends to a radius of {rho:.4g} m, below {floor:.4g} m",
+                rho,
+                floor,
+            )
+        )
     arms = result.samples.moment_arm
     if arms and min(arms) < thresholds.min_moment_arm:
-        out.append(warn("cable_near_pivot", f"{prefix}the cable passes {min(arms):.4g} m from "
-                        "the pivot", min(arms), thresholds.min_moment_arm))
+        out.append(
+            warn(
+                "cable_near_pivot",
+                f"{prefix}the cable passes {min(arms):.4g} m from the pivot",
+                min(arms),
+                thresholds.min_moment_arm,
+            )
+        )
     # No force_over_weight here: a pulley's cable force is the weight times arm / moment
     # arm by design (Endo 2010's own example pulls 20 times its weight); the spring's
     # stroke and the pulley's size are what bound it.
@@ -69,25 +101,35 @@ def pulley_checks(result: PulleyResult, *, anchor: float, arm: float | None,
 
 
 def _pulley_spring(spring: Any, thresholds: WarningThresholds, prefix: str = "") -> Warnings:
-    return catalogue_rate(f"{prefix}spring", spring.rate, thresholds) if spring.type == "linear" \
+    return (
+        catalogue_rate(f"{prefix}spring", spring.rate, thresholds)
+        if spring.type == "linear"
         else []
+    )
 
 
-def pulley_warnings(problem: PulleyProblem, result: PulleyResult,
-                    thresholds: WarningThresholds) -> Warnings:
+def pulley_warnings(
+    problem: PulleyProblem, result: PulleyResult, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``pulley`` result."""
     terms = _gravity_terms(problem.torque)
     arm = max((t.length for t in terms), default=None)
-    out = pulley_checks(result, anchor=math.hypot(problem.anchor.x, problem.anchor.y), arm=arm,
-                        cable=problem.cable_thickness, thresholds=thresholds)
+    out = pulley_checks(
+        result,
+        anchor=math.hypot(problem.anchor.x, problem.anchor.y),
+        arm=arm,
+        cable=problem.cable_thickness,
+        thresholds=thresholds,
+    )
     out += _pulley_spring(problem.spring, thresholds)
     out += degree_ranges("range_deg", [(problem.range_deg[0], problem.range_deg[1])], thresholds)
     out += masses("mass of torque term", ((t.mass, t.length) for t in terms), thresholds)
     return out
 
 
-def five_bar_warnings(problem: FiveBarProblem, result: FiveBarResult,
-                      thresholds: WarningThresholds) -> Warnings:
+def five_bar_warnings(
+    problem: FiveBarProblem, result: FiveBarResult, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``five_bar`` result: each joint's pulley, and the masses."""
     out: Warnings = []
     for j, joint in enumerate(result.joints):
@@ -95,20 +137,27 @@ def five_bar_warnings(problem: FiveBarProblem, result: FiveBarResult,
         if joint.pulley is None or spec is None:
             continue
         prefix = f"joint {j + 1}: "
-        out += pulley_checks(joint.pulley, anchor=math.hypot(spec.anchor.x, spec.anchor.y),
-                             arm=joint.equivalent_length, cable=spec.cable_thickness,
-                             thresholds=thresholds, prefix=prefix)
+        out += pulley_checks(
+            joint.pulley,
+            anchor=math.hypot(spec.anchor.x, spec.anchor.y),
+            arm=joint.equivalent_length,
+            cable=spec.cable_thickness,
+            thresholds=thresholds,
+            prefix=prefix,
+        )
         out += _pulley_spring(spec.spring, thresholds, prefix)
-        out += degree_ranges(f"{prefix}range_deg", [(spec.range_deg[0], spec.range_deg[1])],
-                             thresholds)
+        out += degree_ranges(
+            f"{prefix}range_deg", [(spec.range_deg[0], spec.range_deg[1])], thresholds
+        )
     if problem.masses and problem.lengths:
         size = max(problem.lengths.la, problem.lengths.lb)
         out += masses("mass", ((m, size) for m in problem.masses), thresholds)
     return out
 
 
-def pulley_design_warnings(problem: PulleyDesignProblem, result: PulleyDesignResult,
-                           thresholds: WarningThresholds) -> Warnings:
+def pulley_design_warnings(
+    problem: PulleyDesignProblem, result: PulleyDesignResult, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``pulley_design`` result: its chosen design's, as a ``pulley``'s."""
     out: Warnings = []
     if result.design is not None and result.design_problem is not None:

@@ -22,16 +22,28 @@ def zoomed(search: Search, grid: Grid) -> list[tuple[Scored, str]]:
     The grid may misorder them, so several are refined before one is chosen.
     """
     n = len(grid.alive)
-    pairs = sorted(((float(s_q.score[j]), q, j) for q, s_q in enumerate(grid.per_state)
-                    for j in range(n) if np.isfinite(s_q.score[j])))[:REFINE]
-    zoomed = [(zoom(search, take(grid.per_state[q], np.array([j])), grid.states[q],
-                    grid.options, n), grid.states[q]) for _, q, j in pairs]
+    pairs = sorted(
+        (
+            (float(s_q.score[j]), q, j)
+            for q, s_q in enumerate(grid.per_state)
+            for j in range(n)
+            if np.isfinite(s_q.score[j])
+        )
+    )[:REFINE]
+    zoomed = [
+        (
+            zoom(search, take(grid.per_state[q], np.array([j])), grid.states[q], grid.options, n),
+            grid.states[q],
+        )
+        for _, q, j in pairs
+    ]
     zoomed.sort(key=lambda z: float(z[0].score[0]))
     return zoomed
 
 
-def zoom(search: Search, best: Scored, state: str, grid: SearchOptions, n_candidates: int
-         ) -> Scored:
+def zoom(
+    search: Search, best: Scored, state: str, grid: SearchOptions, n_candidates: int
+) -> Scored:
     """Refine one candidate's best row: a local 7 x 5 grid, halved each round, ends bisected.
 
     The first step is that of ``grid``, where the row came from (``n_candidates`` rows
@@ -70,8 +82,9 @@ def zoom(search: Search, best: Scored, state: str, grid: SearchOptions, n_candid
 
 
 def _rescore(search: Search, s: Scored, state: str, n_theta: int) -> Scored:
-    rows, theta, need = make_rows(search.space, search.cands, s.rows.cand, s.param, s.rows.rho,
-                                  state, n_theta)
+    rows, theta, need = make_rows(
+        search.space, search.cands, s.rows.cand, s.param, s.rows.rho, state, n_theta
+    )
     out = score_rows(search, rows, theta, need, refine=True)
     out.param = s.param
     return out
@@ -90,13 +103,14 @@ def compact_anchor(search: Search, best: Scored, state: str, points: int = 24) -
     if not np.isfinite(best.score[0]) or rho_best <= rho0 * (1 + 1e-9):
         return best
     rr = np.geomspace(rho0, rho_best, points)
-    w0, w1 = (search.space.required if search.space.required is not None
-              else search.space.window)
-    n_theta = int(np.clip(np.ceil(np.rad2deg(w1 - w0) / (0.5 * search.options.spacing_deg))
-                          + 1, 16, 4000))
+    w0, w1 = search.space.required if search.space.required is not None else search.space.window
+    n_theta = int(
+        np.clip(np.ceil(np.rad2deg(w1 - w0) / (0.5 * search.options.spacing_deg)) + 1, 16, 4000)
+    )
     pp = np.full(points, best.param[0])
-    rows, theta, need = make_rows(search.space, search.cands, np.full(points, best.rows.cand[0]),
-                                  pp, rr, state, n_theta)
+    rows, theta, need = make_rows(
+        search.space, search.cands, np.full(points, best.rows.cand[0]), pp, rr, state, n_theta
+    )
     s = score_rows(search, rows, theta, need, refine=True)
     s.param = pp
     slack = COMPACT_TOLERANCE * max(abs(float(best.score[0])), 1e-12)

@@ -32,24 +32,30 @@ def _chain_sizes(problem: SphericalChainProblem) -> dict[str, tuple[str, int]]:
 
 def _composition_sizes(problem: SphericalCompositionProblem) -> dict[str, tuple[str, int]]:
     longest = max(range(len(problem.units)), key=lambda i: len(problem.units[i].links))
-    return {"links": (f"units.{longest}.links", len(problem.units[longest].links)),
-            "samples": ("samples", problem.samples)}
+    return {
+        "links": (f"units.{longest}.links", len(problem.units[longest].links)),
+        "samples": ("samples", problem.samples),
+    }
 
 
-CHAIN_DISPLAY = Display(key_numbers=[
-    KeyNumber(path=["energy"], label="Constant potential energy"),
-    KeyNumber(path=["max_joint_torque"], label="Largest joint torque left"),
-    KeyNumber(path=["unsprung_links"], label="Links needing no spring"),
-    KeyNumber(path=["status"], label="Status"),
-])
+CHAIN_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(path=["energy"], label="Constant potential energy"),
+        KeyNumber(path=["max_joint_torque"], label="Largest joint torque left"),
+        KeyNumber(path=["unsprung_links"], label="Links needing no spring"),
+        KeyNumber(path=["status"], label="Status"),
+    ]
+)
 
-SUBSTITUTION_DISPLAY = Display(key_numbers=[
-    KeyNumber(path=["t1"], label="t1"),
-    KeyNumber(path=["t2"], label="t2"),
-    KeyNumber(path=["mass_error"], label="Mass error"),
-    KeyNumber(path=["moment_error"], label="First-moment error"),
-    KeyNumber(path=["status"], label="Status"),
-])
+SUBSTITUTION_DISPLAY = Display(
+    key_numbers=[
+        KeyNumber(path=["t1"], label="t1"),
+        KeyNumber(path=["t2"], label="t2"),
+        KeyNumber(path=["mass_error"], label="Mass error"),
+        KeyNumber(path=["moment_error"], label="First-moment error"),
+        KeyNumber(path=["status"], label="Status"),
+    ]
+)
 
 COMPOSITION_DISPLAY = Display(
     key_numbers=[
@@ -57,8 +63,15 @@ COMPOSITION_DISPLAY = Display(
         KeyNumber(path=["ground_mass"], label="Mass given to the ground"),
         KeyNumber(path=["status"], label="Status"),
     ],
-    tables=[Table(path=["units", "*", "springs"], title="Springs", id="springs-table",
-                  index="unit", count="Springs")],
+    tables=[
+        Table(
+            path=["units", "*", "springs"],
+            title="Springs",
+            id="springs-table",
+            index="unit",
+            count="Springs",
+        )
+    ],
 )
 
 SOLVERS = [

@@ -16,8 +16,9 @@ from solvers.hardware import zero_free_length
 from solvers.spherical.kinematics import frames
 
 
-def spherical_build(problem: SphericalChainProblem, result: SphericalChainResult
-                    ) -> SphericalBuildSheet | None:
+def spherical_build(
+    problem: SphericalChainProblem, result: SphericalChainResult
+) -> SphericalBuildSheet | None:
     """The sheet for a design with springs, else None."""
     if not result.springs:
         return None
@@ -30,13 +31,17 @@ def spherical_build(problem: SphericalChainProblem, result: SphericalChainResult
     out = []
     for j, s in enumerate(result.springs):
         world = R[s.link - 1] @ np.asarray(s.attachment, dtype=float)
-        out.append(SphericalBuildSpring(
-            spring=j, link=s.link, rate=s.rate,
-            base_world_mm=[1e3 * float(x) for x in s.base_point],
-            attachment_local_mm=[1e3 * float(x) for x in s.attachment],
-            attachment_world_mm=[1e3 * float(x) for x in world],
-            length_mm=[1e3 * s.length_min, 1e3 * s.length_max],
-            force=[s.rate * s.length_min, s.rate * s.length_max],
-            zero_free_length=zero_free_length(s.rate, s.length_min, s.length_max)))
-    return SphericalBuildSheet(posture_deg=[float(a) for a in posture], source=source,
-                               springs=out)
+        out.append(
+            SphericalBuildSpring(
+                spring=j,
+                link=s.link,
+                rate=s.rate,
+                base_world_mm=[1e3 * float(x) for x in s.base_point],
+                attachment_local_mm=[1e3 * float(x) for x in s.attachment],
+                attachment_world_mm=[1e3 * float(x) for x in world],
+                length_mm=[1e3 * s.length_min, 1e3 * s.length_max],
+                force=[s.rate * s.length_min, s.rate * s.length_max],
+                zero_free_length=zero_free_length(s.rate, s.length_min, s.length_max),
+            )
+        )
+    return SphericalBuildSheet(posture_deg=[float(a) for a in posture], source=source, springs=out)

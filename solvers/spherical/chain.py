@@ -230,15 +230,20 @@ def _on_fixed_axis(d: LinkDesign, s: LinkSpring, G: Array) -> LinkDesign:
     H = G @ h_local
     d.attachment, d.base_point, d.base_height, d.ratio, d.turn = beta, H, h, lam, phi
     if phi != 0.0:
-        d.why += (f"; its attachment is off the Appendix B lines, so its base point is "
-                  f"turned by {math.degrees(phi):.6g} deg about the axis")
+        d.why += (
+            f"; its attachment is off the Appendix B lines, so its base point is "
+            f"turned by {math.degrees(phi):.6g} deg about the axis"
+        )
     hxy = float(np.hypot(h_local[0], h_local[1]))
     base = float(beta @ beta) + float(H @ H) - 2.0 * float(h_local[2] * beta[2])
     ends = [max(base - 2.0 * hxy * b, 0.0), max(base + 2.0 * hxy * b, 0.0)]
     d.length = (math.sqrt(ends[0]), math.sqrt(ends[1]))
     # The constant of eq. (B5), generalized (the module's V; eq. A13 when q = -s, u_1z = 0).
-    d.energy = 0.5 * k * (float(beta @ beta) + float(H @ H)) - k * float(h_local[2] * beta[2]) \
+    d.energy = (
+        0.5 * k * (float(beta @ beta) + float(H @ H))
+        - k * float(h_local[2] * beta[2])
         + m * g * float(e[2] * c[2])
+    )
     return d
 
 
@@ -318,8 +323,11 @@ def term_size(model: PointModel) -> float:
     """sum m_i g |P_i| + sum k_i |H_i| |B_i| (+ extra points): a bound on the terms
     m g P_z and k H . B of the posture-dependent energy [J]. Its round-off is eps times
     this, however much the terms cancel (in a balanced link they cancel exactly)."""
-    springs = model.rates * np.linalg.norm(model.base_points, axis=1) \
+    springs = (
+        model.rates
+        * np.linalg.norm(model.base_points, axis=1)
         * np.linalg.norm(model.attachments, axis=1)
+    )
     return torque_scale(model) + float(np.sum(springs))
 
 
@@ -344,8 +352,11 @@ def assemble(
     """The result from the designs and what the sampled postures show; residuals are
     fractions of ``scale`` (:func:`gravity_scale`; the bound :func:`torque_scale` when
     None)."""
-    relative_to = ("largest gravity joint torque over the sampled postures" if scale else
-                   "sum of m_i g |P_i| (a bound on any gravity joint torque)")
+    relative_to = (
+        "largest gravity joint torque over the sampled postures"
+        if scale
+        else "sum of m_i g |P_i| (a bound on any gravity joint torque)"
+    )
     scale = scale or torque_scale(model)
     varying = got.link_varying.sum(-1)  # same spread as the total, without its constant
     # Round-off of the posture-dependent part bounds how flat it, and how small a
@@ -378,25 +389,42 @@ def assemble(
         energy = d.energy if d.code == "ok" else float(got.link_energy[:, i].mean())
         energies.append(energy)
         why = d.why if d.code == "ok" else d.why + "; " + REASONS[d.code].format(links=i + 1)
-        reports.append(SphericalLinkReport(
-            link=i + 1, needs_spring=d.needs_spring, why=why, height_min=d.height[0],
-            height_max=d.height[1], energy=energy, energy_spread=float(spread[i]),
-            energy_sampled=float(sampled[i]),
-        ))
+        reports.append(
+            SphericalLinkReport(
+                link=i + 1,
+                needs_spring=d.needs_spring,
+                why=why,
+                height_min=d.height[0],
+                height_max=d.height[1],
+                energy=energy,
+                energy_spread=float(spread[i]),
+                energy_sampled=float(sampled[i]),
+            )
+        )
         if not d.needs_spring:
             continue
         if d.code != "ok":
             bad.setdefault(d.code, []).append(i + 1)
-        lo, hi = d.length if d.length is not None else (
-            float(got.spring_length[:, i].min()), float(got.spring_length[:, i].max())
+        lo, hi = (
+            d.length
+            if d.length is not None
+            else (float(got.spring_length[:, i].min()), float(got.spring_length[:, i].max()))
         )
-        springs.append(SphericalSpring(
-            link=i + 1, rate=rates[i], base_point=[float(x) for x in d.base_point],
-            attachment=[float(x) for x in d.attachment], base_height=d.base_height,
-            attachment_ratio=d.ratio, base_turn_deg=math.degrees(d.turn), length_min=lo,
-            length_max=hi, force_max=rates[i] * hi,
-            admissible=d.code == "ok",
-        ))
+        springs.append(
+            SphericalSpring(
+                link=i + 1,
+                rate=rates[i],
+                base_point=[float(x) for x in d.base_point],
+                attachment=[float(x) for x in d.attachment],
+                base_height=d.base_height,
+                attachment_ratio=d.ratio,
+                base_turn_deg=math.degrees(d.turn),
+                length_min=lo,
+                length_max=hi,
+                force_max=rates[i] * hi,
+                admissible=d.code == "ok",
+            )
+        )
     code = next(iter(bad), "ok")
     # The design's constant must be the energy the points actually have.
     off = abs(float(sampled.sum()) - float(sum(energies)))
@@ -517,15 +545,20 @@ def placed_attachments(
         lam_star = math.sqrt(w / (limits.rate_min * size))
         lam = min(limits.attachment_reach / size, max(lam_c, lam_star))
         beta = [float(x) for x in c * lam]
-        option = (lk.spring.model_copy(update={"attachment": beta}) if lk.spring is not None
-                  else SpringOption(attachment=beta))
+        option = (
+            lk.spring.model_copy(update={"attachment": beta})
+            if lk.spring is not None
+            else SpringOption(attachment=beta)
+        )
         out.append(lk.model_copy(update={"spring": option}))
         ratios.append(lam)
     return out, ratios
 
 
 def chosen_rates(
-    problem: SphericalChainProblem, limits: SphericalLimits, reach: float,
+    problem: SphericalChainProblem,
+    limits: SphericalLimits,
+    reach: float,
     ratios: list[float] | None = None,
 ) -> list[float]:
     r"""Each link's rate: the least peak force with its base point within reach.
@@ -565,5 +598,6 @@ def enforce_limits(
         return result
     code = next(iter(over))
     reason = " ".join(REASONS[c].format(links=", ".join(map(str, ls))) for c, ls in over.items())
-    return result.model_copy(update={"feasible": False, "status": code, "code": code,
-                                     "reason": reason})
+    return result.model_copy(
+        update={"feasible": False, "status": code, "code": code, "reason": reason}
+    )

@@ -120,8 +120,10 @@ def solve_spherical_composition(
        constructed using spherical kinematic chain units", Mech. Mach. Theory 140 (2019)
        305-320.
     """
-    subs = [solve_rr(s) if isinstance(s, RRSubstitution) else solve_points(s)
-            for s in problem.substitutions]
+    subs = [
+        solve_rr(s) if isinstance(s, RRSubstitution) else solve_points(s)
+        for s in problem.substitutions
+    ]
     failed = substitution_failure(problem, subs)
     if failed is not None:
         return failed
@@ -133,8 +135,9 @@ def solve_spherical_composition(
         progress(u / len(problem.units), f"unit {u + 1}")
         mine = [(li, m, pos) for (uu, li, m, pos) in placed if uu == u]
         aug, aug_links = augment(u, unit.links, mine)
-        result, check = balance_unit(unit, aug_links, mine, problem.gravity,
-                                     problem.samples, problem.seed + u)
+        result, check = balance_unit(
+            unit, aug_links, mine, problem.gravity, problem.samples, problem.seed + u
+        )
         augmented += aug
         units.append(result)
         checks.append(check)
@@ -142,9 +145,15 @@ def solve_spherical_composition(
     code, reason = outcome(problem, units, ver.passed)
     progress(1.0, "done")
     return SphericalCompositionResult(
-        feasible=code == "ok", reason=reason, verification=ver, status=code,
+        feasible=code == "ok",
+        reason=reason,
+        verification=ver,
+        status=code,
         code=None if code == "ok" else code,
-        substitutions=subs, augmented=augmented, units=units, ground_mass=ground,
+        substitutions=subs,
+        augmented=augmented,
+        units=units,
+        ground_mass=ground,
         energy=float(sum(ur.energy for ur in units)),
     )
 
@@ -158,7 +167,9 @@ def substitution_failure(
         if not r.feasible:
             which = f"{k + 1}" + (f" ({s.name})" if s.name else "")
             return SphericalCompositionResult(
-                feasible=False, status="substitution_failed", code="substitution_failed",
+                feasible=False,
+                status="substitution_failed",
+                code="substitution_failed",
                 substitutions=subs,
                 reason=REASONS["substitution_failed"].format(which=which, why=r.reason),
             )
@@ -199,8 +210,11 @@ def augment(
         mass = lk.mass + added  # m_{i-1} + m_i1, the denominators of eqs. (22)-(23)
         moment = lk.mass * np.asarray(lk.com) + sum((m * p for m, p in extra), np.zeros(3))
         com = moment / mass  # eqs. (22)-(23)
-        augmented.append(AugmentedLink(unit=u + 1, link=i + 1, mass=mass,
-                                       com=[float(x) for x in com], added_mass=added))
+        augmented.append(
+            AugmentedLink(
+                unit=u + 1, link=i + 1, mass=mass, com=[float(x) for x in com], added_mass=added
+            )
+        )
         aug_links.append(lk.model_copy(update={"mass": mass, "com": [float(x) for x in com]}))
     return augmented, aug_links
 
@@ -215,8 +229,12 @@ class UnitCheck:
 
 
 def balance_unit(
-    unit: CompositionUnit, aug_links: list[SphericalLink],
-    mine: list[tuple[int, float, list[float]]], g: float, samples: int, seed: int
+    unit: CompositionUnit,
+    aug_links: list[SphericalLink],
+    mine: list[tuple[int, float, list[float]]],
+    g: float,
+    samples: int,
+    seed: int,
 ) -> tuple[SphericalChainResult, UnitCheck]:
     """One unit balanced as a spherical chain with its augmented links (section 3 of [1]_),
     and checked with the links as given plus the point masses ``mine`` where they sit
@@ -232,8 +250,9 @@ def balance_unit(
     thetas = sample_postures(len(unit.links), samples, seed)
     got = sample(model, thetas)
     result = chain.assemble(rates, designs, model, got, chain.gravity_scale(model, thetas))
-    return result, UnitCheck(got.torque.ravel(), got.link_varying.sum(-1),
-                             chain.torque_scale(model))
+    return result, UnitCheck(
+        got.torque.ravel(), got.link_varying.sum(-1), chain.torque_scale(model)
+    )
 
 
 def composed_verification(
@@ -248,16 +267,24 @@ def composed_verification(
     scale = max(u.verification.scale for u in units if u.verification is not None)
     # A unit's tolerance is a fraction of its own scale (its round-off floor can be most of
     # a tiny one): carried to the common scale, the largest unit's exactly.
-    tol = max(u.verification.tolerance * (u.verification.scale / scale)
-              for u in units if u.verification is not None)
+    tol = max(
+        u.verification.tolerance * (u.verification.scale / scale)
+        for u in units
+        if u.verification is not None
+    )
     return residual_verification(
-        np.concatenate([c.torque for c in checks]), scale=scale,
+        np.concatenate([c.torque for c in checks]),
+        scale=scale,
         relative_to="largest gravity joint torque of any unit over its sampled postures "
-                    "(links and point masses)",
-        method=("potential of the original links plus the substituted point masses, from "
-                "point positions over random postures of every unit; joint torques by "
-                "central differences"),
-        tolerance=tol, energy=total, energy_tolerance=tol * sum(c.bound for c in checks),
+        "(links and point masses)",
+        method=(
+            "potential of the original links plus the substituted point masses, from "
+            "point positions over random postures of every unit; joint torques by "
+            "central differences"
+        ),
+        tolerance=tol,
+        energy=total,
+        energy_tolerance=tol * sum(c.bound for c in checks),
     ).model_copy(update={"samples": samples})
 
 

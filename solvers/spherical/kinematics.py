@@ -142,8 +142,10 @@ def up_angle_range(v: ArrayLike, twists: ArrayLike, link: int) -> tuple[float, f
         a, b = up_angle_range(axis_prev, al, link - 1)
     lo = 0.0 if a <= psi <= b else min(abs(a - psi), abs(b - psi))
     top = math.pi - psi
-    hi = math.pi if a <= top <= b else max(
-        math.pi - abs(math.pi - (a + psi)), math.pi - abs(math.pi - (b + psi))
+    hi = (
+        math.pi
+        if a <= top <= b
+        else max(math.pi - abs(math.pi - (a + psi)), math.pi - abs(math.pi - (b + psi)))
     )
     return lo, hi
 

@@ -172,8 +172,10 @@ def check(
         verification=ver,
         status="ok" if ok else "not_verified",
         code=None if ok else "not_verified",
-        points=[PointMass(mass=float(mj), position=[float(x) for x in p])
-                for mj, p in zip(masses, points, strict=True)],
+        points=[
+            PointMass(mass=float(mj), position=[float(x) for x in p])
+            for mj, p in zip(masses, points, strict=True)
+        ],
         mass_error=mass_err,
         moment_error=float(np.linalg.norm(moment)),
     )
@@ -188,7 +190,9 @@ def solve_rr(problem: MassSubstitutionProblem | RRSubstitution) -> MassSubstitut
     s = split_rr(problem.axes, problem.mass, com, alpha=alpha, t0=t0, t2=t2)
     if s.code != "ok" or s.masses is None or s.points is None:
         return MassSubstitutionResult(
-            feasible=False, reason=REASONS[s.code].format(**(s.info or {})), status=s.code,
+            feasible=False,
+            reason=REASONS[s.code].format(**(s.info or {})),
+            status=s.code,
             code=s.code,
         )
     pts = np.array(s.points)
@@ -205,15 +209,21 @@ def solve_points(body: PointsSubstitution) -> MassSubstitutionResult:
     length = max(float(np.linalg.norm(com)), float(np.abs(pts).max()), 1e-300)
     if res > TOLERANCE * body.mass * length:
         return MassSubstitutionResult(
-            feasible=False, reason=REASONS["no_solution"].format(res=res), status="no_solution",
+            feasible=False,
+            reason=REASONS["no_solution"].format(res=res),
+            status="no_solution",
             code="no_solution",
         )
     out = check(body.mass, com, masses, pts, length)
     if np.any(masses <= 0):
         reason = REASONS["points_mass_not_positive"].format(least=float(masses.min()))
         out = out.model_copy(
-            update={"feasible": False, "status": "points_mass_not_positive",
-                    "code": "points_mass_not_positive", "reason": reason}
+            update={
+                "feasible": False,
+                "status": "points_mass_not_positive",
+                "code": "points_mass_not_positive",
+                "reason": reason,
+            }
         )
     return out
 

@@ -29,25 +29,33 @@ from solvers.warnings import (
 )
 
 
-def _spherical_springs(result: SphericalChainResult, weight: float, reach: float,
-                       thresholds: WarningThresholds, prefix: str = "") -> Warnings:
+def _spherical_springs(
+    result: SphericalChainResult,
+    weight: float,
+    reach: float,
+    thresholds: WarningThresholds,
+    prefix: str = "",
+) -> Warnings:
     out: Warnings = []
     for s in result.springs:
         name = f"{prefix}spring of link {s.link}"
-        out += in_region(f"{name}'s base point", float(np.linalg.norm(s.base_point)), reach,
-                         thresholds)
+        out += in_region(
+            f"{name}'s base point", float(np.linalg.norm(s.base_point)), reach, thresholds
+        )
         out += peak_force(name, s.force_max, weight, thresholds)
         out += shortest(name, s.length_min, thresholds)
         out += catalogue_rate(name, s.rate, thresholds)
     return out
 
 
-def _chain_inputs(links: Sequence[Any], thresholds: WarningThresholds,
-                  prefix: str = "") -> Warnings:
+def _chain_inputs(
+    links: Sequence[Any], thresholds: WarningThresholds, prefix: str = ""
+) -> Warnings:
     size = max(float(np.linalg.norm(link.com)) for link in links)
     twists = [link.twist_deg for link in links]
-    return (degree_values(f"{prefix}twist_deg values", twists, thresholds)
-            + masses(f"{prefix}link", ((link.mass, size) for link in links), thresholds))
+    return degree_values(f"{prefix}twist_deg values", twists, thresholds) + masses(
+        f"{prefix}link", ((link.mass, size) for link in links), thresholds
+    )
 
 
 def _chain_reach(links: Sequence[Any]) -> float:
@@ -55,20 +63,26 @@ def _chain_reach(links: Sequence[Any]) -> float:
     return 2.0 * max(float(np.linalg.norm(link.com)) for link in links) or 1.0
 
 
-def spherical_chain_warnings(problem: SphericalChainProblem, result: SphericalChainResult,
-                             thresholds: WarningThresholds) -> Warnings:
+def spherical_chain_warnings(
+    problem: SphericalChainProblem, result: SphericalChainResult, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``spherical_chain`` result."""
     weight = problem.gravity * sum(link.mass for link in problem.links)
-    return (_spherical_springs(result, weight, _chain_reach(problem.links), thresholds)
-            + _chain_inputs(problem.links, thresholds))
+    return _spherical_springs(
+        result, weight, _chain_reach(problem.links), thresholds
+    ) + _chain_inputs(problem.links, thresholds)
 
 
-def spherical_composition_warnings(problem: SphericalCompositionProblem,
-                                   result: SphericalCompositionResult,
-                                   thresholds: WarningThresholds) -> Warnings:
+def spherical_composition_warnings(
+    problem: SphericalCompositionProblem,
+    result: SphericalCompositionResult,
+    thresholds: WarningThresholds,
+) -> Warnings:
     """Warnings of a ``spherical_composition`` result: each unit's springs and inputs."""
-    weight = problem.gravity * (sum(link.mass for u in problem.units for link in u.links)
-                                + sum(s.mass for s in problem.substitutions))
+    weight = problem.gravity * (
+        sum(link.mass for u in problem.units for link in u.links)
+        + sum(s.mass for s in problem.substitutions)
+    )
     out: Warnings = []
     for i, (unit, ur) in enumerate(zip(problem.units, result.units, strict=False)):
         prefix = f"unit {i + 1}: "
@@ -77,8 +91,9 @@ def spherical_composition_warnings(problem: SphericalCompositionProblem,
     return out
 
 
-def mass_substitution_warnings(problem: Any, result: Any,
-                               thresholds: WarningThresholds) -> Warnings:
+def mass_substitution_warnings(
+    problem: Any, result: Any, thresholds: WarningThresholds
+) -> Warnings:
     """Warnings of a ``mass_substitution`` result: only its inputs (it has no springs)."""
     size = max(float(np.linalg.norm(problem.com)), problem.t0 or 0.0, abs(problem.t2 or 0.0))
     out = masses("link", [(problem.mass, size)], thresholds)

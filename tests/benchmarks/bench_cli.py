@@ -34,9 +34,23 @@ def _run(tree: Path, example: Path) -> tuple[float, float]:
     env = {**os.environ, "PYTHONPATH": str(tree)}
     with tempfile.TemporaryDirectory() as out:
         t0 = time.perf_counter()
-        r = subprocess.run([sys.executable, "-m", "service.cli", "solve", str(example), "-q",
-                            "-o", str(Path(out) / "d.json")], cwd=tree, env=env,
-                           capture_output=True, text=True, check=True)
+        r = subprocess.run(
+            [
+                sys.executable,
+                "-m",
+                "service.cli",
+                "solve",
+                str(example),
+                "-q",
+                "-o",
+                str(Path(out) / "d.json"),
+            ],
+            cwd=tree,
+            env=env,
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         wall = time.perf_counter() - t0
     solved = re.search(r"solved in ([0-9.]+) s", r.stderr)
     return wall, float(solved.group(1)) if solved else float("nan")
@@ -54,11 +68,16 @@ def main() -> None:
             for example in sorted(EXAMPLES.glob("*.json")):
                 now = [_run(ROOT, example) for _ in range(args.repeat)]
                 wall, solve = min(now)
-                row: dict[str, Any] = {"example": example.stem, "wall_s": wall,
-                                       "solve_s": solve, "startup_s": wall - solve}
+                row: dict[str, Any] = {
+                    "example": example.stem,
+                    "wall_s": wall,
+                    "solve_s": solve,
+                    "startup_s": wall - solve,
+                }
                 if base is not None:
-                    then = [_run(base, base / "examples" / example.name)
-                            for _ in range(args.repeat)]
+                    then = [
+                        _run(base, base / "examples" / example.name) for _ in range(args.repeat)
+                    ]
                     row["before_wall_s"] = min(then)[0]
                     row["wall_ratio"] = wall / row["before_wall_s"]
                 if example.stem == "spherical-chain-3":
@@ -67,8 +86,11 @@ def main() -> None:
                 rows.append(row)
         finally:
             if base is not None:
-                subprocess.run(["git", "worktree", "remove", "--force", str(base)], cwd=ROOT,
-                               capture_output=True)
+                subprocess.run(
+                    ["git", "worktree", "remove", "--force", str(base)],
+                    cwd=ROOT,
+                    capture_output=True,
+                )
     report("bench_cli", rows)
 
 

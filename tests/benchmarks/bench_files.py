@@ -17,8 +17,12 @@ from solvers.registry import registry
 from tests import contract
 from tests.benchmarks.report import best_of, report
 
-MECHANISMS = ("planar-arm-lin2012", "spherical-chain-3", "spherical-composition-bennett",
-              "spring-fit-lin2012")
+MECHANISMS = (
+    "planar-arm-lin2012",
+    "spherical-chain-3",
+    "spherical-composition-bennett",
+    "spring-fit-lin2012",
+)
 
 
 def _solved(name: str, **over: Any) -> tuple[str, Any, Any]:
@@ -28,8 +32,9 @@ def _solved(name: str, **over: Any) -> tuple[str, Any, Any]:
     return problem["type"], model, solver.solve(model)
 
 
-def _row(example: str, name: str, kind: str, model: Any, result: Any, repeat: int,
-         **extra: Any) -> dict[str, Any]:
+def _row(
+    example: str, name: str, kind: str, model: Any, result: Any, repeat: int, **extra: Any
+) -> dict[str, Any]:
     size = len(render(kind, name, model, result).content)
     seconds = best_of(lambda: render(kind, name, model, result), repeat=repeat)
     return {"example": example, "file": name, "ms": seconds * 1e3, "bytes": size, **extra}
@@ -43,10 +48,21 @@ def main() -> None:
         t0 = time.perf_counter()
         importlib.import_module("build123d")
         load = time.perf_counter() - t0
-        rows.append(_row("pulley-endo2010-inverted", "profile.step", kind, model, result, 3,
-                         points=points, import_build123d_s=load))
-    rows.append(_row("pulley-endo2010-inverted", "profile.dxf", kind, model, result, 5,
-                     points=points))
+        rows.append(
+            _row(
+                "pulley-endo2010-inverted",
+                "profile.step",
+                kind,
+                model,
+                result,
+                3,
+                points=points,
+                import_build123d_s=load,
+            )
+        )
+    rows.append(
+        _row("pulley-endo2010-inverted", "profile.dxf", kind, model, result, 5, points=points)
+    )
     for example in MECHANISMS:
         kind, model, result = _solved(example)
         rows.append(_row(example, "mechanism.xml", kind, model, result, 20, type=kind))

@@ -42,10 +42,19 @@ def arm_catalogue(count: int, seed: int = 2012) -> list[CatalogueSpring]:
     f0 = rng.uniform(10.0, 320.0, count)
     od = np.clip(0.01 + 0.03 * rng.random(count), 0.01, 0.04)
     mass = 7800 * np.pi * (od / 2) ** 2 * l0 * 0.15
-    return [CatalogueSpring(part_number=f"ARM-{i:05d}", rate=float(rate[i]),
-                            initial_tension=float(f0[i]), max_extension=float(xm[i]),
-                            free_length=float(l0[i]), outer_diameter=float(od[i]),
-                            mass=float(mass[i]), example=True) for i in range(count)]
+    return [
+        CatalogueSpring(
+            part_number=f"ARM-{i:05d}",
+            rate=float(rate[i]),
+            initial_tension=float(f0[i]),
+            max_extension=float(xm[i]),
+            free_length=float(l0[i]),
+            outer_diameter=float(od[i]),
+            mass=float(mass[i]),
+            example=True,
+        )
+        for i in range(count)
+    ]
 
 
 def _choice_only(rows: list[CatalogueSpring]) -> dict[str, Any]:
@@ -69,28 +78,43 @@ def _choice_only(rows: list[CatalogueSpring]) -> dict[str, Any]:
     gmax = float(np.abs(check.gravity).max())
     parts = ", ".join(f"{p.chosen.part_number} x{p.chosen.count}" for p in found if p.chosen)
     fitting = sum(int(o.fits.sum()) for o in opts)
-    return {"case": f"choice at fixed attachments, {COUNT} springs x {PARALLEL}", "goal_s": 30.0,
-            "s": t, "result": f"{status}: {parts}; {fitting} of {sum(len(o.K) for o in opts)} "
-                              f"options fit; residual {worst:.3g} N m "
-                              f"(reduction {1 - worst / gmax:.2%}, check set)",
-            "verified": "bounds meet (exact over the fit postures)"}
+    return {
+        "case": f"choice at fixed attachments, {COUNT} springs x {PARALLEL}",
+        "goal_s": 30.0,
+        "s": t,
+        "result": f"{status}: {parts}; {fitting} of {sum(len(o.K) for o in opts)} "
+        f"options fit; residual {worst:.3g} N m "
+        f"(reduction {1 - worst / gmax:.2%}, check set)",
+        "verified": "bounds meet (exact over the fit postures)",
+    }
 
 
 def _whole(rows: list[CatalogueSpring]) -> dict[str, Any]:
     body = contract.example("spring-fit-lin2012.json")["problem"]
     problem = SpringFitProblem.model_validate(
-        body | {"catalogue": {"springs": [r.model_dump() for r in rows]},
-                "max_springs_in_parallel": PARALLEL})
+        body
+        | {
+            "catalogue": {"springs": [r.model_dump() for r in rows]},
+            "max_springs_in_parallel": PARALLEL,
+        }
+    )
     t0 = time.perf_counter()
     res = solve_spring_fit(problem)
     t = time.perf_counter() - t0
     ch = res.catalogue
-    parts = "none" if ch is None else ", ".join(
-        f"{p.chosen.part_number} x{p.chosen.count}" for p in ch.picks if p.chosen)
+    parts = (
+        "none"
+        if ch is None
+        else ", ".join(f"{p.chosen.part_number} x{p.chosen.count}" for p in ch.picks if p.chosen)
+    )
     red = res.check.torque_reduction if res.check else float("nan")
-    return {"case": f"whole request: fit, choice, refinement ({COUNT} springs)", "goal_s": 60.0,
-            "s": t, "result": f"{parts}; torque reduction {red:.2%} (check set)",
-            "verified": bool(res.verification and res.verification.passed)}
+    return {
+        "case": f"whole request: fit, choice, refinement ({COUNT} springs)",
+        "goal_s": 60.0,
+        "s": t,
+        "result": f"{parts}; torque reduction {red:.2%} (check set)",
+        "verified": bool(res.verification and res.verification.passed),
+    }
 
 
 def main() -> None:

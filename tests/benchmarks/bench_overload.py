@@ -36,9 +36,13 @@ os.environ.setdefault("EQUIPOISE_SOLVER_PLUGINS", "tests.service.plugin_solvers"
 
 
 def _key(url: str) -> str:
-    out = subprocess.run([sys.executable, "-m", "service.cli", "keys", "create", "bench"],
-                         env={**os.environ, "EQUIPOISE_DATABASE_URL": url},
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "service.cli", "keys", "create", "bench"],
+        env={**os.environ, "EQUIPOISE_DATABASE_URL": url},
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return out.stdout.strip()
 
 
@@ -50,8 +54,9 @@ def _service(url: str, tmp: Path, *, keys: bool, dramatiq: bool) -> Iterator[Ser
         if dramatiq:
             redis = PrivateRedis(tmp).start()
             stack.callback(redis.stop)
-            server = Server(url, log=tmp / "server.log", auth=auth, queue="dramatiq",
-                            redis_url=redis.url)
+            server = Server(
+                url, log=tmp / "server.log", auth=auth, queue="dramatiq", redis_url=redis.url
+            )
             worker = Worker(dict(server.env), processes=2, log=tmp / "worker.log").start()
             stack.callback(worker.stop)
         else:
@@ -61,16 +66,20 @@ def _service(url: str, tmp: Path, *, keys: bool, dramatiq: bool) -> Iterator[Ser
         yield server
 
 
-def _run(url: str, tmp: Path, *, clients: int, seconds: float, keys: bool,
-         dramatiq: bool = False) -> dict[str, Any]:
+def _run(
+    url: str, tmp: Path, *, clients: int, seconds: float, keys: bool, dramatiq: bool = False
+) -> dict[str, Any]:
     headers = {"Authorization": f"Bearer {_key(url)}"} if keys else {}
     posted: list[str] = []
     lock = threading.Lock()
 
     def step(c: httpx.Client, i: int) -> httpx.Response:
         if i % 2 == 0 or not posted:
-            r = c.post("/v1/designs?wait=5", headers=headers, json={
-                "name": f"b{i}", "problem": {"type": "test_sleep", "seconds": 0.05}})
+            r = c.post(
+                "/v1/designs?wait=5",
+                headers=headers,
+                json={"name": f"b{i}", "problem": {"type": "test_sleep", "seconds": 0.05}},
+            )
             if r.status_code in (201, 202):
                 with lock:
                     posted.append(r.json()["id"])
@@ -83,14 +92,17 @@ def _run(url: str, tmp: Path, *, clients: int, seconds: float, keys: bool,
         return r.status_code < 300 or (r.status_code == 503 and "retry-after" in r.headers)
 
     with _service(url, tmp, keys=keys, dramatiq=dramatiq) as server:
-        res = run_load(server.url, step, clients=clients, seconds=seconds, ok=answered,
-                       timeout=30)
+        res = run_load(server.url, step, clients=clients, seconds=seconds, ok=answered, timeout=30)
         with httpx.Client(base_url=server.url, headers=headers, timeout=30) as c:
             stored = {i for i in posted if c.get(f"/v1/designs/{i}").status_code == 200}
         finished = wait_finished_quiet(server.url, sorted(stored), headers)
-    return {**res.row("post ?wait / poll", clients), "keys": keys,
-            "shed_503": res.statuses.get(503, 0), "accepted": len(posted),
-            "lost": len(posted) - len(stored & finished)}
+    return {
+        **res.row("post ?wait / poll", clients),
+        "keys": keys,
+        "shed_503": res.statuses.get(503, 0),
+        "accepted": len(posted),
+        "lost": len(posted) - len(stored & finished),
+    }
 
 
 def wait_finished_quiet(url: str, ids: list[str], headers: dict[str, str]) -> set[str]:
@@ -111,8 +123,11 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
     ap.add_argument("--seconds", type=float, default=20.0)
     ap.add_argument("--clients", type=int, nargs="*", default=[50, 200])
     ap.add_argument("--postgres", action="store_true", help="use the PostgreSQL at 127.0.0.1")
-    ap.add_argument("--dramatiq", action="store_true",
-                    help="Dramatiq workers and a private redis-server (needs --postgres)")
+    ap.add_argument(
+        "--dramatiq",
+        action="store_true",
+        help="Dramatiq workers and a private redis-server (needs --postgres)",
+    )
     args = ap.parse_args(argv)
     if args.dramatiq and not args.postgres:
         ap.error("--dramatiq needs --postgres (the team deployment)")
@@ -123,12 +138,20 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
         for clients in args.clients:
             for keys in (False, True):
                 n += 1
-                with database_url("postgresql" if args.postgres else "sqlite", Path(tmp),
-                                  f"load{n}") as url:
-                    row = _run(url, Path(tmp), clients=clients, seconds=args.seconds, keys=keys,
-                               dramatiq=args.dramatiq)
-                rows.append({**row, "database": "postgresql" if args.postgres else "sqlite",
-                             "queue": queue})
+                with database_url(
+                    "postgresql" if args.postgres else "sqlite", Path(tmp), f"load{n}"
+                ) as url:
+                    row = _run(
+                        url,
+                        Path(tmp),
+                        clients=clients,
+                        seconds=args.seconds,
+                        keys=keys,
+                        dramatiq=args.dramatiq,
+                    )
+                rows.append(
+                    {**row, "database": "postgresql" if args.postgres else "sqlite", "queue": queue}
+                )
     name = "overload_postgresql" if args.postgres else "overload"
     report(f"{name}_dramatiq" if args.dramatiq else name, rows)
     return rows

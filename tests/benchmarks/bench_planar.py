@@ -89,19 +89,38 @@ def enumeration() -> None:
     naive: dict[int, float] = {}
     for n in (6, 7):
         t, found = _timed(lambda n=n: naive_admissible(n))
-        rows.append({"case": f"naive filter, pure Python n={n}", "n": n, "N*": minimum_springs(n),
-                     "matrices": len(found), "seconds": t})
+        rows.append(
+            {
+                "case": f"naive filter, pure Python n={n}",
+                "n": n,
+                "N*": minimum_springs(n),
+                "matrices": len(found),
+                "seconds": t,
+            }
+        )
         tv, vec = _timed(lambda n=n: naive_admissible_vectorized(n))
         naive[n] = tv
-        rows.append({"case": f"naive filter, vectorized n={n}", "n": n,
-                     "N*": minimum_springs(n), "matrices": int(vec.size), "seconds": tv,
-                     "pure_python_over_vectorized": t / tv})
+        rows.append(
+            {
+                "case": f"naive filter, vectorized n={n}",
+                "n": n,
+                "N*": minimum_springs(n),
+                "matrices": int(vec.size),
+                "seconds": tv,
+                "pure_python_over_vectorized": t / tv,
+            }
+        )
     for n in (6, 7, 8, 9):
         repeat = 5 if n <= 8 else 1
         t = best_of(lambda n=n: _row_by_row(n), repeat=repeat)
         masks = _row_by_row(n)
-        row: dict[str, Any] = {"case": f"row-by-row n={n}", "n": n, "N*": minimum_springs(n),
-                               "matrices": int(masks.size), "seconds": t}
+        row: dict[str, Any] = {
+            "case": f"row-by-row n={n}",
+            "n": n,
+            "N*": minimum_springs(n),
+            "matrices": int(masks.size),
+            "seconds": t,
+        }
         if n in naive:
             row["speedup_vs_vectorized_naive"] = naive[n] / t
         rows.append(row)
@@ -119,8 +138,9 @@ def _legacy_torques(arm: Arm, springs: Springs, phi: Any) -> Any:
     return -(V[0::2] - V[1::2]).T / (2 * STEP)
 
 
-def legacy_verify(arm: Arm, springs: Springs, *, samples: int, seed: int,
-                  tolerance: float) -> Check:
+def legacy_verify(
+    arm: Arm, springs: Springs, *, samples: int, seed: int, tolerance: float
+) -> Check:
     """:func:`solvers.planar.check.verify` as it was before issue 17 (unchunked differences)."""
     from solvers.verify import residual_verification
 
@@ -130,11 +150,22 @@ def legacy_verify(arm: Arm, springs: Springs, *, samples: int, seed: int,
     scale = arm.gravity_scale()
     on_u, on_v = attachment_points(arm, springs, link_angles(arm, phi))
     lengths = np.linalg.norm(on_v - on_u, axis=-1)
-    ver = residual_verification(torques, scale=scale, relative_to="", method="legacy",
-                                tolerance=tolerance, energy=V,
-                                energy_tolerance=tolerance * scale * np.pi * (arm.n - 1))
-    return Check(ver, float(np.mean(V)), lengths.min(axis=0), lengths.max(axis=0),
-                 springs.k * lengths.max(axis=0))
+    ver = residual_verification(
+        torques,
+        scale=scale,
+        relative_to="",
+        method="legacy",
+        tolerance=tolerance,
+        energy=V,
+        energy_tolerance=tolerance * scale * np.pi * (arm.n - 1),
+    )
+    return Check(
+        ver,
+        float(np.mean(V)),
+        lengths.min(axis=0),
+        lengths.max(axis=0),
+        springs.k * lengths.max(axis=0),
+    )
 
 
 @contextmanager
@@ -172,8 +203,12 @@ print(json.dumps({"peak_mb": peak / 1024, "imports_mb": base / 1024, "springs": 
 
 
 def _peak(n: int, samples: int, legacy: bool) -> dict[str, Any]:
-    out = subprocess.run([sys.executable, "-c", _MEMORY_SCRIPT, str(n), str(samples),
-                          "1" if legacy else "0"], capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", _MEMORY_SCRIPT, str(n), str(samples), "1" if legacy else "0"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     row: dict[str, Any] = json.loads(out.stdout)
     return row
 
@@ -181,11 +216,17 @@ def _peak(n: int, samples: int, legacy: bool) -> dict[str, Any]:
 def check_memory() -> None:
     rows: list[dict[str, Any]] = []
     # The legacy route at n = 10 and 100k samples needs about 10 GB; it is not run.
-    for n, samples, run_legacy in ((8, 20_000, True), (8, 100_000, True),
-                                   (10, 20_000, True), (10, 100_000, False)):
+    for n, samples, run_legacy in (
+        (8, 20_000, True),
+        (8, 100_000, True),
+        (10, 20_000, True),
+        (10, 100_000, False),
+    ):
         after = _peak(n, samples, legacy=False)
-        row: dict[str, Any] = {"case": f"n={n}, {after['springs']} springs, {samples} samples",
-                               "imports_mb": after["imports_mb"]}
+        row: dict[str, Any] = {
+            "case": f"n={n}, {after['springs']} springs, {samples} samples",
+            "imports_mb": after["imports_mb"],
+        }
         if run_legacy:
             row["before_peak_mb"] = _peak(n, samples, legacy=True)["peak_mb"]
         row["after_peak_mb"] = after["peak_mb"]
@@ -194,18 +235,27 @@ def check_memory() -> None:
 
 
 def arm_solves() -> None:
-    paper = PlanarArmProblem.model_validate(
-        contract.example("planar-arm-lin2012.json")["problem"])
+    paper = PlanarArmProblem.model_validate(contract.example("planar-arm-lin2012.json")["problem"])
     six_paper = [[1, 3], [1, 4], [1, 6], [2, 4], [2, 5], [2, 6], [3, 5], [5, 6]]
     six_fewest = [[1, 3], [1, 4], [1, 5], [1, 6], [2, 6]]
     cases = [
         ("n=4 Lin 2012 Table III", paper),
-        ("n=6 paper-admissible, 8 springs",
-         PlanarArmProblem(type="planar_arm", links=_arm(6),
-                          springs=[{"between": b, "rate": 1000.0} for b in six_paper])),
-        ("n=6 fewest found, 5 springs",
-         PlanarArmProblem(type="planar_arm", links=_arm(6),
-                          springs=[{"between": b, "rate": 1000.0} for b in six_fewest])),
+        (
+            "n=6 paper-admissible, 8 springs",
+            PlanarArmProblem(
+                type="planar_arm",
+                links=_arm(6),
+                springs=[{"between": b, "rate": 1000.0} for b in six_paper],
+            ),
+        ),
+        (
+            "n=6 fewest found, 5 springs",
+            PlanarArmProblem(
+                type="planar_arm",
+                links=_arm(6),
+                springs=[{"between": b, "rate": 1000.0} for b in six_fewest],
+            ),
+        ),
     ]
     rows = []
     for name, problem in cases:
@@ -214,12 +264,18 @@ def arm_solves() -> None:
         t = best_of(lambda problem=problem: solve_planar_arm(problem), repeat=15)
         with _legacy():
             before = best_of(lambda problem=problem: solve_planar_arm(problem), repeat=15)
-        rows.append({"case": name, "before_ms": before * 1e3, "ms_per_design": t * 1e3,
-                     "speedup": before / t,
-                     "samples": result.verification.samples,
-                     "max_residual": result.verification.max_residual,
-                     "free_parameters": result.free_parameters,
-                     "passed": result.verification.passed})
+        rows.append(
+            {
+                "case": name,
+                "before_ms": before * 1e3,
+                "ms_per_design": t * 1e3,
+                "speedup": before / t,
+                "samples": result.verification.samples,
+                "max_residual": result.verification.max_residual,
+                "free_parameters": result.free_parameters,
+                "passed": result.verification.passed,
+            }
+        )
     report("bench_planar_arm", rows)
 
 
@@ -230,13 +286,20 @@ def searches() -> None:
         t, result = _timed(lambda problem=problem: solve_planar_arm(problem))
         s = result.search
         assert s is not None
-        rows.append({"case": f"verified search n={n}", "seconds": t, "N*": s.paper_minimum,
-                     "fewest_found": s.minimum_springs_found,
-                     "solved": sum(c.candidates for c in s.counts),
-                     "paper_admissible": s.paper_admissible,
-                     "paper_failing": len(s.paper_admissible_failing),
-                     "paper_failing_proved": sum(f.reason.startswith("inconsistent")
-                                                 for f in s.paper_admissible_failing)})
+        rows.append(
+            {
+                "case": f"verified search n={n}",
+                "seconds": t,
+                "N*": s.paper_minimum,
+                "fewest_found": s.minimum_springs_found,
+                "solved": sum(c.candidates for c in s.counts),
+                "paper_admissible": s.paper_admissible,
+                "paper_failing": len(s.paper_admissible_failing),
+                "paper_failing_proved": sum(
+                    f.reason.startswith("inconsistent") for f in s.paper_admissible_failing
+                ),
+            }
+        )
     report("bench_planar_search", rows)
 
 
@@ -284,8 +347,12 @@ def topology_pages(before_rev: str = "main") -> None:
     if before is not None:
         trees.insert(0, (f"before ({before_rev})", before))
     for label, tree in trees:
-        out = subprocess.run([sys.executable, "-c", _TOPOLOGY_SCRIPT, "9", tree],
-                             capture_output=True, text=True, check=True)
+        out = subprocess.run(
+            [sys.executable, "-c", _TOPOLOGY_SCRIPT, "9", tree],
+            capture_output=True,
+            text=True,
+            check=True,
+        )
         rows.append({"case": f"n=9 pages of 100, {label}", **json.loads(out.stdout)})
     report("bench_planar_topology_pages", rows)
 
@@ -304,8 +371,10 @@ def _outside(problem: PlanarArmProblem, result: Any) -> int:
             if link == 1:
                 count += abs(x) > max(r) + 1e-9 or abs(y) > max(r) + 1e-9
             else:
-                count += not (-lim.behind_joint * r[link] - 1e-9 <= x <= r[link] + 1e-9
-                              and abs(y) <= lim.bracket + 1e-9)
+                count += not (
+                    -lim.behind_joint * r[link] - 1e-9 <= x <= r[link] + 1e-9
+                    and abs(y) <= lim.bracket + 1e-9
+                )
     return count
 
 
@@ -314,19 +383,29 @@ def bounded_searches() -> None:
     for n in (5, 6):
         weight = 9.81 * sum(lk["mass"] for lk in _arm(n))
         for name, problem in (
-            ("unbounded one-rate search (1000 N/m)",
-             PlanarArmProblem(type="planar_arm", links=_arm(n), rate=1000.0)),
-            ("bounded search (rates chosen, default limits)",
-             PlanarArmProblem(type="planar_arm", links=_arm(n))),
+            (
+                "unbounded one-rate search (1000 N/m)",
+                PlanarArmProblem(type="planar_arm", links=_arm(n), rate=1000.0),
+            ),
+            (
+                "bounded search (rates chosen, default limits)",
+                PlanarArmProblem(type="planar_arm", links=_arm(n)),
+            ),
         ):
             t, result = _timed(lambda problem=problem: solve_planar_arm(problem))
             s = result.search
             assert s is not None
-            rows.append({"case": f"{name} n={n}", "seconds": t, "feasible": result.feasible,
-                         "fewest_found": s.minimum_springs_found,
-                         "solved": sum(c.candidates for c in s.counts),
-                         "peak_force_over_weight": _largest_force(result) / weight,
-                         "attachments_off_region": _outside(problem, result)})
+            rows.append(
+                {
+                    "case": f"{name} n={n}",
+                    "seconds": t,
+                    "feasible": result.feasible,
+                    "fewest_found": s.minimum_springs_found,
+                    "solved": sum(c.candidates for c in s.counts),
+                    "peak_force_over_weight": _largest_force(result) / weight,
+                    "attachments_off_region": _outside(problem, result),
+                }
+            )
     report("bench_planar_bounded_search", rows)
 
 

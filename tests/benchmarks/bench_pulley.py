@@ -33,10 +33,16 @@ def main() -> None:
         result = solve_pulley(problem)
         assert result.verification is not None
         t = best_of(lambda problem=problem: solve_pulley(problem), repeat=15)
-        rows.append({"case": name, "ms_per_design": t * 1e3,
-                     "max_residual": result.verification.max_residual,
-                     "rms_residual": result.verification.rms_residual,
-                     "vertices": len(result.pitch_curve), "passed": result.verification.passed})
+        rows.append(
+            {
+                "case": name,
+                "ms_per_design": t * 1e3,
+                "max_residual": result.verification.max_residual,
+                "rms_residual": result.verification.rms_residual,
+                "vertices": len(result.pitch_curve),
+                "passed": result.verification.passed,
+            }
+        )
     report("bench_pulley", rows)
 
 

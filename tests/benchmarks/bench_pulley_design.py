@@ -104,17 +104,32 @@ def issue17(before_rev: str = "main") -> None:
     runs: dict[str, list[dict[str, Any]]] = {label: [] for label, _ in trees}
     for _ in range(ROUNDS):
         for label, tree in trees:
-            runs[label].append(json.loads(subprocess.run(
-                [sys.executable, "-c", _ISSUE17_SCRIPT, tree, root],
-                capture_output=True, text=True, check=True).stdout))
+            runs[label].append(
+                json.loads(
+                    subprocess.run(
+                        [sys.executable, "-c", _ISSUE17_SCRIPT, tree, root],
+                        capture_output=True,
+                        text=True,
+                        check=True,
+                    ).stdout
+                )
+            )
     rows: list[dict[str, Any]] = []
     near: list[dict[str, Any]] = []
     for label, _ in trees:
         got = runs[label][0]
         for case in ("smallest_radius", "widest_range"):
             times = [r[case]["s"] for r in runs[label]]
-            rows.append({"case": f"1,300 springs x 2, {case}", "tree": label, "goal_s": 5.0,
-                         **got[case], "s": min(times), "s_rounds": times})
+            rows.append(
+                {
+                    "case": f"1,300 springs x 2, {case}",
+                    "tree": label,
+                    "goal_s": 5.0,
+                    **got[case],
+                    "s": min(times),
+                    "s_rounds": times,
+                }
+            )
         near.append({"tree": label, **{k: v for k, v in got.items() if k.startswith("near")}})
     report("bench_pulley_design_catalogue", rows)
     report("bench_pulley_design_near_limit", near)
@@ -123,56 +138,100 @@ def issue17(before_rev: str = "main") -> None:
 def main() -> None:
     issue17()
     rows = []
-    widest = PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": PENDULUM, "spring": ACM12_100,
-        "within_deg": [0.0, 90.0], "anchor": {"distance": [0.1, 0.4]}})
+    widest = PulleyDesignProblem.model_validate(
+        {
+            "type": "pulley_design",
+            "torque": PENDULUM,
+            "spring": ACM12_100,
+            "within_deg": [0.0, 90.0],
+            "anchor": {"distance": [0.1, 0.4]},
+        }
+    )
     res = solve_pulley_design(widest)
     t = best_of(lambda: solve_pulley_design(widest), repeat=3)
     assert res.design is not None and res.design.designed_range_deg is not None
-    rows.append({"case": "widest range, 1 spring", "goal_s": 0.5, "s": t,
-                 "result": "{:.3f}-{:.3f} deg".format(*res.design.designed_range_deg),
-                 "verified": bool(res.verification and res.verification.passed)})
+    rows.append(
+        {
+            "case": "widest range, 1 spring",
+            "goal_s": 0.5,
+            "s": t,
+            "result": "{:.3f}-{:.3f} deg".format(*res.design.designed_range_deg),
+            "verified": bool(res.verification and res.verification.passed),
+        }
+    )
 
     springs = [s.model_dump() for s in synthetic_catalogue(1300, seed=2010)]
-    catalogue = PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": PENDULUM, "catalogue": {"springs": springs},
-        "max_springs_in_parallel": 2, "range_deg": [20.0, 90.0],
-        "objective": "smallest_radius", "anchor": {"distance": [0.05, 0.4]}})
+    catalogue = PulleyDesignProblem.model_validate(
+        {
+            "type": "pulley_design",
+            "torque": PENDULUM,
+            "catalogue": {"springs": springs},
+            "max_springs_in_parallel": 2,
+            "range_deg": [20.0, 90.0],
+            "objective": "smallest_radius",
+            "anchor": {"distance": [0.05, 0.4]},
+        }
+    )
     stages: list[str] = []
-    res, t = _timed(lambda: solve_pulley_design(
-        catalogue, progress=lambda f, s: stages.append(s)))
+    res, t = _timed(lambda: solve_pulley_design(catalogue, progress=lambda f, s: stages.append(s)))
     feasible = sum(c.feasible for c in res.candidates)
     screened = sum(1 for c in res.candidates if c.reason and "closed form" in c.reason)
-    rows.append({"case": "1,300 springs x 2 parallel, smallest radius 20-90 deg",
-                 "goal_s": 10.0, "s": t,
-                 "result": f"{res.part_number} x{res.springs_in_parallel}, "
-                           f"r_max {1e3 * (res.objective_value or 0):.1f} mm; {feasible} of "
-                           f"{len(res.candidates)} feasible, {screened} rejected in closed form",
-                 "verified": bool(res.verification and res.verification.passed)})
+    rows.append(
+        {
+            "case": "1,300 springs x 2 parallel, smallest radius 20-90 deg",
+            "goal_s": 10.0,
+            "s": t,
+            "result": f"{res.part_number} x{res.springs_in_parallel}, "
+            f"r_max {1e3 * (res.objective_value or 0):.1f} mm; {feasible} of "
+            f"{len(res.candidates)} feasible, {screened} rejected in closed form",
+            "verified": bool(res.verification and res.verification.passed),
+        }
+    )
 
-    wide_cat = catalogue.model_copy(update={"objective": "widest_range", "range_deg": None,
-                                            "within_deg": [0.0, 90.0]})
+    wide_cat = catalogue.model_copy(
+        update={"objective": "widest_range", "range_deg": None, "within_deg": [0.0, 90.0]}
+    )
     res, t = _timed(lambda: solve_pulley_design(wide_cat))
     rng = res.design.designed_range_deg if res.design else None
-    rows.append({"case": "1,300 springs x 2 parallel, widest range", "goal_s": 10.0, "s": t,
-                 "result": f"{res.part_number} x{res.springs_in_parallel}, "
-                           + ("none" if rng is None else "{:.2f}-{:.2f} deg".format(*rng)),
-                 "verified": bool(res.verification and res.verification.passed)})
+    rows.append(
+        {
+            "case": "1,300 springs x 2 parallel, widest range",
+            "goal_s": 10.0,
+            "s": t,
+            "result": f"{res.part_number} x{res.springs_in_parallel}, "
+            + ("none" if rng is None else "{:.2f}-{:.2f} deg".format(*rng)),
+            "verified": bool(res.verification and res.verification.passed),
+        }
+    )
 
     law = spring_law(LinearSpring.model_validate(ACM12_100))
     prof = gravity_profile(0.25, 9.81)
 
     def scp() -> Any:
-        return best_convex(Spec(prof, law, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
-                                rng=(float(np.deg2rad(10.0)), float(np.deg2rad(90.0)))),
-                           points=500)
+        return best_convex(
+            Spec(
+                prof,
+                law,
+                rho=0.2,
+                beta0=-np.pi / 2,
+                sigma=1.0,
+                rng=(float(np.deg2rad(10.0)), float(np.deg2rad(90.0))),
+            ),
+            points=500,
+        )
 
     out = scp()
     t = best_of(scp, repeat=3)
-    rows.append({"case": "convex approximation, 500 points, 10-90 deg", "goal_s": 2.0, "s": t,
-                 "result": f"residual {out.residual:.4f} N m ({out.residual / out.peak:.2%} of "
-                           f"peak), {out.iterations} SCP steps",
-                 "verified": "statics"})
+    rows.append(
+        {
+            "case": "convex approximation, 500 points, 10-90 deg",
+            "goal_s": 2.0,
+            "s": t,
+            "result": f"residual {out.residual:.4f} N m ({out.residual / out.peak:.2%} of "
+            f"peak), {out.iterations} SCP steps",
+            "verified": "statics",
+        }
+    )
     report("bench_pulley_design", rows)
 
 

@@ -44,8 +44,12 @@ SMALL_PULLEY: dict[str, Any] = {
         "type": "pulley",
         "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
         "range_deg": [18.0, 90.0],
-        "spring": {"type": "linear", "rate": 1150.0, "initial_tension": 14.71,
-                   "max_extension": 0.07521},
+        "spring": {
+            "type": "linear",
+            "rate": 1150.0,
+            "initial_tension": 14.71,
+            "max_extension": 0.07521,
+        },
         "anchor": {"x": 0.0, "y": -0.2},
         "boundary": {"theta_deg": 18.0, "extension": 0.0},
         "points": 200,
@@ -55,13 +59,16 @@ SMALL_PULLEY: dict[str, Any] = {
 
 # The 2000-point pulley of examples/ (issue 16 measures POST ?wait and GET on it).
 LARGE_PULLEY: dict[str, Any] = json.loads(
-    (Path(__file__).resolve().parents[2] / "examples" / "pulley-endo2010-inverted.json")
-    .read_text())
+    (Path(__file__).resolve().parents[2] / "examples" / "pulley-endo2010-inverted.json").read_text()
+)
 
 
 def _bare(port: int) -> subprocess.Popen[bytes]:
-    proc = subprocess.Popen([sys.executable, "-m", "tests.benchmarks.bare_app", str(port)],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "tests.benchmarks.bare_app", str(port)],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
     deadline = time.monotonic() + 30
     while time.monotonic() < deadline:
         try:
@@ -105,11 +112,15 @@ def _stats(lat: list[float]) -> dict[str, float]:
     return {"p50_ms": statistics.median(lat), "p99_ms": q[98], "min_ms": min(lat)}
 
 
-def _measure(case: str, c: httpx.Client, url: str, hdr: dict[str, str],
-             repeat: int) -> tuple[list[float], int]:
+def _measure(
+    case: str, c: httpx.Client, url: str, hdr: dict[str, str], repeat: int
+) -> tuple[list[float], int]:
     if case.startswith("POST"):
-        return _timed(lambda: c.post("/v1/designs?wait=30", json=LARGE_PULLEY, headers=hdr),
-                      repeat, lambda r: _files_written(c, r.json()["links"]["self"]))
+        return _timed(
+            lambda: c.post("/v1/designs?wait=30", json=LARGE_PULLEY, headers=hdr),
+            repeat,
+            lambda r: _files_written(c, r.json()["links"]["self"]),
+        )
     return _timed(lambda: c.get(url, headers=hdr), repeat * 5)
 
 
@@ -117,15 +128,21 @@ def _against(args: argparse.Namespace) -> list[dict[str, Any]]:
     """Issue 16.6's benchmark: ``POST ?wait`` and ``GET`` of the 2000-point pulley on the
     revision ``args.against`` and on this tree, in one run (see the module docstring)."""
     tmp = Path(tempfile.mkdtemp(prefix="equipoise-bench-"))
-    trees = {f"before ({args.against})": checkout(args.against, tmp),
-             "after (this tree)": Path(__file__).resolve().parents[2]}
-    servers = {label: Server(f"sqlite:///{tmp / f'{i}.db'}", log=tmp / f"server{i}.log",
-                             tree=tree, workers=2).start()
-               for i, (label, tree) in enumerate(trees.items())}
+    trees = {
+        f"before ({args.against})": checkout(args.against, tmp),
+        "after (this tree)": Path(__file__).resolve().parents[2],
+    }
+    servers = {
+        label: Server(
+            f"sqlite:///{tmp / f'{i}.db'}", log=tmp / f"server{i}.log", tree=tree, workers=2
+        ).start()
+        for i, (label, tree) in enumerate(trees.items())
+    }
     rows: list[dict[str, Any]] = []
     try:
-        clients = {label: httpx.Client(base_url=srv.url, timeout=60)
-                   for label, srv in servers.items()}
+        clients = {
+            label: httpx.Client(base_url=srv.url, timeout=60) for label, srv in servers.items()
+        }
         urls = {}
         for label, c in clients.items():
             d = c.post("/v1/designs?wait=30", json=LARGE_PULLEY).json()
@@ -137,16 +154,26 @@ def _against(args: argparse.Namespace) -> list[dict[str, Any]]:
             for case in ("POST /v1/designs?wait", "GET /v1/designs/{id}"):
                 for label, c in clients.items():  # in turns, so drift hits both alike
                     lat, wire = _measure(case, c, urls[label], hdr, args.repeat)
-                    rows.append({"case": f"{case} (pulley, 2000 points)", "encoding": encoding,
-                                 "service": label, "n": len(lat), **_stats(lat),
-                                 "wire_bytes": wire})
+                    rows.append(
+                        {
+                            "case": f"{case} (pulley, 2000 points)",
+                            "encoding": encoding,
+                            "service": label,
+                            "n": len(lat),
+                            **_stats(lat),
+                            "wire_bytes": wire,
+                        }
+                    )
         for c in clients.values():
             c.close()
     finally:
         for srv in servers.values():
             srv.stop()
-        subprocess.run(["git", "worktree", "remove", "--force", str(trees[next(iter(trees))])],
-                       cwd=Path(__file__).resolve().parents[2], capture_output=True)
+        subprocess.run(
+            ["git", "worktree", "remove", "--force", str(trees[next(iter(trees))])],
+            cwd=Path(__file__).resolve().parents[2],
+            capture_output=True,
+        )
     for before, after in zip(rows[::2], rows[1::2], strict=True):
         after["p50_vs_before"] = after["p50_ms"] / before["p50_ms"]
         after["p99_vs_before"] = after["p99_ms"] / before["p99_ms"]
@@ -159,10 +186,17 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
     ap.add_argument("--clients", type=int, default=8)
     ap.add_argument("--seconds", type=float, default=5.0)
     ap.add_argument("--postgres", action="store_true", help="use the PostgreSQL at 127.0.0.1")
-    ap.add_argument("--against", help="a git revision to compare with on the 2000-point "
-                    "pulley, in the same run (e.g. af6f82d)")
-    ap.add_argument("--repeat", type=int, default=40,
-                    help="--against: posts per case (GETs: five times as many)")
+    ap.add_argument(
+        "--against",
+        help="a git revision to compare with on the 2000-point "
+        "pulley, in the same run (e.g. af6f82d)",
+    )
+    ap.add_argument(
+        "--repeat",
+        type=int,
+        default=40,
+        help="--against: posts per case (GETs: five times as many)",
+    )
     args = ap.parse_args(argv)
     if args.against:
         return _against(args)
@@ -170,6 +204,7 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
     tmp = Path(tempfile.mkdtemp(prefix="equipoise-bench-"))
     if args.postgres:
         from tests.service.pg import pg_schema_url
+
         ctx = pg_schema_url()
         db = ctx.__enter__()
     else:
@@ -187,16 +222,28 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
         design_url = f"/v1/designs/{design['id']}"
         large_url = f"/v1/designs/{large['id']}"
         cases = [
-            ("bare FastAPI GET /ping", f"http://127.0.0.1:{bare_port}",
-             lambda c, i: c.get("/ping")),
+            (
+                "bare FastAPI GET /ping",
+                f"http://127.0.0.1:{bare_port}",
+                lambda c, i: c.get("/ping"),
+            ),
             ("GET /healthz", server.url, lambda c, i: c.get("/healthz")),
             ("GET /v1/designs/{id}", server.url, lambda c, i: c.get(design_url)),
-            ("POST /v1/designs?wait (pulley, 200 points)", server.url,
-             lambda c, i: c.post("/v1/designs?wait=30", json=SMALL_PULLEY)),
-            ("GET /v1/designs/{id} (pulley, 2000 points)", server.url,
-             lambda c, i: c.get(large_url)),
-            ("POST /v1/designs?wait (pulley, 2000 points)", server.url,
-             lambda c, i: c.post("/v1/designs?wait=30", json=LARGE_PULLEY)),
+            (
+                "POST /v1/designs?wait (pulley, 200 points)",
+                server.url,
+                lambda c, i: c.post("/v1/designs?wait=30", json=SMALL_PULLEY),
+            ),
+            (
+                "GET /v1/designs/{id} (pulley, 2000 points)",
+                server.url,
+                lambda c, i: c.get(large_url),
+            ),
+            (
+                "POST /v1/designs?wait (pulley, 2000 points)",
+                server.url,
+                lambda c, i: c.post("/v1/designs?wait=30", json=LARGE_PULLEY),
+            ),
         ]
         for name, base, fn in cases:
             ok = (lambda r: r.status_code == 201) if name.startswith("POST") else None

@@ -23,10 +23,17 @@ GOAL_6_MS = 5.0
 def random_chain(n: int, samples: int = 1000, seed: int = 0) -> SphericalChainProblem:
     """n links with random twists, masses and centres of mass; one rate for all."""
     rng = np.random.default_rng(seed)
-    links = [{"twist_deg": float(rng.uniform(-180, 180)), "mass": float(rng.uniform(0.2, 3)),
-              "com": [float(x) for x in rng.uniform(-0.3, 0.3, 3)]} for _ in range(n)]
+    links = [
+        {
+            "twist_deg": float(rng.uniform(-180, 180)),
+            "mass": float(rng.uniform(0.2, 3)),
+            "com": [float(x) for x in rng.uniform(-0.3, 0.3, 3)],
+        }
+        for _ in range(n)
+    ]
     return SphericalChainProblem.model_validate(
-        {"type": "spherical_chain", "links": links, "rate": 300.0, "samples": samples})
+        {"type": "spherical_chain", "links": links, "rate": 300.0, "samples": samples}
+    )
 
 
 def row(n: int, samples: int = 1000) -> dict[str, Any]:

@@ -38,8 +38,10 @@ def _throughput(url: str, designs: int) -> tuple[float, float]:
         t0 = datetime.now(UTC)
         for _ in range(designs):
             assert c.post("/v1/designs", json=SMALL_PULLEY).status_code == 202
-        while any(c.get("/v1/designs", params={"status": s, "limit": 1}).json()["count"]
-                  for s in ("queued", "running")):
+        while any(
+            c.get("/v1/designs", params={"status": s, "limit": 1}).json()["count"]
+            for s in ("queued", "running")
+        ):
             time.sleep(0.2)
     done = all_designs(url)
     assert all(d["status"] == "succeeded" for d in done), "a design failed"
@@ -59,14 +61,23 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
 
     def run(backend: str, database: str, n: int, url: str) -> None:
         rate, seconds = _throughput(url, args.designs)
-        rows.append({"backend": backend, "database": database, "worker_processes": n,
-                     "designs": args.designs, "seconds": seconds, "designs_per_s": rate})
+        rows.append(
+            {
+                "backend": backend,
+                "database": database,
+                "worker_processes": n,
+                "designs": args.designs,
+                "seconds": seconds,
+                "designs_per_s": rate,
+            }
+        )
         print(f"  {backend:9s} {database:10s} {n} processes: {rate:6.1f} designs/s")
 
     for n in args.processes:
         with ExitStack() as stack:
-            server = Server(f"sqlite:///{tmp / f'local{n}.db'}", log=tmp / "local.log",
-                            workers=n).start()
+            server = Server(
+                f"sqlite:///{tmp / f'local{n}.db'}", log=tmp / "local.log", workers=n
+            ).start()
             stack.callback(server.stop)
             run("local", "sqlite", n, server.url)
         with ExitStack() as stack:
@@ -78,8 +89,9 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
             db = stack.enter_context(pg_schema_url())
             redis = PrivateRedis(tmp).start()
             stack.callback(redis.stop)
-            server = Server(db, log=tmp / "dq.log", queue="dramatiq", redis_url=redis.url,
-                            workers=1)
+            server = Server(
+                db, log=tmp / "dq.log", queue="dramatiq", redis_url=redis.url, workers=1
+            )
             # Workers first: /readyz (which start() waits for) needs one beating.
             worker = Worker(server.env, processes=n, log=tmp / "worker.log").start()
             stack.callback(worker.stop)
@@ -87,9 +99,13 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
             stack.callback(server.stop)
             time.sleep(3)  # let the other worker processes boot and import the solvers
             run("dramatiq", "postgresql", n, server.url)
-    base = next(r["designs_per_s"] for r in rows
-                if r["backend"] == "local" and r["database"] == "sqlite"
-                and r["worker_processes"] == min(args.processes))
+    base = next(
+        r["designs_per_s"]
+        for r in rows
+        if r["backend"] == "local"
+        and r["database"] == "sqlite"
+        and r["worker_processes"] == min(args.processes)
+    )
     for r in rows:
         r["vs_local_sqlite_1"] = r["designs_per_s"] / base
     report("bench_team", rows)

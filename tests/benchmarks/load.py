@@ -26,18 +26,33 @@ class LoadResult:
     def percentile(self, q: float) -> float:
         if not self.latencies_ms:
             return float("nan")
-        return statistics.quantiles(self.latencies_ms, n=100, method="inclusive")[int(q) - 1] \
-            if len(self.latencies_ms) > 1 else self.latencies_ms[0]
+        return (
+            statistics.quantiles(self.latencies_ms, n=100, method="inclusive")[int(q) - 1]
+            if len(self.latencies_ms) > 1
+            else self.latencies_ms[0]
+        )
 
     def row(self, name: str, clients: int) -> dict[str, object]:
-        return {"endpoint": name, "clients": clients, "requests": self.requests,
-                "errors": self.errors, "req_per_s": self.rate,
-                "p50_ms": self.percentile(50), "p99_ms": self.percentile(99)}
+        return {
+            "endpoint": name,
+            "clients": clients,
+            "requests": self.requests,
+            "errors": self.errors,
+            "req_per_s": self.rate,
+            "p50_ms": self.percentile(50),
+            "p99_ms": self.percentile(99),
+        }
 
 
-def run_load(base_url: str, request: Callable[[httpx.Client, int], httpx.Response], *,
-             clients: int, seconds: float, ok: Callable[[httpx.Response], bool] | None = None,
-             timeout: float = 60) -> LoadResult:
+def run_load(
+    base_url: str,
+    request: Callable[[httpx.Client, int], httpx.Response],
+    *,
+    clients: int,
+    seconds: float,
+    ok: Callable[[httpx.Response], bool] | None = None,
+    timeout: float = 60,
+) -> LoadResult:
     """Each client sends ``request(client, i)`` back to back for ``seconds``."""
     ok = ok or (lambda r: r.status_code < 400)
     lat: list[list[float]] = [[] for _ in range(clients)]

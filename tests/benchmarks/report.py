@@ -43,8 +43,12 @@ def report(name: str, rows: Sequence[dict[str, Any]]) -> Path:
         print("  ".join(x.ljust(w) for x, w in zip(line, widths, strict=True)))
     RESULTS.mkdir(parents=True, exist_ok=True)
     path = RESULTS / f"{name}.json"
-    meta = {"python": platform.python_version(), "machine": platform.machine(),
-            "cpus": os.cpu_count(), "when": time.strftime("%Y-%m-%dT%H:%M:%S%z")}
+    meta = {
+        "python": platform.python_version(),
+        "machine": platform.machine(),
+        "cpus": os.cpu_count(),
+        "when": time.strftime("%Y-%m-%dT%H:%M:%S%z"),
+    }
     path.write_text(json.dumps({"name": name, "meta": meta, "rows": list(rows)}, indent=2))
     print(f"(written to {path})")
     return path

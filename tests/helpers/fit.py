@@ -26,32 +26,55 @@ def zero_free_length() -> dict[str, Any]:
     return {"free_length": {"min": 0, "max": 0}, "initial_tension": {"min": 0, "max": 0}}
 
 
-def lin_request(*, rate_factor: float = 2.0, ideal: bool = False, ratio: float = 0.2,
-                tension: float = 300.0, joint_deg: float = 60.0, search: bool = True,
-                **extra: Any) -> dict[str, Any]:
+def lin_request(
+    *,
+    rate_factor: float = 2.0,
+    ideal: bool = False,
+    ratio: float = 0.2,
+    tension: float = 300.0,
+    joint_deg: float = 60.0,
+    search: bool = True,
+    **extra: Any,
+) -> dict[str, Any]:
     """Lin 2012's arm with Table III's springs, real (L0 >= ``ratio`` |d|, F0 <= ``tension``)
     or ideal, rates within ``rate_factor`` of the table's, joints over +-``joint_deg``."""
     springs = []
     for between, k, a, alpha, b, beta in LIN_TABLE3:
         spring: dict[str, Any] = {
-            "attachment": {"between": between, "a": a, "alpha_deg": alpha, "b": b,
-                           "beta_deg": beta},
+            "attachment": {
+                "between": between,
+                "a": a,
+                "alpha_deg": alpha,
+                "b": b,
+                "beta_deg": beta,
+            },
             "rate": {"min": k / rate_factor, "max": k * rate_factor},
         }
         if ideal:
             spring |= zero_free_length()
         else:
-            spring |= {"free_length": {"min": 0, "max": 1}, "min_free_length_ratio": ratio,
-                       "initial_tension": {"min": 0, "max": tension}}
+            spring |= {
+                "free_length": {"min": 0, "max": 1},
+                "min_free_length_ratio": ratio,
+                "initial_tension": {"min": 0, "max": tension},
+            }
         springs.append(spring)
     req = {
         "type": "spring_fit",
         "mechanism": {"kind": "planar_arm", "ground_angle_deg": 270.0, "links": LIN_LINKS},
         "springs": springs,
-        "workspace": {"joints": [{"min_deg": -joint_deg, "max_deg": joint_deg}] * 3,
-                      "samples": 200, "check_samples": 1000},
-        "search": {"enabled": search, "start": "zero_free_length", "radius": 0.1,
-                   "max_evaluations": 600, "samples": 150},
+        "workspace": {
+            "joints": [{"min_deg": -joint_deg, "max_deg": joint_deg}] * 3,
+            "samples": 200,
+            "check_samples": 1000,
+        },
+        "search": {
+            "enabled": search,
+            "start": "zero_free_length",
+            "radius": 0.1,
+            "max_evaluations": 600,
+            "samples": 150,
+        },
     }
     return req | extra
 
@@ -62,8 +85,11 @@ def link_request(**spring: Any) -> dict[str, Any]:
         "type": "spring_fit",
         "mechanism": {"kind": "link", "length": 0.5, "mass": 2.0, "com": 0.3},
         "springs": [{"rate": {"min": 10, "max": 5000}} | spring],
-        "workspace": {"joints": [{"min_deg": -120, "max_deg": 120}], "samples": 60,
-                      "check_samples": 400},
+        "workspace": {
+            "joints": [{"min_deg": -120, "max_deg": 120}],
+            "samples": 60,
+            "check_samples": 400,
+        },
         "search": {"enabled": False},
     }
 
@@ -74,8 +100,11 @@ def spherical_request(**spring: Any) -> dict[str, Any]:
         "type": "spring_fit",
         "mechanism": {"kind": "spherical_chain", "links": WANG_KONG_LINKS},
         "springs": [{"link": i + 1, "rate": {"min": 250, "max": 250}} | spring for i in range(3)],
-        "workspace": {"joints": [{"min_deg": -90, "max_deg": 90}] * 3, "samples": 120,
-                      "check_samples": 600},
+        "workspace": {
+            "joints": [{"min_deg": -90, "max_deg": 90}] * 3,
+            "samples": 120,
+            "check_samples": 600,
+        },
         "search": {"enabled": False},
     }
 
@@ -91,9 +120,15 @@ def lin_real_request(**extra: Any) -> dict[str, Any]:
     """Lin 2012's arm with real springs at fixed attachments that suit them (no search):
     a fast request for the catalogue tests."""
     req = lin_request(search=False)
-    for spring, (between, a, alpha, b, beta) in zip(req["springs"], LIN_REAL_ATTACHMENTS,
-                                                    strict=True):
-        spring["attachment"] = {"between": between, "a": a, "alpha_deg": alpha, "b": b,
-                                "beta_deg": beta}
+    for spring, (between, a, alpha, b, beta) in zip(
+        req["springs"], LIN_REAL_ATTACHMENTS, strict=True
+    ):
+        spring["attachment"] = {
+            "between": between,
+            "a": a,
+            "alpha_deg": alpha,
+            "b": b,
+            "beta_deg": beta,
+        }
     req["search"]["start"] = "request"  # keep these attachments as they are
     return req | extra

@@ -47,8 +47,9 @@ def arm_request(**over: Any) -> dict[str, Any]:
     return {k: v for k, v in req.items() if v is not None}
 
 
-def finite_difference_torques(arm: Arm, springs: Springs, phi: NDArray[np.float64]
-                              ) -> NDArray[np.float64]:
+def finite_difference_torques(
+    arm: Arm, springs: Springs, phi: NDArray[np.float64]
+) -> NDArray[np.float64]:
     """-dV/dphi by central differences of :func:`solvers.planar.check.potential`."""
     S, J = phi.shape
     out = np.empty((S, J))

@@ -8,8 +8,8 @@ from typing import Any
 
 import numpy as np
 
-from schemas.pulley import LinearSpring
 from schemas.catalogues import CatalogueSpring
+from schemas.pulley import LinearSpring
 from schemas.pulley_design import PulleyDesignResult
 from solvers.pulley import statics
 from solvers.pulley.profile import TorqueProfile
@@ -40,18 +40,24 @@ def example(name: str) -> dict[str, Any]:
     return contract.example(f"{name}.json")["problem"]
 
 
-def residual_with(res: PulleyDesignResult, rate_factor: float, rng: tuple[float, float]
-                  ) -> float:
+def residual_with(res: PulleyDesignResult, rate_factor: float, rng: tuple[float, float]) -> float:
     """Worst |spring torque - tau| [N m] over ``rng`` [deg], statics with the rate scaled."""
     pp, d = res.design_problem, res.design
     assert pp is not None and d is not None
     setup = setup_of(pp)
     th = np.deg2rad(np.linspace(rng[0], rng[1], 721))
     assert isinstance(pp.spring, LinearSpring)
-    law = spring_law(pp.spring.model_copy(update={"rate": pp.spring.rate * rate_factor}),
-                     pp.springs_in_parallel)
-    torque, _ = statics.spring_torque(np.array(d.pitch_curve), setup.anchor, th, setup.sigma,
-                                      (setup.theta_b, setup.x_b), law.force)
+    law = spring_law(
+        pp.spring.model_copy(update={"rate": pp.spring.rate * rate_factor}), pp.springs_in_parallel
+    )
+    torque, _ = statics.spring_torque(
+        np.array(d.pitch_curve),
+        setup.anchor,
+        th,
+        setup.sigma,
+        (setup.theta_b, setup.x_b),
+        law.force,
+    )
     return float(np.max(np.abs(torque - setup.profile(th))))
 
 
@@ -73,7 +79,16 @@ def synthetic_catalogue(count: int, seed: int = 0) -> list[CatalogueSpring]:
     rate = 10 ** rng.uniform(1.7, 3.8, count) * (12e-3 / od) ** 0.5 * (0.1 / l0) ** 0.5
     f0 = rate * xm * rng.uniform(0.05, 0.4, count)
     mass = 7800 * np.pi * (od / 2) ** 2 * l0 * 0.15
-    return [CatalogueSpring(part_number=f"SYN-{i:05d}", rate=float(rate[i]),
-                            initial_tension=float(f0[i]), max_extension=float(xm[i]),
-                            free_length=float(l0[i]), outer_diameter=float(od[i]),
-                            mass=float(mass[i]), example=True) for i in range(count)]
+    return [
+        CatalogueSpring(
+            part_number=f"SYN-{i:05d}",
+            rate=float(rate[i]),
+            initial_tension=float(f0[i]),
+            max_extension=float(xm[i]),
+            free_length=float(l0[i]),
+            outer_diameter=float(od[i]),
+            mass=float(mass[i]),
+            example=True,
+        )
+        for i in range(count)
+    ]

@@ -13,9 +13,14 @@ CONTRACT = contract.EXAMPLES
 contract_examples = contract.examples
 
 
-def make_design(client: TestClient, problem: dict[str, Any] | None = None, *,
-                wait: float | None = 10, name: str = "test", headers: dict[str, str] | None = None,
-                ) -> dict[str, Any]:
+def make_design(
+    client: TestClient,
+    problem: dict[str, Any] | None = None,
+    *,
+    wait: float | None = 10,
+    name: str = "test",
+    headers: dict[str, str] | None = None,
+) -> dict[str, Any]:
     """Post a design (a quick sleep by default) and return the response body."""
     body = {"name": name, "problem": problem or {"type": "test_sleep"}}
     url = "/v1/designs" + (f"?wait={wait}" if wait else "")
@@ -25,8 +30,9 @@ def make_design(client: TestClient, problem: dict[str, Any] | None = None, *,
     return data
 
 
-def rendered(client: TestClient, design: dict[str, Any], *, timeout: float = 60.0
-             ) -> dict[str, Any]:
+def rendered(
+    client: TestClient, design: dict[str, Any], *, timeout: float = 60.0
+) -> dict[str, Any]:
     """The design once its worker is done with its files (stage no longer ``rendering
     files``): the result is stored, and ``POST ?wait`` answered, before the files are."""
     deadline = time.monotonic() + timeout

@@ -16,8 +16,13 @@ from service.settings import Settings
 
 @pytest.fixture
 def settings(tmp_path: Path) -> Settings:
-    return Settings(database_url=f"sqlite:///{tmp_path / 'equipoise.db'}", queue="inline",
-                    workers=2, lease_s=2.0, max_body_bytes=200_000)
+    return Settings(
+        database_url=f"sqlite:///{tmp_path / 'equipoise.db'}",
+        queue="inline",
+        workers=2,
+        lease_s=2.0,
+        max_body_bytes=200_000,
+    )
 
 
 @pytest.fixture

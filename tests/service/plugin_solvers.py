@@ -59,12 +59,17 @@ def solve(problem: SleepProblem, *, progress: ProgressCallback = no_progress) ->
         os._exit(3)  # a worker dying hard, as on a segfault
     feasible = problem.outcome == "ok"
     return SleepResult(
-        feasible=feasible, reason=None if feasible else "asked to be infeasible",
-        tag=problem.tag, pid=os.getpid(), started=started,
-        verification=residual_verification([0.0], scale=1.0, relative_to="nothing",
-                                           method="none (test plugin)", tolerance=1.0),
+        feasible=feasible,
+        reason=None if feasible else "asked to be infeasible",
+        tag=problem.tag,
+        pid=os.getpid(),
+        started=started,
+        verification=residual_verification(
+            [0.0], scale=1.0, relative_to="nothing", method="none (test plugin)", tolerance=1.0
+        ),
     )
 
 
-SOLVERS = [Solver("test_sleep", SleepProblem, SleepResult, solve, "Sleep (tests only).",
-                  version="0")]
+SOLVERS = [
+    Solver("test_sleep", SleepProblem, SleepResult, solve, "Sleep (tests only).", version="0")
+]

@@ -28,13 +28,19 @@ def free_port() -> int:
 class Server:
     """One ``equipoise serve`` process on 127.0.0.1."""
 
-    def __init__(self, database_url: str, *, port: int | None = None, log: Path | None = None,
-                 tree: Path | None = None, **settings: str | int | float) -> None:
+    def __init__(
+        self,
+        database_url: str,
+        *,
+        port: int | None = None,
+        log: Path | None = None,
+        tree: Path | None = None,
+        **settings: str | int | float,
+    ) -> None:
         """``tree``: run the service of that checkout (another revision) instead of this one."""
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}"
-        self.env = {**os.environ, "EQUIPOISE_DATABASE_URL": database_url,
-                    "PYTHONUNBUFFERED": "1"}
+        self.env = {**os.environ, "EQUIPOISE_DATABASE_URL": database_url, "PYTHONUNBUFFERED": "1"}
         self.tree = tree
         if tree is not None:
             self.env["PYTHONPATH"] = str(tree)
@@ -47,9 +53,22 @@ class Server:
         meant to be consuming yet: /readyz needs one)."""
         out = open(self.log, "ab") if self.log else subprocess.DEVNULL  # noqa: SIM115
         self.proc = subprocess.Popen(
-            [sys.executable, "-m", "service.cli", "serve", "--port", str(self.port),
-             "--log-level", "warning"],
-            env=self.env, stdout=out, stderr=out, start_new_session=True, cwd=self.tree)
+            [
+                sys.executable,
+                "-m",
+                "service.cli",
+                "serve",
+                "--port",
+                str(self.port),
+                "--log-level",
+                "warning",
+            ],
+            env=self.env,
+            stdout=out,
+            stderr=out,
+            start_new_session=True,
+            cwd=self.tree,
+        )
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:

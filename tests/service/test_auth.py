@@ -17,18 +17,24 @@ from service.settings import Settings
 
 @pytest.fixture
 def secured(tmp_path: Path) -> Iterator[tuple[TestClient, dict[str, str], dict[str, str], str]]:
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'a.db'}", queue="inline",
-                        workers=1, auth=True)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'a.db'}", queue="inline", workers=1, auth=True
+    )
     with TestClient(create_app(settings)) as client:
         with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]
             row_a, key_a = auth.create_key(s, "alice")
             _, key_b = auth.create_key(s, "bob")
-        yield (client, {"Authorization": f"Bearer {key_a}"},
-               {"Authorization": f"Bearer {key_b}"}, row_a.id)
+        yield (
+            client,
+            {"Authorization": f"Bearer {key_a}"},
+            {"Authorization": f"Bearer {key_b}"},
+            row_a.id,
+        )
 
 
-def test_only_hashes_are_stored(secured: tuple[TestClient, dict[str, str], dict[str, str], str]
-                                ) -> None:
+def test_only_hashes_are_stored(
+    secured: tuple[TestClient, dict[str, str], dict[str, str], str],
+) -> None:
     client, alice, _, alice_id = secured
     plain = alice["Authorization"].split()[1]
     with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]
@@ -37,8 +43,9 @@ def test_only_hashes_are_stored(secured: tuple[TestClient, dict[str, str], dict[
         assert row.secret_hash == auth.hash_secret(plain)
 
 
-def test_other_key_gets_404(secured: tuple[TestClient, dict[str, str], dict[str, str], str]
-                            ) -> None:
+def test_other_key_gets_404(
+    secured: tuple[TestClient, dict[str, str], dict[str, str], str],
+) -> None:
     client, alice, bob, _ = secured
     body = {"name": "mine", "problem": {"type": "test_sleep"}}
     d = client.post("/v1/designs?wait=5", json=body, headers=alice).json()
@@ -52,8 +59,10 @@ def test_other_key_gets_404(secured: tuple[TestClient, dict[str, str], dict[str,
     assert client.get("/v1/designs", headers=bob).json()["count"] == 0
     assert [x["id"] for x in client.get("/v1/designs", headers=alice).json()["data"]] == [d["id"]]
     # Catalogues too belong to the key that stored them.
-    csv = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
-           "outer_diameter [mm],mass [g]\nA,1.15,14.71,75.21,100,12,38\n")
+    csv = (
+        "part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+        "outer_diameter [mm],mass [g]\nA,1.15,14.71,75.21,100,12,38\n"
+    )
     assert client.put("/v1/catalogues/mine", json={"csv": csv}, headers=alice).status_code == 201
     assert client.get("/v1/catalogues/mine", headers=bob).status_code == 404
     assert client.delete("/v1/catalogues/mine", headers=bob).status_code == 404
@@ -64,25 +73,28 @@ def test_other_key_gets_404(secured: tuple[TestClient, dict[str, str], dict[str,
     assert a["id"] != b["id"]
 
 
-@pytest.mark.parametrize("header", [None, "Bearer", "Basic dXNlcjpwYXNz", "Bearer nope",
-                                    "Bearer eqp_000000000000_unknown"])
+@pytest.mark.parametrize(
+    "header",
+    [None, "Bearer", "Basic dXNlcjpwYXNz", "Bearer nope", "Bearer eqp_000000000000_unknown"],
+)
 def test_missing_malformed_or_unknown_key_is_401(
-        secured: tuple[TestClient, dict[str, str], dict[str, str], str], header: str | None
+    secured: tuple[TestClient, dict[str, str], dict[str, str], str], header: str | None
 ) -> None:
     client = secured[0]
     headers = {"Authorization": header} if header else {}
-    for method, path in [("GET", "/v1/designs"), ("POST", "/v1/designs"),
-                         ("GET", "/v1/designs/x")]:
-        r = client.request(method, path, headers=headers,
-                           json={"name": "x", "problem": {"type": "test_sleep"}})
+    for method, path in [("GET", "/v1/designs"), ("POST", "/v1/designs"), ("GET", "/v1/designs/x")]:
+        r = client.request(
+            method, path, headers=headers, json={"name": "x", "problem": {"type": "test_sleep"}}
+        )
         assert r.status_code == 401, (header, method, r.text)
         assert r.headers["content-type"] == "application/problem+json"
         assert r.headers["WWW-Authenticate"].startswith("Bearer")
     assert client.get("/healthz").status_code == 200  # probes need no key
 
 
-def test_revoked_key_is_401(secured: tuple[TestClient, dict[str, str], dict[str, str], str]
-                            ) -> None:
+def test_revoked_key_is_401(
+    secured: tuple[TestClient, dict[str, str], dict[str, str], str],
+) -> None:
     client, alice, _, alice_id = secured
     assert client.get("/v1/designs", headers=alice).status_code == 200
     with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]

@@ -18,15 +18,23 @@ from service.settings import Settings
 from tests.service.pg import database_url
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
-SPRING = {"part_number": "A-1", "rate": 1150.0, "initial_tension": 14.71,
-          "max_extension": 0.07521, "free_length": 0.1, "outer_diameter": 0.012, "mass": 0.038}
+SPRING = {
+    "part_number": "A-1",
+    "rate": 1150.0,
+    "initial_tension": 14.71,
+    "max_extension": 0.07521,
+    "free_length": 0.1,
+    "outer_diameter": 0.012,
+    "mass": 0.038,
+}
 
 
 @pytest.fixture(params=["sqlite", "postgresql"])
 def any_client(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[TestClient]:
     with database_url(request.param, tmp_path, "bad") as url:
-        settings = Settings(database_url=url, queue="inline", workers=2, lease_s=2.0,
-                            max_body_bytes=200_000)
+        settings = Settings(
+            database_url=url, queue="inline", workers=2, lease_s=2.0, max_body_bytes=200_000
+        )
         with TestClient(create_app(settings), raise_server_exceptions=False) as c:
             yield c
 
@@ -39,14 +47,16 @@ def test_nul_characters_are_a_422_naming_the_field(any_client: TestClient) -> No
     c = any_client
     r = c.post("/v1/designs", json={"name": "a\x00b", "problem": {"type": "test_sleep"}})
     assert r.status_code == 422 and fields(r) == ["name"], r.text
-    r = c.post("/v1/designs", json={"name": "a", "problem": {"type": "test_sleep",
-                                                             "tag": "x\x00"}})
+    r = c.post("/v1/designs", json={"name": "a", "problem": {"type": "test_sleep", "tag": "x\x00"}})
     assert r.status_code == 422 and fields(r) == ["problem.tag"], r.text
-    r = c.put("/v1/catalogues/parts", json={"springs": [SPRING, {**SPRING,
-                                                                 "part_number": "B\x00"}]})
+    r = c.put(
+        "/v1/catalogues/parts", json={"springs": [SPRING, {**SPRING, "part_number": "B\x00"}]}
+    )
     assert r.status_code == 422 and fields(r) == ["springs.1.part_number"], r.text
-    csv = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
-           "outer_diameter [mm],mass [g]\nA\x00,1.15,14.71,75.21,100,12,38\n")
+    csv = (
+        "part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+        "outer_diameter [mm],mass [g]\nA\x00,1.15,14.71,75.21,100,12,38\n"
+    )
     r = c.put("/v1/catalogues/parts", json={"csv": csv})
     assert r.status_code == 422 and fields(r) == ["csv"], r.text
     # Nothing was stored half-way.
@@ -63,19 +73,27 @@ def test_nul_in_ids_and_filters_is_not_a_500(any_client: TestClient) -> None:
     assert r.status_code == 422 and fields(r) == ["query.type"], r.text
 
 
-CSV_HEADER = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
-              "outer_diameter [mm],mass [g]\n")
+CSV_HEADER = (
+    "part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+    "outer_diameter [mm],mass [g]\n"
+)
 
 
 def test_a_csv_cell_longer_than_the_csv_module_reads_is_a_422_naming_the_field(
-        client: TestClient) -> None:
+    client: TestClient,
+) -> None:
     # The csv module refuses a field over 131,072 characters with _csv.Error (was a 500).
     csv = CSV_HEADER + "A," + "1" * 140_000 + ",14.71,75.21,100,12,38\n"
     r = client.put("/v1/catalogues/long", json={"csv": csv})
     assert r.status_code == 422 and fields(r) == ["csv"], r.text
     assert "row 2" in r.json()["errors"][0]["message"]
-    problem = {"type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-               "within_deg": [0, 90], "points": 300, "catalogue": {"csv": csv}}
+    problem = {
+        "type": "pulley_design",
+        "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "within_deg": [0, 90],
+        "points": 300,
+        "catalogue": {"csv": csv},
+    }
     r = client.post("/v1/designs", json={"name": "x", "problem": problem})
     assert r.status_code == 422 and fields(r) == ["problem.catalogue.csv"], r.text
     # A bad value in a PUT's CSV is located at csv too, not at the whole body.
@@ -89,26 +107,35 @@ def test_a_csv_cell_longer_than_the_csv_module_reads_is_a_422_naming_the_field(
 CORRUPTIONS = {
     "problem_not_json": ("sqlite", "UPDATE design SET problem = '{bad' WHERE id = :id", True),
     "files_not_json": ("sqlite", "UPDATE design SET files = '{bad' WHERE id = :id", False),
-    "created_at_not_a_date": ("sqlite", "UPDATE design SET created_at = 'x' WHERE id = :id",
-                              False),
+    "created_at_not_a_date": ("sqlite", "UPDATE design SET created_at = 'x' WHERE id = :id", False),
     "files_not_a_mapping": ("any", "UPDATE design SET files = '[1, 2]' WHERE id = :id", False),
-    "problem_not_an_object": ("any", "UPDATE design SET problem = '[1, 2]' WHERE id = :id",
-                              True),
+    "problem_not_an_object": ("any", "UPDATE design SET problem = '[1, 2]' WHERE id = :id", True),
 }
 
 
-@pytest.mark.parametrize(("kind", "corruption"), [
-    (kind, name) for name, (where, _, _) in sorted(CORRUPTIONS.items())
-    for kind in ("sqlite", "postgresql") if where == "any" or kind == where])
+@pytest.mark.parametrize(
+    ("kind", "corruption"),
+    [
+        (kind, name)
+        for name, (where, _, _) in sorted(CORRUPTIONS.items())
+        for kind in ("sqlite", "postgresql")
+        if where == "any" or kind == where
+    ],
+)
 def test_a_corrupt_row_is_left_out_of_lists_answered_409_and_still_deletable(
-        kind: str, corruption: str, tmp_path: Path, caplog: pytest.LogCaptureFixture) -> None:
+    kind: str, corruption: str, tmp_path: Path, caplog: pytest.LogCaptureFixture
+) -> None:
     _, sql, listed_still = CORRUPTIONS[corruption]
     with database_url(kind, tmp_path, "bad") as url:
         settings = Settings(database_url=url, queue="inline", workers=2, lease_s=2.0)
         app = create_app(settings)
         with TestClient(app, raise_server_exceptions=False) as c:
-            ids = [c.post("/v1/designs?wait=10", json={"name": n, "problem": {
-                "type": "test_sleep"}}).json()["id"] for n in ("old", "bad", "new")]
+            ids = [
+                c.post(
+                    "/v1/designs?wait=10", json={"name": n, "problem": {"type": "test_sleep"}}
+                ).json()["id"]
+                for n in ("old", "bad", "new")
+            ]
             bad = ids[1]
             with app.state.engine.begin() as conn:
                 conn.execute(text(sql), {"id": bad})
@@ -120,8 +147,9 @@ def test_a_corrupt_row_is_left_out_of_lists_answered_409_and_still_deletable(
                 assert shown == ids[::-1]
             else:
                 assert shown == [ids[2], ids[0]]
-                assert any(bad in r.getMessage() and "left out" in r.getMessage()
-                           for r in caplog.records)
+                assert any(
+                    bad in r.getMessage() and "left out" in r.getMessage() for r in caplog.records
+                )
             # Paging through it a design at a time sees the others, once each, no 500.
             seen, cursor = [], ""
             while cursor is not None:
@@ -142,15 +170,22 @@ def test_a_corrupt_row_is_left_out_of_lists_answered_409_and_still_deletable(
 
 
 def test_files_of_a_stored_row_that_no_longer_validates_are_a_404_saying_why(
-        client: TestClient) -> None:
+    client: TestClient,
+) -> None:
     # A row from before workers stored files (files NULL, a legacy result) is drawn on
     # request; a result that no longer validates was a 500.
-    design = client.post("/v1/designs?wait=10", json={"name": "old", "problem": {
-        "type": "test_sleep"}}).json()
+    design = client.post(
+        "/v1/designs?wait=10", json={"name": "old", "problem": {"type": "test_sleep"}}
+    ).json()
     engine = client.app.state.engine  # type: ignore[attr-defined]
     with engine.begin() as conn:
-        conn.execute(text("UPDATE design SET result_json = NULL, files = NULL, "
-                          "result = '{\"feasible\": true}' WHERE id = :id"), {"id": design["id"]})
+        conn.execute(
+            text(
+                "UPDATE design SET result_json = NULL, files = NULL, "
+                "result = '{\"feasible\": true}' WHERE id = :id"
+            ),
+            {"id": design["id"]},
+        )
     r = client.get(f"/v1/designs/{design['id']}/files/profile.svg")
     assert r.status_code == 404 and "no longer validates" in r.json()["detail"], r.text
     assert client.get(f"/v1/designs/{design['id']}/events").status_code == 200
@@ -208,8 +243,12 @@ def test_an_idempotency_key_lasts_as_long_as_its_design(client: TestClient) -> N
 
 
 def test_per_key_quotas_of_designs_and_catalogues(tmp_path: Path) -> None:
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'q.db'}", queue="inline",
-                        max_designs_per_key=2, max_catalogues_per_key=1)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'q.db'}",
+        queue="inline",
+        max_designs_per_key=2,
+        max_catalogues_per_key=1,
+    )
     body = {"name": "q", "problem": {"type": "test_sleep"}}
     with TestClient(create_app(settings)) as c:
         first = c.post("/v1/designs?wait=10", json=body, headers={"Idempotency-Key": "q1"})
@@ -239,28 +278,40 @@ def test_quotas_are_off_by_default() -> None:
 
 
 def pulley_design(catalogue: dict[str, Any]) -> dict[str, Any]:
-    return {"name": "x", "problem": {
-        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-        "within_deg": [0, 90], "points": 300, "catalogue": catalogue}}
+    return {
+        "name": "x",
+        "problem": {
+            "type": "pulley_design",
+            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+            "within_deg": [0, 90],
+            "points": 300,
+            "catalogue": catalogue,
+        },
+    }
 
 
 def test_catalogue_rows_are_bounded_so_a_design_naming_one_stores_a_bounded_problem(
-        tmp_path: Path) -> None:
+    tmp_path: Path,
+) -> None:
     # Item 3: a 208-byte pulley_design naming a 20,000-row catalogue stored a 3.5 MB
     # problem (the rows are kept in it, so the design stays reproducible).
     db = f"sqlite:///{tmp_path / 'rows.db'}"
     rows = [{**SPRING, "part_number": f"P{i}"} for i in range(3)]
     csv = CSV_HEADER + "".join(f"P{i},1.15,14.71,75.21,100,12,38\n" for i in range(3))
-    with TestClient(create_app(Settings(database_url=db, queue="inline",
-                                        max_catalogue_rows=3))) as c:
+    with TestClient(
+        create_app(Settings(database_url=db, queue="inline", max_catalogue_rows=3))
+    ) as c:
         assert c.put("/v1/catalogues/three", json={"springs": rows}).status_code == 201
-        for body, field in (({"springs": [*rows, SPRING]}, "springs"),
-                            ({"csv": csv + "P9,1,1,1,1,1,1\n"}, "csv")):
+        for body, field in (
+            ({"springs": [*rows, SPRING]}, "springs"),
+            ({"csv": csv + "P9,1,1,1,1,1,1\n"}, "csv"),
+        ):
             r = c.put("/v1/catalogues/four", json=body)
             assert r.status_code == 422 and fields(r) == [field], r.text
             assert "EQUIPOISE_MAX_CATALOGUE_ROWS" in r.json()["detail"]
-    with TestClient(create_app(Settings(database_url=db, queue="inline",
-                                        max_catalogue_rows=2))) as c:
+    with TestClient(
+        create_app(Settings(database_url=db, queue="inline", max_catalogue_rows=2))
+    ) as c:
         # Stored before the limit was lowered: refused when a design would copy it.
         r = c.post("/v1/designs", json=pulley_design({"name": "three"}))
         assert r.status_code == 422 and fields(r) == ["problem.catalogue.name"], r.text
@@ -271,10 +322,10 @@ def test_catalogue_rows_are_bounded_so_a_design_naming_one_stores_a_bounded_prob
         assert c.get("/v1/designs").json()["count"] == 0
 
 
-def test_the_default_row_limit_keeps_a_stored_problem_under_a_megabyte(
-        tmp_path: Path) -> None:
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'big.db'}", queue="inline",
-                        max_body_bytes=2_000_000)
+def test_the_default_row_limit_keeps_a_stored_problem_under_a_megabyte(tmp_path: Path) -> None:
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'big.db'}", queue="inline", max_body_bytes=2_000_000
+    )
     rows = [{**SPRING, "part_number": f"PART-{i:06d}"} for i in range(settings.max_catalogue_rows)]
     with TestClient(create_app(settings)) as c:
         assert c.put("/v1/catalogues/big", json={"springs": [*rows, SPRING]}).status_code == 422
@@ -283,6 +334,7 @@ def test_the_default_row_limit_keeps_a_stored_problem_under_a_megabyte(
         c.delete(f"/v1/designs/{design['id']}")  # cancelled: the solve is not the point
         engine = c.app.state.engine  # type: ignore[attr-defined]
         with engine.connect() as conn:
-            stored = conn.execute(text("SELECT problem FROM design WHERE id = :id"),
-                                  {"id": design["id"]}).scalar_one()
+            stored = conn.execute(
+                text("SELECT problem FROM design WHERE id = :id"), {"id": design["id"]}
+            ).scalar_one()
         assert len(stored if isinstance(stored, str) else json.dumps(stored)) < 1_000_000

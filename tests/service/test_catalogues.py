@@ -9,10 +9,12 @@ from fastapi.testclient import TestClient
 from tests.helpers.imports import imported_by
 from tests.service.test_pulley_design_api import PROBLEM
 
-CSV = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
-       "outer_diameter [mm],mass [g]\n"
-       "ACM12-100,1.15,14.71,75.21,100,12,38\n"
-       "STIFF-1,3.0,20,40,60,12,40\n")
+CSV = (
+    "part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+    "outer_diameter [mm],mass [g]\n"
+    "ACM12-100,1.15,14.71,75.21,100,12,38\n"
+    "STIFF-1,3.0,20,40,60,12,40\n"
+)
 
 
 def _design(client: TestClient, catalogue: dict[str, Any]) -> Any:
@@ -35,11 +37,17 @@ def test_store_then_design_by_name(client: TestClient) -> None:
     # The rows it was made with are part of the stored problem: reproducible later.
     assert design["problem"]["catalogue"]["name"] == "shop"
     assert [s["part_number"] for s in design["problem"]["catalogue"]["springs"]] == [
-        "ACM12-100", "STIFF-1"]
+        "ACM12-100",
+        "STIFF-1",
+    ]
 
     # Replace the catalogue (200), then delete it (204): the design keeps its rows.
-    assert client.put("/v1/catalogues/shop", json={"csv": CSV.splitlines()[0] + "\n"
-                                                   + CSV.splitlines()[2]}).status_code == 200
+    assert (
+        client.put(
+            "/v1/catalogues/shop", json={"csv": CSV.splitlines()[0] + "\n" + CSV.splitlines()[2]}
+        ).status_code
+        == 200
+    )
     assert client.get("/v1/catalogues/shop").json()["count"] == 1
     assert client.delete("/v1/catalogues/shop").status_code == 204
     assert client.get("/v1/catalogues/shop").status_code == 404

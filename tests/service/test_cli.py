@@ -15,14 +15,20 @@ from tests.helpers.service import CONTRACT, contract_examples
 
 pytestmark = pytest.mark.subprocess
 
-def equipoise(*args: str, stdin: str | None = None, timeout: float = 120
-              ) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "service.cli", *args], input=stdin,
-                          capture_output=True, text=True, timeout=timeout)
+
+def equipoise(
+    *args: str, stdin: str | None = None, timeout: float = 120
+) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "service.cli", *args],
+        input=stdin,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
 
 
-@pytest.mark.parametrize("command", [[], ["serve"], ["solve"], ["worker"], ["keys"],
-                                     ["migrate"]])
+@pytest.mark.parametrize("command", [[], ["serve"], ["solve"], ["worker"], ["keys"], ["migrate"]])
 def test_help(command: list[str]) -> None:
     r = equipoise(*command, "--help")
     assert r.returncode == 0 and "usage: equipoise" in r.stdout
@@ -33,7 +39,8 @@ SOLVABLE = sorted(n for n, ex in contract_examples().items() if ex["problem"]["t
 
 @pytest.mark.parametrize("name", SOLVABLE)
 def test_solve_contract_example_writes_the_design_as_get_returns_it(
-        name: str, tmp_path: Path, client: TestClient) -> None:
+    name: str, tmp_path: Path, client: TestClient
+) -> None:
     out = tmp_path / "out.json"
     r = equipoise("solve", str(CONTRACT / name), "-o", str(out))
     assert r.returncode == 0, r.stderr
@@ -75,8 +82,12 @@ def test_solve_failure_exits_1_and_progress_bar_draws() -> None:
 def test_keys_create_list_revoke(tmp_path: Path) -> None:
     env_db = f"sqlite:///{tmp_path / 'k.db'}"
     run = lambda *a: subprocess.run(  # noqa: E731
-        [sys.executable, "-m", "service.cli", "keys", *a], capture_output=True, text=True,
-        env={"EQUIPOISE_DATABASE_URL": env_db, "PATH": "/usr/bin:/bin"}, timeout=60)
+        [sys.executable, "-m", "service.cli", "keys", *a],
+        capture_output=True,
+        text=True,
+        env={"EQUIPOISE_DATABASE_URL": env_db, "PATH": "/usr/bin:/bin"},
+        timeout=60,
+    )
     created = run("create", "ci robot")
     assert created.returncode == 0
     key = created.stdout.strip()
@@ -98,17 +109,24 @@ def test_version() -> None:
 
 def test_closed_pipe_is_no_traceback(tmp_path: Path) -> None:
     """`equipoise solve x.json | head -1`: the reader leaves early; no traceback follows."""
-    cmd = (f"{sys.executable} -m service.cli solve {CONTRACT / 'spherical-chain-3.json'} -q"
-           " | head -c 1")
+    cmd = (
+        f"{sys.executable} -m service.cli solve {CONTRACT / 'spherical-chain-3.json'} -q"
+        " | head -c 1"
+    )
     r = subprocess.run(["bash", "-c", cmd], capture_output=True, text=True, timeout=120)
     assert r.stdout == "{"
     assert "Traceback" not in r.stderr and "BrokenPipeError" not in r.stderr, r.stderr
 
 
 def test_infeasible_without_a_design_is_not_verified_rather_than_failed(tmp_path: Path) -> None:
-    body = {"name": "one spring cannot balance two links", "problem": {
-        "type": "planar_arm", "springs": [{"between": [1, 2], "rate": 500.0}],
-        "links": [{"length": 0.3, "mass": 1.0, "com": 0.15}] * 2}}
+    body = {
+        "name": "one spring cannot balance two links",
+        "problem": {
+            "type": "planar_arm",
+            "springs": [{"between": [1, 2], "rate": 500.0}],
+            "links": [{"length": 0.3, "mass": 1.0, "com": 0.15}] * 2,
+        },
+    }
     req = tmp_path / "req.json"
     req.write_text(json.dumps(body))
     r = equipoise("solve", str(req), "-o", str(tmp_path / "out.json"))
@@ -132,11 +150,12 @@ def test_quiet_silences_the_linear_programming_banner(tmp_path: Path) -> None:
 def test_what_libraries_print_leaves_standard_output_to_the_design(quiet: bool) -> None:
     # HiGHS writes its banner to file descriptor 1 from C (highspy 1.16 no longer does by
     # default), so the check writes there the same way rather than relying on a library.
-    code = ("import os\nfrom service.cli import _library_output\n"
-            f"with _library_output(quiet={quiet}):\n    os.write(1, b'BANNER\\n')\n"
-            "print('{}')")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       timeout=60)
+    code = (
+        "import os\nfrom service.cli import _library_output\n"
+        f"with _library_output(quiet={quiet}):\n    os.write(1, b'BANNER\\n')\n"
+        "print('{}')"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
     assert r.stdout == "{}\n"
     assert ("BANNER" in r.stderr) is not quiet
@@ -144,8 +163,14 @@ def test_what_libraries_print_leaves_standard_output_to_the_design(quiet: bool) 
 
 def test_solve_writes_every_file_the_design_has(tmp_path: Path, client: TestClient) -> None:
     name = "pulley-endo2010-inverted.json"
-    r = equipoise("solve", str(CONTRACT / name), "-o", str(tmp_path / "d.json"),
-                  "--files", str(tmp_path / "files"))
+    r = equipoise(
+        "solve",
+        str(CONTRACT / name),
+        "-o",
+        str(tmp_path / "d.json"),
+        "--files",
+        str(tmp_path / "files"),
+    )
     assert r.returncode == 0, r.stderr
     written = sorted(p.name for p in (tmp_path / "files").iterdir())
     via_api = client.post("/v1/designs?wait=60", json=contract_examples()[name]).json()
@@ -159,9 +184,21 @@ def test_solve_writes_every_file_the_design_has(tmp_path: Path, client: TestClie
             assert mine.splitlines()[0] == served.splitlines()[0] and len(mine) > 1000, f
 
 
-HEAVY = ("scipy.optimize", "scipy.interpolate", "cvxpy", "sqlalchemy", "matplotlib", "ezdxf",
-         "fastapi", "starlette", "uvicorn", "dramatiq",
-         "solvers.fit", "solvers.planar", "solvers.pulley")
+HEAVY = (
+    "scipy.optimize",
+    "scipy.interpolate",
+    "cvxpy",
+    "sqlalchemy",
+    "matplotlib",
+    "ezdxf",
+    "fastapi",
+    "starlette",
+    "uvicorn",
+    "dramatiq",
+    "solvers.fit",
+    "solvers.planar",
+    "solvers.pulley",
+)
 
 
 def test_solving_a_spherical_chain_imports_none_of_the_other_solvers(tmp_path: Path) -> None:
@@ -170,12 +207,13 @@ def test_solving_a_spherical_chain_imports_none_of_the_other_solvers(tmp_path: P
     out = tmp_path / "d.json"
     # A module that solvers.lazy set up but never used is in sys.modules as a lazy module
     # object, whose type becomes ModuleType when its code runs.
-    code = ("import sys, types\nfrom service.cli import main\n"
-            f"main(['solve', {str(CONTRACT / 'spherical-chain-3.json')!r}, '-q', '-o', "
-            f"{str(out)!r}])\n"
-            f"print(sorted(m for m in {HEAVY!r} if type(sys.modules.get(m)) is types.ModuleType))")
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                       timeout=120)
+    code = (
+        "import sys, types\nfrom service.cli import main\n"
+        f"main(['solve', {str(CONTRACT / 'spherical-chain-3.json')!r}, '-q', '-o', "
+        f"{str(out)!r}])\n"
+        f"print(sorted(m for m in {HEAVY!r} if type(sys.modules.get(m)) is types.ModuleType))"
+    )
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"
     design = json.loads(out.read_text())

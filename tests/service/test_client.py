@@ -26,8 +26,11 @@ EXAMPLE = ROOT / "examples" / "pulley-endo2010-inverted.json"
 
 
 def _files(folder: Path) -> set[str]:
-    return {str(p.relative_to(folder)) for p in folder.rglob("*")
-            if p.is_file() and "__pycache__" not in p.parts}
+    return {
+        str(p.relative_to(folder))
+        for p in folder.rglob("*")
+        if p.is_file() and "__pycache__" not in p.parts
+    }
 
 
 def test_the_committed_client_is_what_the_generator_writes_now(tmp_path: Path) -> None:
@@ -35,10 +38,12 @@ def test_the_committed_client_is_what_the_generator_writes_now(tmp_path: Path) -
     committed, written = _files(CLIENT_DIR), _files(fresh)
     assert committed == written, (
         f"stale clients/python (run `python -m service.openapi_client`): "
-        f"only committed {sorted(committed - written)}, only new {sorted(written - committed)}")
+        f"only committed {sorted(committed - written)}, only new {sorted(written - committed)}"
+    )
     _, changed, errors = filecmp.cmpfiles(CLIENT_DIR, fresh, sorted(written), shallow=False)
     assert not changed and not errors, (
-        f"stale clients/python (run `python -m service.openapi_client`): {changed + errors}")
+        f"stale clients/python (run `python -m service.openapi_client`): {changed + errors}"
+    )
 
 
 def _polylines(dxf: bytes) -> dict[str, list[list[float]]]:
@@ -49,15 +54,19 @@ def _polylines(dxf: bytes) -> dict[str, list[list[float]]]:
     from ezdxf.entities import LWPolyline
 
     doc = ezdxf.read(io.StringIO(dxf.decode()))
-    return {e.dxf.layer: [[p[0], p[1]] for p in e.get_points("xy")]
-            for e in doc.modelspace() if isinstance(e, LWPolyline)}
+    return {
+        e.dxf.layer: [[p[0], p[1]] for p in e.get_points("xy")]
+        for e in doc.modelspace()
+        if isinstance(e, LWPolyline)
+    }
 
 
 @pytest.fixture(scope="module")
 def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     tmp = tmp_path_factory.mktemp("client")
-    with running_server(f"sqlite:///{tmp / 'client.db'}", log=tmp / "server.log", workers=2,
-                        lease_s=2) as s:
+    with running_server(
+        f"sqlite:///{tmp / 'client.db'}", log=tmp / "server.log", workers=2, lease_s=2
+    ) as s:
         yield s
 
 
@@ -67,8 +76,7 @@ def client_package(monkeypatch: pytest.MonkeyPatch) -> None:
 
 
 @pytest.mark.usefixtures("client_package")
-def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(
-        server: Server) -> None:
+def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(server: Server) -> None:
     from equipoise_client import Client
     from equipoise_client.api.designs import create_design, get_design
     from equipoise_client.api.files import get_design_file
@@ -105,8 +113,9 @@ def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(
     ours, theirs = (_polylines(b) for b in (dxf.payload.read(), direct.content))
     assert ours == theirs
     pitch = [c for point in ours["PITCH_POLYLINE"] for c in point]
-    assert pitch == pytest.approx([1e3 * c for point in design.result.pitch_curve
-                                   for c in point], abs=1e-9)
+    assert pitch == pytest.approx(
+        [1e3 * c for point in design.result.pitch_curve for c in point], abs=1e-9
+    )
     # Errors parse to the ProblemDetail the document promises.
     missing = get_design.sync("no-such-design", client=client)
     assert isinstance(missing, ProblemDetail) and missing.status == 404
@@ -117,8 +126,14 @@ def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(
 
 def test_the_sample_runs_against_a_live_server(server: Server, tmp_path: Path) -> None:
     env = {**os.environ, "PYTHONPATH": str(CLIENT_DIR)}
-    out = subprocess.run([sys.executable, str(SAMPLE), server.url], cwd=tmp_path, env=env,
-                         capture_output=True, text=True, timeout=120)
+    out = subprocess.run(
+        [sys.executable, str(SAMPLE), server.url],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert out.returncode == 0, out.stderr
     assert "succeeded: feasible=True" in out.stdout
     assert '"status":"succeeded"' in out.stdout
@@ -127,7 +142,12 @@ def test_the_sample_runs_against_a_live_server(server: Server, tmp_path: Path) -
 
 def test_the_sample_passes_mypy_strict() -> None:
     env = {**os.environ, "MYPYPATH": str(CLIENT_DIR)}
-    out = subprocess.run([sys.executable, "-m", "mypy", "--strict", "--no-incremental",
-                          str(SAMPLE)], cwd=ROOT, env=env, capture_output=True, text=True,
-                         timeout=300)
+    out = subprocess.run(
+        [sys.executable, "-m", "mypy", "--strict", "--no-incremental", str(SAMPLE)],
+        cwd=ROOT,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert out.returncode == 0, out.stdout + out.stderr

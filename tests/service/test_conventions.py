@@ -20,8 +20,13 @@ def test_repo_functions_leave_the_commit_to_the_unit_of_work(tmp_path: Path) -> 
     engine = make_engine(f"sqlite:///{tmp_path / 'u.db'}")
     upgrade(engine)
     factory = make_sessionmaker(engine)
-    fields = {"owner": "-", "name": "n", "problem_type": "test_sleep",
-              "problem": {"type": "test_sleep"}, "solver_version": "0"}
+    fields = {
+        "owner": "-",
+        "name": "n",
+        "problem_type": "test_sleep",
+        "problem": {"type": "test_sleep"},
+        "solver_version": "0",
+    }
     with factory() as s:
         repo.create_design(s, **fields)  # type: ignore[arg-type]
     with factory() as s:
@@ -43,9 +48,13 @@ def test_repo_functions_leave_the_commit_to_the_unit_of_work(tmp_path: Path) -> 
 def test_dramatiq_backend_uses_the_settings_it_is_given(tmp_path: Path) -> None:
     from service.jobs.dramatiq import DramatiqQueue
 
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'd.db'}", queue="dramatiq",
-                        redis_url="redis://127.0.0.1:1/3", redis_namespace="injected",
-                        time_limit_s=7)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'd.db'}",
+        queue="dramatiq",
+        redis_url="redis://127.0.0.1:1/3",
+        redis_namespace="injected",
+        time_limit_s=7,
+    )
     queue = DramatiqQueue(settings, make_sessionmaker(make_engine(settings.database_url)))
     assert queue.broker.namespace == "injected" and queue.done_channel == "injected:done"
     kwargs = queue.broker.client.connection_pool.connection_kwargs

@@ -14,14 +14,17 @@ from service.main import create_app
 from service.settings import Settings
 
 CAD = "https://cad.example.com"
-PREFLIGHT = {"Access-Control-Request-Method": "POST",
-             "Access-Control-Request-Headers": "authorization, content-type, idempotency-key"}
+PREFLIGHT = {
+    "Access-Control-Request-Method": "POST",
+    "Access-Control-Request-Headers": "authorization, content-type, idempotency-key",
+}
 SLEEP = {"name": "cors", "problem": {"type": "test_sleep"}}
 
 
 def _client(tmp_path: Path, origins: str) -> TestClient:
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'cors.db'}", queue="inline",
-                        cors_origins=origins)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'cors.db'}", queue="inline", cors_origins=origins
+    )
     return TestClient(create_app(settings))
 
 
@@ -32,7 +35,8 @@ def listed(tmp_path: Path) -> Iterator[TestClient]:
 
 
 def test_without_origins_there_are_no_cors_headers_and_options_says_what_is_allowed(
-        client: TestClient) -> None:
+    client: TestClient,
+) -> None:
     r = client.options("/v1/designs", headers={"Origin": CAD, **PREFLIGHT})
     assert r.status_code == 405
     assert r.headers["Allow"] == "GET, POST"
@@ -44,8 +48,7 @@ def test_without_origins_there_are_no_cors_headers_and_options_says_what_is_allo
     assert client.request("PATCH", "/v1/designs/x").headers["Allow"] == "DELETE, GET"
 
 
-def test_a_listed_origin_gets_its_preflight_answered_with_credentials(
-        listed: TestClient) -> None:
+def test_a_listed_origin_gets_its_preflight_answered_with_credentials(listed: TestClient) -> None:
     r = listed.options("/v1/designs", headers={"Origin": CAD, **PREFLIGHT})
     assert r.status_code == 200
     assert r.headers["access-control-allow-origin"] == CAD
@@ -73,8 +76,11 @@ def test_a_listed_origin_reads_responses_and_the_headers_it_needs(listed: TestCl
 
 
 def test_an_origin_not_listed_is_refused(listed: TestClient) -> None:
-    for origin in ("https://evil.example.com", "https://cad.example.com.evil.example.com",
-                   "http://cad.example.com"):
+    for origin in (
+        "https://evil.example.com",
+        "https://cad.example.com.evil.example.com",
+        "http://cad.example.com",
+    ):
         r = listed.options("/v1/designs", headers={"Origin": origin, **PREFLIGHT})
         assert r.status_code == 400, origin
         assert "access-control-allow-origin" not in r.headers

@@ -20,10 +20,12 @@ from tests.service.servers import free_port
 
 pytestmark = pytest.mark.server
 
+
 @pytest.fixture
 def crashing_server(tmp_path: Path) -> Iterator[str]:
-    app: FastAPI = create_app(Settings(database_url=f"sqlite:///{tmp_path / 'k.db'}",
-                                       queue="inline"))
+    app: FastAPI = create_app(
+        Settings(database_url=f"sqlite:///{tmp_path / 'k.db'}", queue="inline")
+    )
 
     # Test-only routes: one that fails as a bug would, one that says which connection
     # (client port) a request came on.
@@ -36,8 +38,9 @@ def crashing_server(tmp_path: Path) -> Iterator[str]:
         assert request.client is not None
         return {"port": request.client.port}
 
-    server = uvicorn.Server(uvicorn.Config(app, host="127.0.0.1", port=free_port(),
-                                           log_level="critical"))
+    server = uvicorn.Server(
+        uvicorn.Config(app, host="127.0.0.1", port=free_port(), log_level="critical")
+    )
     thread = threading.Thread(target=server.run, daemon=True)
     thread.start()
     deadline = time.monotonic() + 30

@@ -13,8 +13,9 @@ from solvers.registry import registry
 from tests.helpers.service import contract_examples, make_design
 
 
-def _poll(client: TestClient, design_id: str, *, until: tuple[str, ...], timeout: float = 10
-          ) -> dict[str, Any]:
+def _poll(
+    client: TestClient, design_id: str, *, until: tuple[str, ...], timeout: float = 10
+) -> dict[str, Any]:
     deadline = time.monotonic() + timeout
     while True:
         d: dict[str, Any] = client.get(f"/v1/designs/{design_id}").json()
@@ -24,8 +25,9 @@ def _poll(client: TestClient, design_id: str, *, until: tuple[str, ...], timeout
 
 
 def test_post_returns_202_with_location_and_retry_after(client: TestClient) -> None:
-    r = client.post("/v1/designs", json={"name": "slow", "problem": {"type": "test_sleep",
-                                                                     "seconds": 0.5}})
+    r = client.post(
+        "/v1/designs", json={"name": "slow", "problem": {"type": "test_sleep", "seconds": 0.5}}
+    )
     assert r.status_code == 202
     body = r.json()
     assert r.headers["Location"] == f"/v1/designs/{body['id']}"
@@ -38,21 +40,29 @@ def test_post_returns_202_with_location_and_retry_after(client: TestClient) -> N
 
 
 def test_wait_gives_201_with_the_finished_design(client: TestClient) -> None:
-    r = client.post("/v1/designs?wait=5", json={"name": "w", "problem": {"type": "test_sleep",
-                                                                         "seconds": 0.1,
-                                                                         "tag": "abc"}})
+    r = client.post(
+        "/v1/designs?wait=5",
+        json={"name": "w", "problem": {"type": "test_sleep", "seconds": 0.1, "tag": "abc"}},
+    )
     assert r.status_code == 201
     d = r.json()
     assert d["status"] == "succeeded" and d["result"]["tag"] == "abc"
-    assert d["problem"] == {"type": "test_sleep", "seconds": 0.1, "outcome": "ok", "tag": "abc",
-                            "allocate_mb": 0}
+    assert d["problem"] == {
+        "type": "test_sleep",
+        "seconds": 0.1,
+        "outcome": "ok",
+        "tag": "abc",
+        "allocate_mb": 0,
+    }
     assert d["solver_version"] == "0" and d["attempts"] == 1
     assert client.get(d["links"]["self"]).json() == d
 
 
 def test_wait_that_runs_out_gives_202(client: TestClient) -> None:
-    r = client.post("/v1/designs?wait=0.2", json={"name": "w", "problem": {"type": "test_sleep",
-                                                                           "seconds": 1.5}})
+    r = client.post(
+        "/v1/designs?wait=0.2",
+        json={"name": "w", "problem": {"type": "test_sleep", "seconds": 1.5}},
+    )
     assert r.status_code == 202 and r.json()["status"] in ("queued", "running")
 
 
@@ -89,10 +99,13 @@ def test_idempotency_key_replays_the_same_design(client: TestClient) -> None:
     assert again.headers["Idempotent-Replayed"] == "true"
     # Key order and defaults spelled out do not make a different body.
     same = {"problem": {"tag": "x", "type": "test_sleep", "seconds": 0}, "name": "once"}
-    assert client.post("/v1/designs", json=same,
-                       headers={"Idempotency-Key": "k-1"}).json()["id"] == first.json()["id"]
-    other = client.post("/v1/designs", json={**body, "name": "changed"},
-                        headers={"Idempotency-Key": "k-1"})
+    assert (
+        client.post("/v1/designs", json=same, headers={"Idempotency-Key": "k-1"}).json()["id"]
+        == first.json()["id"]
+    )
+    other = client.post(
+        "/v1/designs", json={**body, "name": "changed"}, headers={"Idempotency-Key": "k-1"}
+    )
     assert other.status_code == 422
     assert other.headers["content-type"] == "application/problem+json"
     assert "Idempotency-Key" in other.json()["detail"]
@@ -106,8 +119,9 @@ def test_list_newest_first_with_filters_and_cursor(client: TestClient) -> None:
     assert [d["id"] for d in page["data"]] == ids[::-1][:2]
     seen = [d["id"] for d in page["data"]]
     while page["next_cursor"]:
-        page = client.get(f"/v1/designs?limit=2&status=succeeded&cursor={page['next_cursor']}"
-                          ).json()
+        page = client.get(
+            f"/v1/designs?limit=2&status=succeeded&cursor={page['next_cursor']}"
+        ).json()
         seen += [d["id"] for d in page["data"]]
     assert seen == ids[::-1]
     failed = client.get("/v1/designs?status=failed").json()
@@ -138,8 +152,9 @@ def test_delete_cancels_queued_and_running_and_deletes_finished(client: TestClie
 
 def test_cancel_queued_design_never_runs(client: TestClient, settings: Any) -> None:
     # Two workers busy, so the third design waits in the queue.
-    busy = [make_design(client, {"type": "test_sleep", "seconds": 1.0}, wait=None)
-            for _ in range(2)]
+    busy = [
+        make_design(client, {"type": "test_sleep", "seconds": 1.0}, wait=None) for _ in range(2)
+    ]
     queued = make_design(client, {"type": "test_sleep", "tag": "never"}, wait=None)
     assert client.delete(f"/v1/designs/{queued['id']}").json()["status"] == "cancelled"
     for d in busy:
@@ -186,8 +201,9 @@ def test_openapi_and_docs_and_page(client: TestClient) -> None:
 
 
 # -- every registered problem type, from the contract's examples ------------------------
-EXAMPLES = {name: ex for name, ex in contract_examples().items()
-            if ex["problem"]["type"] in registry()}
+EXAMPLES = {
+    name: ex for name, ex in contract_examples().items() if ex["problem"]["type"] in registry()
+}
 
 
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
@@ -236,6 +252,10 @@ def test_design_row_keeps_the_problem_as_sent(client: TestClient) -> None:
 
 def test_without_wait_the_answer_is_202_even_if_already_finished(client: TestClient) -> None:
     # Quick designs often finish before the response is written; 201 is for `?wait` only.
-    codes = {client.post("/v1/designs", json={"name": "q", "problem": {"type": "test_sleep"}}
-                         ).status_code for _ in range(30)}
+    codes = {
+        client.post(
+            "/v1/designs", json={"name": "q", "problem": {"type": "test_sleep"}}
+        ).status_code
+        for _ in range(30)
+    }
     assert codes == {202}

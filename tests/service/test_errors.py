@@ -31,6 +31,7 @@ def _set(path: str, value: Any) -> Callable[[dict[str, Any]], None]:
             del node[last]
         else:
             node[last] = value
+
     return apply
 
 
@@ -41,15 +42,23 @@ BAD_BODIES = {
     "missing field": (_mutate(_set("problem.anchor", _DELETE)), 422, "problem.anchor"),
     "missing name": (_mutate(_set("name", _DELETE)), 422, "name"),
     "unknown field": (_mutate(_set("problem.colour", "red")), 422, "problem.colour"),
-    "unknown nested field": (_mutate(_set("problem.spring.colour", "red")), 422,
-                             "problem.spring.colour"),
-    "NaN": (_mutate(_set("problem.torque.mass", "NAN_HERE")).replace('"NAN_HERE"', "NaN"), 422,
-            "problem.torque.mass"),
-    "infinity": (_mutate(_set("problem.anchor.y", "INF")).replace('"INF"', "-Infinity"), 422,
-                 "problem.anchor.y"),
+    "unknown nested field": (
+        _mutate(_set("problem.spring.colour", "red")),
+        422,
+        "problem.spring.colour",
+    ),
+    "NaN": (
+        _mutate(_set("problem.torque.mass", "NAN_HERE")).replace('"NAN_HERE"', "NaN"),
+        422,
+        "problem.torque.mass",
+    ),
+    "infinity": (
+        _mutate(_set("problem.anchor.y", "INF")).replace('"INF"', "-Infinity"),
+        422,
+        "problem.anchor.y",
+    ),
     "negative mass": (_mutate(_set("problem.torque.mass", -0.5)), 422, "problem.torque.mass"),
-    "negative length": (_mutate(_set("problem.torque.length", -0.5)), 422,
-                        "problem.torque.length"),
+    "negative length": (_mutate(_set("problem.torque.length", -0.5)), 422, "problem.torque.length"),
     "zero rate": (_mutate(_set("problem.spring.rate", 0)), 422, "problem.spring.rate"),
     "array over bound": (_mutate(_set("problem.points", 10**9)), 422, "problem.points"),
     "unknown type": (_mutate(_set("problem.type", "no_such_solver")), 422, "problem"),
@@ -107,26 +116,39 @@ def test_bad_query_parameters_name_the_parameter(client: TestClient) -> None:
 
 
 def test_sizes_and_bad_plugin_fields(client: TestClient) -> None:
-    r = client.post("/v1/designs", json={"name": "x", "problem": {"type": "test_sleep",
-                                                                 "seconds": -1}})
+    r = client.post(
+        "/v1/designs", json={"name": "x", "problem": {"type": "test_sleep", "seconds": -1}}
+    )
     assert r.status_code == 422
-    assert r.json()["errors"][0] == {"field": "problem.seconds", "pointer": "/problem/seconds",
-                                     "message": "Input should be greater than or equal to 0",
-                                     "kind": "greater_than_equal"}
+    assert r.json()["errors"][0] == {
+        "field": "problem.seconds",
+        "pointer": "/problem/seconds",
+        "message": "Input should be greater than or equal to 0",
+        "kind": "greater_than_equal",
+    }
 
 
 def test_size_limits_come_from_settings_and_name_the_field(tmp_path: Any) -> None:
     from service.main import create_app
     from service.settings import Settings
 
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'l.db'}", queue="inline",
-                        workers=1, max_samples=500, max_links=3, max_enumeration=10,
-                        max_points=100)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'l.db'}",
+        queue="inline",
+        workers=1,
+        max_samples=500,
+        max_links=3,
+        max_enumeration=10,
+        max_points=100,
+    )
     examples = contract_examples()
     with TestClient(create_app(settings)) as client:
         limits = client.get("/v1/solvers").json()["limits"]
         assert (limits["max_samples"], limits["max_links"], limits["max_enumeration"]) == (
-            500, 3, 10)
+            500,
+            3,
+            10,
+        )
         r = client.post("/v1/designs", json=examples["planar-arm-lin2012.json"])
         assert r.status_code == 422 and r.headers["content-type"] == "application/problem+json"
         fields = {e["field"]: e["message"] for e in r.json()["errors"]}
@@ -141,8 +163,10 @@ def test_size_limits_come_from_settings_and_name_the_field(tmp_path: Any) -> Non
         finer = {**ordinary, "problem": {**ordinary["problem"], "step_deg": 0.5}}  # 159 steps
         r = client.post("/v1/designs", json=finer)
         assert [e["field"] for e in r.json()["errors"]] == ["problem.step_deg"]
-        ok = client.post("/v1/designs?wait=30", json={
-            "name": "small", "problem": {"type": "planar_topology", "links": 3, "limit": 10}})
+        ok = client.post(
+            "/v1/designs?wait=30",
+            json={"name": "small", "problem": {"type": "planar_topology", "links": 3, "limit": 10}},
+        )
         assert ok.status_code == 201, ok.text
         assert client.get("/v1/designs").json()["count"] == 2
 
@@ -157,8 +181,11 @@ def test_405_lists_every_allowed_method(client: TestClient) -> None:
 
 
 def test_a_body_that_is_not_json_is_415(client: TestClient) -> None:
-    r = client.post("/v1/designs", content=b"name=x",
-                    headers={"Content-Type": "application/x-www-form-urlencoded"})
+    r = client.post(
+        "/v1/designs",
+        content=b"name=x",
+        headers={"Content-Type": "application/x-www-form-urlencoded"},
+    )
     assert r.status_code == 415 and r.headers["content-type"] == "application/problem+json"
     assert "application/json" in r.json()["detail"]
 

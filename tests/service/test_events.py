@@ -45,8 +45,9 @@ def sleep(seconds: float, tag: str = "") -> dict[str, Any]:
 @pytest.fixture(scope="module")
 def server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Server]:
     tmp = tmp_path_factory.mktemp("events")
-    with running_server(f"sqlite:///{tmp / 'events.db'}", log=tmp / "server.log", workers=2,
-                        lease_s=2) as s:
+    with running_server(
+        f"sqlite:///{tmp / 'events.db'}", log=tmp / "server.log", workers=2, lease_s=2
+    ) as s:
         yield s
 
 
@@ -65,13 +66,21 @@ def test_progress_then_the_final_status_then_the_end(server: Server) -> None:
     assert len(progress) >= 2, events
     fractions = [p["fraction"] for p in progress]
     assert fractions == sorted(fractions) and all(0 <= f <= 1 for f in fractions)
-    assert any(0 < f < 1 and p["stage"].startswith("sleeping ") and p["status"] == "running"
-               for f, p in zip(fractions, progress, strict=True)), progress
+    assert any(
+        0 < f < 1 and p["stage"].startswith("sleeping ") and p["status"] == "running"
+        for f, p in zip(fractions, progress, strict=True)
+    ), progress
     # No event repeats the one before: they are sent when something changed.
     assert all(a != b for a, b in pairwise(progress))
     end = events[-1][1]
-    assert end == {"id": design["id"], "status": "succeeded", "error": None, "feasible": True,
-                   "code": None, "href": f"/v1/designs/{design['id']}"}
+    assert end == {
+        "id": design["id"],
+        "status": "succeeded",
+        "error": None,
+        "feasible": True,
+        "code": None,
+        "href": f"/v1/designs/{design['id']}",
+    }
     assert final["status"] == "succeeded"
 
 
@@ -81,8 +90,7 @@ def test_many_streams_leave_the_event_loop_free(server: Server) -> None:
     results: dict[str, list[tuple[str, dict[str, Any]]]] = {}
 
     def follow(design_id: str) -> None:
-        with httpx.stream("GET", f"{server.url}/v1/designs/{design_id}/events",
-                          timeout=30) as r:
+        with httpx.stream("GET", f"{server.url}/v1/designs/{design_id}/events", timeout=30) as r:
             results[design_id] = read_events(r)
 
     threads = [threading.Thread(target=follow, args=(i,)) for i in ids * 2]
@@ -94,8 +102,9 @@ def test_many_streams_leave_the_event_loop_free(server: Server) -> None:
         t.join(timeout=60)
     assert answered == [200] * 10
     assert sorted(results) == sorted(ids)
-    assert all(ev[-1][0] == "status" and ev[-1][1]["status"] == "succeeded"
-               for ev in results.values())
+    assert all(
+        ev[-1][0] == "status" and ev[-1][1]["status"] == "succeeded" for ev in results.values()
+    )
 
 
 def test_a_cancelled_design_ends_its_stream_with_cancelled(server: Server) -> None:
@@ -104,8 +113,9 @@ def test_a_cancelled_design_ends_its_stream_with_cancelled(server: Server) -> No
         got: list[tuple[str, dict[str, Any]]] = []
 
         def follow() -> None:
-            with httpx.stream("GET", f"{server.url}/v1/designs/{design_id}/events",
-                              timeout=30) as r:
+            with httpx.stream(
+                "GET", f"{server.url}/v1/designs/{design_id}/events", timeout=30
+            ) as r:
                 got.extend(read_events(r))
 
         thread = threading.Thread(target=follow)
@@ -115,9 +125,17 @@ def test_a_cancelled_design_ends_its_stream_with_cancelled(server: Server) -> No
         assert c.delete(f"/v1/designs/{design_id}").status_code == 200
         thread.join(timeout=30)
     assert not thread.is_alive()
-    assert got[-1] == ("status", {"id": design_id, "status": "cancelled", "error": None,
-                                  "feasible": None, "code": None,
-                                  "href": f"/v1/designs/{design_id}"})
+    assert got[-1] == (
+        "status",
+        {
+            "id": design_id,
+            "status": "cancelled",
+            "error": None,
+            "feasible": None,
+            "code": None,
+            "href": f"/v1/designs/{design_id}",
+        },
+    )
 
 
 def test_a_finished_design_gives_its_status_at_once(server: Server) -> None:
@@ -133,8 +151,9 @@ def test_a_finished_design_gives_its_status_at_once(server: Server) -> None:
 
 
 def test_events_belong_to_the_key_that_made_the_design(tmp_path: Path) -> None:
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'a.db'}", queue="inline",
-                        workers=1, auth=True)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'a.db'}", queue="inline", workers=1, auth=True
+    )
     with TestClient(create_app(settings)) as client:
         with client.app.state.sessionmaker() as s:  # type: ignore[attr-defined]
             _, key_a = auth.create_key(s, "alice")

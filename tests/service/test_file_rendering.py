@@ -51,13 +51,19 @@ def gate(monkeypatch: pytest.MonkeyPatch) -> Iterator[threading.Event]:
 
 
 def _client(tmp_path: Path, **overrides: Any) -> TestClient:
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'equipoise.db'}", queue="inline",
-                        workers=2, lease_s=2.0, **overrides)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'equipoise.db'}",
+        queue="inline",
+        workers=2,
+        lease_s=2.0,
+        **overrides,
+    )
     return TestClient(create_app(settings))
 
 
 def test_post_wait_answers_once_the_result_is_stored(
-        tmp_path: Path, gate: threading.Event, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, gate: threading.Event, monkeypatch: pytest.MonkeyPatch
+) -> None:
     with _client(tmp_path, file_wait_s=0) as client:
         r = client.post("/v1/designs?wait=5", json=BODY)
         # before: the worker rendered every file before the design succeeded, so this
@@ -82,8 +88,11 @@ def test_post_wait_answers_once_the_result_is_stored(
         # its body can still change: gzipped afresh each time (quickly), never kept
         levels: list[int] = []
         real = compression.gzip.compress
-        monkeypatch.setattr(compression.gzip, "compress", lambda data, level, **kw:
-                            levels.append(level) or real(data, level, **kw))
+        monkeypatch.setattr(
+            compression.gzip,
+            "compress",
+            lambda data, level, **kw: levels.append(level) or real(data, level, **kw),
+        )
         for _ in range(2):
             again = client.get(links["self"], headers={"Accept-Encoding": "gzip"})
             assert again.headers["content-encoding"] == "gzip"
@@ -100,8 +109,7 @@ def test_post_wait_answers_once_the_result_is_stored(
             assert row is not None and row.stage == "done" and row.lease_expires_at is None
 
 
-def test_a_file_get_waits_for_the_file_being_written(tmp_path: Path,
-                                                     gate: threading.Event) -> None:
+def test_a_file_get_waits_for_the_file_being_written(tmp_path: Path, gate: threading.Event) -> None:
     with _client(tmp_path, file_wait_s=10) as client:
         d = client.post("/v1/designs?wait=5", json=BODY).json()
         assert d["status"] == "succeeded" and "profile.step" in d["links"]["rendering"]
@@ -116,16 +124,22 @@ def _claimed_pulley(tmp_path: Path) -> tuple[Any, str]:
     factory = make_sessionmaker(engine)
     problem = get_solver("pulley").problem.model_validate(BODY["problem"])
     with session_scope(factory) as s:
-        design_id = repo.create_design(s, owner="-", name="files", problem_type="pulley",
-                                       problem=problem.model_dump(mode="json"),
-                                       solver_version="0").id
+        design_id = repo.create_design(
+            s,
+            owner="-",
+            name="files",
+            problem_type="pulley",
+            problem=problem.model_dump(mode="json"),
+            solver_version="0",
+        ).id
     with session_scope(factory) as s:
         assert repo.claim_design(s, design_id, worker="w", lease_s=5)
     return factory, design_id
 
 
 def test_files_not_written_within_the_time_limit_are_listed_as_missing(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     factory, design_id = _claimed_pulley(tmp_path)
     limit_s = 3.0
     real = files.render_one
@@ -141,8 +155,9 @@ def test_files_not_written_within_the_time_limit_are_listed_as_missing(
 
     monkeypatch.setattr(files, "render_one", slow_step)
     woken: list[str] = []
-    status = run.run_design(factory, design_id, worker="w", lease_s=5, time_limit_s=limit_s,
-                            stored=woken.append)
+    status = run.run_design(
+        factory, design_id, worker="w", lease_s=5, time_limit_s=limit_s, stored=woken.append
+    )
     assert status == DesignStatus.SUCCEEDED and woken and set(woken) == {design_id}
     with factory() as s:
         row = s.get(Design, design_id)
@@ -158,18 +173,21 @@ def test_files_not_written_within_the_time_limit_are_listed_as_missing(
 
 
 def test_a_design_deleted_while_its_files_are_written_stores_none(
-        tmp_path: Path, gate: threading.Event, caplog: pytest.LogCaptureFixture) -> None:
+    tmp_path: Path, gate: threading.Event, caplog: pytest.LogCaptureFixture
+) -> None:
     factory, design_id = _claimed_pulley(tmp_path)
-    worker = threading.Thread(target=run.run_design, args=(factory, design_id),
-                              kwargs={"worker": "w", "lease_s": 5})
+    worker = threading.Thread(
+        target=run.run_design, args=(factory, design_id), kwargs={"worker": "w", "lease_s": 5}
+    )
     worker.start()
     deadline = time.monotonic() + 30
     while True:  # succeeded, and writing the held STEP file
         with factory() as s:
             row = s.get(Design, design_id)
             assert row is not None
-            if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering \
-                    == ["profile.step"]:
+            if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering == [
+                "profile.step"
+            ]:
                 break
         assert time.monotonic() < deadline
         time.sleep(0.05)
@@ -184,7 +202,8 @@ def test_a_design_deleted_while_its_files_are_written_stores_none(
 
 
 def test_a_file_its_writer_fails_on_is_listed_missing_with_the_error(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     factory, design_id = _claimed_pulley(tmp_path)
     real = files.render
 
@@ -207,23 +226,26 @@ def test_a_file_its_writer_fails_on_is_listed_missing_with_the_error(
 
 
 def test_a_file_stored_while_its_get_reads_is_never_a_404(
-        tmp_path: Path, gate: threading.Event, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, gate: threading.Event, monkeypatch: pytest.MonkeyPatch
+) -> None:
     """A file GET reads the file's row and which files are stored in two statements; the
     worker may commit the file between them (SQLite outside a write and PostgreSQL's read
     committed give each statement the latest commit). It then answers "being rendered"
     (asked again, it is served), never "has no file": a 404 for a file the design offers
     was seen in full runs on a loaded machine (test_team, test_contract_example_lifecycle)."""
     factory, design_id = _claimed_pulley(tmp_path)
-    worker = threading.Thread(target=run.run_design, args=(factory, design_id),
-                              kwargs={"worker": "w", "lease_s": 5})
+    worker = threading.Thread(
+        target=run.run_design, args=(factory, design_id), kwargs={"worker": "w", "lease_s": 5}
+    )
     worker.start()
     deadline = time.monotonic() + 30
     while True:  # succeeded, and writing the held STEP file
         with factory() as s:
             row = s.get(Design, design_id)
             assert row is not None
-            if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering \
-                    == ["profile.step"]:
+            if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering == [
+                "profile.step"
+            ]:
                 break
         assert time.monotonic() < deadline
         time.sleep(0.05)

@@ -27,8 +27,13 @@ def live_url() -> Iterator[str]:
     tmp = Path(tempfile.mkdtemp(prefix="equipoise-fuzz-"))
     # Short waits and time limits: generated problems can be large, and the point here
     # is the HTTP surface, not solving them.
-    server = Server(f"sqlite:///{tmp / 'fuzz.db'}", log=tmp / "server.log", workers=1,
-                    max_wait_s=0.5, time_limit_s=5).start()
+    server = Server(
+        f"sqlite:///{tmp / 'fuzz.db'}",
+        log=tmp / "server.log",
+        workers=1,
+        max_wait_s=0.5,
+        time_limit_s=5,
+    ).start()
     try:
         yield server.url
     finally:
@@ -45,17 +50,22 @@ def test_api_conforms_to_its_schema(live_url: str) -> None:
     calls = {"n": 0}
 
     for operation in operations:
+
         @given(case=operation.as_strategy())
-        @settings(max_examples=EXAMPLES_PER_OPERATION, deadline=None, derandomize=True,
-                  suppress_health_check=list(HealthCheck), database=None)
+        @settings(
+            max_examples=EXAMPLES_PER_OPERATION,
+            deadline=None,
+            derandomize=True,
+            suppress_health_check=list(HealthCheck),
+            database=None,
+        )
         def fuzz(case: schemathesis.Case) -> None:
             calls["n"] += 1
             # Schema-valid is not always valid: cross-field rules (a range's start below
             # its end, an anchor away from the pivot) are checked by validators a JSON
             # schema cannot express, and rightly answer 422. Every other check runs,
             # 5xx and response schemas included.
-            case.call_and_validate(timeout=30,
-                                   excluded_checks=[checks.positive_data_acceptance])
+            case.call_and_validate(timeout=30, excluded_checks=[checks.positive_data_acceptance])
 
         fuzz()
     print(f"schemathesis made {calls['n']} requests over {len(operations)} operations")

@@ -15,17 +15,30 @@ from service.settings import Settings
 
 def app_client(tmp: Path, **settings: object) -> TestClient:
     base = {"database_url": f"sqlite:///{tmp / 'h.db'}", "queue": "inline", "allowed_hosts": []}
-    return TestClient(create_app(Settings(**{**base, **settings})),  # type: ignore[arg-type]
-                      base_url="http://127.0.0.1:8000")
+    return TestClient(
+        create_app(Settings(**{**base, **settings})),  # type: ignore[arg-type]
+        base_url="http://127.0.0.1:8000",
+    )
 
 
-@pytest.mark.parametrize(("host", "status"), [
-    ("127.0.0.1:8000", 200), ("localhost:8000", 200), ("LocalHost", 200), ("[::1]:8000", 200),
-    ("127.0.0.1", 200), ("evil.example", 421), ("evil.example:8000", 421),
-    ("localhost.evil.example", 421), ("127.0.0.1.nip.io:8000", 421), ("testserver", 421),
-])
-def test_only_loopback_host_names_are_answered_without_keys(tmp_path: Path, host: str,
-                                                            status: int) -> None:
+@pytest.mark.parametrize(
+    ("host", "status"),
+    [
+        ("127.0.0.1:8000", 200),
+        ("localhost:8000", 200),
+        ("LocalHost", 200),
+        ("[::1]:8000", 200),
+        ("127.0.0.1", 200),
+        ("evil.example", 421),
+        ("evil.example:8000", 421),
+        ("localhost.evil.example", 421),
+        ("127.0.0.1.nip.io:8000", 421),
+        ("testserver", 421),
+    ],
+)
+def test_only_loopback_host_names_are_answered_without_keys(
+    tmp_path: Path, host: str, status: int
+) -> None:
     with app_client(tmp_path) as c:
         r = c.get("/v1/designs", headers={"Host": host})
         assert r.status_code == status, r.text

@@ -25,8 +25,9 @@ def _five_bar(points: int, pulleys: int = 2) -> dict[str, Any]:
 def test_five_bar_bounds_the_sum_of_its_pulleys_points(tmp_path: Path) -> None:
     # Before: the largest pulley's points were checked, so 16 x 100,000 points passed a
     # 100,000-point limit (and stored a 311 MB result).
-    settings = Settings(database_url=f"sqlite:///{tmp_path / 'l.db'}", queue="inline",
-                        workers=1, max_points=100)
+    settings = Settings(
+        database_url=f"sqlite:///{tmp_path / 'l.db'}", queue="inline", workers=1, max_points=100
+    )
     with TestClient(create_app(settings)) as client:
         r = client.post("/v1/designs", json=_five_bar(points=60))
         assert r.status_code == 422, r.text

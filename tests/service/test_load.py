@@ -35,8 +35,10 @@ def test_fifty_clients_for_thirty_seconds(kind: str, tmp_path: Path) -> None:
     def step(c: httpx.Client, i: int) -> httpx.Response:
         k = i % 10
         if k < 3 or not posted:
-            r = c.post("/v1/designs", json={"name": f"load {i}", "problem": {
-                "type": "test_sleep", "tag": str(i)}})
+            r = c.post(
+                "/v1/designs",
+                json={"name": f"load {i}", "problem": {"type": "test_sleep", "tag": str(i)}},
+            )
             if r.status_code == 202:
                 with lock:
                     posted.append(r.json()["id"])
@@ -47,8 +49,10 @@ def test_fifty_clients_for_thirty_seconds(kind: str, tmp_path: Path) -> None:
             return c.get(f"/v1/designs/{design_id}")
         return c.get("/v1/designs", params={"limit": 20})
 
-    with database_url(kind, tmp_path, "load") as db, running_server(db, log=tmp_path / "s.log",
-                                                         workers=2) as server:
+    with (
+        database_url(kind, tmp_path, "load") as db,
+        running_server(db, log=tmp_path / "s.log", workers=2) as server,
+    ):
         res = run_load(server.url, step, clients=CLIENTS, seconds=SECONDS)
         assert res.errors == 0, res.statuses
         # Every posted design is stored once and finishes.
@@ -61,5 +65,14 @@ def test_fifty_clients_for_thirty_seconds(kind: str, tmp_path: Path) -> None:
         assert not pending, f"{len(pending)} of {len(posted)} designs never finished"
         stored = [d["id"] for d in all_designs(server.url)]
         assert sorted(stored) == sorted(posted), "a design was lost or stored twice"
-    report(f"load_{kind}", [{**res.row("mixed post/poll/list", CLIENTS), "database": kind,
-                             "designs_posted": len(posted), "seconds": SECONDS}])
+    report(
+        f"load_{kind}",
+        [
+            {
+                **res.row("mixed post/poll/list", CLIENTS),
+                "database": kind,
+                "designs_posted": len(posted),
+                "seconds": SECONDS,
+            }
+        ],
+    )

@@ -18,8 +18,10 @@ from tests.service.pg import pg_schema_url
 
 def _checks(engine: Engine) -> dict[str, list[tuple[str | None, str]]]:
     found = inspect(engine)
-    return {table: sorted((c["name"], c["sqltext"]) for c in found.get_check_constraints(table))
-            for table in Base.metadata.tables}
+    return {
+        table: sorted((c["name"], c["sqltext"]) for c in found.get_check_constraints(table))
+        for table in Base.metadata.tables
+    }
 
 
 def _check_round_trip(engine: Engine, built: Engine) -> None:

@@ -78,8 +78,9 @@ def test_every_error_body_is_a_problem_detail_on_problem_json(doc: dict[str, Any
     assert set(field_error["required"]) == {"field", "pointer", "message", "kind"}
 
 
-def test_a_real_422_matches_the_documented_problem_detail(client: TestClient,
-                                                          doc: dict[str, Any]) -> None:
+def test_a_real_422_matches_the_documented_problem_detail(
+    client: TestClient, doc: dict[str, Any]
+) -> None:
     from schemas.designs import ProblemDetail
 
     r = client.post("/v1/designs", json={"name": "x", "problem": {"type": "pulley"}})
@@ -89,20 +90,27 @@ def test_a_real_422_matches_the_documented_problem_detail(client: TestClient,
     assert body.errors and {e.field for e in body.errors} >= {"problem.torque"}
 
 
-@pytest.mark.parametrize(("method", "path", "status"), [
-    ("post", "/v1/designs", "201"), ("post", "/v1/designs", "202"),
-    ("get", "/v1/designs/{design_id}", "200"), ("delete", "/v1/designs/{design_id}", "200"),
-])
-def test_designs_are_typed_per_problem_type(doc: dict[str, Any], method: str, path: str,
-                                            status: str) -> None:
+@pytest.mark.parametrize(
+    ("method", "path", "status"),
+    [
+        ("post", "/v1/designs", "201"),
+        ("post", "/v1/designs", "202"),
+        ("get", "/v1/designs/{design_id}", "200"),
+        ("delete", "/v1/designs/{design_id}", "200"),
+    ],
+)
+def test_designs_are_typed_per_problem_type(
+    doc: dict[str, Any], method: str, path: str, status: str
+) -> None:
     schemas = doc["components"]["schemas"]
     response = doc["paths"][path][method]["responses"][status]["content"]["application/json"]
     union = response["schema"]
     mapping = union["discriminator"]["mapping"]
     assert union["discriminator"]["propertyName"] == "type"
     assert set(mapping) == set(registry())
-    assert sorted(_ref(m) for m in union["oneOf"]) == sorted(r.rsplit("/", 1)[1]
-                                                            for r in mapping.values())
+    assert sorted(_ref(m) for m in union["oneOf"]) == sorted(
+        r.rsplit("/", 1)[1] for r in mapping.values()
+    )
     for problem_type, ref in mapping.items():
         member = schemas[ref.rsplit("/", 1)[1]]
         props = member["properties"]
@@ -116,11 +124,13 @@ def test_designs_are_typed_per_problem_type(doc: dict[str, Any], method: str, pa
         assert {"feasible", "verification"} <= set(result["properties"])
 
 
-def test_the_request_body_is_typed_and_wait_states_the_real_limit(doc: dict[str, Any],
-                                                                  client: TestClient) -> None:
+def test_the_request_body_is_typed_and_wait_states_the_real_limit(
+    doc: dict[str, Any], client: TestClient
+) -> None:
     post = doc["paths"]["/v1/designs"]["post"]
-    body = doc["components"]["schemas"][_ref(post["requestBody"]["content"]["application/json"]
-                                             ["schema"])]
+    body = doc["components"]["schemas"][
+        _ref(post["requestBody"]["content"]["application/json"]["schema"])
+    ]
     assert set(body["properties"]["problem"]["discriminator"]["mapping"]) == set(registry())
     wait = next(p for p in post["parameters"] if p["name"] == "wait")
     limit = client.get("/v1/solvers").json()["limits"]["max_wait_s"]
@@ -132,8 +142,9 @@ def test_the_request_body_is_typed_and_wait_states_the_real_limit(doc: dict[str,
     assert r.status_code == 201
 
 
-def test_file_content_types_are_the_ones_the_server_sends(client: TestClient,
-                                                          doc: dict[str, Any]) -> None:
+def test_file_content_types_are_the_ones_the_server_sends(
+    client: TestClient, doc: dict[str, Any]
+) -> None:
     documented = doc["paths"]["/v1/designs/{design_id}/files/{name}"]["get"]["responses"]["200"]
     body = json.loads((ROOT / "examples" / "pulley-endo2010-ordinary.json").read_text())
     design = make_design(client, body["problem"], wait=60)

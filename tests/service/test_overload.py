@@ -28,26 +28,35 @@ OVERLOAD_SECONDS = float(os.environ.get("EQUIPOISE_OVERLOAD_SECONDS", "20"))
 
 def create_key(database_url: str) -> str:
     """A new API key, made with ``equipoise keys create`` (which also migrates)."""
-    out = subprocess.run([sys.executable, "-m", "service.cli", "keys", "create", "load"],
-                         env={**os.environ, "EQUIPOISE_DATABASE_URL": database_url},
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-m", "service.cli", "keys", "create", "load"],
+        env={**os.environ, "EQUIPOISE_DATABASE_URL": database_url},
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     return out.stdout.strip()
 
 
 @pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
-def test_fifty_simultaneous_authenticated_posts_are_all_answered(kind: str,
-                                                                 tmp_path: Path) -> None:
+def test_fifty_simultaneous_authenticated_posts_are_all_answered(kind: str, tmp_path: Path) -> None:
     # Before the fix the key check held a pooled connection for the whole request while
     # the post opened another: past the pool's size every post waited 30 s, then 500.
     with database_url(kind, tmp_path, "overload") as db:
         key = create_key(db)
         headers = {"Authorization": f"Bearer {key}"}
         with running_server(db, log=tmp_path / "s.log", workers=2, auth="true") as server:
+
             def post(i: int) -> httpx.Response:
                 with httpx.Client(base_url=server.url, timeout=60) as c:
-                    return c.post("/v1/designs?wait=20", headers=headers, json={
-                        "name": f"c{i}", "problem": {"type": "test_sleep", "seconds": 0.2,
-                                                     "tag": str(i)}})
+                    return c.post(
+                        "/v1/designs?wait=20",
+                        headers=headers,
+                        json={
+                            "name": f"c{i}",
+                            "problem": {"type": "test_sleep", "seconds": 0.2, "tag": str(i)},
+                        },
+                    )
 
             with ThreadPoolExecutor(50) as pool:
                 responses = list(pool.map(post, range(50)))
@@ -59,8 +68,7 @@ def test_fifty_simultaneous_authenticated_posts_are_all_answered(kind: str,
             assert len(set(ids)) == 50 and all(d["name"] for d in designs)
 
 
-def test_two_hundred_clients_are_answered_2xx_or_503_and_nothing_is_lost(
-        tmp_path: Path) -> None:
+def test_two_hundred_clients_are_answered_2xx_or_503_and_nothing_is_lost(tmp_path: Path) -> None:
     # Before: no 503 ever, only client timeouts, late 500s from the pool, and /healthz
     # answering after a minute. Now past the bound the answer is 503 + Retry-After, at once.
     posted: list[str] = []
@@ -68,8 +76,13 @@ def test_two_hundred_clients_are_answered_2xx_or_503_and_nothing_is_lost(
 
     def step(c: httpx.Client, i: int) -> httpx.Response:
         if i % 2 == 0 or not posted:
-            r = c.post("/v1/designs?wait=5", json={"name": f"o{i}", "problem": {
-                "type": "test_sleep", "seconds": 0.05, "tag": str(i)}})
+            r = c.post(
+                "/v1/designs?wait=5",
+                json={
+                    "name": f"o{i}",
+                    "problem": {"type": "test_sleep", "seconds": 0.05, "tag": str(i)},
+                },
+            )
             if r.status_code in (201, 202):
                 with lock:
                     posted.append(r.json()["id"])
@@ -92,13 +105,20 @@ def test_two_hundred_clients_are_answered_2xx_or_503_and_nothing_is_lost(
                 health.append(time.perf_counter() - t0 if ok else float("inf"))
                 time.sleep(0.2)
 
-    with running_server(f"sqlite:///{tmp_path / 'shed.db'}", log=tmp_path / "s.log",
-                        workers=2) as server:
+    with running_server(
+        f"sqlite:///{tmp_path / 'shed.db'}", log=tmp_path / "s.log", workers=2
+    ) as server:
         prober = threading.Thread(target=probe, args=(server.url,))
         prober.start()
         try:
-            res = run_load(server.url, step, clients=OVERLOAD_CLIENTS, seconds=OVERLOAD_SECONDS,
-                           ok=answered, timeout=30)
+            res = run_load(
+                server.url,
+                step,
+                clients=OVERLOAD_CLIENTS,
+                seconds=OVERLOAD_SECONDS,
+                ok=answered,
+                timeout=30,
+            )
         finally:
             stop.set()
             prober.join()
@@ -110,8 +130,15 @@ def test_two_hundred_clients_are_answered_2xx_or_503_and_nothing_is_lost(
         designs = wait_finished(server.url, sorted(set(posted)), timeout=120)
         assert all(d["status"] == "succeeded" for d in designs)
         assert sorted(d["id"] for d in all_designs(server.url)) == sorted(posted)
-    report("overload_sqlite", [{**res.row("post ?wait / poll", OVERLOAD_CLIENTS),
-                                "shed_503": res.statuses.get(503, 0),
-                                "health_p50_s": sorted(health)[len(health) // 2],
-                                "health_max_s": max(health),
-                                "designs_posted": len(posted)}])
+    report(
+        "overload_sqlite",
+        [
+            {
+                **res.row("post ?wait / poll", OVERLOAD_CLIENTS),
+                "shed_503": res.statuses.get(503, 0),
+                "health_p50_s": sorted(health)[len(health) // 2],
+                "health_max_s": max(health),
+                "designs_posted": len(posted),
+            }
+        ],
+    )

@@ -9,9 +9,13 @@ from fastapi.testclient import TestClient
 from tests.helpers.pulley import SPRING
 from tests.helpers.service import make_design
 
-PROBLEM: dict[str, Any] = {"type": "pulley_design",
-                           "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-                           "spring": dict(SPRING), "within_deg": [0.0, 90.0], "points": 300}
+PROBLEM: dict[str, Any] = {
+    "type": "pulley_design",
+    "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+    "spring": dict(SPRING),
+    "within_deg": [0.0, 90.0],
+    "points": 300,
+}
 
 
 def test_post_pulley_design_succeeds_with_files(client: TestClient) -> None:
@@ -19,10 +23,13 @@ def test_post_pulley_design_succeeds_with_files(client: TestClient) -> None:
     assert data["status"] == "succeeded", data
     result = data["result"]
     assert result["feasible"] and result["verification"]["passed"]
-    assert result["design"]["designed_range_deg"][1] - result["design"]["designed_range_deg"][0] \
+    assert (
+        result["design"]["designed_range_deg"][1] - result["design"]["designed_range_deg"][0]
         >= 72.0
+    )
     assert {"tradeoff.svg", "profile.svg", "profile.csv", "torque.svg"} <= set(
-        data["links"]["files"])
+        data["links"]["files"]
+    )
     r = client.get(data["links"]["files"]["tradeoff.svg"])
     assert r.status_code == 200 and r.headers["content-type"].startswith("image/svg+xml")
     # From 0 deg the torque, and so the moment arm, is zero: the cable runs through the
@@ -34,8 +41,10 @@ def test_post_pulley_design_succeeds_with_files(client: TestClient) -> None:
 
 
 def test_catalogue_missing_column_is_422(client: TestClient) -> None:
-    csv = "part_number,rate [N/mm],max_extension [mm],free_length [mm],outer_diameter [mm]," \
-          "mass [g]\nA,1.15,75.21,100,12,38\n"
+    csv = (
+        "part_number,rate [N/mm],max_extension [mm],free_length [mm],outer_diameter [mm],"
+        "mass [g]\nA,1.15,75.21,100,12,38\n"
+    )
     body = {"name": "x", "problem": {**PROBLEM, "spring": None, "catalogue": {"csv": csv}}}
     r = client.post("/v1/designs", json=body)
     assert r.status_code == 422, r.text
@@ -45,7 +54,9 @@ def test_catalogue_missing_column_is_422(client: TestClient) -> None:
 
 
 def test_robust_without_tolerance_is_422(client: TestClient) -> None:
-    body = {"name": "x", "problem": {**PROBLEM, "objective": "most_robust",
-                                     "range_deg": [18.0, 90.0]}}
+    body = {
+        "name": "x",
+        "problem": {**PROBLEM, "objective": "most_robust", "range_deg": [18.0, 90.0]},
+    }
     r = client.post("/v1/designs", json=body)
     assert r.status_code == 422 and "rate_tolerance" in r.text

@@ -23,8 +23,14 @@ def test_a_slow_store_keeps_the_lease(tmp_path: Path, monkeypatch: pytest.Monkey
     factory = make_sessionmaker(engine)
     lease_s = 0.4
     with session_scope(factory) as s:
-        design_id = repo.create_design(s, owner="-", name="slow store", problem_type="test_sleep",
-                                       problem={"type": "test_sleep"}, solver_version="0").id
+        design_id = repo.create_design(
+            s,
+            owner="-",
+            name="slow store",
+            problem_type="test_sleep",
+            problem={"type": "test_sleep"},
+            solver_version="0",
+        ).id
     with session_scope(factory) as s:
         assert repo.claim_design(s, design_id, worker="w", lease_s=lease_s)
     real = repo.finish_design
@@ -48,15 +54,19 @@ def test_a_slow_store_keeps_the_lease(tmp_path: Path, monkeypatch: pytest.Monkey
     engine.dispose()
 
 
-def test_a_stored_problem_that_fails_validation_is_not_blamed_on_the_solver(
-        tmp_path: Path) -> None:
+def test_a_stored_problem_that_fails_validation_is_not_blamed_on_the_solver(tmp_path: Path) -> None:
     engine = make_engine(f"sqlite:///{tmp_path / 'bad.db'}")
     upgrade(engine)
     factory = make_sessionmaker(engine)
     with session_scope(factory) as s:
-        design_id = repo.create_design(s, owner="-", name="bad", problem_type="test_sleep",
-                                       problem={"type": "test_sleep", "seconds": -1},
-                                       solver_version="0").id
+        design_id = repo.create_design(
+            s,
+            owner="-",
+            name="bad",
+            problem_type="test_sleep",
+            problem={"type": "test_sleep", "seconds": -1},
+            solver_version="0",
+        ).id
     with session_scope(factory) as s:
         assert repo.claim_design(s, design_id, worker="w", lease_s=5)
     assert run.run_design(factory, design_id, worker="w", lease_s=5) == DesignStatus.FAILED
@@ -75,14 +85,22 @@ def test_cancelling_a_running_design_frees_its_thread(tmp_path: Path) -> None:
     upgrade(engine)
     factory = make_sessionmaker(engine)
     with session_scope(factory) as s:
-        design_id = repo.create_design(s, owner="-", name="long", problem_type="test_sleep",
-                                       problem={"type": "test_sleep", "seconds": 60},
-                                       solver_version="0").id
+        design_id = repo.create_design(
+            s,
+            owner="-",
+            name="long",
+            problem_type="test_sleep",
+            problem={"type": "test_sleep", "seconds": 60},
+            solver_version="0",
+        ).id
     with session_scope(factory) as s:
         assert repo.claim_design(s, design_id, worker="w", lease_s=0.6)
     outcome: list[DesignStatus | None] = []
-    worker = threading.Thread(target=lambda: outcome.append(
-        run.run_design(factory, design_id, worker="w", lease_s=0.6, interrupt=True)))
+    worker = threading.Thread(
+        target=lambda: outcome.append(
+            run.run_design(factory, design_id, worker="w", lease_s=0.6, interrupt=True)
+        )
+    )
     worker.start()
     time.sleep(0.5)
     with session_scope(factory) as s:

@@ -26,8 +26,14 @@ def _worker_error(tmp_path: Path) -> str | None:
     upgrade(engine)
     factory = make_sessionmaker(engine)
     with session_scope(factory) as s:
-        design_id = repo.create_design(s, owner="-", name="words", problem_type="test_sleep",
-                                       problem=PROBLEM, solver_version="0").id
+        design_id = repo.create_design(
+            s,
+            owner="-",
+            name="words",
+            problem_type="test_sleep",
+            problem=PROBLEM,
+            solver_version="0",
+        ).id
     with session_scope(factory) as s:
         assert repo.claim_design(s, design_id, worker="w", lease_s=5)
     assert run.run_design(factory, design_id, worker="w", lease_s=5) == DesignStatus.FAILED
@@ -39,16 +45,24 @@ def _worker_error(tmp_path: Path) -> str | None:
     return error
 
 
-@pytest.mark.parametrize(("raised", "words"), [
-    (SolverInputError("no such part", field="problem.tag"),
-     "the solver could not use this input (field problem.tag): no such part"),
-    (MemoryError(), "the solver ran out of memory: "),
-    (ZeroDivisionError("asked to crash"), "the solver crashed: ZeroDivisionError: asked to crash"),
-    (None, "the solver produced an invalid result: "),
-])
+@pytest.mark.parametrize(
+    ("raised", "words"),
+    [
+        (
+            SolverInputError("no such part", field="problem.tag"),
+            "the solver could not use this input (field problem.tag): no such part",
+        ),
+        (MemoryError(), "the solver ran out of memory: "),
+        (
+            ZeroDivisionError("asked to crash"),
+            "the solver crashed: ZeroDivisionError: asked to crash",
+        ),
+        (None, "the solver produced an invalid result: "),
+    ],
+)
 def test_the_cli_words_a_failure_as_the_worker_does(
-        raised: BaseException | None, words: str, tmp_path: Path,
-        monkeypatch: pytest.MonkeyPatch) -> None:
+    raised: BaseException | None, words: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     def failing(self: Solver, problem: Any, **_: Any) -> Any:
         if raised is None:
             return {"tag": 1}  # not a SleepResult

@@ -14,9 +14,13 @@ pytestmark = pytest.mark.subprocess
 
 
 def run(url: str, *command: str) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "service.cli", *command],
-                          env={**os.environ, "EQUIPOISE_DATABASE_URL": url}, timeout=60,
-                          capture_output=True, text=True)
+    return subprocess.run(
+        [sys.executable, "-m", "service.cli", *command],
+        env={**os.environ, "EQUIPOISE_DATABASE_URL": url},
+        timeout=60,
+        capture_output=True,
+        text=True,
+    )
 
 
 def read_only_copy(tmp: Path) -> tuple[str, Path]:
@@ -27,24 +31,29 @@ def read_only_copy(tmp: Path) -> tuple[str, Path]:
 
 
 @pytest.mark.parametrize("command", [("serve", "--port", "8799"), ("worker",)])
-def test_a_read_only_database_is_one_line_naming_it(tmp_path: Path,
-                                                    command: tuple[str, ...]) -> None:
+def test_a_read_only_database_is_one_line_naming_it(
+    tmp_path: Path, command: tuple[str, ...]
+) -> None:
     url, path = read_only_copy(tmp_path)
     out = run(url, *command)
     assert out.returncode == 2, out.stderr
     assert out.stderr.strip().splitlines() == [
-        f"equipoise: cannot use the database {path}: attempt to write a readonly database"]
+        f"equipoise: cannot use the database {path}: attempt to write a readonly database"
+    ]
 
 
-@pytest.mark.parametrize("command", [("serve", "--port", "8799"), ("worker",), ("migrate",),
-                                     ("keys", "list")])
-def test_an_unwritable_database_path_is_one_line_naming_it(tmp_path: Path,
-                                                           command: tuple[str, ...]) -> None:
+@pytest.mark.parametrize(
+    "command", [("serve", "--port", "8799"), ("worker",), ("migrate",), ("keys", "list")]
+)
+def test_an_unwritable_database_path_is_one_line_naming_it(
+    tmp_path: Path, command: tuple[str, ...]
+) -> None:
     path = tmp_path / "no-such-dir" / "x.db"
     out = run(f"sqlite:///{path}", *command)
     assert out.returncode == 2, out.stderr
     assert out.stderr.strip().splitlines() == [
-        f"equipoise: cannot use the database {path}: unable to open database file"]
+        f"equipoise: cannot use the database {path}: unable to open database file"
+    ]
 
 
 def test_a_database_url_password_is_not_printed(tmp_path: Path) -> None:

@@ -41,7 +41,8 @@ def test_result_is_stored_as_pydantic_json_and_served_unchanged(client: TestClie
 
 
 def test_files_are_rendered_once_and_served_with_an_etag(
-        client: TestClient, monkeypatch: pytest.MonkeyPatch) -> None:
+    client: TestClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
     d = client.post("/v1/designs?wait=60", json=_example("pulley-endo2010-inverted.json")).json()
     d = rendered(client, d)  # the result is stored, and ?wait answered, before the files
     names = sorted(d["links"]["files"])
@@ -98,7 +99,8 @@ def test_listing_loads_no_result(client: TestClient, monkeypatch: pytest.MonkeyP
 
 
 def test_a_finished_design_is_gzipped_once(
-        client: TestClient, monkeypatch: pytest.MonkeyPatch) -> None:
+    client: TestClient, monkeypatch: pytest.MonkeyPatch
+) -> None:
     from service.api import compression
 
     levels: list[int] = []
@@ -109,8 +111,10 @@ def test_a_finished_design_is_gzipped_once(
         return real(data, compresslevel, mtime=mtime)
 
     monkeypatch.setattr(compression.gzip, "compress", counted)
-    d = rendered(client, client.post("/v1/designs?wait=60",
-                                     json=_example("pulley-endo2010-inverted.json")).json())
+    d = rendered(
+        client,
+        client.post("/v1/designs?wait=60", json=_example("pulley-endo2010-inverted.json")).json(),
+    )
     url = d["links"]["self"]
     client.app.state.compressed = compression.CompressedBodies()  # type: ignore[attr-defined]
     levels.clear()

@@ -24,8 +24,13 @@ from tests.service.servers import Server, wait_finished
 from tests.service.team import PrivateRedis, Worker
 
 # xdist_group("load"): on one worker with the other load and kill -9 tests, one at a time.
-pytestmark = [pytest.mark.slow, pytest.mark.server, pytest.mark.postgres, pytest.mark.redis,
-              pytest.mark.xdist_group("load")]
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.server,
+    pytest.mark.postgres,
+    pytest.mark.redis,
+    pytest.mark.xdist_group("load"),
+]
 
 
 @dataclass
@@ -43,8 +48,13 @@ def team(tmp: Path, *, workers: int = 2, **settings: Any) -> Iterator[Team]:
         db = stack.enter_context(pg_schema_url())
         redis = PrivateRedis(tmp).start()
         stack.callback(redis.stop)
-        common = {"queue": "dramatiq", "redis_url": redis.url, "lease_s": 2,
-                  "resend_after_s": 2, **settings}
+        common = {
+            "queue": "dramatiq",
+            "redis_url": redis.url,
+            "lease_s": 2,
+            "resend_after_s": 2,
+            **settings,
+        }
         server = Server(db, log=tmp / "server.log", **common)
         env = dict(server.env)
         # Workers first: /readyz, which start() waits for, needs a worker beating.
@@ -59,35 +69,61 @@ def team(tmp: Path, *, workers: int = 2, **settings: Any) -> Iterator[Team]:
 
 def test_lifecycle_on_postgresql_with_two_workers(tmp_path: Path) -> None:
     with team(tmp_path) as t:
-        ids = [t.client.post("/v1/designs", json={"name": f"d{i}", "problem": {
-            "type": "test_sleep", "seconds": 0.3, "tag": str(i)}}).json()["id"]
-            for i in range(8)]
+        ids = [
+            t.client.post(
+                "/v1/designs",
+                json={
+                    "name": f"d{i}",
+                    "problem": {"type": "test_sleep", "seconds": 0.3, "tag": str(i)},
+                },
+            ).json()["id"]
+            for i in range(8)
+        ]
         done = wait_finished(t.server.url, ids)
         assert [d["status"] for d in done] == ["succeeded"] * 8
         assert len({d["result"]["pid"] for d in done}) == 2, "both workers took designs"
         assert all(d["attempts"] == 1 for d in done)
-        real = t.client.post("/v1/designs?wait=30", json={"name": "pulley", "problem": {
-            "type": "pulley", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-            "range_deg": [18, 90], "anchor": {"x": 0, "y": -0.2},
-            "spring": {"type": "linear", "rate": 1150, "initial_tension": 14.71,
-                       "max_extension": 0.07521},
-            "boundary": {"theta_deg": 18, "extension": 0}}}).json()
+        real = t.client.post(
+            "/v1/designs?wait=30",
+            json={
+                "name": "pulley",
+                "problem": {
+                    "type": "pulley",
+                    "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+                    "range_deg": [18, 90],
+                    "anchor": {"x": 0, "y": -0.2},
+                    "spring": {
+                        "type": "linear",
+                        "rate": 1150,
+                        "initial_tension": 14.71,
+                        "max_extension": 0.07521,
+                    },
+                    "boundary": {"theta_deg": 18, "extension": 0},
+                },
+            },
+        ).json()
         assert real["status"] == "succeeded" and real["result"]["feasible"]
         svg = t.client.get(real["links"]["files"]["profile.svg"])
         assert svg.status_code == 200, svg.text
-        crash = t.client.post("/v1/designs?wait=30", json={"name": "c", "problem": {
-            "type": "test_sleep", "outcome": "crash"}}).json()
+        crash = t.client.post(
+            "/v1/designs?wait=30",
+            json={"name": "c", "problem": {"type": "test_sleep", "outcome": "crash"}},
+        ).json()
         assert crash["status"] == "failed" and crash["attempts"] == 1  # not retried
-        infeasible = t.client.post("/v1/designs?wait=30", json={"name": "i", "problem": {
-            "type": "test_sleep", "outcome": "infeasible"}}).json()
+        infeasible = t.client.post(
+            "/v1/designs?wait=30",
+            json={"name": "i", "problem": {"type": "test_sleep", "outcome": "infeasible"}},
+        ).json()
         assert infeasible["status"] == "succeeded" and infeasible["attempts"] == 1
         assert t.client.get("/readyz").status_code == 200
 
 
 def test_kill_9_a_worker_mid_design_the_other_finishes_it_once(tmp_path: Path) -> None:
     with team(tmp_path) as t:
-        d = t.client.post("/v1/designs", json={"name": "long", "problem": {
-            "type": "test_sleep", "seconds": 3, "tag": "once"}}).json()
+        d = t.client.post(
+            "/v1/designs",
+            json={"name": "long", "problem": {"type": "test_sleep", "seconds": 3, "tag": "once"}},
+        ).json()
         deadline = time.monotonic() + 30
         while (cur := t.client.get(f"/v1/designs/{d['id']}").json())["status"] != "running":
             assert time.monotonic() < deadline, cur
@@ -110,8 +146,9 @@ def _worker_pid(t: Team, design_id: str) -> int:
 
     engine = create_engine(t.env["EQUIPOISE_DATABASE_URL"])
     with engine.connect() as c:
-        worker = c.execute(text("SELECT worker FROM design WHERE id = :i"),
-                           {"i": design_id}).scalar_one()
+        worker = c.execute(
+            text("SELECT worker FROM design WHERE id = :i"), {"i": design_id}
+        ).scalar_one()
     engine.dispose()
     return int(worker.split(":")[1])
 
@@ -123,17 +160,19 @@ def _owns(worker: Worker, pid: int) -> bool:
 
 def test_redis_restart_loses_no_committed_design(tmp_path: Path) -> None:
     with team(tmp_path, workers=1) as t:
-        first = t.client.post("/v1/designs?wait=30", json={"name": "before", "problem": {
-            "type": "test_sleep"}}).json()
+        first = t.client.post(
+            "/v1/designs?wait=30", json={"name": "before", "problem": {"type": "test_sleep"}}
+        ).json()
         assert first["status"] == "succeeded"
         # One long design occupies the worker; a second waits as a message in Redis.
-        busy = t.client.post("/v1/designs", json={"name": "busy", "problem": {
-            "type": "test_sleep", "seconds": 2}}).json()
-        waiting = t.client.post("/v1/designs", json={"name": "in redis", "problem": {
-            "type": "test_sleep"}}).json()
+        busy = t.client.post(
+            "/v1/designs", json={"name": "busy", "problem": {"type": "test_sleep", "seconds": 2}}
+        ).json()
+        waiting = t.client.post(
+            "/v1/designs", json={"name": "in redis", "problem": {"type": "test_sleep"}}
+        ).json()
         t.redis.stop()  # Redis keeps nothing: the waiting message is gone
-        r = t.client.post("/v1/designs", json={"name": "during", "problem": {
-            "type": "test_sleep"}})
+        r = t.client.post("/v1/designs", json={"name": "during", "problem": {"type": "test_sleep"}})
         assert r.status_code == 202, r.text  # committed; sent once Redis is back
         during = r.json()
         ready = t.client.get("/readyz")
@@ -159,9 +198,16 @@ def test_a_worker_node_survives_kill_9_of_one_process(tmp_path: Path) -> None:
             solvers = _solver_processes(node.proc.pid)
             assert len(solvers) == 2, solvers
             os.kill(solvers[0], 9)
-            ids = [t.client.post("/v1/designs", json={"name": f"d{i}", "problem": {
-                "type": "test_sleep", "seconds": 0.1, "tag": str(i)}}).json()["id"]
-                for i in range(20)]
+            ids = [
+                t.client.post(
+                    "/v1/designs",
+                    json={
+                        "name": f"d{i}",
+                        "problem": {"type": "test_sleep", "seconds": 0.1, "tag": str(i)},
+                    },
+                ).json()["id"]
+                for i in range(20)
+            ]
             done = wait_finished(t.server.url, ids, timeout=90)
             assert [d["status"] for d in done] == ["succeeded"] * 20
             assert len(_solver_processes(node.proc.pid)) == 2  # the dead one was replaced
@@ -182,8 +228,12 @@ def test_a_hung_redis_never_stalls_the_service(tmp_path: Path) -> None:
         try:
             # Before: each post sent on the event loop, blocking every request for 5 s.
             with httpx.Client(base_url=t.server.url, timeout=3) as quick:
-                posted = [quick.post("/v1/designs", json={"name": f"h{i}", "problem": {
-                    "type": "test_sleep"}}) for i in range(3)]
+                posted = [
+                    quick.post(
+                        "/v1/designs", json={"name": f"h{i}", "problem": {"type": "test_sleep"}}
+                    )
+                    for i in range(3)
+                ]
                 assert [r.status_code for r in posted] == [202] * 3
                 assert quick.get("/healthz").status_code == 200
         finally:
@@ -203,8 +253,9 @@ def _solver_processes(supervisor: int) -> list[int]:
     """The Dramatiq worker processes under an ``equipoise worker``: the children of each
     of its nodes (read from /proc, to need no package for it)."""
     nodes = _children(supervisor)
-    return sorted(pid for node in nodes for pid in _children(node)
-                  if b"resource_tracker" not in _cmdline(pid))
+    return sorted(
+        pid for node in nodes for pid in _children(node) if b"resource_tracker" not in _cmdline(pid)
+    )
 
 
 def _children(pid: int) -> list[int]:

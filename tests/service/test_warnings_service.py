@@ -22,9 +22,13 @@ EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "planar-arm-lin2012
 
 
 def solve_cli(env: dict[str, str]) -> subprocess.CompletedProcess[str]:
-    return subprocess.run([sys.executable, "-m", "service.cli", "solve", str(EXAMPLE)],
-                          capture_output=True, text=True, timeout=120,
-                          env={**os.environ, **env})
+    return subprocess.run(
+        [sys.executable, "-m", "service.cli", "solve", str(EXAMPLE)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env={**os.environ, **env},
+    )
 
 
 @pytest.mark.subprocess
@@ -49,7 +53,8 @@ def test_settings_build_every_threshold(monkeypatch: Any) -> None:
     defaults = WarningThresholds()
     assert thresholds.bracket_width == defaults.bracket_width
     assert set(WarningThresholds.__dataclass_fields__) == {
-        name.removeprefix("warn_") for name in Settings.model_fields if name.startswith("warn_")}
+        name.removeprefix("warn_") for name in Settings.model_fields if name.startswith("warn_")
+    }
 
 
 def test_api_result_carries_the_warnings(client: TestClient) -> None:

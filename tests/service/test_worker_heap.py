@@ -46,8 +46,13 @@ print(json.dumps({"before": walked_before, "after": walked_after, "frozen": gc.g
 
 def test_a_settled_heap_is_left_out_of_collections_and_new_cycles_are_still_freed() -> None:
     example = EXAMPLES / "pulley-endo2010-inverted.json"
-    out = subprocess.run([sys.executable, "-c", _SCRIPT, str(example)], cwd=ROOT,
-                         capture_output=True, text=True, check=True)
+    out = subprocess.run(
+        [sys.executable, "-c", _SCRIPT, str(example)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    )
     got = json.loads(out.stdout.strip().splitlines()[-1])
     # matplotlib, OCP and ezdxf have drawn the files: a large heap, nearly all of it frozen
     assert got["before"] > 100_000

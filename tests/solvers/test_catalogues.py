@@ -13,10 +13,13 @@ from solvers.pulley.catalogue import EXAMPLE_CSV
 from solvers.pulley.catalogue import NAMED as PULLEY_NAMED
 
 
-@pytest.mark.parametrize(("name", "shipped", "text"), [
-    ("example", PULLEY_NAMED, EXAMPLE_CSV), ("arm_example", ARM_NAMED, ARM_EXAMPLE_CSV)])
+@pytest.mark.parametrize(
+    ("name", "shipped", "text"),
+    [("example", PULLEY_NAMED, EXAMPLE_CSV), ("arm_example", ARM_NAMED, ARM_EXAMPLE_CSV)],
+)
 def test_a_shipped_name_csv_and_inline_rows_are_the_same_rows(
-        name: str, shipped: dict[str, str], text: str) -> None:
+    name: str, shipped: dict[str, str], text: str
+) -> None:
     rows = parse_catalogue_csv(text)
     assert rows_of(Catalogue(name=name), shipped) == rows
     assert rows_of(Catalogue(csv=text), shipped) == rows

@@ -52,8 +52,11 @@ def test_public_objects_have_docstrings(name: str) -> None:
     module = importlib.import_module(name)
     assert inspect.getdoc(module), f"{name}: no module docstring"
     missing = [
-        attr for attr, obj in vars(module).items()
-        if not attr.startswith("_") and (inspect.isfunction(obj) or inspect.isclass(obj))
-        and obj.__module__ == module.__name__ and not inspect.getdoc(obj)
+        attr
+        for attr, obj in vars(module).items()
+        if not attr.startswith("_")
+        and (inspect.isfunction(obj) or inspect.isclass(obj))
+        and obj.__module__ == module.__name__
+        and not inspect.getdoc(obj)
     ]
     assert not missing, f"{name}: no docstring on {missing}"

@@ -23,11 +23,19 @@ from tests.helpers.planar import example
 def _arm() -> tuple[PlanarArmProblem, FitPlanarArm, list[PlanarAttachment], np.ndarray]:
     problem = PlanarArmProblem.model_validate(example("planar-arm-lin2012"))
     result = solve_planar_arm(problem)
-    mech = FitPlanarArm.model_validate({
-        "kind": "planar_arm", "ground_angle_deg": problem.ground_angle_deg,
-        "links": [lk.model_dump(include={"length", "mass", "com"}) for lk in problem.links]})
-    atts = [PlanarAttachment(between=s.between, a=s.a, alpha_deg=s.alpha_deg, b=s.b,
-                             beta_deg=s.beta_deg) for s in result.springs]
+    mech = FitPlanarArm.model_validate(
+        {
+            "kind": "planar_arm",
+            "ground_angle_deg": problem.ground_angle_deg,
+            "links": [lk.model_dump(include={"length", "mass", "com"}) for lk in problem.links],
+        }
+    )
+    atts = [
+        PlanarAttachment(
+            between=s.between, a=s.a, alpha_deg=s.alpha_deg, b=s.b, beta_deg=s.beta_deg
+        )
+        for s in result.springs
+    ]
     q = sample_joints(problem.n, 300, 5)
     assert result.build is not None
     return problem, mech, atts, q
@@ -37,13 +45,24 @@ def test_sheet_ranges_are_the_energy_checks_lengths() -> None:
     problem = PlanarArmProblem.model_validate(example("planar-arm-lin2012"))
     result = solve_planar_arm(problem)
     assert result.build is not None
-    mech = FitPlanarArm.model_validate({
-        "kind": "planar_arm", "links": [lk.model_dump(include={"length", "mass", "com"})
-                                        for lk in problem.links]})
+    mech = FitPlanarArm.model_validate(
+        {
+            "kind": "planar_arm",
+            "links": [lk.model_dump(include={"length", "mass", "com"}) for lk in problem.links],
+        }
+    )
     q = sample_joints(problem.n, problem.samples, problem.seed)
-    springs = [RealSpring(PlanarAttachment(between=s.between, a=s.a, alpha_deg=s.alpha_deg,
-                                           b=s.b, beta_deg=s.beta_deg), s.rate, 0.0, 0.0)
-               for s in result.springs]
+    springs = [
+        RealSpring(
+            PlanarAttachment(
+                between=s.between, a=s.a, alpha_deg=s.alpha_deg, b=s.b, beta_deg=s.beta_deg
+            ),
+            s.rate,
+            0.0,
+            0.0,
+        )
+        for s in result.springs
+    ]
     s = spring_lengths(mech, np.asarray(q), springs)
     for j, sp in enumerate(result.build.springs):
         # the sheet's range is the solver's exact one over the workspace, which holds every

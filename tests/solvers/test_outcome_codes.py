@@ -23,7 +23,8 @@ from tests.helpers.fit import link_request
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 
 CODES: dict[str, dict[str, str]] = {
-    t: dict(get_solver(t).reasons) for types in FAMILIES.values() for t in types}
+    t: dict(get_solver(t).reasons) for types in FAMILIES.values() for t in types
+}
 """Each built-in type's documented codes, as its family declares them."""
 
 
@@ -77,8 +78,9 @@ def test_pulley_failure_condition_is_the_code() -> None:
 def test_five_bar_pulley_failure() -> None:
     """Joint 1 given Endo's ordinary pulley over a range its spring cannot reach."""
     p = example("five-bar-endo2010")
-    spec = {k: v for k, v in example("pulley-endo2010-ordinary").items()
-            if k not in ("type", "torque")}
+    spec = {
+        k: v for k, v in example("pulley-endo2010-ordinary").items() if k not in ("type", "torque")
+    }
     spec["range_deg"] = [10.0, 169.0]
     p["pulleys"] = [spec, None]
     result = run(p)
@@ -156,6 +158,7 @@ def test_conventions_table_lists_every_warning() -> None:
     """The documented list is every code the shared checks and the families' own emit."""
     inspections = [get_solver(t).warnings for types in FAMILIES.values() for t in types]
     modules = {solvers.warnings, *(sys.modules[f.__module__] for f in inspections if f)}
-    emitted = {code for m in modules
-               for code in re.findall(r'\bwarn\("([a-z_]+)"', inspect.getsource(m))}
+    emitted = {
+        code for m in modules for code in re.findall(r'\bwarn\("([a-z_]+)"', inspect.getsource(m))
+    }
     assert emitted == set(_table("Warning codes"))

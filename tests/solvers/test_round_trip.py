@@ -44,8 +44,10 @@ def test_pulley_result_posted_back(name: str) -> None:
     first = post(problem)
     assert first.feasible and first.designed_range_deg is not None
     again = problem | {
-        "anchor": first.anchor.model_dump(), "boundary": first.boundary.model_dump(),
-        "range_deg": first.designed_range_deg, "method": first.method,
+        "anchor": first.anchor.model_dump(),
+        "boundary": first.boundary.model_dump(),
+        "range_deg": first.designed_range_deg,
+        "method": first.method,
         "springs_in_parallel": first.springs_in_parallel,
     }
     second = post(again)
@@ -87,16 +89,26 @@ def test_five_bar_joints_posted_back_as_point_masses() -> None:
 
 def test_five_bar_joint_pulley_posted_back() -> None:
     """A joint's pulley, posted back as a ``pulley`` with the joint's equivalent pendulum."""
-    pulley = {k: v for k, v in example("pulley-endo2010-inverted").items()
-              if k not in ("type", "torque")}
+    pulley = {
+        k: v for k, v in example("pulley-endo2010-inverted").items() if k not in ("type", "torque")
+    }
     problem = example("five-bar-endo2010") | {"pulleys": [pulley, None]}
     first = post(problem)
     joint = first.joints[0]
     assert joint.pulley is not None
     phase = 0.0 if joint.kind == "inverted" else 180.0
-    again = post(pulley | {"type": "pulley", "torque": {
-        "type": "gravity", "mass": joint.equivalent_mass, "length": joint.equivalent_length,
-        "phase_deg": phase}})
+    again = post(
+        pulley
+        | {
+            "type": "pulley",
+            "torque": {
+                "type": "gravity",
+                "mass": joint.equivalent_mass,
+                "length": joint.equivalent_length,
+                "phase_deg": phase,
+            },
+        }
+    )
     assert (again.feasible, again.code) == (joint.pulley.feasible, joint.pulley.code)
     np.testing.assert_allclose(again.pitch_curve, joint.pulley.pitch_curve, rtol=0, atol=1e-12)
 
@@ -120,8 +132,7 @@ def test_spherical_composition_units_posted_back_as_chains() -> None:
     result = post(problem)
     assert result.feasible
     for u, (unit, ur) in enumerate(zip(problem["units"], result.units, strict=True)):
-        augmented = sorted((a for a in result.augmented if a.unit == u + 1),
-                           key=lambda a: a.link)
+        augmented = sorted((a for a in result.augmented if a.unit == u + 1), key=lambda a: a.link)
         by_link = {s.link: s for s in ur.springs}
         links = []
         for i, link in enumerate(unit["links"]):
@@ -131,10 +142,18 @@ def test_spherical_composition_units_posted_back_as_chains() -> None:
             if i + 1 in by_link:
                 entry["spring"] = {"attachment": by_link[i + 1].attachment}
             links.append(entry)
-        rates = [by_link[i + 1].rate if i + 1 in by_link else unit.get("rate", 1.0)
-                 for i in range(len(links))]
-        chain = post({"type": "spherical_chain", "gravity": problem["gravity"],
-                      "links": links, "rates": rates})
+        rates = [
+            by_link[i + 1].rate if i + 1 in by_link else unit.get("rate", 1.0)
+            for i in range(len(links))
+        ]
+        chain = post(
+            {
+                "type": "spherical_chain",
+                "gravity": problem["gravity"],
+                "links": links,
+                "rates": rates,
+            }
+        )
         assert chain.feasible and chain.code is None, chain.reason
         for s in chain.springs:
             np.testing.assert_allclose(s.base_point, by_link[s.link].base_point, atol=1e-12)

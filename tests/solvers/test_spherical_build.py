@@ -24,8 +24,14 @@ from tests import contract
 def _chain() -> tuple[SphericalChainProblem, FitSphericalChain]:
     body = contract.example("spherical-chain-3.json")["problem"]
     problem = SphericalChainProblem.model_validate(body | {"posture_deg": [20.0, -35.0, 50.0]})
-    mech = FitSphericalChain.model_validate({"kind": "spherical_chain", "links": [
-        {"twist_deg": lk.twist_deg, "mass": lk.mass, "com": lk.com} for lk in problem.links]})
+    mech = FitSphericalChain.model_validate(
+        {
+            "kind": "spherical_chain",
+            "links": [
+                {"twist_deg": lk.twist_deg, "mass": lk.mass, "com": lk.com} for lk in problem.links
+            ],
+        }
+    )
     return problem, mech
 
 
@@ -34,9 +40,15 @@ def test_world_points_and_zero_free_length_realisation() -> None:
     result = solve_spherical_chain(problem)
     sheet = result.build
     assert result.feasible and sheet is not None and len(sheet.springs) == len(result.springs)
-    springs = [RealSpring(SphericalAttachment(link=s.link, base_point=s.base_point,
-                                              attachment=s.attachment), s.rate, 0.0, 0.0)
-               for s in result.springs]
+    springs = [
+        RealSpring(
+            SphericalAttachment(link=s.link, base_point=s.base_point, attachment=s.attachment),
+            s.rate,
+            0.0,
+            0.0,
+        )
+        for s in result.springs
+    ]
     q = np.radians([sheet.posture_deg])
     lengths = spring_lengths(mech, q, springs)[0]
     for sp, s in zip(sheet.springs, lengths, strict=True):
@@ -44,9 +56,15 @@ def test_world_points_and_zero_free_length_realisation() -> None:
         assert abs(np.linalg.norm(d) - 1e3 * s) < 0.01  # mm
     # preloaded realisation: F0 = k L0 with L0 = the shortest length
     thetas = sample_postures(len(problem.links), 300, 7)
-    real = [RealSpring(sp.attachment, sp.rate, b.zero_free_length.free_length_mm / 1e3,
-                       b.zero_free_length.initial_tension)
-            for sp, b in zip(springs, sheet.springs, strict=True)]
+    real = [
+        RealSpring(
+            sp.attachment,
+            sp.rate,
+            b.zero_free_length.free_length_mm / 1e3,
+            b.zero_free_length.initial_tension,
+        )
+        for sp, b in zip(springs, sheet.springs, strict=True)
+    ]
     s_all = spring_lengths(mech, thetas, springs)
     for j, b in enumerate(sheet.springs):
         # the result's range covers these postures too (it is sampled the same way)
@@ -62,8 +80,9 @@ def test_world_points_and_zero_free_length_realisation() -> None:
 def test_spherical_springs_csv() -> None:
     problem, _ = _chain()
     result = solve_spherical_chain(problem)
-    assert "springs.csv" in file_names("spherical_chain", problem.model_dump(mode="json"),
-                                       result.model_dump(mode="json"))
+    assert "springs.csv" in file_names(
+        "spherical_chain", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     f = render("spherical_chain", "springs.csv", problem, result)
     rows = list(csv.DictReader(io.StringIO(f.content.decode())))
     assert result.build is not None

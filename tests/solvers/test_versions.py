@@ -18,8 +18,9 @@ def tree(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A copy of ``solvers/`` and ``schemas/`` elsewhere (another checkout)."""
     root = tmp_path_factory.mktemp("checkout")
     for package in versions.FOLLOWED:
-        shutil.copytree(ROOT / package, root / package,
-                        ignore=shutil.ignore_patterns("__pycache__"))
+        shutil.copytree(
+            ROOT / package, root / package, ignore=shutil.ignore_patterns("__pycache__")
+        )
     return root
 
 
@@ -63,8 +64,7 @@ def test_a_family_that_runs_another_changes_with_it(tree: Path, tmp_path: Path) 
     assert {f for f in FAMILIES if after[f] != before[f]} == {"solvers.planar", "solvers.fit"}
 
 
-def test_a_shared_module_changes_every_family_that_imports_it(tree: Path,
-                                                              tmp_path: Path) -> None:
+def test_a_shared_module_changes_every_family_that_imports_it(tree: Path, tmp_path: Path) -> None:
     before = _digests(tree)
     after = _digests(_edited(tree, tmp_path, "solvers/verify.py"))
     assert all(after[f] != before[f] for f in FAMILIES)
@@ -84,7 +84,8 @@ def test_the_registry_gives_each_type_its_family_version() -> None:
 
 
 def test_a_plugin_outside_the_tree_is_digested_where_python_finds_it(
-        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
     (tmp_path / "my_plugin.py").write_text("from solvers.verify import residual_verification\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     assert set(sources("my_plugin")) >= {"my_plugin", "solvers.verify", "schemas.common"}
@@ -98,17 +99,28 @@ def test_an_uninstalled_checkout_says_so(tree: Path, monkeypatch: pytest.MonkeyP
     assert package_version() == "0+unknown"
     # The tree's own copy, so the cached versions of ROOT stay those of the installed package.
     assert family_version("solvers.pulley", tree) == (
-        f"0+unknown.{digest(sources('solvers.pulley', root=tree))}")
+        f"0+unknown.{digest(sources('solvers.pulley', root=tree))}"
+    )
 
 
 def test_imports_in_functions_relative_or_named_to_a_call_are_followed(tmp_path: Path) -> None:
     family = tmp_path / "solvers" / "family"
     family.mkdir(parents=True)
-    files = {"__init__.py": "", "unused.py": "", "deeper.py": "x = 1\n", "named.py": "",
-             "shared.py": "def f():\n    if True:\n        from .deeper import x\n",
-             "family/__init__.py": "import importlib\nfrom .. import shared\n"
-                                   "importlib.import_module('solvers.named')\n"}
+    files = {
+        "__init__.py": "",
+        "unused.py": "",
+        "deeper.py": "x = 1\n",
+        "named.py": "",
+        "shared.py": "def f():\n    if True:\n        from .deeper import x\n",
+        "family/__init__.py": "import importlib\nfrom .. import shared\n"
+        "importlib.import_module('solvers.named')\n",
+    }
     for name, text in files.items():
         (tmp_path / "solvers" / name).write_text(text)
     assert set(sources("solvers.family", root=tmp_path)) == {
-        "solvers", "solvers.family", "solvers.shared", "solvers.deeper", "solvers.named"}
+        "solvers",
+        "solvers.family",
+        "solvers.shared",
+        "solvers.deeper",
+        "solvers.named",
+    }

@@ -38,9 +38,15 @@ def codes(result: Any) -> set[str]:
 
 def test_examples_in_range_are_clean() -> None:
     """The paper examples that are buildable carry none of the codes tested below."""
-    for name in ("spherical-chain-3", "pulley-endo2010-ordinary", "pulley-endo2010-inverted",
-                 "five-bar-endo2010", "mass-substitution-intersecting", "planar-topology-n5",
-                 "spherical-composition-bennett"):
+    for name in (
+        "spherical-chain-3",
+        "pulley-endo2010-ordinary",
+        "pulley-endo2010-inverted",
+        "five-bar-endo2010",
+        "mass-substitution-intersecting",
+        "planar-topology-n5",
+        "spherical-composition-bennett",
+    ):
         result = run(example(name))
         assert result.feasible and result.warnings == [], (name, result.warnings)
 
@@ -49,8 +55,9 @@ def test_attachment_off_link_on_lin2012() -> None:
     """Lin 2012's Table III puts 2S4's end on link 4 0.198 m behind its joint (issue 13)."""
     result = run(example("planar-arm-lin2012"))
     off = [w for w in result.warnings if w.code == "attachment_off_link"]
-    assert off and all(w.value is not None and w.limit is not None and w.value > w.limit
-                       for w in off)
+    assert off and all(
+        w.value is not None and w.limit is not None and w.value > w.limit for w in off
+    )
     spring = result.springs[1]
     assert spring.between == [2, 4] and -spring.point_on_v[0] == pytest.approx(off[0].value)
     wide = run(example("planar-arm-lin2012"), WarningThresholds(bracket_width=2.0))
@@ -118,8 +125,9 @@ def test_pulley_larger_than_anchor() -> None:
     res = run(example("pulley-endo2010-ordinary"))
     assert isinstance(res, PulleyResult) and res.max_radius is not None
     thresholds = WarningThresholds()
-    near = pulley_checks(res, anchor=0.5 * res.max_radius, arm=None, cable=0.0,
-                         thresholds=thresholds)
+    near = pulley_checks(
+        res, anchor=0.5 * res.max_radius, arm=None, cable=0.0, thresholds=thresholds
+    )
     assert [w.code for w in near] == ["pulley_larger_than_anchor"]
     far = pulley_checks(res, anchor=0.2, arm=None, cable=0.0, thresholds=thresholds)
     assert far == [] and res.max_radius < 0.2
@@ -133,7 +141,8 @@ def test_pulley_design_curvature_and_pivot() -> None:
     assert {"curvature_below_cable", "cable_near_pivot"} <= set(got)
     assert got["cable_near_pivot"].value == pytest.approx(min(result.design.samples.moment_arm))
     assert got["curvature_below_cable"].value == pytest.approx(
-        result.design.min_radius_of_curvature)
+        result.design.min_radius_of_curvature
+    )
     clean = codes(run(example("pulley-endo2010-ordinary")))
     assert not {"curvature_below_cable", "cable_near_pivot"} & clean
 
@@ -142,8 +151,7 @@ def test_curvature_floor_is_the_cable_thickness_when_thicker() -> None:
     res = run(example("pulley-endo2010-ordinary"))
     assert res.min_radius_of_curvature is not None
     thick = 2 * res.min_radius_of_curvature
-    found = pulley_checks(res, anchor=1.0, arm=None, cable=thick,
-                          thresholds=WarningThresholds())
+    found = pulley_checks(res, anchor=1.0, arm=None, cable=thick, thresholds=WarningThresholds())
     assert [w.code for w in found] == ["curvature_below_cable"] and found[0].limit == thick
 
 
@@ -162,8 +170,9 @@ def test_planar_gravity_torque_is_zero_only_without_lever() -> None:
     from schemas.planar import PlanarArmProblem
 
     def arm(com: float) -> Arm:
-        return Arm.from_problem(PlanarArmProblem(
-            type="planar_arm", links=[{"length": 0.3, "mass": 1.0, "com": com}]))
+        return Arm.from_problem(
+            PlanarArmProblem(type="planar_arm", links=[{"length": 0.3, "mass": 1.0, "com": com}])
+        )
 
     assert gravity_torque(arm(0.0)) == 0.0
     assert gravity_torque(arm(0.2)) == pytest.approx(9.81 * 0.2, rel=0.05)
@@ -194,17 +203,22 @@ def test_grams_given_as_kilograms() -> None:
 
 def _tail_used(result: Any) -> float:
     """The furthest any attachment on a moving link sits behind its proximal joint [m]."""
-    return max(-p[0] for s in result.springs
-               for link, p in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)
-               if link > 1)
+    return max(
+        -p[0]
+        for s in result.springs
+        for link, p in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)
+        if link > 1
+    )
 
 
 def test_default_planar_design_is_in_its_region() -> None:
     """A design inside the default regions, tails included, is not off its link (issue 13):
     the 3-DOF payload arm's search puts an end half link 3 behind J23."""
-    links = [{"length": 0.127, "mass": 4.55, "com": 0.127},
-             {"length": 0.757, "mass": 11.42, "com": 0.378},
-             {"length": 0.28, "mass": 20.0, "com": 0.14}]
+    links = [
+        {"length": 0.127, "mass": 4.55, "com": 0.127},
+        {"length": 0.757, "mass": 11.42, "com": 0.378},
+        {"length": 0.28, "mass": 20.0, "com": 0.14},
+    ]
     result = run({"type": "planar_arm", "links": links})
     assert result.feasible and result.search.designs
     assert _tail_used(result) > 0.3  # well beyond the old "a bracket beyond the joint" rule
@@ -214,8 +228,17 @@ def test_default_planar_design_is_in_its_region() -> None:
 def _table3_posted(limits: dict[str, Any] | None) -> dict[str, Any]:
     p = example("planar-arm-lin2012")
     given = run(p)
-    p["springs"] = [{"between": s.between, "rate": s.rate, "a": s.a, "alpha_deg": s.alpha_deg,
-                     "b": s.b, "beta_deg": s.beta_deg} for s in given.springs]
+    p["springs"] = [
+        {
+            "between": s.between,
+            "rate": s.rate,
+            "a": s.a,
+            "alpha_deg": s.alpha_deg,
+            "b": s.b,
+            "beta_deg": s.beta_deg,
+        }
+        for s in given.springs
+    ]
     if limits is not None:
         p["limits"] = limits
     return p
@@ -230,8 +253,13 @@ def test_off_link_judges_the_stated_region() -> None:
     assert default[0].limit == pytest.approx(0.5 * 0.28 + 0.05)
     whole = run(_table3_posted({"behind_joint": 1.0}))
     assert "attachment_off_link" not in codes(whole)
-    none = [w for w in run(_table3_posted({"behind_joint": 0.0})).warnings
-            if w.code == "attachment_off_link"]
-    assert sorted(w.value for w in none) == [pytest.approx(0.151, abs=1e-3),
-                                             pytest.approx(0.198, abs=1e-3)]
+    none = [
+        w
+        for w in run(_table3_posted({"behind_joint": 0.0})).warnings
+        if w.code == "attachment_off_link"
+    ]
+    assert sorted(w.value for w in none) == [
+        pytest.approx(0.151, abs=1e-3),
+        pytest.approx(0.198, abs=1e-3),
+    ]
     assert all(w.limit == pytest.approx(0.0, abs=1e-8) for w in none)

@@ -13,8 +13,15 @@ from service.api.deps import CurrentKey, SessionDep, SettingsDep
 from service.api.routes.designs import ERRORS, problems
 
 router = APIRouter(prefix="/v1/catalogues", tags=["catalogues"])
-Name = Annotated[str, Path(min_length=1, max_length=100, pattern=r"^[A-Za-z0-9_.-]+$",
-                           description="The name problems refer to (`catalogue.name`).")]
+Name = Annotated[
+    str,
+    Path(
+        min_length=1,
+        max_length=100,
+        pattern=r"^[A-Za-z0-9_.-]+$",
+        description="The name problems refer to (`catalogue.name`).",
+    ),
+]
 
 CatalogueBody = documented(CatalogueCreate)
 
@@ -25,22 +32,41 @@ async def strict_catalogue(request: Request) -> CatalogueCreate:
     return body
 
 
-@router.put("/{name}", response_model=CataloguePublic, status_code=200,
-            dependencies=[Depends(json_body)],
-            responses={201: {"model": CataloguePublic, "description": "Created."}, **ERRORS,
-                       **problems(403)})
-def put_catalogue(name: Name, body: CatalogueBody,  # type: ignore[valid-type]
-                  session: SessionDep, key: CurrentKey,
-                  strict: Annotated[CatalogueCreate, Depends(strict_catalogue)],
-                  settings: SettingsDep) -> Response:
+@router.put(
+    "/{name}",
+    response_model=CataloguePublic,
+    status_code=200,
+    dependencies=[Depends(json_body)],
+    responses={
+        201: {"model": CataloguePublic, "description": "Created."},
+        **ERRORS,
+        **problems(403),
+    },
+)
+def put_catalogue(
+    name: Name,
+    body: CatalogueBody,  # type: ignore[valid-type]
+    session: SessionDep,
+    key: CurrentKey,
+    strict: Annotated[CatalogueCreate, Depends(strict_catalogue)],
+    settings: SettingsDep,
+) -> Response:
     """Store (201) or replace (200) a catalogue of this key; rows are checked like a request's."""
     # `body` documents the request; `strict`, validated before it, is what is stored.
-    row, created = catalogues.put(session, owner=key, name=name, body=strict,
-                                  max_catalogues=settings.max_catalogues_per_key,
-                                  max_rows=settings.max_catalogue_rows)
-    return Response(catalogues.public(row).model_dump_json(), status_code=201 if created else 200,
-                    media_type="application/json",
-                    headers={"Location": f"{catalogues.API}/{name}"})
+    row, created = catalogues.put(
+        session,
+        owner=key,
+        name=name,
+        body=strict,
+        max_catalogues=settings.max_catalogues_per_key,
+        max_rows=settings.max_catalogue_rows,
+    )
+    return Response(
+        catalogues.public(row).model_dump_json(),
+        status_code=201 if created else 200,
+        media_type="application/json",
+        headers={"Location": f"{catalogues.API}/{name}"},
+    )
 
 
 @router.get("", response_model=CataloguesPage, responses=ERRORS)

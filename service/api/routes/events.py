@@ -20,15 +20,21 @@ DESCRIBED = (
 )
 
 
-@router.get("/{design_id}/events", response_class=StreamingResponse, responses={
-    200: {"content": {EVENT_STREAM: {"schema": {"type": "string"}}}, "description": DESCRIBED},
-    **DESIGN_ERRORS,
-})
-def stream_design_events(design: OwnedDesign, request: Request, key: CurrentKey,
-                         queue: QueueDep) -> StreamingResponse:
+@router.get(
+    "/{design_id}/events",
+    response_class=StreamingResponse,
+    responses={
+        200: {"content": {EVENT_STREAM: {"schema": {"type": "string"}}}, "description": DESCRIBED},
+        **DESIGN_ERRORS,
+    },
+)
+def stream_design_events(
+    design: OwnedDesign, request: Request, key: CurrentKey, queue: QueueDep
+) -> StreamingResponse:
     """Progress, stage and the final status of a design, pushed (Server-Sent Events)."""
     return StreamingResponse(
         events.stream(request.app.state.sessionmaker, queue, design.id, key),
         media_type=EVENT_STREAM,
         # no-cache and no proxy buffering: each event must reach the client when sent.
-        headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"})
+        headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"},
+    )

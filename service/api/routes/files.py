@@ -22,27 +22,49 @@ from service.files import MEDIA_TYPES
 router = APIRouter(prefix="/v1/designs", tags=["files"])
 
 
-@router.get("/{design_id}/files/{name}", responses={
-    200: {"content": {media: {"schema": {"type": "string", "format": "binary"}}
-                      for media in MEDIA_TYPES.values()},
-          "description": "The file: SVG, DXF (mm), CSV, STEP (mm) or MJCF (XML)."},
-    304: {"description": "Not modified (`If-None-Match` named its ETag)."},
-    **DESIGN_ERRORS,
-    503: {**DESIGN_ERRORS[503], "description": "The database or the queue is not available, "
-          "or the file is still being rendered (`Retry-After` says when to ask again)."},
-}, response_class=Response)
-async def get_design_file(request: Request, key: CurrentKey, queue: QueueDep,
-                          settings: SettingsDep, design_id: str,
-                          name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$"),
-                          if_none_match: Annotated[str | None,
-                                                   Header(include_in_schema=False)] = None,
-                          ) -> Response:
+@router.get(
+    "/{design_id}/files/{name}",
+    responses={
+        200: {
+            "content": {
+                media: {"schema": {"type": "string", "format": "binary"}}
+                for media in MEDIA_TYPES.values()
+            },
+            "description": "The file: SVG, DXF (mm), CSV, STEP (mm) or MJCF (XML).",
+        },
+        304: {"description": "Not modified (`If-None-Match` named its ETag)."},
+        **DESIGN_ERRORS,
+        503: {
+            **DESIGN_ERRORS[503],
+            "description": "The database or the queue is not available, "
+            "or the file is still being rendered (`Retry-After` says when to ask again).",
+        },
+    },
+    response_class=Response,
+)
+async def get_design_file(
+    request: Request,
+    key: CurrentKey,
+    queue: QueueDep,
+    settings: SettingsDep,
+    design_id: str,
+    name: str = Path(max_length=100, pattern=r"^[A-Za-z0-9_.-]+$"),
+    if_none_match: Annotated[str | None, Header(include_in_schema=False)] = None,
+) -> Response:
     """One of the design's files (names are listed in the design's `links.files`)."""
     file, etag = await designs.written_file(
-        request.app.state.sessionmaker, queue, design_id=design_id, owner=key, name=name,
-        wait=settings.file_wait_s)
-    headers = {"ETag": f'"{etag}"', "Cache-Control": "private, max-age=86400",
-               "Content-Disposition": f'inline; filename="{design_id}-{name}"'}
+        request.app.state.sessionmaker,
+        queue,
+        design_id=design_id,
+        owner=key,
+        name=name,
+        wait=settings.file_wait_s,
+    )
+    headers = {
+        "ETag": f'"{etag}"',
+        "Cache-Control": "private, max-age=86400",
+        "Content-Disposition": f'inline; filename="{design_id}-{name}"',
+    }
     if if_none_match is not None and f'"{etag}"' in {t.strip() for t in if_none_match.split(",")}:
         return Response(status_code=304, headers=headers)
     return Response(file.content, media_type=file.media_type, headers=headers)

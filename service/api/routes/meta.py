@@ -36,16 +36,24 @@ def list_solvers(settings: SettingsDep) -> SolversPage:
     """Every problem type: its JSON schemas, version, files, what the page shows of its
     results, and the service's limits."""
     data = [
-        SolverInfo(type=s.type, version=s.version, summary=s.summary,
-                   files=files.file_names(s.type),
-                   problem_schema=s.problem.model_json_schema(),
-                   result_schema=s.result.model_json_schema(mode="serialization"),
-                   display=s.display)
+        SolverInfo(
+            type=s.type,
+            version=s.version,
+            summary=s.summary,
+            files=files.file_names(s.type),
+            problem_schema=s.problem.model_json_schema(),
+            result_schema=s.result.model_json_schema(mode="serialization"),
+            display=s.display,
+        )
         for s in registry().values()
     ]
-    limits = Limits(max_body_bytes=settings.max_body_bytes, max_wait_s=settings.max_wait_s,
-                    time_limit_s=settings.time_limit_s, page_size_max=settings.page_size_max,
-                    **{f"max_{name}": settings.limit(name) for name in SIZE_LIMITS})
+    limits = Limits(
+        max_body_bytes=settings.max_body_bytes,
+        max_wait_s=settings.max_wait_s,
+        time_limit_s=settings.time_limit_s,
+        page_size_max=settings.page_size_max,
+        **{f"max_{name}": settings.limit(name) for name in SIZE_LIMITS},
+    )
     return SolversPage(data=data, limits=limits)
 
 
@@ -72,19 +80,24 @@ def _probe(request: Request, queue: JobQueue) -> dict[str, str]:
     return checks
 
 
-@router.get("/readyz", response_model=Readiness, responses={
-    503: {"model": Readiness, "description": "Database or queue not ready."}})
+@router.get(
+    "/readyz",
+    response_model=Readiness,
+    responses={503: {"model": Readiness, "description": "Database or queue not ready."}},
+)
 async def readyz(request: Request, queue: QueueDep) -> JSONResponse:
     """The database answers and the queue can take work, within a second."""
     loop = asyncio.get_running_loop()
     try:
-        checks = await asyncio.wait_for(loop.run_in_executor(_PROBES, _probe, request, queue),
-                                        PROBE_TIMEOUT_S)
+        checks = await asyncio.wait_for(
+            loop.run_in_executor(_PROBES, _probe, request, queue), PROBE_TIMEOUT_S
+        )
     except TimeoutError:
         checks = {"database": "no answer within 1 s", "queue": "unknown"}
     ok = all(v == "ok" for v in checks.values())
-    return JSONResponse({"status": "ok" if ok else "unavailable", "checks": checks},
-                        status_code=200 if ok else 503)
+    return JSONResponse(
+        {"status": "ok" if ok else "unavailable", "checks": checks}, status_code=200 if ok else 503
+    )
 
 
 @router.get("/", response_class=HTMLResponse, include_in_schema=False)

@@ -73,8 +73,13 @@ def list_examples() -> ExamplesPage:
     for path in sorted(folder.glob("*.json")) if folder.is_dir() else []:
         body = _read_example(path)
         if body is not None:
-            data.append(ExampleInfo(name=path.stem, title=str(body.get("name") or path.stem),
-                                    type=body["problem"]["type"]))
+            data.append(
+                ExampleInfo(
+                    name=path.stem,
+                    title=str(body.get("name") or path.stem),
+                    type=body["problem"]["type"],
+                )
+            )
     return ExamplesPage(data=data)
 
 

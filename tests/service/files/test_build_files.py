@@ -68,8 +68,10 @@ def _dxf_holes_world(content: bytes, origin: np.ndarray, angle_deg: float) -> np
     assert doc.units == ezdxf.units.MM
     t = np.radians(angle_deg)
     rot = np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
-    centres = [np.array([c.dxf.center.x, c.dxf.center.y])
-               for c in doc.modelspace().query('CIRCLE[layer=="HOLES"]')]
+    centres = [
+        np.array([c.dxf.center.x, c.dxf.center.y])
+        for c in doc.modelspace().query('CIRCLE[layer=="HOLES"]')
+    ]
     return np.array([origin + rot @ c for c in centres]).reshape(-1, 2)
 
 
@@ -81,8 +83,11 @@ def test_link_dxfs_drill_the_results_attachments(kind: str) -> None:
     angles = sheet.posture.link_angles_deg
     joints = _joints_mm(lengths, angles)
     n = len(lengths) + 1
-    names = file_names(ptype, problem.model_dump(mode="json"),  # type: ignore[attr-defined]
-                       result.model_dump(mode="json"))  # type: ignore[attr-defined]
+    names = file_names(
+        ptype,
+        problem.model_dump(mode="json"),  # type: ignore[attr-defined]
+        result.model_dump(mode="json"),
+    )  # type: ignore[attr-defined]
     assert {f"link-{u}.dxf" for u in range(1, n + 1)} <= set(names)
     assert f"link-{n + 1}.dxf" not in names and "springs.csv" in names
     drilled = 0
@@ -105,16 +110,16 @@ def test_planar_holes_are_the_contracts_points() -> None:
     angles = sheet.posture.link_angles_deg
     joints = _joints_mm([lk.length for lk in problem.links], angles)
     for j, s in enumerate(result.springs):
-        for end, link, local in (("u", s.between[0], s.point_on_u), ("v", s.between[1],
-                                                                       s.point_on_v)):
+        for end, link, local in (
+            ("u", s.between[0], s.point_on_u),
+            ("v", s.between[1], s.point_on_v),
+        ):
             t = np.radians(angles[link - 1])
             rot = np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
             want = joints[link - 1] + rot @ (1e3 * np.array(local))
-            hole = next(h for lk in sheet.links for h in lk.holes
-                        if h.spring == j and h.end == end)
+            hole = next(h for lk in sheet.links for h in lk.holes if h.spring == j and h.end == end)
             assert np.allclose(hole.world_mm, want, atol=TOL_MM)
-            assert np.allclose([hole.along_mm, hole.lateral_mm], 1e3 * np.array(local),
-                               atol=TOL_MM)
+            assert np.allclose([hole.along_mm, hole.lateral_mm], 1e3 * np.array(local), atol=TOL_MM)
 
 
 def test_spring_fit_holes_give_the_checks_lengths() -> None:
@@ -123,12 +128,24 @@ def test_spring_fit_holes_give_the_checks_lengths() -> None:
     sheet = result.build
     assert sheet is not None
     q = np.radians([sheet.posture.joint_deg])
-    springs = [RealSpring(f.attachment, f.rate, f.free_length, f.initial_tension)
-               for f in result.springs if f.used]
+    springs = [
+        RealSpring(f.attachment, f.rate, f.free_length, f.initial_tension)
+        for f in result.springs
+        if f.used
+    ]
     lengths = spring_lengths(problem.mechanism, q, springs)[0]
     for j in range(len(springs)):
-        a, b = (np.array(next(h.world_mm for lk in sheet.links for h in lk.holes
-                              if h.spring == j and h.end == e)) for e in ("u", "v"))
+        a, b = (
+            np.array(
+                next(
+                    h.world_mm
+                    for lk in sheet.links
+                    for h in lk.holes
+                    if h.spring == j and h.end == e
+                )
+            )
+            for e in ("u", "v")
+        )
         assert abs(np.linalg.norm(b - a) - 1e3 * lengths[j]) < TOL_MM
 
 
@@ -145,8 +162,9 @@ def test_springs_csv_rows_match_the_result(kind: str) -> None:
         assert float(row["rate [N/mm]"]) == pytest.approx(sp.rate / 1e3, abs=1e-6)
         assert float(row["length_min [mm]"]) == pytest.approx(sp.length_mm[0], abs=1e-5)
         assert float(row["force_max [N]"]) == pytest.approx(sp.force[1], abs=1e-5)
-        hole = next(h for lk in sheet.links for h in lk.holes if h.spring == sp.spring
-                    and h.end == "v")
+        hole = next(
+            h for lk in sheet.links for h in lk.holes if h.spring == sp.spring and h.end == "v"
+        )
         assert float(row["v_world_x [mm]"]) == pytest.approx(hole.world_mm[0], abs=1e-5)
         assert (row["zfl_free_length [mm]"] == "") == (sp.zero_free_length is None)
 

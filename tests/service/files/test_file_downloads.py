@@ -45,12 +45,10 @@ def _downloads(client: TestClient, design: dict[str, Any]) -> dict[str, str]:
 
 
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
-def test_example_files_download_with_the_declared_media_type(client: TestClient,
-                                                             name: str) -> None:
+def test_example_files_download_with_the_declared_media_type(client: TestClient, name: str) -> None:
     design = _post(client, EXAMPLES[name]["problem"])
     got = _downloads(client, design)
-    if design["type"] in ("planar_arm", "spherical_chain", "spherical_composition",
-                          "spring_fit"):
+    if design["type"] in ("planar_arm", "spherical_chain", "spherical_composition", "spring_fit"):
         assert got["mechanism.xml"] == "application/xml"
     if design["type"] == "pulley":
         assert {"profile.dxf", "profile.step"} <= set(got), design["links"]["unavailable"]
@@ -58,13 +56,18 @@ def test_example_files_download_with_the_declared_media_type(client: TestClient,
 
 def test_infeasible_planar_arm_lists_only_files_that_exist(client: TestClient) -> None:
     problem = EXAMPLES["planar-arm-lin2012.json"]["problem"] | {
-        "springs": None, "rate": 1000.0,
-        "configuration": [[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]]}
+        "springs": None,
+        "rate": 1000.0,
+        "configuration": [[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]],
+    }
     design = _post(client, {k: v for k, v in problem.items() if v is not None})
     assert design["result"]["feasible"] is False
     assert design["links"]["files"] == {}
     # springs.csv and link-N.dxf (service/files/springs.py, links.py) need a build sheet too;
     # only the arm's own four links are named (link-5.dxf and beyond could never exist)
-    assert set(design["links"]["unavailable"]) == {"springs.svg", "mechanism.xml", "springs.csv"
-                                                   } | {f"link-{n}.dxf" for n in range(1, 5)}
+    assert set(design["links"]["unavailable"]) == {
+        "springs.svg",
+        "mechanism.xml",
+        "springs.csv",
+    } | {f"link-{n}.dxf" for n in range(1, 5)}
     _downloads(client, design)  # the unavailable ones answer 404

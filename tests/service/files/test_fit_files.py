@@ -10,15 +10,25 @@ from solvers.fit import solve_spring_fit
 
 
 def _problem(**spring: object) -> SpringFitProblem:
-    return SpringFitProblem.model_validate({
-        "type": "spring_fit",
-        "mechanism": {"kind": "link", "length": 0.5, "mass": 2.0, "com": 0.3},
-        "springs": [{"attachment": {"base": [0.0, 0.5], "point": [0.0, 0.3]},
-                     "free_length": {"min": 0.05, "max": 0.5}} | spring],
-        "workspace": {"joints": [{"min_deg": -90, "max_deg": 90}], "samples": 40,
-                      "check_samples": 100},
-        "search": {"enabled": False},
-    })
+    return SpringFitProblem.model_validate(
+        {
+            "type": "spring_fit",
+            "mechanism": {"kind": "link", "length": 0.5, "mass": 2.0, "com": 0.3},
+            "springs": [
+                {
+                    "attachment": {"base": [0.0, 0.5], "point": [0.0, 0.3]},
+                    "free_length": {"min": 0.05, "max": 0.5},
+                }
+                | spring
+            ],
+            "workspace": {
+                "joints": [{"min_deg": -90, "max_deg": 90}],
+                "samples": 40,
+                "check_samples": 100,
+            },
+            "search": {"enabled": False},
+        }
+    )
 
 
 def test_torque_svg() -> None:

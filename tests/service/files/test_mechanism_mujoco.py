@@ -37,8 +37,9 @@ from tests import contract
 mujoco = pytest.importorskip("mujoco", reason="mujoco is a test dependency (the test extra)")
 
 TYPES = ("planar_arm", "spherical_chain", "spherical_composition", "spring_fit")
-EXAMPLES = sorted(name for name, body in contract.examples().items()
-                  if body["problem"]["type"] in TYPES)
+EXAMPLES = sorted(
+    name for name, body in contract.examples().items() if body["problem"]["type"] in TYPES
+)
 WANG_KONG_LINKS = [  # the spherical-chain-3 example's links
     {"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
     {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14]},
@@ -48,24 +49,43 @@ FITS: dict[str, dict[str, Any]] = {
     "fit-link": {
         "type": "spring_fit",
         "mechanism": {"kind": "link", "length": 0.5, "mass": 2.0, "com": 0.3},
-        "springs": [{"attachment": {"base": [0.02, 0.45], "point": [0.0, 0.3]},
-                     "rate": {"min": 10, "max": 5000}, "free_length": {"min": 0.05, "max": 0.5},
-                     "initial_tension": {"min": 0, "max": 20}}],
-        "workspace": {"joints": [{"min_deg": -100, "max_deg": 100}], "samples": 80,
-                      "check_samples": 400},
+        "springs": [
+            {
+                "attachment": {"base": [0.02, 0.45], "point": [0.0, 0.3]},
+                "rate": {"min": 10, "max": 5000},
+                "free_length": {"min": 0.05, "max": 0.5},
+                "initial_tension": {"min": 0, "max": 20},
+            }
+        ],
+        "workspace": {
+            "joints": [{"min_deg": -100, "max_deg": 100}],
+            "samples": 80,
+            "check_samples": 400,
+        },
         "search": {"enabled": False},
     },
     "fit-spherical": {
         "type": "spring_fit",
         "mechanism": {"kind": "spherical_chain", "links": WANG_KONG_LINKS},
-        "springs": [{"link": i + 1, "rate": {"min": 100, "max": 400},
-                     "free_length": {"min": 0.0, "max": 0.05},
-                     "initial_tension": {"min": 0, "max": 5}} for i in range(3)],
-        "workspace": {"joints": [{"min_deg": -60, "max_deg": 60}] * 3, "samples": 120,
-                      "check_samples": 600},
+        "springs": [
+            {
+                "link": i + 1,
+                "rate": {"min": 100, "max": 400},
+                "free_length": {"min": 0.0, "max": 0.05},
+                "initial_tension": {"min": 0, "max": 5},
+            }
+            for i in range(3)
+        ],
+        "workspace": {
+            "joints": [{"min_deg": -60, "max_deg": 60}] * 3,
+            "samples": 120,
+            "check_samples": 600,
+        },
         "search": {"enabled": False},
     },
 }
+
+
 def _solve(problem: dict[str, Any]) -> tuple[Any, Any]:
     solver = registry()[problem["type"]]
     model = solver.problem.model_validate(problem)
@@ -77,11 +97,17 @@ def case(request: pytest.FixtureRequest) -> dict[str, Any]:
     name = request.param
     problem = FITS[name] if name in FITS else contract.example(name)["problem"]
     model, result = _solve(problem)
-    assert "mechanism.xml" in file_names(problem["type"], model.model_dump(mode="json"),
-                                         result.model_dump(mode="json"))
+    assert "mechanism.xml" in file_names(
+        problem["type"], model.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     xml = render(problem["type"], "mechanism.xml", model, result).content
-    return {"name": name, "problem": model, "result": result, "xml": xml,
-            "model": mujoco.MjModel.from_xml_string(xml.decode())}
+    return {
+        "name": name,
+        "problem": model,
+        "result": result,
+        "xml": xml,
+        "model": mujoco.MjModel.from_xml_string(xml.decode()),
+    }
 
 
 def _box(problem: Any, nq: int) -> tuple[np.ndarray, np.ndarray]:
@@ -124,8 +150,7 @@ def test_mjcf_states_its_model(case: dict[str, Any]) -> None:
     assert "Tension-only" in comments or "tension-only" in comments.lower()
     if isinstance(problem, SpringFitProblem):
         springs = [s for s in result.springs if s.used and s.rate > 0]
-        for s, k, band in zip(springs, _stiffness(model), model.tendon_lengthspring,
-                              strict=True):
+        for s, k, band in zip(springs, _stiffness(model), model.tendon_lengthspring, strict=True):
             assert k == pytest.approx(s.rate, rel=1e-12)
             rest = s.free_length - s.initial_tension / s.rate  # F = k (d - L0) + F0 = 0
             assert band[1] == pytest.approx(rest, rel=1e-12, abs=1e-15)
@@ -163,8 +188,10 @@ def test_fit_path_torques_match_the_service(case: dict[str, Any]) -> None:
     theirs = _holding(case["model"], q)  # dU/dq: the torque that holds the posture
     scale = float(np.abs(np.array(result.path.gravity)).max())
     err = float(np.abs(theirs - ours).max()) / scale
-    print(f"{case['name']} path: MuJoCo {np.abs(theirs).max():.6g} N m, service "
-          f"{np.abs(ours).max():.6g} N m, difference {err:.2g} of the gravity torque")
+    print(
+        f"{case['name']} path: MuJoCo {np.abs(theirs).max():.6g} N m, service "
+        f"{np.abs(ours).max():.6g} N m, difference {err:.2g} of the gravity torque"
+    )
     assert err < 1e-6, err
 
 
@@ -208,8 +235,10 @@ def test_drop_test(case: dict[str, Any]) -> None:
     tau = math.sqrt(model.nq) * result.verification.max_residual_abs
     bound = tau * 0.5**2 / (2 * lam)
     assert np.all((path >= lo) & (path <= hi)), "left the workspace: the bound does not apply"
-    print(f"{case['name']}: drift {math.degrees(drift):.4g} deg in 0.5 s, bound "
-          f"{math.degrees(bound):.4g} deg (tau {tau:.4g} N m, lambda {lam:.4g} kg m^2)")
+    print(
+        f"{case['name']}: drift {math.degrees(drift):.4g} deg in 0.5 s, bound "
+        f"{math.degrees(bound):.4g} deg (tau {tau:.4g} N m, lambda {lam:.4g} kg m^2)"
+    )
     assert drift <= bound, (drift, bound)
 
 

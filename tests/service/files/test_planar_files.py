@@ -41,12 +41,30 @@ def test_springs_svg_follows_the_posture_asked() -> None:
 
 def test_springs_svg_says_not_balanced_for_rounded_table3() -> None:
     springs = [
-        {"between": [1, 4], "rate": 1000.0, "a": 0.491, "alpha_deg": 180.0, "b": 0.119,
-         "beta_deg": 0.0},
-        {"between": [2, 4], "rate": 600.0, "a": 0.127, "alpha_deg": 180.0, "b": 0.198,
-         "beta_deg": 180.0},
-        {"between": [1, 3], "rate": 8000.0, "a": 0.010, "alpha_deg": 180.0, "b": 0.151,
-         "beta_deg": 180.0},
+        {
+            "between": [1, 4],
+            "rate": 1000.0,
+            "a": 0.491,
+            "alpha_deg": 180.0,
+            "b": 0.119,
+            "beta_deg": 0.0,
+        },
+        {
+            "between": [2, 4],
+            "rate": 600.0,
+            "a": 0.127,
+            "alpha_deg": 180.0,
+            "b": 0.198,
+            "beta_deg": 180.0,
+        },
+        {
+            "between": [1, 3],
+            "rate": 8000.0,
+            "a": 0.010,
+            "alpha_deg": 180.0,
+            "b": 0.151,
+            "beta_deg": 180.0,
+        },
     ]
     problem = PlanarArmProblem.model_validate(arm_request(springs=springs))
     result = solve_planar_arm(problem)
@@ -55,8 +73,9 @@ def test_springs_svg_says_not_balanced_for_rounded_table3() -> None:
 
 def test_springs_svg_unavailable_without_a_design() -> None:
     lam = [[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]]
-    problem = PlanarArmProblem.model_validate(arm_request(springs=None, configuration=lam,
-                                                          rate=1000.0))
+    problem = PlanarArmProblem.model_validate(
+        arm_request(springs=None, configuration=lam, rate=1000.0)
+    )
     result = solve_planar_arm(problem)
     assert not result.feasible
     with pytest.raises(FileUnavailable):

@@ -16,9 +16,13 @@ from tests.helpers.pulley import SPRING
 
 
 def _problem(**over: Any) -> PulleyDesignProblem:
-    req: dict[str, Any] = {"type": "pulley_design",
-                           "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-                           "spring": dict(SPRING), "within_deg": [10.0, 90.0], "points": 300}
+    req: dict[str, Any] = {
+        "type": "pulley_design",
+        "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+        "spring": dict(SPRING),
+        "within_deg": [10.0, 90.0],
+        "points": 300,
+    }
     req.update(over)
     return PulleyDesignProblem.model_validate(req)
 
@@ -31,10 +35,12 @@ def design() -> tuple[PulleyDesignProblem, PulleyDesignResult]:
 
 def test_file_names(design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> None:
     problem, result = design
-    names = file_names("pulley_design", problem.model_dump(mode="json"),
-                       result.model_dump(mode="json"))
-    assert names == sorted(["tradeoff.svg", "profile.svg", "profile.dxf", "profile.csv",
-                            "torque.svg", "profile.step"])
+    names = file_names(
+        "pulley_design", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
+    assert names == sorted(
+        ["tradeoff.svg", "profile.svg", "profile.dxf", "profile.csv", "torque.svg", "profile.step"]
+    )
 
 
 def test_a_range_from_zero_torque_has_no_plate() -> None:
@@ -42,8 +48,9 @@ def test_a_range_from_zero_torque_has_no_plate() -> None:
     the pivot, where no shaft can pass; the profile is offered, the plate is not, and why."""
     problem = _problem(within_deg=[0.0, 90.0])
     result = solve_pulley_design(problem)
-    names, missing = listing("pulley_design", problem.model_dump(mode="json"),
-                             result.model_dump(mode="json"))
+    names, missing = listing(
+        "pulley_design", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     assert {"profile.svg", "profile.csv", "torque.svg"} <= set(names)
     assert set(missing) == {"profile.dxf", "profile.step"}
     assert "from the pivot" in missing["profile.dxf"]
@@ -62,7 +69,8 @@ def test_tradeoff_svg(design: tuple[PulleyDesignProblem, PulleyDesignResult]) ->
 
 
 def test_profile_files_are_the_pulley_renderers(
-        design: tuple[PulleyDesignProblem, PulleyDesignResult]) -> None:
+    design: tuple[PulleyDesignProblem, PulleyDesignResult],
+) -> None:
     problem, result = design
     assert result.design is not None and result.design_problem is not None
     for name in ("profile.svg", "profile.csv", "torque.svg", "profile.dxf"):
@@ -73,20 +81,27 @@ def test_profile_files_are_the_pulley_renderers(
             assert ours.content == theirs.content
     csv = render("pulley_design", "profile.csv", problem, result).content.decode().splitlines()
     assert len(csv) == 1 + len(result.design.pitch_curve)
-    doc = ezdxf.read(io.StringIO(render("pulley_design", "profile.dxf", problem,
-                                        result).content.decode()))
+    doc = ezdxf.read(
+        io.StringIO(render("pulley_design", "profile.dxf", problem, result).content.decode())
+    )
     pitch = next(e for e in doc.modelspace() if e.dxf.layer == "PITCH_POLYLINE")
     pts = np.array([p[:2] for p in pitch.get_points()])  # type: ignore[attr-defined]
     assert np.max(np.hypot(*pts.T)) == pytest.approx(result.design.max_radius * 1e3)  # type: ignore[operator]
 
 
 def test_no_design_no_profile_files() -> None:
-    problem = _problem(within_deg=None, range_deg=[10.0, 90.0], objective="smallest_radius",
-                       approximate=False, anchor={"distance": [0.2, 0.2]})
+    problem = _problem(
+        within_deg=None,
+        range_deg=[10.0, 90.0],
+        objective="smallest_radius",
+        approximate=False,
+        anchor={"distance": [0.2, 0.2]},
+    )
     result = solve_pulley_design(problem)
     assert result.design is None
-    names = file_names("pulley_design", problem.model_dump(mode="json"),
-                       result.model_dump(mode="json"))
+    names = file_names(
+        "pulley_design", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     assert names == []
     with pytest.raises(FileUnavailable):
         render("pulley_design", "profile.svg", problem, result)

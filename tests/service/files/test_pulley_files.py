@@ -22,8 +22,10 @@ VARIANTS: dict[str, tuple[str, dict[str, object]]] = {
     "inverted": ("pulley-endo2010-inverted", {}),
     "ordinary": ("pulley-endo2010-ordinary", {}),
     "inverted-cable-1.5mm": ("pulley-endo2010-inverted", {"cable_thickness": 0.0015}),
-    "inverted-slot": ("pulley-endo2010-inverted",
-                      {"part": {"bore_diameter": 0.006, "fix_slot_length": 0.006}}),
+    "inverted-slot": (
+        "pulley-endo2010-inverted",
+        {"part": {"bore_diameter": 0.006, "fix_slot_length": 0.006}},
+    ),
 }
 
 
@@ -35,8 +37,9 @@ def design(request: pytest.FixtureRequest) -> tuple[PulleyProblem, PulleyResult]
 
 
 def test_pulley_file_names() -> None:
-    assert {"profile.svg", "profile.dxf", "profile.csv", "torque.svg",
-            "profile.step"} <= set(file_names("pulley"))
+    assert {"profile.svg", "profile.dxf", "profile.csv", "torque.svg", "profile.step"} <= set(
+        file_names("pulley")
+    )
 
 
 def _dxf(problem: PulleyProblem, result: PulleyResult) -> Drawing:
@@ -62,20 +65,30 @@ def _ends(e: DXFGraphic) -> tuple[np.ndarray, np.ndarray]:
 
 def _closed_loop(pieces: list[tuple[np.ndarray, np.ndarray]], tol: float = 1e-6) -> bool:
     """True when the pieces chain end to start into one loop, in their order."""
-    return all(np.hypot(*(a[1] - b[0])) < tol
-               for a, b in zip(pieces, pieces[1:] + pieces[:1], strict=True))
+    return all(
+        np.hypot(*(a[1] - b[0])) < tol for a, b in zip(pieces, pieces[1:] + pieces[:1], strict=True)
+    )
 
 
 def test_profile_dxf_is_a_closed_plate_on_named_layers(
-        design: tuple[PulleyProblem, PulleyResult]) -> None:
+    design: tuple[PulleyProblem, PulleyResult],
+) -> None:
     problem, result = design
     doc = _dxf(problem, result)
     assert doc.header["$INSUNITS"] == units.MM
     assert not doc.audit().has_errors
     msp = doc.modelspace()
     layers = {e.dxf.layer for e in msp}
-    assert layers == {"OUTLINE", "OUTLINE_POLYLINE", "BORE", "CABLE_FIX", "PITCH",
-                      "PITCH_POLYLINE", "ANCHOR", "REFERENCE"}
+    assert layers == {
+        "OUTLINE",
+        "OUTLINE_POLYLINE",
+        "BORE",
+        "CABLE_FIX",
+        "PITCH",
+        "PITCH_POLYLINE",
+        "ANCHOR",
+        "REFERENCE",
+    }
     assert all(layer in doc.layers for layer in layers)
     outline = [e for e in msp if e.dxf.layer == "OUTLINE"]
     assert isinstance(outline[0], Spline) and _closed_loop([_ends(e) for e in outline])
@@ -96,11 +109,15 @@ def test_profile_dxf_is_a_closed_plate_on_named_layers(
 
 
 def test_bore_and_cable_fix_lie_inside_the_outline(
-        design: tuple[PulleyProblem, PulleyResult]) -> None:
+    design: tuple[PulleyProblem, PulleyResult],
+) -> None:
     problem, result = design
     msp = _dxf(problem, result).modelspace()
-    outline = MplPath(np.array([p[:2] for p in next(
-        e for e in msp if e.dxf.layer == "OUTLINE_POLYLINE").get_points()]))  # type: ignore[attr-defined]
+    outline = MplPath(
+        np.array(
+            [p[:2] for p in next(e for e in msp if e.dxf.layer == "OUTLINE_POLYLINE").get_points()]
+        )
+    )  # type: ignore[attr-defined]
     bore = next(e for e in msp if e.dxf.layer == "BORE")
     assert isinstance(bore, Circle) and np.hypot(*_xy(bore.dxf.center)) == 0.0
     if problem.part.bore_diameter is not None:
@@ -132,15 +149,21 @@ def test_bore_and_cable_fix_lie_inside_the_outline(
 
 
 def test_profile_dxf_marks_the_arm_and_the_anchor(
-        design: tuple[PulleyProblem, PulleyResult]) -> None:
+    design: tuple[PulleyProblem, PulleyResult],
+) -> None:
     problem, result = design
     msp = _dxf(problem, result).modelspace()
-    arm = [e for e in msp if e.dxf.layer == "REFERENCE" and isinstance(e, Line)
-           and e.dxf.start[0] == 0 and e.dxf.end[0] == 0]
+    arm = [
+        e
+        for e in msp
+        if e.dxf.layer == "REFERENCE"
+        and isinstance(e, Line)
+        and e.dxf.start[0] == 0
+        and e.dxf.end[0] == 0
+    ]
     assert arm and arm[0].dxf.end[1] > 0  # along +y: the arm at theta = 0
     anchor = next(e for e in msp if e.dxf.layer == "ANCHOR" and e.dxftype() == "POINT")
-    assert _xy(anchor.dxf.location) == pytest.approx(
-        [result.anchor.x * 1e3, result.anchor.y * 1e3])
+    assert _xy(anchor.dxf.location) == pytest.approx([result.anchor.x * 1e3, result.anchor.y * 1e3])
     assert any(isinstance(e, Line) for e in msp if e.dxf.layer == "ANCHOR")  # its direction
 
 
@@ -151,26 +174,29 @@ def test_profile_csv_units_and_rows(design: tuple[PulleyProblem, PulleyResult]) 
     cols = header.split(",")
     thick = problem.cable_thickness > 0
     assert cols == ["theta_deg", "x_mm", "y_mm"] + (
-        ["surface_x_mm", "surface_y_mm"] if thick else []) + [
-        "r_mm", "force_N", "extension_mm", "torque_Nm"]
+        ["surface_x_mm", "surface_y_mm"] if thick else []
+    ) + ["r_mm", "force_N", "extension_mm", "torque_Nm"]
     assert len(rows) == len(result.pitch_curve)
     data = np.array([[float(v) for v in r.split(",")] for r in rows])
     c = {name: data[:, i] for i, name in enumerate(cols)}
     # torque = F r on every row (eq. 2), r in mm
     assert c["torque_Nm"] == pytest.approx(c["force_N"] * c["r_mm"] / 1e3, rel=1e-6)
     assert np.column_stack([c["x_mm"], c["y_mm"]]) == pytest.approx(
-        np.array(result.pitch_curve) * 1e3)
+        np.array(result.pitch_curve) * 1e3
+    )
     if thick:  # the surface lies half the cable inside the pitch curve
         gap = np.hypot(c["x_mm"] - c["surface_x_mm"], c["y_mm"] - c["surface_y_mm"])
         assert gap == pytest.approx(problem.cable_thickness * 1e3 / 2, rel=1e-3)
 
 
 def test_a_bore_too_large_for_the_cable_is_refused_with_the_reason() -> None:
-    problem = PulleyProblem.model_validate(example("pulley-endo2010-ordinary")
-                                           | {"part": {"bore_diameter": 0.008}})
+    problem = PulleyProblem.model_validate(
+        example("pulley-endo2010-ordinary") | {"part": {"bore_diameter": 0.008}}
+    )
     result = solve_pulley(problem)
-    names, missing = listing("pulley", problem.model_dump(mode="json"),
-                             result.model_dump(mode="json"))
+    names, missing = listing(
+        "pulley", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     assert "profile.dxf" not in names and "profile.svg" in names
     assert "the largest bore that fits" in missing["profile.dxf"]
     with pytest.raises(FileUnavailable, match="cable passes"):
@@ -186,29 +212,43 @@ def test_svgs(design: tuple[PulleyProblem, PulleyResult], name: str) -> None:
 
 
 def test_infeasible_at_boundary_has_no_profile() -> None:
-    problem = PulleyProblem.model_validate(pulley_request(
-        range_deg=[25.0, 90.0], boundary={"theta_deg": 25.0, "extension": 0.0}))
+    problem = PulleyProblem.model_validate(
+        pulley_request(range_deg=[25.0, 90.0], boundary={"theta_deg": 25.0, "extension": 0.0})
+    )
     result = solve_pulley(problem)
     assert not result.feasible and not result.pitch_curve
     with pytest.raises(FileUnavailable):
         render("pulley", "profile.dxf", problem, result)
-    names, missing = listing("pulley", problem.model_dump(mode="json"),
-                             result.model_dump(mode="json"))
+    names, missing = listing(
+        "pulley", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     assert names == [] and "no pulley profile" in missing["profile.dxf"]
 
 
 def test_five_bar_joint_files() -> None:
-    problem = FiveBarProblem.model_validate({
-        **example("five-bar-endo2010"),
-        "pulleys": [{"range_deg": [15.0, 90.0], "spring": SPRING, "anchor": {"x": 0.0, "y": -0.2},
-                     "boundary": {"theta_deg": 15.0, "extension": 0.0},
-                     "springs_in_parallel": 2, "points": 500}, None]})
+    problem = FiveBarProblem.model_validate(
+        {
+            **example("five-bar-endo2010"),
+            "pulleys": [
+                {
+                    "range_deg": [15.0, 90.0],
+                    "spring": SPRING,
+                    "anchor": {"x": 0.0, "y": -0.2},
+                    "boundary": {"theta_deg": 15.0, "extension": 0.0},
+                    "springs_in_parallel": 2,
+                    "points": 500,
+                },
+                None,
+            ],
+        }
+    )
     result = solve_five_bar(problem)
     assert result.joints[0].pulley is not None and result.joints[1].pulley is None
     f = render("five_bar", "joint1-torque.svg", problem, result)
     assert b"<svg" in f.content
     with pytest.raises(FileUnavailable):
         render("five_bar", "joint2-profile.dxf", problem, result)
-    offered = file_names("five_bar", problem.model_dump(mode="json"),
-                         result.model_dump(mode="json"))
+    offered = file_names(
+        "five_bar", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     assert "joint1-profile.dxf" in offered and "joint2-profile.dxf" not in offered

@@ -42,15 +42,34 @@ def test_refused_spring_is_drawn() -> None:
 
 
 def test_composition_springs_svg() -> None:
-    problem = SphericalCompositionProblem.model_validate({
-        "type": "spherical_composition",
-        "units": [{"name": "leg", "rate": 300.0, "links": [
-            {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.0, 0.05]},
-            {"twist_deg": 60.0, "mass": 0.3, "com": [0.05, 0.1, 0.1]}]}],
-        "substitutions": [{"kind": "points", "mass": 0.6, "com": [0.0, 0.0, 0.0], "points": [
-            {"position": [0.0, 0.0, 0.0], "to": {"unit": 1, "link": 2,
-                                                 "position": [0.0, 0.1, 0.2]}}]}],
-    })
+    problem = SphericalCompositionProblem.model_validate(
+        {
+            "type": "spherical_composition",
+            "units": [
+                {
+                    "name": "leg",
+                    "rate": 300.0,
+                    "links": [
+                        {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.0, 0.05]},
+                        {"twist_deg": 60.0, "mass": 0.3, "com": [0.05, 0.1, 0.1]},
+                    ],
+                }
+            ],
+            "substitutions": [
+                {
+                    "kind": "points",
+                    "mass": 0.6,
+                    "com": [0.0, 0.0, 0.0],
+                    "points": [
+                        {
+                            "position": [0.0, 0.0, 0.0],
+                            "to": {"unit": 1, "link": 2, "position": [0.0, 0.1, 0.2]},
+                        }
+                    ],
+                }
+            ],
+        }
+    )
     result = solve_spherical_composition(problem)
     assert result.feasible, result.reason
     text = render("spherical_composition", "springs.svg", problem, result).content.decode()
@@ -67,8 +86,15 @@ def test_substitution_points_svg() -> None:
 
 def test_infeasible_substitution_has_no_points_svg() -> None:
     problem = MassSubstitutionProblem.model_validate(
-        {"type": "mass_substitution", "axes": "parallel", "mass": 1.0, "com": [0.1, 0.1, 0.0],
-         "t0": 0.3, "t2": 0.0})
+        {
+            "type": "mass_substitution",
+            "axes": "parallel",
+            "mass": 1.0,
+            "com": [0.1, 0.1, 0.0],
+            "t0": 0.3,
+            "t2": 0.0,
+        }
+    )
     result = solve_mass_substitution(problem)
     assert not result.feasible
     with pytest.raises(FileUnavailable):

@@ -39,6 +39,7 @@ def bd() -> Any:
         return build123d
     return pytest.importorskip("build123d", reason="the cad extra is not installed")
 
+
 VARIANTS: dict[str, dict[str, Any]] = {
     "inverted": {},
     "inverted-cable-1.5mm": {"cable_thickness": 0.0015},
@@ -47,20 +48,26 @@ VARIANTS: dict[str, dict[str, Any]] = {
 
 
 @pytest.fixture(scope="module", params=sorted(VARIANTS))
-def opened(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory,
-           bd: Any) -> dict[str, Any]:
-    problem = PulleyProblem.model_validate(example("pulley-endo2010-inverted")
-                                           | VARIANTS[request.param])
+def opened(
+    request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory, bd: Any
+) -> dict[str, Any]:
+    problem = PulleyProblem.model_validate(
+        example("pulley-endo2010-inverted") | VARIANTS[request.param]
+    )
     result = solve_pulley(problem)
     f = render("pulley", "profile.step", problem, result)
     assert f.media_type == "model/step" and f.content.startswith(b"ISO-10303-21;")
     path = tmp_path_factory.mktemp("step") / "profile.step"
     path.write_bytes(f.content)
     shape = bd.import_step(str(path))
-    dxf = ezdxf.read(io.StringIO(render("pulley", "profile.dxf", problem, result)
-                                 .content.decode()))
-    return {"problem": problem, "result": result, "shape": shape, "dxf": dxf,
-            "plate": plate(problem, result)}
+    dxf = ezdxf.read(io.StringIO(render("pulley", "profile.dxf", problem, result).content.decode()))
+    return {
+        "problem": problem,
+        "result": result,
+        "shape": shape,
+        "dxf": dxf,
+        "plate": plate(problem, result),
+    }
 
 
 def _outline(dxf: Any) -> np.ndarray:
@@ -74,8 +81,10 @@ def _outline(dxf: Any) -> np.ndarray:
 
 def _area_perimeter(p: np.ndarray) -> tuple[float, float]:
     q = np.roll(p, -1, axis=0)
-    return (0.5 * abs(float(np.sum(p[:, 0] * q[:, 1] - p[:, 1] * q[:, 0]))),
-            float(np.hypot(*(q - p).T).sum()))
+    return (
+        0.5 * abs(float(np.sum(p[:, 0] * q[:, 1] - p[:, 1] * q[:, 0]))),
+        float(np.hypot(*(q - p).T).sum()),
+    )
 
 
 def _fix_area(dxf: Any) -> float:
@@ -102,16 +111,20 @@ def test_bounding_box(opened: dict[str, Any]) -> None:
     # a convex region offset by d reaches d further in every direction
     want = (outline.min(0) - depth, outline.max(0) + depth)
     got = (np.array([box.min.X, box.min.Y]), np.array([box.max.X, box.max.Y]))
-    assert got[0] == pytest.approx(want[0], abs=2e-3) and got[1] == pytest.approx(want[1],
-                                                                                  abs=2e-3)
-    assert pytest.approx(
-        (0.0, opened["problem"].part.thickness * 1e3), abs=1e-6) == (box.min.Z, box.max.Z)
+    assert got[0] == pytest.approx(want[0], abs=2e-3) and got[1] == pytest.approx(want[1], abs=2e-3)
+    assert pytest.approx((0.0, opened["problem"].part.thickness * 1e3), abs=1e-6) == (
+        box.min.Z,
+        box.max.Z,
+    )
 
 
 def test_bore_diameter(opened: dict[str, Any], bd: Any) -> None:
     bore = next(e for e in opened["dxf"].modelspace() if e.dxf.layer == "BORE")
-    cylinders = [f for f in opened["shape"].faces() if f.geom_type == bd.GeomType.CYLINDER
-                 and abs(f.radius - bore.dxf.radius) < 1e-9]
+    cylinders = [
+        f
+        for f in opened["shape"].faces()
+        if f.geom_type == bd.GeomType.CYLINDER and abs(f.radius - bore.dxf.radius) < 1e-9
+    ]
     assert cylinders, "no cylindrical face of the bore's radius"
     axis = cylinders[0].axis_of_rotation
     assert abs(axis.position.X) < 1e-9 and abs(axis.position.Y) < 1e-9  # on the pivot
@@ -119,15 +132,15 @@ def test_bore_diameter(opened: dict[str, Any], bd: Any) -> None:
 
 
 def test_volume_is_the_outline_times_the_thickness_minus_groove_and_holes(
-        opened: dict[str, Any]) -> None:
+    opened: dict[str, Any],
+) -> None:
     dxf, problem = opened["dxf"], opened["problem"]
     area, perimeter = _area_perimeter(_outline(dxf))
     width, depth = groove(opened["plate"])
     thick = problem.part.thickness * 1e3
     band = perimeter * depth + math.pi * depth**2  # rim area - outline area (Steiner)
     bore = next(e for e in dxf.modelspace() if e.dxf.layer == "BORE").dxf.radius
-    want = ((area + band) * thick - band * width - math.pi * bore**2 * thick
-            - _fix_area(dxf) * thick)
+    want = (area + band) * thick - band * width - math.pi * bore**2 * thick - _fix_area(dxf) * thick
     assert opened["shape"].volume == pytest.approx(want, rel=2e-5)
 
 
@@ -156,14 +169,16 @@ def test_pitch_curve_lies_in_the_groove(opened: dict[str, Any], bd: Any) -> None
 
 
 def test_without_the_cad_extra_the_files_say_why_and_nothing_else_breaks(
-        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     problem = PulleyProblem.model_validate(example("pulley-endo2010-inverted"))
     result = solve_pulley(problem)
     with monkeypatch.context() as patch:
         patch.setitem(sys.modules, "build123d", None)  # import build123d now fails
         step.cad_missing.cache_clear()
-        names, missing = listing("pulley", problem.model_dump(mode="json"),
-                                 result.model_dump(mode="json"))
+        names, missing = listing(
+            "pulley", problem.model_dump(mode="json"), result.model_dump(mode="json")
+        )
         try:
             assert "profile.step" not in names
             assert "pip install 'equipoise[cad]'" in missing["profile.step"]
@@ -178,11 +193,14 @@ def test_without_the_cad_extra_the_files_say_why_and_nothing_else_breaks(
 
 
 def test_a_plate_too_thin_for_the_groove_has_no_step() -> None:
-    problem = PulleyProblem.model_validate(example("pulley-endo2010-inverted") | {
-        "cable_thickness": 0.004, "part": {"thickness": 0.004}})
+    problem = PulleyProblem.model_validate(
+        example("pulley-endo2010-inverted")
+        | {"cable_thickness": 0.004, "part": {"thickness": 0.004}}
+    )
     result = solve_pulley(problem)
-    names, missing = listing("pulley", problem.model_dump(mode="json"),
-                             result.model_dump(mode="json"))
+    names, missing = listing(
+        "pulley", problem.model_dump(mode="json"), result.model_dump(mode="json")
+    )
     assert "profile.dxf" in names and "too thin" in missing["profile.step"]
 
 

@@ -322,8 +322,12 @@ def test_warnings_and_new_spring_fields_are_shown(browsing: Browsing) -> None:
     The real design is fetched and the fields added to it on its way to the page.
     """
     page = browsing.page
-    warning = {"code": "force_over_limit", "message": "spring 3 pulls harder than allowed",
-               "value": 2310.0, "limit": 2000.0}
+    warning = {
+        "code": "force_over_limit",
+        "message": "spring 3 pulls harder than allowed",
+        "value": 2310.0,
+        "limit": 2000.0,
+    }
 
     def add_fields(route: Any) -> None:
         response = route.fetch()

@@ -33,8 +33,10 @@ def _on_link(problem: SpringFitProblem, att: PlanarAttachment) -> None:
     links = mech.links
     radius = problem.search.radius if problem.search.enabled else 0.0
     u, v = att.between
-    for link, dist, ang, distal in ((u, att.a, att.alpha_deg, True),
-                                    (v, att.b, att.beta_deg, False)):
+    for link, dist, ang, distal in (
+        (u, att.a, att.alpha_deg, True),
+        (v, att.b, att.beta_deg, False),
+    ):
         if link == 1:
             continue
         r = links[link - 2].length
@@ -65,12 +67,14 @@ def test_planar_start_is_on_the_links_and_round_trips(search: bool) -> None:
 
 
 def test_fixed_attachment_round_trips() -> None:
-    req = link_request(attachment={"base": [0.0, 0.1], "point": [0.0, 0.3]},
-                       free_length={"min": 0.0, "max": 0.5})
+    req = link_request(
+        attachment={"base": [0.0, 0.1], "point": [0.0, 0.3]}, free_length={"min": 0.0, "max": 0.5}
+    )
     problem = SpringFitProblem.model_validate(req)
     first = solve_spring_fit(problem)
-    back = link_request(attachment=first.springs[0].attachment.model_dump(),
-                        free_length={"min": 0.0, "max": 0.5})
+    back = link_request(
+        attachment=first.springs[0].attachment.model_dump(), free_length={"min": 0.0, "max": 0.5}
+    )
     again = solve_spring_fit(SpringFitProblem.model_validate(back))
     assert again.feasible == first.feasible
     assert again.springs[0].rate == pytest.approx(first.springs[0].rate, rel=1e-6)
@@ -87,14 +91,17 @@ def test_com_on_the_pivot_needs_no_spring(attachment: dict[str, Any] | None) -> 
 
 
 def test_default_free_length_ratio_rules_out_a_10_mm_spring_stretched_by_a_metre() -> None:
-    spring = {"attachment": {"base": [0.0, 0.5], "point": [0.0, 0.45]},
-              "free_length": {"min": 0.0, "max": 1.0}}
+    spring = {
+        "attachment": {"base": [0.0, 0.5], "point": [0.0, 0.45]},
+        "free_length": {"min": 0.0, "max": 1.0},
+    }
     res = solve_spring_fit(SpringFitProblem.model_validate(link_request(**spring)))
     for sp in res.springs:
         if sp.used:
             assert sp.free_length >= DEFAULT_FREE_LENGTH_RATIO * sp.length[1] - 1e-9
-    old = solve_spring_fit(SpringFitProblem.model_validate(
-        link_request(**spring, min_free_length_ratio=0.0)))
+    old = solve_spring_fit(
+        SpringFitProblem.model_validate(link_request(**spring, min_free_length_ratio=0.0))
+    )
     assert old.springs[0].free_length < DEFAULT_FREE_LENGTH_RATIO * old.springs[0].length[1]
 
 
@@ -108,8 +115,10 @@ def test_com_offset_is_balanced_by_the_planar_start() -> None:
 
 
 def test_reported_lengths_are_the_workspace_extremes() -> None:
-    req = link_request(attachment={"base": [0.05, 0.2], "point": [0.02, 0.35]},
-                       free_length={"min": 0.0, "max": 0.5})
+    req = link_request(
+        attachment={"base": [0.05, 0.2], "point": [0.02, 0.35]},
+        free_length={"min": 0.0, "max": 0.5},
+    )
     req["workspace"]["check_samples"] = 100
     problem = SpringFitProblem.model_validate(req)
     res = solve_spring_fit(problem)

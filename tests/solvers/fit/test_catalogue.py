@@ -49,8 +49,9 @@ def test_lin_arm_gets_part_numbers_and_a_verified_torque_reduction() -> None:
         assert fitted.extension[0] >= -1e-9 and fitted.extension[1] <= part.max_extension + 1e-9
     # the independent check: energy differences with the parts at the refined attachments
     q = check_postures(problem.workspace)
-    real = [RealSpring(f.attachment, f.rate, f.free_length, f.initial_tension)
-            for f in result.springs]
+    real = [
+        RealSpring(f.attachment, f.rate, f.free_length, f.initial_tension) for f in result.springs
+    ]
     res = torque_by_differences(problem.mechanism, q, real, problem.gravity)
     grav = torque_by_differences(problem.mechanism, q, real, problem.gravity, with_springs=False)
     reduction = 1 - np.abs(res).max() / np.abs(grav).max()
@@ -63,7 +64,8 @@ def test_lin_arm_gets_part_numbers_and_a_verified_torque_reduction() -> None:
     # the build sheet names the parts
     assert result.build is not None
     assert [s.part_number for s in result.build.springs] == [
-        p.chosen.part_number for p in choice.picks if p.chosen is not None]
+        p.chosen.part_number for p in choice.picks if p.chosen is not None
+    ]
 
 
 def test_milp_choice_is_the_brute_force_optimum() -> None:
@@ -74,8 +76,9 @@ def test_milp_choice_is_the_brute_force_optimum() -> None:
     assert all(s.attachment is not None for s in problem.springs)
     ends = [ends_of(mech, s.attachment) for s in problem.springs]  # type: ignore[arg-type]
     maps = torque_maps(chain, fit_postures(problem.workspace), ends)
-    spans = [(float(maps.lengths[:, i].min()), float(maps.lengths[:, i].max()))
-             for i in range(len(ends))]
+    spans = [
+        (float(maps.lengths[:, i].min()), float(maps.lengths[:, i].max())) for i in range(len(ends))
+    ]
     opts = [options(rows, 3, *sp) for sp in spans]
     chosen, status = choose(maps, opts)
     assert status == "optimal"
@@ -93,10 +96,12 @@ def test_milp_choice_is_the_brute_force_optimum() -> None:
 
 
 def test_no_part_fits_gives_infeasible_and_why_per_nearest_part() -> None:
-    csv = ("part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
-           "outer_diameter [mm],mass [g]\n"
-           "LONG-1,1.0,100,900,900,30,500\n"  # body longer than any spring's shortest length
-           "SHORT-1,1.0,100,20,20,12,40\n")   # body fits, but 20 mm of stroke is far too little
+    csv = (
+        "part_number,rate [N/mm],initial_tension [N],max_extension [mm],free_length [mm],"
+        "outer_diameter [mm],mass [g]\n"
+        "LONG-1,1.0,100,900,900,30,500\n"  # body longer than any spring's shortest length
+        "SHORT-1,1.0,100,20,20,12,40\n"
+    )  # body fits, but 20 mm of stroke is far too little
     problem = SpringFitProblem.model_validate(lin_real_request(catalogue={"csv": csv}))
     result = solve_spring_fit(problem)
     assert not result.feasible and result.code == "no_part"
@@ -104,8 +109,9 @@ def test_no_part_fits_gives_infeasible_and_why_per_nearest_part() -> None:
     choice = result.catalogue
     assert choice is not None and choice.fitting == 0
     q = np.concatenate([fit_postures(problem.workspace), check_postures(problem.workspace)])
-    real = [RealSpring(f.attachment, f.rate, f.free_length, f.initial_tension)
-            for f in result.springs]
+    real = [
+        RealSpring(f.attachment, f.rate, f.free_length, f.initial_tension) for f in result.springs
+    ]
     s = spring_lengths(problem.mechanism, q, real)
     for i, pick in enumerate(choice.picks):
         assert pick.chosen is None and pick.rejected

@@ -51,7 +51,8 @@ def test_lin2012_real_springs_from_between_pairs(lin: Factory) -> None:
 
 
 def test_spherical_closed_form_equals_the_spherical_solver(
-    spherical: Factory, monkeypatch: pytest.MonkeyPatch,
+    spherical: Factory,
+    monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     problem = SpringFitProblem.model_validate(spherical(**zero_free_length()))
     theirs, source = ideal.closed_form(problem.mechanism, problem.springs, problem.gravity)
@@ -67,7 +68,8 @@ def test_spherical_closed_form_equals_the_spherical_solver(
 
 
 def test_planar_without_a_planar_solver_names_the_field(
-    lin: Factory, monkeypatch: pytest.MonkeyPatch,
+    lin: Factory,
+    monkeypatch: pytest.MonkeyPatch,
 ) -> None:
     from solvers.errors import SolverInputError
 

@@ -58,12 +58,14 @@ def test_planar_attachment_off_its_link(lin: Factory) -> None:
 
 
 def test_candidate_off_its_link(one_link: Factory, spherical: Factory) -> None:
-    req = one_link(candidates=[{"base": [0, 0.1], "point": [0, 0.3]},
-                               {"base": [0, 0.1], "point": [0.9, 0.3]}])
+    req = one_link(
+        candidates=[{"base": [0, 0.1], "point": [0, 0.3]}, {"base": [0, 0.1], "point": [0.9, 0.3]}]
+    )
     assert ("springs", 0, "candidates", 1, "point") in _locs(req)
     req = spherical()
-    req["springs"][0] |= {"candidates": [{"link": 4, "base_point": [0, 0, 0.1],
-                                          "attachment": [0, 0, 0.1]}]}
+    req["springs"][0] |= {
+        "candidates": [{"link": 4, "base_point": [0, 0, 0.1], "attachment": [0, 0, 0.1]}]
+    }
     assert ("springs", 0, "candidates", 0, "link") in _locs(req)
 
 

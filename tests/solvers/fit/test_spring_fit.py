@@ -105,8 +105,7 @@ def test_lin2012_real_springs_torque_reduction(
     # The ratio holds at every sampled posture; the reported range is the workspace's true
     # one (issue 13), where it may fail by a hair, and then the result says so.
     problem, _ = lin_real
-    real = [RealSpring(s.attachment, s.rate, s.free_length, s.initial_tension)
-            for s in res.springs]
+    real = [RealSpring(s.attachment, s.rate, s.free_length, s.initial_tension) for s in res.springs]
     sampled = spring_lengths(problem.mechanism, check_postures(problem.workspace), real)
     for j, sp in enumerate(res.springs):
         assert sp.free_length >= 0.2 * sampled[:, j].max() - 1e-9
@@ -120,8 +119,7 @@ def test_tension_only_and_stroke_at_every_check_posture(
     lin_real: tuple[SpringFitProblem, SpringFitResult],
 ) -> None:
     problem, res = lin_real
-    real = [RealSpring(s.attachment, s.rate, s.free_length, s.initial_tension)
-            for s in res.springs]
+    real = [RealSpring(s.attachment, s.rate, s.free_length, s.initial_tension) for s in res.springs]
     s = spring_lengths(problem.mechanism, check_postures(problem.workspace), real)
     L0 = np.array([r.free_length for r in real])
     k = np.array([r.rate for r in real])
@@ -133,9 +131,15 @@ def test_tension_only_and_stroke_at_every_check_posture(
 def test_stroke_limit_holds(one_link: Factory) -> None:
     # min_free_length_ratio stated as 0 (the default is 0.1 since issue 13): the stroke
     # alone is what this test bounds.
-    _, res = fit(one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
-                          max_extension=0.6, initial_tension={"min": 0, "max": 5},
-                          min_free_length_ratio=0.0))
+    _, res = fit(
+        one_link(
+            attachment=LONG,
+            free_length={"min": 0.05, "max": 0.5},
+            max_extension=0.6,
+            initial_tension={"min": 0, "max": 5},
+            min_free_length_ratio=0.0,
+        )
+    )
     assert_verified(res)
     assert res.springs and res.check is not None
     sp = res.springs[0]
@@ -147,8 +151,9 @@ def test_stroke_limit_holds(one_link: Factory) -> None:
 
 def test_infeasible_is_a_result_with_status(one_link: Factory) -> None:
     """A spring that must stay within 1 mm of its free length over 240 deg cannot exist."""
-    _, res = fit(one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
-                          max_extension=0.001))
+    _, res = fit(
+        one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5}, max_extension=0.001)
+    )
     assert res.feasible is False
     assert res.solver_status == "infeasible" and res.code == "infeasible"
     assert res.reason is not None and "infeasible" in res.reason
@@ -169,8 +174,11 @@ def test_candidates_l1_picks_the_balancing_one(one_link: Factory) -> None:
 
 
 def test_min_stiffness_meets_bound_and_loosening_lowers_stiffness(one_link: Factory) -> None:
-    req = one_link(attachment=LONG, free_length={"min": 0.02, "max": 0.5},
-                   initial_tension={"min": 0, "max": 20})
+    req = one_link(
+        attachment=LONG,
+        free_length={"min": 0.02, "max": 0.5},
+        initial_tension={"min": 0, "max": 20},
+    )
     totals = []
     for bound in (0.2, 0.5, 1.0):
         _, res = fit(req | {"objective": "min_stiffness", "residual_bound": bound})
@@ -182,8 +190,9 @@ def test_min_stiffness_meets_bound_and_loosening_lowers_stiffness(one_link: Fact
 
 
 def test_rms_objective(one_link: Factory) -> None:
-    req = one_link(attachment=LONG, free_length={"min": 0.05, "max": 0.5},
-                   min_free_length_ratio=0.0) | {"objective": "rms"}
+    req = one_link(
+        attachment=LONG, free_length={"min": 0.05, "max": 0.5}, min_free_length_ratio=0.0
+    ) | {"objective": "rms"}
     _, rms = fit(req)
     _, worst = fit(req | {"objective": "minimax"})
     assert_verified(rms)
@@ -197,11 +206,13 @@ def test_rms_objective(one_link: Factory) -> None:
 
 def test_search_reports_progress_and_never_worsens(one_link: Factory) -> None:
     req = one_link(attachment=LONG, free_length={"min": 0.1, "max": 0.5}) | {
-        "search": {"enabled": True, "radius": 0.05, "max_evaluations": 80, "samples": 40}}
+        "search": {"enabled": True, "radius": 0.05, "max_evaluations": 80, "samples": 40}
+    }
     seen: list[float] = []
     _, res = fit(req)
-    res2 = solve_spring_fit(SpringFitProblem.model_validate(req),
-                            progress=lambda f, s: seen.append(f))
+    res2 = solve_spring_fit(
+        SpringFitProblem.model_validate(req), progress=lambda f, s: seen.append(f)
+    )
     assert res2.model_dump() == res.model_dump()
     assert seen[0] == 0.0 and seen[-1] == 1.0 and all(0 <= f <= 1 for f in seen)
     assert res.search.evaluations <= 80

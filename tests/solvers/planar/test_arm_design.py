@@ -73,12 +73,14 @@ def test_lin2012_eq52_diagonal(paper_arm: PlanarArmProblem) -> None:
     assert rdiag[3] == pytest.approx(EQ52[3], abs=0.006)
     # The exact design differs from them by no more than the table's rounding can move them:
     # |dK_uu| <= sum |dK_uu/dp| * 0.0005 m over the rounded lengths p (and b2's .198).
-    bound = np.array([
-        2 * 1000 * 0.491 * 5e-4 + 2 * 8000 * 0.010 * 5e-4,
-        2 * 600 * 0.127 * 5e-4,
-        2 * 8000 * 0.151 * 5e-4,
-        2 * 1000 * 0.119 * 5e-4 + 2 * 600 * 0.198 * 1e-3,
-    ])
+    bound = np.array(
+        [
+            2 * 1000 * 0.491 * 5e-4 + 2 * 8000 * 0.010 * 5e-4,
+            2 * 600 * 0.127 * 5e-4,
+            2 * 8000 * 0.151 * 5e-4,
+            2 * 1000 * 0.119 * 5e-4 + 2 * 600 * 0.198 * 1e-3,
+        ]
+    )
     assert np.all(np.abs(diag[0::2] - rdiag) <= bound)
     # K22 and K33 of eq. (52) are not reproducible even from the rounded values (paper
     # error: 155.93 vs 154.84, 1098.41 vs 1099.29); they agree to 0.75 %.
@@ -149,22 +151,34 @@ def test_paper_arrangement_balances_any_three_link_arm(seed: int) -> None:
     links = []
     for _ in range(3):
         length = float(rng.uniform(0.1, 1.0))
-        links.append({"length": length, "mass": float(rng.uniform(0.5, 40)),
-                      "com": float(length * rng.uniform(0.05, 1)),
-                      "com_offset": float(rng.uniform(-0.05, 0.05))})
-    springs = [{"between": s["between"], "rate": float(rng.uniform(200, 9000))}
-               for s in TABLE3_SPRINGS]
-    p = PlanarArmProblem(type="planar_arm", links=links, springs=springs,
-                         ground_angle_deg=float(rng.uniform(0, 360)))
+        links.append(
+            {
+                "length": length,
+                "mass": float(rng.uniform(0.5, 40)),
+                "com": float(length * rng.uniform(0.05, 1)),
+                "com_offset": float(rng.uniform(-0.05, 0.05)),
+            }
+        )
+    springs = [
+        {"between": s["between"], "rate": float(rng.uniform(200, 9000))} for s in TABLE3_SPRINGS
+    ]
+    p = PlanarArmProblem(
+        type="planar_arm", links=links, springs=springs, ground_angle_deg=float(rng.uniform(0, 360))
+    )
     assert_verified(solve_planar_arm(p), min_samples=1000)
 
 
 def test_free_parameters_give_the_least_pretensile_energy() -> None:
-    links = [{"length": 0.3, "mass": 5.0, "com": 0.15}, {"length": 0.6, "mass": 8.0, "com": 0.3},
-             {"length": 0.5, "mass": 4.0, "com": 0.2}, {"length": 0.3, "mass": 10.0, "com": 0.1}]
+    links = [
+        {"length": 0.3, "mass": 5.0, "com": 0.15},
+        {"length": 0.6, "mass": 8.0, "com": 0.3},
+        {"length": 0.5, "mass": 4.0, "com": 0.2},
+        {"length": 0.3, "mass": 10.0, "com": 0.1},
+    ]
     pairs = [[1, 3], [1, 4], [1, 5], [2, 4], [2, 5]]  # Table I, n = 5: 2 free parameters
-    p = PlanarArmProblem(type="planar_arm", links=links,
-                         springs=[{"between": b, "rate": 2000.0} for b in pairs])
+    p = PlanarArmProblem(
+        type="planar_arm", links=links, springs=[{"between": b, "rate": 2000.0} for b in pairs]
+    )
     r = solve_planar_arm(p)
     assert_verified(r, min_samples=1000)
     assert r.free_parameters == 2
@@ -176,8 +190,9 @@ def test_free_parameters_give_the_least_pretensile_energy() -> None:
     others = []
     for _ in range(20):
         z = 0.4 * rng.standard_normal(10) * np.exp(1j * rng.uniform(-3, 3, 10))
-        x, err = levenberg_marquardt(system, pack(z[:5], z[5:]), scale=arm.gravity_scale(),
-                                     tol=1e-11)
+        x, err = levenberg_marquardt(
+            system, pack(z[:5], z[5:]), scale=arm.gravity_scale(), tol=1e-11
+        )
         if err < 1e-10:
             others.append(float(0.5 * np.sum(np.tile(k, 4) * x * x)))
     assert len(others) >= 5
@@ -197,8 +212,12 @@ def test_attachment_limit_makes_it_infeasible(paper_arm: PlanarArmProblem) -> No
 def test_two_blocks_only_the_same_springs_touch_is_infeasible() -> None:
     # n = 4 with 1S14 and 2S24 only: K12 and K13 both need k1 a1 = gK1v / r_v.
     p = PlanarArmProblem.model_validate(
-        arm_request(springs=None, configuration=[[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 0],
-                                                 [0, 0, 0, 0]], rate=1000.0))
+        arm_request(
+            springs=None,
+            configuration=[[0, 0, 0, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]],
+            rate=1000.0,
+        )
+    )
     r = solve_planar_arm(p)
     assert not r.feasible and r.verification is None
     assert "inconsistent" in (r.reason or "") and "K12" in (r.reason or "")

@@ -56,8 +56,9 @@ def _peak_force(problem: PlanarArmProblem, s: Any) -> float:
     return float(s.rate * (from_distal + sum(r[u + 1 : v]) + np.hypot(*s.point_on_v)))
 
 
-@pytest.mark.parametrize("n", [4, pytest.param(5, marks=pytest.mark.slow),
-                               pytest.param(6, marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "n", [4, pytest.param(5, marks=pytest.mark.slow), pytest.param(6, marks=pytest.mark.slow)]
+)
 def test_default_search_with_payload_is_buildable(n: int) -> None:
     # Table II's arm with a 20 kg payload link (the benchmark's arms), no rate given: the
     # answer balances, sits in the default regions and pulls at most the default multiple
@@ -103,8 +104,9 @@ def test_ten_newton_per_metre_spring_is_never_a_121_m_attachment() -> None:
         assert chosen.exceeded and all(e.excess > 0 for e in chosen.exceeded)
 
 
-@pytest.mark.parametrize("extra", [{"springs": [{"between": [1, 2], "rate": 100.0}]},
-                                   {"rate": 100.0}, {}])
+@pytest.mark.parametrize(
+    "extra", [{"springs": [{"between": [1, 2], "rate": 100.0}]}, {"rate": 100.0}, {}]
+)
 def test_com_on_the_joint_needs_no_spring(extra: dict[str, Any]) -> None:
     req = {"type": "planar_arm", "links": [{"length": 0.3, "mass": 1.0, "com": 0.0}], **extra}
     result = solve_planar_arm(PlanarArmProblem.model_validate(req))
@@ -113,11 +115,15 @@ def test_com_on_the_joint_needs_no_spring(extra: dict[str, Any]) -> None:
     assert result.verification is not None and result.verification.passed
 
 
-@pytest.mark.parametrize(("rate", "mass"), [(1e7, 1.0), (1e8, 1.0), (2e8, 2.0), (3e8, 1.0),
-                                            (1e9, 1.0)])
+@pytest.mark.parametrize(
+    ("rate", "mass"), [(1e7, 1.0), (1e8, 1.0), (2e8, 2.0), (3e8, 1.0), (1e9, 1.0)]
+)
 def test_stiff_springs_answer_without_overflow(rate: float, mass: float) -> None:
-    req = {"type": "planar_arm", "links": [{"length": 0.3, "mass": mass, "com": 0.2}],
-           "springs": [{"between": [1, 2], "rate": rate}]}
+    req = {
+        "type": "planar_arm",
+        "links": [{"length": 0.3, "mass": mass, "com": 0.2}],
+        "springs": [{"between": [1, 2], "rate": rate}],
+    }
     result = solve_planar_arm(PlanarArmProblem.model_validate(req))
     # Whether the finite-difference check resolves such stiff springs is issue 17's; here
     # the solve must answer and the attachments must satisfy k a b = m g s exactly.
@@ -129,8 +135,17 @@ def _posted_back(problem: PlanarArmProblem, result: PlanarArmResult) -> PlanarAr
     req = problem.model_dump(exclude_none=True)
     for key in ("rate", "configuration"):
         req.pop(key, None)
-    req["springs"] = [{"between": s.between, "rate": s.rate, "a": s.a, "alpha_deg": s.alpha_deg,
-                       "b": s.b, "beta_deg": s.beta_deg} for s in result.springs]
+    req["springs"] = [
+        {
+            "between": s.between,
+            "rate": s.rate,
+            "a": s.a,
+            "alpha_deg": s.alpha_deg,
+            "b": s.b,
+            "beta_deg": s.beta_deg,
+        }
+        for s in result.springs
+    ]
     return PlanarArmProblem.model_validate(req)
 
 
@@ -157,15 +172,23 @@ def test_returned_design_round_trips(case: str) -> None:
 def test_length_extremes_hold_over_the_workspace() -> None:
     # A two-link arm with rates chosen: the reported shortest and longest lengths are the
     # workspace's, so a dense grid of postures never passes them and comes within 1e-4.
-    problem = PlanarArmProblem(type="planar_arm", links=_arm(3)[:1] + _arm(3)[-1:],
-                               springs=[{"between": [1, 3]}, {"between": [2, 3]}])
+    problem = PlanarArmProblem(
+        type="planar_arm",
+        links=_arm(3)[:1] + _arm(3)[-1:],
+        springs=[{"between": [1, 3]}, {"between": [2, 3]}],
+    )
     result = solve_planar_arm(problem)
     assert_verified(result, min_samples=1000)
     arm = Arm.from_problem(problem)
     sp = result.springs
-    springs = Springs(((1, 3), (2, 3)), np.array([s.rate for s in sp]),
-                      np.array([s.a for s in sp]), np.deg2rad([s.alpha_deg for s in sp]),
-                      np.array([s.b for s in sp]), np.deg2rad([s.beta_deg for s in sp]))
+    springs = Springs(
+        ((1, 3), (2, 3)),
+        np.array([s.rate for s in sp]),
+        np.array([s.a for s in sp]),
+        np.deg2rad([s.alpha_deg for s in sp]),
+        np.array([s.b for s in sp]),
+        np.deg2rad([s.beta_deg for s in sp]),
+    )
     g = np.linspace(-np.pi, np.pi, 721)
     phi = np.stack(np.meshgrid(g, g), axis=-1).reshape(-1, 2)
     on_u, on_v = attachment_points(arm, springs, link_angles(arm, phi))
@@ -178,10 +201,12 @@ def test_length_extremes_hold_over_the_workspace() -> None:
 
 
 def test_force_limit_binds_and_is_named() -> None:
-    problem = PlanarArmProblem(type="planar_arm", links=_arm(4),
-                               springs=[{"between": [1, 3]}, {"between": [1, 4]},
-                                        {"between": [2, 4]}],
-                               limits={"force_max": 50.0})
+    problem = PlanarArmProblem(
+        type="planar_arm",
+        links=_arm(4),
+        springs=[{"between": [1, 3]}, {"between": [1, 4]}, {"between": [2, 4]}],
+        limits={"force_max": 50.0},
+    )
     result = solve_planar_arm(problem)
     assert not result.feasible
     assert result.code is not None and result.code.startswith("limit_")
@@ -191,15 +216,17 @@ def test_force_limit_binds_and_is_named() -> None:
 def test_wide_limits_keep_the_fixed_rate_solution() -> None:
     # Stated limits wide enough for Table III: the bounded route finds a design as good.
     req = contract.example("planar-arm-lin2012.json")["problem"]
-    req["limits"] = {"regions": [{"link": u, "along": [-2.0, 2.0], "across": [-2.0, 2.0]}
-                                 for u in (1, 2, 3, 4)]}
+    req["limits"] = {
+        "regions": [{"link": u, "along": [-2.0, 2.0], "across": [-2.0, 2.0]} for u in (1, 2, 3, 4)]
+    }
     result = solve_planar_arm(PlanarArmProblem.model_validate(req))
     assert_verified(result, min_samples=1000)
     assert [s.rate for s in result.springs] == [1000.0, 600.0, 8000.0]
 
 
-def _spring_energy_mean(problem: PlanarArmProblem, result: PlanarArmResult,
-                        per_joint: int = 6) -> float:
+def _spring_energy_mean(
+    problem: PlanarArmProblem, result: PlanarArmResult, per_joint: int = 6
+) -> float:
     """Mean stored spring energy over the workspace, from the returned link-frame ends alone.
 
     Forward kinematics written here (not solvers/planar/check.py): link u turns by the sum
@@ -244,9 +271,10 @@ def test_energy_objective_stores_less_energy() -> None:
     e_energy = _spring_energy_mean(by_energy, energy_design)
     assert e_energy == pytest.approx(energy_design.objective, rel=1e-9)  # eq. (31)'s energy
     assert e_energy < 0.95 * e_force
-    peak = {name: max(_peak_force(p, s) for s in d.springs)
-            for name, p, d in (("force", by_force, force_design),
-                               ("energy", by_energy, energy_design))}
+    peak = {
+        name: max(_peak_force(p, s) for s in d.springs)
+        for name, p, d in (("force", by_force, force_design), ("energy", by_energy, energy_design))
+    }
     assert peak["force"] < peak["energy"]
 
 
@@ -269,8 +297,9 @@ def test_springs_objective_uses_fewest_springs() -> None:
     assert peak_b < peak_a
 
 
-def _sampled_lengths(problem: PlanarArmProblem, result: PlanarArmResult,
-                     per_joint: int = 90) -> np.ndarray:
+def _sampled_lengths(
+    problem: PlanarArmProblem, result: PlanarArmResult, per_joint: int = 90
+) -> np.ndarray:
     """Each spring's length at every posture of a full grid (own kinematics, as
     :func:`_spring_energy_mean`), shape (postures, springs)."""
     r = np.array([lk.length for lk in problem.links])
@@ -282,8 +311,10 @@ def _sampled_lengths(problem: PlanarArmProblem, result: PlanarArmResult,
     joints = np.hstack([np.zeros((len(phi), 1)), np.cumsum(r * q[:, 1:], axis=1)])
     out = []
     for s in result.springs:
-        ends = [joints[:, max(link - 2, 0)] + complex(x, y) * q[:, link - 1]
-                for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)]
+        ends = [
+            joints[:, max(link - 2, 0)] + complex(x, y) * q[:, link - 1]
+            for link, (x, y) in zip(s.between, (s.point_on_u, s.point_on_v), strict=True)
+        ]
         out.append(np.abs(ends[1] - ends[0]))
     return np.stack(out, axis=1)
 
@@ -323,10 +354,14 @@ def test_length_min_constraint_points_out_of_a_fold() -> None:
     folded = int(np.argmin(length_range(arm, pairs, A, B)[0]))
     assert length_range(arm, pairs, A, B)[0][folded] == 0.0
     lim = problem.limits_or_default.model_copy(update={"length_min": 0.1})
-    p = BoundedProgram(RatedBalance.build(arm, pairs), box(arm, pairs, lim, None), "max_force",
-                       arm.gravity_scale(), arm.g * float(np.sum(arm.m[2:])))
+    p = BoundedProgram(
+        RatedBalance.build(arm, pairs),
+        box(arm, pairs, lim, None),
+        "max_force",
+        arm.gravity_scale(),
+        arm.g * float(np.sum(arm.m[2:])),
+    )
     z = p.v.join(k, np.concatenate([A.real, A.imag, B.real, B.imag]))
     g0 = p.inequalities(z)[folded]
-    grad = [(p.inequalities(z + dz)[folded] - g0) / 1e-6
-            for dz in np.eye(z.size) * 1e-6]
+    grad = [(p.inequalities(z + dz)[folded] - g0) / 1e-6 for dz in np.eye(z.size) * 1e-6]
     assert np.max(np.abs(grad)) > 0.1

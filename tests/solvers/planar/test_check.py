@@ -28,9 +28,14 @@ LINKS = [
 def _random_springs(n: int, rng: np.random.Generator, rate: float) -> Springs:
     pairs = tuple((u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1))
     N = len(pairs)
-    return Springs(pairs, rng.uniform(0.2, 1.0, N) * rate, rng.uniform(0, 0.3, N),
-                   rng.uniform(-np.pi, np.pi, N), rng.uniform(0, 0.3, N),
-                   rng.uniform(-np.pi, np.pi, N))
+    return Springs(
+        pairs,
+        rng.uniform(0.2, 1.0, N) * rate,
+        rng.uniform(0, 0.3, N),
+        rng.uniform(-np.pi, np.pi, N),
+        rng.uniform(0, 0.3, N),
+        rng.uniform(-np.pi, np.pi, N),
+    )
 
 
 def _arm() -> Arm:
@@ -50,9 +55,17 @@ def test_analytic_torques_match_central_differences() -> None:
 
 def test_gravity_only_torque_is_the_weight_moment() -> None:
     """No springs, arm stretched horizontally: J12 carries -g sum m_u x_Gu (statics by hand)."""
-    arm = Arm.from_problem(PlanarArmProblem(
-        type="planar_arm", ground_angle_deg=0.0, rate=100.0,
-        links=[{"length": 0.3, "mass": 2.0, "com": 0.1}, {"length": 0.2, "mass": 1.0, "com": 0.2}]))
+    arm = Arm.from_problem(
+        PlanarArmProblem(
+            type="planar_arm",
+            ground_angle_deg=0.0,
+            rate=100.0,
+            links=[
+                {"length": 0.3, "mass": 2.0, "com": 0.1},
+                {"length": 0.2, "mass": 1.0, "com": 0.2},
+            ],
+        )
+    )
     none = Springs((), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0), np.zeros(0))
     # theta1 = 0: ground along +x, link 2 at phi_2, link 3 at phi_2 + phi_3.
     tau = joint_torques(arm, none, np.zeros((1, 2)))
@@ -69,11 +82,14 @@ def test_stiff_springs_verify_when_they_balance() -> None:
     assert r.verification.max_residual_abs < 1e-9
     arm = Arm.from_problem(p)
     ks = np.array([s.rate for s in r.springs])
-    springs = Springs(tuple((s.between[0], s.between[1]) for s in r.springs), ks,
-                      np.array([s.a for s in r.springs]),
-                      np.radians([s.alpha_deg for s in r.springs]),
-                      np.array([s.b for s in r.springs]),
-                      np.radians([s.beta_deg for s in r.springs]))
+    springs = Springs(
+        tuple((s.between[0], s.between[1]) for s in r.springs),
+        ks,
+        np.array([s.a for s in r.springs]),
+        np.radians([s.alpha_deg for s in r.springs]),
+        np.array([s.b for s in r.springs]),
+        np.radians([s.beta_deg for s in r.springs]),
+    )
     phi = sample_joints(arm.n, 500, 7)
     # The same springs by differences: the spring energy (~k r^2) swamps the digits.
     V = potential(arm, springs, phi)

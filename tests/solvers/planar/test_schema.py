@@ -61,25 +61,54 @@ def _link(**over: Any) -> list[dict[str, Any]]:
         ({"springs": [{"between": [4, 1], "rate": 1.0}]}, ("springs", 0, "between")),
         ({"springs": [{"between": [1, 5], "rate": 1.0}]}, ("springs",)),
         ({"springs": [{"between": [1, 4], "rate": 0.0}]}, ("springs", 0, "rate")),
-        ({"springs": [{"between": [1, 4], "rate": 1.0}, {"between": [1, 4], "rate": 2.0}]},
-         ("springs",)),
+        (
+            {"springs": [{"between": [1, 4], "rate": 1.0}, {"between": [1, 4], "rate": 2.0}]},
+            ("springs",),
+        ),
         ({"springs": [{"between": [1, 4], "rate": 1.0, "a": 0.1}]}, ("springs", 0)),
         ({"springs": None, "configuration": [[0, 1], [0, 0]], "rate": 1.0}, ("configuration",)),
-        ({"springs": None, "configuration": [[0, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0],
-                                             [1, 0, 0, 0]], "rate": 1.0}, ("configuration",)),
-        ({"springs": None, "configuration": [[0, 0, 2, 1], [0, 0, 0, 1], [0, 0, 0, 0],
-                                             [0, 0, 0, 0]], "rate": 1.0}, ("configuration",)),
-        ({"springs": None, "configuration": [[1, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0],
-                                             [0, 0, 0, 0]], "rate": 1.0}, ("configuration",)),
-        ({"springs": None, "configuration": [[0, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0]],
-          "rate": 1.0}, ("configuration",)),
+        (
+            {
+                "springs": None,
+                "configuration": [[0, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0], [1, 0, 0, 0]],
+                "rate": 1.0,
+            },
+            ("configuration",),
+        ),
+        (
+            {
+                "springs": None,
+                "configuration": [[0, 0, 2, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]],
+                "rate": 1.0,
+            },
+            ("configuration",),
+        ),
+        (
+            {
+                "springs": None,
+                "configuration": [[1, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0], [0, 0, 0, 0]],
+                "rate": 1.0,
+            },
+            ("configuration",),
+        ),
+        (
+            {
+                "springs": None,
+                "configuration": [[0, 0, 1, 1], [0, 0, 0, 1], [0, 0, 0, 0]],
+                "rate": 1.0,
+            },
+            ("configuration",),
+        ),
         ({"limits": {"rate_min": 10.0, "rate_max": 5.0}}, ("limits", "rate_max")),
-        ({"limits": {"regions": [{"link": 9, "along": [0, 1], "across": [0, 0]}]}},
-         ("limits",)),
-        ({"limits": {"regions": [{"link": 2, "along": [1, 0], "across": [0, 0]}]}},
-         ("limits", "regions", 0, "along")),
-        ({"springs": [{"between": [1, 4], "a": 0.1, "alpha_deg": 0, "b": 0.1,
-                       "beta_deg": 0}]}, ("springs", 0, "rate")),
+        ({"limits": {"regions": [{"link": 9, "along": [0, 1], "across": [0, 0]}]}}, ("limits",)),
+        (
+            {"limits": {"regions": [{"link": 2, "along": [1, 0], "across": [0, 0]}]}},
+            ("limits", "regions", 0, "along"),
+        ),
+        (
+            {"springs": [{"between": [1, 4], "a": 0.1, "alpha_deg": 0, "b": 0.1, "beta_deg": 0}]},
+            ("springs", 0, "rate"),
+        ),
         ({"samples": 10}, ("samples",)),
         ({"posture_deg": [0.0]}, ("posture_deg",)),
         ({"gravity": float("nan")}, ("gravity",)),
@@ -102,9 +131,11 @@ def test_bad_topology_input_names_the_field(links: int) -> None:
 
 def test_topology_page_bounds() -> None:
     assert _loc({"type": "planar_topology", "links": 5, "limit": 0}, PlanarTopologyProblem) == (
-        "limit",)
+        "limit",
+    )
     assert _loc({"type": "planar_topology", "links": 5, "offset": -1}, PlanarTopologyProblem) == (
-        "offset",)
+        "offset",
+    )
 
 
 @given(st.floats(0.01, 2.0), st.floats(0.0, 1.0), st.floats(0.1, 100.0))

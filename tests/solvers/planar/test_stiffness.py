@@ -13,19 +13,26 @@ from solvers.planar.stiffness import block_matrix, pretensile_energy, spring_blo
 
 
 @st.composite
-def arms_and_springs(draw: st.DrawFn) -> tuple[Arm, tuple[tuple[int, int], ...], np.ndarray,
-                                                np.ndarray, np.ndarray]:
+def arms_and_springs(
+    draw: st.DrawFn,
+) -> tuple[Arm, tuple[tuple[int, int], ...], np.ndarray, np.ndarray, np.ndarray]:
     n = draw(st.integers(2, 6))
     seed = draw(st.integers(0, 2**31))
     rng = np.random.default_rng(seed)
     links = []
     for _ in range(n - 1):
         length = float(rng.uniform(0.1, 1.0))
-        links.append({"length": length, "mass": float(rng.uniform(0.5, 30)),
-                      "com": float(length * rng.uniform(0, 1)),
-                      "com_offset": float(rng.uniform(-0.1, 0.1))})
-    p = PlanarArmProblem(type="planar_arm", links=links, rate=1.0,
-                         ground_angle_deg=float(rng.uniform(0, 360)))
+        links.append(
+            {
+                "length": length,
+                "mass": float(rng.uniform(0.5, 30)),
+                "com": float(length * rng.uniform(0, 1)),
+                "com_offset": float(rng.uniform(-0.1, 0.1)),
+            }
+        )
+    p = PlanarArmProblem(
+        type="planar_arm", links=links, rate=1.0, ground_angle_deg=float(rng.uniform(0, 360))
+    )
     arm = Arm.from_problem(p)
     allp = [(u, v) for u in range(1, n + 1) for v in range(u + 1, n + 1)]
     pick = rng.choice(len(allp), size=int(rng.integers(1, len(allp) + 1)), replace=False)
@@ -57,8 +64,10 @@ def test_eq31_pretensile_energy_is_a_quarter_trace(case: tuple) -> None:
         one = (pairs[j],)
         Z = spring_blocks(arm, one, k[j : j + 1], A[j : j + 1], B[j : j + 1])
         # tr of the 2x2 diagonal blocks is twice the real diagonal of Z.
-        assert np.isclose(2 * np.trace(Z).real / 4,
-                          pretensile_energy(arm, one, k[j : j + 1], A[j : j + 1], B[j : j + 1])[0])
+        assert np.isclose(
+            2 * np.trace(Z).real / 4,
+            pretensile_energy(arm, one, k[j : j + 1], A[j : j + 1], B[j : j + 1])[0],
+        )
 
 
 def test_lin2012_eq34_gravity_blocks(paper_arm: PlanarArmProblem) -> None:
@@ -72,7 +81,8 @@ def test_lin2012_eq34_gravity_blocks(paper_arm: PlanarArmProblem) -> None:
         (0, 3): -m4 * g * 0.140,  # (34c)
     }
     for (u, v), val in expect.items():
-        np.testing.assert_allclose(K[2 * u : 2 * u + 2, 2 * v : 2 * v + 2], val * np.eye(2),
-                                   atol=1e-9)
+        np.testing.assert_allclose(
+            K[2 * u : 2 * u + 2, 2 * v : 2 * v + 2], val * np.eye(2), atol=1e-9
+        )
     for u, v in [(1, 2), (1, 3), (2, 3)]:  # (34d)
         assert not K[2 * u : 2 * u + 2, 2 * v : 2 * v + 2].any()

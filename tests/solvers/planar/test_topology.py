@@ -128,8 +128,7 @@ def test_vectorized_naive_filter_matches_the_pure_python_one(n: int) -> None:
     """
     vec = naive_admissible_vectorized(n)
     assert len(set(vec.tolist())) == vec.size
-    expected = (set(ranked(n)[0].tolist()) if n == 7
-                else {encode(n, c) for c in naive_admissible(n)})
+    expected = set(ranked(n)[0].tolist()) if n == 7 else {encode(n, c) for c in naive_admissible(n)}
     assert set(vec.tolist()) == expected
 
 
@@ -141,8 +140,14 @@ def test_pages_by_robustness_level_equal_slices_of_the_ranked_list(n: int) -> No
     assert sum(c for _, c in robustness_counts(n)) == masks.size
     values, counts = np.unique(R, return_counts=True)
     assert dict(robustness_counts(n)) == dict(zip(values.tolist(), counts.tolist(), strict=True))
-    for offset, limit in [(0, 1), (0, 100), (37, 250), (masks.size - 3, 100), (masks.size, 5),
-                          (0, masks.size + 1)]:
+    for offset, limit in [
+        (0, 1),
+        (0, 100),
+        (37, 250),
+        (masks.size - 3, 100),
+        (masks.size, 5),
+        (0, masks.size + 1),
+    ]:
         offset = max(0, offset)
         pm, pR = ranked_page(n, offset, limit)
         assert pm.tolist() == masks[offset : offset + limit].tolist()
@@ -172,8 +177,9 @@ def test_a_page_at_n9_lists_nothing_else(monkeypatch: pytest.MonkeyPatch) -> Non
     topology_paging.graph.cache_clear()
     tracemalloc.start()
     try:
-        r = solve_planar_topology(PlanarTopologyProblem(type="planar_topology", links=9,
-                                                        offset=2_000_000, limit=100))
+        r = solve_planar_topology(
+            PlanarTopologyProblem(type="planar_topology", links=9, offset=2_000_000, limit=100)
+        )
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()

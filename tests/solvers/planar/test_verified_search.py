@@ -28,9 +28,14 @@ def _random_arm(rng: np.random.Generator, n: int) -> list[dict[str, float]]:
     links = []
     for _ in range(n - 1):
         length = float(rng.uniform(0.1, 1.0))
-        links.append({"length": length, "mass": float(rng.uniform(0.5, 30)),
-                      "com": float(length * rng.uniform(0.05, 0.95)),
-                      "com_offset": float(rng.uniform(-0.05, 0.05))})
+        links.append(
+            {
+                "length": length,
+                "mass": float(rng.uniform(0.5, 30)),
+                "com": float(length * rng.uniform(0.05, 0.95)),
+                "com_offset": float(rng.uniform(-0.05, 0.05)),
+            }
+        )
     return links
 
 
@@ -75,10 +80,12 @@ def test_search_n5_finds_fewer_springs_than_eq19() -> None:
 def test_table1_matrix_fails_for_any_arm_unless_gk12_r2_equals_gk13_r3(seed: int) -> None:
     rng = np.random.default_rng(seed)
     links = _random_arm(rng, 5)
-    p = PlanarArmProblem(type="planar_arm", links=links,
-                         ground_angle_deg=float(rng.uniform(0, 360)),
-                         springs=[{"between": b, "rate": float(rng.uniform(200, 5000))}
-                                  for b in TABLE1_FAILING])
+    p = PlanarArmProblem(
+        type="planar_arm",
+        links=links,
+        ground_angle_deg=float(rng.uniform(0, 360)),
+        springs=[{"between": b, "rate": float(rng.uniform(200, 5000))} for b in TABLE1_FAILING],
+    )
     arm = Arm.from_problem(p)
     G = gravity_blocks(arm)
     # The proof: k14 conj(A14) + k15 conj(A15) = gK12 / r2 = gK13 / r3 is impossible.
@@ -93,10 +100,12 @@ def test_n_minus_1_springs_balance_any_arm(n: int, seed: int) -> None:
     # 1S1v for v = 3..n and 2S2n: n - 1 springs, against N* = ceil(n(n-1)/4) (eq. 19).
     rng = np.random.default_rng(seed)
     pairs = tuple(sorted([(1, v) for v in range(3, n + 1)] + [(2, n)]))
-    p = PlanarArmProblem(type="planar_arm", links=_random_arm(rng, n),
-                         ground_angle_deg=float(rng.uniform(0, 360)),
-                         springs=[{"between": list(b), "rate": float(rng.uniform(200, 5000))}
-                                  for b in pairs])
+    p = PlanarArmProblem(
+        type="planar_arm",
+        links=_random_arm(rng, n),
+        ground_angle_deg=float(rng.uniform(0, 360)),
+        springs=[{"between": list(b), "rate": float(rng.uniform(200, 5000))} for b in pairs],
+    )
     r = solve_planar_arm(p)
     assert r.feasible, r.reason
     assert r.verification is not None and r.verification.passed
@@ -115,6 +124,7 @@ def test_search_reports_no_design_honestly() -> None:
 def test_quick_mode_still_solves_what_is_solvable() -> None:
     p = PlanarArmProblem(type="planar_arm", links=FIVE_LINKS, rate=1000.0)
     arm = Arm.from_problem(p)
-    res, att = solve_arrangement(arm, p, ((1, 3), (1, 4), (1, 5), (2, 5)), np.full(4, 1000.0),
-                                 quick=True)
+    res, att = solve_arrangement(
+        arm, p, ((1, 3), (1, 4), (1, 5), (2, 5)), np.full(4, 1000.0), quick=True
+    )
     assert att.code == "solved" and res.feasible

@@ -20,11 +20,25 @@ LAW = spring_law(LinearSpring.model_validate(SPRING))
 PEAK = 0.5 * 9.81 * 0.5
 
 
-def approximate(rng_deg: tuple[float, float], hub: float = 0.0, points: int = 160,
-                max_radius: float | None = None) -> Outcome:
-    return best_convex(Spec(PROFILE, LAW, rho=0.2, beta0=-np.pi / 2, sigma=1.0,
-                            rng=(float(np.deg2rad(rng_deg[0])), float(np.deg2rad(rng_deg[1]))),
-                            hub=hub, max_radius=max_radius), points=points)
+def approximate(
+    rng_deg: tuple[float, float],
+    hub: float = 0.0,
+    points: int = 160,
+    max_radius: float | None = None,
+) -> Outcome:
+    return best_convex(
+        Spec(
+            PROFILE,
+            LAW,
+            rho=0.2,
+            beta0=-np.pi / 2,
+            sigma=1.0,
+            rng=(float(np.deg2rad(rng_deg[0])), float(np.deg2rad(rng_deg[1]))),
+            hub=hub,
+            max_radius=max_radius,
+        ),
+        points=points,
+    )
 
 
 def _curvature(o: Outcome) -> np.ndarray:
@@ -61,8 +75,17 @@ def test_jacobian_matches_finite_differences() -> None:
 
 
 def test_subproblem_is_dpp() -> None:
-    spec = Spec(PROFILE, replace(LAW, x_max=0.07), rho=0.2, beta0=-np.pi / 2, sigma=1.0,
-                rng=(0.3, 1.5), hub=0.0, max_radius=0.1, half_thickness=0.0)
+    spec = Spec(
+        PROFILE,
+        replace(LAW, x_max=0.07),
+        rho=0.2,
+        beta0=-np.pi / 2,
+        sigma=1.0,
+        rng=(0.3, 1.5),
+        hub=0.0,
+        max_radius=0.1,
+        half_thickness=0.0,
+    )
     prob, *_ = subproblem(40, 0.01, spec)
     assert prob.is_dcp(dpp=True)  # type: ignore[call-arg]  # the stub lacks dpp
     assert isinstance(prob.objective, cp.Minimize)
@@ -75,8 +98,9 @@ def test_reduces_to_exact_where_exact_is_feasible() -> None:
     assert o.model_residual < 1e-6 * PEAK
     assert o.residual < 2e-4 * PEAK  # statics of the 160-point polygon
     j = len(o.h) // 2
-    setup = envelope.Setup(PROFILE, LAW, np.array([0.0, -0.2]), float(o.theta[j]),
-                           float(o.x[j]), 1.0)
+    setup = envelope.Setup(
+        PROFILE, LAW, np.array([0.0, -0.2]), float(o.theta[j]), float(o.x[j]), 1.0
+    )
     exact = envelope.pitch(setup, o.theta)
     assert o.h == pytest.approx(np.abs(exact.r), rel=1e-4)
     # h' is a finite difference: second order, one-sided at the ends, where h varies fastest
@@ -126,10 +150,19 @@ def test_max_radius_is_a_cone_constraint() -> None:
 
 def test_pulley_design_falls_back_to_the_approximation() -> None:
     """No exact design meets 10-90 deg: feasible false, the approximation reported, verified."""
-    res = solve_pulley_design(PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-        "spring": dict(SPRING), "objective": "smallest_radius", "range_deg": [10.0, 90.0],
-        "anchor": {"distance": [0.2, 0.2]}, "approximation_points": 120}))
+    res = solve_pulley_design(
+        PulleyDesignProblem.model_validate(
+            {
+                "type": "pulley_design",
+                "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+                "spring": dict(SPRING),
+                "objective": "smallest_radius",
+                "range_deg": [10.0, 90.0],
+                "anchor": {"distance": [0.2, 0.2]},
+                "approximation_points": 120,
+            }
+        )
+    )
     assert not res.feasible and res.reason
     assert res.design is None and res.approximation is not None
     app = res.approximation

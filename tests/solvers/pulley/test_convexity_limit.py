@@ -30,18 +30,26 @@ CASES = [  # (k [N/m], F0 [N], x_max [m], M [kg], l [m])
 
 def limit_deg(k: float, f0: float, m: float, length: float) -> float:
     a = k * m * G * length
-    c = (-f0**2 + np.sqrt(f0**4 + 4 * a * a)) / (2 * a)
+    c = (-(f0**2) + np.sqrt(f0**4 + 4 * a * a)) / (2 * a)
     return float(np.degrees(np.arccos(c)))
 
 
-def _design(k: float, f0: float, x_max: float, m: float, length: float, lo: float
-            ) -> PulleyDesignProblem:
-    return PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": {"type": "gravity", "mass": m, "length": length},
-        "gravity": G,
-        "spring": {"type": "linear", "rate": k, "initial_tension": f0, "max_extension": x_max},
-        "range_deg": [lo, 90.0], "objective": "smallest_radius",
-        "spring_state": "free_length", "approximate": False, "points": 600})
+def _design(
+    k: float, f0: float, x_max: float, m: float, length: float, lo: float
+) -> PulleyDesignProblem:
+    return PulleyDesignProblem.model_validate(
+        {
+            "type": "pulley_design",
+            "torque": {"type": "gravity", "mass": m, "length": length},
+            "gravity": G,
+            "spring": {"type": "linear", "rate": k, "initial_tension": f0, "max_extension": x_max},
+            "range_deg": [lo, 90.0],
+            "objective": "smallest_radius",
+            "spring_state": "free_length",
+            "approximate": False,
+            "points": 600,
+        }
+    )
 
 
 def test_the_acm12_limit_is_the_papers_15_77() -> None:
@@ -49,8 +57,9 @@ def test_the_acm12_limit_is_the_papers_15_77() -> None:
 
 
 @pytest.mark.parametrize(("k", "f0", "x_max", "m", "length"), CASES)
-def test_designs_0_1_deg_from_the_convexity_limit(k: float, f0: float, x_max: float, m: float,
-                                                  length: float) -> None:
+def test_designs_0_1_deg_from_the_convexity_limit(
+    k: float, f0: float, x_max: float, m: float, length: float
+) -> None:
     lo = limit_deg(k, f0, m, length) + 0.1
     res = solve_pulley_design(_design(k, f0, x_max, m, length, lo))
     assert res.feasible, res.reason
@@ -61,13 +70,13 @@ def test_designs_0_1_deg_from_the_convexity_limit(k: float, f0: float, x_max: fl
     assert res.design.samples.extension[0] == pytest.approx(0.0, abs=1e-9)
     # independently: the returned request, solved by the plain pulley solver, verifies
     assert res.design_problem is not None
-    assert_verified(solve_pulley(PulleyProblem.model_validate(
-        res.design_problem.model_dump())))
+    assert_verified(solve_pulley(PulleyProblem.model_validate(res.design_problem.model_dump())))
 
 
 @pytest.mark.parametrize(("k", "f0", "x_max", "m", "length"), CASES[:2])
-def test_below_the_limit_there_is_no_exact_design(k: float, f0: float, x_max: float, m: float,
-                                                  length: float) -> None:
+def test_below_the_limit_there_is_no_exact_design(
+    k: float, f0: float, x_max: float, m: float, length: float
+) -> None:
     lo = limit_deg(k, f0, m, length) - 0.1
     res = solve_pulley_design(_design(k, f0, x_max, m, length, lo))
     assert not res.feasible and res.design is None

@@ -63,8 +63,7 @@ def test_endo2010_ordinary_widest_at_least_90_169(state: str) -> None:
     assert lo <= 90.0 + 1e-3 and hi >= 169.0
     assert res.design is not None and res.design.side == "left"
     if state == "full_stroke":
-        assert max(res.design.samples.extension) == pytest.approx(SPRING["max_extension"],
-                                                                  rel=1e-6)
+        assert max(res.design.samples.extension) == pytest.approx(SPRING["max_extension"], rel=1e-6)
 
 
 def test_endo2010_inverted_slack_start_finds_15_77() -> None:
@@ -82,17 +81,22 @@ def test_endo2010_inverted_slack_start_finds_15_77() -> None:
     b = res.design_problem.boundary
     mgl = 0.5 * 9.81 * 0.5
     energy = float(law.energy(np.array(b.extension)))
-    assert energy == pytest.approx(mgl * (np.cos(np.deg2rad(lo)) - np.cos(np.deg2rad(b.theta_deg))),
-                                   rel=1e-3)
+    assert energy == pytest.approx(
+        mgl * (np.cos(np.deg2rad(lo)) - np.cos(np.deg2rad(b.theta_deg))), rel=1e-3
+    )
 
 
 @pytest.mark.parametrize("distance", [0.2, 0.3])
 def test_endo2010_j1_lower_limit_14_5(distance: float) -> None:
     """Sec. IV.B: J1 (1.18 kg at 0.5 m, up to two AUFM12-100 in parallel, slack at the lower
     end) is compensated from 14.5 deg; the limit does not depend on the anchor distance."""
-    res = solve(torque={"type": "gravity", "mass": 1.18, "length": 0.5},
-                max_springs_in_parallel=2, within_deg=[0.0, 90.0], spring_state="free_length",
-                anchor={"distance": [distance, distance]})
+    res = solve(
+        torque={"type": "gravity", "mass": 1.18, "length": 0.5},
+        max_springs_in_parallel=2,
+        within_deg=[0.0, 90.0],
+        spring_state="free_length",
+        anchor={"distance": [distance, distance]},
+    )
     assert_verified(res)
     assert_verified(res.design)
     assert res.springs_in_parallel == 2
@@ -122,8 +126,9 @@ def test_anchor_direction_only_turns_the_profile() -> None:
 
 def test_anchor_direction_chosen_for_clearance() -> None:
     """Among the allowed directions the one farthest from every arm direction is taken."""
-    res = solve(within_deg=[0.0, 90.0], anchor={"distance": [0.2, 0.2],
-                                                "direction_deg": [-180.0, 0.0]})
+    res = solve(
+        within_deg=[0.0, 90.0], anchor={"distance": [0.2, 0.2], "direction_deg": [-180.0, 0.0]}
+    )
     assert_verified(res)
     assert_verified(res.design)
     lo, hi = res.design.designed_range_deg  # type: ignore[union-attr,misc]
@@ -137,8 +142,12 @@ def test_anchor_direction_chosen_for_clearance() -> None:
 def test_most_robust_beats_widest_under_rate_error() -> None:
     """Re-verified with k off by +-10 %, the robust design's worst residual over 18-90 deg is
     smaller than that of the widest design that covers 18-90 deg."""
-    robust = solve(objective="most_robust", range_deg=[18.0, 90.0], rate_tolerance=0.1,
-                   anchor={"distance": [0.1, 0.4]})
+    robust = solve(
+        objective="most_robust",
+        range_deg=[18.0, 90.0],
+        rate_tolerance=0.1,
+        anchor={"distance": [0.1, 0.4]},
+    )
     widest = solve(range_deg=[18.0, 90.0], anchor={"distance": [0.1, 0.4]})
     assert_verified(robust)
     assert_verified(robust.design)
@@ -156,15 +165,15 @@ def test_most_robust_beats_widest_under_rate_error() -> None:
 
 def test_most_robust_needs_a_tolerance() -> None:
     with pytest.raises(ValidationError, match="rate_tolerance"):
-        PulleyDesignProblem.model_validate(design_request(objective="most_robust",
-                                                          range_deg=[18, 90]))
+        PulleyDesignProblem.model_validate(
+            design_request(objective="most_robust", range_deg=[18, 90])
+        )
 
 
 @pytest.mark.parametrize("objective", ["smallest_radius", "least_energy", "most_robust"])
 def test_objectives_need_a_required_range(objective: str) -> None:
     with pytest.raises(ValidationError, match="range_deg"):
-        PulleyDesignProblem.model_validate(design_request(objective=objective,
-                                                          rate_tolerance=0.1))
+        PulleyDesignProblem.model_validate(design_request(objective=objective, rate_tolerance=0.1))
 
 
 def test_spring_or_catalogue_not_both() -> None:
@@ -172,15 +181,18 @@ def test_spring_or_catalogue_not_both() -> None:
         PulleyDesignProblem.model_validate(design_request(catalogue={"name": "example"}))
 
 
-@pytest.mark.parametrize(("over", "field"), [
-    ({"objective": "least_energy"}, ("range_deg",)),
-    ({"objective": "most_robust", "range_deg": [18.0, 90.0]}, ("rate_tolerance",)),
-    ({"catalogue": {"name": "example"}}, ("catalogue",)),
-    ({"spring": None}, ("spring",)),
-    ({"spring_on_cable": True}, ("spring_free_length",)),
-    ({"within_deg": [0.0, 90.0], "range_deg": [10.0, 100.0]}, ("range_deg",)),
-    ({"within_deg": [-10.0, 90.0]}, ("within_deg",)),
-])
+@pytest.mark.parametrize(
+    ("over", "field"),
+    [
+        ({"objective": "least_energy"}, ("range_deg",)),
+        ({"objective": "most_robust", "range_deg": [18.0, 90.0]}, ("rate_tolerance",)),
+        ({"catalogue": {"name": "example"}}, ("catalogue",)),
+        ({"spring": None}, ("spring",)),
+        ({"spring_on_cable": True}, ("spring_free_length",)),
+        ({"within_deg": [0.0, 90.0], "range_deg": [10.0, 100.0]}, ("range_deg",)),
+        ({"within_deg": [-10.0, 90.0]}, ("within_deg",)),
+    ],
+)
 def test_cross_field_errors_name_the_field(over: dict[str, Any], field: tuple[str, ...]) -> None:
     """The model-level checks locate their error at the field, not at the whole problem."""
     with pytest.raises(ValidationError) as err:
@@ -200,17 +212,22 @@ def test_bad_hardware_names_the_field() -> None:
 def test_smallest_radius_is_the_smallest() -> None:
     """The smallest-radius design meets the range with a radius no larger than the widest's,
     and a cap just under it cannot be met exactly."""
-    small = solve(objective="smallest_radius", range_deg=[18.0, 90.0],
-                  anchor={"distance": [0.05, 0.4]})
+    small = solve(
+        objective="smallest_radius", range_deg=[18.0, 90.0], anchor={"distance": [0.05, 0.4]}
+    )
     assert_verified(small)
     assert_verified(small.design)
     assert small.design is not None and small.design.max_radius is not None
     assert small.objective_value == pytest.approx(small.design.max_radius, rel=1e-3)
     widest = solve(range_deg=[18.0, 90.0], anchor={"distance": [0.05, 0.4]})
     assert small.design.max_radius <= widest.design.max_radius  # type: ignore[union-attr,operator]
-    capped = solve(objective="smallest_radius", range_deg=[18.0, 90.0],
-                   anchor={"distance": [0.05, 0.4]},
-                   max_radius=0.97 * small.design.max_radius, approximate=False)
+    capped = solve(
+        objective="smallest_radius",
+        range_deg=[18.0, 90.0],
+        anchor={"distance": [0.05, 0.4]},
+        max_radius=0.97 * small.design.max_radius,
+        approximate=False,
+    )
     assert not capped.feasible and capped.design is None
 
 
@@ -243,8 +260,9 @@ def test_tradeoff_table_is_monotone() -> None:
 
 
 def test_hub_and_max_radius_hold_on_the_design() -> None:
-    res = solve(within_deg=[0.0, 90.0], hub_radius=0.03, max_radius=0.05,
-                anchor={"distance": [0.1, 0.3]})
+    res = solve(
+        within_deg=[0.0, 90.0], hub_radius=0.03, max_radius=0.05, anchor={"distance": [0.1, 0.3]}
+    )
     assert_verified(res)
     assert_verified(res.design)
     assert res.design is not None
@@ -254,8 +272,12 @@ def test_hub_and_max_radius_hold_on_the_design() -> None:
 
 def test_spring_body_on_cable_line() -> None:
     """With the spring body required on the free cable line, the line is long enough."""
-    res = solve(within_deg=[0.0, 90.0], spring_on_cable=True, spring_free_length=0.1,
-                anchor={"distance": [0.1, 0.4]})
+    res = solve(
+        within_deg=[0.0, 90.0],
+        spring_on_cable=True,
+        spring_free_length=0.1,
+        anchor={"distance": [0.1, 0.4]},
+    )
     assert_verified(res)
     assert_verified(res.design)
     d, pp = res.design, res.design_problem
@@ -270,13 +292,16 @@ def test_spring_body_on_cable_line() -> None:
 
 @pytest.mark.slow
 @settings(max_examples=8, deadline=None)
-@given(mass=st.floats(0.2, 2.0), length=st.floats(0.2, 0.8),
-       distance=st.floats(0.1, 0.4))
+@given(mass=st.floats(0.2, 2.0), length=st.floats(0.2, 0.8), distance=st.floats(0.1, 0.4))
 def test_every_design_returned_verifies(mass: float, length: float, distance: float) -> None:
     """Whatever spring-limited range is found, the exact design verifies by statics."""
-    res = solve(torque={"type": "gravity", "mass": mass, "length": length},
-                max_springs_in_parallel=3, anchor={"distance": [distance, distance]},
-                within_deg=[0.0, 90.0], points=300)
+    res = solve(
+        torque={"type": "gravity", "mass": mass, "length": length},
+        max_springs_in_parallel=3,
+        anchor={"distance": [distance, distance]},
+        within_deg=[0.0, 90.0],
+        points=300,
+    )
     if res.feasible:
         assert_verified(res)
         assert_verified(res.design)

@@ -27,16 +27,18 @@ def test_endo2010_inverted_18_90(method: str) -> None:
     work = 0.5 * 9.81 * 0.5 * np.cos(np.deg2rad(18))
     x90 = (-14.71 + np.sqrt(14.71**2 + 2 * 1150 * work)) / 1150
     # exact for the envelope; the polygon is second order in its 1 deg step
-    assert res.samples.extension[-1] == pytest.approx(x90, rel=1e-9 if method == "envelope"
-                                                      else 1e-4)
+    assert res.samples.extension[-1] == pytest.approx(
+        x90, rel=1e-9 if method == "envelope" else 1e-4
+    )
     assert res.side == "left" and res.cable_torque == "counter-clockwise"
 
 
 @pytest.mark.parametrize("method", ["envelope", "endo2010"])
 def test_endo2010_ordinary_90_169(method: str) -> None:
     """Sec. II.C: the ordinary range 90-169 deg, starting at full stroke at 169 deg."""
-    req = pulley_request(range_deg=[90.0, 169.0],
-                         boundary={"theta_deg": 169.0, "extension": 0.07521}, method=method)
+    req = pulley_request(
+        range_deg=[90.0, 169.0], boundary={"theta_deg": 169.0, "extension": 0.07521}, method=method
+    )
     res = solve_pulley(PulleyProblem.model_validate(req))
     assert_verified(res)
     assert res.energy_left == pytest.approx(0.0, abs=1e-9)  # full stroke at 169 deg
@@ -45,8 +47,9 @@ def test_endo2010_ordinary_90_169(method: str) -> None:
 
 
 def test_endo2010_ordinary_beyond_169_is_overstretched() -> None:
-    req = pulley_request(range_deg=[90.0, 175.0],
-                         boundary={"theta_deg": 169.0, "extension": 0.07521})
+    req = pulley_request(
+        range_deg=[90.0, 175.0], boundary={"theta_deg": 169.0, "extension": 0.07521}
+    )
     res = solve_pulley(PulleyProblem.model_validate(req))
     assert not res.feasible
     assert res.failure is not None and res.failure.condition == "overstretched"
@@ -57,10 +60,16 @@ def test_endo2010_ordinary_beyond_169_is_overstretched() -> None:
 def _j1(theta_b: float, anchor_y: float = -0.2) -> PulleyProblem:
     """Sec. IV.B, J1: 1.18 kg at 0.5 m, two ACM12-100-like springs in parallel, free length at
     the lower end of the range (x = 0 at theta_b), anchor 0.2 m below the pivot."""
-    return PulleyProblem.model_validate(pulley_request(
-        torque={"type": "gravity", "mass": 1.18, "length": 0.5}, range_deg=[theta_b, 90.0],
-        boundary={"theta_deg": theta_b, "extension": 0.0}, springs_in_parallel=2, points=400,
-        anchor={"x": 0.0, "y": anchor_y}))
+    return PulleyProblem.model_validate(
+        pulley_request(
+            torque={"type": "gravity", "mass": 1.18, "length": 0.5},
+            range_deg=[theta_b, 90.0],
+            boundary={"theta_deg": theta_b, "extension": 0.0},
+            springs_in_parallel=2,
+            points=400,
+            anchor={"x": 0.0, "y": anchor_y},
+        )
+    )
 
 
 def test_endo2010_j1_lower_limit_14_5() -> None:
@@ -95,33 +104,42 @@ def test_endo2010_single_inverted_lower_limit() -> None:
     """The same bound for the 1-DOF pendulum is 15.77 deg: the paper's 18 deg is inside it."""
     c = 1150 * 0.5 * 9.81 * 0.5 / 14.71**2
     closed = np.rad2deg(np.arccos((-1 + np.sqrt(1 + 4 * c**2)) / (2 * c)))
-    req = pulley_request(range_deg=[closed + 0.02, 90.0],
-                         boundary={"theta_deg": closed + 0.02, "extension": 0.0})
+    req = pulley_request(
+        range_deg=[closed + 0.02, 90.0], boundary={"theta_deg": closed + 0.02, "extension": 0.0}
+    )
     assert solve_pulley(PulleyProblem.model_validate(req)).feasible
-    req = pulley_request(range_deg=[closed - 0.02, 90.0],
-                         boundary={"theta_deg": closed - 0.02, "extension": 0.0})
+    req = pulley_request(
+        range_deg=[closed - 0.02, 90.0], boundary={"theta_deg": closed - 0.02, "extension": 0.0}
+    )
     assert solve_pulley(PulleyProblem.model_validate(req)).failure.condition == "not_convex"  # type: ignore[union-attr]
 
 
 def _fig7_potential(m: np.ndarray, L: dict[str, float], t1: float, t2: float) -> float:
     """Heights of the six masses of Fig. 7, written out by hand (eq. 4 for m6)."""
     c1, c2 = np.cos(t1), np.cos(t2)
-    y = [L["l1"] * c1, L["l2"] * c2, L["l3"] * c1 + L["lb"] * c2, L["la"] * c1 + L["l4"] * c2,
-         L["la"] * c1 - L["l5"] * c2, L["la"] * (c1 - c2)]
+    y = [
+        L["l1"] * c1,
+        L["l2"] * c2,
+        L["l3"] * c1 + L["lb"] * c2,
+        L["la"] * c1 + L["l4"] * c2,
+        L["la"] * c1 - L["l5"] * c2,
+        L["la"] * (c1 - c2),
+    ]
     return 9.81 * float(np.dot(m, y))
 
 
 @given(
     m=st.lists(st.floats(0.01, 5.0), min_size=6, max_size=6),
     lengths=st.lists(st.floats(0.01, 1.0), min_size=7, max_size=7),
-    t1=st.floats(-3.0, 3.0), t2=st.floats(-3.0, 3.0),
+    t1=st.floats(-3.0, 3.0),
+    t2=st.floats(-3.0, 3.0),
 )
-def test_endo2010_eq8_five_bar(m: list[float], lengths: list[float], t1: float, t2: float
-                               ) -> None:
+def test_endo2010_eq8_five_bar(m: list[float], lengths: list[float], t1: float, t2: float) -> None:
     """Eq. (8) equals -grad V of the six point masses on random five-bars and postures."""
     L = dict(zip(["la", "lb", "l1", "l2", "l3", "l4", "l5"], lengths, strict=True))
-    res = solve_five_bar(FiveBarProblem.model_validate(
-        {"type": "five_bar", "masses": m, "lengths": L}))
+    res = solve_five_bar(
+        FiveBarProblem.model_validate({"type": "five_bar", "masses": m, "lengths": L})
+    )
     h = 1e-6
     mm = np.array(m)
     g1 = -(_fig7_potential(mm, L, t1 + h, t2) - _fig7_potential(mm, L, t1 - h, t2)) / (2 * h)
@@ -166,8 +184,10 @@ def test_envelope_residual_falls_with_points() -> None:
     """The independent statics residual of the envelope falls as 1/N^2."""
     base = PulleyProblem.model_validate(pulley_request())
     ns = np.array([100, 200, 400, 800])
-    res = [solve_pulley(base.model_copy(update={"points": int(n)})).verification.max_residual  # type: ignore[union-attr]
-           for n in ns]
+    res = [
+        solve_pulley(base.model_copy(update={"points": int(n)})).verification.max_residual  # type: ignore[union-attr]
+        for n in ns
+    ]
     assert all(b < a for a, b in itertools.pairwise(res))
     slope = np.polyfit(np.log(ns), np.log(res), 1)[0]
     assert -2.3 < slope < -1.7, (slope, res)
@@ -175,8 +195,9 @@ def test_envelope_residual_falls_with_points() -> None:
 
 def test_endo2010_first_step_stop_names_the_step_and_the_exact_verdict() -> None:
     """Issue 17 item 7: the paper's setup started at 25 deg stops at once; say where and why."""
-    req = pulley_request(method="endo2010", range_deg=[25.0, 90.0],
-                         boundary={"theta_deg": 25.0, "extension": 0.0})
+    req = pulley_request(
+        method="endo2010", range_deg=[25.0, 90.0], boundary={"theta_deg": 25.0, "extension": 0.0}
+    )
     res = solve_pulley(PulleyProblem.model_validate(req))
     assert not res.feasible and res.failure is not None
     assert res.failure.condition == "no_root"

@@ -21,8 +21,16 @@ def test_contract_examples_verify(name: str) -> None:
     assert res.feasible and res.verification is not None and res.verification.passed
     assert res.verification.max_residual <= problem.tolerance
     dumped = res.model_dump(mode="json")
-    for key in ("range_deg", "anchor", "boundary", "pitch_curve", "samples", "feasible",
-                "reason", "verification"):
+    for key in (
+        "range_deg",
+        "anchor",
+        "boundary",
+        "pitch_curve",
+        "samples",
+        "feasible",
+        "reason",
+        "verification",
+    ):
         assert key in dumped
     assert set(dumped["samples"]) >= {"theta_deg", "extension", "moment_arm", "force", "torque"}
     assert PulleyResult.model_validate_json(res.model_dump_json()) == res
@@ -65,8 +73,7 @@ def test_pitch_points_lie_on_their_cable_lines() -> None:
 def test_negative_torque_runs_on_the_right() -> None:
     """The mirror image (arm at -90..-18 deg, tau < 0): cable on the other side, verified."""
     left = solve_pulley(PulleyProblem.model_validate(pulley_request()))
-    req = pulley_request(range_deg=[-90.0, -18.0],
-                         boundary={"theta_deg": -18.0, "extension": 0.0})
+    req = pulley_request(range_deg=[-90.0, -18.0], boundary={"theta_deg": -18.0, "extension": 0.0})
     right = solve_pulley(PulleyProblem.model_validate(req))
     assert right.feasible and right.side == "right" and right.cable_torque == "clockwise"
     assert right.verification is not None and right.verification.passed
@@ -83,9 +90,13 @@ def test_table_torque_and_spring_match_closed_forms() -> None:
     ext = np.linspace(0, 0.07521, 200)
     req = pulley_request(
         points=300,
-        torque={"type": "table", "theta_deg": th.tolist(),
-                "torque": (0.5 * 9.81 * 0.5 * np.sin(np.deg2rad(th))).tolist()},
-        spring={"type": "table", "extension": ext.tolist(), "force": (1150 * ext + 14.71).tolist()})
+        torque={
+            "type": "table",
+            "theta_deg": th.tolist(),
+            "torque": (0.5 * 9.81 * 0.5 * np.sin(np.deg2rad(th))).tolist(),
+        },
+        spring={"type": "table", "extension": ext.tolist(), "force": (1150 * ext + 14.71).tolist()},
+    )
     tab = solve_pulley(PulleyProblem.model_validate(req))
     assert tab.feasible, tab.reason
     assert np.array(tab.pitch_curve) == pytest.approx(np.array(ref.pitch_curve), abs=1e-7)
@@ -93,9 +104,15 @@ def test_table_torque_and_spring_match_closed_forms() -> None:
 
 
 def test_sum_of_profiles_is_one_profile() -> None:
-    two = pulley_request(torque={"type": "sum", "terms": [
-        {"type": "gravity", "mass": 0.25, "length": 0.5},
-        {"type": "gravity", "mass": 0.125, "length": 1.0}]})
+    two = pulley_request(
+        torque={
+            "type": "sum",
+            "terms": [
+                {"type": "gravity", "mass": 0.25, "length": 0.5},
+                {"type": "gravity", "mass": 0.125, "length": 1.0},
+            ],
+        }
+    )
     a = solve_pulley(PulleyProblem.model_validate(two))
     b = solve_pulley(PulleyProblem.model_validate(pulley_request()))
     assert np.array(a.pitch_curve) == pytest.approx(np.array(b.pitch_curve), abs=1e-12)
@@ -103,9 +120,15 @@ def test_sum_of_profiles_is_one_profile() -> None:
 
 def test_compensation_ratio_scales_the_torque() -> None:
     """ratio 1.25: a net lifting force of m g / 4 at the end (Sec. II.A's example)."""
-    res = solve_pulley(PulleyProblem.model_validate(pulley_request(
-        torque={"type": "gravity", "mass": 0.5, "length": 0.5, "ratio": 1.25},
-        range_deg=[17.0, 60.0], boundary={"theta_deg": 17.0, "extension": 0.0})))
+    res = solve_pulley(
+        PulleyProblem.model_validate(
+            pulley_request(
+                torque={"type": "gravity", "mass": 0.5, "length": 0.5, "ratio": 1.25},
+                range_deg=[17.0, 60.0],
+                boundary={"theta_deg": 17.0, "extension": 0.0},
+            )
+        )
+    )
     th = np.deg2rad(np.array(res.samples.theta_deg))
     assert res.samples.torque == pytest.approx(1.25 * 0.5 * 9.81 * 0.5 * np.sin(th))
     assert res.verification is not None and res.verification.passed
@@ -126,9 +149,15 @@ def test_overstretched_is_infeasible_with_angle() -> None:
 
 def test_torque_sign_change_needs_the_other_side() -> None:
     th = np.linspace(0, 120, 50)
-    req = pulley_request(torque={"type": "table", "theta_deg": th.tolist(),
-                                 "torque": (2.0 * np.sin(np.deg2rad(th - 60.0))).tolist()},
-                         range_deg=[50.0, 100.0], boundary={"theta_deg": 100.0, "extension": 0.05})
+    req = pulley_request(
+        torque={
+            "type": "table",
+            "theta_deg": th.tolist(),
+            "torque": (2.0 * np.sin(np.deg2rad(th - 60.0))).tolist(),
+        },
+        range_deg=[50.0, 100.0],
+        boundary={"theta_deg": 100.0, "extension": 0.05},
+    )
     problem = PulleyProblem.model_validate(req)
     res = solve_pulley(problem)
     # r = tau / F shrinks to zero at the sign change, so the profile stops being a valid
@@ -137,7 +166,8 @@ def test_torque_sign_change_needs_the_other_side() -> None:
     assert res.failure.condition in {"not_convex", "anchor_inside"}
     assert res.failure.theta_deg > 60.0
     margins = envelope.pitch(setup_of(problem), np.deg2rad(np.array([55.0, 65.0]))).margins(
-        setup_of(problem))
+        setup_of(problem)
+    )
     assert margins["torque_sign"][0] < 0 < margins["torque_sign"][1]
     assert "other side" in REASONS["torque_sign"]
 
@@ -147,9 +177,13 @@ def test_feasible_designs_verify(mass: float, y: float, points: int) -> None:
     """Whatever the mass and anchor, a design found valid passes the statics simulation."""
     c = 1150 * mass * 9.81 * 0.5 / 14.71**2
     lower = np.rad2deg(np.arccos((-1 + np.sqrt(1 + 4 * c**2)) / (2 * c)))
-    req = pulley_request(torque={"type": "gravity", "mass": mass, "length": 0.5},
-                         anchor={"x": 0.0, "y": y}, range_deg=[lower + 0.5, 80.0],
-                         boundary={"theta_deg": lower + 0.5, "extension": 0.0}, points=points)
+    req = pulley_request(
+        torque={"type": "gravity", "mass": mass, "length": 0.5},
+        anchor={"x": 0.0, "y": y},
+        range_deg=[lower + 0.5, 80.0],
+        boundary={"theta_deg": lower + 0.5, "extension": 0.0},
+        points=points,
+    )
     res = solve_pulley(PulleyProblem.model_validate(req))
     if res.pitch_curve:
         assert res.verification is not None
@@ -159,8 +193,9 @@ def test_feasible_designs_verify(mass: float, y: float, points: int) -> None:
 
 
 def test_cable_thickness_offsets_inward() -> None:
-    res = solve_pulley(PulleyProblem.model_validate(pulley_request(cable_thickness=0.002,
-                                                                   points=200)))
+    res = solve_pulley(
+        PulleyProblem.model_validate(pulley_request(cable_thickness=0.002, points=200))
+    )
     p, s = np.array(res.pitch_curve), np.array(res.surface_curve)
     assert np.hypot(*(p - s).T) == pytest.approx(0.001)
     assert np.all(np.hypot(*s.T) < np.hypot(*p.T))
@@ -168,5 +203,11 @@ def test_cable_thickness_offsets_inward() -> None:
 
 def test_linear_spring_defaults() -> None:
     p = PulleyProblem.model_validate(pulley_request(spring={**SPRING}))
-    assert (p.method, p.points, p.step_deg, p.springs_in_parallel, p.cable_thickness,
-            p.gravity) == ("envelope", 2000, 1.0, 1, 0.0, 9.81)
+    assert (
+        p.method,
+        p.points,
+        p.step_deg,
+        p.springs_in_parallel,
+        p.cable_thickness,
+        p.gravity,
+    ) == ("envelope", 2000, 1.0, 1, 0.0, 9.81)

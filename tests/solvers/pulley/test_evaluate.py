@@ -25,9 +25,17 @@ from tests.helpers.pulley import SPRING, gravity_profile
 
 def _setups(rows: Rows, space: Space, law_n: int) -> list[envelope.Setup]:
     law = spring_law(LinearSpring.model_validate(SPRING), law_n)
-    return [envelope.Setup(space.profile, law, np.array([0.0, -rows.rho[i]]),
-                           float(rows.theta_b[i]), float(rows.x_b[i]), 1.0)
-            for i in range(len(rows))]
+    return [
+        envelope.Setup(
+            space.profile,
+            law,
+            np.array([0.0, -rows.rho[i]]),
+            float(rows.theta_b[i]),
+            float(rows.x_b[i]),
+            1.0,
+        )
+        for i in range(len(rows))
+    ]
 
 
 def test_batch_evaluation_matches_the_envelope() -> None:
@@ -59,7 +67,7 @@ def test_runs_is_the_longest_run(ok: np.ndarray) -> None:
             best = max(best, cur)
         assert length[i] == best
         if best:
-            assert row[start[i]:end[i] + 1].all() and end[i] - start[i] + 1 == best
+            assert row[start[i] : end[i] + 1].all() and end[i] - start[i] + 1 == best
 
 
 @given(hnp.arrays(np.bool_, st.tuples(st.integers(1, 6), st.integers(2, 40))), st.data())

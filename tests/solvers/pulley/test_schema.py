@@ -17,44 +17,72 @@ def _locs(req: dict[str, Any], model: type[BaseModel] = PulleyProblem) -> list[t
     return [e["loc"] for e in err.value.errors()]
 
 
-@pytest.mark.parametrize(("over", "field"), [
-    ({"spring": {**SPRING, "rate": 0.0}}, "rate"),
-    ({"spring": {**SPRING, "rate": -5.0}}, "rate"),
-    ({"spring": {**SPRING, "max_extension": 0.0}}, "max_extension"),
-    ({"torque": {"type": "gravity", "mass": 0.0, "length": 0.5}}, "mass"),
-    ({"torque": {"type": "gravity", "mass": 0.5, "length": -1.0}}, "length"),
-    ({"range_deg": [-10.0, 90.0], "boundary": {"theta_deg": 0.0, "extension": 0.0}}, "range_deg"),
-    ({"range_deg": [18.0, 180.0]}, "range_deg"),
-    ({"range_deg": [90.0, 18.0]}, "range_deg"),
-    ({"anchor": {"x": 0.0, "y": 0.0}}, "anchor"),
-    ({"boundary": {"theta_deg": 10.0, "extension": 0.0}}, "boundary"),
-    ({"boundary": {"theta_deg": 18.0, "extension": 0.1}}, "boundary"),
-    ({"points": 10**6}, "points"),
-    ({"springs_in_parallel": 0}, "springs_in_parallel"),
-    ({"torque": {"type": "table", "theta_deg": [0, 10, 5, 20], "torque": [0, 1, 2, 3]}},
-     "theta_deg"),
-    ({"spring": {"type": "table", "extension": [0, 0.02, 0.01, 0.05], "force": [1, 2, 3, 4]}},
-     "extension"),
-    ({"spring": {"type": "table", "extension": [0, 0.01, 0.02, 0.05], "force": [1, 2, 0, 4]}},
-     "force"),
-    ({"method": "simplex"}, "method"),
-    ({"unknown": 1}, "unknown"),
-])
+@pytest.mark.parametrize(
+    ("over", "field"),
+    [
+        ({"spring": {**SPRING, "rate": 0.0}}, "rate"),
+        ({"spring": {**SPRING, "rate": -5.0}}, "rate"),
+        ({"spring": {**SPRING, "max_extension": 0.0}}, "max_extension"),
+        ({"torque": {"type": "gravity", "mass": 0.0, "length": 0.5}}, "mass"),
+        ({"torque": {"type": "gravity", "mass": 0.5, "length": -1.0}}, "length"),
+        (
+            {"range_deg": [-10.0, 90.0], "boundary": {"theta_deg": 0.0, "extension": 0.0}},
+            "range_deg",
+        ),
+        ({"range_deg": [18.0, 180.0]}, "range_deg"),
+        ({"range_deg": [90.0, 18.0]}, "range_deg"),
+        ({"anchor": {"x": 0.0, "y": 0.0}}, "anchor"),
+        ({"boundary": {"theta_deg": 10.0, "extension": 0.0}}, "boundary"),
+        ({"boundary": {"theta_deg": 18.0, "extension": 0.1}}, "boundary"),
+        ({"points": 10**6}, "points"),
+        ({"springs_in_parallel": 0}, "springs_in_parallel"),
+        (
+            {"torque": {"type": "table", "theta_deg": [0, 10, 5, 20], "torque": [0, 1, 2, 3]}},
+            "theta_deg",
+        ),
+        (
+            {
+                "spring": {
+                    "type": "table",
+                    "extension": [0, 0.02, 0.01, 0.05],
+                    "force": [1, 2, 3, 4],
+                }
+            },
+            "extension",
+        ),
+        (
+            {
+                "spring": {
+                    "type": "table",
+                    "extension": [0, 0.01, 0.02, 0.05],
+                    "force": [1, 2, 0, 4],
+                }
+            },
+            "force",
+        ),
+        ({"method": "simplex"}, "method"),
+        ({"unknown": 1}, "unknown"),
+    ],
+)
 def test_bad_pulley_requests_name_the_field(over: dict[str, Any], field: str) -> None:
     locs = _locs(pulley_request(**over))
     assert any(field in loc for loc in locs), locs
 
 
 def test_phase_moves_the_allowed_half_turn() -> None:
-    ok = pulley_request(torque={"type": "gravity", "mass": 0.5, "length": 0.5, "phase_deg": 90.0},
-                        range_deg=[-60.0, 60.0], boundary={"theta_deg": 0.0, "extension": 0.0})
+    ok = pulley_request(
+        torque={"type": "gravity", "mass": 0.5, "length": 0.5, "phase_deg": 90.0},
+        range_deg=[-60.0, 60.0],
+        boundary={"theta_deg": 0.0, "extension": 0.0},
+    )
     PulleyProblem.model_validate(ok)
     assert any("range_deg" in loc for loc in _locs({**ok, "range_deg": [-60.0, 100.0]}))
 
 
 def test_table_range_must_lie_in_the_table() -> None:
-    req = pulley_request(torque={"type": "table", "theta_deg": [20, 40, 60, 80],
-                                 "torque": [1, 2, 3, 4]})
+    req = pulley_request(
+        torque={"type": "table", "theta_deg": [20, 40, 60, 80], "torque": [1, 2, 3, 4]}
+    )
     assert any("range_deg" in loc for loc in _locs(req))
 
 
@@ -80,14 +108,25 @@ def test_general_linkage_and_joint_pulley() -> None:
     """point_masses as combinations; an ordinary joint gets theta' = theta + 180 deg."""
     from solvers.pulley import solve_five_bar
 
-    problem = FiveBarProblem.model_validate({
-        "type": "five_bar",
-        "point_masses": [{"mass": 1.0, "combination": [0.25, -0.5]},
-                         {"mass": 0.5, "combination": [0.5, 0.0]}],
-        "pulleys": [None, {"range_deg": [-169.0, -90.0], "spring": SPRING,
-                           "anchor": {"x": 0.0, "y": -0.2},
-                           "boundary": {"theta_deg": -90.0, "extension": 0.07521},
-                           "points": 500}]})
+    problem = FiveBarProblem.model_validate(
+        {
+            "type": "five_bar",
+            "point_masses": [
+                {"mass": 1.0, "combination": [0.25, -0.5]},
+                {"mass": 0.5, "combination": [0.5, 0.0]},
+            ],
+            "pulleys": [
+                None,
+                {
+                    "range_deg": [-169.0, -90.0],
+                    "spring": SPRING,
+                    "anchor": {"x": 0.0, "y": -0.2},
+                    "boundary": {"theta_deg": -90.0, "extension": 0.07521},
+                    "points": 500,
+                },
+            ],
+        }
+    )
     res = solve_five_bar(problem)
     assert [j.coefficient for j in res.joints] == pytest.approx([0.5, -0.5])
     assert [j.kind for j in res.joints] == ["inverted", "ordinary"]

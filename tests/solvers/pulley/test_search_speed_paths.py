@@ -26,38 +26,63 @@ def test_radius_without_trigonometry_is_the_points_distance() -> None:
         assert np.array_equal(m, lean.margins(setup)[name], equal_nan=True), name
 
 
-def test_prescreen_of_a_required_range_changes_no_outcome(monkeypatch: pytest.MonkeyPatch
-                                                          ) -> None:
+def test_prescreen_of_a_required_range_changes_no_outcome(monkeypatch: pytest.MonkeyPatch) -> None:
     """120 springs (the coarse ranking grid): the same winner and the same feasible set."""
     springs = [s.model_dump() for s in synthetic_catalogue(120, seed=7)]
-    problem = PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-        "catalogue": {"springs": springs}, "range_deg": [20.0, 90.0],
-        "objective": "smallest_radius", "anchor": {"distance": [0.05, 0.4]}, "points": 400})
+    problem = PulleyDesignProblem.model_validate(
+        {
+            "type": "pulley_design",
+            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+            "catalogue": {"springs": springs},
+            "range_deg": [20.0, 90.0],
+            "objective": "smallest_radius",
+            "anchor": {"distance": [0.05, 0.4]},
+            "points": 400,
+        }
+    )
     fast = solve_pulley_design(problem)
     monkeypatch.setattr(grid, "COARSE_ANGLES", 10**6)  # no pre-screen
     slow = solve_pulley_design(problem)
     assert fast.feasible == slow.feasible
-    assert (fast.part_number, fast.springs_in_parallel) == (slow.part_number,
-                                                           slow.springs_in_parallel)
+    assert (fast.part_number, fast.springs_in_parallel) == (
+        slow.part_number,
+        slow.springs_in_parallel,
+    )
     assert fast.objective_value == pytest.approx(slow.objective_value, rel=1e-9)
-    assert ({(c.part_number, c.springs_in_parallel) for c in fast.candidates if c.feasible}
-            == {(c.part_number, c.springs_in_parallel) for c in slow.candidates if c.feasible})
+    assert {(c.part_number, c.springs_in_parallel) for c in fast.candidates if c.feasible} == {
+        (c.part_number, c.springs_in_parallel) for c in slow.candidates if c.feasible
+    }
 
 
 def _widest(springs: list[dict[str, object]], **over: object) -> PulleyDesignProblem:
-    return PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-        "catalogue": {"springs": springs}, "max_springs_in_parallel": 2,
-        "within_deg": [0.0, 90.0], "objective": "widest_range",
-        "anchor": {"distance": [0.05, 0.4]}, "points": 400, **over})
+    return PulleyDesignProblem.model_validate(
+        {
+            "type": "pulley_design",
+            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+            "catalogue": {"springs": springs},
+            "max_springs_in_parallel": 2,
+            "within_deg": [0.0, 90.0],
+            "objective": "widest_range",
+            "anchor": {"distance": [0.05, 0.4]},
+            "points": 400,
+            **over,
+        }
+    )
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("over", [{}, {"range_deg": [30.0, 80.0]}, {"hub_radius": 0.004},
-                                  {"spring_state": "full_stroke", "within_deg": [0.0, 120.0]}])
+@pytest.mark.parametrize(
+    "over",
+    [
+        {},
+        {"range_deg": [30.0, 80.0]},
+        {"hub_radius": 0.004},
+        {"spring_state": "full_stroke", "within_deg": [0.0, 120.0]},
+    ],
+)
 def test_branch_and_bound_of_the_widest_range_is_the_exhaustive_search(
-        over: dict[str, object], monkeypatch: pytest.MonkeyPatch) -> None:
+    over: dict[str, object], monkeypatch: pytest.MonkeyPatch
+) -> None:
     """150 springs x 2 (the coarse grid and its near misses): every field of the result,
     every candidate's row included, is what scoring every row on every angle gives; and
     most rows are left out."""
@@ -83,11 +108,21 @@ def test_branch_and_bound_of_the_widest_range_is_the_exhaustive_search(
 def test_branch_and_bound_of_one_spring_is_the_exhaustive_search() -> None:
     """The paper's pendulum and spring (the fine grid, per-row angle grids of the slack and
     full-stroke states)."""
-    problem = PulleyDesignProblem.model_validate({
-        "type": "pulley_design", "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
-        "spring": {"type": "linear", "rate": 1150.0, "initial_tension": 14.71,
-                   "max_extension": 0.07521},
-        "within_deg": [0.0, 90.0], "anchor": {"distance": [0.1, 0.4]}, "points": 400})
+    problem = PulleyDesignProblem.model_validate(
+        {
+            "type": "pulley_design",
+            "torque": {"type": "gravity", "mass": 0.5, "length": 0.5},
+            "spring": {
+                "type": "linear",
+                "rate": 1150.0,
+                "initial_tension": 14.71,
+                "max_extension": 0.07521,
+            },
+            "within_deg": [0.0, 90.0],
+            "anchor": {"distance": [0.1, 0.4]},
+            "points": 400,
+        }
+    )
     fast = solve_pulley_design(problem)
     slow = solve_pulley_design(problem, options=SearchOptions(prune=False))
     assert fast.feasible and fast.model_dump() == slow.model_dump()

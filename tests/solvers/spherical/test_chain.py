@@ -64,8 +64,11 @@ def test_transforms_match_convention() -> None:
     P = frames([tw], [[th]])[0, 0] @ [a, b, c]
     # Eq. (6), printed with this sign convention.
     C, S = math.cos, math.sin
-    eq6 = [a * C(th) - b * S(th), b * C(th) * C(tw) - c * S(tw) + a * C(tw) * S(th),
-           c * C(tw) + b * C(th) * S(tw) + a * S(th) * S(tw)]
+    eq6 = [
+        a * C(th) - b * S(th),
+        b * C(th) * C(tw) - c * S(tw) + a * C(tw) * S(th),
+        c * C(tw) + b * C(th) * S(tw) + a * S(th) * S(tw),
+    ]
     assert pytest.approx(eq6, abs=1e-15) == P
     # The first axis for twist -90 deg is +y, as in eq. (13).
     assert (rotation_about("x", -math.pi / 2) @ [0, 0, 1]) == pytest.approx([0, 1, 0], abs=1e-15)
@@ -81,14 +84,16 @@ def test_wang_kong2019_eq13_first_link_horizontal() -> None:
         assert pytest.approx([a * C - b * S, c, -a * S - b * C], abs=1e-15) == P
 
 
-link_st = st.fixed_dictionaries({
-    "twist_deg": st.floats(-180, 180),
-    "mass": st.floats(0.05, 20),
-    # Rounded to 0.1 mm, as a drawing gives them: hypothesis also draws constants such as
-    # 3.5e-203 (whose squares underflow, so the solver rightly reads a centre of mass at O)
-    # or 1e-9, whose energies sit at the round-off of the others' and fail a relative check.
-    "com": st.lists(st.floats(-0.5, 0.5).map(lambda x: round(x, 4)), min_size=3, max_size=3),
-})
+link_st = st.fixed_dictionaries(
+    {
+        "twist_deg": st.floats(-180, 180),
+        "mass": st.floats(0.05, 20),
+        # Rounded to 0.1 mm, as a drawing gives them: hypothesis also draws constants such as
+        # 3.5e-203 (whose squares underflow, so the solver rightly reads a centre of mass at O)
+        # or 1e-9, whose energies sit at the round-off of the others' and fail a relative check.
+        "com": st.lists(st.floats(-0.5, 0.5).map(lambda x: round(x, 4)), min_size=3, max_size=3),
+    }
+)
 
 
 @pytest.mark.parametrize(
@@ -118,7 +123,8 @@ def test_wang_kong2019_eqs16_18_random_chains(
     # the chain's energy scale where a link's constant is itself round-off (-9e-10 J).
     scale = sum(lk.mass * G * math.hypot(*lk.com) + (lk.mass * G) ** 2 / k for lk in prob.links)
     assert [r.energy_sampled for r in res.links] == pytest.approx(
-        res.link_energies, rel=1e-9, abs=1e-9 * max(1.0, scale))
+        res.link_energies, rel=1e-9, abs=1e-9 * max(1.0, scale)
+    )
     assert res.verification is not None and res.verification.energy_spread is not None
     assert res.verification.energy_spread <= 1e-9 * max(1.0, res.energy)
 
@@ -143,9 +149,15 @@ def test_wang_kong2019_eq7_tilted_link_without_spring_swings() -> None:
 
 
 def test_wang_kong2019_eq9_com_on_axis_needs_no_spring() -> None:
-    res = solve_spherical_chain(problem([{"twist_deg": 50.0, "mass": 1.0, "com": [0, 0, 0.3]},
-                               {"twist_deg": 0.0, "mass": 1.0, "com": [0.0, 0.0, -0.2]},
-                               {"twist_deg": 70.0, "mass": 1.0, "com": [0.1, 0.0, 0.0]}]))
+    res = solve_spherical_chain(
+        problem(
+            [
+                {"twist_deg": 50.0, "mass": 1.0, "com": [0, 0, 0.3]},
+                {"twist_deg": 0.0, "mass": 1.0, "com": [0.0, 0.0, -0.2]},
+                {"twist_deg": 70.0, "mass": 1.0, "com": [0.1, 0.0, 0.0]},
+            ]
+        )
+    )
     assert_verified(res)
     assert res.unsprung_links == [1, 2]
     assert "fixed first joint axis" in res.links[0].why
@@ -200,8 +212,9 @@ def test_axis_a_hair_from_vertical_still_catches_a_wrong_spring() -> None:
     designs = chain.design_chain(heavy.links, [500.0], G)
     model = chain.point_model(prob.links, [500.0], designs, G)
     thetas = sample_postures(1, 1000, 0)
-    res = chain.assemble([500.0], designs, model, sample(model, thetas),
-                         chain.gravity_scale(model, thetas))
+    res = chain.assemble(
+        [500.0], designs, model, sample(model, thetas), chain.gravity_scale(model, thetas)
+    )
     assert res.code == "not_verified" and res.verification is not None
     assert res.verification.max_residual == pytest.approx(0.1, rel=1e-3)
     assert res.verification.tolerance < 0.01
@@ -210,18 +223,31 @@ def test_axis_a_hair_from_vertical_still_catches_a_wrong_spring() -> None:
 def test_wang_kong2019_appendix_a13_pitch_roll_offset_base() -> None:
     """(A11)-(A13): horizontal first axis, H_1 = (0, -s, m g / k): V has 2 c s k^2 + s^2 k^2."""
     a, b, c, m, k, s_ = 0.1, 0.05, 0.2, 1.1, 300.0, 0.07
-    links = [{"twist_deg": -90.0, "mass": m, "com": [a, b, c], "spring": {"base_offset": -s_}},
-             {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.1, 0.1]}]
+    links = [
+        {"twist_deg": -90.0, "mass": m, "com": [a, b, c], "spring": {"base_offset": -s_}},
+        {"twist_deg": -90.0, "mass": 0.5, "com": [0.1, 0.1, 0.1]},
+    ]
     res = solve_spherical_chain(problem(links, rate=k))
     assert_verified(res)
     assert res.springs[0].base_point == pytest.approx([0, -s_, m * G / k], abs=1e-15)
-    a13 = (a * a * k * k + b * b * k * k + c * c * k * k + G * G * m * m + 2 * c * s_ * k * k
-           + s_ * s_ * k * k) / (2 * k)
+    a13 = (
+        a * a * k * k
+        + b * b * k * k
+        + c * c * k * k
+        + G * G * m * m
+        + 2 * c * s_ * k * k
+        + s_ * s_ * k * k
+    ) / (2 * k)
     assert res.link_energies[0] == pytest.approx(a13, rel=1e-12)
 
 
-@given(lam=st.floats(0.2, 3.0), t=st.floats(-0.5, 0.5), q=st.floats(-0.5, 0.5),
-       first=st.floats(10, 170), twist2=st.sampled_from([0.0, 180.0]))
+@given(
+    lam=st.floats(0.2, 3.0),
+    t=st.floats(-0.5, 0.5),
+    q=st.floats(-0.5, 0.5),
+    first=st.floats(10, 170),
+    twist2=st.sampled_from([0.0, 180.0]),
+)
 def test_wang_kong2019_appendix_b_fixed_axis_line(
     lam: float, t: float, q: float, first: float, twist2: float
 ) -> None:
@@ -232,8 +258,12 @@ def test_wang_kong2019_appendix_b_fixed_axis_line(
     links = [
         {"twist_deg": first, "mass": 1.0, "com": [0.0, 0.1, 0.1]},
         # Link 2 turns about the same fixed axis (twist 0 or 180), so B also applies to it.
-        {"twist_deg": twist2, "mass": 0.9, "com": com,
-         "spring": {"attachment": list(B), "base_offset": q}},
+        {
+            "twist_deg": twist2,
+            "mass": 0.9,
+            "com": com,
+            "spring": {"attachment": list(B), "base_offset": q},
+        },
         {"twist_deg": 60.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]},
     ]
     res = solve_spherical_chain(problem(links, rate=200.0, samples=200))
@@ -245,15 +275,22 @@ def test_wang_kong2019_appendix_b_fixed_axis_line(
     # The base point sits right above Q = q u_1 on the first axis.
     u1 = rotation_about("x", math.radians(first)) @ [0, 0, 1]
     assert np.array(spring.base_point) - spring.base_height * np.array([0, 0, 1]) == pytest.approx(
-        q * u1, abs=1e-12)
+        q * u1, abs=1e-12
+    )
 
 
 def test_wang_kong2019_appendix_b_line_through_O_scaled() -> None:
     """Links off the fixed axis: B = lambda P on the line through O, h = m g / (k lambda)."""
     com = [0.1, -0.06, 0.14]
-    links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
-             {"twist_deg": 60.0, "mass": 0.7, "com": com,
-              "spring": {"attachment": [0.5 * x for x in com]}}]
+    links = [
+        {"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
+        {
+            "twist_deg": 60.0,
+            "mass": 0.7,
+            "com": com,
+            "spring": {"attachment": [0.5 * x for x in com]},
+        },
+    ]
     res = solve_spherical_chain(problem(links))
     assert_verified(res)
     assert res.springs[1].base_point == pytest.approx([0, 0, 0.7 * G / (250.0 * 0.5)])
@@ -264,14 +301,18 @@ def test_wang_kong2019_appendix_b_line_through_O_scaled() -> None:
 
 @pytest.mark.parametrize(
     ("spring", "code"),
-    [({"attachment": [0.1, 0.0, 0.14]}, "attachment_off_line"),
-     ({"base_offset": 0.05}, "base_not_above_axis"),
-     ({"attachment": [0.0, 0.0, 0.0]}, "attachment_on_axis")],
+    [
+        ({"attachment": [0.1, 0.0, 0.14]}, "attachment_off_line"),
+        ({"base_offset": 0.05}, "base_not_above_axis"),
+        ({"attachment": [0.0, 0.0, 0.0]}, "attachment_on_axis"),
+    ],
 )
 def test_wang_kong2019_appendix_b_other_links_refused(spring: dict[str, Any], code: str) -> None:
     """Only the line through O balances a link that is not on the fixed axis."""
-    links = [{"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
-             {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14], "spring": spring}]
+    links = [
+        {"twist_deg": -90.0, "mass": 1.2, "com": [0.12, 0.04, 0.18]},
+        {"twist_deg": 60.0, "mass": 0.7, "com": [0.1, -0.06, 0.14], "spring": spring},
+    ]
     res = solve_spherical_chain(problem(links))
     assert not res.feasible and res.status == code
     assert res.reason is not None and "Link 2" in res.reason
@@ -315,8 +356,10 @@ def test_spring_lengths_within_range_over_samples() -> None:
 
 
 def test_rates_one_per_link() -> None:
-    links = [{"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]},
-             {"twist_deg": 45.0, "mass": 2.0, "com": [0.0, 0.1, 0.2]}]
+    links = [
+        {"twist_deg": -90.0, "mass": 1.0, "com": [0.1, 0.0, 0.1]},
+        {"twist_deg": 45.0, "mass": 2.0, "com": [0.0, 0.1, 0.2]},
+    ]
     res = solve_spherical_chain(problem(links, rate=None, rates=[100.0, 800.0]))
     assert_verified(res)
     assert [s.rate for s in res.springs] == [100.0, 800.0]
@@ -358,8 +401,9 @@ def test_bad_input_names_the_field(body: dict[str, Any], loc: tuple[Any, ...]) -
 
 
 def test_bound_is_at_least_twelve_links() -> None:
-    links = [{"twist_deg": 30.0 * i - 90.0, "mass": 1.0, "com": [0.1, 0.05 * i, 0.1]}
-             for i in range(12)]
+    links = [
+        {"twist_deg": 30.0 * i - 90.0, "mass": 1.0, "com": [0.1, 0.05 * i, 0.1]} for i in range(12)
+    ]
     res = solve_spherical_chain(problem(links))
     assert_verified(res)
     assert len(res.springs) == 12
@@ -369,10 +413,12 @@ def _paper_eq14(a: float, b: float, c: float, al1: float, t1: float, t2: float) 
     """Eq. (14) as printed, without its spurious '/2'."""
     C, S = math.cos, math.sin
     x = -S(t1) * (c * S(al1) + b * C(al1) * C(t2) + a * C(al1) * S(t2)) + C(t1) * (
-        a * C(t2) - b * S(t2))
+        a * C(t2) - b * S(t2)
+    )
     y = c * C(al1) - b * S(al1) * C(t2) - a * S(al1) * S(t2)
     z = C(t1) * (-c * S(al1) + b * C(al1) * C(t2) + a * C(al1) * S(t2)) + S(t1) * (
-        -a * C(t2) + b * S(t2))
+        -a * C(t2) + b * S(t2)
+    )
     return np.array([x, y, z])
 
 
@@ -384,12 +430,17 @@ def _paper_c1_c3(p: list[float], al1: float, al2: float, th: np.ndarray) -> np.n
     Ca1, Sa1, Ca2, Sa2 = C(al1), S(al1), C(al2), S(al2)
     u = b * C(t3) + a * S(t3)
     w = c * C(t2) * Sa2 + a * C(t3) * S(t2) - b * S(t2) * S(t3) + Ca2 * C(t2) * u
-    x = -C(t1) * (C(t2) * (-a * C(t3) + b * S(t3)) + S(t2) * (b * Ca2 * C(t3) + c * Sa2
-                                                               + a * Ca2 * S(t3))) \
-        - S(t1) * (Ca1 * w + Sa1 * (c * Ca2 - Sa2 * u))
+    x = -C(t1) * (
+        C(t2) * (-a * C(t3) + b * S(t3)) + S(t2) * (b * Ca2 * C(t3) + c * Sa2 + a * Ca2 * S(t3))
+    ) - S(t1) * (Ca1 * w + Sa1 * (c * Ca2 - Sa2 * u))
     y = -Sa1 * w + Ca1 * (c * Ca2 - Sa2 * u)
-    z = (c * Sa2 * S(t1) * S(t2) + C(t1) * Sa1 * Sa2 * u + C(t2) * S(t1) * (-a * C(t3) + b * S(t3))
-         - Ca1 * C(t1) * w + Ca2 * (-c * C(t1) * Sa1 + S(t1) * S(t2) * u))
+    z = (
+        c * Sa2 * S(t1) * S(t2)
+        + C(t1) * Sa1 * Sa2 * u
+        + C(t2) * S(t1) * (-a * C(t3) + b * S(t3))
+        - Ca1 * C(t1) * w
+        + Ca2 * (-c * C(t1) * Sa1 + S(t1) * S(t2) * u)
+    )
     return np.array([x, y, z])
 
 
@@ -414,8 +465,9 @@ def test_wang_kong2019_eq14_c1_c3_use_the_opposite_twist_sign() -> None:
         # The corrected P_2z: C1 (-c S - b C C2 - a C S2) + S1 (-a C2 + b S2).
         a, b, c = p2
         C, S = math.cos, math.sin
-        z = C(th[0]) * (-c * S(al1) - b * C(al1) * C(th[1]) - a * C(al1) * S(th[1])) + S(
-            th[0]) * (-a * C(th[1]) + b * S(th[1]))
+        z = C(th[0]) * (-c * S(al1) - b * C(al1) * C(th[1]) - a * C(al1) * S(th[1])) + S(th[0]) * (
+            -a * C(th[1]) + b * S(th[1])
+        )
         assert z == pytest.approx(right[2], abs=1e-12)
         # With the /2 the vector would not even keep its length |P_2| = |p_2|.
         assert np.linalg.norm(eq14 / 2) != pytest.approx(np.linalg.norm(p2))
@@ -432,7 +484,8 @@ def test_wang_kong2019_eq_a6_is_not_a_rotation() -> None:
     z = b * C(t2) * S(t3) - a * C(t2) * C(t3) - c * S(t2)
     assert math.hypot(x, y, z) != pytest.approx(math.hypot(a, b, c), rel=1e-3)
     y_fixed = -C(t1) * (b * C(t3) + a * S(t3)) + S(t1) * (
-        -c * C(t2) + S(t2) * (a * C(t3) - b * S(t3)))
+        -c * C(t2) + S(t2) * (a * C(t3) - b * S(t3))
+    )
     assert math.hypot(x, y_fixed, z) == pytest.approx(math.hypot(a, b, c), rel=1e-12)
 
 
@@ -444,9 +497,11 @@ def test_wang_kong2019_eq7_energy_of_one_tilted_link() -> None:
     for th in np.linspace(0, 2 * np.pi, 9):
         P = frames([al], [[th]])[0, 0] @ [a, b, c]
         V = 0.5 * k * float((P - H) @ (P - H)) + m * G * P[2]
-        eq7 = (0.5 * k * (a * a + b * b + h * h + (c - t) ** 2)
-               + (-c * h * k + m * G * c + h * k * t) * math.cos(al)
-               - (h * k - m * G) * math.sin(al) * (b * math.cos(th) + a * math.sin(th)))
+        eq7 = (
+            0.5 * k * (a * a + b * b + h * h + (c - t) ** 2)
+            + (-c * h * k + m * G * c + h * k * t) * math.cos(al)
+            - (h * k - m * G) * math.sin(al) * (b * math.cos(th) + a * math.sin(th))
+        )
         assert pytest.approx(eq7, rel=1e-12) == V
 
 
@@ -458,8 +513,12 @@ def test_problem_survives_json_round_trip(links: list[dict[str, Any]], k: float)
     assert "right-handed rotation" in json.dumps(schema)  # the twist's sign is documented
 
 
-@given(bxy=st.lists(st.floats(-0.4, 0.4), min_size=2, max_size=2), bz=st.floats(-0.4, 0.4),
-       q=st.floats(-0.3, 0.3), first=st.floats(10, 170))
+@given(
+    bxy=st.lists(st.floats(-0.4, 0.4), min_size=2, max_size=2),
+    bz=st.floats(-0.4, 0.4),
+    q=st.floats(-0.3, 0.3),
+    first=st.floats(10, 170),
+)
 def test_fixed_axis_attachment_off_the_appendix_b_lines(
     bxy: list[float], bz: float, q: float, first: float
 ) -> None:
@@ -471,22 +530,30 @@ def test_fixed_axis_attachment_off_the_appendix_b_lines(
     """
     assume(math.hypot(*bxy) > 0.02)
     com = [0.12, -0.05, 0.2]
-    links = [{"twist_deg": first, "mass": 1.3, "com": com,
-              "spring": {"attachment": [*bxy, bz], "base_offset": q}},
-             {"twist_deg": 70.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]}]
+    links = [
+        {
+            "twist_deg": first,
+            "mass": 1.3,
+            "com": com,
+            "spring": {"attachment": [*bxy, bz], "base_offset": q},
+        },
+        {"twist_deg": 70.0, "mass": 0.5, "com": [0.1, 0.2, 0.0]},
+    ]
     res = solve_spherical_chain(problem(links, rate=150.0, samples=300))
     assert_verified(res)
     spring = res.springs[0]
     r, b = math.hypot(*com[:2]), math.hypot(*bxy)
-    turn = math.degrees(math.atan2(com[0] * bxy[1] - com[1] * bxy[0],
-                                   com[0] * bxy[0] + com[1] * bxy[1]))
+    turn = math.degrees(
+        math.atan2(com[0] * bxy[1] - com[1] * bxy[0], com[0] * bxy[0] + com[1] * bxy[1])
+    )
     if abs(turn) > 1e-6 and abs(abs(turn) - 180) > 1e-6:
         assert spring.base_turn_deg == pytest.approx(turn, abs=1e-9)
         assert spring.base_height == pytest.approx(1.3 * G * r / (150.0 * b), rel=1e-12)
     # The base point lies at distance |h| from the point Q = q u_1 of the axis.
     u1 = rotation_about("x", math.radians(first)) @ [0, 0, 1]
     assert np.linalg.norm(np.array(spring.base_point) - q * u1) == pytest.approx(
-        abs(spring.base_height), rel=1e-9)
+        abs(spring.base_height), rel=1e-9
+    )
     assert res.links[0].energy_sampled == pytest.approx(res.link_energies[0], rel=1e-9)
     # Exact length range versus sampled postures.
     th = np.linspace(0, 2 * np.pi, 721)[:, None]

@@ -42,22 +42,44 @@ def bennett(link2_com: list[float] | None = None) -> dict[str, Any]:
     return {
         "gravity": G,
         "units": [
-            {"name": "R1", "rate": K,
-             "links": [{"twist_deg": -90.0, "mass": M, "com": [L1 / 2, 0.0, 0.0]}]},
-            {"name": "R6-R5-R4", "rate": K, "links": [
-                {"twist_deg": -70.0, "mass": M, "com": [0.1, 0.05, 0.2]},   # link 5
-                {"twist_deg": 65.0, "mass": M, "com": [0.05, 0.12, 0.15]},  # link 4
-                {"twist_deg": 50.0, "mass": M / 2, "com": mid3},            # link 3
-            ]},
+            {
+                "name": "R1",
+                "rate": K,
+                "links": [{"twist_deg": -90.0, "mass": M, "com": [L1 / 2, 0.0, 0.0]}],
+            },
+            {
+                "name": "R6-R5-R4",
+                "rate": K,
+                "links": [
+                    {"twist_deg": -70.0, "mass": M, "com": [0.1, 0.05, 0.2]},  # link 5
+                    {"twist_deg": 65.0, "mass": M, "com": [0.05, 0.12, 0.15]},  # link 4
+                    {"twist_deg": 50.0, "mass": M / 2, "com": mid3},  # link 3
+                ],
+            },
         ],
-        "substitutions": [{
-            "kind": "rr", "name": "link 2", "axes": "parallel", "mass": M,
-            "com": link2_com or [0.0, T0 / 2, 0.0], "t0": T0, "t2": 0.0,
-            "first": {"unit": 1, "link": 1, "axis_point": [L1, 0.0, 0.0],
-                      "axis_direction": [0.0, 0.0, 1.0]},
-            "second": {"unit": 2, "link": 3, "axis_point": P3,
-                       "axis_direction": [1.0, 0.0, 0.0]},
-        }],
+        "substitutions": [
+            {
+                "kind": "rr",
+                "name": "link 2",
+                "axes": "parallel",
+                "mass": M,
+                "com": link2_com or [0.0, T0 / 2, 0.0],
+                "t0": T0,
+                "t2": 0.0,
+                "first": {
+                    "unit": 1,
+                    "link": 1,
+                    "axis_point": [L1, 0.0, 0.0],
+                    "axis_direction": [0.0, 0.0, 1.0],
+                },
+                "second": {
+                    "unit": 2,
+                    "link": 3,
+                    "axis_point": P3,
+                    "axis_direction": [1.0, 0.0, 0.0],
+                },
+            }
+        ],
     }
 
 
@@ -87,13 +109,18 @@ def test_wang_kong2019_section4_2_bennett_plano_spherical() -> None:
 
 def test_bennett_springs_for_bare_links_do_not_balance() -> None:
     """The check carries link 2's point masses itself: springs sized for link 1 alone fail it."""
-    prob = SphericalCompositionProblem.model_validate({"type": "spherical_composition",
-                                                       **bennett()})
+    prob = SphericalCompositionProblem.model_validate(
+        {"type": "spherical_composition", **bennett()}
+    )
     unit = prob.units[0]
     designs = chain.design_chain(unit.links, unit.stiffness(), G)  # no substitution
     base = chain.point_model(unit.links, unit.stiffness(), designs, G)
-    model = replace(base, extra_links=np.array([0]), extra_masses=np.array([M / 2]),
-                    extra_points=np.array([[L1, 0.0, 0.0]]))
+    model = replace(
+        base,
+        extra_links=np.array([0]),
+        extra_masses=np.array([M / 2]),
+        extra_points=np.array([[L1, 0.0, 0.0]]),
+    )
     got = sample(model, sample_postures(1, 500, 0))
     V = got.link_energy.sum(-1)
     # Unbalanced weight (m/2) g L1 on a horizontal axis swings by 2 (m/2) g L1.
@@ -117,15 +144,29 @@ def test_wang_kong2019_section4_3_three_rrs() -> None:
     s_joints = [[0.0, r * math.cos(a), r * math.sin(a)] for a in angles]
     units = []
     for j in range(3):
-        units.append({"name": f"leg {j + 1}", "rate": K, "links": [
-            {"twist_deg": -90.0 + 10 * j, "mass": 0.5, "com": [0.1, 0.02, 0.05]},
-            {"twist_deg": 75.0, "mass": 0.3, "com": [0.05, 0.1, 0.12]},
-        ]})
-    points = [{"position": s_joints[j],
-               "to": {"unit": j + 1, "link": 2, "position": [0.12, 0.2 + 0.01 * j, 0.1]}}
-              for j in range(3)]
-    res = compose(units=units, substitutions=[
-        {"kind": "points", "name": "platform", "mass": mu, "com": [0, 0, 0], "points": points}])
+        units.append(
+            {
+                "name": f"leg {j + 1}",
+                "rate": K,
+                "links": [
+                    {"twist_deg": -90.0 + 10 * j, "mass": 0.5, "com": [0.1, 0.02, 0.05]},
+                    {"twist_deg": 75.0, "mass": 0.3, "com": [0.05, 0.1, 0.12]},
+                ],
+            }
+        )
+    points = [
+        {
+            "position": s_joints[j],
+            "to": {"unit": j + 1, "link": 2, "position": [0.12, 0.2 + 0.01 * j, 0.1]},
+        }
+        for j in range(3)
+    ]
+    res = compose(
+        units=units,
+        substitutions=[
+            {"kind": "points", "name": "platform", "mass": mu, "com": [0, 0, 0], "points": points}
+        ],
+    )
     assert_verified(res)
     assert [p.mass for p in res.substitutions[0].points] == pytest.approx([mu / 3] * 3)
     for j in range(3):
@@ -150,34 +191,64 @@ def test_receivers_must_exist() -> None:
 
 
 rr_st = st.one_of(
-    st.builds(lambda t0, f, c, t2: {"axes": "parallel", "com": [0.0, f * t0, c], "t0": t0,
-                                    "t2": t2},
-              st.floats(0.05, 1), st.floats(0.05, 0.95), st.floats(-0.5, 0.5),
-              st.floats(-0.5, 0.5)),
-    st.builds(lambda al, t2, f, c: {"axes": "intersecting", "angle_deg": al,
-                                    "com": [0.0, f * t2 * math.sin(math.radians(al)), c],
-                                    "t2": t2},
-              st.floats(10, 170), st.floats(0.05, 1), st.floats(0.05, 0.95),
-              st.floats(-0.5, 0.5)),
-    st.builds(lambda al, t0, f, b, c: {"axes": "skew", "angle_deg": al, "t0": t0,
-                                       "com": [f * t0, b, c]},
-              st.floats(10, 170), st.floats(0.05, 1), st.floats(0.05, 0.95),
-              st.floats(-0.5, 0.5), st.floats(-0.5, 0.5)),
+    st.builds(
+        lambda t0, f, c, t2: {"axes": "parallel", "com": [0.0, f * t0, c], "t0": t0, "t2": t2},
+        st.floats(0.05, 1),
+        st.floats(0.05, 0.95),
+        st.floats(-0.5, 0.5),
+        st.floats(-0.5, 0.5),
+    ),
+    st.builds(
+        lambda al, t2, f, c: {
+            "axes": "intersecting",
+            "angle_deg": al,
+            "com": [0.0, f * t2 * math.sin(math.radians(al)), c],
+            "t2": t2,
+        },
+        st.floats(10, 170),
+        st.floats(0.05, 1),
+        st.floats(0.05, 0.95),
+        st.floats(-0.5, 0.5),
+    ),
+    st.builds(
+        lambda al, t0, f, b, c: {"axes": "skew", "angle_deg": al, "t0": t0, "com": [f * t0, b, c]},
+        st.floats(10, 170),
+        st.floats(0.05, 1),
+        st.floats(0.05, 0.95),
+        st.floats(-0.5, 0.5),
+        st.floats(-0.5, 0.5),
+    ),
 )
 vec_st = st.lists(st.floats(-0.4, 0.4), min_size=3, max_size=3)
 unit_st = st.lists(
-    st.fixed_dictionaries({"twist_deg": st.floats(-180, 180), "mass": st.floats(0.1, 5),
-                           "com": vec_st}), min_size=1, max_size=4)
+    st.fixed_dictionaries(
+        {"twist_deg": st.floats(-180, 180), "mass": st.floats(0.1, 5), "com": vec_st}
+    ),
+    min_size=1,
+    max_size=4,
+)
 
 
-def assert_rr_balanced(rr: dict[str, Any], m: float, u1: list[Any], u2: list[Any],
-                       first: dict[str, Any], second: dict[str, Any]
-                       ) -> SphericalCompositionResult:
+def assert_rr_balanced(
+    rr: dict[str, Any],
+    m: float,
+    u1: list[Any],
+    u2: list[Any],
+    first: dict[str, Any],
+    second: dict[str, Any],
+) -> SphericalCompositionResult:
     """An RR link of mass m shared by link ``first`` of unit 1 and ``second`` of unit 2."""
     body = {
         "units": [{"rate": 300.0, "links": u1}, {"rate": 500.0, "links": u2}],
-        "substitutions": [{**rr, "kind": "rr", "mass": m, "first": {"unit": 1, **first},
-                           "second": {"unit": 2, **second}}],
+        "substitutions": [
+            {
+                **rr,
+                "kind": "rr",
+                "mass": m,
+                "first": {"unit": 1, **first},
+                "second": {"unit": 2, **second},
+            }
+        ],
         "samples": 100,
     }
     res = compose(**body)
@@ -207,15 +278,23 @@ def test_rr_onto_an_axis_a_hair_from_vertical() -> None:
     gravity torque (2e-8 N m) was smaller than the check's round-off over the tolerance
     (the floor measured the gravity and spring terms after they cancel); it verifies, and
     that floor, a fraction of unit 2's tiny scale, does not loosen the whole's check."""
-    u1 = [{"twist_deg": 13.41889934933431, "mass": 2.5717327768622313,
-           "com": [0.06641974712828091, 0.4, 2.0184190725993997e-259]}]
+    u1 = [
+        {
+            "twist_deg": 13.41889934933431,
+            "mass": 2.5717327768622313,
+            "com": [0.06641974712828091, 0.4, 2.0184190725993997e-259],
+        }
+    ]
     u2 = [{"twist_deg": 1e-06, "mass": 1.0, "com": [0.0, 0.0, 0.0]}]
     rr = {"axes": "parallel", "com": [0.0, 0.5, 0.0], "t0": 1.0, "t2": 0.0}
-    res = assert_rr_balanced(rr, 1.0, u1, u2,
-                             {"link": 1, "axis_point": [0.0, 0.0, 0.0],
-                              "axis_direction": [0.0, 0.0, 0.25]},
-                             {"link": 1, "axis_point": [0.0, 0.25, 0.25],
-                              "axis_direction": [0.0, 0.0, 0.25]})
+    res = assert_rr_balanced(
+        rr,
+        1.0,
+        u1,
+        u2,
+        {"link": 1, "axis_point": [0.0, 0.0, 0.0], "axis_direction": [0.0, 0.0, 0.25]},
+        {"link": 1, "axis_point": [0.0, 0.25, 0.25], "axis_direction": [0.0, 0.0, 0.25]},
+    )
     hair = res.units[1].verification
     assert hair is not None and hair.scale < 1e-7 and hair.tolerance > 0.1
     assert res.verification is not None and res.verification.tolerance == chain.TOLERANCE

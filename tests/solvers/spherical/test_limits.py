@@ -43,16 +43,18 @@ def test_stiff_spring_leaves_the_limits_and_says_which() -> None:
     # k = 1e9: base points nanometres above O (issue 13), reported feasible without limits.
     old = solve_spherical_chain(SphericalChainProblem.model_validate(_request(rate=1e9)))
     assert old.springs and min(sp.base_height for sp in old.springs) < 1e-7
-    bounded = solve_spherical_chain(SphericalChainProblem.model_validate(
-        _request(rate=1e9, limits={})))
+    bounded = solve_spherical_chain(
+        SphericalChainProblem.model_validate(_request(rate=1e9, limits={}))
+    )
     assert not bounded.feasible
     assert bounded.code in {"limit_rate", "limit_attachment"}
     assert bounded.reason and "Link" in bounded.reason
 
 
 def test_force_limit_binds() -> None:
-    result = solve_spherical_chain(SphericalChainProblem.model_validate(
-        _request(limits={"force_max": 1.0})))
+    result = solve_spherical_chain(
+        SphericalChainProblem.model_validate(_request(limits={"force_max": 1.0}))
+    )
     assert not result.feasible and result.code == "limit_force"
 
 
@@ -104,8 +106,9 @@ def test_attachment_placed_for_the_least_peak_force() -> None:
         bound = ks * lams * size + w / lams
         assert sb.rate * (lam * size + sb.base_height) <= bound.min() * (1 + 1e-6)
         assert sb.force_max <= sa.force_max * (1 + 1e-9)
-    assert any(sb.force_max < 0.99 * sa.force_max for sa, sb in zip(a.springs, b.springs,
-                                                                     strict=True))
+    assert any(
+        sb.force_max < 0.99 * sa.force_max for sa, sb in zip(a.springs, b.springs, strict=True)
+    )
     # The placed design posted back with its rates and attachments: the same springs.
     req = _request()
     req["rates"] = [sp.rate for sp in b.springs]

@@ -33,7 +33,8 @@ def gravity_torque_max(links: list[dict[str, object]], thetas: np.ndarray, g: fl
 
 def test_chain_divides_by_the_largest_gravity_torque() -> None:
     problem = SphericalChainProblem.model_validate(
-        {"type": "spherical_chain", "links": WANG_KONG_LINKS, "rate": 250.0})
+        {"type": "spherical_chain", "links": WANG_KONG_LINKS, "rate": 250.0}
+    )
     ver = solve_spherical_chain(problem).verification
     assert ver is not None and ver.passed
     thetas = sample_postures(3, problem.samples, problem.seed)
@@ -50,11 +51,13 @@ def test_chain_divides_by_the_largest_gravity_torque() -> None:
 def test_composition_divides_by_the_largest_unit_gravity_torque() -> None:
     unit = {"links": WANG_KONG_LINKS, "rate": 250.0}
     problem = SphericalCompositionProblem.model_validate(
-        {"type": "spherical_composition", "units": [unit, unit]})
+        {"type": "spherical_composition", "units": [unit, unit]}
+    )
     result = solve_spherical_composition(problem)
     assert result.feasible and result.verification is not None
     scales = [u.verification.scale for u in result.units if u.verification is not None]
     assert result.verification.scale == pytest.approx(max(scales))
-    first = gravity_torque_max(WANG_KONG_LINKS, sample_postures(3, problem.samples, problem.seed),
-                               problem.gravity)
+    first = gravity_torque_max(
+        WANG_KONG_LINKS, sample_postures(3, problem.samples, problem.seed), problem.gravity
+    )
     assert scales[0] == pytest.approx(first, rel=1e-6)

@@ -47,12 +47,18 @@ def test_contract_example_mass_substitution_intersecting() -> None:
     # Eq. (25) as printed (slash over the whole product).
     assert res.points[1].mass == pytest.approx(1.5 * 0.12 / (0.4 * math.sin(al)))
     assert res.t1 == pytest.approx(
-        0.4 * math.cos(al) * (0.25 * math.tan(al) - 0.12) / (0.4 * math.sin(al) - 0.12))
+        0.4 * math.cos(al) * (0.25 * math.tan(al) - 0.12) / (0.4 * math.sin(al) - 0.12)
+    )
     assert MassSubstitutionResult.model_validate_json(res.model_dump_json()) == res
 
 
-@given(m=st.floats(0.1, 50), t0=st.floats(0.05, 2), frac=st.floats(0.05, 0.95),
-       c=st.floats(-1, 1), t2=st.floats(-1, 1))
+@given(
+    m=st.floats(0.1, 50),
+    t0=st.floats(0.05, 2),
+    frac=st.floats(0.05, 0.95),
+    c=st.floats(-1, 1),
+    t2=st.floats(-1, 1),
+)
 def test_wang_kong2019_eq21_parallel(m: float, t0: float, frac: float, c: float, t2: float) -> None:
     b = frac * t0
     res = substitute(axes="parallel", mass=m, com=[0.0, b, c], t0=t0, t2=t2)
@@ -66,8 +72,13 @@ def test_wang_kong2019_eq21_parallel(m: float, t0: float, frac: float, c: float,
         assert res.points[0].mass == pytest.approx((m * c - m2 * t2) / t1, rel=1e-8)
 
 
-@given(m=st.floats(0.1, 50), alpha=st.floats(5, 175), t2=st.floats(0.05, 2),
-       frac=st.floats(0.05, 0.95), c=st.floats(-1, 1))
+@given(
+    m=st.floats(0.1, 50),
+    alpha=st.floats(5, 175),
+    t2=st.floats(0.05, 2),
+    frac=st.floats(0.05, 0.95),
+    c=st.floats(-1, 1),
+)
 def test_wang_kong2019_eq25_intersecting(
     m: float, alpha: float, t2: float, frac: float, c: float
 ) -> None:
@@ -81,8 +92,14 @@ def test_wang_kong2019_eq25_intersecting(
     assert res.points[1].mass == pytest.approx(m * b / (t2 * math.sin(al)), rel=1e-12)
 
 
-@given(m=st.floats(0.1, 50), alpha=st.floats(5, 175), t0=st.floats(0.05, 2),
-       frac=st.floats(0.05, 0.95), b=st.floats(-1, 1), c=st.floats(-1, 1))
+@given(
+    m=st.floats(0.1, 50),
+    alpha=st.floats(5, 175),
+    t0=st.floats(0.05, 2),
+    frac=st.floats(0.05, 0.95),
+    b=st.floats(-1, 1),
+    c=st.floats(-1, 1),
+)
 def test_wang_kong2019_eq27_skew(
     m: float, alpha: float, t0: float, frac: float, b: float, c: float
 ) -> None:
@@ -122,24 +139,36 @@ def test_skew_at_right_angle() -> None:
     ("kw", "code"),
     [
         ({"axes": "parallel", "com": [0.01, 0.1, 0.2], "t0": 0.3, "t2": 0.0}, "com_off_plane"),
-        ({"axes": "intersecting", "com": [0.01, 0.1, 0.2], "angle_deg": 60.0, "t2": 0.5},
-         "com_off_plane"),
+        (
+            {"axes": "intersecting", "com": [0.01, 0.1, 0.2], "angle_deg": 60.0, "t2": 0.5},
+            "com_off_plane",
+        ),
         ({"axes": "skew", "com": [0.0, 0.1, 0.2], "angle_deg": 60.0, "t0": 0.3}, "skew_a_zero"),
         ({"axes": "parallel", "com": [0.0, 0.3, 0.2], "t0": 0.3, "t2": 0.0}, "mass_not_positive"),
         ({"axes": "parallel", "com": [0.0, 0.5, 0.2], "t0": 0.3, "t2": 0.0}, "mass_not_positive"),
         ({"axes": "parallel", "com": [0.0, 0.0, 0.2], "t0": 0.3, "t2": 0.0}, "mass_not_positive"),
         ({"axes": "parallel", "com": [0.0, -0.1, 0.2], "t0": 0.3, "t2": 0.0}, "mass_not_positive"),
-        ({"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 30.0, "t2": 0.1},
-         "mass_not_positive"),
-        ({"axes": "skew", "com": [0.5, 0.1, 0.2], "angle_deg": 60.0, "t0": 0.3},
-         "mass_not_positive"),
-        ({"axes": "skew", "com": [-0.1, 0.1, 0.2], "angle_deg": 60.0, "t0": 0.3},
-         "mass_not_positive"),
-        ({"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 180.0, "t2": 0.5},
-         "axes_coincide"),
+        (
+            {"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 30.0, "t2": 0.1},
+            "mass_not_positive",
+        ),
+        (
+            {"axes": "skew", "com": [0.5, 0.1, 0.2], "angle_deg": 60.0, "t0": 0.3},
+            "mass_not_positive",
+        ),
+        (
+            {"axes": "skew", "com": [-0.1, 0.1, 0.2], "angle_deg": 60.0, "t0": 0.3},
+            "mass_not_positive",
+        ),
+        (
+            {"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 180.0, "t2": 0.5},
+            "axes_coincide",
+        ),
         ({"axes": "skew", "com": [0.1, 0.1, 0.2], "angle_deg": 0.0, "t0": 0.3}, "axes_coincide"),
-        ({"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 60.0, "t2": 0.0},
-         "point_at_O"),
+        (
+            {"axes": "intersecting", "com": [0.0, 0.1, 0.2], "angle_deg": 60.0, "t2": 0.0},
+            "point_at_O",
+        ),
     ],
 )
 def test_infeasible_substitutions_say_why(kw: dict[str, Any], code: str) -> None:
@@ -153,17 +182,19 @@ def test_infeasible_substitutions_say_why(kw: dict[str, Any], code: str) -> None
     [
         ({"axes": "parallel", "com": [0, 0.1, 0.2], "t0": 0.3}, ("t2",)),
         ({"axes": "parallel", "com": [0, 0.1, 0.2], "t2": 0.3}, ("t0",)),
-        ({"axes": "parallel", "com": [0, 0.1, 0.2], "t0": 0.3, "t2": 0.1, "angle_deg": 3.0},
-         ("angle_deg",)),
+        (
+            {"axes": "parallel", "com": [0, 0.1, 0.2], "t0": 0.3, "t2": 0.1, "angle_deg": 3.0},
+            ("angle_deg",),
+        ),
         ({"axes": "intersecting", "com": [0, 0.1, 0.2], "t2": 0.3}, ("angle_deg",)),
-        ({"axes": "intersecting", "com": [0, 0.1, 0.2], "t2": 0.3, "angle_deg": 30, "t0": 1},
-         ("t0",)),
-        ({"axes": "skew", "com": [0.1, 0.1, 0.2], "t0": 0.3, "angle_deg": 30, "t2": 0.1},
-         ("t2",)),
+        (
+            {"axes": "intersecting", "com": [0, 0.1, 0.2], "t2": 0.3, "angle_deg": 30, "t0": 1},
+            ("t0",),
+        ),
+        ({"axes": "skew", "com": [0.1, 0.1, 0.2], "t0": 0.3, "angle_deg": 30, "t2": 0.1}, ("t2",)),
         ({"axes": "skew", "com": [0.1, 0.1, 0.2], "t0": -0.3, "angle_deg": 30}, ("t0",)),
         ({"axes": "parallel", "com": [0, 0.1, math.nan], "t0": 0.3, "t2": 0.1}, ("com", 2)),
-        ({"axes": "parallel", "com": [0, 0.1, 0.2], "t0": 0.3, "t2": 0.1, "mass": 0.0},
-         ("mass",)),
+        ({"axes": "parallel", "com": [0, 0.1, 0.2], "t0": 0.3, "t2": 0.1, "mass": 0.0}, ("mass",)),
         ({"axes": "conical", "com": [0, 0.1, 0.2], "t0": 0.3, "t2": 0.1}, ("axes",)),
     ],
 )
@@ -181,9 +212,13 @@ def test_wang_kong2019_eqs28_30_platform(phi1: float, m: float, r: float) -> Non
     The paper's m_u/3 each holds only for phi1 = 30 deg (S joints 120 deg apart).
     """
     p1 = math.radians(phi1)
-    pts = np.array([[0, r * math.cos(p1), r * math.sin(p1)],
-                    [0, r * math.cos(math.pi - p1), r * math.sin(math.pi - p1)],
-                    [0, 0, -r]])
+    pts = np.array(
+        [
+            [0, r * math.cos(p1), r * math.sin(p1)],
+            [0, r * math.cos(math.pi - p1), r * math.sin(math.pi - p1)],
+            [0, 0, -r],
+        ]
+    )
     masses, residual = split_points(m, np.zeros(3), pts)
     assert residual <= 1e-12 * m
     m1 = m / (2 + 2 * math.sin(p1))
@@ -192,7 +227,11 @@ def test_wang_kong2019_eqs28_30_platform(phi1: float, m: float, r: float) -> Non
 
 def test_wang_kong2019_eq30_equal_thirds_at_120_degrees() -> None:
     r = 0.2
-    pts = np.array([[0, r * math.cos(a), r * math.sin(a)]
-                    for a in (math.radians(30), math.radians(150), math.radians(270))])
+    pts = np.array(
+        [
+            [0, r * math.cos(a), r * math.sin(a)]
+            for a in (math.radians(30), math.radians(150), math.radians(270))
+        ]
+    )
     masses, _ = split_points(3.0, np.zeros(3), pts)
     assert masses == pytest.approx([1.0, 1.0, 1.0], rel=1e-12)
