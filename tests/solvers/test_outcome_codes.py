@@ -159,6 +159,8 @@ def test_conventions_table_lists_every_warning() -> None:
     inspections = [get_solver(t).warnings for types in FAMILIES.values() for t in types]
     modules = {solvers.warnings, *(sys.modules[f.__module__] for f in inspections if f)}
     emitted = {
-        code for m in modules for code in re.findall(r'\bwarn\("([a-z_]+)"', inspect.getsource(m))
+        code
+        for m in modules
+        for code in re.findall(r'\bwarn\(\s*"([a-z_]+)"', inspect.getsource(m))
     }
     assert emitted == set(_table("Warning codes"))
