@@ -31,6 +31,7 @@ def _foot(seg: np.ndarray, p: np.ndarray) -> np.ndarray:
     return np.asarray(seg[0] + t * d)
 
 
+# Over 80 lines: one drawing (links, joints, springs, labels, legend) on one set of axes.
 def springs_svg(problem: BaseModel, result: BaseModel) -> File:
     """The arm in ``posture_deg`` (default the paper's t = 0 posture for n = 4)."""
     assert isinstance(problem, PlanarArmProblem) and isinstance(result, PlanarArmResult)

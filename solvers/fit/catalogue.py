@@ -24,6 +24,7 @@ search on); the result is checked by the independent energy route (:mod:`solvers
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import partial
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -352,6 +353,21 @@ def _at_attachments(
     return maps, check, spans
 
 
+MILP = "cvxpy HIGHS (MILP)"
+"""The solver a choice names when the MILP ran."""
+
+
+def _failed(
+    base: SpringFitResult, choice: CatalogueChoice, code: str, reason: str
+) -> SpringFitResult:
+    """The fit ``base`` with the catalogue ``choice`` that found no parts: infeasible."""
+    return base.model_copy(
+        update={"feasible": False, "code": code, "reason": reason, "catalogue": choice}
+    )
+
+
+# Over 80 lines: the four ways a pick ends (no fit, no part, no MILP choice, parts chosen)
+# each record their CatalogueChoice; apart, they would pass the same six arrays around.
 def fit_catalogue(
     problem: SpringFitProblem, *, progress: ProgressCallback = no_progress
 ) -> SpringFitResult:
@@ -378,23 +394,17 @@ def fit_catalogue(
         problem.model_copy(update={"catalogue": None}), progress=lambda f, s: progress(0.45 * f, s)
     )
     used = [f for f in base.springs if f.used]
+    record = partial(CatalogueChoice, catalogue=label, parts=len(rows), chosen=None, refined=None)
     if not base.springs or len(used) != len(base.springs):
-        return base.model_copy(
-            update={
-                "catalogue": CatalogueChoice(
-                    catalogue=label,
-                    parts=len(rows),
-                    options=0,
-                    fitting=0,
-                    solver="none",
-                    status="not_solved",
-                    picks=[],
-                    chosen=None,
-                    refined=None,
-                    message="no fit within the request's bounds to choose parts for",
-                )
-            }
+        unfit = record(
+            options=0,
+            fitting=0,
+            solver="none",
+            status="not_solved",
+            picks=[],
+            message="no fit within the request's bounds to choose parts for",
         )
+        return base.model_copy(update={"catalogue": unfit})
     progress(0.45, "choosing parts")
     maps, check, spans = _at_attachments(problem, base)
     opts = [options(rows, problem.max_springs_in_parallel, *sp) for sp in spans]
@@ -404,48 +414,26 @@ def fit_catalogue(
     total = int(sum(len(o.K) for o in opts))
     if any(not o.fits.any() for o in opts):
         bad = [i for i, o in enumerate(opts) if not o.fits.any()]
-        choice = CatalogueChoice(
-            catalogue=label,
-            parts=len(rows),
+        choice = record(
             options=total,
             fitting=fitting,
             solver="none",
             status="not_solved",
             picks=picks(rows, maps, opts, [], base_K, base_C, spans),
-            chosen=None,
-            refined=None,
             message=f"no part keeps within its stroke for spring(s) {bad}",
         )
-        return base.model_copy(
-            update={
-                "feasible": False,
-                "code": "no_part",
-                "reason": f"{REASONS['no_part']}: spring(s) {bad}",
-                "catalogue": choice,
-            }
-        )
+        return _failed(base, choice, "no_part", f"{REASONS['no_part']}: spring(s) {bad}")
     chosen, status = choose(maps, opts)
     if not chosen:
-        choice = CatalogueChoice(
-            catalogue=label,
-            parts=len(rows),
+        choice = record(
             options=total,
             fitting=fitting,
-            solver="cvxpy HIGHS (MILP)",
+            solver=MILP,
             status=status,
             picks=[],
-            chosen=None,
-            refined=None,
             message="the MILP found no choice",
         )
-        return base.model_copy(
-            update={
-                "feasible": False,
-                "code": "milp_failed",
-                "reason": REASONS["milp_failed"],
-                "catalogue": choice,
-            }
-        )
+        return _failed(base, choice, "milp_failed", REASONS["milp_failed"])
     K = np.array([o.K[c] for o, c in zip(opts, chosen, strict=True)])
     C = np.array([o.C[c] for o, c in zip(opts, chosen, strict=True)])
     at_choice = stats(check.residual(K, C), check.gravity)
@@ -457,12 +445,10 @@ def fit_catalogue(
         i: (rows[int(opts[i].part[c])].part_number, int(opts[i].count[c]))
         for i, c in enumerate(chosen)
     }
-    choice = CatalogueChoice(
-        catalogue=label,
-        parts=len(rows),
+    choice = record(
         options=total,
         fitting=fitting,
-        solver="cvxpy HIGHS (MILP)",
+        solver=MILP,
         status=status,
         picks=picks(rows, maps, opts, chosen, base_K, base_C, spans),
         chosen=at_choice,

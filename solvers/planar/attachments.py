@@ -212,6 +212,7 @@ def disproof(system: BalanceSystem, *, scale: float, tol: float, screen: bool) -
     return why
 
 
+# Over 80 lines with its numpydoc docstring (26 of them); the body is 56.
 def solve_attachments(
     arm: Arm,
     pairs: Pairs,

@@ -94,6 +94,8 @@ def gradient_check(
     return tau - grad, scale
 
 
+# Over 80 lines with its numpydoc docstring (31 of them): the body is eq. (8), its check,
+# and one pulley request per joint.
 def solve_five_bar(
     problem: FiveBarProblem, *, progress: ProgressCallback = no_progress
 ) -> FiveBarResult:

@@ -8,7 +8,7 @@ is infeasible; :class:`Scored` also keeps what the row reaches and why it fails.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.typing import NDArray
@@ -185,57 +185,18 @@ def score_rows(
     )
 
 
+def _fields(of: type) -> tuple[str, ...]:
+    """The dataclass ``of``'s field names, in order (``Scored``'s less its ``rows``)."""
+    return tuple(f.name for f in fields(of) if f.name != "rows")
+
+
 def take(s: Scored, i: IntArray) -> Scored:
     """The rows ``i`` of ``s``."""
-    r = s.rows
-    rows = Rows(r.cand[i], r.rho[i], r.c[i], r.theta_b[i], r.x_b[i])
-    return Scored(
-        rows,
-        *(
-            getattr(s, f)[i]
-            for f in (
-                "score",
-                "lo",
-                "hi",
-                "code_lo",
-                "code_hi",
-                "fail",
-                "fail_theta",
-                "valid_share",
-                "largest_radius",
-                "peak_energy",
-                "worst_residual",
-                "param",
-            )
-        ),
-    )
+    rows = Rows(*(getattr(s.rows, f)[i] for f in _fields(Rows)))
+    return Scored(rows, *(getattr(s, f)[i] for f in _fields(Scored)))
 
 
 def concat(parts: list[Scored]) -> Scored:
     """The rows of ``parts``, in order."""
-    rows = Rows(
-        *(
-            np.concatenate([getattr(p.rows, f) for p in parts])
-            for f in ("cand", "rho", "c", "theta_b", "x_b")
-        )
-    )
-    return Scored(
-        rows,
-        *(
-            np.concatenate([getattr(p, f) for p in parts])
-            for f in (
-                "score",
-                "lo",
-                "hi",
-                "code_lo",
-                "code_hi",
-                "fail",
-                "fail_theta",
-                "valid_share",
-                "largest_radius",
-                "peak_energy",
-                "worst_residual",
-                "param",
-            )
-        ),
-    )
+    rows = Rows(*(np.concatenate([getattr(p.rows, f) for p in parts]) for f in _fields(Rows)))
+    return Scored(rows, *(np.concatenate([getattr(p, f) for p in parts]) for f in _fields(Scored)))

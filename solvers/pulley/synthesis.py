@@ -272,6 +272,8 @@ def solve_envelope(
     )
 
 
+# Over 80 lines: the two marches joined, the stop that ended the polygon, its statics check
+# and the result, whose fields take a third of it.
 def solve_endo2010(
     problem: PulleyProblem, *, progress: ProgressCallback = no_progress
 ) -> PulleyResult:

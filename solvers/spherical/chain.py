@@ -40,6 +40,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
+from schemas.common import Verification
 from schemas.spherical import (
     SphericalChainProblem,
     SphericalChainResult,
@@ -342,22 +343,18 @@ def gravity_scale(model: PointModel, thetas: Array) -> float:
     return largest if largest > 1e-9 * bound else bound
 
 
-def assemble(
-    rates: list[float],
-    designs: list[LinkDesign],
-    model: PointModel,
-    got: Sampled,
-    scale: float | None = None,
-) -> SphericalChainResult:
-    """The result from the designs and what the sampled postures show; residuals are
-    fractions of ``scale`` (:func:`gravity_scale`; the bound :func:`torque_scale` when
-    None)."""
+def _verification(
+    model: PointModel, got: Sampled, scale: float, *, measured: bool
+) -> tuple[Verification, float]:
+    """The independent check of a chain: its joint torques and the spread of its energy over
+    the sampled postures, against tolerances with their round-off floor; and the energy
+    tolerance. Residuals are fractions of ``scale``, the gravity torque ``measured`` over
+    the postures, or else the bound :func:`torque_scale`."""
     relative_to = (
         "largest gravity joint torque over the sampled postures"
-        if scale
+        if measured
         else "sum of m_i g |P_i| (a bound on any gravity joint torque)"
     )
-    scale = scale or torque_scale(model)
     varying = got.link_varying.sum(-1)  # same spread as the total, without its constant
     # Round-off of the posture-dependent part bounds how flat it, and how small a
     # central difference of it, can come out: both tolerances carry that floor. It is
@@ -379,6 +376,20 @@ def assemble(
         energy=varying,
         energy_tolerance=e_tol,
     ).model_copy(update={"samples": int(got.torque.shape[0])})  # postures, not joint-postures
+    return ver, e_tol
+
+
+def assemble(
+    rates: list[float],
+    designs: list[LinkDesign],
+    model: PointModel,
+    got: Sampled,
+    scale: float | None = None,
+) -> SphericalChainResult:
+    """The result from the designs and what the sampled postures show; residuals are
+    fractions of ``scale`` (:func:`gravity_scale`; the bound :func:`torque_scale` when
+    None)."""
+    ver, e_tol = _verification(model, got, scale or torque_scale(model), measured=bool(scale))
     spread = got.link_varying.max(0) - got.link_varying.min(0)
     sampled = got.link_energy.mean(0)
     springs: list[SphericalSpring] = []

@@ -3,10 +3,15 @@
 from __future__ import annotations
 
 import time
+from pathlib import Path
 from typing import Any
 
 from fastapi.testclient import TestClient
+from sqlalchemy.orm import Session, sessionmaker
 
+from service.db import repo
+from service.db.migrate import upgrade
+from service.db.session import make_engine, make_sessionmaker, session_scope
 from tests import contract
 
 CONTRACT = contract.EXAMPLES
@@ -43,3 +48,25 @@ def rendered(
         assert got.status_code == 200, got.text
         design = got.json()
     return design
+
+
+def claimed_design(
+    path: Path, problem: dict[str, Any], *, lease_s: float = 5, worker: str = "w"
+) -> tuple[sessionmaker[Session], str]:
+    """A fresh SQLite database at ``path`` holding one design of ``problem``, claimed by
+    ``worker`` (as a worker holds it before :func:`service.jobs.run.run_design`)."""
+    engine = make_engine(f"sqlite:///{path}")
+    upgrade(engine)
+    factory = make_sessionmaker(engine)
+    with session_scope(factory) as s:
+        design_id = repo.create_design(
+            s,
+            owner="-",
+            name=path.stem,
+            problem_type=problem["type"],
+            problem=problem,
+            solver_version="0",
+        ).id
+    with session_scope(factory) as s:
+        assert repo.claim_design(s, design_id, worker=worker, lease_s=lease_s)
+    return factory, design_id

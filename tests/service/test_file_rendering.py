@@ -19,14 +19,13 @@ from schemas.designs import DesignStatus
 from service import designs, files, representation
 from service.api import compression
 from service.db import repo
-from service.db.migrate import upgrade
 from service.db.models import Design, DesignFile
-from service.db.session import make_engine, make_sessionmaker, session_scope
+from service.db.session import session_scope
 from service.jobs import run
 from service.main import create_app
 from service.settings import Settings
 from solvers.registry import get_solver
-from tests.helpers.service import rendered
+from tests.helpers.service import claimed_design, rendered
 
 EXAMPLES = Path(__file__).parents[2] / "examples"
 # the 2000-point example cut to 200 points: quick to solve, with every pulley file
@@ -119,22 +118,8 @@ def test_a_file_get_waits_for_the_file_being_written(tmp_path: Path, gate: threa
 
 
 def _claimed_pulley(tmp_path: Path) -> tuple[Any, str]:
-    engine = make_engine(f"sqlite:///{tmp_path / 'run.db'}")
-    upgrade(engine)
-    factory = make_sessionmaker(engine)
     problem = get_solver("pulley").problem.model_validate(BODY["problem"])
-    with session_scope(factory) as s:
-        design_id = repo.create_design(
-            s,
-            owner="-",
-            name="files",
-            problem_type="pulley",
-            problem=problem.model_dump(mode="json"),
-            solver_version="0",
-        ).id
-    with session_scope(factory) as s:
-        assert repo.claim_design(s, design_id, worker="w", lease_s=5)
-    return factory, design_id
+    return claimed_design(tmp_path / "run.db", problem.model_dump(mode="json"))
 
 
 def test_files_not_written_within_the_time_limit_are_listed_as_missing(
@@ -172,25 +157,31 @@ def test_files_not_written_within_the_time_limit_are_listed_as_missing(
         assert designs.stored_file(s, row, "profile.svg")[0].media_type == "image/svg+xml"
 
 
-def test_a_design_deleted_while_its_files_are_written_stores_none(
-    tmp_path: Path, gate: threading.Event, caplog: pytest.LogCaptureFixture
-) -> None:
-    factory, design_id = _claimed_pulley(tmp_path)
+def _writing_the_held_step(factory: Any, design_id: str) -> threading.Thread:
+    """A worker thread running the claimed design, once it has succeeded and is writing the
+    STEP file the ``gate`` holds."""
     worker = threading.Thread(
         target=run.run_design, args=(factory, design_id), kwargs={"worker": "w", "lease_s": 5}
     )
     worker.start()
     deadline = time.monotonic() + 30
-    while True:  # succeeded, and writing the held STEP file
+    while True:
         with factory() as s:
             row = s.get(Design, design_id)
             assert row is not None
             if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering == [
                 "profile.step"
             ]:
-                break
+                return worker
         assert time.monotonic() < deadline
         time.sleep(0.05)
+
+
+def test_a_design_deleted_while_its_files_are_written_stores_none(
+    tmp_path: Path, gate: threading.Event, caplog: pytest.LogCaptureFixture
+) -> None:
+    factory, design_id = _claimed_pulley(tmp_path)
+    worker = _writing_the_held_step(factory, design_id)
     with session_scope(factory) as s:
         assert repo.delete_finished(s, design_id)
     gate.set()
@@ -234,21 +225,7 @@ def test_a_file_stored_while_its_get_reads_is_never_a_404(
     (asked again, it is served), never "has no file": a 404 for a file the design offers
     was seen in full runs on a loaded machine (test_team, test_contract_example_lifecycle)."""
     factory, design_id = _claimed_pulley(tmp_path)
-    worker = threading.Thread(
-        target=run.run_design, args=(factory, design_id), kwargs={"worker": "w", "lease_s": 5}
-    )
-    worker.start()
-    deadline = time.monotonic() + 30
-    while True:  # succeeded, and writing the held STEP file
-        with factory() as s:
-            row = s.get(Design, design_id)
-            assert row is not None
-            if row.status == DesignStatus.SUCCEEDED and designs.file_states(row).rendering == [
-                "profile.step"
-            ]:
-                break
-        assert time.monotonic() < deadline
-        time.sleep(0.05)
+    worker = _writing_the_held_step(factory, design_id)
 
     def step_stored() -> bool:
         with factory() as s:

@@ -11,28 +11,17 @@ import pytest
 
 from schemas.designs import DesignStatus
 from service.db import repo
-from service.db.migrate import upgrade
 from service.db.models import Design
-from service.db.session import make_engine, make_sessionmaker, session_scope
+from service.db.session import session_scope
 from service.jobs import run
+from tests.helpers.service import claimed_design
 
 
 def test_a_slow_store_keeps_the_lease(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
-    engine = make_engine(f"sqlite:///{tmp_path / 'lease.db'}")
-    upgrade(engine)
-    factory = make_sessionmaker(engine)
     lease_s = 0.4
-    with session_scope(factory) as s:
-        design_id = repo.create_design(
-            s,
-            owner="-",
-            name="slow store",
-            problem_type="test_sleep",
-            problem={"type": "test_sleep"},
-            solver_version="0",
-        ).id
-    with session_scope(factory) as s:
-        assert repo.claim_design(s, design_id, worker="w", lease_s=lease_s)
+    factory, design_id = claimed_design(
+        tmp_path / "lease.db", {"type": "test_sleep"}, lease_s=lease_s
+    )
     real = repo.finish_design
     requeued: list[str] = []
 
@@ -51,50 +40,24 @@ def test_a_slow_store_keeps_the_lease(tmp_path: Path, monkeypatch: pytest.Monkey
     with factory() as s:
         row = s.get(Design, design_id)
         assert row is not None and row.status == DesignStatus.SUCCEEDED and row.attempts == 1
-    engine.dispose()
 
 
 def test_a_stored_problem_that_fails_validation_is_not_blamed_on_the_solver(tmp_path: Path) -> None:
-    engine = make_engine(f"sqlite:///{tmp_path / 'bad.db'}")
-    upgrade(engine)
-    factory = make_sessionmaker(engine)
-    with session_scope(factory) as s:
-        design_id = repo.create_design(
-            s,
-            owner="-",
-            name="bad",
-            problem_type="test_sleep",
-            problem={"type": "test_sleep", "seconds": -1},
-            solver_version="0",
-        ).id
-    with session_scope(factory) as s:
-        assert repo.claim_design(s, design_id, worker="w", lease_s=5)
+    factory, design_id = claimed_design(tmp_path / "bad.db", {"type": "test_sleep", "seconds": -1})
     assert run.run_design(factory, design_id, worker="w", lease_s=5) == DesignStatus.FAILED
     with factory() as s:
         row = s.get(Design, design_id)
         assert row is not None and row.error is not None
         assert row.error.startswith("the stored problem does not validate any more: seconds")
         assert "solver" not in row.error
-    engine.dispose()
 
 
 def test_cancelling_a_running_design_frees_its_thread(tmp_path: Path) -> None:
     # Before: the solver ran to its end (an inline or Dramatiq thread cannot be killed),
     # so three cancelled long designs kept every worker busy.
-    engine = make_engine(f"sqlite:///{tmp_path / 'cancel.db'}")
-    upgrade(engine)
-    factory = make_sessionmaker(engine)
-    with session_scope(factory) as s:
-        design_id = repo.create_design(
-            s,
-            owner="-",
-            name="long",
-            problem_type="test_sleep",
-            problem={"type": "test_sleep", "seconds": 60},
-            solver_version="0",
-        ).id
-    with session_scope(factory) as s:
-        assert repo.claim_design(s, design_id, worker="w", lease_s=0.6)
+    factory, design_id = claimed_design(
+        tmp_path / "cancel.db", {"type": "test_sleep", "seconds": 60}, lease_s=0.6
+    )
     outcome: list[DesignStatus | None] = []
     worker = threading.Thread(
         target=lambda: outcome.append(
@@ -111,4 +74,3 @@ def test_cancelling_a_running_design_frees_its_thread(tmp_path: Path) -> None:
     with factory() as s:
         row = s.get(Design, design_id)
         assert row is not None and row.status == DesignStatus.CANCELLED
-    engine.dispose()

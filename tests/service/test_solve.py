@@ -10,38 +10,22 @@ import pytest
 
 from schemas.designs import DesignStatus
 from service.cli import solve_body
-from service.db import repo
-from service.db.migrate import upgrade
 from service.db.models import Design
-from service.db.session import make_engine, make_sessionmaker, session_scope
 from service.jobs import run
 from solvers.errors import SolverInputError
 from solvers.registry import Solver
+from tests.helpers.service import claimed_design
 
 PROBLEM = {"type": "test_sleep", "tag": "words"}
 
 
 def _worker_error(tmp_path: Path) -> str | None:
-    engine = make_engine(f"sqlite:///{tmp_path / 'words.db'}")
-    upgrade(engine)
-    factory = make_sessionmaker(engine)
-    with session_scope(factory) as s:
-        design_id = repo.create_design(
-            s,
-            owner="-",
-            name="words",
-            problem_type="test_sleep",
-            problem=PROBLEM,
-            solver_version="0",
-        ).id
-    with session_scope(factory) as s:
-        assert repo.claim_design(s, design_id, worker="w", lease_s=5)
+    factory, design_id = claimed_design(tmp_path / "words.db", PROBLEM)
     assert run.run_design(factory, design_id, worker="w", lease_s=5) == DesignStatus.FAILED
     with factory() as s:
         row = s.get(Design, design_id)
         assert row is not None
         error = row.error
-    engine.dispose()
     return error
 
 
