@@ -34,6 +34,7 @@ from service.api.routes import files as files_routes
 from service.api.routes import meta as meta_routes
 from service.api.routes import page as page_routes
 from service.api.shedding import LoadShedding
+from service.api.streams import OpenStreams
 from service.db.migrate import upgrade
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
@@ -189,6 +190,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.engine = engine
     app.state.sessionmaker = factory
     app.state.compressed = CompressedBodies()
+    app.state.streams = OpenStreams(settings.max_streams)
     design_create = build_design_create([s.problem for s in solvers.values()])
     design_public = build_design_public([(s.type, s.problem, s.result) for s in solvers.values()])
     app.include_router(

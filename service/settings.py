@@ -125,7 +125,7 @@ class Settings(BaseSettings):
         ge=1,
         le=10_000,
         description="Requests handled at once; more get 503 with "
-        "Retry-After (health checks are never counted).",
+        "Retry-After (health checks and event streams are never counted).",
     )
     max_waiting: int = Field(
         default=16,
@@ -133,6 +133,14 @@ class Settings(BaseSettings):
         le=10_000,
         description="`?wait` requests held at once; more are answered "
         "202 at once, as without `?wait`.",
+    )
+    max_streams: int = Field(
+        default=256,
+        ge=1,
+        le=100_000,
+        description="Event streams (`GET /v1/designs/{id}/events`) open at once; more get "
+        "503 with Retry-After. They hold no database connection and are not counted as "
+        "requests in flight.",
     )
     max_designs_per_key: int = Field(
         default=0,

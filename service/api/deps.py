@@ -65,3 +65,13 @@ def owned_design(design_id: str, session: SessionDep, key: CurrentKey) -> Design
 
 
 OwnedDesign = Annotated[Design, Depends(owned_design)]
+
+
+def owned_design_id(request: Request, design_id: str, key: CurrentKey) -> str:
+    """:func:`owned_design`'s check in a session of its own, closed before the route runs,
+    for a route that must hold no connection while it answers (an event stream)."""
+    with request.app.state.sessionmaker() as session:
+        return designs.get(session, design_id, key).id
+
+
+OwnedDesignId = Annotated[str, Depends(owned_design_id)]

@@ -3,7 +3,9 @@
 Past the bound a request is answered at once with ``503`` and ``Retry-After``, so an
 overloaded service says so within milliseconds instead of queueing work until clients
 time out. ``/healthz`` and ``/readyz`` are never counted nor shed: an orchestrator must
-be able to tell a busy service from a dead one.
+be able to tell a busy service from a dead one. Nor are event streams: open for as long
+as their design runs and idle meanwhile, they have a bound of their own
+(``service.api.streams``), and counted here a few would shed every other request.
 """
 
 from __future__ import annotations
@@ -15,6 +17,11 @@ from service.api.errors import send_problem
 EXEMPT = frozenset({"/healthz", "/readyz"})
 
 
+def exempt(path: str) -> bool:
+    """A health check, or a design's event stream (``/v1/designs/{id}/events``)."""
+    return path in EXEMPT or (path.startswith("/v1/designs/") and path.endswith("/events"))
+
+
 class LoadShedding:
     def __init__(self, app: ASGIApp, max_in_flight: int, retry_after_s: int = 1) -> None:
         self.app = app
@@ -23,7 +30,7 @@ class LoadShedding:
         self.in_flight = 0  # one event loop: no lock needed between the awaits below
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http" or scope.get("path") in EXEMPT:
+        if scope["type"] != "http" or exempt(scope.get("path", "")):
             await self.app(scope, receive, send)
             return
         if self.in_flight >= self.max_in_flight:

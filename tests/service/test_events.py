@@ -3,9 +3,12 @@
 
 from __future__ import annotations
 
+import asyncio
 import json
 import threading
+import time
 from collections.abc import Iterator
+from contextlib import AsyncExitStack
 from itertools import pairwise
 from pathlib import Path
 from typing import Any
@@ -166,3 +169,53 @@ def test_events_belong_to_the_key_that_made_the_design(tmp_path: Path) -> None:
         r = client.get(url, headers=alice)
         assert r.status_code == 200
         assert "event: status" in r.text and '"status":"succeeded"' in r.text
+
+
+async def hold_streams(url: str, n: int) -> None:
+    """Open ``n`` streams on one running design, read while they are open, one more past
+    the bound, then close them and open one again."""
+    limits = httpx.Limits(max_connections=n + 5, max_keepalive_connections=n + 5)
+    async with httpx.AsyncClient(base_url=url, timeout=10, limits=limits) as c:
+        design_id = (await c.post("/v1/designs", json=sleep(120.0))).json()["id"]
+        url = f"/v1/designs/{design_id}/events"
+        async with AsyncExitStack() as stack:
+            # Each stream's headers arrive only once its route ran: before streams held
+            # nothing, the 16th (past the pool's 5 + 10 connections) waited here for 30 s.
+            opened = [await stack.enter_async_context(c.stream("GET", url)) for _ in range(n)]
+            assert [r.status_code for r in opened] == [200] * n
+            for path in (f"/v1/designs/{design_id}", "/v1/designs", "/v1/catalogues") * 5:
+                start = time.monotonic()
+                r = await c.get(path)
+                assert r.status_code == 200, r.text
+                assert time.monotonic() - start < 1.0, path
+            refused = await c.get(url)
+            assert refused.status_code == 503, refused.text
+            assert refused.headers["retry-after"] == "1"
+            assert refused.headers["content-type"] == "application/problem+json"
+            assert "EQUIPOISE_MAX_STREAMS" in refused.json()["detail"]
+
+        async def opens() -> int:
+            async with c.stream("GET", url) as r:
+                return r.status_code
+
+        # The closed streams gave their places back (the server notices within a moment).
+        deadline = time.monotonic() + 5
+        while (status := await opens()) == 503:
+            assert time.monotonic() < deadline, "closed streams still counted"
+            await asyncio.sleep(0.1)
+        assert status == 200
+        assert (await c.delete(f"/v1/designs/{design_id}")).status_code == 200
+
+
+def test_streams_hold_no_connection_and_are_bounded(tmp_path: Path) -> None:
+    """Forty streams on a design that stays running, more than SQLite's pool of 5 + 10
+    connections and than the requests in flight allowed: reads stay 2xx and fast; the 41st
+    past ``EQUIPOISE_MAX_STREAMS`` is a 503."""
+    with running_server(
+        f"sqlite:///{tmp_path / 'streams.db'}",
+        log=tmp_path / "server.log",
+        workers=1,
+        max_streams=40,
+        max_in_flight=10,
+    ) as server:
+        asyncio.run(hold_streams(server.url, 40))

@@ -3,38 +3,42 @@
 from __future__ import annotations
 
 from fastapi import APIRouter, Request
-from fastapi.responses import StreamingResponse
 
 from service import events
-from service.api.deps import CurrentKey, OwnedDesign, QueueDep
+from service.api.deps import CurrentKey, OwnedDesignId, QueueDep
 from service.api.routes.designs import DESIGN_ERRORS
+from service.api.streams import EVENT_STREAM, EventStream, OpenStreams
 
 router = APIRouter(prefix="/v1/designs", tags=["designs"])
 
-EVENT_STREAM = "text/event-stream"
 DESCRIBED = (
     "`text/event-stream`: `progress` events (`{id, status, fraction, stage}`) as the design "
     "moves, then one `status` event (`{id, status, error, feasible, code, href}`, status "
     "`succeeded`, `failed`, `cancelled` or `deleted`) and the stream ends. Each event's data "
-    "is one line of JSON."
+    "is one line of JSON. Past `EQUIPOISE_MAX_STREAMS` open streams a new one is a 503."
 )
 
 
 @router.get(
     "/{design_id}/events",
-    response_class=StreamingResponse,
+    response_class=EventStream,
+    status_code=200,  # FastAPI reads it from the class's __init__ otherwise, which has none
     responses={
         200: {"content": {EVENT_STREAM: {"schema": {"type": "string"}}}, "description": DESCRIBED},
         **DESIGN_ERRORS,
     },
 )
-def stream_design_events(
-    design: OwnedDesign, request: Request, key: CurrentKey, queue: QueueDep
-) -> StreamingResponse:
-    """Progress, stage and the final status of a design, pushed (Server-Sent Events)."""
-    return StreamingResponse(
-        events.stream(request.app.state.sessionmaker, queue, design.id, key),
-        media_type=EVENT_STREAM,
+async def stream_design_events(
+    design_id: OwnedDesignId, request: Request, key: CurrentKey, queue: QueueDep
+) -> EventStream:
+    """Progress, stage and the final status of a design, pushed (Server-Sent Events).
+
+    The design is read in a session closed before the stream starts, and every later
+    read in a session of its own: an open stream holds no database connection.
+    """
+    streams: OpenStreams = request.app.state.streams
+    return streams.response(
+        events.stream(request.app.state.sessionmaker, queue, design_id, key),
         # no-cache and no proxy buffering: each event must reach the client when sent.
         headers={"Cache-Control": "no-cache", "X-Accel-Buffering": "no"},
     )
