@@ -115,6 +115,8 @@ def put(
         )
     rows = [s.model_dump(mode="json") for s in body.springs or []]
     with unit_of_work(session):
+        if max_catalogues:
+            repo.hold_owner(session, owner)  # until the commit: the count stays true
         row = repo.find_catalogue(session, owner, name)
         created = row is None
         if (

@@ -187,8 +187,10 @@ def create(
         earlier = repo.find_by_idempotency_key(session, owner=owner, key=idempotency_key)
         if earlier is not None:
             return _replay(earlier, digest)
-    if max_designs and repo.count_designs(session, owner) >= max_designs:
-        raise QuotaExceeded("designs", max_designs, "EQUIPOISE_MAX_DESIGNS_PER_KEY")
+    if max_designs:
+        repo.hold_owner(session, owner)  # until the commit: the count stays true
+        if repo.count_designs(session, owner) >= max_designs:
+            raise QuotaExceeded("designs", max_designs, "EQUIPOISE_MAX_DESIGNS_PER_KEY")
     design = repo.create_design(
         session,
         owner=owner,

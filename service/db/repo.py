@@ -22,7 +22,20 @@ from collections.abc import Mapping
 from datetime import datetime, timedelta
 from typing import Any, NamedTuple
 
-from sqlalchemy import Result, Select, and_, delete, func, or_, select, text, update
+from sqlalchemy import (
+    Integer,
+    Result,
+    Select,
+    and_,
+    cast,
+    delete,
+    false,
+    func,
+    or_,
+    select,
+    text,
+    update,
+)
 from sqlalchemy.orm import Session, defer
 
 from schemas.designs import ACTIVE, FINISHED, RENDERING, DesignStatus
@@ -79,6 +92,31 @@ def count_designs(session: Session, owner: str) -> int:
     return int(
         session.scalar(select(func.count()).select_from(Design).where(Design.owner == owner)) or 0
     )
+
+
+QUOTA_LOCK = 0x71756F74  # "quot"
+"""The class of the PostgreSQL advisory locks taken here (classid, objid): it keeps them
+apart from other advisory locks taken in the same database."""
+WRITE_NOTHING = (
+    update(ApiKey).where(false()).values(id=ApiKey.id).execution_options(synchronize_session=False)
+)
+"""A write that changes no row: the database must still take it (and SQLite its write lock)."""
+
+
+def hold_owner(session: Session, owner: str) -> None:
+    """Keep other transactions from adding to what ``owner`` holds until this one ends,
+    so a quota's count and the insert it allows are one step two posts cannot both pass.
+
+    PostgreSQL: a transaction-level advisory lock on the owner (a row lock would need a
+    row, and designs made with keys off have no key row). SQLite has one writer at a
+    time: a write statement (which changes nothing) takes the write lock now rather
+    than at the insert, so another post waits here, before its count.
+    """
+    if session.get_bind().dialect.name == "postgresql":
+        lock = func.pg_advisory_xact_lock(cast(QUOTA_LOCK, Integer), func.hashtext(owner))
+        session.execute(select(lock))
+    else:
+        session.execute(WRITE_NOTHING)
 
 
 def find_by_idempotency_key(session: Session, *, owner: str, key: str) -> Design | None:

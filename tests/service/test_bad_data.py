@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
@@ -271,6 +272,28 @@ def test_per_key_quotas_of_designs_and_catalogues(tmp_path: Path) -> None:
         assert over.status_code == 403, over.text
         assert "EQUIPOISE_MAX_CATALOGUES_PER_KEY" in over.json()["detail"]
         assert c.get("/v1/catalogues").json()["count"] == 1
+
+
+@pytest.mark.parametrize("kind", ["sqlite", "postgresql"])
+def test_concurrent_posts_never_pass_a_quota(kind: str, tmp_path: Path) -> None:
+    # Item 3 of issue 28: 30 posts at once against a quota of 5 left keys holding 16, 8,
+    # 5 and 11 designs (each counted before any of the others had inserted).
+    with database_url(kind, tmp_path, "race") as url:
+        settings = Settings(
+            database_url=url, queue="inline", max_designs_per_key=5, max_catalogues_per_key=5
+        )
+        with TestClient(create_app(settings)) as c, ThreadPoolExecutor(30) as pool:
+            body = {"name": "q", "problem": {"type": "test_sleep"}}
+            posted = list(pool.map(lambda _: c.post("/v1/designs", json=body), range(30)))
+            put = list(
+                pool.map(
+                    lambda i: c.put(f"/v1/catalogues/c{i}", json={"springs": [SPRING]}), range(30)
+                )
+            )
+            assert sorted(r.status_code for r in posted) == [202] * 5 + [403] * 25
+            assert sorted(r.status_code for r in put) == [201] * 5 + [403] * 25
+            assert c.get("/v1/designs").json()["count"] == 5
+            assert c.get("/v1/catalogues").json()["count"] == 5
 
 
 def test_quotas_are_off_by_default() -> None:
