@@ -19,7 +19,8 @@ from functools import partial
 from typing import Any, ClassVar
 
 from pydantic import BaseModel
-from sqlalchemy.exc import IntegrityError
+from sqlalchemy.exc import DBAPIError, IntegrityError
+from sqlalchemy.exc import TimeoutError as PoolTimeout
 from sqlalchemy.orm import Session, object_session, sessionmaker
 from starlette.concurrency import run_in_threadpool
 
@@ -27,6 +28,7 @@ from schemas.designs import ACTIVE, DesignStatus, DesignSummary
 from service import catalogues, files, representation
 from service.db import repo
 from service.db.models import Design
+from service.db.outages import cause, outage
 from service.db.session import session_scope, unit_of_work
 from service.errors import ApiError, QuotaExceeded
 from service.jobs.queue import JobQueue
@@ -296,22 +298,31 @@ async def submit(
     async def finished_async() -> bool:
         return await run_in_threadpool(finished)
 
-    global _holding
-    if wait > 0 and _holding < settings.max_waiting:
-        _holding += 1  # one event loop: the count needs no lock
-        try:
-            await queue.wait(design_id, wait, finished_async)
-        finally:
-            _holding -= 1
-
     def load() -> Submitted:
         with factory() as session:
-            design = get(session, design_id, owner)
-            return Submitted(
-                f"{API}/{design.id}", design.status.finished, public_json(design), created.created
-            )
+            return answer(get(session, design_id, owner))
 
-    return await run_in_threadpool(load)
+    def answer(design: Design) -> Submitted:
+        return Submitted(
+            f"{API}/{design.id}", design.status.finished, public_json(design), created.created
+        )
+
+    global _holding
+    try:
+        if wait > 0 and _holding < settings.max_waiting:
+            _holding += 1  # one event loop: the count needs no lock
+            try:
+                await queue.wait(design_id, wait, finished_async)
+            finally:
+                _holding -= 1
+        return await run_in_threadpool(load)
+    except (DBAPIError, PoolTimeout) as exc:
+        if outage(exc) is None:
+            raise
+        # The design is committed and queued: it is answered as stored, as a post without
+        # ?wait is, rather than as a failure its client would post again.
+        log.warning("design %s: stored, then the database went away: %r", design_id, cause(exc))
+        return answer(created.design)
 
 
 def get(session: Session, design_id: str, owner: str) -> Design:

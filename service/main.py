@@ -36,6 +36,7 @@ from service.api.routes import page as page_routes
 from service.api.shedding import LoadShedding
 from service.api.streams import OpenStreams
 from service.db.migrate import upgrade
+from service.db.outages import FullDisk
 from service.db.session import make_engine, make_sessionmaker
 from service.jobs.queue import JobQueue
 from service.settings import Settings
@@ -191,6 +192,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.sessionmaker = factory
     app.state.compressed = CompressedBodies()
     app.state.streams = OpenStreams(settings.max_streams)
+    app.state.full_disk = FullDisk()
     design_create = build_design_create([s.problem for s in solvers.values()])
     design_public = build_design_public([(s.type, s.problem, s.result) for s in solvers.values()])
     app.include_router(

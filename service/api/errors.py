@@ -1,8 +1,9 @@
 """RFC 9457 ``application/problem+json`` for every error the service gives.
 
-Four handlers: one for :class:`service.errors.ApiError` (every refusal of the
+Five handlers: one for :class:`service.errors.ApiError` (every refusal of the
 service's own, which carries its status, title and kind), the framework's request
-validation and HTTP errors, and a catch-all 500.
+validation and HTTP errors, the database's errors (a 503 or 507 when it is away or
+full, ``service.db.outages``), and a catch-all 500.
 """
 
 from __future__ import annotations
@@ -15,10 +16,13 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from sqlalchemy.exc import DBAPIError
+from sqlalchemy.exc import TimeoutError as PoolTimeout
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.routing import Match
 from starlette.types import Receive, Scope, Send
 
+from service.db.outages import cause, outage
 from service.errors import ApiError
 
 PROBLEM_JSON = "application/problem+json"
@@ -163,6 +167,15 @@ async def _api_error(request: Request, exc: ApiError) -> JSONResponse:
     )
 
 
+async def _database(request: Request, exc: Exception) -> JSONResponse:
+    refusal = outage(exc)
+    if refusal is None:
+        raise exc  # a bug of the service's: service.api.crashes logs it and answers 500
+    log.warning("%s %s: %s (%r)", request.method, request.url.path, refusal, cause(exc))
+    request.app.state.full_disk.note(refusal)
+    return await _api_error(request, refusal)
+
+
 CRASH_DETAIL = "internal error; it has been logged"
 
 
@@ -195,6 +208,8 @@ HANDLERS: dict[type[Exception], Any] = {
     RequestValidationError: _validation,
     StarletteHTTPException: _http,
     ApiError: _api_error,
+    DBAPIError: _database,
+    PoolTimeout: _database,
     Exception: _crash,
 }
 

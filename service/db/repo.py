@@ -1,5 +1,5 @@
 """Every query the service makes, as small functions over a Session: designs and their
-files, API keys, stored catalogues, and the readiness probe's ``SELECT 1``.
+files, API keys, stored catalogues, and the readiness probe's ``SELECT 1`` and empty write.
 
 The transaction rule: these functions never commit (nor roll back). They execute
 their statements and flush, so a constraint fails where it is broken; the caller that
@@ -636,5 +636,8 @@ def delete_catalogue(session: Session, row: SpringCatalogue) -> None:
 
 # -- readiness -----------------------------------------------------------------------------
 def ping(session: Session) -> None:
-    """A round trip to the database (``SELECT 1``); raises when it cannot answer."""
+    """A round trip to the database (``SELECT 1``), then a write that changes nothing
+    (rolled back with the caller's session); raises when the database cannot answer or
+    cannot be written (read-only, locked past its timeout, gone)."""
     session.execute(text("SELECT 1"))
+    session.execute(WRITE_NOTHING)

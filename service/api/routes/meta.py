@@ -75,6 +75,9 @@ def _probe(request: Request, queue: JobQueue) -> dict[str, str]:
             repo.ping(session)
     except Exception as exc:
         checks["database"] = f"error: {type(exc).__name__}"
+    full = request.app.state.full_disk.seconds_ago()
+    if full is not None:
+        checks["database"] = f"disk full: a write failed {full:.0f} s ago"
     if not queue.healthy():
         checks["queue"] = "not ready"
     return checks
@@ -86,7 +89,8 @@ def _probe(request: Request, queue: JobQueue) -> dict[str, str]:
     responses={503: {"model": Readiness, "description": "Database or queue not ready."}},
 )
 async def readyz(request: Request, queue: QueueDep) -> JSONResponse:
-    """The database answers and the queue can take work, within a second."""
+    """The database answers and can be written, and the queue can take work, within a
+    second (not ready for 30 s after a write found the disk full)."""
     loop = asyncio.get_running_loop()
     try:
         checks = await asyncio.wait_for(
