@@ -16,11 +16,13 @@ from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.middleware.gzip import GZipMiddleware
 from fastapi.openapi.utils import get_openapi
+from fastapi.responses import Response
 from fastapi.routing import APIRoute
 from sqlalchemy.orm import Session, sessionmaker
+from starlette.datastructures import Headers
 
 from schemas.designs import build_design_create, build_design_public
-from service.api import errors
+from service.api import access_log, errors
 from service.api.body_size import BodySizeLimit
 from service.api.compression import CompressedBodies
 from service.api.crashes import CrashesAsProblems
@@ -81,17 +83,19 @@ def operation_id(route: APIRoute) -> str:
 def problem_json_errors(document: dict[str, Any]) -> dict[str, Any]:
     """Document every error body on ``application/problem+json``, where the handlers send it.
 
-    FastAPI files a response model under ``application/json``; for 4xx and 5xx responses
-    the schema is moved to the media type the service really answers with, so a generated
-    client parses the ``ProblemDetail`` instead of finding nothing.
+    FastAPI files a response model under the route's media type (``application/json``, or
+    ``text/event-stream`` for the event stream); for 4xx and 5xx responses the schema is
+    moved to the media type the service really answers with, so a generated client parses
+    the ``ProblemDetail`` instead of finding nothing.
     """
     for operations in document.get("paths", {}).values():
         for operation in operations.values():
             for status, response in operation.get("responses", {}).items():
                 content = response.get("content") or {}
-                schema = content.get("application/json", {}).get("schema", {})
-                if status[0] in "45" and schema.get("$ref", "").endswith("/ProblemDetail"):
-                    content[PROBLEM_JSON] = content.pop("application/json")
+                for media_type, described in list(content.items()):
+                    ref = described.get("schema", {}).get("$ref", "")
+                    if status[0] in "45" and ref.endswith("/ProblemDetail"):
+                        content[PROBLEM_JSON] = content.pop(media_type)
     return document
 
 
@@ -131,6 +135,26 @@ def install_openapi(app: FastAPI) -> None:
     app.openapi = openapi  # type: ignore[method-assign]
 
 
+class CorsProblems(CORSMiddleware):
+    """Starlette's CORS, whose refused preflight is a problem+json as every other error
+    (Starlette answers it in plain text)."""
+
+    def preflight_response(self, request_headers: Headers) -> Response:
+        response = super().preflight_response(request_headers)
+        if response.status_code != 400:
+            return response
+        body_headers = ("content-type", "content-length")
+        kept = {k: v for k, v in response.headers.items() if k not in body_headers}
+        refused = bytes(response.body).decode().removeprefix("Disallowed CORS ")
+        return errors.problem_response(
+            400,
+            f"not allowed in this preflight: {refused} (EQUIPOISE_CORS_ORIGINS lists the "
+            "origins allowed)",
+            title="CORS request refused",
+            headers=kept,
+        )
+
+
 def add_cors(app: FastAPI, origins: list[str]) -> None:
     """CORS for ``origins`` (the Fetch standard's rules), nothing when there are none.
 
@@ -143,7 +167,7 @@ def add_cors(app: FastAPI, origins: list[str]) -> None:
         return
     any_origin = origins == ["*"]
     app.add_middleware(
-        CORSMiddleware,
+        CorsProblems,
         allow_origins=origins,
         allow_credentials=not any_origin,
         allow_methods=["GET", "HEAD", "POST", "PUT", "DELETE"],
@@ -160,6 +184,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     factory = make_sessionmaker(engine)
     register_plugins(settings.solver_plugins)
     solvers = registry()
+    access_log.install()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:

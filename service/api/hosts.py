@@ -11,6 +11,8 @@ any port) or one the operator allowed (``EQUIPOISE_ALLOWED_HOSTS``) closes that 
 
 from __future__ import annotations
 
+import re
+
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from service.api.errors import send_problem
@@ -18,13 +20,15 @@ from service.api.errors import send_problem
 LOOPBACK_NAMES = frozenset({"localhost", "127.0.0.1", "[::1]"})
 
 
-def host_name(host: str) -> str:
-    """The name of a ``Host`` header, without its port, lower case (``[::1]:8000`` -> ``[::1]``)."""
-    host = host.strip().lower()
-    if host.startswith("["):  # an IPv6 literal: the port follows the bracket
-        end = host.find("]")
-        return host[: end + 1] if end != -1 else host
-    return host.partition(":")[0]
+_HOST = re.compile(r"(\[[0-9a-f:.]+\]|[^\[\]:/@\s]*)(?::[0-9]*)?")
+"""RFC 9110's ``Host``: a name or an IPv6 literal in brackets, then at most a port."""
+
+
+def host_name(host: str) -> str | None:
+    """The name of a ``Host`` header, without its port, lower case (``[::1]:8000`` -> ``[::1]``);
+    None for a header that is no host (``[::1]evil.example``, ``localhost:80:80``)."""
+    match = _HOST.fullmatch(host.strip().lower())
+    return match.group(1) if match else None
 
 
 class AllowedHosts:
@@ -32,15 +36,15 @@ class AllowedHosts:
 
     def __init__(self, app: ASGIApp, allowed: frozenset[str]) -> None:
         self.app = app
-        self.allowed = frozenset(host_name(h) for h in allowed)
+        self.allowed = frozenset(name for h in allowed if (name := host_name(h)) is not None)
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        raw = dict(scope.get("headers") or []).get(b"host", b"")
-        name = host_name(raw.decode("latin-1"))
-        if name in self.allowed:
+        raw = dict(scope.get("headers") or []).get(b"host", b"").decode("latin-1")
+        name = host_name(raw)
+        if name is not None and name in self.allowed:
             await self.app(scope, receive, send)
             return
         await send_problem(
@@ -49,7 +53,7 @@ class AllowedHosts:
             send,
             421,
             f"this service answers only requests for a loopback host, not "
-            f"{name or '(no Host)'!r}: it runs on loopback without API keys. Add the name "
-            "to EQUIPOISE_ALLOWED_HOSTS if it is yours.",
+            f"{name or raw or '(no Host)'!r}: it runs on loopback without API keys. Add the "
+            "name to EQUIPOISE_ALLOWED_HOSTS if it is yours.",
             title="Misdirected Request",
         )

@@ -84,6 +84,8 @@ def test_an_origin_not_listed_is_refused(listed: TestClient) -> None:
         r = listed.options("/v1/designs", headers={"Origin": origin, **PREFLIGHT})
         assert r.status_code == 400, origin
         assert "access-control-allow-origin" not in r.headers
+        assert r.headers["content-type"] == "application/problem+json"
+        assert r.json()["detail"].startswith("not allowed in this preflight: origin")
         r = listed.get("/v1/designs", headers={"Origin": origin})
         assert r.status_code == 200
         assert "access-control-allow-origin" not in r.headers

@@ -34,6 +34,10 @@ def app_client(tmp: Path, **settings: object) -> TestClient:
         ("localhost.evil.example", 421),
         ("127.0.0.1.nip.io:8000", 421),
         ("testserver", 421),
+        # Issue 28: the name ended at the bracket, and whatever followed was taken for a port.
+        ("[::1]evil.example", 421),
+        ("localhost:8000:evil.example", 421),
+        ("localhost@evil.example", 421),
     ],
 )
 def test_only_loopback_host_names_are_answered_without_keys(
@@ -67,3 +71,7 @@ def test_host_name() -> None:
     assert host_name("[::1]:8000") == "[::1]"
     assert host_name("Example.COM:80") == "example.com"
     assert host_name("") == ""
+    assert host_name("localhost:") == "localhost"
+    assert host_name("[::1]evil.example") is None
+    assert host_name("[::1]:80x") is None
+    assert host_name("localhost:80:80") is None

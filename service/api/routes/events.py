@@ -18,24 +18,35 @@ DESCRIBED = (
     "is one line of JSON. Past `EQUIPOISE_MAX_STREAMS` open streams a new one is a 503."
 )
 
+EXAMPLE = (
+    "retry: 1000\n\n"
+    "id: 1\nevent: progress\n"
+    'data: {"id":"3f2b...","status":"running","fraction":0.4,"stage":"grid search"}\n\n'
+    "id: 2\nevent: status\n"
+    'data: {"id":"3f2b...","status":"succeeded","error":null,"feasible":true,"code":null,'
+    '"href":"/v1/designs/3f2b..."}\n\n'
+)
+"""A short stream as it goes over the wire, for the document."""
+
 
 @router.get(
     "/{design_id}/events",
     response_class=EventStream,
     status_code=200,  # FastAPI reads it from the class's __init__ otherwise, which has none
     responses={
-        200: {"content": {EVENT_STREAM: {"schema": {"type": "string"}}}, "description": DESCRIBED},
+        200: {
+            "content": {EVENT_STREAM: {"schema": {"type": "string"}, "example": EXAMPLE}},
+            "description": DESCRIBED,
+        },
         **DESIGN_ERRORS,
     },
 )
 async def stream_design_events(
     design_id: OwnedDesignId, request: Request, key: CurrentKey, queue: QueueDep
 ) -> EventStream:
-    """Progress, stage and the final status of a design, pushed (Server-Sent Events).
-
-    The design is read in a session closed before the stream starts, and every later
-    read in a session of its own: an open stream holds no database connection.
-    """
+    """Progress, stage and the final status of a design, pushed (Server-Sent Events)."""
+    # The design was read in a session closed before the stream starts (OwnedDesignId),
+    # and every later read has a session of its own: an open stream holds no connection.
     streams: OpenStreams = request.app.state.streams
     return streams.response(
         events.stream(request.app.state.sessionmaker, queue, design_id, key),

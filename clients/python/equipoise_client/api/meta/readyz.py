@@ -69,7 +69,8 @@ def sync_detailed(
 ) -> Response[Readiness]:
     """ Readyz
 
-     The database answers and the queue can take work, within a second.
+     The database answers and can be written, and the queue can take work, within a
+    second (not ready for 30 s after a write found the disk full).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -97,7 +98,8 @@ def sync(
 ) -> Readiness | None:
     """ Readyz
 
-     The database answers and the queue can take work, within a second.
+     The database answers and can be written, and the queue can take work, within a
+    second (not ready for 30 s after a write found the disk full).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -120,7 +122,8 @@ async def asyncio_detailed(
 ) -> Response[Readiness]:
     """ Readyz
 
-     The database answers and the queue can take work, within a second.
+     The database answers and can be written, and the queue can take work, within a
+    second (not ready for 30 s after a write found the disk full).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
@@ -148,7 +151,8 @@ async def asyncio(
 ) -> Readiness | None:
     """ Readyz
 
-     The database answers and the queue can take work, within a second.
+     The database answers and can be written, and the queue can take work, within a
+    second (not ready for 30 s after a write found the disk full).
 
     Raises:
         errors.UnexpectedStatus: If the server returns an undocumented status code and Client.raise_on_unexpected_status is True.
