@@ -20,7 +20,7 @@ from typing import Any
 from pydantic import BaseModel, ValidationError
 
 from schemas.designs import DesignStatus, build_design_create
-from service import files
+from service import files, hints
 from solvers.errors import SolverInputError
 from solvers.progress import ProgressCallback
 from solvers.registry import Solver, get_solver, registry
@@ -59,6 +59,7 @@ def parse_request(body: Any) -> Any:
 
     Only the named type's family is imported (a cold ``equipoise solve`` pays for one
     solver); a body naming no registered type is validated against them all, to say so.
+    Its refusal carries :mod:`service.hints` (a problem sent unwrapped, a misspelt field).
     """
     problem = body.get("problem") if isinstance(body, dict) else None
     named = problem.get("type") if isinstance(problem, dict) else None
@@ -66,7 +67,11 @@ def parse_request(body: Any) -> Any:
         schemas = [get_solver(named).problem] if isinstance(named, str) else None
     except KeyError:
         schemas = None
-    return strictly(build_design_create(schemas or [s.problem for s in registry().values()]), body)
+    model = build_design_create(schemas or [s.problem for s in registry().values()])
+    try:
+        return strictly(model, body)
+    except ValidationError as exc:
+        raise hints.hinted(model, body, exc) from None
 
 
 Guard = Callable[[], AbstractContextManager[None]]

@@ -16,6 +16,7 @@ from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, ValidationError, ValidatorFunctionWrapHandler, WrapValidator
 
 from service.errors import ApiError
+from service.hints import hinted
 from service.solve import strictly
 
 
@@ -44,10 +45,11 @@ def strict(model: type[BaseModel]) -> Any:
     """``model`` as a route's body type, validated strictly, once.
 
     The body FastAPI parsed is validated strictly (:func:`service.solve.strictly`). If that
-    fails, lax mode words the refusal when it fails too (its errors join those of the
-    query and headers, as FastAPI's own validation did); a body that passes only lax mode
-    arrives as :class:`Coerced`, for :func:`refuse_coerced` in the route, so every answer
-    is the one two validations (lax, then strict in the route) gave.
+    fails, lax mode words the refusal when it fails too (with :mod:`service.hints`; its
+    errors join those of the query and headers, as FastAPI's own validation did); a body
+    that passes only lax mode arrives as :class:`Coerced`, for :func:`refuse_coerced` in
+    the route, so every answer is the one two validations (lax, then strict in the route)
+    gave.
     """
 
     def validate(value: Any, lax: ValidatorFunctionWrapHandler) -> Any:
@@ -57,7 +59,10 @@ def strict(model: type[BaseModel]) -> Any:
             return strictly(model, value)
         except ValidationError as exc:
             refused = exc.errors()
-        lax(value)
+        try:
+            lax(value)
+        except ValidationError as exc:
+            raise hinted(model, value, exc) from None
         return Coerced(refused, value)
 
     return Annotated[model, WrapValidator(validate)]

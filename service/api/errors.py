@@ -20,6 +20,7 @@ from starlette.routing import Match
 from starlette.types import Receive, Scope, Send
 
 from service.errors import ApiError
+from service.hints import NOT_WRAPPED
 
 PROBLEM_JSON = "application/problem+json"
 log = logging.getLogger("equipoise.api")
@@ -127,6 +128,14 @@ async def _validation(request: Request, exc: RequestValidationError) -> JSONResp
             instance=request.url.path,
         )
     errors = field_errors(raw, exc.body)
+    if [e["kind"] for e in errors] == [NOT_WRAPPED]:  # one sentence says it all
+        return problem_response(
+            422,
+            errors[0]["message"],
+            title="Invalid request",
+            instance=request.url.path,
+            errors=errors,
+        )
     listed = "; ".join(f"{e['field']}: {e['message']}" for e in errors[:5])
     more = f" (and {len(errors) - 5} more)" if len(errors) > 5 else ""
     return problem_response(
