@@ -6,6 +6,7 @@ import argparse
 import json
 import os
 import sys
+import tempfile
 import threading
 import time
 import uuid
@@ -14,11 +15,12 @@ from contextlib import contextmanager
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from pydantic import ValidationError
 
 from schemas.designs import DesignStatus
+from service.hints import NOT_WRAPPED
 from solvers.versions import package_version
 
 
@@ -31,7 +33,7 @@ def _settings(**overrides: Any) -> Any:
         _die(f"bad setting: {exc.errors()[0]['msg']}")
 
 
-def _die(message: str, code: int = 2) -> None:
+def _die(message: str, code: int = 2) -> NoReturn:
     print(f"equipoise: {message}", file=sys.stderr)
     raise SystemExit(code)
 
@@ -243,7 +245,7 @@ def _library_output(*, quiet: bool) -> Iterator[None]:
             os.close(target)
 
 
-def _summary(design: dict[str, Any], seconds: float) -> str:
+def _summary(design: dict[str, Any], timing: str) -> str:
     """The one line ``equipoise solve`` prints on stderr about a succeeded design."""
     res = design["result"] or {}
     feasible = (
@@ -260,21 +262,69 @@ def _summary(design: dict[str, Any], seconds: float) -> str:
         checked = "verification NOT passed"
     if ver and "max_residual" in ver:
         checked += f" (max residual {ver['max_residual']:.2e} of {ver['relative_to']})"
-    return f"equipoise: {design['type']} solved in {seconds:.3f} s; {feasible}; {checked}"
+    return f"equipoise: {design['type']} solved in {timing}; {feasible}; {checked}"
+
+
+def _readable(name: str) -> Path:
+    """The request file, checked before anything is solved."""
+    path = Path(name)
+    if path.is_dir():
+        requests = sorted(path.glob("*.json"))
+        _die(
+            f"{path} is a directory, not a request file"
+            + (f" (one of its requests: equipoise solve {requests[0]})" if requests else "")
+        )
+    if not path.exists():
+        _die(f"no such file: {path}")
+    return path
+
+
+def _writable_file(name: str) -> Path:
+    """Where ``-o`` writes, checked before the solve so that no work is lost at the end."""
+    path = Path(name)
+    if path.is_dir():
+        _die(f"-o {path}: is a directory; name a file to write the design to")
+    if not path.parent.is_dir():
+        _die(f"-o {path}: no such directory: {path.parent}")
+    _probe(path.parent, f"-o {path}")
+    return path
+
+
+def _writable_dir(name: str) -> Path:
+    """Where ``--files`` writes: a directory, or one that can be made, checked before the
+    solve (and left as it was: a missing one is made only when the files are written)."""
+    path = Path(name)
+    if path.exists() and not path.is_dir():
+        _die(f"--files {path}: not a directory")
+    existing = next(p for p in (path, *path.parents) if p.exists())
+    if not existing.is_dir():
+        _die(f"--files {path}: {existing} is not a directory")
+    _probe(existing, f"--files {path}")
+    return path
+
+
+def _probe(directory: Path, what: str) -> None:
+    """Create and remove a directory in ``directory``: the one sure test that files can be
+    written there (permissions do not say so for root, nor for /proc)."""
+    try:
+        tempfile.TemporaryDirectory(dir=directory, prefix=".equipoise-").cleanup()
+    except OSError as exc:
+        _die(f"{what}: cannot write in {directory}: {exc.strerror or exc}")
 
 
 def cmd_solve(args: argparse.Namespace) -> None:
     from solvers.registry import register_plugins
 
-    path = Path(args.file)
+    path = _readable(args.file) if args.file != "-" else Path("-")
+    output = _writable_file(args.output) if args.output else None
+    files_dir = _writable_dir(args.files) if args.files else None
     try:
         body = json.loads(path.read_text() if args.file != "-" else sys.stdin.read())
-    except FileNotFoundError:
-        _die(f"no such file: {path}")
-    except json.JSONDecodeError as exc:
+    except OSError as exc:
+        _die(f"cannot read {path}: {exc.strerror or exc}")
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
         _die(f"{path} is not valid JSON: {exc}")
     bar = _Bar(enabled=(not args.quiet and sys.stderr.isatty()) or args.progress)
-    t0 = time.perf_counter()
     try:
         with _library_output(quiet=args.quiet):
             settings = _settings()
@@ -283,28 +333,45 @@ def cmd_solve(args: argparse.Namespace) -> None:
     except ValidationError as exc:
         from service.api.errors import field_errors
 
-        errors = field_errors(exc.errors(), body)
-        lines = [f"  {e['field']}: {e['message']}" for e in errors]
-        _die(f"{path} is not a valid design request:\n" + "\n".join(lines))
+        _die(f"{path} is not a valid design request:" + _listed(field_errors(exc.errors(), body)))
     finally:
         bar.close()
     text = json.dumps(out, indent=2)
-    if args.output:
-        Path(args.output).write_text(text + "\n")
+    if output is not None:
+        output.write_text(text + "\n")
     else:
         print(text)
     if out["status"] != DesignStatus.SUCCEEDED:
         _die(f"design failed: {out['error']}", code=1)
-    if args.files:
-        written = write_files(out, Path(args.files))
+    files_s = None
+    if files_dir is not None:
+        t0 = time.perf_counter()
+        written = write_files(out, files_dir)
+        files_s = time.perf_counter() - t0
         print(
-            f"equipoise: wrote {len(written)} file(s) to {args.files}"
+            f"equipoise: wrote {len(written)} file(s) to {files_dir}"
             + (f": {', '.join(written)}" if written else ""),
             file=sys.stderr,
         )
-    print(_summary(out, time.perf_counter() - t0), file=sys.stderr)
+    print(_summary(out, _timing(out, files_s)), file=sys.stderr)
     for w in (out["result"] or {}).get("warnings") or []:
         print(f"equipoise: warning {w['code']}: {w['message']}", file=sys.stderr)
+
+
+def _listed(errors: list[dict[str, Any]]) -> str:
+    """The failing fields, one a line; a body refused as a whole (a problem sent without
+    its ``{name, problem}`` wrapper) is the one sentence that says so, on the same line."""
+    if [e["kind"] for e in errors] == [NOT_WRAPPED]:
+        return " " + errors[0]["message"]
+    return "".join(f"\n  {e['field']}: {e['message']}" for e in errors)
+
+
+def _timing(design: dict[str, Any], files_s: float | None) -> str:
+    """What the summary says of time: the solve itself (the design's ``timings.run_s``:
+    the solver, and its result checked), then the files if they were written; never the
+    start-up (the imports), which ``time`` around the command shows."""
+    solver = f"{design['timings']['run_s']:.2f} s (solver)"
+    return solver if files_s is None else f"{solver}, files in {files_s:.1f} s"
 
 
 # -- worker, keys, migrate --------------------------------------------------------------
@@ -385,12 +452,16 @@ def parser() -> argparse.ArgumentParser:
     s = sub.add_parser(
         "solve",
         help="solve one design request without a server",
-        description="Take the body of a POST /v1/designs (as in the contract's "
-        "examples) and print or write the finished design as GET returns it. "
-        "Exit 0 when it succeeded (feasible or not), 1 if the solver failed, "
-        "2 if the request is invalid.",
+        description="Take the body of a POST /v1/designs (the files in examples/ of "
+        "the repository are such bodies, one per problem type) and print or write the "
+        "finished design as GET returns it. Exit 0 when it succeeded (feasible or not), "
+        "1 if the solver failed, 2 if the request is invalid or a path cannot be used "
+        "(checked before solving).",
     )
-    s.add_argument("file", help="request JSON file, or - for standard input")
+    s.add_argument(
+        "file",
+        help="request JSON file (examples/*.json in the repository), or - for standard input",
+    )
     s.add_argument("-o", "--output", help="write the design here instead of standard output")
     s.add_argument(
         "-q",

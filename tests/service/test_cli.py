@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -219,3 +220,119 @@ def test_solving_a_spherical_chain_imports_none_of_the_other_solvers(tmp_path: P
     design = json.loads(out.read_text())
     assert design["result"]["verification"]["passed"] is True
     assert set(design["links"]["files"]) == {"springs.svg", "springs.csv", "mechanism.xml"}
+
+
+SLOW = json.dumps({"name": "x", "problem": {"type": "test_sleep", "seconds": 60}})
+"""A request whose solve takes a minute: a refusal within the timeout came before it."""
+
+
+def _refused_before_solving(*args: str, stdin: str = SLOW) -> str:
+    """Run ``equipoise solve`` on a minute-long request; its one-line refusal (exit 2),
+    given before the solve (well within the minute, no summary line), is returned."""
+    r = equipoise("solve", *args, "--progress", stdin=stdin, timeout=45)
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("equipoise: "), r.stderr
+    assert "solved in" not in r.stderr and "%" not in r.stderr  # no solve, no progress
+    assert r.stdout == ""
+    return lines[0]
+
+
+def test_a_directory_as_the_request_is_one_line_naming_a_request_in_it(tmp_path: Path) -> None:
+    (tmp_path / "a.json").write_text(SLOW)
+    message = _refused_before_solving(str(tmp_path))
+    assert f"{tmp_path} is a directory" in message
+    assert f"equipoise solve {tmp_path / 'a.json'}" in message
+
+
+def test_a_missing_request_file_is_one_line(tmp_path: Path) -> None:
+    assert "no such file" in _refused_before_solving(str(tmp_path / "missing.json"))
+
+
+@pytest.mark.parametrize(
+    ("where", "says"),
+    [
+        ("/nonexistent/dir/out.json", "no such directory: /nonexistent/dir"),
+        ("{tmp}", "is a directory"),
+        ("/proc/out.json", "cannot write in /proc"),  # not even root can
+    ],
+    ids=["no-directory", "a-directory", "unwritable"],
+)
+def test_an_output_that_cannot_be_written_is_refused_before_the_solve(
+    where: str, says: str, tmp_path: Path
+) -> None:
+    before = sorted(tmp_path.iterdir())
+    message = _refused_before_solving("-", "-o", where.format(tmp=tmp_path))
+    assert says in message and message.startswith("equipoise: -o ")
+    assert sorted(tmp_path.iterdir()) == before  # nothing written, not even a probe
+
+
+@pytest.mark.parametrize(
+    ("where", "says"),
+    [
+        ("/proc/nope", "cannot write in /proc"),
+        ("{tmp}/a-file", "not a directory"),
+        ("{tmp}/a-file/below", "is not a directory"),
+    ],
+    ids=["unwritable", "a-file", "below-a-file"],
+)
+def test_a_files_directory_that_cannot_be_used_is_refused_before_the_solve(
+    where: str, says: str, tmp_path: Path
+) -> None:
+    (tmp_path / "a-file").write_text("")
+    out = tmp_path / "out.json"
+    message = _refused_before_solving("-", "-o", str(out), "--files", where.format(tmp=tmp_path))
+    assert says in message and message.startswith("equipoise: --files ")
+    assert not out.exists() and sorted(p.name for p in tmp_path.iterdir()) == ["a-file"]
+
+
+def test_a_files_directory_is_made_only_when_the_files_are_written(tmp_path: Path) -> None:
+    bad = json.dumps({"name": "x", "problem": {"type": "test_sleep", "seconds": -1}})
+    r = equipoise("solve", "-", "--files", str(tmp_path / "new" / "files"), stdin=bad)
+    assert r.returncode == 2 and not (tmp_path / "new").exists()
+
+
+def test_the_summary_gives_the_solve_and_the_files_apart(tmp_path: Path) -> None:
+    r = equipoise(
+        "solve",
+        str(CONTRACT / "pulley-endo2010-inverted.json"),
+        "-o",
+        str(tmp_path / "d.json"),
+        "--files",
+        str(tmp_path / "files"),
+    )
+    assert r.returncode == 0, r.stderr
+    summary = re.search(r"solved in (\d+\.\d\d) s \(solver\), files in (\d+\.\d) s;", r.stderr)
+    assert summary, r.stderr
+    design = json.loads((tmp_path / "d.json").read_text())
+    assert float(summary[1]) == pytest.approx(design["timings"]["run_s"], abs=0.006)
+    r = equipoise(
+        "solve",
+        "-",
+        stdin=json.dumps({"name": "x", "problem": {"type": "test_sleep", "seconds": 0.3}}),
+    )
+    solver = re.search(r"solved in (\d+\.\d\d) s \(solver\);", r.stderr)
+    assert solver and 0.3 <= float(solver[1]) < 2, r.stderr  # the sleep, not the start-up
+
+
+def test_a_problem_sent_alone_is_told_to_wrap_it(tmp_path: Path) -> None:
+    problem = json.loads((CONTRACT / "pulley-endo2010-inverted.json").read_text())["problem"]
+    r = equipoise("solve", "-", stdin=json.dumps(problem))
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert "`pulley` problem on its own" in lines[0]
+    assert '{"name": "...", "problem": {"type": "pulley", ...}}' in lines[0]
+
+
+def test_a_misspelt_field_gets_did_you_mean() -> None:
+    body = json.loads((CONTRACT / "pulley-endo2010-inverted.json").read_text())
+    body["problem"]["spring"]["rat"] = body["problem"]["spring"].pop("rate")
+    r = equipoise("solve", "-", stdin=json.dumps(body))
+    assert r.returncode == 2
+    assert "problem.spring.rat: Extra inputs are not permitted; did you mean `rate`?" in r.stderr
+
+
+def test_solve_help_says_where_the_example_requests_are() -> None:
+    r = equipoise("solve", "--help")
+    assert "examples/" in " ".join(r.stdout.split())
