@@ -11,6 +11,7 @@ import os
 from typing import Annotated, Literal
 
 from pydantic import Field, field_validator, model_validator
+from pydantic.fields import FieldInfo
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 from solvers.warnings import WarningThresholds
@@ -41,14 +42,15 @@ class Settings(BaseSettings):
 
     database_url: str = Field(
         default="sqlite:///./equipoise.db",
-        description="SQLAlchemy URL: a SQLite file (the default, WAL mode) or postgresql+psycopg://...",
+        description="SQLAlchemy URL: a SQLite file (the default, WAL mode) or "
+        "`postgresql+psycopg://user@host:5432/db`.",
     )
     queue: Literal["local", "inline", "dramatiq"] = Field(
         default="local",
-        description="local: worker processes claiming rows; inline: threads (tests only); "
-        "dramatiq: a Redis broker and `equipoise worker` processes.",
+        description="`local`: solver processes here, claiming rows; `inline`: threads (tests "
+        "only); `dramatiq`: a Redis broker and `equipoise worker` processes.",
     )
-    redis_url: str = Field(default="redis://127.0.0.1:6379/0", description="Dramatiq broker.")
+    redis_url: str = Field(default="redis://127.0.0.1:6379/0", description="The Dramatiq broker.")
     redis_namespace: str = Field(
         default="equipoise",
         min_length=1,
@@ -60,31 +62,41 @@ class Settings(BaseSettings):
         ge=1,
         le=64,
         description="Solver processes of the local queue.",
+        json_schema_extra={"shown_default": "CPUs, at most 4"},
     )
     time_limit_s: float = Field(
-        default=120.0, gt=0, le=86400, description="A design still running after this is failed."
+        default=120.0,
+        gt=0,
+        le=86400,
+        description="A design still running after this [s] is `failed`; files of a succeeded "
+        "design not written by then are left out.",
     )
     lease_s: float = Field(
         default=10.0,
         gt=0.5,
         le=3600,
         description="A running design whose worker stops renewing its lease "
-        "for this long is taken up again.",
+        "for this long [s] is run again.",
     )
     max_attempts: int = Field(
-        default=3, ge=1, le=100, description="Worker deaths on one design before it is failed."
+        default=3, ge=1, le=100, description="Worker deaths on one design before it is `failed`."
     )
     poll_interval_s: float = Field(
-        default=0.5, gt=0, le=60, description="How often idle workers look for queued designs."
+        default=0.5, gt=0, le=60, description="How often [s] idle workers look for queued designs."
     )
     resend_after_s: float = Field(
         default=30.0,
         gt=0,
         le=86400,
-        description="dramatiq: re-send a design still queued this "
-        "long after its message (Redis may have lost it).",
+        description="dramatiq: look again at a design still queued this long [s] after its "
+        "message; re-send it only if the message is gone from Redis.",
     )
-    max_links: int = Field(default=32, ge=1, description="Largest chain or arm (links).")
+    max_links: int = Field(
+        default=32,
+        ge=1,
+        description="Largest chain or arm (links); a larger request is a 422 naming the field, "
+        "as for each size limit (`GET /v1/solvers` lists them).",
+    )
     max_points: int = Field(
         default=100_000, ge=1, description="Largest profile (pitch-curve points or angle steps)."
     )
@@ -98,34 +110,45 @@ class Settings(BaseSettings):
         default=5000,
         ge=1,
         le=20_000,
-        description="Most rows of a catalogue (stored with PUT, or inline in a problem): "
-        "each design using one stores its rows (about 175 bytes each), to stay "
-        "reproducible, so this bounds what one design stores.",
+        description="Most rows of a catalogue, stored (checked at `PUT`, and again when a "
+        "design names one stored before a lower limit) or inline; a design keeps a copy of its "
+        "catalogue's rows (about 175 bytes each), which keeps it reproducible when the "
+        "catalogue changes or goes; more is a 422 naming the field.",
     )
-    max_body_bytes: int = Field(default=1_048_576, ge=1024, description="Largest request body.")
-    max_wait_s: float = Field(default=60.0, ge=0, le=600, description="Largest `?wait=`.")
+    max_body_bytes: int = Field(
+        default=1_048_576, ge=1024, description="Largest request body; larger ones get 413."
+    )
+    max_wait_s: float = Field(
+        default=60.0, ge=0, le=600, description="The longest `?wait` [s]; a longer one is cut."
+    )
     file_wait_s: float = Field(
         default=10.0,
         ge=0,
         le=600,
-        description="How long a GET of a file its worker is still "
-        "writing waits for it before answering 503 with Retry-After.",
+        description="How long [s] a GET of a file its worker is still "
+        "writing waits for it before answering 503 with `Retry-After`.",
     )
-    page_size_max: int = Field(default=100, ge=1, le=1000)
+    page_size_max: int = Field(
+        default=100, ge=1, le=1000, description="Largest `limit` of `GET /v1/designs`."
+    )
     max_file_bytes: int = Field(
-        default=20_000_000, ge=1024, description="Largest file a worker stores for a design."
+        default=20_000_000,
+        ge=1024,
+        description="Largest file a worker stores for a design (larger ones are left out of "
+        "its files).",
     )
     worker_memory_mb: int = Field(
         default=0,
         ge=0,
-        description="Address-space limit of each solver process (RLIMIT_AS) [MiB]; 0: none.",
+        description="Address-space limit of each solver process (RLIMIT_AS) [MiB]; a design "
+        "over it is `failed`, saying so. 0: none.",
     )
     max_in_flight: int = Field(
         default=64,
         ge=1,
         le=10_000,
         description="Requests handled at once; more get 503 with "
-        "Retry-After (health checks are never counted).",
+        "`Retry-After` (`/healthz`, `/readyz` never counted).",
     )
     max_waiting: int = Field(
         default=16,
@@ -145,7 +168,7 @@ class Settings(BaseSettings):
         description="Catalogues one key may hold; a new one past it is a 403. 0: no quota.",
     )
     host: str = Field(default="127.0.0.1", description="Where `equipoise serve` listens.")
-    port: int = Field(default=8000, ge=1, le=65535)
+    port: int = Field(default=8000, ge=1, le=65535, description="Where `equipoise serve` listens.")
     cors_origins: Annotated[list[str], NoDecode] = Field(
         default_factory=list,
         description="Origins a browser may call the API from, comma-separated "
@@ -160,7 +183,8 @@ class Settings(BaseSettings):
     )
     auth: bool | None = Field(
         default=None,
-        description="Require API keys. Default: on unless the service listens on loopback.",
+        description="Require API keys; off is refused beyond loopback.",
+        json_schema_extra={"shown_default": "on unless on loopback"},
     )
     solver_plugins: Annotated[list[str], NoDecode] = Field(
         default_factory=list,
@@ -282,3 +306,30 @@ class Settings(BaseSettings):
         """Whether only loopback (and allowed) ``Host`` names are answered: on loopback
         with keys off, where DNS rebinding is the one way in from a browser."""
         return is_loopback(self.host) and not self.auth_required
+
+
+def settings_table() -> str:
+    """README's table of settings (its "Settings" section), one row a field of
+    :class:`Settings`: the variable, its default, its description.
+
+    ``tests/service/test_settings_table.py`` compares the README with it; print it with
+    ``python -c "from service.settings import settings_table; print(settings_table())"``.
+    """
+    rows = ["| variable | default | |", "|---|---|---|"]
+    for name, field in Settings.model_fields.items():
+        description = (field.description or "").replace("|", "\\|")
+        rows.append(f"| `EQUIPOISE_{name.upper()}` | {_shown_default(field)} | {description} |")
+    return "\n".join(rows) + "\n"
+
+
+def _shown_default(field: FieldInfo) -> str:
+    """A default as README shows it: a computed one by its rule (``shown_default``)."""
+    extra = field.json_schema_extra
+    if isinstance(extra, dict) and "shown_default" in extra:
+        return str(extra["shown_default"])
+    if field.default_factory is list:
+        return "none"
+    value = field.default
+    if isinstance(value, str):
+        return f"`{value}`"
+    return f"{value:g}" if isinstance(value, float) else str(value)
