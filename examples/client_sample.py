@@ -12,6 +12,7 @@ from pathlib import Path
 from equipoise_client import Client
 from equipoise_client.api.designs import create_design, get_design
 from equipoise_client.api.files import get_design_file
+from equipoise_client.events import follow
 from equipoise_client.models import DesignCreate, DesignPulley, ProblemDetail, PulleyResult
 
 EXAMPLE = Path(__file__).with_name("pulley-endo2010-inverted.json")
@@ -23,11 +24,8 @@ def main(base_url: str, out: Path) -> None:
     posted = create_design.sync(client=client, body=body)
     if isinstance(posted, ProblemDetail) or not isinstance(posted, DesignPulley):
         raise SystemExit(f"refused: {posted}")
-    # The generated client has no Server-Sent Events: read the stream with its httpx client.
-    with client.get_httpx_client().stream("GET", f"/v1/designs/{posted.id}/events") as events:
-        for line in events.iter_lines():
-            if line.startswith("data:"):
-                print("event", line[5:].strip())
+    for event in follow(client, posted.id):  # progress events, then the final status
+        print(f"event {event.event}: {event.data['status']}", event.data.get("stage") or "")
     design = get_design.sync(posted.id, client=client)
     if not isinstance(design, DesignPulley) or not isinstance(design.result, PulleyResult):
         raise SystemExit(f"no pulley result: {design}")

@@ -5,8 +5,10 @@
 The document is the app's ``/openapi.json`` for the solvers the product registers (test
 plugins named by ``EQUIPOISE_SOLVER_PLUGINS`` are left out), written with sorted keys;
 openapi-python-client (the ``[test]`` extra) turns it into a package that installs on its
-own (``pip install clients/python``). The committed copy must match what this writes:
-``tests/service/test_client.py`` regenerates it into a temporary folder and compares.
+own (``pip install clients/python``); the files of ``clients/python-handwritten`` (its
+README, the events helper) are copied over the generator's. The committed copy must
+match what this writes: ``tests/service/test_client.py`` regenerates it into a temporary
+folder and compares.
 """
 
 from __future__ import annotations
@@ -22,6 +24,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 CLIENT_DIR = ROOT / "clients" / "python"
 CONFIG = ROOT / "clients" / "openapi-python-client.yaml"
+HANDWRITTEN = ROOT / "clients" / "python-handwritten"
+"""Files written by hand (the README, ``equipoise_client/events.py``), copied over the
+generator's output: openapi-python-client rewrites the whole folder each time."""
 
 
 def document() -> str:
@@ -45,7 +50,8 @@ def document() -> str:
 
 
 def generate(output: Path) -> Path:
-    """Write the client package (pyproject.toml, ``equipoise_client/``) to ``output``."""
+    """Write the client package (pyproject.toml, ``equipoise_client/``) to ``output``, with
+    the hand-written files of :data:`HANDWRITTEN` in it."""
     exe = shutil.which(
         "openapi-python-client",
         path=os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")]),
@@ -73,6 +79,9 @@ def generate(output: Path) -> Path:
             capture_output=True,
             text=True,
         )
+    shutil.copytree(
+        HANDWRITTEN, output, dirs_exist_ok=True, ignore=shutil.ignore_patterns("__pycache__")
+    )
     return output
 
 

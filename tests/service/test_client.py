@@ -81,6 +81,7 @@ def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(serv
     from equipoise_client.api.designs import create_design, get_design
     from equipoise_client.api.files import get_design_file
     from equipoise_client.api.meta import list_solvers
+    from equipoise_client.events import follow
     from equipoise_client.models import (
         DesignCreate,
         DesignPulley,
@@ -94,9 +95,9 @@ def test_the_client_posts_follows_events_reads_a_typed_result_and_downloads(serv
     posted = create_design.sync(client=client, body=DesignCreate.from_dict(raw))
     assert isinstance(posted, DesignPulley), posted
     assert isinstance(posted.problem, PulleyProblem) and posted.problem.points == 2000
-    with client.get_httpx_client().stream("GET", f"/v1/designs/{posted.id}/events") as r:
-        events = [json.loads(line[5:]) for line in r.iter_lines() if line.startswith("data:")]
-    assert events[-1]["status"] == "succeeded"
+    events = list(follow(client, posted.id))
+    assert events[-1].final and events[-1].data["status"] == "succeeded"
+    assert all(e.event == "progress" for e in events[:-1])
     design = get_design.sync(posted.id, client=client)
     assert isinstance(design, DesignPulley) and isinstance(design.result, PulleyResult)
     # The typed result says what the JSON on the wire says.
@@ -136,7 +137,7 @@ def test_the_sample_runs_against_a_live_server(server: Server, tmp_path: Path) -
     )
     assert out.returncode == 0, out.stderr
     assert "succeeded: feasible=True" in out.stdout
-    assert '"status":"succeeded"' in out.stdout
+    assert "event status: succeeded" in out.stdout
     assert (tmp_path / "profile.dxf").read_bytes().startswith(b"  0\nSECTION")
 
 
