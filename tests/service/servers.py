@@ -1,13 +1,23 @@
 """Start ``equipoise serve`` (or ``equipoise worker``) as real subprocesses for tests and
-benchmarks: a free loopback port, a temporary database, and a clean kill."""
+benchmarks: a free loopback port, a temporary database, and a clean kill.
+
+Each server (and each worker and Redis of ``team.py``) runs in a process group of its own
+(``start_new_session``: a Ctrl-C at the terminal reaches pytest alone, which stops them in
+order) and is tracked by :func:`spawn` until stopped. However the run ends, nothing is
+left: a fixture's finaliser stops its server; an interrupted start, or a run stopped
+before its finalisers ran, is cleaned up at exit (``atexit``) and on SIGTERM (``timeout``,
+CI's cancel), which kill each group still tracked: SIGTERM, then SIGKILL after a grace.
+"""
 
 from __future__ import annotations
 
+import atexit
 import os
 import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager, suppress
@@ -16,6 +26,83 @@ from typing import Any
 
 import httpx
 import pytest
+
+GRACE_S = 5.0
+"""How long a group has after SIGTERM before it is killed."""
+
+_live: dict[int, subprocess.Popen[bytes]] = {}
+"""Each group started and not yet stopped, by its id (its leader's pid)."""
+_lock = threading.Lock()
+_hooked = False
+
+
+def spawn(args: list[str], **popen: Any) -> subprocess.Popen[bytes]:
+    """Start ``args`` in a new process group, tracked until :func:`stop_group`."""
+    with _lock:
+        if not _hooked:
+            _hook()
+        proc = subprocess.Popen(args, start_new_session=True, **popen)
+        _live[proc.pid] = proc
+    return proc
+
+
+def stop_group(proc: subprocess.Popen[bytes], grace: float = GRACE_S) -> None:
+    """SIGTERM to the process's group, SIGKILL to what is left after ``grace``."""
+    with suppress(ProcessLookupError, PermissionError):
+        os.killpg(proc.pid, signal.SIGTERM)
+    with suppress(subprocess.TimeoutExpired):
+        proc.wait(timeout=grace)
+    deadline = time.monotonic() + grace  # the leader's children may outlive it
+    while _group_alive(proc.pid) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    with suppress(ProcessLookupError, PermissionError):
+        os.killpg(proc.pid, signal.SIGKILL)
+    with suppress(subprocess.TimeoutExpired):
+        proc.wait(timeout=5)
+    forget(proc)
+
+
+def forget(proc: subprocess.Popen[bytes]) -> None:
+    """Stop tracking a group that is gone (stopped by its owner's own means)."""
+    with _lock:
+        _live.pop(proc.pid, None)
+
+
+def _group_alive(pgid: int) -> bool:
+    try:
+        os.killpg(pgid, 0)
+    except (ProcessLookupError, PermissionError):
+        return False
+    return True
+
+
+def stop_all() -> None:
+    """Stop every group still tracked (the exit hooks' work)."""
+    with _lock:
+        procs = list(_live.values())
+    for proc in procs:
+        stop_group(proc)
+
+
+def _hook() -> None:
+    """Register :func:`stop_all` at exit and on SIGTERM (whose default ends the process
+    without running ``atexit``); then SIGTERM does what it did before."""
+    global _hooked
+    _hooked = True
+    atexit.register(stop_all)
+    if threading.current_thread() is not threading.main_thread():
+        return  # signal handlers can only be set from the main thread
+    previous = signal.getsignal(signal.SIGTERM)
+
+    def on_sigterm(signum: int, frame: Any) -> None:
+        stop_all()
+        if callable(previous):
+            previous(signum, frame)
+        elif previous != signal.SIG_IGN:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
+            os.kill(os.getpid(), signal.SIGTERM)
+
+    signal.signal(signal.SIGTERM, on_sigterm)
 
 
 def free_port() -> int:
@@ -52,7 +139,7 @@ class Server:
         """Start it and wait until ``ready`` answers 200 (``/healthz`` when no worker is
         meant to be consuming yet: /readyz needs one)."""
         out = open(self.log, "ab") if self.log else subprocess.DEVNULL  # noqa: SIM115
-        self.proc = subprocess.Popen(
+        self.proc = spawn(
             [
                 sys.executable,
                 "-m",
@@ -66,9 +153,16 @@ class Server:
             env=self.env,
             stdout=out,
             stderr=out,
-            start_new_session=True,
             cwd=self.tree,
         )
+        try:
+            return self._ready(timeout, ready)
+        except BaseException:  # a start that fails (or is interrupted) leaves nothing
+            self.stop()
+            raise
+
+    def _ready(self, timeout: float, ready: str) -> Server:
+        assert self.proc is not None
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
             if self.proc.poll() is not None:
@@ -88,22 +182,20 @@ class Server:
         self.proc.wait(timeout=10)
 
     def stop(self) -> None:
-        if self.proc is None or self.proc.poll() is not None:
-            self._reap_group()
+        if self.proc is None:
             return
-        self.proc.send_signal(signal.SIGTERM)
-        try:
-            self.proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            self.proc.kill()
-            self.proc.wait(timeout=5)
-        self._reap_group()
-
-    def _reap_group(self) -> None:
-        # Kill anything left in the session (workers of a killed server, say).
-        if self.proc is not None:
-            with suppress(ProcessLookupError, PermissionError):
-                os.killpg(self.proc.pid, signal.SIGKILL)
+        if self.proc.poll() is None:
+            # The server alone first: it stops its own workers as a deployment's would.
+            self.proc.send_signal(signal.SIGTERM)
+            try:
+                self.proc.wait(timeout=15)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(timeout=5)
+        # Then anything left in its group (workers of a killed server, say).
+        with suppress(ProcessLookupError, PermissionError):
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        forget(self.proc)
 
 
 @contextmanager

@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 import redis
 
-from tests.service.servers import free_port
+from tests.service.servers import forget, free_port, spawn, stop_group
 
 
 def require_redis_server() -> str:
@@ -38,7 +38,7 @@ class PrivateRedis:
         self.proc: subprocess.Popen[bytes] | None = None
 
     def start(self) -> PrivateRedis:
-        self.proc = subprocess.Popen(
+        self.proc = spawn(
             [
                 self.binary,
                 "--port",
@@ -68,8 +68,7 @@ class PrivateRedis:
 
     def stop(self) -> None:
         if self.proc is not None:
-            self.proc.kill()
-            self.proc.wait(timeout=10)
+            stop_group(self.proc, grace=0)  # nothing of its data is kept: no need to wait
             self.proc = None
 
 
@@ -93,12 +92,11 @@ class Worker:
 
     def start(self) -> Worker:
         out = open(self.log, "ab") if self.log else subprocess.DEVNULL  # noqa: SIM115
-        self.proc = subprocess.Popen(
+        self.proc = spawn(
             [sys.executable, "-m", "service.cli", "worker", "-p", str(self.processes)],
             env=self.env,
             stdout=out,
             stderr=out,
-            start_new_session=True,
         )
         return self
 
@@ -108,6 +106,7 @@ class Worker:
         with suppress(ProcessLookupError):
             os.killpg(self.proc.pid, signal.SIGKILL)
         self.proc.wait(timeout=10)
+        forget(self.proc)
 
     def stop(self) -> None:
         if self.proc is None:
@@ -118,3 +117,4 @@ class Worker:
                 self.proc.wait(timeout=20)
         with suppress(ProcessLookupError):
             os.killpg(self.proc.pid, signal.SIGKILL)
+        forget(self.proc)
