@@ -67,12 +67,13 @@ def parse(lines: Iterable[str]) -> Iterator[Event]:
     """Events from the lines of a ``text/event-stream`` (the HTML standard's format):
     ``event:``, ``id:`` and ``data:`` fields, a blank line ending each event; comments
     (``:``) and ``retry:`` are skipped."""
-    name, event_id, data = "message", None, []
+    name, event_id = "message", None
+    data: list[str] = []
     for line in lines:
         if not line:
             if data:
                 yield Event(name, json.loads("\n".join(data)), event_id)
-            name, event_id, data = "message", None, []
+            name, event_id, data = "message", None, []  # the next event's fields
             continue
         key, _, value = line.partition(":")
         value = value.removeprefix(" ")
