@@ -167,10 +167,22 @@ class Verification(Model):
     passed: bool
 
 
+Severity = Literal["blocking", "advice"]
+"""How much a warning weighs: ``blocking`` when the design cannot be built as it stands,
+``advice`` when it can, though a number deserves a look."""
+
+
 class DesignWarning(Model):
     """A number an engineer would question, in a design that may still be feasible."""
 
     code: str = Field(description="Short machine-readable code, e.g. `attachment_off_link`.")
+    severity: Severity = Field(
+        default="advice",
+        description="`blocking`: the design cannot be built as it stands, so the result is "
+        "not `buildable`; `advice`: it can, but the number deserves a look. Each code has "
+        'one severity (docs/conventions.md, "Warning codes"); a warning stored before '
+        "severities were given reads as advice.",
+    )
     message: str = Field(description="What is questionable and why, in a sentence.")
     value: float | None = Field(default=None, description="The questioned value (SI units).")
     limit: float | None = Field(default=None, description="The threshold it passes (SI units).")
@@ -180,6 +192,13 @@ class ResultBase(Model):
     """Fields every result carries (see the contract)."""
 
     feasible: bool = Field(description="True when the design meets the request.")
+    buildable: bool | None = Field(
+        default=None,
+        description="True when the design can be built as it stands: `feasible` (balanced "
+        "and verified), a design rather than a listing, and no `blocking` warning. Every "
+        "result a solver returns has it; null on a result nested in another (the outer "
+        "result's verdict covers it) and on results stored before it was given.",
+    )
     code: str | None = Field(
         default=None,
         description="Machine-readable outcome, one of the family's documented codes "

@@ -24,10 +24,11 @@ from typing import Any
 
 from pydantic import BaseModel
 
+from schemas.common import ResultBase
 from schemas.display import Display
 from solvers.progress import ProgressCallback
 from solvers.versions import family_version
-from solvers.warnings import WarningThresholds
+from solvers.warnings import WarningThresholds, buildable
 
 FAMILIES: dict[str, tuple[str, ...]] = {
     "solvers.pulley": ("pulley", "five_bar", "pulley_design"),
@@ -63,7 +64,10 @@ class Solver:
     ``solve(problem, *, progress)`` must return ``result`` for every valid ``problem``;
     it raises only :class:`solvers.errors.SolverInputError` (an input the schema could
     not judge) or on a bug. ``warnings(problem, result, thresholds)``, when given, lists
-    the result's questionable numbers; :meth:`run` adds them to ``result.warnings``.
+    the result's questionable numbers; :meth:`run` adds them to ``result.warnings`` and
+    sets ``result.buildable`` from them (:func:`solvers.warnings.buildable`); ``builds``
+    False for a type whose result lists arrangements rather than gives a design (never
+    buildable).
     ``version`` left empty is filled by the registry with the family's
     :func:`~solvers.versions.family_version`; a plugin may state its own.
 
@@ -76,7 +80,7 @@ class Solver:
     type: str
     problem: ModelClass
     result: ModelClass
-    solve: Callable[..., BaseModel]
+    solve: Callable[..., ResultBase]
     summary: str
     version: str = ""
     sizes: Sizes | None = None
@@ -84,6 +88,7 @@ class Solver:
     reasons: Mapping[str, str] = field(default_factory=dict)
     catalogues: Mapping[str, str] = field(default_factory=dict)
     display: Display = field(default_factory=Display)
+    builds: bool = True
 
     def measure(self, problem: BaseModel) -> dict[str, tuple[str, int]]:
         """The request's sizes by limit name (empty when the type declares none)."""
@@ -95,16 +100,19 @@ class Solver:
         *,
         progress: ProgressCallback | None = None,
         thresholds: WarningThresholds | None = None,
-    ) -> BaseModel:
+    ) -> ResultBase:
         """Solve ``problem`` (reporting progress when a callback is given), then add its
-        warnings judged by ``thresholds`` (the defaults when None)."""
+        warnings judged by ``thresholds`` (the defaults when None) and the verdict they
+        give (``buildable``)."""
         result = self.solve(problem) if progress is None else self.solve(problem, progress=progress)
-        if self.warnings is None:
-            return result
-        found = self.warnings(problem, result, thresholds or WarningThresholds())
-        if not found:
-            return result
-        return result.model_copy(update={"warnings": [*getattr(result, "warnings", []), *found]})
+        found = (
+            []
+            if self.warnings is None
+            else self.warnings(problem, result, thresholds or WarningThresholds())
+        )
+        warnings = [*result.warnings, *found]
+        verdict = self.builds and buildable(result, warnings)
+        return result.model_copy(update={"warnings": warnings, "buildable": verdict})
 
 
 @cache
@@ -158,7 +166,7 @@ def solve(
     *,
     progress: ProgressCallback | None = None,
     thresholds: WarningThresholds | None = None,
-) -> BaseModel:
+) -> ResultBase:
     """Solve a validated problem model by its ``type`` (as ``equipoise solve`` and workers do),
-    with its warnings."""
+    with its warnings and ``buildable``."""
     return get_solver(problem.type).run(problem, progress=progress, thresholds=thresholds)

@@ -24,6 +24,11 @@ pulley's sizes in :mod:`solvers.pulley.warnings`):
 - ``spring_not_needed``: springs on a mechanism whose gravity exerts no joint torque;
 - ``angles_look_like_radians``: degree fields whose values all look like radians;
 - ``mass_looks_like_grams``: a mass above 100 kg on a sub-metre link (grams as kilograms?).
+
+Each code has one severity, in :data:`SEVERITY` (the families' codes too, so the builder's
+verdict is decided in one place): ``blocking`` when the design cannot be built as it
+stands, ``advice`` otherwise. A result is :func:`buildable` when it is feasible and has no
+blocking warning; :meth:`Solver.run` sets it beside the warnings.
 """
 
 from __future__ import annotations
@@ -32,9 +37,28 @@ import math
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from schemas.common import DEFAULT_BEHIND_JOINT, DesignWarning
+from schemas.common import DEFAULT_BEHIND_JOINT, DesignWarning, ResultBase, Severity
 
 Warnings = list[DesignWarning]
+
+SEVERITY: dict[str, Severity] = {
+    # Blocking: a part collides, sits where it cannot be fixed, or the cable cannot follow.
+    "attachment_off_link": "blocking",  # no bracket reaches the point on its link
+    "attachment_off_region": "blocking",  # the ground end is beyond any frame
+    "spring_too_short": "blocking",  # its brackets collide (without a cable)
+    "curvature_below_cable": "blocking",  # a cusp, or a bend the cable cannot take
+    "cable_near_pivot": "blocking",  # the cable runs through the hub
+    # Advice: the design can be built as it is; a number deserves a look.
+    "force_over_weight": "advice",  # large forces: stiffer parts, not another design
+    "rate_outside_catalogue": "advice",  # a spring to be made rather than bought
+    "pulley_larger_than_arm": "advice",  # a size to check beside the arm, not a collision
+    "pulley_larger_than_anchor": "advice",  # the cable still leaves it toward the anchor
+    "spring_not_needed": "advice",  # it balances; the springs can be left out
+    "angles_look_like_radians": "advice",  # units that look wrong: the request, not the design
+    "mass_looks_like_grams": "advice",
+    "example_part": "advice",  # pulley_design: an invented catalogue part, a real one listed
+}
+"""Every warning code's severity (docs/conventions.md, "Warning codes" lists them)."""
 
 
 @dataclass(frozen=True)
@@ -86,8 +110,18 @@ UNFORCED = 1e-9
 def warn(
     code: str, message: str, value: float | None = None, limit: float | None = None
 ) -> DesignWarning:
-    """One warning: ``code`` (docs/conventions.md), a sentence, and the number against its bound."""
-    return DesignWarning(code=code, message=message, value=value, limit=limit)
+    """One warning: ``code`` (docs/conventions.md) with its :data:`SEVERITY`, a sentence,
+    and the number against its bound."""
+    return DesignWarning(
+        code=code, severity=SEVERITY[code], message=message, value=value, limit=limit
+    )
+
+
+def buildable(result: ResultBase, found: Iterable[DesignWarning]) -> bool:
+    """The builder's verdict: ``result`` is feasible, has a design that passed its
+    verification (absent only without a design), and none of ``found`` is blocking."""
+    checked = result.verification is not None and result.verification.passed
+    return result.feasible and checked and all(w.severity != "blocking" for w in found)
 
 
 # --------------------------------------------------------------------------- shared checks

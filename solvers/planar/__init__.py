@@ -93,6 +93,7 @@ SOLVERS = [
         warnings=planar_topology_warnings,
         reasons=topology.REASONS,
         display=TOPOLOGY_DISPLAY,
+        builds=False,  # configuration matrices, not dimensions: nothing to build yet
     ),
     Solver(
         type="planar_arm",

@@ -20,6 +20,7 @@ from solvers.pulley.search import Search
 from solvers.pulley.spring import spring_law
 from solvers.pulley.synthesis import solve_envelope
 from solvers.pulley.tradeoff import tradeoff_of_design
+from solvers.warnings import warn
 
 
 def design_problem(
@@ -135,9 +136,9 @@ def _example_warning(result: PulleyDesignResult, spring: CatalogueSpring) -> Des
         if real is not None
         else "; no real part of the catalogue was feasible on the search grid"
     )
-    return DesignWarning(
-        code="example_part",
-        message=f"the chosen spring {spring.part_number} is an invented example of the "
+    return warn(
+        "example_part",
+        f"the chosen spring {spring.part_number} is an invented example of the "
         f"catalogue, not a part that can be bought{tail}; set exclude_examples to "
         "choose among real parts only",
     )

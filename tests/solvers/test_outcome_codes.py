@@ -7,20 +7,19 @@ pulley's ``failure.condition``, spherical's ``status``; spring_fit's cvxpy statu
 from __future__ import annotations
 
 import copy
-import inspect
 import json
 import re
-import sys
 from pathlib import Path
 from typing import Any
 
 import pytest
 
-import solvers.warnings
 from solvers.registry import FAMILIES, get_solver
+from solvers.warnings import SEVERITY
 from tests.helpers.fit import link_request
 
 EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+SOLVERS = EXAMPLES.parent / "solvers"
 
 CODES: dict[str, dict[str, str]] = {
     t: dict(get_solver(t).reasons) for types in FAMILIES.values() for t in types
@@ -154,13 +153,22 @@ def test_conventions_table_lists_every_code() -> None:
         assert keys <= table[problem_type], (problem_type, keys - table[problem_type])
 
 
-def test_conventions_table_lists_every_warning() -> None:
-    """The documented list is every code the shared checks and the families' own emit."""
-    inspections = [get_solver(t).warnings for types in FAMILIES.values() for t in types]
-    modules = {solvers.warnings, *(sys.modules[f.__module__] for f in inspections if f)}
+def test_conventions_table_lists_every_warning_with_its_severity() -> None:
+    """The documented list is every code ``warn(...)`` is called with anywhere in the
+    solvers (the shared checks, the families' inspections, a solver's own as
+    ``example_part``), each with the severity of ``SEVERITY``, which has no other code."""
+    sources = SOLVERS.rglob("*.py")
     emitted = {
-        code
-        for m in modules
-        for code in re.findall(r'\bwarn\(\s*"([a-z_]+)"', inspect.getsource(m))
+        code for f in sources for code in re.findall(r'\bwarn\(\s*"([a-z_]+)"', f.read_text())
     }
-    assert emitted == set(_table("Warning codes"))
+    table = _table("Warning codes")
+    assert emitted == set(table) == set(SEVERITY)
+    for code, severity in SEVERITY.items():
+        assert {"blocking", "advice"} & table[code] == {severity}, code
+
+
+def test_no_warning_is_built_but_by_warn() -> None:
+    """A ``DesignWarning`` built directly would miss its code's severity."""
+    for f in SOLVERS.rglob("*.py"):
+        if f != SOLVERS / "warnings.py":
+            assert "DesignWarning(" not in f.read_text(), f
