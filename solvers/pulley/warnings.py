@@ -108,10 +108,11 @@ def _pulley_spring(spring: Any, thresholds: WarningThresholds, prefix: str = "")
     )
 
 
-def pulley_warnings(
+def _designed(
     problem: PulleyProblem, result: PulleyResult, thresholds: WarningThresholds
 ) -> Warnings:
-    """Warnings of a ``pulley`` result."""
+    """Warnings of a designed pulley and its request's spring and masses (not its angles:
+    a ``pulley_design``'s range is found, not given)."""
     terms = _gravity_terms(problem.torque)
     arm = max((t.length for t in terms), default=None)
     out = pulley_checks(
@@ -122,9 +123,18 @@ def pulley_warnings(
         thresholds=thresholds,
     )
     out += _pulley_spring(problem.spring, thresholds)
-    out += degree_ranges("range_deg", [(problem.range_deg[0], problem.range_deg[1])], thresholds)
     out += masses("mass of torque term", ((t.mass, t.length) for t in terms), thresholds)
     return out
+
+
+def pulley_warnings(
+    problem: PulleyProblem, result: PulleyResult, thresholds: WarningThresholds
+) -> Warnings:
+    """Warnings of a ``pulley`` result."""
+    lo, hi = problem.range_deg
+    return _designed(problem, result, thresholds) + degree_ranges(
+        "range_deg", [(lo, hi)], thresholds
+    )
 
 
 def five_bar_warnings(
@@ -158,13 +168,18 @@ def five_bar_warnings(
 def pulley_design_warnings(
     problem: PulleyDesignProblem, result: PulleyDesignResult, thresholds: WarningThresholds
 ) -> Warnings:
-    """Warnings of a ``pulley_design`` result: its chosen design's, as a ``pulley``'s."""
+    """Warnings of a ``pulley_design`` result: its chosen design's, as a ``pulley``'s, and
+    the request's degree ranges (the design's range is found: a heavy arm's is narrow,
+    in degrees all the same)."""
     out: Warnings = []
     if result.design is not None and result.design_problem is not None:
-        out += pulley_warnings(result.design_problem, result.design, thresholds)
-    elif problem.range_deg is not None:
-        lo, hi = problem.range_deg
-        out += degree_ranges("range_deg", [(lo, hi)], thresholds)
+        out += _designed(result.design_problem, result.design, thresholds)
+    given = {
+        name: (r[0], r[1])
+        for name, r in (("range_deg", problem.range_deg), ("within_deg", problem.within_deg))
+        if r is not None
+    }
+    out += degree_ranges(" and ".join(given), list(given.values()), thresholds)
     if problem.spring is not None:
         out += _pulley_spring(problem.spring, thresholds)
     return _unique(out)

@@ -192,6 +192,20 @@ def test_workspace_given_in_radians() -> None:
     assert "angles_look_like_radians" in codes(run(p))
 
 
+def test_pulley_design_angles_are_judged_on_the_request() -> None:
+    """A 100 kg arm's widest range is under 5 deg, found, not given: no sign of radians;
+    the request's ranges are what a unit slip shows in (issue 24)."""
+    p = example("pulley-design-endo2010")
+    p["torque"]["mass"] = 100.0
+    heavy = run(p)
+    assert heavy.feasible and heavy.design_problem is not None
+    assert heavy.design_problem.range_deg[1] - heavy.design_problem.range_deg[0] < 7.0
+    assert "angles_look_like_radians" not in codes(heavy)
+    p["within_deg"] = [0.0, 1.5708]
+    (slip,) = [w for w in run(p).warnings if w.code == "angles_look_like_radians"]
+    assert slip.message.startswith("within_deg span at most 1.571 deg")
+
+
 def test_grams_given_as_kilograms() -> None:
     p = example("spherical-chain-3")
     for link in p["links"]:
