@@ -246,21 +246,41 @@ def _library_output(*, quiet: bool) -> Iterator[None]:
 def _summary(design: dict[str, Any], seconds: float) -> str:
     """The one line ``equipoise solve`` prints on stderr about a succeeded design."""
     res = design["result"] or {}
-    feasible = (
-        "feasible"
-        if res.get("feasible")
-        else (f"infeasible ({res.get('code')}): {res.get('reason')}")
-    )
     ver = res.get("verification")
-    if not ver:
-        checked = "not verified: no design"
-    elif ver.get("passed"):
-        checked = "verification passed"
+    residual = (
+        f" (max residual {ver['max_residual']:.2e} of {ver['relative_to']})"
+        if ver and "max_residual" in ver
+        else ""
+    )
+    if res.get("feasible") and ver and ver.get("passed"):
+        verdict = _verdict(res, residual)
     else:
-        checked = "verification NOT passed"
-    if ver and "max_residual" in ver:
-        checked += f" (max residual {ver['max_residual']:.2e} of {ver['relative_to']})"
-    return f"equipoise: {design['type']} solved in {seconds:.3f} s; {feasible}; {checked}"
+        feasible = (
+            "feasible"
+            if res.get("feasible")
+            else (f"infeasible ({res.get('code')}): {res.get('reason')}")
+        )
+        if not ver:
+            checked = "not verified: no design"
+        elif ver.get("passed"):
+            checked = "verification passed"
+        else:
+            checked = "verification NOT passed"
+        verdict = f"{feasible}; {checked}{residual}"
+    return f"equipoise: {design['type']} solved in {seconds:.3f} s; {verdict}"
+
+
+def _verdict(res: dict[str, Any], residual: str) -> str:
+    """A feasible, verified result's words: buildable, or why not (the blocking warnings'
+    count and codes; a result that gives no design, as a listing, has none)."""
+    if res.get("buildable"):
+        return f"balanced, verified{residual}, buildable"
+    blocking = [w["code"] for w in res.get("warnings") or [] if w.get("severity") == "blocking"]
+    if not blocking:
+        return f"feasible, verified{residual}, no design to build"
+    codes = ", ".join(dict.fromkeys(blocking))
+    problems = f"{len(blocking)} problem{'s' * (len(blocking) != 1)}"
+    return f"balanced, verified{residual}, not buildable: {problems} ({codes})"
 
 
 def cmd_solve(args: argparse.Namespace) -> None:

@@ -54,7 +54,8 @@ def snapshot(factory: sessionmaker[Session], design_id: str, owner: str) -> Snap
 
 
 def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[str, Any] | None:
-    """The final event's data: status, error, the result's feasible and code, the URL."""
+    """The final event's data: status, error, the result's feasible, buildable and code,
+    the URL."""
     with factory() as session:
         design = repo.get_owned_design(session, design_id, owner)
         if design is None:
@@ -66,6 +67,7 @@ def final(factory: sessionmaker[Session], design_id: str, owner: str) -> dict[st
             "status": str(design.status),
             "error": design.error,
             "feasible": result.get("feasible"),
+            "buildable": result.get("buildable"),
             "code": result.get("code"),
             "href": f"/v1/designs/{design.id}",
         }
@@ -114,6 +116,7 @@ async def stream(
                 "status": "deleted",
                 "error": None,
                 "feasible": None,
+                "buildable": None,
                 "code": None,
                 "href": None,
             },

@@ -98,7 +98,7 @@ function pick(node) {
 const at = (obj, path) => path.reduce((o, k) => (o === null || o === undefined ? undefined : o[k]), obj);
 
 // -- what matters, as the type's /v1/solvers entry declares it (its `display`) ------------
-const SKIP_SCALARS = new Set(["feasible", "reason", "code"]);
+const SKIP_SCALARS = new Set(["feasible", "buildable", "reason", "code"]);  // the outcome line says them
 // A type without an entry (its solver gone since): every scalar, and its springs.
 const FALLBACK = { key_numbers: null, tables: [{ path: ["springs"], title: "Springs", id: "springs-table", count: "Springs" }] };
 
@@ -276,15 +276,23 @@ function warningsOf(result) {
   return list;
 }
 
+const isBlocking = (w) => w && w.severity === "blocking";
+
+// Blocking warnings first (they are why a balanced design is not buildable), each marked.
 function warningsBox(result) {
-  const list = warningsOf(result);
-  if (!list.length) return null;
+  const all = warningsOf(result);
+  if (!all.length) return null;
+  const blocking = all.filter(isBlocking);
+  const list = [...blocking, ...all.filter((w) => !isBlocking(w))];
+  const count = list.length === 1 ? "1 warning" : `${list.length} warnings`;
   return h("section", { class: "warnings", id: "warnings", role: "alert" },
-    h("h3", { text: list.length === 1 ? "1 warning" : `${list.length} warnings` }),
+    h("h3", { text: blocking.length ? `${count}, ${blocking.length} blocking` : count }),
     h("ul", {}, list.map((w) => {
       const extra = [w.value !== undefined && w.value !== null ? `value ${fmt(w.value)}` : "",
         w.limit !== undefined && w.limit !== null ? `limit ${fmt(w.limit)}` : ""].filter(Boolean).join(", ");
-      return h("li", {}, w.code ? h("code", { text: w.code }) : null, w.code ? " " : null,
+      return h("li", { class: isBlocking(w) ? "blocking" : undefined },
+        isBlocking(w) ? h("strong", { class: "severity", text: "Blocking: " }) : null,
+        w.code ? h("code", { text: w.code }) : null, w.code ? " " : null,
         typeof w === "string" ? w : w.message || "", extra ? ` (${extra})` : "");
     })));
 }
@@ -310,8 +318,21 @@ function outcome(design) {
     return h("div", { class: "outcome bad", id: "outcome" }, h("strong", { text: "Not feasible" }),
       r.code ? h("code", { text: ` ${r.code}` }) : null, r.reason ? `: ${r.reason}` : ".");
   }
-  return h("div", { class: "outcome good", id: "outcome" }, h("strong", { text: "Feasible" }),
-    r.verification ? (r.verification.passed ? ", verified." : ", but the verification did not pass.") : ".");
+  if (!r.verification?.passed) {
+    return h("div", { class: "outcome bad", id: "outcome" }, h("strong", { text: "Feasible" }),
+      r.verification ? ", but the verification did not pass." : ", not verified.");
+  }
+  // Green only when it can be built as it stands (`buildable`, set with the warnings).
+  if (r.buildable) return h("div", { class: "outcome good", id: "outcome" }, h("strong", { text: "Balanced, verified — buildable." }));
+  const blocking = warningsOf(r).filter(isBlocking);
+  if (blocking.length) {
+    const codes = [...new Set(blocking.map((w) => w.code))].join(", ");
+    return h("div", { class: "outcome warn", id: "outcome" }, h("strong", { text: "Balanced, verified — not buildable" }),
+      `: ${blocking.length === 1 ? "1 blocking warning" : `${blocking.length} blocking warnings`} (${codes}).`);
+  }
+  // No design to build (a listing), or a result stored before `buildable` was given.
+  if (r.buildable === false) return h("div", { class: "outcome muted", id: "outcome" }, h("strong", { text: "Feasible, verified" }), " — no design to build.");
+  return h("div", { class: "outcome muted", id: "outcome" }, h("strong", { text: "Balanced, verified." }));
 }
 
 function notes(result) {

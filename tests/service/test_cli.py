@@ -46,7 +46,8 @@ def test_solve_contract_example_writes_the_design_as_get_returns_it(
     assert r.returncode == 0, r.stderr
     design = json.loads(out.read_text())
     assert design["status"] == "succeeded" and design["result"]["feasible"] is True
-    assert "verification passed" in r.stderr
+    assert ", verified (max residual " in r.stderr
+    assert ("), buildable" in r.stderr) is design["result"]["buildable"]
     via_api = client.post("/v1/designs?wait=60", json=contract_examples()[name]).json()
     assert set(design) == set(via_api)
     assert design["solver_version"] == via_api["solver_version"]
@@ -118,6 +119,42 @@ def test_closed_pipe_is_no_traceback(tmp_path: Path) -> None:
     assert "Traceback" not in r.stderr and "BrokenPipeError" not in r.stderr, r.stderr
 
 
+def test_not_buildable_names_its_blocking_codes(tmp_path: Path) -> None:
+    """The shipped pulley_design is balanced and verified, but its cable runs through the
+    pivot on a cusp (issue 24): the summary says so, with the codes."""
+    out = tmp_path / "out.json"
+    r = equipoise("solve", str(CONTRACT / "pulley-design-endo2010.json"), "-o", str(out))
+    assert r.returncode == 0, r.stderr
+    (summary,) = [x for x in r.stderr.splitlines() if x.startswith("equipoise: pulley_design")]
+    assert "; balanced, verified (max residual " in summary
+    assert summary.endswith(
+        ", not buildable: 2 problems (curvature_below_cable, cable_near_pivot)"
+    ), summary
+
+
+@pytest.mark.parametrize(
+    ("buildable", "warnings", "words"),
+    [
+        (True, [], "balanced, verified (max residual 1.00e-12 of m g l), buildable"),
+        (
+            False,
+            [{"code": "spring_too_short", "severity": "blocking"}] * 2
+            + [{"code": "force_over_weight", "severity": "advice"}],
+            "balanced, verified (max residual 1.00e-12 of m g l), not buildable: 2 problems "
+            "(spring_too_short)",
+        ),
+        (False, [], "feasible, verified (max residual 1.00e-12 of m g l), no design to build"),
+    ],
+)
+def test_summary_verdict(buildable: bool, warnings: list[dict[str, str]], words: str) -> None:
+    from service.cli import _summary
+
+    verification = {"passed": True, "max_residual": 1e-12, "relative_to": "m g l"}
+    result = {"feasible": True, "buildable": buildable, "warnings": warnings}
+    design = {"type": "planar_arm", "result": result | {"verification": verification}}
+    assert _summary(design, 0.5) == f"equipoise: planar_arm solved in 0.500 s; {words}"
+
+
 def test_infeasible_without_a_design_is_not_verified_rather_than_failed(tmp_path: Path) -> None:
     body = {
         "name": "one spring cannot balance two links",
@@ -143,7 +180,7 @@ def test_quiet_silences_the_linear_programming_banner(tmp_path: Path) -> None:
     quiet = equipoise("solve", str(req), "-o", str(tmp_path / "b.json"), "-q")
     assert quiet.returncode == 0, quiet.stderr
     assert "HiGHS" not in quiet.stderr and "THIRD_PARTY" not in quiet.stderr
-    assert "verification passed" in quiet.stderr  # the summary stays
+    assert "balanced, verified" in quiet.stderr  # the summary stays
 
 
 @pytest.mark.parametrize("quiet", [False, True])

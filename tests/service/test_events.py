@@ -78,6 +78,7 @@ def test_progress_then_the_final_status_then_the_end(server: Server) -> None:
         "status": "succeeded",
         "error": None,
         "feasible": True,
+        "buildable": True,
         "code": None,
         "href": f"/v1/designs/{design['id']}",
     }
@@ -132,6 +133,7 @@ def test_a_cancelled_design_ends_its_stream_with_cancelled(server: Server) -> No
             "status": "cancelled",
             "error": None,
             "feasible": None,
+            "buildable": None,
             "code": None,
             "href": f"/v1/designs/{design_id}",
         },

@@ -121,7 +121,7 @@ def test_designs_are_typed_per_problem_type(
         assert result_refs == [solver.result.__name__]
         # The result's own schema is there, with the shared outcome fields typed.
         result = schemas[solver.result.__name__]
-        assert {"feasible", "verification"} <= set(result["properties"])
+        assert {"feasible", "buildable", "verification"} <= set(result["properties"])
 
 
 def test_the_request_body_is_typed_and_wait_states_the_real_limit(

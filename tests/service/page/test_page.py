@@ -122,6 +122,15 @@ def wait_outcome(page: Any, timeout: float = 90_000) -> str:
     return text
 
 
+def verdict(result: dict[str, Any]) -> str:
+    """How the outcome line begins for a feasible result: green only when buildable."""
+    if result["buildable"]:
+        return "Balanced, verified — buildable."
+    if any(w["severity"] == "blocking" for w in result["warnings"]):
+        return "Balanced, verified — not buildable: "
+    return "Feasible, verified — no design to build."
+
+
 # -- every example through the form ------------------------------------------------------
 @pytest.mark.parametrize("name", sorted(EXAMPLES))
 def test_example_through_the_form(
@@ -135,9 +144,10 @@ def test_example_through_the_form(
     assert page.locator("#f-problem-variant").input_value() == kind
     assert page.locator("#f-name").input_value() == example["name"]
     page.click("#post")
-    assert wait_outcome(page).startswith("Feasible"), page.locator("#outcome").inner_text()
+    shown = wait_outcome(page)
     design = shown_design(page, server)
     assert design["status"] == "succeeded" and design["name"] == example["name"]
+    assert shown.startswith(verdict(design["result"])), shown
     # What the page posted is the example itself (the form added only the defaults).
     solver = registry()[kind]
     assert design["problem"] == solver.problem.model_validate(example["problem"]).model_dump(
@@ -177,7 +187,7 @@ def test_a_choice_of_type_gives_a_request_that_posts(browsing: Browsing, server:
     body = page.locator("#json-editor").input_value()
     assert '"links"' in body and '"type": "planar_arm"' in body
     page.click("#post")
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     assert shown_design(page, server)["type"] == "planar_arm"
 
 
@@ -231,7 +241,7 @@ def test_a_refused_field_is_shown_at_the_field(
     # Fixing it clears the mark on the next post.
     page.fill("#f-problem-spring-rate", "1150")
     page.click("#post")
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     assert not message.is_visible()
 
 
@@ -288,7 +298,7 @@ def test_a_double_click_posts_once(browsing: Browsing, server: Server) -> None:
     # Two clicks in one task (faster than any hand), then a double click for good measure.
     page.evaluate("() => { const b = document.getElementById('post'); b.click(); b.click(); }")
     page.dblclick("#post", force=True)
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     assert len(_designs_tagged(server, tag)) == 1
 
 
@@ -311,7 +321,7 @@ def test_the_events_stream_is_used_when_the_service_has_one(browsing: Browsing) 
     tag = f"sse-{time.time_ns()}"
     _post_sleep(page, 0.5, tag)
     page.click("#post")
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     assert seen == ["text/event-stream"]
     assert page.locator("#progress").get_attribute("data-via") is None  # never fell back
 
@@ -353,6 +363,30 @@ def test_warnings_and_new_spring_fields_are_shown(browsing: Browsing) -> None:
     assert "Part number" in headers and any(h.startswith("World u") for h in headers)
     cells = page.locator("#springs-table tbody tr").first.locator("td").all_inner_texts()
     assert "LE-000" in cells
+
+
+def test_a_balanced_design_that_cannot_be_built_is_not_green(
+    browsing: Browsing, server: Server, tmp_path_factory: pytest.TempPathFactory
+) -> None:
+    """The shipped pulley_design's cable runs through the pivot on a cusp (issue 24): the
+    verdict says not buildable in the warning colour, and the box lists the blocking
+    warnings first, marked."""
+    page = browsing.open()
+    page.select_option("#example", "pulley-design-endo2010")
+    page.click("#post")
+    shown = wait_outcome(page)
+    result = shown_design(page, server)["result"]
+    blocking = [w for w in result["warnings"] if w["severity"] == "blocking"]
+    assert {w["code"] for w in blocking} == {"curvature_below_cable", "cable_near_pivot"}
+    assert shown.startswith("Balanced, verified — not buildable: 2 blocking warnings"), shown
+    assert page.locator("#outcome").get_attribute("class") == "outcome warn"
+    items = page.locator("#warnings li")
+    assert items.count() == len(result["warnings"])
+    for i, w in enumerate(blocking):
+        assert items.nth(i).inner_text().startswith(f"Blocking: {w['code']} ")
+    assert page.locator("#warnings li.blocking").count() == len(blocking)
+    assert "2 blocking" in page.locator("#warnings h3").inner_text()
+    save_shot(page, tmp_path_factory, "not-buildable", always=True)
 
 
 # -- the key's designs -----------------------------------------------------------------------------
@@ -405,7 +439,7 @@ def test_api_key_is_kept_and_sent(
     page.locator("#api-key").dispatch_event("change")
     page.select_option("#example", "pulley-endo2010-inverted")
     page.click("#post")
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     # The drawings came through the key too (a plain <img src> could not send it).
     page.wait_for_function(
         "[...document.querySelectorAll('#files img')].every(i => i.naturalWidth > 0)"
@@ -425,7 +459,7 @@ def test_phone(phone: Browsing, tmp_path_factory: pytest.TempPathFactory) -> Non
     page = phone.open()
     page.select_option("#example", "pulley-endo2010-inverted")
     page.click("#post")
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     page.wait_for_function(
         "[...document.querySelectorAll('#files img')].every(i => i.naturalWidth > 0)"
     )
@@ -445,7 +479,7 @@ def test_keyboard_only(browsing: Browsing) -> None:
         "Tab does not reach the post button"
     )
     page.keyboard.press("Enter")
-    assert wait_outcome(page).startswith("Feasible")
+    assert wait_outcome(page).startswith("Balanced, verified")
     # Tabs switch with the arrow keys, as the ARIA tabs pattern has it.
     page.focus("#tab-form")
     page.keyboard.press("ArrowRight")

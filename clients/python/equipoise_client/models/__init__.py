@@ -53,6 +53,7 @@ from .design_summary_status import DesignSummaryStatus
 from .design_variable import DesignVariable
 from .design_variable_role import DesignVariableRole
 from .design_warning import DesignWarning
+from .design_warning_severity import DesignWarningSeverity
 from .designs_page import DesignsPage
 from .display import Display
 from .example_info import ExampleInfo
@@ -219,6 +220,7 @@ __all__ = (
     "DesignVariable",
     "DesignVariableRole",
     "DesignWarning",
+    "DesignWarningSeverity",
     "Display",
     "ExampleInfo",
     "ExamplesPage",

@@ -8,6 +8,7 @@ from attrs import field as _attrs_field
 
 from ..types import UNSET, Unset
 
+from ..models.design_warning_severity import DesignWarningSeverity
 from ..types import UNSET, Unset
 from typing import cast
 
@@ -28,12 +29,17 @@ class DesignWarning:
             code (str): Short machine-readable code, e.g. `attachment_off_link`.
             message (str): What is questionable and why, in a sentence.
             limit (float | None | Unset): The threshold it passes (SI units).
+            severity (DesignWarningSeverity | Unset): `blocking`: the design cannot be built as it stands, so the result is
+                not `buildable`; `advice`: it can, but the number deserves a look. Each code has one severity
+                (docs/conventions.md, "Warning codes"); a warning stored before severities were given reads as advice. Default:
+                DesignWarningSeverity.ADVICE.
             value (float | None | Unset): The questioned value (SI units).
      """
 
     code: str
     message: str
     limit: float | None | Unset = UNSET
+    severity: DesignWarningSeverity | Unset = DesignWarningSeverity.ADVICE
     value: float | None | Unset = UNSET
 
 
@@ -51,6 +57,11 @@ class DesignWarning:
         else:
             limit = self.limit
 
+        severity: str | Unset = UNSET
+        if not isinstance(self.severity, Unset):
+            severity = self.severity.value
+
+
         value: float | None | Unset
         if isinstance(self.value, Unset):
             value = UNSET
@@ -66,6 +77,8 @@ class DesignWarning:
         })
         if limit is not UNSET:
             field_dict["limit"] = limit
+        if severity is not UNSET:
+            field_dict["severity"] = severity
         if value is not UNSET:
             field_dict["value"] = value
 
@@ -90,6 +103,16 @@ class DesignWarning:
         limit = _parse_limit(d.pop("limit", UNSET))
 
 
+        _severity = d.pop("severity", UNSET)
+        severity: DesignWarningSeverity | Unset
+        if isinstance(_severity,  Unset):
+            severity = UNSET
+        else:
+            severity = DesignWarningSeverity(_severity)
+
+
+
+
         def _parse_value(data: object) -> float | None | Unset:
             if data is None:
                 return data
@@ -104,6 +127,7 @@ class DesignWarning:
             code=code,
             message=message,
             limit=limit,
+            severity=severity,
             value=value,
         )
 

@@ -31,6 +31,9 @@ class FiveBarResult:
         Attributes:
             feasible (bool): True when the design meets the request.
             joints (list[FiveBarJoint]):
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             reason (None | str | Unset): Why not, when `feasible` is false.
@@ -41,6 +44,7 @@ class FiveBarResult:
 
     feasible: bool
     joints: list[FiveBarJoint]
+    buildable: bool | None | Unset = UNSET
     code: None | str | Unset = UNSET
     reason: None | str | Unset = UNSET
     verification: None | Unset | Verification = UNSET
@@ -62,6 +66,12 @@ class FiveBarResult:
             joints.append(joints_item)
 
 
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -99,6 +109,8 @@ class FiveBarResult:
             "feasible": feasible,
             "joints": joints,
         })
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if code is not UNSET:
             field_dict["code"] = code
         if reason is not UNSET:
@@ -128,6 +140,16 @@ class FiveBarResult:
 
 
             joints.append(joints_item)
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         def _parse_code(data: object) -> None | str | Unset:
@@ -185,6 +207,7 @@ class FiveBarResult:
         five_bar_result = cls(
             feasible=feasible,
             joints=joints,
+            buildable=buildable,
             code=code,
             reason=reason,
             verification=verification,

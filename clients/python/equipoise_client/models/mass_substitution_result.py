@@ -30,6 +30,9 @@ class MassSubstitutionResult:
 
         Attributes:
             feasible (bool): True when the design meets the request.
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             mass_error (float | None | Unset): |sum m_k - m| [kg].
@@ -45,6 +48,7 @@ class MassSubstitutionResult:
      """
 
     feasible: bool
+    buildable: bool | None | Unset = UNSET
     code: None | str | Unset = UNSET
     mass_error: float | None | Unset = UNSET
     moment_error: float | None | Unset = UNSET
@@ -65,6 +69,12 @@ class MassSubstitutionResult:
         from ..models.spherical_point_mass import SphericalPointMass # noqa: PLC0415
         from ..models.verification import Verification # noqa: PLC0415
         feasible = self.feasible
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -136,6 +146,8 @@ class MassSubstitutionResult:
         field_dict.update({
             "feasible": feasible,
         })
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if code is not UNSET:
             field_dict["code"] = code
         if mass_error is not UNSET:
@@ -168,6 +180,16 @@ class MassSubstitutionResult:
         from ..models.verification import Verification # noqa: PLC0415
         d = dict(src_dict)
         feasible = d.pop("feasible")
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
+
 
         def _parse_code(data: object) -> None | str | Unset:
             if data is None:
@@ -277,6 +299,7 @@ class MassSubstitutionResult:
 
         mass_substitution_result = cls(
             feasible=feasible,
+            buildable=buildable,
             code=code,
             mass_error=mass_error,
             moment_error=moment_error,

@@ -35,6 +35,9 @@ class PlanarArmResult:
             feasible (bool): True when the design meets the request.
             build (BuildSheet | None | Unset): Holes to drill (link-local and world mm at a stated posture), spring length
                 and force ranges, zero-free-length realisations.
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             configuration (list[list[int]] | Unset): Lambda, n x n.
@@ -58,6 +61,7 @@ class PlanarArmResult:
 
     feasible: bool
     build: BuildSheet | None | Unset = UNSET
+    buildable: bool | None | Unset = UNSET
     code: None | str | Unset = UNSET
     configuration: list[list[int]] | Unset = UNSET
     energy: float | None | Unset = UNSET
@@ -95,6 +99,12 @@ class PlanarArmResult:
             build = self.build.to_dict()
         else:
             build = self.build
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -218,6 +228,8 @@ class PlanarArmResult:
         })
         if build is not UNSET:
             field_dict["build"] = build
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if code is not UNSET:
             field_dict["code"] = code
         if configuration is not UNSET:
@@ -284,6 +296,16 @@ class PlanarArmResult:
             return cast(BuildSheet | None | Unset, data)
 
         build = _parse_build(d.pop("build", UNSET))
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         def _parse_code(data: object) -> None | str | Unset:
@@ -468,6 +490,7 @@ class PlanarArmResult:
         planar_arm_result = cls(
             feasible=feasible,
             build=build,
+            buildable=buildable,
             code=code,
             configuration=configuration,
             energy=energy,

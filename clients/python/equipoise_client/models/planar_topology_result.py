@@ -34,6 +34,9 @@ class PlanarTopologyResult:
             feasible (bool): True when the design meets the request.
             minimum_springs (int): N* (eq. 19).
             total (int | None): All admissible matrices; null when too many to list (n = 10).
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             configurations (list[PlanarConfiguration] | Unset):
@@ -51,6 +54,7 @@ class PlanarTopologyResult:
     feasible: bool
     minimum_springs: int
     total: int | None
+    buildable: bool | None | Unset = UNSET
     code: None | str | Unset = UNSET
     configurations: list[PlanarConfiguration] | Unset = UNSET
     next_offset: int | None | Unset = UNSET
@@ -78,6 +82,12 @@ class PlanarTopologyResult:
 
         total: int | None
         total = self.total
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -144,6 +154,8 @@ class PlanarTopologyResult:
             "minimum_springs": minimum_springs,
             "total": total,
         })
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if code is not UNSET:
             field_dict["code"] = code
         if configurations is not UNSET:
@@ -186,6 +198,16 @@ class PlanarTopologyResult:
             return cast(int | None, data)
 
         total = _parse_total(d.pop("total"))
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         def _parse_code(data: object) -> None | str | Unset:
@@ -289,6 +311,7 @@ class PlanarTopologyResult:
             feasible=feasible,
             minimum_springs=minimum_springs,
             total=total,
+            buildable=buildable,
             code=code,
             configurations=configurations,
             next_offset=next_offset,

@@ -43,6 +43,9 @@ class PulleyDesignResult:
             anchor_clearance_deg (float | None | Unset): Smallest angle between the anchor direction and the arm.
             anchor_direction_deg (float | None | Unset): Polar angle of the anchor chosen for clearance [deg].
             approximation (Approximation | None | Unset): Convex best approximation where no exact design exists.
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             candidates (list[Candidate] | Unset): Every spring and count, ranked; rejected ones say why.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
@@ -72,6 +75,7 @@ class PulleyDesignResult:
     anchor_clearance_deg: float | None | Unset = UNSET
     anchor_direction_deg: float | None | Unset = UNSET
     approximation: Approximation | None | Unset = UNSET
+    buildable: bool | None | Unset = UNSET
     candidates: list[Candidate] | Unset = UNSET
     code: None | str | Unset = UNSET
     design: None | PulleyResult | Unset = UNSET
@@ -128,6 +132,12 @@ class PulleyDesignResult:
             approximation = self.approximation.to_dict()
         else:
             approximation = self.approximation
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         candidates: list[dict[str, Any]] | Unset = UNSET
         if not isinstance(self.candidates, Unset):
@@ -266,6 +276,8 @@ class PulleyDesignResult:
             field_dict["anchor_direction_deg"] = anchor_direction_deg
         if approximation is not UNSET:
             field_dict["approximation"] = approximation
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if candidates is not UNSET:
             field_dict["candidates"] = candidates
         if code is not UNSET:
@@ -364,6 +376,16 @@ class PulleyDesignResult:
             return cast(Approximation | None | Unset, data)
 
         approximation = _parse_approximation(d.pop("approximation", UNSET))
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         _candidates = d.pop("candidates", UNSET)
@@ -585,6 +607,7 @@ class PulleyDesignResult:
             anchor_clearance_deg=anchor_clearance_deg,
             anchor_direction_deg=anchor_direction_deg,
             approximation=approximation,
+            buildable=buildable,
             candidates=candidates,
             code=code,
             design=design,

@@ -44,6 +44,9 @@ class PulleyResult:
             requested_range_deg (list[float]): The range asked for [deg].
             samples (PulleySamples): Parallel arrays along the designed range.
             surface_curve (list[list[float]]): Pulley surface: pitch curve offset inward by half the cable thickness [m].
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             cable_torque (None | PulleyResultCableTorqueType0 | Unset): Sense of the cable's torque on the arm.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
@@ -73,6 +76,7 @@ class PulleyResult:
     requested_range_deg: list[float]
     samples: PulleySamples
     surface_curve: list[list[float]]
+    buildable: bool | None | Unset = UNSET
     cable_torque: None | PulleyResultCableTorqueType0 | Unset = UNSET
     code: None | str | Unset = UNSET
     designed_range_deg: list[float] | None | Unset = UNSET
@@ -139,6 +143,12 @@ class PulleyResult:
             surface_curve.append(surface_curve_item)
 
 
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         cable_torque: None | str | Unset
         if isinstance(self.cable_torque, Unset):
@@ -255,6 +265,8 @@ class PulleyResult:
             "samples": samples,
             "surface_curve": surface_curve,
         })
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if cable_torque is not UNSET:
             field_dict["cable_torque"] = cable_torque
         if code is not UNSET:
@@ -354,6 +366,16 @@ class PulleyResult:
             surface_curve_item = cast(list[float], surface_curve_item_data)
 
             surface_curve.append(surface_curve_item)
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         def _parse_cable_torque(data: object) -> None | PulleyResultCableTorqueType0 | Unset:
@@ -551,6 +573,7 @@ class PulleyResult:
             requested_range_deg=requested_range_deg,
             samples=samples,
             surface_curve=surface_curve,
+            buildable=buildable,
             cable_torque=cable_torque,
             code=code,
             designed_range_deg=designed_range_deg,

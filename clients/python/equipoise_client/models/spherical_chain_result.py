@@ -34,6 +34,9 @@ class SphericalChainResult:
             feasible (bool): True when the design meets the request.
             build (None | SphericalBuildSheet | Unset): Each spring's ends in mm (link frame, and the base frame at a stated
                 posture), length and force ranges, and how to make it real.
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             energy (float | Unset): Constant total potential energy [J]. Default: 0.0.
@@ -51,6 +54,7 @@ class SphericalChainResult:
 
     feasible: bool
     build: None | SphericalBuildSheet | Unset = UNSET
+    buildable: bool | None | Unset = UNSET
     code: None | str | Unset = UNSET
     energy: float | Unset = 0.0
     link_energies: list[float] | Unset = UNSET
@@ -82,6 +86,12 @@ class SphericalChainResult:
             build = self.build.to_dict()
         else:
             build = self.build
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -156,6 +166,8 @@ class SphericalChainResult:
         })
         if build is not UNSET:
             field_dict["build"] = build
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if code is not UNSET:
             field_dict["code"] = code
         if energy is not UNSET:
@@ -211,6 +223,16 @@ class SphericalChainResult:
             return cast(None | SphericalBuildSheet | Unset, data)
 
         build = _parse_build(d.pop("build", UNSET))
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         def _parse_code(data: object) -> None | str | Unset:
@@ -304,6 +326,7 @@ class SphericalChainResult:
         spherical_chain_result = cls(
             feasible=feasible,
             build=build,
+            buildable=buildable,
             code=code,
             energy=energy,
             link_energies=link_energies,

@@ -32,6 +32,9 @@ class SphericalCompositionResult:
         Attributes:
             feasible (bool): True when the design meets the request.
             augmented (list[AugmentedLink] | Unset):
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
                 null when the design is feasible and clean.
             energy (float | Unset): Constant total potential energy [J]. Default: 0.0.
@@ -47,6 +50,7 @@ class SphericalCompositionResult:
 
     feasible: bool
     augmented: list[AugmentedLink] | Unset = UNSET
+    buildable: bool | None | Unset = UNSET
     code: None | str | Unset = UNSET
     energy: float | Unset = 0.0
     ground_mass: float | Unset = 0.0
@@ -77,6 +81,12 @@ class SphericalCompositionResult:
                 augmented.append(augmented_item)
 
 
+
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
 
         code: None | str | Unset
         if isinstance(self.code, Unset):
@@ -139,6 +149,8 @@ class SphericalCompositionResult:
         })
         if augmented is not UNSET:
             field_dict["augmented"] = augmented
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if code is not UNSET:
             field_dict["code"] = code
         if energy is not UNSET:
@@ -182,6 +194,16 @@ class SphericalCompositionResult:
 
 
                 augmented.append(augmented_item)
+
+
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
 
 
         def _parse_code(data: object) -> None | str | Unset:
@@ -269,6 +291,7 @@ class SphericalCompositionResult:
         spherical_composition_result = cls(
             feasible=feasible,
             augmented=augmented,
+            buildable=buildable,
             code=code,
             energy=energy,
             ground_mass=ground_mass,

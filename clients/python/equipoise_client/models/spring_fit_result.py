@@ -47,6 +47,9 @@ class SpringFitResult:
             start (None | ResidualStats): Real springs at the start attachments, before the outer search (check set).
             build (BuildSheet | None | Unset): Planar arms: holes to drill (link-local and world mm at the workspace's
                 middle posture), spring length and force ranges.
+            buildable (bool | None | Unset): True when the design can be built as it stands: `feasible` (balanced and
+                verified), a design rather than a listing, and no `blocking` warning. Every result a solver returns has it; null
+                on a result nested in another (the outer result's verdict covers it) and on results stored before it was given.
             catalogue (CatalogueChoice | None | Unset): The parts chosen from the request's catalogue, the residual they
                 leave, and why the nearest rejected parts fail.
             code (None | str | Unset): Machine-readable outcome, one of the family's documented codes (docs/conventions.md);
@@ -71,6 +74,7 @@ class SpringFitResult:
     springs: list[FittedSpring]
     start: None | ResidualStats
     build: BuildSheet | None | Unset = UNSET
+    buildable: bool | None | Unset = UNSET
     catalogue: CatalogueChoice | None | Unset = UNSET
     code: None | str | Unset = UNSET
     path: None | TorquePath | Unset = UNSET
@@ -144,6 +148,12 @@ class SpringFitResult:
         else:
             build = self.build
 
+        buildable: bool | None | Unset
+        if isinstance(self.buildable, Unset):
+            buildable = UNSET
+        else:
+            buildable = self.buildable
+
         catalogue: dict[str, Any] | None | Unset
         if isinstance(self.catalogue, Unset):
             catalogue = UNSET
@@ -209,6 +219,8 @@ class SpringFitResult:
         })
         if build is not UNSET:
             field_dict["build"] = build
+        if buildable is not UNSET:
+            field_dict["buildable"] = buildable
         if catalogue is not UNSET:
             field_dict["catalogue"] = catalogue
         if code is not UNSET:
@@ -362,6 +374,16 @@ class SpringFitResult:
         build = _parse_build(d.pop("build", UNSET))
 
 
+        def _parse_buildable(data: object) -> bool | None | Unset:
+            if data is None:
+                return data
+            if isinstance(data, Unset):
+                return data
+            return cast(bool | None | Unset, data)
+
+        buildable = _parse_buildable(d.pop("buildable", UNSET))
+
+
         def _parse_catalogue(data: object) -> CatalogueChoice | None | Unset:
             if data is None:
                 return data
@@ -469,6 +491,7 @@ class SpringFitResult:
             springs=springs,
             start=start,
             build=build,
+            buildable=buildable,
             catalogue=catalogue,
             code=code,
             path=path,
