@@ -31,7 +31,8 @@ def ranked(search: Search, grid: Grid) -> PulleyDesignResult:
     entries = [(np.inf, _screened_out(search, grid, i)) for i in np.nonzero(grid.code >= 0)[0]]
     if grid.scored is not None:
         entries += [_graded(search, grid.scored, j, grid.alive[j]) for j in range(len(grid.alive))]
-    entries.sort(key=lambda e: (e[0], e[1].part_number, e[1].springs_in_parallel))
+    # Equal scores: fewer springs first (2 x half the rate is 1 x the rate), then by part.
+    entries.sort(key=lambda e: (e[0], e[1].springs_in_parallel, e[1].part_number))
     objective = search.objective
     return PulleyDesignResult(
         feasible=False,

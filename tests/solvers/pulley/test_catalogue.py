@@ -173,6 +173,31 @@ def test_selection_ranks_by_the_objective_with_reasons() -> None:
     )
 
 
+def test_a_tie_goes_to_fewer_springs() -> None:
+    """Every candidate reaches the whole 10-50 deg window, and 2 x A-HALF is 1 x Z-FULL:
+    the single parts are listed first and one is chosen (issue 24: 2 parts came first)."""
+    csv = "\n".join(
+        [
+            HEADER,
+            "A-HALF,1.15,14.71,75.21,100,12,38",
+            "Z-FULL,2.30,29.42,75.21,100,12,76",
+        ]
+    )
+    req = catalogue_request(
+        {"csv": csv},
+        objective="widest_range",
+        range_deg=None,
+        within_deg=[10.0, 50.0],
+        anchor={"distance": [0.05, 0.4]},
+        points=300,
+        max_springs_in_parallel=2,
+    )
+    res = solve_pulley_design(PulleyDesignProblem.model_validate(req))
+    assert res.feasible and res.springs_in_parallel == 1
+    listed = [(c.springs_in_parallel, c.objective_value) for c in res.candidates]
+    assert listed == [(1, pytest.approx(40.0))] * 2 + [(2, pytest.approx(40.0))] * 2
+
+
 def test_no_spring_meets_the_range() -> None:
     """A range the catalogue cannot meet: a result, feasible false, every spring with why."""
     res = solve_pulley_design(
