@@ -68,6 +68,11 @@ def _verified(passed: bool = True) -> Verification:
     )
 
 
+def _warned(code: str) -> ResultBase:
+    """A feasible, verified result carrying one warning of ``code``."""
+    return ResultBase(feasible=True, verification=_verified(), warnings=[warn(code, code)])
+
+
 @pytest.mark.parametrize(
     ("result", "builds", "buildable"),
     [
@@ -76,24 +81,8 @@ def _verified(passed: bool = True) -> Verification:
         (ResultBase(feasible=False, verification=_verified()), True, False),
         (ResultBase(feasible=True), True, False),
         (ResultBase(feasible=True, verification=_verified(passed=False)), True, False),
-        (
-            ResultBase(
-                feasible=True,
-                verification=_verified(),
-                warnings=[warn("cable_near_pivot", "through the hub")],
-            ),
-            True,
-            False,
-        ),
-        (
-            ResultBase(
-                feasible=True,
-                verification=_verified(),
-                warnings=[warn("example_part", "an invented part")],
-            ),
-            True,
-            True,
-        ),
+        (_warned("cable_near_pivot"), True, False),
+        (_warned("example_part"), True, True),
     ],
 )
 def test_run_sets_buildable_for_any_type(result: ResultBase, builds: bool, buildable: bool) -> None:
