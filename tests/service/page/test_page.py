@@ -389,6 +389,26 @@ def test_a_balanced_design_that_cannot_be_built_is_not_green(
     save_shot(page, tmp_path_factory, "not-buildable", always=True)
 
 
+def test_a_result_stored_before_the_verdict_is_not_called_buildable(browsing: Browsing) -> None:
+    """A result without ``buildable`` nor severities (stored before issue 24): balanced and
+    verified, but neither green nor said not buildable."""
+    page = browsing.page
+
+    def as_stored_before(route: Any) -> None:
+        response = route.fetch()
+        design = response.json()
+        if design.get("result"):
+            del design["result"]["buildable"]
+        route.fulfill(response=response, json=design)
+
+    page.route(re.compile(r".*/v1/designs/[0-9a-f-]{36}$"), as_stored_before)
+    browsing.open()
+    page.select_option("#example", "pulley-endo2010-inverted")
+    page.click("#post")
+    assert wait_outcome(page) == "Balanced, verified."
+    assert page.locator("#outcome").get_attribute("class") == "outcome muted"
+
+
 # -- the key's designs -----------------------------------------------------------------------------
 def test_designs_list_pages_opens_and_deletes(browsing: Browsing, server: Server) -> None:
     with httpx.Client(base_url=server.url, timeout=30) as c:
