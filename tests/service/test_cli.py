@@ -153,7 +153,8 @@ def test_summary_verdict(buildable: bool, warnings: list[dict[str, str]], words:
     verification = {"passed": True, "max_residual": 1e-12, "relative_to": "m g l"}
     result = {"feasible": True, "buildable": buildable, "warnings": warnings}
     design = {"type": "planar_arm", "result": result | {"verification": verification}}
-    assert _summary(design, 0.5) == f"equipoise: planar_arm solved in 0.500 s; {words}"
+    timing = "0.5 s (solver)"  # as _timing words it
+    assert _summary(design, timing) == f"equipoise: planar_arm solved in {timing}; {words}"
 
 
 def test_infeasible_without_a_design_is_not_verified_rather_than_failed(tmp_path: Path) -> None:
