@@ -18,6 +18,8 @@ class LoadResult:
     seconds: float
     latencies_ms: list[float] = field(repr=False)
     statuses: dict[int, int] = field(default_factory=dict)
+    transport: list[str] = field(default_factory=list)
+    """The requests that got no HTTP answer at all, by exception (counted in ``errors``)."""
 
     @property
     def rate(self) -> float:
@@ -57,6 +59,7 @@ def run_load(
     ok = ok or (lambda r: r.status_code < 400)
     lat: list[list[float]] = [[] for _ in range(clients)]
     errs = [0] * clients
+    transport: list[str] = []
     statuses: list[dict[int, int]] = [{} for _ in range(clients)]
     start = threading.Barrier(clients + 1)
     stop_at = [0.0]
@@ -72,8 +75,9 @@ def run_load(
                     statuses[k][r.status_code] = statuses[k].get(r.status_code, 0) + 1
                     if not ok(r):
                         errs[k] += 1
-                except httpx.HTTPError:
+                except httpx.HTTPError as exc:
                     errs[k] += 1
+                    transport.append(f"{type(exc).__name__}: {exc}")
                 lat[k].append((time.perf_counter() - t0) * 1000)
                 i += 1
 
@@ -91,4 +95,4 @@ def run_load(
         for code, n in s.items():
             merged[code] = merged.get(code, 0) + n
     all_lat = [x for xs in lat for x in xs]
-    return LoadResult(len(all_lat), sum(errs), elapsed, all_lat, merged)
+    return LoadResult(len(all_lat), sum(errs), elapsed, all_lat, merged, transport)
